@@ -1,0 +1,36 @@
+//! Runs the symbolic derivation (`src/derivation`, feature `derive`) and writes the emitted files
+//! to `$OUT_DIR/generated/`. The library compiles those; without the feature it compiles the
+//! committed copies in `generated/`, and `tests/bootstrap.rs` checks that the two agree.
+//!
+//! Symbolica runs only here, on one thread (its unlicensed mode allows one per machine).
+
+#[cfg(feature = "derive")]
+#[path = "src/derivation/mod.rs"]
+mod derivation;
+
+fn main() {
+    println!("cargo:rerun-if-changed=build.rs");
+    println!("cargo:rerun-if-changed=src/derivation");
+    #[cfg(feature = "derive")]
+    derive();
+}
+
+#[cfg(feature = "derive")]
+fn derive() {
+    use std::path::PathBuf;
+    // SAFETY: the build script is single-threaded at this point.
+    unsafe { std::env::set_var("SYMBOLICA_HIDE_BANNER", "1") };
+    let out = PathBuf::from(std::env::var("OUT_DIR").unwrap()).join("generated");
+    std::fs::create_dir_all(&out).unwrap();
+    let start = std::time::Instant::now();
+    let files = derivation::run();
+    let seconds = start.elapsed().as_secs_f64();
+    for (name, contents) in files {
+        let path = out.join(name);
+        if std::fs::read_to_string(&path).ok().as_deref() != Some(contents.as_str()) {
+            std::fs::write(&path, contents).unwrap();
+        }
+    }
+    // Not part of the generated sources (it varies from run to run).
+    std::fs::write(out.join("../derivation_seconds.txt"), format!("{seconds:.3}\n")).unwrap();
+}

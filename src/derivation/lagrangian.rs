@@ -1,0 +1,98 @@
+//! Stage 1: from the geometry of the two links to the constrained equations of motion
+//!
+//! ```text
+//!   M(q) q'' + B(q, q') = E tau + W(q)^T Lambda,      W(q) q'' + W'(q, q') q' = 0      (7), (9)
+//! ```
+//!
+//! Only the positions are written by hand (geometry of NOTES.md):
+//! p1 = c1 - b1 e1, joint = c1 + h1 e1, c2 = joint - h2 e2, p2 = joint - l2 e2, h_i = l_i - b_i,
+//! link 2 at heading theta + phi. The kinetic energy, M, B (Euler-Lagrange), the no-skid rows
+//! W (from sigma_i = p_i' . e_i_perp) and the drift W' q' all follow by differentiation.
+
+use super::algebra::{Matrix, Vector, int, rational, reduce_trig_polynomial, time_derivative};
+use super::symbols::Symbols;
+use symbolica::prelude::*;
+
+type Planar = [Atom; 2];
+
+fn add(a: &Planar, b: &Planar) -> Planar {
+    [&a[0] + &b[0], &a[1] + &b[1]]
+}
+
+fn scale(k: &Atom, a: &Planar) -> Planar {
+    [k * &a[0], k * &a[1]]
+}
+
+fn dot2(a: &Planar, b: &Planar) -> Atom {
+    &a[0] * &b[0] + &a[1] * &b[1]
+}
+
+/// The dimensional constrained dynamics in inertial coordinates.
+pub struct Mechanics {
+    pub kinetic_energy: Atom,
+    pub mass_matrix: Matrix,
+    pub velocity_terms: Vector,
+    pub constraint_rows: Matrix,
+    pub constraint_drift: Vector,
+    /// Rear-axle forward speed v1 = p1' . e1.
+    pub forward_speed: Atom,
+}
+
+pub fn derive(s: &Symbols) -> Mechanics {
+    let p = &s.physical;
+    let (th, ph) = (s.theta(), s.phi());
+    let e1: Planar = [th.cos(), th.sin()];
+    let e1_perp: Planar = [-th.sin(), th.cos()];
+    // heading theta + phi by the angle-addition formulas
+    let e2: Planar = [
+        th.cos() * ph.cos() - th.sin() * ph.sin(),
+        th.sin() * ph.cos() + th.cos() * ph.sin(),
+    ];
+    let e2_perp: Planar = [-e2[1].clone(), e2[0].clone()];
+    let (h1, h2) = (&p.l1 - &p.b1, &p.l2 - &p.b2);
+
+    let c1: Planar = [Atom::var(s.coords[0].q), Atom::var(s.coords[1].q)];
+    let p1 = add(&c1, &scale(&-&p.b1, &e1));
+    let joint = add(&c1, &scale(&h1, &e1));
+    let c2 = add(&joint, &scale(&-&h2, &e2));
+    let p2 = add(&joint, &scale(&-&p.l2, &e2));
+    let heading1 = Atom::var(th.q);
+    let heading2 = Atom::var(th.q) + Atom::var(ph.q);
+
+    let coords = &s.coords;
+    let rate = |v: &Planar| -> Planar { [time_derivative(&v[0], coords), time_derivative(&v[1], coords)] };
+    let (c1d, c2d, p1d, p2d) = (rate(&c1), rate(&c2), rate(&p1), rate(&p2));
+    let (w1, w2) = (time_derivative(&heading1, coords), time_derivative(&heading2, coords));
+
+    let pairs = s.trig_pairs();
+    let reduce = |a: &Atom| reduce_trig_polynomial(a, &pairs);
+    let half = rational(1, 2);
+    let kinetic_energy = reduce(
+        &(&half * (&p.m1 * dot2(&c1d, &c1d) + &p.j1 * w1.pow(int(2)))
+            + &half * (&p.m2 * dot2(&c2d, &c2d) + &p.j2 * w2.pow(int(2)))),
+    );
+
+    let n = coords.len();
+    let dt_dqd: Vector = coords.iter().map(|c| kinetic_energy.derivative(c.qd)).collect();
+    let mass_matrix: Matrix = (0..n)
+        .map(|i| (0..n).map(|j| reduce(&dt_dqd[i].derivative(coords[j].qd))).collect())
+        .collect();
+    // d/dt dT/dqd_i - dT/dq_i with the q'' part removed: sum_j d(dT/dqd_i)/dq_j qd_j - dT/dq_i
+    let velocity_terms: Vector = (0..n)
+        .map(|i| {
+            let convective = coords.iter().fold(int(0), |acc, c| acc + c.partial(&dt_dqd[i]) * c.velocity());
+            reduce(&(convective - coords[i].partial(&kinetic_energy)))
+        })
+        .collect();
+
+    let skid = [dot2(&p1d, &e1_perp), dot2(&p2d, &e2_perp)];
+    let constraint_rows: Matrix =
+        skid.iter().map(|sig| coords.iter().map(|c| reduce(&sig.derivative(c.qd))).collect()).collect();
+    let constraint_drift: Vector = skid
+        .iter()
+        .map(|sig| reduce(&coords.iter().fold(int(0), |acc, c| acc + c.partial(sig) * c.velocity())))
+        .collect();
+    let forward_speed = reduce(&dot2(&p1d, &e1));
+
+    Mechanics { kinetic_energy, mass_matrix, velocity_terms, constraint_rows, constraint_drift, forward_speed }
+}

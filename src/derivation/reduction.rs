@@ -1,0 +1,166 @@
+//! Stage 2: body-frame reduction to the scalar ODE v' = F(v, phi, phi', phi'') of eq (16)
+//!
+//! In the nondimensional parameters of eq (10) and the body frame theta = 0 (eq 12):
+//!
+//! ```text
+//!   v_b = (v_x, v_y, theta', phi'),    M_b = M(theta = 0),   W_b = W(theta = 0),
+//!   B_b = M_b R'(0) v_b + B(theta = 0, q' = v_b)              (= R^T (M R' v_b + B) at theta = 0)
+//! ```
+//!
+//! The constraint-free velocities (u, v) of eq (13) come from the null space of W_b:
+//! w_v spans the null space with phi' = 0 (cross product of the first three columns of the two
+//! constraint rows), w_u is orthogonal to both rows and to w_v (the 4-D cross product), signed so
+//! that its phi' component is g = |w_v|^2 > 0. Then phi' = g u (eq 14), and projecting
+//! M_b v_b' + B_b = E tau + W_b^T Lambda on w_v (which has no phi' component and satisfies the
+//! constraints) eliminates both tau and Lambda:
+//!
+//! ```text
+//!   (w_v^T M_b w_v) v' = -w_v^T [ M_b (w_u' phi' u + w_u u' + w_v' phi' v) + B_b(w_u u + w_v v) ],
+//!   u = phi'/g,   u' = phi''/g - g' phi'^2/g^2        (' on w, g: d/dphi)
+//! ```
+
+use super::algebra::{
+    Coordinate, Matrix, Vector, determinant, dot, int, map_matrix, map_vector, mat_vec, reduce_trig,
+    substitute,
+};
+use super::lagrangian::Mechanics;
+use super::symbols::Symbols;
+use symbolica::prelude::*;
+
+pub struct Reduction {
+    pub body_mass_matrix: Matrix,
+    pub body_velocity_terms: Vector,
+    pub body_constraint_rows: Matrix,
+    /// Columns of S(phi) = [w_u w_v], eq (13).
+    pub w_u: Vector,
+    pub w_v: Vector,
+    /// g(phi) = phi'/u, eq (14).
+    pub g: Atom,
+    /// F(v, phi, phi', phi'') of eq (16).
+    pub f: Atom,
+    /// Rear-axle forward speed v1 = p1' . e1 as a function of (phi, u, v).
+    pub forward_speed_uv: Atom,
+    /// The body velocity symbols (v_x, v_y) and the constraint-free velocities (u, v).
+    pub vx: Symbol,
+    pub vy: Symbol,
+    pub u: Symbol,
+    pub v: Symbol,
+}
+
+fn cross3(a: &[Atom], b: &[Atom]) -> Vector {
+    vec![
+        &a[1] * &b[2] - &a[2] * &b[1],
+        &a[2] * &b[0] - &a[0] * &b[2],
+        &a[0] * &b[1] - &a[1] * &b[0],
+    ]
+}
+
+/// n with n . x = det[a; b; c; x] for every x: orthogonal to a, b and c.
+fn cross4(a: &[Atom], b: &[Atom], c: &[Atom]) -> Vector {
+    (0..4)
+        .map(|i| {
+            let minor: Matrix = [a, b, c]
+                .iter()
+                .map(|row| row.iter().enumerate().filter(|(k, _)| *k != i).map(|(_, x)| x.clone()).collect())
+                .collect();
+            let sign = if (3 + i) % 2 == 0 { 1 } else { -1 };
+            int(sign) * determinant(&minor)
+        })
+        .collect()
+}
+
+pub fn derive(s: &Symbols, mech: &Mechanics) -> Reduction {
+    let pairs = s.trig_pairs();
+    let phi_pair = vec![s.phi().trig.unwrap()];
+    let simplify = |a: &Atom| reduce_trig(a, &phi_pair);
+    let mut to_body = s.nondimensionalisation();
+    to_body.extend(s.body_frame());
+    let nondim_body = |a: &Atom| substitute(a, &to_body).expand();
+
+    let (vx, vy) = (symbol!("vx"), symbol!("vy"));
+    let (th, ph): (&Coordinate, &Coordinate) = (s.theta(), s.phi());
+    let v_b: Vector = vec![Atom::var(vx), Atom::var(vy), th.velocity(), ph.velocity()];
+    let q_dot_to_body = [
+        (s.coords[0].velocity(), Atom::var(vx)),
+        (s.coords[1].velocity(), Atom::var(vy)),
+    ];
+
+    let m_b = map_matrix(&mech.mass_matrix, |a| simplify(&nondim_body(a)));
+    let w_b = map_matrix(&mech.constraint_rows, |a| simplify(&nondim_body(a)));
+    // R(theta) v_b for the planar block, differentiated in theta and taken at theta = 0.
+    let rotated = vec![
+        th.cos() * &v_b[0] - th.sin() * &v_b[1],
+        th.sin() * &v_b[0] + th.cos() * &v_b[1],
+        int(0),
+        int(0),
+    ];
+    let r_dot_v: Vector = map_vector(&rotated, |a| nondim_body(&(th.partial(a) * th.velocity())));
+    let b_inertial_at_0 = map_vector(&mech.velocity_terms, |a| substitute(&nondim_body(a), &q_dot_to_body));
+    let b_b: Vector = mat_vec(&m_b, &r_dot_v)
+        .iter()
+        .zip(&b_inertial_at_0)
+        .map(|(a, b)| simplify(&(a + b)))
+        .collect();
+
+    let first3 = |row: &Vector| row[..3].to_vec();
+    let mut w_v = cross3(&first3(&w_b[0]), &first3(&w_b[1]));
+    w_v.push(int(0));
+    let w_v = map_vector(&w_v, simplify);
+    let g = simplify(&dot(&w_v, &w_v));
+    let mut w_u = map_vector(&cross4(&w_b[0], &w_b[1], &w_v), simplify);
+    let sign = simplify(&(&w_u[3] / &g));
+    if sign == int(-1) {
+        w_u = map_vector(&w_u, |a| -a);
+    } else {
+        assert_eq!(sign, int(1), "w_u's phi' component must be +-|w_v|^2");
+    }
+    for row in &w_b {
+        for w in [&w_u, &w_v] {
+            assert_eq!(simplify(&dot(row, w)), int(0), "S(phi) must satisfy the constraints");
+        }
+    }
+
+    let (u, v) = (symbol!("u"), symbol!("v"));
+    let (phid, phidd) = (ph.velocity(), Atom::var(ph.qdd));
+    let d_dphi = |a: &Atom| ph.partial(a);
+    let u_of_phi = &phid / &g;
+    let u_dot = &phidd / &g - d_dphi(&g) * phid.pow(int(2)) / g.pow(int(2));
+    let known_accel: Vector = (0..4)
+        .map(|i| d_dphi(&w_u[i]) * &phid * &u_of_phi + &w_u[i] * &u_dot + d_dphi(&w_v[i]) * &phid * Atom::var(v))
+        .collect();
+    let v_b_of_uv: Vector = (0..4).map(|i| &w_u[i] * &u_of_phi + &w_v[i] * Atom::var(v)).collect();
+    // phi' stays phi' (= g u); replace only v_x, v_y, theta'
+    let into_uv = [
+        (Atom::var(vx), v_b_of_uv[0].clone()),
+        (Atom::var(vy), v_b_of_uv[1].clone()),
+        (th.velocity(), v_b_of_uv[2].clone()),
+    ];
+    let b_b_uv = map_vector(&b_b, |a| substitute(a, &into_uv));
+    let generalized_force: Vector = mat_vec(&m_b, &known_accel).iter().zip(&b_b_uv).map(|(a, b)| a + b).collect();
+    let f = simplify(&(-dot(&w_v, &generalized_force) / dot(&w_v, &mat_vec(&m_b, &w_v))));
+
+    let v1_body = substitute(&nondim_body(&mech.forward_speed), &q_dot_to_body);
+    let uv_of_body = [
+        (Atom::var(vx), &w_u[0] * Atom::var(u) + &w_v[0] * Atom::var(v)),
+        (Atom::var(vy), &w_u[1] * Atom::var(u) + &w_v[1] * Atom::var(v)),
+        (th.velocity(), &w_u[2] * Atom::var(u) + &w_v[2] * Atom::var(v)),
+        (ph.velocity(), &w_u[3] * Atom::var(u)),
+    ];
+    let forward_speed_uv = simplify(&substitute(&v1_body, &uv_of_body));
+    let _ = pairs;
+
+    Reduction {
+        body_mass_matrix: m_b,
+        body_velocity_terms: b_b,
+        body_constraint_rows: w_b,
+        w_u,
+        w_v,
+        g,
+        f,
+        forward_speed_uv,
+        vx,
+        vy,
+        u,
+        v,
+    }
+}

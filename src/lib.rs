@@ -1,0 +1,3 @@
+pub mod params;
+pub mod model;
+pub mod series;

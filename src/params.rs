@@ -1,0 +1,286 @@
+//! Vehicle parameters: dimensional (SI) and nondimensional (eq 10), presets, and validation.
+
+use std::fmt;
+
+/// Dimensional link parameters, SI units: lengths l_i (m), axle-to-COM distances b_i (m),
+/// masses m_i (kg), moments of inertia J_i about the COMs (kg m^2).
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
+pub struct Physical {
+    pub l1: f64,
+    pub l2: f64,
+    pub b1: f64,
+    pub b2: f64,
+    pub m1: f64,
+    pub m2: f64,
+    pub j1: f64,
+    pub j2: f64,
+}
+
+/// Nondimensional parameters of eq (10): kappa = m2/m1, alpha = l2/l1, beta_i = b_i/l_i,
+/// eta_i = J_i/(m_i l_i^2).
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
+pub struct Nondimensional {
+    pub alpha: f64,
+    pub beta1: f64,
+    pub beta2: f64,
+    pub eta1: f64,
+    pub eta2: f64,
+    pub kappa: f64,
+}
+
+/// A parameter that is out of its bounds or missing.
+#[derive(Debug, thiserror::Error, PartialEq)]
+pub enum ParamError {
+    #[error("`--{name}` must lie in {bound}, got {value}")]
+    OutOfBounds { name: &'static str, bound: &'static str, value: f64 },
+    #[error("missing parameter `--{name}` (give it, or a `--preset` that sets it)")]
+    Missing { name: &'static str },
+    #[error("unknown preset `{0}`; known presets: {known}", known = Preset::NAMES.join(", "))]
+    UnknownPreset(String),
+    #[error("`--{name}` is a dimensional flag: give all of --l1 --l2 --b1 --b2 --m1 --m2 --j1 --j2, or a preset with dimensional values ({preset} has none)")]
+    NoDimensionalBase { name: &'static str, preset: String },
+}
+
+fn check(name: &'static str, value: f64, ok: bool, bound: &'static str) -> Result<(), ParamError> {
+    if value.is_finite() && ok { Ok(()) } else { Err(ParamError::OutOfBounds { name, bound, value }) }
+}
+
+impl Nondimensional {
+    /// The bounds of the paper's analysis: alpha in (0, 1), beta_i in [0, 1], eta_i, kappa >= 0.
+    pub fn validate(&self) -> Result<(), ParamError> {
+        check("alpha", self.alpha, self.alpha > 0.0 && self.alpha < 1.0, "(0, 1)")?;
+        check("beta1", self.beta1, (0.0..=1.0).contains(&self.beta1), "[0, 1]")?;
+        check("beta2", self.beta2, (0.0..=1.0).contains(&self.beta2), "[0, 1]")?;
+        check("eta1", self.eta1, self.eta1 >= 0.0, "[0, inf)")?;
+        check("eta2", self.eta2, self.eta2 >= 0.0, "[0, inf)")?;
+        check("kappa", self.kappa, self.kappa >= 0.0, "[0, inf)")?;
+        Ok(())
+    }
+
+    /// The dimensional vehicle with l1 = 1 m, m1 = 1 kg that has these ratios.
+    pub fn to_physical_unit(&self) -> Physical {
+        let (l2, m2) = (self.alpha, self.kappa);
+        Physical { l1: 1.0, l2, b1: self.beta1, b2: self.beta2 * l2, m1: 1.0, m2, j1: self.eta1, j2: self.eta2 * m2 * l2 * l2 }
+    }
+}
+
+impl Physical {
+    pub fn validate(&self) -> Result<(), ParamError> {
+        check("l1", self.l1, self.l1 > 0.0, "(0, inf) m")?;
+        check("l2", self.l2, self.l2 > 0.0 && self.l2 < self.l1, "(0, l1) m")?;
+        check("b1", self.b1, self.b1 >= 0.0 && self.b1 <= self.l1, "[0, l1] m")?;
+        check("b2", self.b2, self.b2 >= 0.0 && self.b2 <= self.l2, "[0, l2] m")?;
+        check("m1", self.m1, self.m1 > 0.0, "(0, inf) kg")?;
+        check("m2", self.m2, self.m2 >= 0.0, "[0, inf) kg")?;
+        check("j1", self.j1, self.j1 >= 0.0, "[0, inf) kg m^2")?;
+        check("j2", self.j2, self.j2 >= 0.0, "[0, inf) kg m^2")?;
+        Ok(())
+    }
+
+    /// Eq (10).
+    pub fn nondimensional(&self) -> Nondimensional {
+        let eta = |j: f64, m: f64, l: f64| if m > 0.0 { j / (m * l * l) } else { 0.0 };
+        Nondimensional {
+            alpha: self.l2 / self.l1,
+            beta1: self.b1 / self.l1,
+            beta2: self.b2 / self.l2,
+            eta1: eta(self.j1, self.m1, self.l1),
+            eta2: eta(self.j2, self.m2, self.l2),
+            kappa: self.m2 / self.m1,
+        }
+    }
+}
+
+/// The steering oscillation centre: phi0 = 0 (folded) or pi (straightened).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
+pub enum Phi0 {
+    Zero,
+    Pi,
+}
+
+impl Phi0 {
+    pub fn radians(self) -> f64 {
+        match self {
+            Phi0::Zero => 0.0,
+            Phi0::Pi => std::f64::consts::PI,
+        }
+    }
+    /// zeta = cos phi0.
+    pub fn zeta(self) -> f64 {
+        match self {
+            Phi0::Zero => 1.0,
+            Phi0::Pi => -1.0,
+        }
+    }
+}
+
+impl fmt::Display for Phi0 {
+    fn fmt(&self, f: &mut fmt::Formatter) -> fmt::Result {
+        f.write_str(match self {
+            Phi0::Zero => "0",
+            Phi0::Pi => "pi",
+        })
+    }
+}
+
+impl std::str::FromStr for Phi0 {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, String> {
+        match s.trim().to_ascii_lowercase().as_str() {
+            "0" | "0.0" => Ok(Phi0::Zero),
+            "pi" | "3.141592653589793" => Ok(Phi0::Pi),
+            other => Err(format!("`--phi0` must be 0 or pi, got `{other}`")),
+        }
+    }
+}
+
+/// Steering input of a preset: phi(t) = phi0 + eps sin(omega t) (or eps cos for Section 5).
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
+pub struct Input {
+    pub phi0: Phi0,
+    pub eps: f64,
+    pub omega: f64,
+}
+
+/// The vehicles of the paper.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Preset {
+    /// Section 2's robot: l1 = 0.36, l2 = 0.19, b1 = 0.206, b2 = l2/2, m1 = 2.3, m2 = 0.23,
+    /// J_i = m_i l_i^2/12; phi0 = pi, eps = 0.6, omega = 1.
+    Robot,
+    /// Section 5's robot: m1 = 2.29, m2 = 0.229, l1 = 0.362, l2 = 0.19, b1 = 0.1249, b2 = l2/2,
+    /// J_i = m_i l_i^2/12; phi0 = 0, eps = 0.6 (phi = eps cos omega t), mu = 0.3, d = 0.1.
+    RobotHybrid,
+    /// Bazzi et al.'s Landshark: eta1 = eta2 = 1, beta1 = beta2 = 0; alpha, kappa given.
+    Landshark,
+    /// Section 1.2.1's point-mass vehicle: l1 = 0.5, l2 = 0.1, b1 = 0.3, m2 = 0, J1 = J2 = 0.
+    PointMass,
+    /// Section 2's robot with the added disc on link 1: m1 = 4.3, J1 = 0.025, b1 = 0.1.
+    Disc,
+}
+
+impl Preset {
+    pub const NAMES: [&'static str; 5] = ["robot", "robot-hybrid", "landshark", "point-mass", "disc"];
+
+    pub fn parse(name: &str) -> Result<Self, ParamError> {
+        Ok(match name {
+            "robot" => Preset::Robot,
+            "robot-hybrid" => Preset::RobotHybrid,
+            "landshark" => Preset::Landshark,
+            "point-mass" => Preset::PointMass,
+            "disc" => Preset::Disc,
+            other => return Err(ParamError::UnknownPreset(other.to_string())),
+        })
+    }
+
+    pub fn name(self) -> &'static str {
+        match self {
+            Preset::Robot => "robot",
+            Preset::RobotHybrid => "robot-hybrid",
+            Preset::Landshark => "landshark",
+            Preset::PointMass => "point-mass",
+            Preset::Disc => "disc",
+        }
+    }
+
+    /// Dimensional values, where the paper gives them.
+    pub fn physical(self) -> Option<Physical> {
+        let uniform = |m: f64, l: f64| m * l * l / 12.0;
+        match self {
+            Preset::Robot => {
+                let (l1, l2, m1, m2) = (0.36, 0.19, 2.3, 0.23);
+                Some(Physical { l1, l2, b1: 0.206, b2: 0.5 * l2, m1, m2, j1: uniform(m1, l1), j2: uniform(m2, l2) })
+            }
+            Preset::Disc => {
+                let robot = Preset::Robot.physical().unwrap();
+                Some(Physical { m1: 4.3, j1: 0.025, b1: 0.1, ..robot })
+            }
+            Preset::RobotHybrid => {
+                let (l1, l2, m1, m2) = (0.362, 0.19, 2.29, 0.229);
+                Some(Physical { l1, l2, b1: 0.1249, b2: 0.5 * l2, m1, m2, j1: uniform(m1, l1), j2: uniform(m2, l2) })
+            }
+            Preset::PointMass => Some(Physical { l1: 0.5, l2: 0.1, b1: 0.3, b2: 0.05, m1: 1.0, m2: 0.0, j1: 0.0, j2: 0.0 }),
+            Preset::Landshark => None,
+        }
+    }
+
+    /// Nondimensional values; `None` entries must come from flags.
+    pub fn nondimensional(self) -> [Option<f64>; 6] {
+        match self.physical() {
+            Some(p) => {
+                let n = p.nondimensional();
+                [n.alpha, n.beta1, n.beta2, n.eta1, n.eta2, n.kappa].map(Some)
+            }
+            None => [None, Some(0.0), Some(0.0), Some(1.0), Some(1.0), None],
+        }
+    }
+
+    pub fn input(self) -> Input {
+        match self {
+            Preset::RobotHybrid => Input { phi0: Phi0::Zero, eps: 0.6, omega: 2.5 },
+            _ => Input { phi0: Phi0::Pi, eps: 0.6, omega: 1.0 },
+        }
+    }
+}
+
+/// Parameters as a user gives them: a preset, dimensional flags, nondimensional flags.
+/// Precedence: nondimensional flags > dimensional flags > preset.
+#[derive(Clone, Debug, Default)]
+pub struct ParameterSpec {
+    pub preset: Option<String>,
+    /// l1, l2, b1, b2, m1, m2, j1, j2
+    pub physical: [Option<f64>; 8],
+    /// alpha, beta1, beta2, eta1, eta2, kappa
+    pub nondimensional: [Option<f64>; 6],
+}
+
+pub const PHYSICAL_NAMES: [&str; 8] = ["l1", "l2", "b1", "b2", "m1", "m2", "j1", "j2"];
+pub const NONDIM_NAMES: [&str; 6] = ["alpha", "beta1", "beta2", "eta1", "eta2", "kappa"];
+
+impl ParameterSpec {
+    pub fn preset(&self) -> Result<Option<Preset>, ParamError> {
+        self.preset.as_deref().map(Preset::parse).transpose()
+    }
+
+    /// The dimensional vehicle, if the spec determines one.
+    pub fn physical(&self) -> Result<Option<Physical>, ParamError> {
+        let preset = self.preset()?;
+        let base = preset.and_then(Preset::physical);
+        if base.is_none() && self.physical.iter().all(Option::is_none) {
+            return Ok(None);
+        }
+        let b = base.map(|p| [p.l1, p.l2, p.b1, p.b2, p.m1, p.m2, p.j1, p.j2]);
+        let mut v = [0.0; 8];
+        for i in 0..8 {
+            v[i] = match (self.physical[i], b) {
+                (Some(x), _) => x,
+                (None, Some(b)) => b[i],
+                (None, None) => match preset {
+                    Some(p) => return Err(ParamError::NoDimensionalBase { name: PHYSICAL_NAMES[i], preset: p.name().into() }),
+                    None => return Err(ParamError::Missing { name: PHYSICAL_NAMES[i] }),
+                },
+            };
+        }
+        let p = Physical { l1: v[0], l2: v[1], b1: v[2], b2: v[3], m1: v[4], m2: v[5], j1: v[6], j2: v[7] };
+        p.validate()?;
+        Ok(Some(p))
+    }
+
+    pub fn nondimensional(&self) -> Result<Nondimensional, ParamError> {
+        let from_physical = self.physical()?.map(|p| {
+            let n = p.nondimensional();
+            [n.alpha, n.beta1, n.beta2, n.eta1, n.eta2, n.kappa]
+        });
+        let from_preset = self.preset()?.map(Preset::nondimensional);
+        let mut v = [0.0; 6];
+        for i in 0..6 {
+            v[i] = self.nondimensional[i]
+                .or(from_physical.map(|p| p[i]))
+                .or(from_preset.and_then(|p| p[i]))
+                .ok_or(ParamError::Missing { name: NONDIM_NAMES[i] })?;
+        }
+        let n = Nondimensional { alpha: v[0], beta1: v[1], beta2: v[2], eta1: v[3], eta2: v[4], kappa: v[5] };
+        n.validate()?;
+        Ok(n)
+    }
+}
