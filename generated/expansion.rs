@@ -842,3 +842,43 @@ pub fn v4_terms_phi0_pi(p: &Nondimensional) -> [FourierTerm; 4] {
         },
     ]
 }
+/// a2 about phi0 = pi with beta2 = 1/2 (the case of eq 24); v is the constraint-free velocity of eq (13).
+#[allow(unused_variables, clippy::all)]
+pub fn a2_beta2_half_phi0_pi(p: &Nondimensional) -> f64 {
+    let Nondimensional { alpha, beta1, beta2, eta1, eta2, kappa } = *p;
+    -(1.0 / 8.0) * alpha
+        * (4.0 * alpha * beta1 + 4.0 * alpha * eta2 * kappa + alpha * kappa - 4.0 * eta1
+            - 2.0 * kappa - 4.0 * beta1.powi(2))
+        / ((1.0 + alpha).powi(3) * (1.0 + kappa))
+}
+/// `a2_beta2_half_phi0_pi` as plain text.
+pub const A2_BETA2_HALF_PHI0_PI_TEXT: &str = "-1/8 * alpha * (4 * alpha * beta1 + 4 * alpha * eta2 * kappa + alpha * kappa - 4 * eta1 - 2 * kappa - 4 * beta1^2) / ((1 + alpha)^3 * (1 + kappa))";
+/// v1_a2 about phi0 = pi with beta2 = 1/2 (the case of eq 24); v is the constraint-free velocity of eq (13).
+#[allow(unused_variables, clippy::all)]
+pub fn v1_a2_beta2_half_phi0_pi(p: &Nondimensional) -> f64 {
+    let Nondimensional { alpha, beta1, beta2, eta1, eta2, kappa } = *p;
+    (1.0 / 8.0) * alpha
+        * (4.0 * alpha * beta1 + 4.0 * alpha * eta2 * kappa + alpha * kappa - 4.0 * eta1
+            - 2.0 * kappa - 4.0 * beta1.powi(2))
+        / ((1.0 + alpha).powi(2) * (1.0 + kappa))
+}
+/// `v1_a2_beta2_half_phi0_pi` as plain text.
+pub const V1_A2_BETA2_HALF_PHI0_PI_TEXT: &str = "1/8 * alpha * (4 * alpha * beta1 + 4 * alpha * eta2 * kappa + alpha * kappa - 4 * eta1 - 2 * kappa - 4 * beta1^2) / ((1 + alpha)^2 * (1 + kappa))";
+/// Landshark a2 about phi0 = pi: eta1 = eta2 = 1, beta1 = beta2 = 0 (eq 26); v is the constraint-free velocity of eq (13).
+#[allow(unused_variables, clippy::all)]
+pub fn landshark_a2_phi0_pi(p: &Nondimensional) -> f64 {
+    let Nondimensional { alpha, beta1, beta2, eta1, eta2, kappa } = *p;
+    -(1.0 / 2.0) * alpha * (-1.0 + alpha * kappa)
+        / ((1.0 + alpha).powi(3) * (1.0 + kappa))
+}
+/// `landshark_a2_phi0_pi` as plain text.
+pub const LANDSHARK_A2_PHI0_PI_TEXT: &str = "-1/2 * alpha * (-1 + alpha * kappa) / ((1 + alpha)^3 * (1 + kappa))";
+/// Landshark a4 about phi0 = pi: eta1 = eta2 = 1, beta1 = beta2 = 0 (eq 26); v is the constraint-free velocity of eq (13).
+#[allow(unused_variables, clippy::all)]
+pub fn landshark_a4_phi0_pi(p: &Nondimensional) -> f64 {
+    let Nondimensional { alpha, beta1, beta2, eta1, eta2, kappa } = *p;
+    -(1.0 / 16.0) * alpha.powi(2) * (-4.0 + alpha + 4.0 * alpha * kappa - kappa)
+        / ((1.0 + alpha).powi(5) * (1.0 + kappa))
+}
+/// `landshark_a4_phi0_pi` as plain text.
+pub const LANDSHARK_A4_PHI0_PI_TEXT: &str = "-1/16 * alpha^2 * (-4 + alpha + 4 * alpha * kappa - kappa) / ((1 + alpha)^5 * (1 + kappa))";

@@ -9,6 +9,8 @@ use symbolica::prelude::*;
 pub enum Dialect {
     Rust,
     Latex,
+    /// Plain text for reports: `alpha^2`, `3/2`.
+    Plain,
 }
 
 fn latex_name(name: &str) -> String {
@@ -35,7 +37,8 @@ fn number(a: AtomView, d: Dialect) -> (bool, String) {
         (Some((n, q)), Dialect::Rust) => format!("({n}.0 / {q}.0)"),
         (Some((n, q)), Dialect::Latex) => format!("\\frac{{{n}}}{{{q}}}"),
         (None, Dialect::Rust) => format!("{mag}.0"),
-        (None, Dialect::Latex) => mag,
+        (None, Dialect::Latex | Dialect::Plain) => mag,
+        (Some((n, q)), Dialect::Plain) => format!("{n}/{q}"),
     };
     (neg, out)
 }
@@ -49,7 +52,7 @@ impl Printer<'_> {
     fn var(&self, a: AtomView) -> String {
         let name = a.get_symbol().expect("symbol").get_stripped_name().to_string();
         match self.dialect {
-            Dialect::Rust => (self.rename)(&name),
+            Dialect::Rust | Dialect::Plain => (self.rename)(&name),
             Dialect::Latex => latex_name(&name),
         }
     }
@@ -80,13 +83,13 @@ impl Printer<'_> {
                         _ => num.push(self.signed(factor).1),
                     }
                 }
-                let sep = if self.dialect == Dialect::Rust { " * " } else { " " };
+                let sep = if self.dialect == Dialect::Latex { " " } else { " * " };
                 let numerator = if num.is_empty() { self.one() } else { num.join(sep) };
                 if den.is_empty() {
                     return (neg, numerator);
                 }
                 let text = match self.dialect {
-                    Dialect::Rust => format!("{numerator} / ({})", den.join(" * ")),
+                    Dialect::Rust | Dialect::Plain => format!("{numerator} / ({})", den.join(" * ")),
                     Dialect::Latex => format!("\\frac{{{numerator}}}{{{}}}", den.join(" ")),
                 };
                 (neg, text)
@@ -98,6 +101,7 @@ impl Printer<'_> {
                     let den = self.power(b, -e);
                     let text = match self.dialect {
                         Dialect::Rust => format!("(1.0 / {den})"),
+                        Dialect::Plain => format!("(1 / {den})"),
                         Dialect::Latex => format!("\\frac{{1}}{{{den}}}"),
                     };
                     (false, text)
@@ -136,6 +140,7 @@ impl Printer<'_> {
         match (e, self.dialect) {
             (1, _) => b,
             (_, Dialect::Rust) => format!("{b}.powi({e})"),
+            (_, Dialect::Plain) => format!("{b}^{e}"),
             (_, Dialect::Latex) => {
                 let b = if b.starts_with('(') { format!("\\left{}\\right)", &b[..b.len() - 1]) } else { b };
                 format!("{b}^{{{e}}}")

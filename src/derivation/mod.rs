@@ -63,6 +63,11 @@ fn latex(a: &Atom) -> String {
     Printer { dialect: Dialect::Latex, rename: &rename }.print(a)
 }
 
+fn plain(a: &Atom) -> String {
+    let rename = |n: &str| n.to_string();
+    Printer { dialect: Dialect::Plain, rename: &rename }.print(a)
+}
+
 fn rust_matrix(m: &Matrix) -> String {
     let rows: Vec<String> = m.iter().map(|r| format!("[{}]", r.iter().map(rust).collect::<Vec<_>>().join(", "))).collect();
     format!("[{}]", rows.join(", "))
@@ -214,7 +219,39 @@ fn emit_expansion(expansions: &[Expansion], md: &mut MarkdownFile) -> String {
             md.equation(&format!("{}_{{{}}}(t)", &name[..1], &name[1..]), &fourier_latex(fp));
         }
     }
+    emit_specialisations(&expansions[1], &mut f, md);
     f.finish()
+}
+
+/// The special cases the paper prints separately, about phi0 = pi: eq (24) (beta2 = 1/2) and
+/// eq (26) (the Landshark, eta_i = 1, beta_i = 0), as functions and as plain-text formulas.
+fn emit_specialisations(about_pi: &Expansion, f: &mut RustFile, md: &mut MarkdownFile) {
+    let n = symbols::Symbols::new().nondim;
+    let var = |s: Symbol| Atom::var(s);
+    let half_beta2 = [(var(n.beta2), algebra::rational(1, 2))];
+    let landshark = [
+        (var(n.eta1), algebra::int(1)),
+        (var(n.eta2), algebra::int(1)),
+        (var(n.beta1), algebra::int(0)),
+        (var(n.beta2), algebra::int(0)),
+    ];
+    let cases = [
+        ("a2_beta2_half_phi0_pi", "a2 about phi0 = pi with beta2 = 1/2 (the case of eq 24)", about_pi.a2(), &half_beta2[..], "a_2|_{\\beta_2 = 1/2}"),
+        ("v1_a2_beta2_half_phi0_pi", "v1_a2 about phi0 = pi with beta2 = 1/2 (the case of eq 24)", about_pi.v1_a2(), &half_beta2[..], "a_2^{(v_1)}|_{\\beta_2 = 1/2}"),
+        ("landshark_a2_phi0_pi", "Landshark a2 about phi0 = pi: eta1 = eta2 = 1, beta1 = beta2 = 0 (eq 26)", about_pi.a2(), &landshark[..], "a_2^{\\rm Landshark}"),
+        ("landshark_a4_phi0_pi", "Landshark a4 about phi0 = pi: eta1 = eta2 = 1, beta1 = beta2 = 0 (eq 26)", about_pi.a4(), &landshark[..], "a_4^{\\rm Landshark}"),
+    ];
+    md.heading(3, "Special cases printed in the paper (about $\\phi_0 = \\pi$)");
+    for (name, what, value, rules, tex) in cases {
+        let shown = factor_for_display(&algebra::substitute(&value, rules));
+        f.append_fn(&format!("{what}; v is the constraint-free velocity of eq (13)."), name, "p: &Nondimensional", "f64", NONDIM, &rust(&shown));
+        f.append_raw(&format!(
+            "/// `{name}` as plain text.\npub const {}_TEXT: &str = {:?};\n",
+            name.to_uppercase(),
+            plain(&shown)
+        ));
+        md.equation(tex, &latex(&shown));
+    }
 }
 
 fn emit_determinants(dets: &[determinants::Determinant], md: &mut MarkdownFile) -> String {

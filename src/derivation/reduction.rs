@@ -40,9 +40,7 @@ pub struct Reduction {
     pub f: Atom,
     /// Rear-axle forward speed v1 = p1' . e1 as a function of (phi, u, v).
     pub forward_speed_uv: Atom,
-    /// The body velocity symbols (v_x, v_y) and the constraint-free velocities (u, v).
-    pub vx: Symbol,
-    pub vy: Symbol,
+    /// The constraint-free velocity symbols (u, v).
     pub u: Symbol,
     pub v: Symbol,
 }
@@ -70,7 +68,6 @@ fn cross4(a: &[Atom], b: &[Atom], c: &[Atom]) -> Vector {
 }
 
 pub fn derive(s: &Symbols, mech: &Mechanics) -> Reduction {
-    let pairs = s.trig_pairs();
     let phi_pair = vec![s.phi().trig.unwrap()];
     let simplify = |a: &Atom| reduce_trig(a, &phi_pair);
     let mut to_body = s.nondimensionalisation();
@@ -147,7 +144,6 @@ pub fn derive(s: &Symbols, mech: &Mechanics) -> Reduction {
         (ph.velocity(), &w_u[3] * Atom::var(u)),
     ];
     let forward_speed_uv = simplify(&substitute(&v1_body, &uv_of_body));
-    let _ = pairs;
 
     Reduction {
         body_mass_matrix: m_b,
@@ -158,8 +154,6 @@ pub fn derive(s: &Symbols, mech: &Mechanics) -> Reduction {
         g,
         f,
         forward_speed_uv,
-        vx,
-        vy,
         u,
         v,
     }

@@ -1,0 +1,78 @@
+//! The emitted closed forms behind one interface: expansion coefficients and determinants.
+
+use crate::model::{determinants as det, expansion as ex};
+use crate::params::{Nondimensional, Phi0};
+use crate::series::FourierTerm;
+
+/// Coefficients of the expansion about phi0 (eqs 20-23), from rest. a2 ... d4 refer to v, the
+/// constraint-free velocity of eq (13); v1_a2, v1_a4 to the rear-axle forward speed v1. The mean
+/// acceleration is the slope of the per-period average: a_bar = a2 eps^2 + a4 eps^4 + O(eps^6).
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
+pub struct Coefficients {
+    pub a2: f64,
+    pub b2: f64,
+    pub a4: f64,
+    pub b4: f64,
+    pub d4: f64,
+    pub v1_a2: f64,
+    pub v1_a4: f64,
+}
+
+impl Coefficients {
+    pub fn new(p: &Nondimensional, phi0: Phi0) -> Self {
+        match phi0 {
+            Phi0::Zero => Coefficients {
+                a2: ex::a2_phi0_0(p),
+                b2: ex::b2_phi0_0(p),
+                a4: ex::a4_phi0_0(p),
+                b4: ex::b4_phi0_0(p),
+                d4: ex::d4_phi0_0(p),
+                v1_a2: ex::v1_a2_phi0_0(p),
+                v1_a4: ex::v1_a4_phi0_0(p),
+            },
+            Phi0::Pi => Coefficients {
+                a2: ex::a2_phi0_pi(p),
+                b2: ex::b2_phi0_pi(p),
+                a4: ex::a4_phi0_pi(p),
+                b4: ex::b4_phi0_pi(p),
+                d4: ex::d4_phi0_pi(p),
+                v1_a2: ex::v1_a2_phi0_pi(p),
+                v1_a4: ex::v1_a4_phi0_pi(p),
+            },
+        }
+    }
+
+    /// Asymptotic mean acceleration of v: a2 eps^2 + a4 eps^4.
+    pub fn mean_acceleration(&self, eps: f64) -> f64 {
+        self.a2 * eps.powi(2) + self.a4 * eps.powi(4)
+    }
+
+    /// Critical amplitude of eq (25), where a2 eps^2 + a4 eps^4 changes sign (if a2 a4 < 0).
+    pub fn critical_amplitude(&self) -> Option<f64> {
+        (self.a2 * self.a4 < 0.0).then(|| (self.a2 / self.a4).abs().sqrt())
+    }
+}
+
+/// Every term of v2(t) and v4(t).
+pub fn v2_v4_terms(p: &Nondimensional, phi0: Phi0) -> (Vec<FourierTerm>, Vec<FourierTerm>) {
+    match phi0 {
+        Phi0::Zero => (ex::v2_terms_phi0_0(p).to_vec(), ex::v4_terms_phi0_0(p).to_vec()),
+        Phi0::Pi => (ex::v2_terms_phi0_pi(p).to_vec(), ex::v4_terms_phi0_pi(p).to_vec()),
+    }
+}
+
+/// Delta and its principal minors (Table 2), in the order of [`DETERMINANT_NAMES`].
+pub fn determinants(phi: f64, p: &Nondimensional) -> [f64; 8] {
+    [
+        det::det_a(phi, p),
+        det::det_a_4(phi, p),
+        det::det_a_5(phi, p),
+        det::det_a_6(phi, p),
+        det::det_a_45(phi, p),
+        det::det_a_46(phi, p),
+        det::det_a_56(phi, p),
+        det::det_a_456(phi, p),
+    ]
+}
+
+pub const DETERMINANT_NAMES: [&str; 8] = ["D", "D4", "D5", "D6", "D45", "D46", "D56", "D456"];

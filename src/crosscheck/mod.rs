@@ -1,0 +1,6 @@
+//! Independent numerical checks of the closed forms, and the errata report built on them.
+
+pub mod errata;
+pub mod mean_acceleration;
+pub mod normal_forces;
+pub mod paper;

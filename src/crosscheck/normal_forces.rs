@@ -1,0 +1,47 @@
+//! Normal forces of the flat vehicle (Section 4.1), two variants.
+//!
+//! Body frame (theta = 0), origin at c1. Rear wheels p1a,b = p1 +- d e1_perp, front wheel p2,
+//! centres of mass c1, c2 (NOTES.md geometry):
+//!
+//! ```text
+//!   p1a = (-b1, d), p1b = (-b1, -d), p2 = (h1 - l2 cos phi, -l2 sin phi),
+//!   c1 = (0, 0),    c2 = (h1 - h2 cos phi, -h2 sin phi)
+//! ```
+//!
+//! `Vector` solves eq (28) with these true positions: total force along z and the moments about
+//! the x and y axes, sum_k N_k r_k = g sum_i m_i c_i. `Printed` solves eq (29) exactly as printed.
+
+use crate::params::Physical;
+use nalgebra::{Matrix3, Vector3};
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
+pub enum Variant {
+    Vector,
+    Printed,
+}
+
+/// [N1a, N1b, N2] in N, or None if the system is singular.
+pub fn normal_forces(variant: Variant, phi: f64, p: &Physical, d: f64, g: f64) -> Option<[f64; 3]> {
+    let (s, c) = phi.sin_cos();
+    let (h1, h2) = (p.l1 - p.b1, p.l2 - p.b2);
+    let (a, rhs) = match variant {
+        Variant::Vector => {
+            let wheels = [(-p.b1, d), (-p.b1, -d), (h1 - p.l2 * c, -p.l2 * s)];
+            let com2 = (h1 - h2 * c, -h2 * s);
+            (
+                Matrix3::new(
+                    1.0, 1.0, 1.0,
+                    wheels[0].1, wheels[1].1, wheels[2].1,
+                    wheels[0].0, wheels[1].0, wheels[2].0,
+                ),
+                Vector3::new(p.m1 + p.m2, p.m2 * com2.1, p.m2 * com2.0) * g,
+            )
+        }
+        Variant::Printed => (
+            Matrix3::new(1.0, 1.0, 1.0, d, -d, -p.l2 * s, 0.0, 0.0, p.l1 - p.l2 * c),
+            Vector3::new(p.m1 + p.m2, p.m2 * h2 * s, p.m1 * p.b1 + p.m2 * (p.l1 - p.l2 * c)) * g,
+        ),
+    };
+    let n = a.lu().solve(&rhs)?;
+    n.iter().all(|x| x.is_finite()).then(|| [n[0], n[1], n[2]])
+}
