@@ -32,5 +32,9 @@ fn derive() {
         }
     }
     // Not part of the generated sources (it varies from run to run).
-    std::fs::write(out.join("../derivation_seconds.txt"), format!("{seconds:.3}\n")).unwrap();
+    std::fs::write(
+        out.join("../derivation_seconds.txt"),
+        format!("{seconds:.3}\n"),
+    )
+    .unwrap();
 }

@@ -56,8 +56,14 @@ impl Coefficients {
 /// Every term of v2(t) and v4(t).
 pub fn v2_v4_terms(p: &Nondimensional, phi0: Phi0) -> (Vec<FourierTerm>, Vec<FourierTerm>) {
     match phi0 {
-        Phi0::Zero => (ex::v2_terms_phi0_0(p).to_vec(), ex::v4_terms_phi0_0(p).to_vec()),
-        Phi0::Pi => (ex::v2_terms_phi0_pi(p).to_vec(), ex::v4_terms_phi0_pi(p).to_vec()),
+        Phi0::Zero => (
+            ex::v2_terms_phi0_0(p).to_vec(),
+            ex::v4_terms_phi0_0(p).to_vec(),
+        ),
+        Phi0::Pi => (
+            ex::v2_terms_phi0_pi(p).to_vec(),
+            ex::v4_terms_phi0_pi(p).to_vec(),
+        ),
     }
 }
 

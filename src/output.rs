@@ -8,9 +8,18 @@ use anyhow::Context;
 use std::path::Path;
 
 pub fn write_atomic(path: &Path, contents: &[u8]) -> anyhow::Result<()> {
-    let dir = path.parent().filter(|d| !d.as_os_str().is_empty()).unwrap_or(Path::new("."));
-    let name = path.file_name().with_context(|| format!("`{}` is not a file path", path.display()))?;
-    let tmp = dir.join(format!(".{}.{}.tmp", name.to_string_lossy(), std::process::id()));
+    let dir = path
+        .parent()
+        .filter(|d| !d.as_os_str().is_empty())
+        .unwrap_or(Path::new("."));
+    let name = path
+        .file_name()
+        .with_context(|| format!("`{}` is not a file path", path.display()))?;
+    let tmp = dir.join(format!(
+        ".{}.{}.tmp",
+        name.to_string_lossy(),
+        std::process::id()
+    ));
     let result = std::fs::write(&tmp, contents).and_then(|()| std::fs::rename(&tmp, path));
     if result.is_err() {
         let _ = std::fs::remove_file(&tmp);
@@ -26,33 +35,62 @@ pub fn coefficient_table(p: &Nondimensional, phi0: Phi0, c: &Coefficients) -> St
         p.alpha, p.beta1, p.beta2, p.eta1, p.eta2, p.kappa, "name", "value"
     );
     let rows = [
-        ("a2", c.a2, "v2 = a2 t + b2 sin 2t: mean acceleration of v at eps^2"),
+        (
+            "a2",
+            c.a2,
+            "v2 = a2 t + b2 sin 2t: mean acceleration of v at eps^2",
+        ),
         ("b2", c.b2, "sin(2t) coefficient of v2"),
         ("a4", c.a4, "mean acceleration of v at eps^4"),
         ("b4", c.b4, "sin(2t) coefficient of v4"),
         ("d4", c.d4, "t cos(2t) coefficient of v4"),
-        ("v1_a2", c.v1_a2, "mean acceleration of the forward speed v1 at eps^2"),
-        ("v1_a4", c.v1_a4, "mean acceleration of the forward speed v1 at eps^4"),
+        (
+            "v1_a2",
+            c.v1_a2,
+            "mean acceleration of the forward speed v1 at eps^2",
+        ),
+        (
+            "v1_a4",
+            c.v1_a4,
+            "mean acceleration of the forward speed v1 at eps^4",
+        ),
     ];
     for (name, value, meaning) in rows {
         s += &format!("{name:<8} {value:>22.15e}  {meaning}\n");
     }
     match c.critical_amplitude() {
-        Some(e0) => s += &format!("\na2 a4 < 0: the direction of v reverses at eps0 = sqrt(|a2/a4|) = {e0:.6}\n"),
+        Some(e0) => {
+            s += &format!(
+                "\na2 a4 < 0: the direction of v reverses at eps0 = sqrt(|a2/a4|) = {e0:.6}\n"
+            )
+        }
         None => s += "\na2 a4 >= 0: no amplitude-dependent reversal of v\n",
     }
     s += "\nv: constraint-free velocity of eq (13); units of l1 omega, time in 1/omega.\n";
     s += crate::cli_text::MEAN_ACCELERATION;
+    s += "\n";
     s
 }
 
 pub fn errata_text(entries: &[Entry]) -> String {
-    let mut s = String::from("Errata report: printed formulas of the Twistcar paper against the derivation\n");
-    let bad = entries.iter().filter(|e| e.status == Status::Disagrees).count();
+    let mut s = String::from(
+        "Errata report: printed formulas of the Twistcar paper against the derivation\n",
+    );
+    let bad = entries
+        .iter()
+        .filter(|e| e.status == Status::Disagrees)
+        .count();
     s += &format!("{} formulas checked, {bad} disagree\n", entries.len());
     for e in entries {
-        let word = if e.status == Status::Agrees { "agrees" } else { "DISAGREES" };
-        s += &format!("\n[{}] {word}\n  printed:  {}\n  derived:  {}\n  evidence: {}\n", e.id, e.printed, e.derived, e.evidence);
+        let word = if e.status == Status::Agrees {
+            "agrees"
+        } else {
+            "DISAGREES"
+        };
+        s += &format!(
+            "\n[{}] {word}\n  printed:  {}\n  derived:  {}\n  evidence: {}\n",
+            e.id, e.printed, e.derived, e.evidence
+        );
     }
     s
 }

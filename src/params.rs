@@ -32,25 +32,50 @@ pub struct Nondimensional {
 #[derive(Debug, thiserror::Error, PartialEq)]
 pub enum ParamError {
     #[error("`--{name}` must lie in {bound}, got {value}")]
-    OutOfBounds { name: &'static str, bound: &'static str, value: f64 },
+    OutOfBounds {
+        name: &'static str,
+        bound: &'static str,
+        value: f64,
+    },
     #[error("missing parameter `--{name}` (give it, or a `--preset` that sets it)")]
     Missing { name: &'static str },
     #[error("unknown preset `{0}`; known presets: {known}", known = Preset::NAMES.join(", "))]
     UnknownPreset(String),
-    #[error("`--{name}` is a dimensional flag: give all of --l1 --l2 --b1 --b2 --m1 --m2 --j1 --j2, or a preset with dimensional values ({preset} has none)")]
+    #[error(
+        "`--{name}` is a dimensional flag: give all of --l1 --l2 --b1 --b2 --m1 --m2 --j1 --j2, or a preset with dimensional values ({preset} has none)"
+    )]
     NoDimensionalBase { name: &'static str, preset: String },
 }
 
 fn check(name: &'static str, value: f64, ok: bool, bound: &'static str) -> Result<(), ParamError> {
-    if value.is_finite() && ok { Ok(()) } else { Err(ParamError::OutOfBounds { name, bound, value }) }
+    if value.is_finite() && ok {
+        Ok(())
+    } else {
+        Err(ParamError::OutOfBounds { name, bound, value })
+    }
 }
 
 impl Nondimensional {
     /// The bounds of the paper's analysis: alpha in (0, 1), beta_i in [0, 1], eta_i, kappa >= 0.
     pub fn validate(&self) -> Result<(), ParamError> {
-        check("alpha", self.alpha, self.alpha > 0.0 && self.alpha < 1.0, "(0, 1)")?;
-        check("beta1", self.beta1, (0.0..=1.0).contains(&self.beta1), "[0, 1]")?;
-        check("beta2", self.beta2, (0.0..=1.0).contains(&self.beta2), "[0, 1]")?;
+        check(
+            "alpha",
+            self.alpha,
+            self.alpha > 0.0 && self.alpha < 1.0,
+            "(0, 1)",
+        )?;
+        check(
+            "beta1",
+            self.beta1,
+            (0.0..=1.0).contains(&self.beta1),
+            "[0, 1]",
+        )?;
+        check(
+            "beta2",
+            self.beta2,
+            (0.0..=1.0).contains(&self.beta2),
+            "[0, 1]",
+        )?;
         check("eta1", self.eta1, self.eta1 >= 0.0, "[0, inf)")?;
         check("eta2", self.eta2, self.eta2 >= 0.0, "[0, inf)")?;
         check("kappa", self.kappa, self.kappa >= 0.0, "[0, inf)")?;
@@ -60,16 +85,40 @@ impl Nondimensional {
     /// The dimensional vehicle with l1 = 1 m, m1 = 1 kg that has these ratios.
     pub fn to_physical_unit(&self) -> Physical {
         let (l2, m2) = (self.alpha, self.kappa);
-        Physical { l1: 1.0, l2, b1: self.beta1, b2: self.beta2 * l2, m1: 1.0, m2, j1: self.eta1, j2: self.eta2 * m2 * l2 * l2 }
+        Physical {
+            l1: 1.0,
+            l2,
+            b1: self.beta1,
+            b2: self.beta2 * l2,
+            m1: 1.0,
+            m2,
+            j1: self.eta1,
+            j2: self.eta2 * m2 * l2 * l2,
+        }
     }
 }
 
 impl Physical {
     pub fn validate(&self) -> Result<(), ParamError> {
         check("l1", self.l1, self.l1 > 0.0, "(0, inf) m")?;
-        check("l2", self.l2, self.l2 > 0.0 && self.l2 < self.l1, "(0, l1) m")?;
-        check("b1", self.b1, self.b1 >= 0.0 && self.b1 <= self.l1, "[0, l1] m")?;
-        check("b2", self.b2, self.b2 >= 0.0 && self.b2 <= self.l2, "[0, l2] m")?;
+        check(
+            "l2",
+            self.l2,
+            self.l2 > 0.0 && self.l2 < self.l1,
+            "(0, l1) m",
+        )?;
+        check(
+            "b1",
+            self.b1,
+            self.b1 >= 0.0 && self.b1 <= self.l1,
+            "[0, l1] m",
+        )?;
+        check(
+            "b2",
+            self.b2,
+            self.b2 >= 0.0 && self.b2 <= self.l2,
+            "[0, l2] m",
+        )?;
         check("m1", self.m1, self.m1 > 0.0, "(0, inf) kg")?;
         check("m2", self.m2, self.m2 >= 0.0, "[0, inf) kg")?;
         check("j1", self.j1, self.j1 >= 0.0, "[0, inf) kg m^2")?;
@@ -160,7 +209,8 @@ pub enum Preset {
 }
 
 impl Preset {
-    pub const NAMES: [&'static str; 5] = ["robot", "robot-hybrid", "landshark", "point-mass", "disc"];
+    pub const NAMES: [&'static str; 5] =
+        ["robot", "robot-hybrid", "landshark", "point-mass", "disc"];
 
     pub fn parse(name: &str) -> Result<Self, ParamError> {
         Ok(match name {
@@ -189,17 +239,49 @@ impl Preset {
         match self {
             Preset::Robot => {
                 let (l1, l2, m1, m2) = (0.36, 0.19, 2.3, 0.23);
-                Some(Physical { l1, l2, b1: 0.206, b2: 0.5 * l2, m1, m2, j1: uniform(m1, l1), j2: uniform(m2, l2) })
+                Some(Physical {
+                    l1,
+                    l2,
+                    b1: 0.206,
+                    b2: 0.5 * l2,
+                    m1,
+                    m2,
+                    j1: uniform(m1, l1),
+                    j2: uniform(m2, l2),
+                })
             }
             Preset::Disc => {
                 let robot = Preset::Robot.physical().unwrap();
-                Some(Physical { m1: 4.3, j1: 0.025, b1: 0.1, ..robot })
+                Some(Physical {
+                    m1: 4.3,
+                    j1: 0.025,
+                    b1: 0.1,
+                    ..robot
+                })
             }
             Preset::RobotHybrid => {
                 let (l1, l2, m1, m2) = (0.362, 0.19, 2.29, 0.229);
-                Some(Physical { l1, l2, b1: 0.1249, b2: 0.5 * l2, m1, m2, j1: uniform(m1, l1), j2: uniform(m2, l2) })
+                Some(Physical {
+                    l1,
+                    l2,
+                    b1: 0.1249,
+                    b2: 0.5 * l2,
+                    m1,
+                    m2,
+                    j1: uniform(m1, l1),
+                    j2: uniform(m2, l2),
+                })
             }
-            Preset::PointMass => Some(Physical { l1: 0.5, l2: 0.1, b1: 0.3, b2: 0.05, m1: 1.0, m2: 0.0, j1: 0.0, j2: 0.0 }),
+            Preset::PointMass => Some(Physical {
+                l1: 0.5,
+                l2: 0.1,
+                b1: 0.3,
+                b2: 0.05,
+                m1: 1.0,
+                m2: 0.0,
+                j1: 0.0,
+                j2: 0.0,
+            }),
             Preset::Landshark => None,
         }
     }
@@ -217,8 +299,16 @@ impl Preset {
 
     pub fn input(self) -> Input {
         match self {
-            Preset::RobotHybrid => Input { phi0: Phi0::Zero, eps: 0.6, omega: 2.5 },
-            _ => Input { phi0: Phi0::Pi, eps: 0.6, omega: 1.0 },
+            Preset::RobotHybrid => Input {
+                phi0: Phi0::Zero,
+                eps: 0.6,
+                omega: 2.5,
+            },
+            _ => Input {
+                phi0: Phi0::Pi,
+                eps: 0.6,
+                omega: 1.0,
+            },
         }
     }
 }
@@ -256,12 +346,30 @@ impl ParameterSpec {
                 (Some(x), _) => x,
                 (None, Some(b)) => b[i],
                 (None, None) => match preset {
-                    Some(p) => return Err(ParamError::NoDimensionalBase { name: PHYSICAL_NAMES[i], preset: p.name().into() }),
-                    None => return Err(ParamError::Missing { name: PHYSICAL_NAMES[i] }),
+                    Some(p) => {
+                        return Err(ParamError::NoDimensionalBase {
+                            name: PHYSICAL_NAMES[i],
+                            preset: p.name().into(),
+                        });
+                    }
+                    None => {
+                        return Err(ParamError::Missing {
+                            name: PHYSICAL_NAMES[i],
+                        });
+                    }
                 },
             };
         }
-        let p = Physical { l1: v[0], l2: v[1], b1: v[2], b2: v[3], m1: v[4], m2: v[5], j1: v[6], j2: v[7] };
+        let p = Physical {
+            l1: v[0],
+            l2: v[1],
+            b1: v[2],
+            b2: v[3],
+            m1: v[4],
+            m2: v[5],
+            j1: v[6],
+            j2: v[7],
+        };
         p.validate()?;
         Ok(Some(p))
     }
@@ -277,10 +385,76 @@ impl ParameterSpec {
             v[i] = self.nondimensional[i]
                 .or(from_physical.map(|p| p[i]))
                 .or(from_preset.and_then(|p| p[i]))
-                .ok_or(ParamError::Missing { name: NONDIM_NAMES[i] })?;
+                .ok_or(ParamError::Missing {
+                    name: NONDIM_NAMES[i],
+                })?;
         }
-        let n = Nondimensional { alpha: v[0], beta1: v[1], beta2: v[2], eta1: v[3], eta2: v[4], kappa: v[5] };
+        let n = Nondimensional {
+            alpha: v[0],
+            beta1: v[1],
+            beta2: v[2],
+            eta1: v[3],
+            eta2: v[4],
+            kappa: v[5],
+        };
         n.validate()?;
         Ok(n)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn presets_give_the_papers_nondimensional_values() {
+        let robot = Preset::Robot.physical().unwrap().nondimensional();
+        assert!((robot.eta1 - 1.0 / 12.0).abs() < 1e-15 && (robot.eta2 - 1.0 / 12.0).abs() < 1e-15);
+        assert!((robot.kappa - 0.1).abs() < 1e-15 && (robot.beta2 - 0.5).abs() < 1e-15);
+        // Section 3.3 case (iii): eta1 = 1/22 for the added disc
+        let disc = Preset::Disc.physical().unwrap().nondimensional();
+        assert!((disc.eta1 - 1.0 / 22.0).abs() < 1e-3, "{}", disc.eta1);
+        let spec = ParameterSpec {
+            preset: Some("landshark".into()),
+            nondimensional: [Some(0.57), None, None, None, None, Some(1.8)],
+            ..Default::default()
+        };
+        let l = spec.nondimensional().unwrap();
+        assert_eq!((l.eta1, l.eta2, l.beta1, l.beta2), (1.0, 1.0, 0.0, 0.0));
+    }
+
+    #[test]
+    fn bounds_name_the_parameter() {
+        let mut spec = ParameterSpec {
+            preset: Some("robot".into()),
+            ..Default::default()
+        };
+        spec.nondimensional[0] = Some(1.0);
+        assert_eq!(
+            spec.nondimensional(),
+            Err(ParamError::OutOfBounds {
+                name: "alpha",
+                bound: "(0, 1)",
+                value: 1.0
+            })
+        );
+        let mut spec = ParameterSpec {
+            preset: Some("robot".into()),
+            ..Default::default()
+        };
+        spec.physical[4] = Some(-1.0);
+        assert!(matches!(
+            spec.nondimensional(),
+            Err(ParamError::OutOfBounds { name: "m1", .. })
+        ));
+        let mut spec = ParameterSpec {
+            preset: Some("landshark".into()),
+            ..Default::default()
+        };
+        spec.physical[0] = Some(1.0);
+        assert!(matches!(
+            spec.nondimensional(),
+            Err(ParamError::NoDimensionalBase { name: "l2", .. })
+        ));
     }
 }

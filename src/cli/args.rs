@@ -103,8 +103,12 @@ impl ParamArgs {
     pub fn spec(&self) -> ParameterSpec {
         ParameterSpec {
             preset: self.preset.clone(),
-            physical: [self.l1, self.l2, self.b1, self.b2, self.m1, self.m2, self.j1, self.j2],
-            nondimensional: [self.alpha, self.beta1, self.beta2, self.eta1, self.eta2, self.kappa],
+            physical: [
+                self.l1, self.l2, self.b1, self.b2, self.m1, self.m2, self.j1, self.j2,
+            ],
+            nondimensional: [
+                self.alpha, self.beta1, self.beta2, self.eta1, self.eta2, self.kappa,
+            ],
         }
     }
 }

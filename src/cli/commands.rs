@@ -4,9 +4,6 @@ use crate::crosscheck::errata;
 use crate::output;
 use anyhow::Context;
 
-
-
-
 pub fn run(cli: Cli) -> anyhow::Result<()> {
     match cli.command {
         Command::Coeffs { params, phi0, json } => {
@@ -34,12 +31,18 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
             }
         }
         Command::Dets { params, phi, json } => {
-            anyhow::ensure!(phi.is_finite(), "`--phi` must be a finite angle in rad, got {phi}");
+            anyhow::ensure!(
+                phi.is_finite(),
+                "`--phi` must be a finite angle in rad, got {phi}"
+            );
             let p = params.spec().nondimensional()?;
             let d = determinants(phi, &p);
             if json {
-                let map: serde_json::Map<String, serde_json::Value> =
-                    DETERMINANT_NAMES.iter().zip(d).map(|(k, v)| (k.to_string(), v.into())).collect();
+                let map: serde_json::Map<String, serde_json::Value> = DETERMINANT_NAMES
+                    .iter()
+                    .zip(d)
+                    .map(|(k, v)| (k.to_string(), v.into()))
+                    .collect();
                 println!("{}", serde_json::Value::Object(map));
             } else {
                 for (k, v) in DETERMINANT_NAMES.iter().zip(d) {
@@ -56,7 +59,8 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
             }
         }
         Command::Figures { out } => {
-            std::fs::create_dir_all(&out).with_context(|| format!("cannot create `{}`", out.display()))?;
+            std::fs::create_dir_all(&out)
+                .with_context(|| format!("cannot create `{}`", out.display()))?;
             let written = crate::figures::write_all(&out)?;
             for path in written {
                 println!("wrote {}", path.display());

@@ -31,8 +31,22 @@ pub struct Entry {
 /// the paper's bounds, plus Section 2's robot).
 pub fn sample_points() -> Vec<Nondimensional> {
     vec![
-        Nondimensional { alpha: 0.4, beta1: 0.3, beta2: 0.6, eta1: 0.1, eta2: 0.2, kappa: 0.5 },
-        Nondimensional { alpha: 0.7, beta1: 0.8, beta2: 0.2, eta1: 0.05, eta2: 0.3, kappa: 1.3 },
+        Nondimensional {
+            alpha: 0.4,
+            beta1: 0.3,
+            beta2: 0.6,
+            eta1: 0.1,
+            eta2: 0.2,
+            kappa: 0.5,
+        },
+        Nondimensional {
+            alpha: 0.7,
+            beta1: 0.8,
+            beta2: 0.2,
+            eta1: 0.05,
+            eta2: 0.3,
+            kappa: 1.3,
+        },
         Preset::Robot.physical().unwrap().nondimensional(),
     ]
 }
@@ -50,25 +64,37 @@ fn fmt_point(p: &Nondimensional) -> String {
     )
 }
 
+/// Picks a2 or a4 from the simulation fit (a2, a4).
+type FitPick = fn(&(f64, f64)) -> f64;
+
 /// A coefficient printed for both phi0 (through zeta) compared with the derivation.
 fn coefficient_entry(
     id: &'static str,
     printed: &str,
     printed_fn: impl Fn(&Nondimensional, f64) -> f64,
     derived_fn: impl Fn(&Coefficients) -> f64,
-    fitted: Option<fn(&(f64, f64)) -> f64>,
+    fitted: Option<FitPick>,
 ) -> Entry {
     let mut failures = vec![];
     for phi0 in [Phi0::Zero, Phi0::Pi] {
         for p in sample_points() {
-            let (pr, de) = (printed_fn(&p, phi0.zeta()), derived_fn(&Coefficients::new(&p, phi0)));
+            let (pr, de) = (
+                printed_fn(&p, phi0.zeta()),
+                derived_fn(&Coefficients::new(&p, phi0)),
+            );
             if relative_difference(pr, de) > RELATIVE_TOLERANCE {
                 failures.push((phi0, p, pr, de));
             }
         }
     }
     let phis: Vec<Phi0> = failures.iter().map(|f| f.0).collect();
-    let about = |phi0: Phi0| if phis.contains(&phi0) { "disagrees" } else { "agrees" };
+    let about = |phi0: Phi0| {
+        if phis.contains(&phi0) {
+            "disagrees"
+        } else {
+            "agrees"
+        }
+    };
     let mut evidence = format!(
         "compared at {} parameter points for phi0 = 0 and pi: phi0 = 0 {}, phi0 = pi {}.",
         sample_points().len(),
@@ -76,7 +102,10 @@ fn coefficient_entry(
         about(Phi0::Pi)
     );
     if let Some((phi0, p, pr, de)) = failures.first() {
-        evidence += &format!(" At phi0 = {phi0}, {}: printed {pr:.9e}, derived {de:.9e}", fmt_point(p));
+        evidence += &format!(
+            " At phi0 = {phi0}, {}: printed {pr:.9e}, derived {de:.9e}",
+            fmt_point(p)
+        );
         if let Some(pick) = fitted {
             let fit = pick(&fitted_a2_a4(p, *phi0));
             evidence += &format!("; fitted to reduced-ODE simulations (no series used): {fit:.9e}");
@@ -85,7 +114,11 @@ fn coefficient_entry(
     }
     Entry {
         id,
-        status: if failures.is_empty() { Status::Agrees } else { Status::Disagrees },
+        status: if failures.is_empty() {
+            Status::Agrees
+        } else {
+            Status::Disagrees
+        },
         printed: printed.into(),
         derived: String::new(),
         evidence,
@@ -94,7 +127,13 @@ fn coefficient_entry(
 
 /// Max |v_sim - series| over the first two periods (series = eps^2 v2 + eps^4 v4 with the terms
 /// given), for eps and eps/2: the ratio is 2^order of the neglected remainder.
-pub fn series_error_ratio(p: &Nondimensional, phi0: Phi0, eps: f64, v2: &[FourierTerm], v4: &[FourierTerm]) -> (f64, f64) {
+pub fn series_error_ratio(
+    p: &Nondimensional,
+    phi0: Phi0,
+    eps: f64,
+    v2: &[FourierTerm],
+    v4: &[FourierTerm],
+) -> (f64, f64) {
     let error = |e: f64| {
         let steps = STEPS_PER_PERIOD;
         let v = simulate_reduced(p, phi0, e, 2, steps);
@@ -126,7 +165,12 @@ fn describe_terms(terms: &[FourierTerm]) -> String {
     names.join(", ")
 }
 
-fn structure_entry(id: &'static str, printed: &str, order: usize, expected: &[(u32, u32, Wave)]) -> Entry {
+fn structure_entry(
+    id: &'static str,
+    printed: &str,
+    order: usize,
+    expected: &[(u32, u32, Wave)],
+) -> Entry {
     let p = sample_points()[0];
     let mut evidence = String::new();
     let mut agrees = true;
@@ -141,13 +185,21 @@ fn structure_entry(id: &'static str, printed: &str, order: usize, expected: &[(u
             .collect();
         agrees &= extra.is_empty() && terms.len() == expected.len();
         derived = format!("v{order}(t) has the terms: {}", describe_terms(terms));
-        let printed_v4: Vec<FourierTerm> = v4.iter().filter(|t| expected.contains(&(t.t_power, t.harmonic, t.wave)) || order == 2).copied().collect();
+        let printed_v4: Vec<FourierTerm> = v4
+            .iter()
+            .filter(|t| expected.contains(&(t.t_power, t.harmonic, t.wave)) || order == 2)
+            .copied()
+            .collect();
         let eps = 0.1;
         let (err_all, ratio_all) = series_error_ratio(&p, phi0, eps, &v2, &v4);
         evidence += &format!(
             "phi0 = {phi0}, {}: extra terms {}; max |v - series| over two periods at eps = {eps}: {err_all:.3e} with every derived term of v2, v4 (halving eps divides it by {ratio_all:.1}, i.e. O(eps^6))",
             fmt_point(&p),
-            if extra.is_empty() { "none".to_string() } else { describe_terms(&extra) },
+            if extra.is_empty() {
+                "none".to_string()
+            } else {
+                describe_terms(&extra)
+            },
         );
         if order == 4 && !extra.is_empty() {
             let (err_pr, ratio_pr) = series_error_ratio(&p, phi0, eps, &v2, &printed_v4);
@@ -158,7 +210,17 @@ fn structure_entry(id: &'static str, printed: &str, order: usize, expected: &[(u
         }
         evidence += ". ";
     }
-    Entry { id, status: if agrees { Status::Agrees } else { Status::Disagrees }, printed: printed.into(), derived, evidence: evidence.trim_end().into() }
+    Entry {
+        id,
+        status: if agrees {
+            Status::Agrees
+        } else {
+            Status::Disagrees
+        },
+        printed: printed.into(),
+        derived,
+        evidence: evidence.trim_end().into(),
+    }
 }
 
 /// The determinant of eq (31)'s A assembled numerically from the generated M and W at theta = 0
@@ -180,11 +242,23 @@ pub fn numeric_minor(phi: f64, p: &Nondimensional, removed: &[usize]) -> f64 {
 }
 
 pub fn removed_indices(name: &str) -> Vec<usize> {
-    name.trim_start_matches('D').chars().map(|c| c.to_digit(10).unwrap() as usize).collect()
+    name.trim_start_matches('D')
+        .chars()
+        .map(|c| c.to_digit(10).unwrap() as usize)
+        .collect()
 }
 
 fn determinant_entries() -> Vec<Entry> {
-    let ids = ["table2.D", "table2.D4", "table2.D5", "table2.D6", "table2.D45", "table2.D46", "table2.D56", "table2.D456"];
+    let ids = [
+        "table2.D",
+        "table2.D4",
+        "table2.D5",
+        "table2.D6",
+        "table2.D45",
+        "table2.D46",
+        "table2.D56",
+        "table2.D456",
+    ];
     let phis = [0.3, 1.1, 2.5];
     (0..8)
         .map(|k| {
@@ -225,7 +299,10 @@ fn determinant_entries() -> Vec<Entry> {
 pub fn matching_minor(k: usize) -> Option<usize> {
     (0..8).find(|&j| {
         sample_points().iter().all(|p| {
-            [0.3, 1.1, 2.5].iter().all(|&phi| relative_difference(paper::table2(phi, p)[k], determinants(phi, p)[j]) < RELATIVE_TOLERANCE)
+            [0.3, 1.1, 2.5].iter().all(|&phi| {
+                relative_difference(paper::table2(phi, p)[k], determinants(phi, p)[j])
+                    < RELATIVE_TOLERANCE
+            })
         })
     })
 }
@@ -239,29 +316,108 @@ pub struct Condition {
 }
 
 pub fn table3_conditions() -> Vec<Condition> {
-    fn c(determinant: usize, text: &'static str, impose: fn(&mut Nondimensional, &mut f64)) -> Condition {
-        Condition { determinant, text, impose }
+    fn c(
+        determinant: usize,
+        text: &'static str,
+        impose: fn(&mut Nondimensional, &mut f64),
+    ) -> Condition {
+        Condition {
+            determinant,
+            text,
+            impose,
+        }
     }
     vec![
-        c(0, "Delta = 0: kappa = eta1 = beta1 = 0", |p, _| (p.kappa, p.eta1, p.beta1) = (0.0, 0.0, 0.0)),
-        c(0, "Delta = 0: eta1 = eta2 = beta1 = beta2 = sin phi = 0", |p, f| { (p.eta1, p.eta2, p.beta1, p.beta2) = (0.0, 0.0, 0.0, 0.0); *f = 0.0 }),
-        c(1, "Delta4 = 0: kappa = eta1 = beta1 = 0, alpha = cos phi", |p, f| { (p.kappa, p.eta1, p.beta1) = (0.0, 0.0, 0.0); *f = p.alpha.acos() }),
-        c(2, "Delta5 = 0: kappa = eta1 = 0", |p, _| (p.kappa, p.eta1) = (0.0, 0.0)),
-        c(2, "Delta5 = 0: eta1 = 0, beta1 = 1", |p, _| (p.eta1, p.beta1) = (0.0, 1.0)),
-        c(2, "Delta5 = 0: eta1 = eta2 = beta1 = beta2 = sin phi = 0", |p, f| { (p.eta1, p.eta2, p.beta1, p.beta2) = (0.0, 0.0, 0.0, 0.0); *f = 0.0 }),
-        c(4, "Delta45 = 0: kappa = eta1 = 0, alpha = (1 - beta1) cos phi", |p, f| { (p.kappa, p.eta1) = (0.0, 0.0); p.beta1 = 0.2; *f = (p.alpha / (1.0 - p.beta1)).acos() }),
-        c(4, "Delta45 = 0: eta1 = eta2 = beta2 = phi = 0, beta1 = 1 - alpha", |p, f| { (p.eta1, p.eta2, p.beta2) = (0.0, 0.0, 0.0); p.beta1 = 1.0 - p.alpha; *f = 0.0 }),
+        c(0, "Delta = 0: kappa = eta1 = beta1 = 0", |p, _| {
+            (p.kappa, p.eta1, p.beta1) = (0.0, 0.0, 0.0)
+        }),
+        c(
+            0,
+            "Delta = 0: eta1 = eta2 = beta1 = beta2 = sin phi = 0",
+            |p, f| {
+                (p.eta1, p.eta2, p.beta1, p.beta2) = (0.0, 0.0, 0.0, 0.0);
+                *f = 0.0
+            },
+        ),
+        c(
+            1,
+            "Delta4 = 0: kappa = eta1 = beta1 = 0, alpha = cos phi",
+            |p, f| {
+                (p.kappa, p.eta1, p.beta1) = (0.0, 0.0, 0.0);
+                *f = p.alpha.acos()
+            },
+        ),
+        c(2, "Delta5 = 0: kappa = eta1 = 0", |p, _| {
+            (p.kappa, p.eta1) = (0.0, 0.0)
+        }),
+        c(2, "Delta5 = 0: eta1 = 0, beta1 = 1", |p, _| {
+            (p.eta1, p.beta1) = (0.0, 1.0)
+        }),
+        c(
+            2,
+            "Delta5 = 0: eta1 = eta2 = beta1 = beta2 = sin phi = 0",
+            |p, f| {
+                (p.eta1, p.eta2, p.beta1, p.beta2) = (0.0, 0.0, 0.0, 0.0);
+                *f = 0.0
+            },
+        ),
+        c(
+            4,
+            "Delta45 = 0: kappa = eta1 = 0, alpha = (1 - beta1) cos phi",
+            |p, f| {
+                (p.kappa, p.eta1) = (0.0, 0.0);
+                p.beta1 = 0.2;
+                *f = (p.alpha / (1.0 - p.beta1)).acos()
+            },
+        ),
+        c(
+            4,
+            "Delta45 = 0: eta1 = eta2 = beta2 = phi = 0, beta1 = 1 - alpha",
+            |p, f| {
+                (p.eta1, p.eta2, p.beta2) = (0.0, 0.0, 0.0);
+                p.beta1 = 1.0 - p.alpha;
+                *f = 0.0
+            },
+        ),
         c(3, "Delta6 = 0: kappa = 0", |p, _| p.kappa = 0.0),
-        c(3, "Delta6 = 0: eta2 = 0, beta2 = 1", |p, _| (p.eta2, p.beta2) = (0.0, 1.0)),
-        c(3, "Delta6 = 0: eta1 = eta2 = beta1 = 0, sin phi = 0", |p, f| { (p.eta1, p.eta2, p.beta1) = (0.0, 0.0, 0.0); *f = 0.0 }),
-        c(5, "Delta46 = 0: kappa = eta1 = beta1 = 0", |p, _| (p.kappa, p.eta1, p.beta1) = (0.0, 0.0, 0.0)),
+        c(3, "Delta6 = 0: eta2 = 0, beta2 = 1", |p, _| {
+            (p.eta2, p.beta2) = (0.0, 1.0)
+        }),
+        c(
+            3,
+            "Delta6 = 0: eta1 = eta2 = beta1 = 0, sin phi = 0",
+            |p, f| {
+                (p.eta1, p.eta2, p.beta1) = (0.0, 0.0, 0.0);
+                *f = 0.0
+            },
+        ),
+        c(5, "Delta46 = 0: kappa = eta1 = beta1 = 0", |p, _| {
+            (p.kappa, p.eta1, p.beta1) = (0.0, 0.0, 0.0)
+        }),
         c(6, "Delta56 = 0: kappa = 0", |p, _| p.kappa = 0.0),
-        c(6, "Delta56 = 0: eta1 = eta2 = 0, sin phi = 0", |p, f| { (p.eta1, p.eta2) = (0.0, 0.0); *f = 0.0 }),
-        c(6, "Delta56 = 0: eta1 = eta2 = 0, beta1 = 1", |p, _| (p.eta1, p.eta2, p.beta1) = (0.0, 0.0, 1.0)),
-        c(6, "Delta56 = 0: eta1 = eta2 = 0, beta2 = 1", |p, _| (p.eta1, p.eta2, p.beta2) = (0.0, 0.0, 1.0)),
-        c(6, "Delta56 = 0: eta1 = 0, beta1 = 1 (kappa, eta2 != 0)", |p, _| (p.eta1, p.beta1) = (0.0, 1.0)),
-        c(6, "Delta56 = 0: eta2 = 0, beta2 = 1 (kappa, eta1 != 0)", |p, _| (p.eta2, p.beta2) = (0.0, 1.0)),
-        c(7, "Delta456 = 0: kappa = beta1 = eta1 = 0", |p, _| (p.kappa, p.beta1, p.eta1) = (0.0, 0.0, 0.0)),
+        c(6, "Delta56 = 0: eta1 = eta2 = 0, sin phi = 0", |p, f| {
+            (p.eta1, p.eta2) = (0.0, 0.0);
+            *f = 0.0
+        }),
+        c(6, "Delta56 = 0: eta1 = eta2 = 0, beta1 = 1", |p, _| {
+            (p.eta1, p.eta2, p.beta1) = (0.0, 0.0, 1.0)
+        }),
+        c(6, "Delta56 = 0: eta1 = eta2 = 0, beta2 = 1", |p, _| {
+            (p.eta1, p.eta2, p.beta2) = (0.0, 0.0, 1.0)
+        }),
+        c(
+            6,
+            "Delta56 = 0: eta1 = 0, beta1 = 1 (kappa, eta2 != 0)",
+            |p, _| (p.eta1, p.beta1) = (0.0, 1.0),
+        ),
+        c(
+            6,
+            "Delta56 = 0: eta2 = 0, beta2 = 1 (kappa, eta1 != 0)",
+            |p, _| (p.eta2, p.beta2) = (0.0, 1.0),
+        ),
+        c(7, "Delta456 = 0: kappa = beta1 = eta1 = 0", |p, _| {
+            (p.kappa, p.beta1, p.eta1) = (0.0, 0.0, 0.0)
+        }),
     ]
 }
 
@@ -276,7 +432,9 @@ pub fn table3_residuals() -> Vec<(&'static str, f64)> {
                 for phi0 in [0.4, 1.3, 2.2] {
                     let (mut p, mut phi) = (base, phi0);
                     (cond.impose)(&mut p, &mut phi);
-                    let scale = determinants(phi0, &base)[cond.determinant].abs().max(1e-300);
+                    let scale = determinants(phi0, &base)[cond.determinant]
+                        .abs()
+                        .max(1e-300);
                     worst = worst.max(determinants(phi, &p)[cond.determinant].abs() / scale);
                 }
             }
@@ -287,16 +445,34 @@ pub fn table3_residuals() -> Vec<(&'static str, f64)> {
 
 fn table3_entry() -> Entry {
     let residuals = table3_residuals();
-    let failing: Vec<String> = residuals.iter().filter(|(_, r)| *r > 1e-9).map(|(t, r)| format!("{t} (|Delta|/scale = {r:.2e})")).collect();
+    let failing: Vec<String> = residuals
+        .iter()
+        .filter(|(_, r)| *r > 1e-9)
+        .map(|(t, r)| format!("{t} (|Delta|/scale = {r:.2e})"))
+        .collect();
     Entry {
         id: "table3",
-        status: if failing.is_empty() { Status::Agrees } else { Status::Disagrees },
-        printed: "Table 3: singularity conditions of each skid state (controlled tau and controlled phi)".into(),
-        derived: "each condition imposed on the generated determinants at 3 parameter points x 3 angles".into(),
-        evidence: if failing.is_empty() {
-            format!("all {} conditions make the named determinant vanish (|Delta|/scale < 1e-9)", residuals.len())
+        status: if failing.is_empty() {
+            Status::Agrees
         } else {
-            format!("conditions that do not make the determinant vanish: {}", failing.join("; "))
+            Status::Disagrees
+        },
+        printed:
+            "Table 3: singularity conditions of each skid state (controlled tau and controlled phi)"
+                .into(),
+        derived:
+            "each condition imposed on the generated determinants at 3 parameter points x 3 angles"
+                .into(),
+        evidence: if failing.is_empty() {
+            format!(
+                "all {} conditions make the named determinant vanish (|Delta|/scale < 1e-9)",
+                residuals.len()
+            )
+        } else {
+            format!(
+                "conditions that do not make the determinant vanish: {}",
+                failing.join("; ")
+            )
         },
     }
 }
@@ -328,7 +504,13 @@ fn eq29_entry() -> Entry {
 pub fn report() -> Vec<Entry> {
     let table1_a2 = "Table 1: a2 = alpha [(beta1^2 + eta1 + beta2 kappa) + zeta alpha (kappa beta2^2 + beta1 + eta2 kappa)] / [2 (alpha + 1)^3 (kappa + 1)]";
     let mut entries = vec![];
-    let mut a2 = coefficient_entry("table1.a2", table1_a2, paper::table1_a2, |c| c.a2, Some(|f| f.0));
+    let mut a2 = coefficient_entry(
+        "table1.a2",
+        table1_a2,
+        paper::table1_a2,
+        |c| c.a2,
+        Some(|f| f.0),
+    );
     a2.derived = "a2 = alpha [(beta1^2 + eta1 + beta2 kappa) + zeta alpha (kappa beta2^2 + beta1 + eta2 kappa)] / [2 (1 - zeta alpha)^3 (kappa + 1)]: the printed denominator (alpha + 1)^3 holds for phi0 = pi only".into();
     entries.push(a2);
     let mut b2 = coefficient_entry(
@@ -350,10 +532,20 @@ pub fn report() -> Vec<Entry> {
     a4.derived = "generated/closed_forms.md (a_4 about phi0 = 0 and pi); generated/expansion.rs `a4_phi0_0`, `a4_phi0_pi`".into();
     entries.push(a4);
 
-    let mut eq20 = structure_entry("eq20", "(20): v2(t) = a2 t + b2 sin(2t)", 2, &[(1, 0, Wave::Cos), (0, 2, Wave::Sin)]);
+    let mut eq20 = structure_entry(
+        "eq20",
+        "(20): v2(t) = a2 t + b2 sin(2t)",
+        2,
+        &[(1, 0, Wave::Cos), (0, 2, Wave::Sin)],
+    );
     eq20.derived += " (from rest)";
     entries.push(eq20);
-    let mut eq21 = structure_entry("eq21", "(21): v4(t) = a4 t + b4 sin(2t) + d4 t cos(2t)", 4, &[(1, 0, Wave::Cos), (0, 2, Wave::Sin), (1, 2, Wave::Cos)]);
+    let mut eq21 = structure_entry(
+        "eq21",
+        "(21): v4(t) = a4 t + b4 sin(2t) + d4 t cos(2t)",
+        4,
+        &[(1, 0, Wave::Cos), (0, 2, Wave::Sin), (1, 2, Wave::Cos)],
+    );
     eq21.derived += " (from rest)";
     entries.push(eq21);
 
@@ -400,12 +592,29 @@ fn eq24_entry() -> Entry {
 }
 
 fn eq26_entries() -> Vec<Entry> {
-    let landshark = |alpha: f64, kappa: f64| Nondimensional { alpha, beta1: 0.0, beta2: 0.0, eta1: 1.0, eta2: 1.0, kappa };
+    let landshark = |alpha: f64, kappa: f64| Nondimensional {
+        alpha,
+        beta1: 0.0,
+        beta2: 0.0,
+        eta1: 1.0,
+        eta2: 1.0,
+        kappa,
+    };
     let points = [(0.5, 1.8), (0.57, 1.8), (0.75, 1.8), (0.3, 0.4)];
     let mut out = vec![];
     for (id, printed, pick, fit_pick) in [
-        ("eq26.a2", "(26): a2 = alpha (1 - alpha kappa) / [2 (1 + alpha)^3 (1 + kappa)]", paper::eq26_a2 as fn(f64, f64) -> f64, 0usize),
-        ("eq26.a4", "(26): a4 = alpha^2 [kappa (1 - 4 alpha) + 4 + alpha] / [16 (1 + alpha)^5 (1 + kappa)]", paper::eq26_a4, 1),
+        (
+            "eq26.a2",
+            "(26): a2 = alpha (1 - alpha kappa) / [2 (1 + alpha)^3 (1 + kappa)]",
+            paper::eq26_a2 as fn(f64, f64) -> f64,
+            0usize,
+        ),
+        (
+            "eq26.a4",
+            "(26): a4 = alpha^2 [kappa (1 - 4 alpha) + 4 + alpha] / [16 (1 + alpha)^5 (1 + kappa)]",
+            paper::eq26_a4,
+            1,
+        ),
     ] {
         let mut first_failure = None;
         for &(a, k) in &points {
@@ -416,23 +625,35 @@ fn eq26_entries() -> Vec<Entry> {
                 first_failure = Some((a, k, pr, derived));
             }
         }
-        let mut evidence = format!("Landshark (eta_i = 1, beta_i = 0, phi0 = pi) at (alpha, kappa) in {points:?}: ");
+        let mut evidence = format!(
+            "Landshark (eta_i = 1, beta_i = 0, phi0 = pi) at (alpha, kappa) in {points:?}: "
+        );
         match first_failure {
             None => evidence += "printed and derived agree at every point",
             Some((a, k, pr, de)) => {
                 let fit = fitted_a2_a4(&landshark(a, k), Phi0::Pi);
                 let f = if fit_pick == 0 { fit.0 } else { fit.1 };
-                evidence += &format!("at (alpha, kappa) = ({a}, {k}): printed {pr:.9e}, derived {de:.9e}, reduced-ODE fit {f:.9e}");
+                evidence += &format!(
+                    "at (alpha, kappa) = ({a}, {k}): printed {pr:.9e}, derived {de:.9e}, reduced-ODE fit {f:.9e}"
+                );
             }
         }
         out.push(Entry {
             id,
-            status: if first_failure.is_none() { Status::Agrees } else { Status::Disagrees },
+            status: if first_failure.is_none() {
+                Status::Agrees
+            } else {
+                Status::Disagrees
+            },
             printed: printed.into(),
             derived: format!(
                 "{} = {} (generated `landshark_{}_phi0_pi`)",
                 if fit_pick == 0 { "a2" } else { "a4" },
-                if fit_pick == 0 { ex::LANDSHARK_A2_PHI0_PI_TEXT } else { ex::LANDSHARK_A4_PHI0_PI_TEXT },
+                if fit_pick == 0 {
+                    ex::LANDSHARK_A2_PHI0_PI_TEXT
+                } else {
+                    ex::LANDSHARK_A4_PHI0_PI_TEXT
+                },
                 if fit_pick == 0 { "a2" } else { "a4" }
             ),
             evidence,

@@ -18,7 +18,13 @@ use std::f64::consts::TAU;
 pub const STEPS_PER_PERIOD: usize = 2000;
 
 /// v(t) on the grid t_j = j h, h = 2 pi / steps_per_period, for `periods` periods from rest.
-pub fn simulate_reduced(p: &Nondimensional, phi0: Phi0, eps: f64, periods: usize, steps_per_period: usize) -> Vec<f64> {
+pub fn simulate_reduced(
+    p: &Nondimensional,
+    phi0: Phi0,
+    eps: f64,
+    periods: usize,
+    steps_per_period: usize,
+) -> Vec<f64> {
     let h = TAU / steps_per_period as f64;
     let rhs = |t: f64, v: f64| {
         let (s, c) = t.sin_cos();
@@ -42,12 +48,17 @@ pub fn simulate_reduced(p: &Nondimensional, phi0: Phi0, eps: f64, periods: usize
 
 /// Per-period averages of samples on a uniform grid with `steps` (even) intervals per period.
 pub fn period_averages(samples: &[f64], steps: usize) -> Vec<f64> {
-    assert!(steps % 2 == 0, "Simpson's rule needs an even number of steps");
+    assert!(
+        steps.is_multiple_of(2),
+        "Simpson's rule needs an even number of steps"
+    );
     samples
         .windows(steps + 1)
         .step_by(steps)
         .map(|w| {
-            let inner: f64 = (1..steps).map(|i| w[i] * if i % 2 == 1 { 4.0 } else { 2.0 }).sum();
+            let inner: f64 = (1..steps)
+                .map(|i| w[i] * if i % 2 == 1 { 4.0 } else { 2.0 })
+                .sum();
             (w[0] + w[steps] + inner) / (3.0 * steps as f64)
         })
         .collect()
@@ -58,7 +69,11 @@ pub fn slope_per_period(values: &[f64]) -> f64 {
     let n = values.len() as f64;
     let ts: Vec<f64> = (0..values.len()).map(|k| TAU * (k as f64 + 0.5)).collect();
     let (tm, vm) = (ts.iter().sum::<f64>() / n, values.iter().sum::<f64>() / n);
-    let num: f64 = ts.iter().zip(values).map(|(t, v)| (t - tm) * (v - vm)).sum();
+    let num: f64 = ts
+        .iter()
+        .zip(values)
+        .map(|(t, v)| (t - tm) * (v - vm))
+        .sum();
     let den: f64 = ts.iter().map(|t| (t - tm).powi(2)).sum();
     num / den
 }
@@ -74,8 +89,10 @@ pub fn mean_acceleration(p: &Nondimensional, phi0: Phi0, eps: f64, periods: usiz
 pub fn fitted_a2_a4(p: &Nondimensional, phi0: Phi0) -> (f64, f64) {
     const AMPLITUDES: [f64; 6] = [0.02, 0.04, 0.06, 0.08, 0.1, 0.12];
     const PERIODS: usize = 4;
-    let rows: Vec<(f64, f64)> =
-        AMPLITUDES.iter().map(|&e| (e * e, mean_acceleration(p, phi0, e, PERIODS) / (e * e))).collect();
+    let rows: Vec<(f64, f64)> = AMPLITUDES
+        .iter()
+        .map(|&e| (e * e, mean_acceleration(p, phi0, e, PERIODS) / (e * e)))
+        .collect();
     let x = nalgebra::DMatrix::from_fn(rows.len(), 4, |i, j| rows[i].0.powi(j as i32));
     let y = nalgebra::DVector::from_iterator(rows.len(), rows.iter().map(|r| r.1));
     let c = x.svd(true, true).solve(&y, 1e-300).expect("least squares");

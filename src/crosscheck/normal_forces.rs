@@ -30,16 +30,26 @@ pub fn normal_forces(variant: Variant, phi: f64, p: &Physical, d: f64, g: f64) -
             let com2 = (h1 - h2 * c, -h2 * s);
             (
                 Matrix3::new(
-                    1.0, 1.0, 1.0,
-                    wheels[0].1, wheels[1].1, wheels[2].1,
-                    wheels[0].0, wheels[1].0, wheels[2].0,
+                    1.0,
+                    1.0,
+                    1.0,
+                    wheels[0].1,
+                    wheels[1].1,
+                    wheels[2].1,
+                    wheels[0].0,
+                    wheels[1].0,
+                    wheels[2].0,
                 ),
                 Vector3::new(p.m1 + p.m2, p.m2 * com2.1, p.m2 * com2.0) * g,
             )
         }
         Variant::Printed => (
             Matrix3::new(1.0, 1.0, 1.0, d, -d, -p.l2 * s, 0.0, 0.0, p.l1 - p.l2 * c),
-            Vector3::new(p.m1 + p.m2, p.m2 * h2 * s, p.m1 * p.b1 + p.m2 * (p.l1 - p.l2 * c)) * g,
+            Vector3::new(
+                p.m1 + p.m2,
+                p.m2 * h2 * s,
+                p.m1 * p.b1 + p.m2 * (p.l1 - p.l2 * c),
+            ) * g,
         ),
     };
     let n = a.lu().solve(&rhs)?;

@@ -6,36 +6,90 @@ use crate::params::Nondimensional;
 
 /// Table 1, a2.
 pub fn table1_a2(p: &Nondimensional, zeta: f64) -> f64 {
-    let Nondimensional { alpha: a, beta1: b1, beta2: b2, eta1: e1, eta2: e2, kappa: k } = *p;
-    a * ((b1 * b1 + e1 + b2 * k) + zeta * a * (k * b2 * b2 + b1 + e2 * k)) / (2.0 * (a + 1.0).powi(3) * (k + 1.0))
+    let Nondimensional {
+        alpha: a,
+        beta1: b1,
+        beta2: b2,
+        eta1: e1,
+        eta2: e2,
+        kappa: k,
+    } = *p;
+    a * ((b1 * b1 + e1 + b2 * k) + zeta * a * (k * b2 * b2 + b1 + e2 * k))
+        / (2.0 * (a + 1.0).powi(3) * (k + 1.0))
 }
 
 /// Table 1, b2.
 pub fn table1_b2(p: &Nondimensional, zeta: f64) -> f64 {
-    let Nondimensional { alpha: a, beta1: b1, beta2: b2, eta1: e1, eta2: e2, kappa: k } = *p;
-    (a * (b2 * k - e1 + 2.0 * b1 * b1 * k + b1 * b1 + 2.0) + zeta * a * a * (b1 - k * b2 * b2 + 2.0 * k - e2 * k))
+    let Nondimensional {
+        alpha: a,
+        beta1: b1,
+        beta2: b2,
+        eta1: e1,
+        eta2: e2,
+        kappa: k,
+    } = *p;
+    (a * (b2 * k - e1 + 2.0 * b1 * b1 * k + b1 * b1 + 2.0)
+        + zeta * a * a * (b1 - k * b2 * b2 + 2.0 * k - e2 * k))
         / (4.0 * (1.0 - a * zeta).powi(3) * (k + 1.0))
 }
 
 /// Table 1, a4, read from its first (unmangled) printed lines; the mangled duplicate line is
 /// dropped.
 pub fn table1_a4(p: &Nondimensional, zeta: f64) -> f64 {
-    let Nondimensional { alpha: a, beta1: b1, beta2: b2, eta1: e1, eta2: e2, kappa: k } = *p;
+    let Nondimensional {
+        alpha: a,
+        beta1: b1,
+        beta2: b2,
+        eta1: e1,
+        eta2: e2,
+        kappa: k,
+    } = *p;
     let (a2, a3, a4) = (a * a, a * a * a, a.powi(4));
     let (b1s, b2s) = (b1 * b1, b2 * b2);
-    let bracket = a2 * k * (2.0 + b1 + 2.0 * b2 + 2.0 * e1 - 4.0 * e2 + 2.0 * b1s - 4.0 * b2s + 5.0 * b1s * b2s - b1 * b2 + b2 * e1 + 5.0 * e1 * e2)
-        + a2 * (4.0 * e1 - 4.0 * b1 + 4.0 * b1 * e1 + 4.0 * b1s + 4.0 * b1.powi(3) + k * k * (4.0 * b2 + e2) + k * (b1s * b2 + 5.0 * b1s * e2 + 5.0 * b2s * e1))
+    let bracket = a2
+        * k
+        * (2.0 + b1 + 2.0 * b2 + 2.0 * e1 - 4.0 * e2 + 2.0 * b1s - 4.0 * b2s + 5.0 * b1s * b2s
+            - b1 * b2
+            + b2 * e1
+            + 5.0 * e1 * e2)
+        + a2 * (4.0 * e1 - 4.0 * b1
+            + 4.0 * b1 * e1
+            + 4.0 * b1s
+            + 4.0 * b1.powi(3)
+            + k * k * (4.0 * b2 + e2)
+            + k * (b1s * b2 + 5.0 * b1s * e2 + 5.0 * b2s * e1))
         + a4 * k * (b2s + e2 - 1.0) * (5.0 * k * b1s + 3.0 * b1 + 5.0 * e2 * k + 2.0)
         + zeta * a * (b1s + e1 - 1.0) * (5.0 * b1s + 5.0 * e1 + 2.0 * k + 3.0 * b2 * k)
-        + zeta * a3 * (4.0 * b1 + e1 + k * k * (4.0 * b2 * e2 - 4.0 * b2 + 4.0 * e2 + 4.0 * b2s + 4.0 * b2.powi(3)) + k * (2.0 + 2.0 * b1 + b2 - 4.0 * e1 + 2.0 * e2 - 4.0 * b1s))
-        + zeta * k * a3 * (2.0 * b2s + 5.0 * b1s * b2s - b1 * b2 + b1 * e2 + 5.0 * e1 * e2 + b1 * b2s + 5.0 * b1s * e2 + 5.0 * b2s * e1);
+        + zeta
+            * a3
+            * (4.0 * b1
+                + e1
+                + k * k * (4.0 * b2 * e2 - 4.0 * b2 + 4.0 * e2 + 4.0 * b2s + 4.0 * b2.powi(3))
+                + k * (2.0 + 2.0 * b1 + b2 - 4.0 * e1 + 2.0 * e2 - 4.0 * b1s))
+        + zeta
+            * k
+            * a3
+            * (2.0 * b2s + 5.0 * b1s * b2s - b1 * b2
+                + b1 * e2
+                + 5.0 * e1 * e2
+                + b1 * b2s
+                + 5.0 * b1s * e2
+                + 5.0 * b2s * e1);
     bracket / (16.0 * (a + 1.0).powi(5) * (k + 1.0).powi(2))
 }
 
 /// Eq (24): a2 for phi0 = pi, beta2 = 1/2.
 pub fn eq24_a2(p: &Nondimensional) -> f64 {
-    let Nondimensional { alpha: a, beta1: b1, eta1: e1, eta2: e2, kappa: k, .. } = *p;
-    a * (4.0 * b1 * (a - b1) - 4.0 * e1 - k * (2.0 - a) + 4.0 * a * e2 * k) / (8.0 * (a + 1.0).powi(2) * (k + 1.0))
+    let Nondimensional {
+        alpha: a,
+        beta1: b1,
+        eta1: e1,
+        eta2: e2,
+        kappa: k,
+        ..
+    } = *p;
+    a * (4.0 * b1 * (a - b1) - 4.0 * e1 - k * (2.0 - a) + 4.0 * a * e2 * k)
+        / (8.0 * (a + 1.0).powi(2) * (k + 1.0))
 }
 
 /// Eq (26): the Landshark (eta_i = 1, beta_i = 0) about phi0 = pi.
@@ -44,26 +98,44 @@ pub fn eq26_a2(alpha: f64, kappa: f64) -> f64 {
 }
 
 pub fn eq26_a4(alpha: f64, kappa: f64) -> f64 {
-    alpha * alpha * (kappa * (1.0 - 4.0 * alpha) + 4.0 + alpha) / (16.0 * (1.0 + alpha).powi(5) * (1.0 + kappa))
+    alpha * alpha * (kappa * (1.0 - 4.0 * alpha) + 4.0 + alpha)
+        / (16.0 * (1.0 + alpha).powi(5) * (1.0 + kappa))
 }
 
 /// Table 2, in the order D, D4, D5, D6, D45, D46, D56, D456.
 pub fn table2(phi: f64, p: &Nondimensional) -> [f64; 8] {
-    let Nondimensional { alpha: a, beta1: b1, beta2: b2, eta1: e1, eta2: e2, kappa: k } = *p;
+    let Nondimensional {
+        alpha: a,
+        beta1: b1,
+        beta2: b2,
+        eta1: e1,
+        eta2: e2,
+        kappa: k,
+    } = *p;
     let (s, c) = phi.sin_cos();
     let (s2, c2) = (s * s, c * c);
     let (j1, j2) = (b1 * b1 + e1, b2 * b2 + e2);
     let d = a * a * ((k * c2 + 1.0) * j1 + k * s2 * (j1 * j2 + 1.0) + k * (c2 + k) * j2);
     let d4 = s2 * (j1 + k * a * a * j2) + k * (1.0 - a * c).powi(2) + (a - c).powi(2);
-    let d5 = a * a * ((1.0 + k) * e1 * (k * j2 + 1.0) + k * (1.0 - b1).powi(2) * ((k + c2) * j2 + s2));
-    let d6 = a * a * k * ((k + 1.0) * e2 * (j1 + k) + (1.0 - b2).powi(2) * (j1 * (k * c2 + 1.0) + k * s2));
-    let d56 = a * a * k
-        * ((k + 1.0).powi(2) * e1 * e2 + (k + 1.0) * ((1.0 - b2).powi(2) * e1 + k * (1.0 - b1).powi(2) * e2)
+    let d5 =
+        a * a * ((1.0 + k) * e1 * (k * j2 + 1.0) + k * (1.0 - b1).powi(2) * ((k + c2) * j2 + s2));
+    let d6 = a
+        * a
+        * k
+        * ((k + 1.0) * e2 * (j1 + k) + (1.0 - b2).powi(2) * (j1 * (k * c2 + 1.0) + k * s2));
+    let d56 = a
+        * a
+        * k
+        * ((k + 1.0).powi(2) * e1 * e2
+            + (k + 1.0) * ((1.0 - b2).powi(2) * e1 + k * (1.0 - b1).powi(2) * e2)
             + k * s2 * (1.0 - b1).powi(2) * (1.0 - b2).powi(2));
-    let d45 = (k + 1.0) * (e1 + e2 * a * a * k) + a * a * b2 * b2 * k * k
+    let d45 = (k + 1.0) * (e1 + e2 * a * a * k)
+        + a * a * b2 * b2 * k * k
         + k * (a * a * b2 * b2 + (a - (1.0 - b1)).powi(2) + 2.0 * a * (1.0 - b1) * (1.0 - c))
         + (a - (1.0 - b1) * c).powi(2);
-    let d46 = (k + 1.0) * (e1 + e2 * a * a * k) + k * k * (1.0 - (1.0 - b2) * a * c).powi(2) + b1 * b1
+    let d46 = (k + 1.0) * (e1 + e2 * a * a * k)
+        + k * k * (1.0 - (1.0 - b2) * a * c).powi(2)
+        + b1 * b1
         + k * ((1.0 - (1.0 - b2) * a).powi(2) + 2.0 * a * (1.0 - b2) * (1.0 - c) + b1 * b1);
     let d456 = (k + 1.0) * (e1 + e2 * a * a * k + b1 * b1)
         + k * ((1.0 - a * (1.0 - b2)).powi(2) + 2.0 * a * (1.0 - c) * (1.0 - b2))

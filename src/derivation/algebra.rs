@@ -26,7 +26,6 @@ pub fn mat_vec(m: &Matrix, v: &[Atom]) -> Vector {
     m.iter().map(|row| dot(row, v)).collect()
 }
 
-
 pub fn map_vector(v: &[Atom], f: impl Fn(&Atom) -> Atom) -> Vector {
     v.iter().map(f).collect()
 }
@@ -158,9 +157,13 @@ pub fn reduce_trig_polynomial(p: &Atom, pairs: &[(Symbol, Symbol)]) -> Atom {
     let mut out = p.expand();
     for &(c, s) in pairs {
         let one_minus_c2 = int(1) - Atom::var(c).pow(int(2));
-        out = coefficients(&out, &[s]).into_iter().fold(int(0), |acc, (e, coeff)| {
-            acc + coeff * Atom::var(s).pow(int((e[0] % 2) as i64)) * one_minus_c2.pow(int((e[0] / 2) as i64))
-        });
+        out = coefficients(&out, &[s])
+            .into_iter()
+            .fold(int(0), |acc, (e, coeff)| {
+                acc + coeff
+                    * Atom::var(s).pow(int((e[0] % 2) as i64))
+                    * one_minus_c2.pow(int((e[0] / 2) as i64))
+            });
         out = out.expand();
     }
     out
@@ -186,10 +189,16 @@ pub fn determinant(m: &Matrix) -> Atom {
         }
         let minor: Matrix = m[1..]
             .iter()
-            .map(|row| row.iter().enumerate().filter(|(k, _)| *k != j).map(|(_, a)| a.clone()).collect())
+            .map(|row| {
+                row.iter()
+                    .enumerate()
+                    .filter(|(k, _)| *k != j)
+                    .map(|(_, a)| a.clone())
+                    .collect()
+            })
             .collect();
         let sign = if j % 2 == 0 { 1 } else { -1 };
-        det = det + int(sign) * entry * determinant(&minor);
+        det += int(sign) * entry * determinant(&minor);
     }
     det.expand()
 }
@@ -200,7 +209,11 @@ pub fn principal_minor_matrix(m: &Matrix, removed: &[usize]) -> Matrix {
         .enumerate()
         .filter(|(i, _)| !removed.contains(i))
         .map(|(_, row)| {
-            row.iter().enumerate().filter(|(j, _)| !removed.contains(j)).map(|(_, a)| a.clone()).collect()
+            row.iter()
+                .enumerate()
+                .filter(|(j, _)| !removed.contains(j))
+                .map(|(_, a)| a.clone())
+                .collect()
         })
         .collect()
 }

@@ -23,10 +23,8 @@ pub const MINORS: [&str; 8] = ["", "4", "5", "6", "45", "46", "56", "456"];
 
 pub fn derive(s: &Symbols, red: &Reduction) -> (Matrix, Vec<Determinant>) {
     let mut a: Matrix = vec![vec![int(0); 6]; 6];
-    for i in 0..4 {
-        for j in 0..4 {
-            a[i][j] = red.body_mass_matrix[i][j].clone();
-        }
+    for (i, row) in red.body_mass_matrix.iter().enumerate() {
+        a[i][..4].clone_from_slice(row);
         for k in 0..2 {
             a[i][4 + k] = -&red.body_constraint_rows[k][i];
             a[4 + k][i] = red.body_constraint_rows[k][i].clone();
@@ -36,8 +34,12 @@ pub fn derive(s: &Symbols, red: &Reduction) -> (Matrix, Vec<Determinant>) {
     let dets = MINORS
         .iter()
         .map(|removed| {
-            let idx: Vec<usize> = removed.chars().map(|c| c.to_digit(10).unwrap() as usize - 1).collect();
-            let value = reduce_trig_polynomial(&determinant(&principal_minor_matrix(&a, &idx)), &pairs);
+            let idx: Vec<usize> = removed
+                .chars()
+                .map(|c| c.to_digit(10).unwrap() as usize - 1)
+                .collect();
+            let value =
+                reduce_trig_polynomial(&determinant(&principal_minor_matrix(&a, &idx)), &pairs);
             Determinant { removed, value }
         })
         .collect();

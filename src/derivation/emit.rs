@@ -14,7 +14,9 @@ pub enum Dialect {
 }
 
 fn latex_name(name: &str) -> String {
-    let greek = ["alpha", "beta", "eta", "kappa", "theta", "phi", "zeta", "eps"];
+    let greek = [
+        "alpha", "beta", "eta", "kappa", "theta", "phi", "zeta", "eps",
+    ];
     let (stem, index) = name.split_at(name.trim_end_matches(|c: char| c.is_ascii_digit()).len());
     let stem = match stem {
         "cphi" => return "\\cos\\phi".into(),
@@ -23,7 +25,11 @@ fn latex_name(name: &str) -> String {
         s if greek.contains(&s) => format!("\\{s}"),
         s => s.to_string(),
     };
-    if index.is_empty() { stem } else { format!("{stem}_{{{index}}}") }
+    if index.is_empty() {
+        stem
+    } else {
+        format!("{stem}_{{{index}}}")
+    }
 }
 
 /// (is_negative, magnitude as text)
@@ -50,7 +56,11 @@ pub struct Printer<'a> {
 
 impl Printer<'_> {
     fn var(&self, a: AtomView) -> String {
-        let name = a.get_symbol().expect("symbol").get_stripped_name().to_string();
+        let name = a
+            .get_symbol()
+            .expect("symbol")
+            .get_stripped_name()
+            .to_string();
         match self.dialect {
             Dialect::Rust | Dialect::Plain => (self.rename)(&name),
             Dialect::Latex => latex_name(&name),
@@ -76,20 +86,32 @@ impl Printer<'_> {
                         continue;
                     }
                     match factor {
-                        AtomView::Pow(p) if natural_number(p.get_base_exp().1).is_some_and(|e| e < 0) => {
+                        AtomView::Pow(p)
+                            if natural_number(p.get_base_exp().1).is_some_and(|e| e < 0) =>
+                        {
                             let (b, e) = p.get_base_exp();
                             den.push(self.power(b, -natural_number(e).unwrap()));
                         }
                         _ => num.push(self.signed(factor).1),
                     }
                 }
-                let sep = if self.dialect == Dialect::Latex { " " } else { " * " };
-                let numerator = if num.is_empty() { self.one() } else { num.join(sep) };
+                let sep = if self.dialect == Dialect::Latex {
+                    " "
+                } else {
+                    " * "
+                };
+                let numerator = if num.is_empty() {
+                    self.one()
+                } else {
+                    num.join(sep)
+                };
                 if den.is_empty() {
                     return (neg, numerator);
                 }
                 let text = match self.dialect {
-                    Dialect::Rust | Dialect::Plain => format!("{numerator} / ({})", den.join(" * ")),
+                    Dialect::Rust | Dialect::Plain => {
+                        format!("{numerator} / ({})", den.join(" * "))
+                    }
                     Dialect::Latex => format!("\\frac{{{numerator}}}{{{}}}", den.join(" ")),
                 };
                 (neg, text)
@@ -115,7 +137,9 @@ impl Printer<'_> {
 
     /// The terms of a sum joined by their signs, without enclosing parentheses.
     fn sum(&self, a: AtomView) -> String {
-        let AtomView::Add(add) = a else { return self.signed(a).1 };
+        let AtomView::Add(add) = a else {
+            return self.signed(a).1;
+        };
         let mut out = String::new();
         for (i, term) in add.iter().enumerate() {
             let (neg, text) = self.signed(term);
@@ -131,7 +155,11 @@ impl Printer<'_> {
     }
 
     fn one(&self) -> String {
-        if self.dialect == Dialect::Rust { "1.0".into() } else { "1".into() }
+        if self.dialect == Dialect::Rust {
+            "1.0".into()
+        } else {
+            "1".into()
+        }
     }
 
     fn power(&self, base: AtomView, e: i64) -> String {
@@ -142,7 +170,11 @@ impl Printer<'_> {
             (_, Dialect::Rust) => format!("{b}.powi({e})"),
             (_, Dialect::Plain) => format!("{b}^{e}"),
             (_, Dialect::Latex) => {
-                let b = if b.starts_with('(') { format!("\\left{}\\right)", &b[..b.len() - 1]) } else { b };
+                let b = if b.starts_with('(') {
+                    format!("\\left{}\\right)", &b[..b.len() - 1])
+                } else {
+                    b
+                };
                 format!("{b}^{{{e}}}")
             }
         }
@@ -178,9 +210,19 @@ impl RustFile {
     }
 
     /// A function `name(args) -> ret` whose body is `prelude` followed by the expression `body`.
-    pub fn append_fn(&mut self, doc: &str, name: &str, args: &str, ret: &str, prelude: &str, body: &str) {
+    pub fn append_fn(
+        &mut self,
+        doc: &str,
+        name: &str,
+        args: &str,
+        ret: &str,
+        prelude: &str,
+        body: &str,
+    ) {
         for line in doc.lines() {
-            self.buf += &format!("/// {line}\n").replace("///  ", "/// ").replace("/// \n", "///\n");
+            self.buf += &format!("/// {line}\n")
+                .replace("///  ", "/// ")
+                .replace("/// \n", "///\n");
         }
         self.buf += &format!(
             "#[allow(unused_variables, clippy::all)]\npub fn {name}({args}) -> {ret} {{\n{prelude}\n{body}\n}}\n\n"
@@ -189,8 +231,14 @@ impl RustFile {
 
     /// Formatted with prettyplease so that long expressions break over lines deterministically.
     pub fn finish(self) -> String {
-        let file = syn::parse_file(&self.buf).unwrap_or_else(|e| panic!("emitted Rust does not parse: {e}"));
-        let header: String = self.buf.lines().take_while(|l| l.starts_with("//")).map(|l| format!("{l}\n")).collect();
+        let file = syn::parse_file(&self.buf)
+            .unwrap_or_else(|e| panic!("emitted Rust does not parse: {e}"));
+        let header: String = self
+            .buf
+            .lines()
+            .take_while(|l| l.starts_with("//"))
+            .map(|l| format!("{l}\n"))
+            .collect();
         format!("{header}\n{}", prettyplease::unparse(&file))
     }
 }

@@ -21,7 +21,11 @@ type Series = Vec<Atom>;
 
 fn series_mul(a: &Series, b: &Series) -> Series {
     (0..=ORDER)
-        .map(|k| (0..=k).fold(int(0), |acc, j| acc + &a[j] * &b[k - j]).expand())
+        .map(|k| {
+            (0..=k)
+                .fold(int(0), |acc, j| acc + &a[j] * &b[k - j])
+                .expand()
+        })
         .collect()
 }
 
@@ -116,11 +120,38 @@ impl Expander<'_> {
         let z = &self.zeta;
         let series = |c: [Atom; 5]| c.to_vec();
         [
-            (ph.trig.unwrap().0, series([z.clone(), int(0), -z * st.pow(int(2)) * rational(1, 2), int(0), z * st.pow(int(4)) * rational(1, 24)])),
-            (ph.trig.unwrap().1, series([int(0), z * &st, int(0), -z * st.pow(int(3)) * rational(1, 6), int(0)])),
+            (
+                ph.trig.unwrap().0,
+                series([
+                    z.clone(),
+                    int(0),
+                    -z * st.pow(int(2)) * rational(1, 2),
+                    int(0),
+                    z * st.pow(int(4)) * rational(1, 24),
+                ]),
+            ),
+            (
+                ph.trig.unwrap().1,
+                series([
+                    int(0),
+                    z * &st,
+                    int(0),
+                    -z * st.pow(int(3)) * rational(1, 6),
+                    int(0),
+                ]),
+            ),
             (ph.qd, series([int(0), ct.clone(), int(0), int(0), int(0)])),
             (ph.qdd, series([int(0), -&st, int(0), int(0), int(0)])),
-            (self.red.v, series([int(0), int(0), Atom::var(self.v2), int(0), Atom::var(self.v4)])),
+            (
+                self.red.v,
+                series([
+                    int(0),
+                    int(0),
+                    Atom::var(self.v2),
+                    int(0),
+                    Atom::var(self.v4),
+                ]),
+            ),
         ]
     }
 
@@ -152,7 +183,10 @@ impl Expander<'_> {
     fn rational_series(&self, f: &Atom) -> Series {
         let (n, d) = numerator_denominator(f);
         let (ns, ds) = (self.polynomial_series(&n), self.polynomial_series(&d));
-        assert!(!simplify(&ds[0]).is_zero(), "F's denominator vanishes at phi0");
+        assert!(
+            !simplify(&ds[0]).is_zero(),
+            "F's denominator vanishes at phi0"
+        );
         let mut out: Series = Vec::with_capacity(ORDER + 1);
         for k in 0..=ORDER {
             let known = (1..=k).fold(int(0), |acc, j| acc + &ds[j] * &out[k - j]);
@@ -167,7 +201,9 @@ impl Expander<'_> {
         let vars = [self.st, self.ct, self.v2, self.v4];
         let mut out = FourierPoly::default();
         for (e, coeff) in coefficients(&simplify(p).expand(), &vars) {
-            let f = sin_cos_monomial(e[0], e[1]).mul(&v2.pow(e[2])).mul(&v4.pow(e[3]));
+            let f = sin_cos_monomial(e[0], e[1])
+                .mul(&v2.pow(e[2]))
+                .mul(&v4.pow(e[3]));
             out = out.add(&f.scale(&coeff));
         }
         out.simplified()
@@ -188,11 +224,18 @@ pub fn derive(s: &Symbols, red: &Reduction, phi0: Phi0) -> Expansion {
     let _ = ex.eps;
     let f = ex.rational_series(&red.f);
     for k in [0, 1, 3] {
-        assert!(f[k].is_zero(), "F must be even in eps (eq 17): order {k} is {}", f[k]);
+        assert!(
+            f[k].is_zero(),
+            "F must be even in eps (eq 17): order {k} is {}",
+            f[k]
+        );
     }
     let zero = FourierPoly::default();
     for k in [2, 4] {
-        assert!(!f[k].contains_symbol(ex.v4), "v4 cannot enter F at order {k}");
+        assert!(
+            !f[k].contains_symbol(ex.v4),
+            "v4 cannot enter F at order {k}"
+        );
     }
     assert!(!f[2].contains_symbol(ex.v2), "v2 cannot enter F at order 2");
     let v2 = ex.to_fourier(&f[2], &zero, &zero).integrate().simplified();
@@ -205,7 +248,16 @@ pub fn derive(s: &Symbols, red: &Reduction, phi0: Phi0) -> Expansion {
     let v1_2 = ex.to_fourier(&v1s[2], &v2, &v4);
     let v1_4 = ex.to_fourier(&v1s[4], &v2, &v4);
     for f in [&v2, &v4, &v1_2, &v1_4] {
-        assert!(f.terms.keys().all(|t| t.t_power <= 1), "no t^2 growth expected through eps^4");
+        assert!(
+            f.terms.keys().all(|t| t.t_power <= 1),
+            "no t^2 growth expected through eps^4"
+        );
     }
-    Expansion { phi0, v2, v4, v1_2, v1_4 }
+    Expansion {
+        phi0,
+        v2,
+        v4,
+        v1_2,
+        v1_4,
+    }
 }

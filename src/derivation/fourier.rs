@@ -23,7 +23,11 @@ pub struct Term {
 
 impl Term {
     pub fn new(t_power: u32, harmonic: u32, wave: Wave) -> Self {
-        Term { t_power, harmonic, wave }
+        Term {
+            t_power,
+            harmonic,
+            wave,
+        }
     }
 }
 
@@ -56,7 +60,9 @@ impl FourierPoly {
     }
 
     pub fn scale(&self, k: &Atom) -> FourierPoly {
-        FourierPoly { terms: self.terms.iter().map(|(t, c)| (*t, k * c)).collect() }
+        FourierPoly {
+            terms: self.terms.iter().map(|(t, c)| (*t, k * c)).collect(),
+        }
     }
 
     pub fn mul(&self, other: &FourierPoly) -> FourierPoly {
@@ -125,7 +131,11 @@ impl FourierPoly {
 }
 
 fn integral_of_term(term: Term) -> FourierPoly {
-    let Term { t_power: p, harmonic: n, wave } = term;
+    let Term {
+        t_power: p,
+        harmonic: n,
+        wave,
+    } = term;
     let mut out = FourierPoly::default();
     if n == 0 {
         out.add_term(Term::new(p + 1, 0, Wave::Cos), rational(1, (p + 1) as i64));
@@ -160,7 +170,9 @@ pub fn sin_cos_monomial(a: u32, b: u32) -> FourierPoly {
     // p[k + n] = coefficient of z^k
     let mut p = vec![0i128; 2 * n + 1];
     p[n] = 1;
-    for factor_sign in std::iter::repeat_n(-1i128, a as usize).chain(std::iter::repeat_n(1, b as usize)) {
+    for factor_sign in
+        std::iter::repeat_n(-1i128, a as usize).chain(std::iter::repeat_n(1, b as usize))
+    {
         let mut next = vec![0i128; 2 * n + 1];
         for k in 0..=2 * n {
             if p[k] != 0 {
@@ -170,11 +182,11 @@ pub fn sin_cos_monomial(a: u32, b: u32) -> FourierPoly {
         }
         p = next;
     }
-    let denom = (1i128 << n) * if (a / 2) % 2 == 0 { 1 } else { -1 };
+    let denom = (1i128 << n) * if (a / 2).is_multiple_of(2) { 1 } else { -1 };
     let mut out = FourierPoly::default();
     for k in 0..=n {
         let (plus, minus) = (p[n + k], p[n - k]);
-        let (wave, num) = if a % 2 == 0 {
+        let (wave, num) = if a.is_multiple_of(2) {
             (Wave::Cos, if k == 0 { plus } else { plus + minus })
         } else {
             (Wave::Sin, plus - minus)

@@ -60,9 +60,17 @@ pub fn derive(s: &Symbols) -> Mechanics {
     let heading2 = Atom::var(th.q) + Atom::var(ph.q);
 
     let coords = &s.coords;
-    let rate = |v: &Planar| -> Planar { [time_derivative(&v[0], coords), time_derivative(&v[1], coords)] };
+    let rate = |v: &Planar| -> Planar {
+        [
+            time_derivative(&v[0], coords),
+            time_derivative(&v[1], coords),
+        ]
+    };
     let (c1d, c2d, p1d, p2d) = (rate(&c1), rate(&c2), rate(&p1), rate(&p2));
-    let (w1, w2) = (time_derivative(&heading1, coords), time_derivative(&heading2, coords));
+    let (w1, w2) = (
+        time_derivative(&heading1, coords),
+        time_derivative(&heading2, coords),
+    );
 
     let pairs = s.trig_pairs();
     let reduce = |a: &Atom| reduce_trig_polynomial(a, &pairs);
@@ -73,26 +81,55 @@ pub fn derive(s: &Symbols) -> Mechanics {
     );
 
     let n = coords.len();
-    let dt_dqd: Vector = coords.iter().map(|c| kinetic_energy.derivative(c.qd)).collect();
+    let dt_dqd: Vector = coords
+        .iter()
+        .map(|c| kinetic_energy.derivative(c.qd))
+        .collect();
     let mass_matrix: Matrix = (0..n)
-        .map(|i| (0..n).map(|j| reduce(&dt_dqd[i].derivative(coords[j].qd))).collect())
+        .map(|i| {
+            (0..n)
+                .map(|j| reduce(&dt_dqd[i].derivative(coords[j].qd)))
+                .collect()
+        })
         .collect();
     // d/dt dT/dqd_i - dT/dq_i with the q'' part removed: sum_j d(dT/dqd_i)/dq_j qd_j - dT/dq_i
     let velocity_terms: Vector = (0..n)
         .map(|i| {
-            let convective = coords.iter().fold(int(0), |acc, c| acc + c.partial(&dt_dqd[i]) * c.velocity());
+            let convective = coords
+                .iter()
+                .fold(int(0), |acc, c| acc + c.partial(&dt_dqd[i]) * c.velocity());
             reduce(&(convective - coords[i].partial(&kinetic_energy)))
         })
         .collect();
 
     let skid = [dot2(&p1d, &e1_perp), dot2(&p2d, &e2_perp)];
-    let constraint_rows: Matrix =
-        skid.iter().map(|sig| coords.iter().map(|c| reduce(&sig.derivative(c.qd))).collect()).collect();
+    let constraint_rows: Matrix = skid
+        .iter()
+        .map(|sig| {
+            coords
+                .iter()
+                .map(|c| reduce(&sig.derivative(c.qd)))
+                .collect()
+        })
+        .collect();
     let constraint_drift: Vector = skid
         .iter()
-        .map(|sig| reduce(&coords.iter().fold(int(0), |acc, c| acc + c.partial(sig) * c.velocity())))
+        .map(|sig| {
+            reduce(
+                &coords
+                    .iter()
+                    .fold(int(0), |acc, c| acc + c.partial(sig) * c.velocity()),
+            )
+        })
         .collect();
     let forward_speed = reduce(&dot2(&p1d, &e1));
 
-    Mechanics { kinetic_energy, mass_matrix, velocity_terms, constraint_rows, constraint_drift, forward_speed }
+    Mechanics {
+        kinetic_energy,
+        mass_matrix,
+        velocity_terms,
+        constraint_rows,
+        constraint_drift,
+        forward_speed,
+    }
 }

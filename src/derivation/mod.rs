@@ -28,7 +28,10 @@ pub fn run() -> Vec<(&'static str, String)> {
     let s = symbols::Symbols::new();
     let mech = lagrangian::derive(&s);
     let red = reduction::derive(&s, &mech);
-    let expansions = [expansion::derive(&s, &red, Phi0::Zero), expansion::derive(&s, &red, Phi0::Pi)];
+    let expansions = [
+        expansion::derive(&s, &red, Phi0::Zero),
+        expansion::derive(&s, &red, Phi0::Pi),
+    ];
     let (_a, dets) = determinants::derive(&s, &red);
 
     let mut md = MarkdownFile::default();
@@ -55,21 +58,36 @@ pub fn run() -> Vec<(&'static str, String)> {
 
 fn rust(a: &Atom) -> String {
     let rename = |n: &str| n.to_string();
-    Printer { dialect: Dialect::Rust, rename: &rename }.print(a)
+    Printer {
+        dialect: Dialect::Rust,
+        rename: &rename,
+    }
+    .print(a)
 }
 
 fn latex(a: &Atom) -> String {
     let rename = |n: &str| n.to_string();
-    Printer { dialect: Dialect::Latex, rename: &rename }.print(a)
+    Printer {
+        dialect: Dialect::Latex,
+        rename: &rename,
+    }
+    .print(a)
 }
 
 fn plain(a: &Atom) -> String {
     let rename = |n: &str| n.to_string();
-    Printer { dialect: Dialect::Plain, rename: &rename }.print(a)
+    Printer {
+        dialect: Dialect::Plain,
+        rename: &rename,
+    }
+    .print(a)
 }
 
 fn rust_matrix(m: &Matrix) -> String {
-    let rows: Vec<String> = m.iter().map(|r| format!("[{}]", r.iter().map(rust).collect::<Vec<_>>().join(", "))).collect();
+    let rows: Vec<String> = m
+        .iter()
+        .map(|r| format!("[{}]", r.iter().map(rust).collect::<Vec<_>>().join(", ")))
+        .collect();
     format!("[{}]", rows.join(", "))
 }
 
@@ -84,7 +102,9 @@ const QD: &str = "let [xd, yd, thetad, phid] = *qd;";
 const PHI: &str = "let (sphi, cphi) = phi.sin_cos();";
 
 fn emit_model(mech: &lagrangian::Mechanics) -> String {
-    let mut f = RustFile::new("Dimensional equations of motion in inertial coordinates q = (x, y, theta, phi).");
+    let mut f = RustFile::new(
+        "Dimensional equations of motion in inertial coordinates q = (x, y, theta, phi).",
+    );
     f.append_raw("use crate::params::Physical;\n");
     let q_args = "q: &[f64; 4], p: &Physical";
     let qqd_args = "q: &[f64; 4], qd: &[f64; 4], p: &Physical";
@@ -104,44 +124,86 @@ fn emit_model(mech: &lagrangian::Mechanics) -> String {
         "constraint_rows", q_args, "[[f64; 4]; 2]", &pos, &rust_matrix(&mech.constraint_rows));
     f.append_fn(
         "Constraint drift W'(q, q') q' of eq (9): sum_j d(W q')/dq_j q'_j.",
-        "constraint_drift", qqd_args, "[f64; 2]", &both, &rust_vector(&mech.constraint_drift));
+        "constraint_drift",
+        qqd_args,
+        "[f64; 2]",
+        &both,
+        &rust_vector(&mech.constraint_drift),
+    );
     f.append_fn(
         "Rear-axle forward speed v1 = p_1' . e_1, m/s.",
-        "forward_speed", qqd_args, "f64", &both, &rust(&mech.forward_speed));
+        "forward_speed",
+        qqd_args,
+        "f64",
+        &both,
+        &rust(&mech.forward_speed),
+    );
     f.finish()
 }
 
 fn emit_reduced(red: &reduction::Reduction, md: &mut MarkdownFile) -> String {
-    let mut f = RustFile::new("Nondimensional body-frame model (theta = 0) and the reduced ODE v' = F(v, phi, phi', phi'').");
+    let mut f = RustFile::new(
+        "Nondimensional body-frame model (theta = 0) and the reduced ODE v' = F(v, phi, phi', phi'').",
+    );
     f.append_raw("use crate::params::Nondimensional;\n");
     let phi_args = "phi: f64, p: &Nondimensional";
     let pre = format!("{NONDIM}\n{PHI}");
     f.append_fn(
         "Body-frame inertia matrix M_b(phi) = M(theta = 0) of eq (12), nondimensional (eq 10).",
-        "body_mass_matrix", phi_args, "[[f64; 4]; 4]", &pre, &rust_matrix(&red.body_mass_matrix));
+        "body_mass_matrix",
+        phi_args,
+        "[[f64; 4]; 4]",
+        &pre,
+        &rust_matrix(&red.body_mass_matrix),
+    );
     f.append_fn(
         "Body-frame velocity terms B_b(phi, v_b) = M_b R'(0) v_b + B(theta = 0, q' = v_b) of eq (12),\nv_b = (v_x, v_y, theta', phi'), nondimensional.",
         "body_velocity_terms", "phi: f64, vb: &[f64; 4], p: &Nondimensional", "[f64; 4]",
         &format!("{pre}\nlet [vx, vy, thetad, phid] = *vb;"), &rust_vector(&red.body_velocity_terms));
     f.append_fn(
         "Body-frame constraint rows W_b(phi) = W(theta = 0); skid velocities are sigma = W_b v_b.",
-        "body_constraint_rows", phi_args, "[[f64; 4]; 2]", &pre, &rust_matrix(&red.body_constraint_rows));
-    let s_matrix: Matrix = (0..4).map(|i| vec![red.w_u[i].clone(), red.w_v[i].clone()]).collect();
+        "body_constraint_rows",
+        phi_args,
+        "[[f64; 4]; 2]",
+        &pre,
+        &rust_matrix(&red.body_constraint_rows),
+    );
+    let s_matrix: Matrix = (0..4)
+        .map(|i| vec![red.w_u[i].clone(), red.w_v[i].clone()])
+        .collect();
     f.append_fn(
         "S(phi) = [w_u w_v] of eq (13): v_b = S (u, v)^T spans the constraint-free body velocities.\nw_v: null vector of W_b with phi' = 0; w_u: orthogonal to W_b's rows and to w_v, phi' component g = |w_v|^2.",
         "null_space", phi_args, "[[f64; 2]; 4]", &pre, &rust_matrix(&s_matrix));
-    f.append_fn("g(phi) = phi'/u of eq (14).", "g", phi_args, "f64", &pre, &rust(&red.g));
+    f.append_fn(
+        "g(phi) = phi'/u of eq (14).",
+        "g",
+        phi_args,
+        "f64",
+        &pre,
+        &rust(&red.g),
+    );
     f.append_fn(
         "F(v, phi, phi', phi'') of eq (16): v' = F, with v the constraint-free velocity of eq (13).\nAll quantities nondimensional (eq 10), time in units of 1/omega.",
         "reduced_f", "v: f64, phi: f64, phid: f64, phidd: f64, p: &Nondimensional", "f64", &pre, &rust(&red.f));
     f.append_fn(
         "Rear-axle forward speed v1 = p_1' . e_1 in units of l1 omega, from (phi, u, v).",
-        "forward_speed_uv", "phi: f64, u: f64, v: f64, p: &Nondimensional", "f64", &pre, &rust(&red.forward_speed_uv));
+        "forward_speed_uv",
+        "phi: f64, u: f64, v: f64, p: &Nondimensional",
+        "f64",
+        &pre,
+        &rust(&red.forward_speed_uv),
+    );
 
     md.heading(2, "Reduction (eqs 13-16)");
     for (name, w) in [("w_u", &red.w_u), ("w_v", &red.w_v)] {
         let entries: Vec<String> = w.iter().map(latex).collect();
-        md.equation(&format!("\\mathbf{{{name}}}"), &format!("\\begin{{pmatrix}} {} \\end{{pmatrix}}", entries.join(" \\\\ ")));
+        md.equation(
+            &format!("\\mathbf{{{name}}}"),
+            &format!(
+                "\\begin{{pmatrix}} {} \\end{{pmatrix}}",
+                entries.join(" \\\\ ")
+            ),
+        );
     }
     md.equation("g(\\phi)", &latex(&red.g));
     f.finish()
@@ -169,14 +231,19 @@ fn fourier_latex(fp: &FourierPoly) -> String {
                 (1, w) => format!("\\, \\{}(t)", wave_name(w).to_lowercase()),
                 (n, w) => format!("\\, \\{}({n}t)", wave_name(w).to_lowercase()),
             };
-            format!("\\left({}\\right){time}{wave}", latex(&factor_for_display(c)))
+            format!(
+                "\\left({}\\right){time}{wave}",
+                latex(&factor_for_display(c))
+            )
         })
         .collect();
     parts.join("\n + ")
 }
 
 fn emit_expansion(expansions: &[Expansion], md: &mut MarkdownFile) -> String {
-    let mut f = RustFile::new("Perturbation expansion of Section 3.2: phi = phi0 + eps sin t from rest, v = eps^2 v2 + eps^4 v4.");
+    let mut f = RustFile::new(
+        "Perturbation expansion of Section 3.2: phi = phi0 + eps sin t from rest, v = eps^2 v2 + eps^4 v4.",
+    );
     f.append_raw("use crate::params::Nondimensional;\nuse crate::series::{FourierTerm, Wave};\n");
     let args = "p: &Nondimensional";
     md.heading(2, "Perturbation expansion (Section 3.2)");
@@ -185,13 +252,33 @@ fn emit_expansion(expansions: &[Expansion], md: &mut MarkdownFile) -> String {
         let label = if at == "pi" { "\\pi" } else { "0" };
         md.heading(3, &format!("About $\\phi_0 = {label}$"));
         let named = [
-            ("a2", e.a2(), "a_2", "secular (t) coefficient of v2: mean acceleration of v at order eps^2"),
+            (
+                "a2",
+                e.a2(),
+                "a_2",
+                "secular (t) coefficient of v2: mean acceleration of v at order eps^2",
+            ),
             ("b2", e.b2(), "b_2", "coefficient of sin(2t) in v2"),
-            ("a4", e.a4(), "a_4", "secular (t) coefficient of v4: mean acceleration of v at order eps^4"),
+            (
+                "a4",
+                e.a4(),
+                "a_4",
+                "secular (t) coefficient of v4: mean acceleration of v at order eps^4",
+            ),
             ("b4", e.b4(), "b_4", "coefficient of sin(2t) in v4"),
             ("d4", e.d4(), "d_4", "coefficient of t cos(2t) in v4"),
-            ("v1_a2", e.v1_a2(), "a_2^{(v_1)}", "mean acceleration of the forward speed v1 at order eps^2 (slope of its per-period average)"),
-            ("v1_a4", e.v1_a4(), "a_4^{(v_1)}", "mean acceleration of the forward speed v1 at order eps^4 (slope of its per-period average)"),
+            (
+                "v1_a2",
+                e.v1_a2(),
+                "a_2^{(v_1)}",
+                "mean acceleration of the forward speed v1 at order eps^2 (slope of its per-period average)",
+            ),
+            (
+                "v1_a4",
+                e.v1_a4(),
+                "a_4^{(v_1)}",
+                "mean acceleration of the forward speed v1 at order eps^4 (slope of its per-period average)",
+            ),
         ];
         for (name, value, tex, what) in &named {
             let shown = factor_for_display(value);
@@ -207,7 +294,10 @@ fn emit_expansion(expansions: &[Expansion], md: &mut MarkdownFile) -> String {
                 .map(|(t, c)| {
                     format!(
                         "FourierTerm {{ t_power: {}, harmonic: {}, wave: Wave::{}, coeff: {} }}",
-                        t.t_power, t.harmonic, wave_name(t.wave), rust(&factor_for_display(c))
+                        t.t_power,
+                        t.harmonic,
+                        wave_name(t.wave),
+                        rust(&factor_for_display(c))
                     )
                 })
                 .collect();
@@ -216,7 +306,10 @@ fn emit_expansion(expansions: &[Expansion], md: &mut MarkdownFile) -> String {
                 &format!("{name}_terms_phi0_{at}"), args, &format!("[FourierTerm; {}]", terms.len()), NONDIM,
                 &format!("[{}]", terms.join(", ")));
             md.paragraph(&format!("All terms of ${name}(t)$:"));
-            md.equation(&format!("{}_{{{}}}(t)", &name[..1], &name[1..]), &fourier_latex(fp));
+            md.equation(
+                &format!("{}_{{{}}}(t)", &name[..1], &name[1..]),
+                &fourier_latex(fp),
+            );
         }
     }
     emit_specialisations(&expansions[1], &mut f, md);
@@ -236,15 +329,49 @@ fn emit_specialisations(about_pi: &Expansion, f: &mut RustFile, md: &mut Markdow
         (var(n.beta2), algebra::int(0)),
     ];
     let cases = [
-        ("a2_beta2_half_phi0_pi", "a2 about phi0 = pi with beta2 = 1/2 (the case of eq 24)", about_pi.a2(), &half_beta2[..], "a_2|_{\\beta_2 = 1/2}"),
-        ("v1_a2_beta2_half_phi0_pi", "v1_a2 about phi0 = pi with beta2 = 1/2 (the case of eq 24)", about_pi.v1_a2(), &half_beta2[..], "a_2^{(v_1)}|_{\\beta_2 = 1/2}"),
-        ("landshark_a2_phi0_pi", "Landshark a2 about phi0 = pi: eta1 = eta2 = 1, beta1 = beta2 = 0 (eq 26)", about_pi.a2(), &landshark[..], "a_2^{\\rm Landshark}"),
-        ("landshark_a4_phi0_pi", "Landshark a4 about phi0 = pi: eta1 = eta2 = 1, beta1 = beta2 = 0 (eq 26)", about_pi.a4(), &landshark[..], "a_4^{\\rm Landshark}"),
+        (
+            "a2_beta2_half_phi0_pi",
+            "a2 about phi0 = pi with beta2 = 1/2 (the case of eq 24)",
+            about_pi.a2(),
+            &half_beta2[..],
+            "a_2|_{\\beta_2 = 1/2}",
+        ),
+        (
+            "v1_a2_beta2_half_phi0_pi",
+            "v1_a2 about phi0 = pi with beta2 = 1/2 (the case of eq 24)",
+            about_pi.v1_a2(),
+            &half_beta2[..],
+            "a_2^{(v_1)}|_{\\beta_2 = 1/2}",
+        ),
+        (
+            "landshark_a2_phi0_pi",
+            "Landshark a2 about phi0 = pi: eta1 = eta2 = 1, beta1 = beta2 = 0 (eq 26)",
+            about_pi.a2(),
+            &landshark[..],
+            "a_2^{\\rm Landshark}",
+        ),
+        (
+            "landshark_a4_phi0_pi",
+            "Landshark a4 about phi0 = pi: eta1 = eta2 = 1, beta1 = beta2 = 0 (eq 26)",
+            about_pi.a4(),
+            &landshark[..],
+            "a_4^{\\rm Landshark}",
+        ),
     ];
-    md.heading(3, "Special cases printed in the paper (about $\\phi_0 = \\pi$)");
+    md.heading(
+        3,
+        "Special cases printed in the paper (about $\\phi_0 = \\pi$)",
+    );
     for (name, what, value, rules, tex) in cases {
         let shown = factor_for_display(&algebra::substitute(&value, rules));
-        f.append_fn(&format!("{what}; v is the constraint-free velocity of eq (13)."), name, "p: &Nondimensional", "f64", NONDIM, &rust(&shown));
+        f.append_fn(
+            &format!("{what}; v is the constraint-free velocity of eq (13)."),
+            name,
+            "p: &Nondimensional",
+            "f64",
+            NONDIM,
+            &rust(&shown),
+        );
         f.append_raw(&format!(
             "/// `{name}` as plain text.\npub const {}_TEXT: &str = {:?};\n",
             name.to_uppercase(),
@@ -255,21 +382,45 @@ fn emit_specialisations(about_pi: &Expansion, f: &mut RustFile, md: &mut Markdow
 }
 
 fn emit_determinants(dets: &[determinants::Determinant], md: &mut MarkdownFile) -> String {
-    let mut f = RustFile::new("Determinants of the constrained-dynamics matrix A of eq (31) and its principal minors (Table 2).");
+    let mut f = RustFile::new(
+        "Determinants of the constrained-dynamics matrix A of eq (31) and its principal minors (Table 2).",
+    );
     f.append_raw("use crate::params::Nondimensional;\n");
     md.heading(2, "Determinants of eq (31) (Table 2)");
     md.paragraph("$A = [M, -W^T; W, 0]$ nondimensional at $\\theta = 0$; $\\Delta_{ijk}$ removes rows and columns $i, j, k$.");
     for d in dets {
-        let name = if d.removed.is_empty() { "det_a".to_string() } else { format!("det_a_{}", d.removed) };
+        let name = if d.removed.is_empty() {
+            "det_a".to_string()
+        } else {
+            format!("det_a_{}", d.removed)
+        };
         let what = if d.removed.is_empty() {
             "Delta = det A".to_string()
         } else {
-            format!("Delta_{} = det of A without rows/columns {}", d.removed, d.removed.chars().map(String::from).collect::<Vec<_>>().join(", "))
+            format!(
+                "Delta_{} = det of A without rows/columns {}",
+                d.removed,
+                d.removed
+                    .chars()
+                    .map(String::from)
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            )
         };
         let shown = factor_for_display(&d.value);
-        f.append_fn(&format!("{what}; A of eq (31), nondimensional, theta = 0."), &name, "phi: f64, p: &Nondimensional", "f64",
-            &format!("{NONDIM}\n{PHI}"), &rust(&shown));
-        let tex = if d.removed.is_empty() { "\\Delta".into() } else { format!("\\Delta_{{{}}}", d.removed) };
+        f.append_fn(
+            &format!("{what}; A of eq (31), nondimensional, theta = 0."),
+            &name,
+            "phi: f64, p: &Nondimensional",
+            "f64",
+            &format!("{NONDIM}\n{PHI}"),
+            &rust(&shown),
+        );
+        let tex = if d.removed.is_empty() {
+            "\\Delta".into()
+        } else {
+            format!("\\Delta_{{{}}}", d.removed)
+        };
         md.equation(&tex, &latex(&shown));
     }
     f.finish()

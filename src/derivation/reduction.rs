@@ -20,8 +20,8 @@
 //! ```
 
 use super::algebra::{
-    Coordinate, Matrix, Vector, determinant, dot, int, map_matrix, map_vector, mat_vec, reduce_trig,
-    substitute,
+    Coordinate, Matrix, Vector, determinant, dot, int, map_matrix, map_vector, mat_vec,
+    reduce_trig, substitute,
 };
 use super::lagrangian::Mechanics;
 use super::symbols::Symbols;
@@ -59,7 +59,13 @@ fn cross4(a: &[Atom], b: &[Atom], c: &[Atom]) -> Vector {
         .map(|i| {
             let minor: Matrix = [a, b, c]
                 .iter()
-                .map(|row| row.iter().enumerate().filter(|(k, _)| *k != i).map(|(_, x)| x.clone()).collect())
+                .map(|row| {
+                    row.iter()
+                        .enumerate()
+                        .filter(|(k, _)| *k != i)
+                        .map(|(_, x)| x.clone())
+                        .collect()
+                })
                 .collect();
             let sign = if (3 + i) % 2 == 0 { 1 } else { -1 };
             int(sign) * determinant(&minor)
@@ -92,7 +98,9 @@ pub fn derive(s: &Symbols, mech: &Mechanics) -> Reduction {
         int(0),
     ];
     let r_dot_v: Vector = map_vector(&rotated, |a| nondim_body(&(th.partial(a) * th.velocity())));
-    let b_inertial_at_0 = map_vector(&mech.velocity_terms, |a| substitute(&nondim_body(a), &q_dot_to_body));
+    let b_inertial_at_0 = map_vector(&mech.velocity_terms, |a| {
+        substitute(&nondim_body(a), &q_dot_to_body)
+    });
     let b_b: Vector = mat_vec(&m_b, &r_dot_v)
         .iter()
         .zip(&b_inertial_at_0)
@@ -113,7 +121,11 @@ pub fn derive(s: &Symbols, mech: &Mechanics) -> Reduction {
     }
     for row in &w_b {
         for w in [&w_u, &w_v] {
-            assert_eq!(simplify(&dot(row, w)), int(0), "S(phi) must satisfy the constraints");
+            assert_eq!(
+                simplify(&dot(row, w)),
+                int(0),
+                "S(phi) must satisfy the constraints"
+            );
         }
     }
 
@@ -123,9 +135,15 @@ pub fn derive(s: &Symbols, mech: &Mechanics) -> Reduction {
     let u_of_phi = &phid / &g;
     let u_dot = &phidd / &g - d_dphi(&g) * phid.pow(int(2)) / g.pow(int(2));
     let known_accel: Vector = (0..4)
-        .map(|i| d_dphi(&w_u[i]) * &phid * &u_of_phi + &w_u[i] * &u_dot + d_dphi(&w_v[i]) * &phid * Atom::var(v))
+        .map(|i| {
+            d_dphi(&w_u[i]) * &phid * &u_of_phi
+                + &w_u[i] * &u_dot
+                + d_dphi(&w_v[i]) * &phid * Atom::var(v)
+        })
         .collect();
-    let v_b_of_uv: Vector = (0..4).map(|i| &w_u[i] * &u_of_phi + &w_v[i] * Atom::var(v)).collect();
+    let v_b_of_uv: Vector = (0..4)
+        .map(|i| &w_u[i] * &u_of_phi + &w_v[i] * Atom::var(v))
+        .collect();
     // phi' stays phi' (= g u); replace only v_x, v_y, theta'
     let into_uv = [
         (Atom::var(vx), v_b_of_uv[0].clone()),
@@ -133,14 +151,27 @@ pub fn derive(s: &Symbols, mech: &Mechanics) -> Reduction {
         (th.velocity(), v_b_of_uv[2].clone()),
     ];
     let b_b_uv = map_vector(&b_b, |a| substitute(a, &into_uv));
-    let generalized_force: Vector = mat_vec(&m_b, &known_accel).iter().zip(&b_b_uv).map(|(a, b)| a + b).collect();
+    let generalized_force: Vector = mat_vec(&m_b, &known_accel)
+        .iter()
+        .zip(&b_b_uv)
+        .map(|(a, b)| a + b)
+        .collect();
     let f = simplify(&(-dot(&w_v, &generalized_force) / dot(&w_v, &mat_vec(&m_b, &w_v))));
 
     let v1_body = substitute(&nondim_body(&mech.forward_speed), &q_dot_to_body);
     let uv_of_body = [
-        (Atom::var(vx), &w_u[0] * Atom::var(u) + &w_v[0] * Atom::var(v)),
-        (Atom::var(vy), &w_u[1] * Atom::var(u) + &w_v[1] * Atom::var(v)),
-        (th.velocity(), &w_u[2] * Atom::var(u) + &w_v[2] * Atom::var(v)),
+        (
+            Atom::var(vx),
+            &w_u[0] * Atom::var(u) + &w_v[0] * Atom::var(v),
+        ),
+        (
+            Atom::var(vy),
+            &w_u[1] * Atom::var(u) + &w_v[1] * Atom::var(v),
+        ),
+        (
+            th.velocity(),
+            &w_u[2] * Atom::var(u) + &w_v[2] * Atom::var(v),
+        ),
         (ph.velocity(), &w_u[3] * Atom::var(u)),
     ];
     let forward_speed_uv = simplify(&substitute(&v1_body, &uv_of_body));

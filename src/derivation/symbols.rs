@@ -100,6 +100,10 @@ impl Symbols {
     /// theta = 0: the body frame of link 1 (cos theta = 1, sin theta = 0).
     pub fn body_frame(&self) -> Vec<(Atom, Atom)> {
         let th = self.theta();
-        vec![(th.cos(), int(1)), (th.sin(), int(0)), (Atom::var(th.q), int(0))]
+        vec![
+            (th.cos(), int(1)),
+            (th.sin(), int(0)),
+            (Atom::var(th.q), int(0)),
+        ]
     }
 }

@@ -33,9 +33,24 @@ pub mod determinants {
 /// The freshly derived files, for the bootstrap test that compares them with `generated/`.
 #[cfg(feature = "derive")]
 pub const DERIVED_FILES: [(&str, &str); 5] = [
-    ("model.rs", include_str!(concat!(env!("OUT_DIR"), "/generated/model.rs"))),
-    ("reduced.rs", include_str!(concat!(env!("OUT_DIR"), "/generated/reduced.rs"))),
-    ("expansion.rs", include_str!(concat!(env!("OUT_DIR"), "/generated/expansion.rs"))),
-    ("determinants.rs", include_str!(concat!(env!("OUT_DIR"), "/generated/determinants.rs"))),
-    ("closed_forms.md", include_str!(concat!(env!("OUT_DIR"), "/generated/closed_forms.md"))),
+    (
+        "model.rs",
+        include_str!(concat!(env!("OUT_DIR"), "/generated/model.rs")),
+    ),
+    (
+        "reduced.rs",
+        include_str!(concat!(env!("OUT_DIR"), "/generated/reduced.rs")),
+    ),
+    (
+        "expansion.rs",
+        include_str!(concat!(env!("OUT_DIR"), "/generated/expansion.rs")),
+    ),
+    (
+        "determinants.rs",
+        include_str!(concat!(env!("OUT_DIR"), "/generated/determinants.rs")),
+    ),
+    (
+        "closed_forms.md",
+        include_str!(concat!(env!("OUT_DIR"), "/generated/closed_forms.md")),
+    ),
 ];

@@ -1,0 +1,160 @@
+//! The command-line contract that scripts depend on.
+use std::process::{Command, Output};
+
+fn twistcar(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_twistcar"))
+        .args(args)
+        .output()
+        .unwrap()
+}
+
+fn json(args: &[&str]) -> serde_json::Value {
+    let out = twistcar(args);
+    assert!(
+        out.status.success(),
+        "{args:?}: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    serde_json::from_slice(&out.stdout).unwrap()
+}
+
+const ROBOT: [&str; 12] = [
+    "--alpha", "0.5277", "--beta1", "0.572", "--beta2", "0.5", "--eta1", "0.0833", "--eta2",
+    "0.0833", "--kappa", "0.1",
+];
+
+#[test]
+fn coeffs_json_has_the_contract_keys() {
+    for phi0 in ["0", "pi"] {
+        let mut args = vec!["coeffs"];
+        args.extend(ROBOT);
+        args.extend(["--phi0", phi0, "--json"]);
+        let v = json(&args);
+        for key in ["a2", "b2", "a4", "b4", "d4", "v1_a2", "v1_a4"] {
+            assert!(v[key].as_f64().is_some_and(f64::is_finite), "{key} in {v}");
+        }
+    }
+}
+
+#[test]
+fn presets_and_dimensional_flags_agree() {
+    let by_preset = json(&["coeffs", "--preset", "robot", "--json"]);
+    let by_flags = json(&[
+        "coeffs",
+        "--l1",
+        "0.36",
+        "--l2",
+        "0.19",
+        "--b1",
+        "0.206",
+        "--b2",
+        "0.095",
+        "--m1",
+        "2.3",
+        "--m2",
+        "0.23",
+        "--j1",
+        "0.02484",
+        "--j2",
+        "0.000691916666666667",
+        "--phi0",
+        "pi",
+        "--json",
+    ]);
+    let (a, b) = (
+        by_preset["a2"].as_f64().unwrap(),
+        by_flags["a2"].as_f64().unwrap(),
+    );
+    assert!((a - b).abs() < 1e-9 * a.abs());
+    // explicit flags override the preset
+    let overridden = json(&["coeffs", "--preset", "robot", "--kappa", "0.3", "--json"]);
+    assert_eq!(overridden["parameters"]["kappa"].as_f64(), Some(0.3));
+    let landshark = json(&[
+        "coeffs",
+        "--preset",
+        "landshark",
+        "--alpha",
+        "0.57",
+        "--kappa",
+        "1.8",
+        "--phi0",
+        "pi",
+        "--json",
+    ]);
+    assert!(landshark["a2"].as_f64().unwrap() * landshark["a4"].as_f64().unwrap() < 0.0);
+    for preset in ["robot-hybrid", "point-mass", "disc"] {
+        json(&["coeffs", "--preset", preset, "--phi0", "0", "--json"]);
+    }
+}
+
+#[test]
+fn dets_json_has_every_minor() {
+    let mut args = vec!["dets"];
+    args.extend(ROBOT);
+    args.extend(["--phi", "0.4", "--json"]);
+    let v = json(&args);
+    for key in ["D", "D4", "D5", "D6", "D45", "D46", "D56", "D456"] {
+        assert!(v[key].as_f64().is_some_and(f64::is_finite), "{key}");
+    }
+}
+
+#[test]
+fn bad_input_gets_one_line_naming_the_parameter() {
+    let cases: [(&[&str], &str); 7] = [
+        (
+            &["coeffs", "--preset", "robot", "--alpha", "1.5", "--json"],
+            "--alpha",
+        ),
+        (
+            &["coeffs", "--preset", "robot", "--m1", "-2", "--json"],
+            "--m1",
+        ),
+        (
+            &["coeffs", "--preset", "robot", "--j2", "-0.1", "--json"],
+            "--j2",
+        ),
+        (
+            &["coeffs", "--preset", "robot", "--phi0", "1", "--json"],
+            "--phi0",
+        ),
+        (
+            &["coeffs", "--preset", "robot", "--kappa", "abc", "--json"],
+            "--kappa",
+        ),
+        (
+            &["coeffs", "--alpha", "0.5", "--phi0", "0", "--json"],
+            "--beta1",
+        ),
+        (
+            &["coeffs", "--preset", "landshark", "--phi0", "pi"],
+            "--alpha",
+        ),
+    ];
+    for (args, flag) in cases {
+        let out = twistcar(args);
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(!out.status.success(), "{args:?} succeeded");
+        assert!(
+            out.stdout.is_empty(),
+            "{args:?} printed {:?}",
+            String::from_utf8_lossy(&out.stdout)
+        );
+        assert_eq!(err.trim().lines().count(), 1, "{args:?}: {err}");
+        assert!(err.contains(flag), "{args:?}: {err}");
+        assert!(!err.contains("panicked") && !err.contains("NaN"), "{err}");
+    }
+    let nan = twistcar(&["coeffs", "--preset", "robot", "--eta1", "NaN", "--json"]);
+    assert!(!nan.status.success());
+}
+
+#[test]
+fn errata_json_lists_the_required_ids() {
+    let v = json(&["errata", "--json"]);
+    let ids: Vec<&str> = v
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|e| e["id"].as_str().unwrap())
+        .collect();
+    assert!(ids.contains(&"table1.a2") && ids.contains(&"eq29") && ids.len() == 18);
+}
