@@ -14,6 +14,7 @@
 //! assert!(c.v1_a2 < 0.0);
 //! ```
 
+pub mod bench;
 pub mod cli;
 mod cli_text;
 pub mod coefficients;
@@ -22,4 +23,6 @@ pub mod figures;
 pub mod model;
 pub mod output;
 pub mod params;
+pub mod reversal;
 pub mod series;
+pub mod simulation;

@@ -94,3 +94,30 @@ pub fn errata_text(entries: &[Entry]) -> String {
     }
     s
 }
+
+pub fn verify_text(r: &crate::crosscheck::verify::VerifyReport) -> String {
+    let mut s = format!(
+        "Series against simulation about phi0 = {} ({})\n",
+        r.phi0, r.definition
+    );
+    for (name, c) in [
+        ("v (constraint-free velocity, eq 13)", &r.v),
+        ("v1 (rear-axle forward speed)", &r.v1),
+    ] {
+        s += &format!(
+            "\n{name}\n{:>8} {:>16} {:>16} {:>12} {:>12}\n",
+            "eps", "a_bar (sim)", "a2e2+a4e4", "err2", "err4"
+        );
+        for i in 0..c.eps.len() {
+            s += &format!(
+                "{:>8} {:>16.9e} {:>16.9e} {:>12.3e} {:>12.3e}\n",
+                c.eps[i], c.abar[i], c.series4[i], c.err2[i], c.err4[i]
+            );
+        }
+        s += &format!(
+            "log-log slopes at the smallest amplitudes: err2 {:.3} (expected 4), err4 {:.3} (expected 6)\n",
+            c.slope2, c.slope4
+        );
+    }
+    s
+}

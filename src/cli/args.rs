@@ -39,12 +39,123 @@ pub enum Command {
         #[arg(long)]
         json: bool,
     },
+    /// Simulate the vehicle from rest (dimensional; a nondimensional-only vehicle gets l1 = 1 m,
+    /// m1 = 1 kg).
+    Simulate(SimulateArgs),
+    /// Series against simulation: the mean acceleration at several amplitudes, the errors of
+    /// a2 eps^2 and a2 eps^2 + a4 eps^4, and their log-log slopes (expected 4 and 6).
+    Verify {
+        #[command(flatten)]
+        params: ParamArgs,
+        #[arg(long)]
+        phi0: Option<Phi0>,
+        /// Amplitudes, comma-separated (at least two, all > 0).
+        #[arg(long, value_delimiter = ',', default_values_t = crate::crosscheck::verify::DEFAULT_EPS, allow_negative_numbers = true)]
+        eps: Vec<f64>,
+        #[arg(long)]
+        json: bool,
+    },
+    /// Reversal-region map over two nondimensional parameters: signs of a2, a4 and the region
+    /// a2 a4 < 0 where the direction of motion reverses with the amplitude. PNG and CSV.
+    Map(MapArgs),
+    /// Time the hot paths in one run and print them as ratios.
+    Bench {
+        #[arg(long)]
+        json: bool,
+    },
     /// Write every figure and report this version can make into a folder.
     Figures {
         /// Output folder.
         #[arg(long, default_value = "figures")]
         out: std::path::PathBuf,
     },
+}
+
+#[derive(Args, Debug)]
+pub struct SimulateArgs {
+    #[command(flatten)]
+    pub params: ParamArgs,
+    /// noskid: the constrained dynamics of Section 2.
+    #[arg(long, default_value = "noskid")]
+    pub model: String,
+    #[arg(long)]
+    pub phi0: Option<Phi0>,
+    /// Steering amplitude, rad.
+    #[arg(long, allow_negative_numbers = true)]
+    pub eps: Option<f64>,
+    /// Steering frequency, rad/s.
+    #[arg(long, allow_negative_numbers = true)]
+    pub omega: Option<f64>,
+    /// phi = phi0 + eps sin(omega t) (sin) or eps cos(omega t) (cos).
+    #[arg(long, value_enum, default_value = "sin")]
+    pub phase: PhaseArg,
+    /// End time, s.
+    #[arg(long, default_value_t = 100.0, allow_negative_numbers = true)]
+    pub t_end: f64,
+    /// Output spacing, s.
+    #[arg(long, default_value_t = 0.05, allow_negative_numbers = true)]
+    pub dt: f64,
+    /// Relative tolerance of the integrator.
+    #[arg(long, default_value_t = 1e-10)]
+    pub rtol: f64,
+    /// CSV of every sample.
+    #[arg(long)]
+    pub out: Option<std::path::PathBuf>,
+    /// PNG time plot.
+    #[arg(long)]
+    pub plot: Option<std::path::PathBuf>,
+    /// Print the final sample as JSON.
+    #[arg(long)]
+    pub json: bool,
+}
+
+#[derive(clap::ValueEnum, Clone, Copy, Debug)]
+pub enum PhaseArg {
+    Sin,
+    Cos,
+}
+
+#[derive(Args, Debug)]
+pub struct MapArgs {
+    /// The fixed parameters (the two mapped ones are overridden).
+    #[command(flatten)]
+    pub params: ParamArgs,
+    #[arg(long)]
+    pub phi0: Option<Phi0>,
+    /// Parameter on the horizontal axis (alpha, beta1, beta2, eta1, eta2, kappa).
+    #[arg(long)]
+    pub x: String,
+    /// Parameter on the vertical axis.
+    #[arg(long)]
+    pub y: String,
+    /// Range of x as MIN:MAX.
+    #[arg(long)]
+    pub x_range: String,
+    /// Range of y as MIN:MAX.
+    #[arg(long)]
+    pub y_range: String,
+    #[arg(long, default_value_t = 400)]
+    pub nx: usize,
+    #[arg(long, default_value_t = 400)]
+    pub ny: usize,
+    /// Coefficients of v (eq 13) or of the forward speed v1.
+    #[arg(long, value_enum, default_value = "v")]
+    pub velocity: VelocityArg,
+    /// Marker at X,Y (repeatable).
+    #[arg(long, allow_negative_numbers = true)]
+    pub marker: Vec<String>,
+    /// PNG output.
+    #[arg(long, default_value = "map.png")]
+    pub out: std::path::PathBuf,
+    /// CSV output (default: the PNG's stem with .csv).
+    #[arg(long)]
+    pub csv: Option<std::path::PathBuf>,
+}
+
+#[derive(clap::ValueEnum, Clone, Copy, Debug)]
+pub enum VelocityArg {
+    V,
+    V1,
 }
 
 /// Vehicle parameters: a preset, dimensional flags (SI units, converted by eq 10) and

@@ -1,23 +1,55 @@
 //! Mean acceleration of the reduced ODE by simulation, and the expansion coefficients
 //! recovered from it without the symbolic expansion.
 //!
-//! v' = F(v, phi, phi', phi'') with phi = phi0 + eps sin t from rest is integrated by the
-//! classical fixed-step Runge-Kutta method: F is smooth and the forcing periodic, so a fixed
-//! step of 2 pi / STEPS_PER_PERIOD gives errors far below what the fits need (O(h^4), checked
-//! by halving the step in the tests), and integer-period windows fall exactly on the grid.
-//!
 //! **Mean acceleration** is the least-squares slope of the per-period averages
-//! <v>_k = (1/2pi) int_{2pi k}^{2pi (k+1)} v dt (Simpson's rule) against the window midpoints.
-//! Over such windows t^p cos(nt), t^p sin(nt) (n >= 1, p <= 1) average to zero, so for the
-//! expansion v = eps^2 v2 + eps^4 v4 + ... the slope is exactly a2 eps^2 + a4 eps^4 + O(eps^6).
+//! <v>_k = (1/t_p) int_{k t_p}^{(k+1) t_p} v dt against the window midpoints (the integral is
+//! part of the integrated state, so the averages are as accurate as the integration). Over such
+//! windows t^p cos(nt), t^p sin(nt) (n >= 1, p <= 1) average to zero, so for the expansion
+//! v = eps^2 v2 + eps^4 v4 + ... the slope is exactly a2 eps^2 + a4 eps^4 + O(eps^6).
 
-use crate::model::reduced;
 use crate::params::{Nondimensional, Phi0};
+use crate::reversal::Velocity;
+use crate::simulation::input::{Phase, Steering};
+use crate::simulation::integrator::Tolerances;
+use crate::simulation::reduced::{self, ReducedRun};
 use std::f64::consts::TAU;
 
+/// Output resolution of [`simulate_reduced`].
 pub const STEPS_PER_PERIOD: usize = 2000;
 
-/// v(t) on the grid t_j = j h, h = 2 pi / steps_per_period, for `periods` periods from rest.
+/// Tolerances for the fits: tight, with an absolute floor far below v ~ eps^2 at eps = 0.02.
+pub const FIT_TOLERANCES: Tolerances = Tolerances {
+    rtol: 1e-13,
+    atol: 1e-18,
+};
+
+pub fn input(phi0: Phi0, eps: f64) -> Steering {
+    Steering {
+        phi0: phi0.radians(),
+        eps,
+        omega: 1.0,
+        phase: Phase::Sin,
+    }
+}
+
+fn run(
+    p: &Nondimensional,
+    phi0: Phi0,
+    eps: f64,
+    periods: usize,
+    steps_per_period: usize,
+) -> ReducedRun {
+    reduced::simulate(
+        p,
+        input(phi0, eps),
+        TAU * periods as f64,
+        TAU / steps_per_period as f64,
+        FIT_TOLERANCES,
+    )
+    .expect("reduced ODE integrates")
+}
+
+/// v(t) on the grid t_j = j 2 pi / steps_per_period, from rest, nondimensional.
 pub fn simulate_reduced(
     p: &Nondimensional,
     phi0: Phi0,
@@ -25,63 +57,28 @@ pub fn simulate_reduced(
     periods: usize,
     steps_per_period: usize,
 ) -> Vec<f64> {
-    let h = TAU / steps_per_period as f64;
-    let rhs = |t: f64, v: f64| {
-        let (s, c) = t.sin_cos();
-        reduced::reduced_f(v, phi0.radians() + eps * s, eps * c, -eps * s, p)
+    run(p, phi0, eps, periods, steps_per_period).v
+}
+
+/// Numerical mean acceleration (nondimensional) of v or v1 over `periods` periods from rest.
+pub fn numeric_mean_acceleration(
+    p: &Nondimensional,
+    phi0: Phi0,
+    eps: f64,
+    periods: usize,
+    velocity: Velocity,
+) -> f64 {
+    let r = run(p, phi0, eps, periods, 16);
+    let integrals = match velocity {
+        Velocity::V => &r.v_integral_at_periods,
+        Velocity::V1 => &r.v1_integral_at_periods,
     };
-    let n = periods * steps_per_period;
-    let mut out = Vec::with_capacity(n + 1);
-    let mut v = 0.0;
-    out.push(v);
-    for j in 0..n {
-        let t = j as f64 * h;
-        let k1 = rhs(t, v);
-        let k2 = rhs(t + h / 2.0, v + h / 2.0 * k1);
-        let k3 = rhs(t + h / 2.0, v + h / 2.0 * k2);
-        let k4 = rhs(t + h, v + h * k3);
-        v += h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
-        out.push(v);
-    }
-    out
+    reduced::mean_acceleration(integrals, TAU)
 }
 
-/// Per-period averages of samples on a uniform grid with `steps` (even) intervals per period.
-pub fn period_averages(samples: &[f64], steps: usize) -> Vec<f64> {
-    assert!(
-        steps.is_multiple_of(2),
-        "Simpson's rule needs an even number of steps"
-    );
-    samples
-        .windows(steps + 1)
-        .step_by(steps)
-        .map(|w| {
-            let inner: f64 = (1..steps)
-                .map(|i| w[i] * if i % 2 == 1 { 4.0 } else { 2.0 })
-                .sum();
-            (w[0] + w[steps] + inner) / (3.0 * steps as f64)
-        })
-        .collect()
-}
-
-/// Least-squares slope of `values` against the window midpoints 2 pi (k + 1/2), k = 0, 1, ...
-pub fn slope_per_period(values: &[f64]) -> f64 {
-    let n = values.len() as f64;
-    let ts: Vec<f64> = (0..values.len()).map(|k| TAU * (k as f64 + 0.5)).collect();
-    let (tm, vm) = (ts.iter().sum::<f64>() / n, values.iter().sum::<f64>() / n);
-    let num: f64 = ts
-        .iter()
-        .zip(values)
-        .map(|(t, v)| (t - tm) * (v - vm))
-        .sum();
-    let den: f64 = ts.iter().map(|t| (t - tm).powi(2)).sum();
-    num / den
-}
-
-/// Numerical mean acceleration of v (nondimensional) over `periods` periods from rest.
+/// Numerical mean acceleration of v.
 pub fn mean_acceleration(p: &Nondimensional, phi0: Phi0, eps: f64, periods: usize) -> f64 {
-    let v = simulate_reduced(p, phi0, eps, periods, STEPS_PER_PERIOD);
-    slope_per_period(&period_averages(&v, STEPS_PER_PERIOD))
+    numeric_mean_acceleration(p, phi0, eps, periods, Velocity::V)
 }
 
 /// a2 and a4 recovered from simulations alone: a_bar(eps)/eps^2 = c0 + c1 eps^2 + c2 eps^4 + c3

@@ -4,3 +4,4 @@ pub mod errata;
 pub mod mean_acceleration;
 pub mod normal_forces;
 pub mod paper;
+pub mod verify;

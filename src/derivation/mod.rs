@@ -96,39 +96,57 @@ fn rust_vector(v: &[Atom]) -> String {
 }
 
 const PHYSICAL: &str = "let Physical { l1, l2, b1, b2, m1, m2, j1, j2 } = *p;";
+const H: &str = "let (h1, h2) = (l1 - b1, l2 - b2);";
 const NONDIM: &str = "let Nondimensional { alpha, beta1, beta2, eta1, eta2, kappa } = *p;";
 const Q: &str = "let [x, y, theta, phi] = *q;\nlet (stheta, ctheta) = theta.sin_cos();\nlet (sphi, cphi) = phi.sin_cos();";
 const QD: &str = "let [xd, yd, thetad, phid] = *qd;";
 const PHI: &str = "let (sphi, cphi) = phi.sin_cos();";
 
+/// The inertial model in h_i = l_i - b_i (the paper's form of eq 8: fewer terms to evaluate).
+fn in_h(a: &Atom, s: &symbols::Symbols) -> Atom {
+    let p = &s.physical;
+    let (h1, h2) = (Atom::var(symbol!("h1")), Atom::var(symbol!("h2")));
+    let rules = [(p.l1.clone(), &h1 + &p.b1), (p.l2.clone(), &h2 + &p.b2)];
+    algebra::reduce_trig_polynomial(&algebra::substitute(a, &rules), &s.trig_pairs())
+}
+
 fn emit_model(mech: &lagrangian::Mechanics) -> String {
+    let s = symbols::Symbols::new();
+    let h = |a: &Atom| in_h(a, &s);
+    let hm = |m: &Matrix| algebra::map_matrix(m, h);
+    let hv = |v: &[Atom]| algebra::map_vector(v, h);
     let mut f = RustFile::new(
         "Dimensional equations of motion in inertial coordinates q = (x, y, theta, phi).",
     );
     f.append_raw("use crate::params::Physical;\n");
+    f.append_raw(
+        "/// M, B, W, W' q' and v1 at one state, evaluated together (the trig functions once).\n\
+         #[derive(Clone, Copy, Debug)]\npub struct Terms {\n    pub mass_matrix: [[f64; 4]; 4],\n    pub velocity_terms: [f64; 4],\n    \
+         pub constraint_rows: [[f64; 4]; 2],\n    pub constraint_drift: [f64; 2],\n    pub forward_speed: f64,\n}\n",
+    );
     let q_args = "q: &[f64; 4], p: &Physical";
     let qqd_args = "q: &[f64; 4], qd: &[f64; 4], p: &Physical";
-    let both = format!("{PHYSICAL}\n{Q}\n{QD}");
-    let pos = format!("{PHYSICAL}\n{Q}");
+    let both = format!("{PHYSICAL}\n{H}\n{Q}\n{QD}");
+    let pos = format!("{PHYSICAL}\n{H}\n{Q}");
     f.append_fn(
-        "Kinetic energy T(q, q') of eq (6), J.\n\nT = 1/2 sum_i (m_i |c_i'|^2 + J_i omega_i^2), omega_1 = theta', omega_2 = theta' + phi'.",
-        "kinetic_energy", qqd_args, "f64", &both, &rust(&mech.kinetic_energy));
+        "Kinetic energy T(q, q') of eq (6), J.\n\nT = 1/2 sum_i (m_i |c_i'|^2 + J_i omega_i^2), omega_1 = theta', omega_2 = theta' + phi'; h_i = l_i - b_i.",
+        "kinetic_energy", qqd_args, "f64", &both, &rust(&h(&mech.kinetic_energy)));
     f.append_fn(
         "Inertia matrix M(q) of eqs (6)-(8): M_ij = d^2 T / dq'_i dq'_j. Rows/columns (x, y, theta, phi).",
-        "mass_matrix", q_args, "[[f64; 4]; 4]", &pos, &rust_matrix(&mech.mass_matrix));
+        "mass_matrix", q_args, "[[f64; 4]; 4]", &pos, &rust_matrix(&hm(&mech.mass_matrix)));
     f.append_fn(
         "Velocity terms B(q, q') of eq (7) from Euler-Lagrange: B_i = sum_j d(dT/dq'_i)/dq_j q'_j - dT/dq_i.",
-        "velocity_terms", qqd_args, "[f64; 4]", &both, &rust_vector(&mech.velocity_terms));
+        "velocity_terms", qqd_args, "[f64; 4]", &both, &rust_vector(&hv(&mech.velocity_terms)));
     f.append_fn(
         "No-skid constraint rows W(q) = [w_1 w_2]^T of eqs (3)-(4): sigma_i = p_i' . e_i_perp = w_i(q) . q'.",
-        "constraint_rows", q_args, "[[f64; 4]; 2]", &pos, &rust_matrix(&mech.constraint_rows));
+        "constraint_rows", q_args, "[[f64; 4]; 2]", &pos, &rust_matrix(&hm(&mech.constraint_rows)));
     f.append_fn(
         "Constraint drift W'(q, q') q' of eq (9): sum_j d(W q')/dq_j q'_j.",
         "constraint_drift",
         qqd_args,
         "[f64; 2]",
         &both,
-        &rust_vector(&mech.constraint_drift),
+        &rust_vector(&hv(&mech.constraint_drift)),
     );
     f.append_fn(
         "Rear-axle forward speed v1 = p_1' . e_1, m/s.",
@@ -136,8 +154,19 @@ fn emit_model(mech: &lagrangian::Mechanics) -> String {
         qqd_args,
         "f64",
         &both,
-        &rust(&mech.forward_speed),
+        &rust(&h(&mech.forward_speed)),
     );
+    f.append_fn(
+        "M, B, W, W' q' and v1 together, as the functions above compute them one by one.",
+        "constrained_terms", qqd_args, "Terms", &both,
+        &format!(
+            "Terms {{ mass_matrix: {}, velocity_terms: {}, constraint_rows: {}, constraint_drift: {}, forward_speed: {} }}",
+            rust_matrix(&hm(&mech.mass_matrix)),
+            rust_vector(&hv(&mech.velocity_terms)),
+            rust_matrix(&hm(&mech.constraint_rows)),
+            rust_vector(&hv(&mech.constraint_drift)),
+            rust(&h(&mech.forward_speed))
+        ));
     f.finish()
 }
 

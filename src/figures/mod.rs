@@ -1,12 +1,17 @@
 //! Figures and reports written by `twistcar figures`, each with machine-readable data beside it.
 
+pub mod map;
+pub mod paper_figures;
+pub mod plot;
+
 use crate::coefficients::Coefficients;
 use crate::crosscheck::errata;
 use crate::output::write_atomic;
 use crate::params::{Phi0, Preset};
 use std::path::{Path, PathBuf};
 
-pub fn write_all(out: &Path) -> anyhow::Result<Vec<PathBuf>> {
+/// Writes every figure and report; `progress` gets a line per finished item.
+pub fn write_all(out: &Path, progress: &mut dyn FnMut(&str)) -> anyhow::Result<Vec<PathBuf>> {
     let mut written = vec![];
     let report = errata::report();
     let path = out.join("errata.json");
@@ -16,7 +21,46 @@ pub fn write_all(out: &Path) -> anyhow::Result<Vec<PathBuf>> {
     write_atomic(&path, crate::output::errata_text(&report).as_bytes())?;
     written.push(path);
     written.push(write_preset_coefficients(out)?);
+    progress("errata and coefficients");
+    written.extend(paper_figures::fig2(out)?);
+    progress("fig2");
+    written.extend(paper_figures::fig4(out)?);
+    progress("fig4");
+    written.extend(paper_figures::fig5a(out, progress)?);
+    written.extend(paper_figures::fig5b(out)?);
+    progress("fig5b");
+    written.extend(paper_figures::fig5c(out, progress)?);
     Ok(written)
+}
+
+/// The time plot of `twistcar simulate --plot`: v1, theta, and the constraint forces.
+pub fn plot_run(path: &Path, run: &crate::simulation::noskid::Run) -> anyhow::Result<()> {
+    use plot::{PALETTE, Panel, Series, Stroke};
+    let s = &run.samples;
+    let mut a = Panel::new("forward speed", "t (s)", "v1 (m/s)");
+    a.series.push(Series::new(
+        "v1",
+        s.iter().map(|x| (x.t, x.v1)).collect(),
+        PALETTE[0],
+        Stroke::Solid,
+    ));
+    let mut b = Panel::new("orientation", "t (s)", "theta (rad)");
+    b.series.push(Series::new(
+        "theta",
+        s.iter().map(|x| (x.t, x.theta)).collect(),
+        PALETTE[1],
+        Stroke::Solid,
+    ));
+    let mut c = Panel::new("constraint forces", "t (s)", "lambda_i (N)");
+    for i in 0..2 {
+        c.series.push(Series::new(
+            format!("lambda{}", i + 1),
+            s.iter().map(|x| (x.t, x.lambda[i])).collect(),
+            PALETTE[2 + i],
+            Stroke::Solid,
+        ));
+    }
+    plot::render_atomic(path, |tmp| plot::draw(tmp, (1000, 1100), 3, 1, &[a, b, c]))
 }
 
 /// a2 ... v1_a4 of every preset with dimensional values, about both phi0.

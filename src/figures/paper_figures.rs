@@ -1,0 +1,404 @@
+//! Figures 2, 4 and 5 of the paper, each written as PNG with its data as CSV under the same stem.
+
+use super::plot::{PALETTE, Panel, Series, Stroke, draw, render_atomic};
+use crate::coefficients::Coefficients;
+use crate::crosscheck::mean_acceleration::numeric_mean_acceleration;
+use crate::output::write_atomic;
+use crate::params::{Nondimensional, Phi0, Physical, Preset};
+use crate::reversal::{self, Axis, MapSpec, Velocity};
+use crate::simulation::input::{Phase, Steering};
+use crate::simulation::integrator::Tolerances;
+use crate::simulation::noskid::{self, Run, Vehicle};
+use std::path::{Path, PathBuf};
+
+fn no_skid(p: Physical, phi0: f64, t_end: f64) -> anyhow::Result<Run> {
+    let vehicle = Vehicle {
+        p,
+        steering: Steering {
+            phi0,
+            eps: 0.6,
+            omega: 1.0,
+            phase: Phase::Sin,
+        },
+    };
+    Ok(noskid::simulate(
+        &vehicle,
+        t_end,
+        0.05,
+        Tolerances {
+            rtol: 1e-10,
+            atol: 1e-12,
+        },
+    )?)
+}
+
+fn columns_csv(header: &[String], columns: &[Vec<f64>]) -> String {
+    let mut s = header.join(",") + "\n";
+    for i in 0..columns[0].len() {
+        s += &columns
+            .iter()
+            .map(|c| c[i].to_string())
+            .collect::<Vec<_>>()
+            .join(",");
+        s += "\n";
+    }
+    s
+}
+
+fn write_pair(
+    out: &Path,
+    stem: &str,
+    csv: &str,
+    panels: &[Panel],
+    rows: usize,
+    cols: usize,
+    size: (u32, u32),
+) -> anyhow::Result<Vec<PathBuf>> {
+    let png = out.join(format!("{stem}.png"));
+    let data = out.join(format!("{stem}.csv"));
+    write_atomic(&data, csv.as_bytes())?;
+    render_atomic(&png, |tmp| draw(tmp, size, rows, cols, panels))?;
+    Ok(vec![png, data])
+}
+
+/// Figure 2: the point-mass vehicle of Section 1.2.1 (phi0 = pi, eps = 0.6, omega = 1).
+pub fn fig2(out: &Path) -> anyhow::Result<Vec<PathBuf>> {
+    let base = Preset::PointMass.physical().unwrap();
+    let runs: Vec<(f64, Run)> = [0.3, 0.05]
+        .iter()
+        .map(|&b1| {
+            Ok((
+                b1,
+                no_skid(Physical { b1, ..base }, std::f64::consts::PI, 80.0)?,
+            ))
+        })
+        .collect::<anyhow::Result<_>>()?;
+    let mut a = Panel::new(
+        "(a) forward speed v1(t), point-mass model",
+        "t (s)",
+        "v1 (m/s)",
+    );
+    let mut b = Panel::new("(b) orientation theta(t)", "t (s)", "theta (rad)");
+    let (mut header, mut cols) = (
+        vec!["t".to_string()],
+        vec![runs[0].1.samples.iter().map(|s| s.t).collect::<Vec<_>>()],
+    );
+    for (k, (b1, run)) in runs.iter().enumerate() {
+        let stroke = if k == 0 {
+            Stroke::Solid
+        } else {
+            Stroke::Dashed
+        };
+        let label = format!("b1 = {b1} m (b1/l2 = {:.1})", b1 / base.l2);
+        a.series.push(Series::new(
+            &label,
+            run.samples.iter().map(|s| (s.t, s.v1)).collect(),
+            PALETTE[k],
+            stroke,
+        ));
+        b.series.push(Series::new(
+            &label,
+            run.samples.iter().map(|s| (s.t, s.theta)).collect(),
+            PALETTE[k],
+            stroke,
+        ));
+        header.extend([format!("v1_b1_{b1}"), format!("theta_b1_{b1}")]);
+        cols.push(run.samples.iter().map(|s| s.v1).collect());
+        cols.push(run.samples.iter().map(|s| s.theta).collect());
+    }
+    write_pair(
+        out,
+        "fig2",
+        &columns_csv(&header, &cols),
+        &[a, b],
+        2,
+        1,
+        (1000, 900),
+    )
+}
+
+/// Figure 4: Section 2's robot (phi0 = pi, eps = 0.6, omega = 1), three vehicles, and the
+/// constraint forces of the first.
+pub fn fig4(out: &Path) -> anyhow::Result<Vec<PathBuf>> {
+    let robot = Preset::Robot.physical().unwrap();
+    let cases = [
+        ("robot, b1 = 0.206 m", robot),
+        ("robot, b1 = 0.1 m", Physical { b1: 0.1, ..robot }),
+        (
+            "with disc: m1 = 4.3 kg, J1 = 0.025 kg m^2, b1 = 0.1 m",
+            Preset::Disc.physical().unwrap(),
+        ),
+    ];
+    let runs: Vec<Run> = cases
+        .iter()
+        .map(|(_, p)| no_skid(*p, std::f64::consts::PI, 80.0))
+        .collect::<anyhow::Result<_>>()?;
+    let strokes = [Stroke::Solid, Stroke::Dashed, Stroke::Dotted];
+    let mut a = Panel::new("(a) forward speed v1(t)", "t (s)", "v1 (m/s)");
+    let (mut header, mut cols) = (
+        vec!["t".to_string()],
+        vec![runs[0].samples.iter().map(|s| s.t).collect::<Vec<_>>()],
+    );
+    for (k, ((label, _), run)) in cases.iter().zip(&runs).enumerate() {
+        a.series.push(Series::new(
+            *label,
+            run.samples.iter().map(|s| (s.t, s.v1)).collect(),
+            PALETTE[k],
+            strokes[k],
+        ));
+        header.push(format!("v1_case{}", k + 1));
+        cols.push(run.samples.iter().map(|s| s.v1).collect());
+    }
+    let mut b = Panel::new(
+        "(b) constraint forces, robot with b1 = 0.206 m",
+        "t (s)",
+        "lambda_i (N)",
+    );
+    for i in 0..2 {
+        b.series.push(Series::new(
+            format!("lambda{}", i + 1),
+            runs[0].samples.iter().map(|s| (s.t, s.lambda[i])).collect(),
+            PALETTE[3 + i],
+            Stroke::Solid,
+        ));
+        header.push(format!("lambda{}_case1", i + 1));
+        cols.push(runs[0].samples.iter().map(|s| s.lambda[i]).collect());
+    }
+    write_pair(
+        out,
+        "fig4",
+        &columns_csv(&header, &cols),
+        &[a, b],
+        2,
+        1,
+        (1000, 900),
+    )
+}
+
+/// The three vehicles of Section 3.3 (beta2 = 1/2, phi0 = pi). Cases (i), (ii) as the text
+/// gives them (alpha = 0.5). Case (iii) is the disc vehicle of Section 2 with its own ratios
+/// (alpha = 0.528, eta1 = 0.045, kappa = 0.23/4.3 = 0.053): the text's alpha = 0.5, eta1 = 1/22,
+/// kappa = 0.1 make eq (24)'s numerator negative for every beta1 (its maximum is
+/// 0.25 - 0.18 - 0.15 + 0.02 < 0), so they cannot show the narrow reversal range it describes.
+pub fn fig5a_cases() -> [(&'static str, Nondimensional); 3] {
+    let base = Nondimensional {
+        alpha: 0.5,
+        beta1: 0.0,
+        beta2: 0.5,
+        eta1: 0.0,
+        eta2: 0.0,
+        kappa: 0.0,
+    };
+    let disc = Preset::Disc.physical().unwrap().nondimensional();
+    [
+        ("(i) point mass, alpha = 0.5: eta1 = kappa = 0", base),
+        (
+            "(ii) alpha = 0.5, eta1 = eta2 = 1/12, kappa = 0.22",
+            Nondimensional {
+                eta1: 1.0 / 12.0,
+                eta2: 1.0 / 12.0,
+                kappa: 0.22,
+                ..base
+            },
+        ),
+        (
+            "(iii) disc vehicle: alpha = 0.528, eta1 = 0.045, kappa = 0.053",
+            disc,
+        ),
+    ]
+}
+
+/// Figure 5a: the forward speed's leading mean-acceleration coefficient (eq 24's quantity,
+/// v1_a2) against beta1, with the simulated a_bar/eps^2 of v1 at eps = 0.6.
+pub fn fig5a(out: &Path, progress: &mut dyn FnMut(&str)) -> anyhow::Result<Vec<PathBuf>> {
+    let mut panel = Panel::new(
+        "(a) forward-speed mean acceleration / eps^2 vs beta1 (beta2 = 1/2, phi0 = pi)",
+        "beta1 = b1/l1",
+        "a_bar(v1) / eps^2 (nondimensional)",
+    );
+    let betas: Vec<f64> = (0..=100).map(|i| 0.01 * i as f64).collect();
+    let numeric_betas: Vec<f64> = (0..=20).map(|i| 0.05 * i as f64).collect();
+    let (mut header, mut cols) = (vec!["beta1".to_string()], vec![betas.clone()]);
+    let mut numeric_csv = String::from("case,beta1,abar_v1_over_eps2_eps0.6\n");
+    for (k, (label, p)) in fig5a_cases().iter().enumerate() {
+        let series: Vec<(f64, f64)> = betas
+            .iter()
+            .map(|&b| {
+                (
+                    b,
+                    Coefficients::new(&Nondimensional { beta1: b, ..*p }, Phi0::Pi).v1_a2,
+                )
+            })
+            .collect();
+        cols.push(series.iter().map(|s| s.1).collect());
+        header.push(format!("v1_a2_case{}", k + 1));
+        panel.series.push(Series::new(
+            format!("{label}: v1_a2"),
+            series,
+            PALETTE[k],
+            Stroke::Solid,
+        ));
+        let numeric: Vec<(f64, f64)> = numeric_betas
+            .iter()
+            .map(|&b| {
+                (
+                    b,
+                    numeric_mean_acceleration(
+                        &Nondimensional { beta1: b, ..*p },
+                        Phi0::Pi,
+                        0.6,
+                        10,
+                        Velocity::V1,
+                    ) / 0.36,
+                )
+            })
+            .collect();
+        for (b, a) in &numeric {
+            numeric_csv += &format!("{},{b},{a}\n", k + 1);
+        }
+        panel.series.push(Series::new(
+            "simulated, eps = 0.6",
+            numeric,
+            PALETTE[k],
+            Stroke::Dashed,
+        ));
+        progress(&format!("fig5a: case {} of 3", k + 1));
+    }
+    let mut written = write_pair(
+        out,
+        "fig5a",
+        &columns_csv(&header, &cols),
+        &[panel],
+        1,
+        1,
+        (1000, 700),
+    )?;
+    let path = out.join("fig5a_numeric.csv");
+    write_atomic(&path, numeric_csv.as_bytes())?;
+    written.push(path);
+    Ok(written)
+}
+
+pub fn landshark(alpha: f64, kappa: f64) -> Nondimensional {
+    Nondimensional {
+        alpha,
+        beta1: 0.0,
+        beta2: 0.0,
+        eta1: 1.0,
+        eta2: 1.0,
+        kappa,
+    }
+}
+
+pub const LANDSHARK_MARKERS: [(f64, f64, &str); 3] = [
+    (1.8, 0.5, "x: alpha = 0.5"),
+    (1.8, 0.57, "+: alpha = 0.57"),
+    (1.8, 0.75, "*: alpha = 0.75"),
+];
+
+/// Figure 5b: the Landshark's (kappa, alpha) map about phi0 = pi.
+pub fn fig5b(out: &Path) -> anyhow::Result<Vec<PathBuf>> {
+    let spec = MapSpec {
+        base: landshark(0.5, 1.0),
+        phi0: Phi0::Pi,
+        velocity: Velocity::V,
+        x: Axis::parse("kappa").unwrap(),
+        y: Axis::parse("alpha").unwrap(),
+        x_range: (0.0, 3.0),
+        y_range: (0.0, 1.0),
+        nx: 400,
+        ny: 400,
+    };
+    let map = reversal::compute(&spec);
+    let markers: Vec<(f64, f64, String)> = LANDSHARK_MARKERS
+        .iter()
+        .map(|(k, a, l)| (*k, *a, l.to_string()))
+        .collect();
+    let png = out.join("fig5b.png");
+    let data = out.join("fig5b.csv");
+    write_atomic(&data, map.csv().as_bytes())?;
+    super::map::draw(
+        &png,
+        &map,
+        &markers,
+        "(b) Landshark about phi0 = pi: signs of a2, a4 of v",
+    )?;
+    Ok(vec![png, data])
+}
+
+/// Figure 5c: mean acceleration of v against eps for the three Landshark vehicles (kappa = 1.8).
+pub fn fig5c(out: &Path, progress: &mut dyn FnMut(&str)) -> anyhow::Result<Vec<PathBuf>> {
+    let mut panel = Panel::new(
+        "(c) Landshark mean acceleration vs amplitude (kappa = 1.8, phi0 = pi)",
+        "eps (rad)",
+        "a_bar of v (nondimensional)",
+    );
+    let eps_fine: Vec<f64> = (1..=120).map(|i| 0.01 * i as f64).collect();
+    let eps_numeric: Vec<f64> = (1..=24).map(|i| 0.05 * i as f64).collect();
+    let mut csv = String::from("alpha,eps,asymptotic,numeric\n");
+    for (k, (kappa, alpha, label)) in LANDSHARK_MARKERS.iter().enumerate() {
+        let p = landshark(*alpha, *kappa);
+        let c = Coefficients::new(&p, Phi0::Pi);
+        panel.series.push(Series::new(
+            format!("{label}: a2 eps^2 + a4 eps^4"),
+            eps_fine
+                .iter()
+                .map(|&e| (e, c.mean_acceleration(e)))
+                .collect(),
+            PALETTE[k],
+            Stroke::Solid,
+        ));
+        let numeric: Vec<(f64, f64)> = eps_numeric
+            .iter()
+            .map(|&e| {
+                (
+                    e,
+                    numeric_mean_acceleration(&p, Phi0::Pi, e, 10, Velocity::V),
+                )
+            })
+            .collect();
+        for (e, a) in &numeric {
+            csv += &format!("{alpha},{e},{},{a}\n", c.mean_acceleration(*e));
+        }
+        panel.series.push(Series::new(
+            "simulated",
+            numeric,
+            PALETTE[k],
+            Stroke::Dashed,
+        ));
+        if let Some(e0) = c.critical_amplitude() {
+            panel.vlines.push((
+                e0,
+                format!("eps0 = sqrt(|a2/a4|) = {e0:.3} (alpha = {alpha})"),
+            ));
+        }
+        progress(&format!("fig5c: vehicle {} of 3", k + 1));
+    }
+    panel.series.push(Series::new(
+        "",
+        vec![(0.0, 0.0), (1.2, 0.0)],
+        plotters::style::RGBColor(0, 0, 0),
+        Stroke::Solid,
+    ));
+    // the reversing vehicle alone, where its sign change is visible
+    let (kappa, alpha, label) = LANDSHARK_MARKERS[1];
+    let mut zoom = Panel::new(
+        format!("(c') alpha = {alpha} alone: the direction reverses at eps0"),
+        "eps (rad)",
+        "a_bar of v (nondimensional)",
+    );
+    zoom.series = panel.series.drain(2..4).collect();
+    zoom.series[0].label = format!("{label}: a2 eps^2 + a4 eps^4");
+    zoom.series.push(Series::new(
+        "",
+        vec![(0.0, 0.0), (1.2, 0.0)],
+        plotters::style::RGBColor(0, 0, 0),
+        Stroke::Solid,
+    ));
+    if let Some(e0) = Coefficients::new(&landshark(alpha, kappa), Phi0::Pi).critical_amplitude() {
+        zoom.vlines
+            .push((e0, format!("eps0 = sqrt(|a2/a4|) = {e0:.3}")));
+    }
+    panel.vlines.clear();
+    write_pair(out, "fig5c", &csv, &[panel, zoom], 2, 1, (1000, 1100))
+}

@@ -1,0 +1,200 @@
+//! Line charts with plotters: panels of labelled series, PNG output with the bundled DejaVu Sans
+//! (no system fonts needed).
+
+use plotters::prelude::*;
+use std::path::Path;
+
+#[derive(Clone, Copy, PartialEq, Eq)]
+pub enum Stroke {
+    Solid,
+    Dashed,
+    Dotted,
+}
+
+pub struct Series {
+    pub label: String,
+    pub points: Vec<(f64, f64)>,
+    pub color: RGBColor,
+    pub stroke: Stroke,
+}
+
+impl Series {
+    pub fn new(
+        label: impl Into<String>,
+        points: Vec<(f64, f64)>,
+        color: RGBColor,
+        stroke: Stroke,
+    ) -> Self {
+        Series {
+            label: label.into(),
+            points,
+            color,
+            stroke,
+        }
+    }
+}
+
+pub struct Panel {
+    pub title: String,
+    pub x_label: String,
+    pub y_label: String,
+    pub series: Vec<Series>,
+    /// Vertical marker lines (x, label).
+    pub vlines: Vec<(f64, String)>,
+}
+
+impl Panel {
+    pub fn new(
+        title: impl Into<String>,
+        x_label: impl Into<String>,
+        y_label: impl Into<String>,
+    ) -> Self {
+        Panel {
+            title: title.into(),
+            x_label: x_label.into(),
+            y_label: y_label.into(),
+            series: vec![],
+            vlines: vec![],
+        }
+    }
+}
+
+pub const PALETTE: [RGBColor; 6] = [
+    RGBColor(31, 119, 180),
+    RGBColor(214, 39, 40),
+    RGBColor(44, 160, 44),
+    RGBColor(148, 103, 189),
+    RGBColor(255, 127, 14),
+    RGBColor(23, 190, 207),
+];
+
+pub fn register_font() {
+    static ONCE: std::sync::Once = std::sync::Once::new();
+    ONCE.call_once(|| {
+        plotters::style::register_font(
+            "sans-serif",
+            FontStyle::Normal,
+            include_bytes!("DejaVuSans.ttf"),
+        )
+        .unwrap_or_else(|_| panic!("bundled font is valid"));
+    });
+}
+
+fn bounds(panel: &Panel) -> ((f64, f64), (f64, f64)) {
+    let pts = panel
+        .series
+        .iter()
+        .flat_map(|s| s.points.iter())
+        .filter(|p| p.0.is_finite() && p.1.is_finite());
+    let (mut x0, mut x1, mut y0, mut y1) = (
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+    );
+    for &(x, y) in pts {
+        (x0, x1, y0, y1) = (x0.min(x), x1.max(x), y0.min(y), y1.max(y));
+    }
+    if !x0.is_finite() {
+        return ((0.0, 1.0), (0.0, 1.0));
+    }
+    let pad = 0.05 * (y1 - y0).max(1e-12 * y1.abs().max(1.0));
+    (
+        (x0, if x1 > x0 { x1 } else { x0 + 1.0 }),
+        (y0 - pad, y1 + pad),
+    )
+}
+
+/// Draws the panels in a grid of `rows` x `cols` into a PNG of `size` pixels.
+pub fn draw(
+    path: &Path,
+    size: (u32, u32),
+    rows: usize,
+    cols: usize,
+    panels: &[Panel],
+) -> anyhow::Result<()> {
+    register_font();
+    let root = BitMapBackend::new(path, size).into_drawing_area();
+    root.fill(&WHITE)?;
+    for (area, panel) in root.split_evenly((rows, cols)).iter().zip(panels) {
+        let ((x0, x1), (y0, y1)) = bounds(panel);
+        let mut chart = ChartBuilder::on(area)
+            .caption(&panel.title, ("sans-serif", 20))
+            .margin(12)
+            .x_label_area_size(42)
+            .y_label_area_size(72)
+            .build_cartesian_2d(x0..x1, y0..y1)?;
+        chart
+            .configure_mesh()
+            .x_desc(&panel.x_label)
+            .y_desc(&panel.y_label)
+            .label_style(("sans-serif", 14))
+            .axis_desc_style(("sans-serif", 16))
+            .light_line_style(WHITE.mix(0.0))
+            .draw()?;
+        for (x, label) in &panel.vlines {
+            let style = ShapeStyle::from(&BLACK.mix(0.6)).stroke_width(1);
+            chart
+                .draw_series(DashedLineSeries::new(vec![(*x, y0), (*x, y1)], 6, 4, style))?
+                .label(label.as_str())
+                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], style));
+        }
+        for s in &panel.series {
+            let style = ShapeStyle::from(&s.color).stroke_width(2);
+            let pts = s
+                .points
+                .iter()
+                .copied()
+                .filter(|p| p.0.is_finite() && p.1.is_finite());
+            let drawn = match s.stroke {
+                Stroke::Solid => chart.draw_series(LineSeries::new(pts, style))?,
+                Stroke::Dashed => chart.draw_series(DashedLineSeries::new(pts, 10, 6, style))?,
+                Stroke::Dotted => chart.draw_series(DashedLineSeries::new(pts, 3, 4, style))?,
+            };
+            if !s.label.is_empty() {
+                let stroke = s.stroke;
+                drawn.label(s.label.as_str()).legend(move |(x, y)| {
+                    let pts: Vec<(i32, i32)> = match stroke {
+                        Stroke::Solid => vec![(x, y), (x + 24, y)],
+                        _ => vec![(x, y), (x + 8, y)],
+                    };
+                    PathElement::new(pts, style)
+                });
+            }
+        }
+        chart
+            .configure_series_labels()
+            .label_font(("sans-serif", 14))
+            .background_style(WHITE.mix(0.85))
+            .border_style(BLACK.mix(0.4))
+            .position(SeriesLabelPosition::UpperLeft)
+            .draw()?;
+    }
+    root.present()?;
+    Ok(())
+}
+
+/// Renders into a temporary file beside `path` and renames it: no partial picture on failure.
+pub fn render_atomic(
+    path: &Path,
+    render: impl FnOnce(&Path) -> anyhow::Result<()>,
+) -> anyhow::Result<()> {
+    let dir = path
+        .parent()
+        .filter(|d| !d.as_os_str().is_empty())
+        .unwrap_or(Path::new("."));
+    let name = path
+        .file_name()
+        .map(|n| n.to_string_lossy().into_owned())
+        .unwrap_or_default();
+    let ext = path
+        .extension()
+        .map(|e| e.to_string_lossy().into_owned())
+        .unwrap_or_else(|| "png".into());
+    let tmp = dir.join(format!(".{name}.{}.{ext}", std::process::id()));
+    let result = render(&tmp).and_then(|()| Ok(std::fs::rename(&tmp, path)?));
+    if result.is_err() {
+        let _ = std::fs::remove_file(&tmp);
+    }
+    result
+}

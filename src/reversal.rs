@@ -1,0 +1,121 @@
+//! Reversal-region maps: the signs of a2 and a4 over a grid of two parameters, the rest fixed.
+//! Where a2 a4 < 0 the mean acceleration a2 eps^2 + a4 eps^4 changes sign at
+//! eps0 = sqrt(|a2/a4|): the direction of net motion reverses with the amplitude.
+
+use crate::model::expansion as ex;
+use crate::params::{NONDIM_NAMES, Nondimensional, Phi0};
+
+/// Which velocity's coefficients.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Velocity {
+    /// v, the constraint-free velocity of eq (13)
+    V,
+    /// v1, the rear-axle forward speed
+    V1,
+}
+
+/// One of the six nondimensional parameters, by index into [`NONDIM_NAMES`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Axis(pub usize);
+
+impl Axis {
+    pub fn parse(name: &str) -> Result<Self, String> {
+        NONDIM_NAMES
+            .iter()
+            .position(|n| *n == name)
+            .map(Axis)
+            .ok_or_else(|| {
+                format!(
+                    "unknown parameter `{name}`; one of {}",
+                    NONDIM_NAMES.join(", ")
+                )
+            })
+    }
+    pub fn name(self) -> &'static str {
+        NONDIM_NAMES[self.0]
+    }
+    pub fn set(self, p: &mut Nondimensional, value: f64) {
+        let slot = match self.0 {
+            0 => &mut p.alpha,
+            1 => &mut p.beta1,
+            2 => &mut p.beta2,
+            3 => &mut p.eta1,
+            4 => &mut p.eta2,
+            _ => &mut p.kappa,
+        };
+        *slot = value;
+    }
+}
+
+#[derive(Clone, Debug)]
+pub struct MapSpec {
+    pub base: Nondimensional,
+    pub phi0: Phi0,
+    pub velocity: Velocity,
+    pub x: Axis,
+    pub y: Axis,
+    pub x_range: (f64, f64),
+    pub y_range: (f64, f64),
+    pub nx: usize,
+    pub ny: usize,
+}
+
+pub struct ReversalMap {
+    pub spec: MapSpec,
+    /// Row-major, y outer: (x, y, a2, a4).
+    pub cells: Vec<(f64, f64, f64, f64)>,
+}
+
+/// (a2, a4) of the chosen velocity.
+pub fn a2_a4(p: &Nondimensional, phi0: Phi0, velocity: Velocity) -> (f64, f64) {
+    match (phi0, velocity) {
+        (Phi0::Zero, Velocity::V) => (ex::a2_phi0_0(p), ex::a4_phi0_0(p)),
+        (Phi0::Pi, Velocity::V) => (ex::a2_phi0_pi(p), ex::a4_phi0_pi(p)),
+        (Phi0::Zero, Velocity::V1) => (ex::v1_a2_phi0_0(p), ex::v1_a4_phi0_0(p)),
+        (Phi0::Pi, Velocity::V1) => (ex::v1_a2_phi0_pi(p), ex::v1_a4_phi0_pi(p)),
+    }
+}
+
+/// Cell centres of the grid.
+fn centre(range: (f64, f64), n: usize, i: usize) -> f64 {
+    range.0 + (range.1 - range.0) * (i as f64 + 0.5) / n as f64
+}
+
+pub fn compute(spec: &MapSpec) -> ReversalMap {
+    let mut cells = Vec::with_capacity(spec.nx * spec.ny);
+    let mut p = spec.base;
+    for j in 0..spec.ny {
+        let y = centre(spec.y_range, spec.ny, j);
+        spec.y.set(&mut p, y);
+        for i in 0..spec.nx {
+            let x = centre(spec.x_range, spec.nx, i);
+            spec.x.set(&mut p, x);
+            let (a2, a4) = a2_a4(&p, spec.phi0, spec.velocity);
+            cells.push((x, y, a2, a4));
+        }
+    }
+    ReversalMap {
+        spec: spec.clone(),
+        cells,
+    }
+}
+
+impl ReversalMap {
+    pub fn csv(&self) -> String {
+        let mut s = format!(
+            "{},{},a2,a4,reverses\n",
+            self.spec.x.name(),
+            self.spec.y.name()
+        );
+        for &(x, y, a2, a4) in &self.cells {
+            s += &format!("{x},{y},{a2},{a4},{}\n", u8::from(a2 * a4 < 0.0));
+        }
+        s
+    }
+
+    /// Fraction of cells with a2 a4 < 0.
+    pub fn reversal_fraction(&self) -> f64 {
+        self.cells.iter().filter(|c| c.2 * c.3 < 0.0).count() as f64 / self.cells.len() as f64
+    }
+}

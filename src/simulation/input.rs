@@ -1,0 +1,43 @@
+//! The prescribed steering angle phi(t) = phi0 + eps sin(omega t) (or eps cos(omega t)).
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Phase {
+    Sin,
+    Cos,
+}
+
+#[derive(Clone, Copy, Debug, serde::Serialize)]
+pub struct Steering {
+    /// rad
+    pub phi0: f64,
+    /// rad
+    pub eps: f64,
+    /// rad/s (1 for nondimensional time)
+    pub omega: f64,
+    pub phase: Phase,
+}
+
+impl Steering {
+    /// (phi, phi', phi'') at time t.
+    pub fn at(&self, t: f64) -> (f64, f64, f64) {
+        let (s, c) = (self.omega * t).sin_cos();
+        let w = self.omega;
+        match self.phase {
+            Phase::Sin => (
+                self.phi0 + self.eps * s,
+                self.eps * w * c,
+                -self.eps * w * w * s,
+            ),
+            Phase::Cos => (
+                self.phi0 + self.eps * c,
+                -self.eps * w * s,
+                -self.eps * w * w * c,
+            ),
+        }
+    }
+
+    pub fn period(&self) -> f64 {
+        std::f64::consts::TAU / self.omega
+    }
+}

@@ -1,0 +1,167 @@
+//! Adaptive integration with dense output and event location.
+//!
+//! Steps are taken by the `differential-equations` crate's DOP853 (Dormand-Prince 8(5,3) with
+//! its 7th-order dense output). After each accepted step an [`Observer`] sees the step's
+//! interpolant on [t_prev, t_curr]: it samples output, accumulates, and locates events. An event
+//! is a function g(t, y) whose sign change inside the step is located by [`locate_root`] on the
+//! interpolant; the observer may then restart the integration from the located state (a hybrid
+//! reset: the state stays, the right-hand side changes), which discards the rest of the step.
+
+use differential_equations::prelude::*;
+
+/// What to do after a step.
+pub enum StepOutcome<const N: usize> {
+    Continue,
+    /// Restart from (t, y): the part of the step after t is discarded.
+    Restart(f64, [f64; N]),
+    Stop,
+}
+
+/// Sees every accepted step. `dense(t)` evaluates the interpolant for t in [t_prev, t_curr].
+pub trait Observer<const N: usize> {
+    fn step(
+        &mut self,
+        t_prev: f64,
+        t_curr: f64,
+        y_curr: &[f64; N],
+        dense: &mut dyn FnMut(f64) -> [f64; N],
+    ) -> StepOutcome<N>;
+}
+
+/// dy/dt = f(t, y).
+pub trait System<const N: usize> {
+    fn rhs(&self, t: f64, y: &[f64; N], dydt: &mut [f64; N]);
+}
+
+struct Ode<'a, S>(&'a S);
+
+impl<const N: usize, S: System<N>> ODE<f64, [f64; N]> for Ode<'_, S> {
+    fn diff(&self, t: f64, y: &[f64; N], dydt: &mut [f64; N]) {
+        self.0.rhs(t, y, dydt);
+    }
+}
+
+struct Adapter<'a, O> {
+    observer: &'a mut O,
+    stopped: &'a mut bool,
+}
+
+impl<const N: usize, O: Observer<N>> Solout<f64, [f64; N]> for Adapter<'_, O> {
+    fn solout<I>(
+        &mut self,
+        t_curr: f64,
+        t_prev: f64,
+        y_curr: &[f64; N],
+        _y_prev: &[f64; N],
+        interpolator: &mut I,
+        _solution: &mut Solution<f64, [f64; N]>,
+    ) -> ControlFlag<f64, [f64; N]>
+    where
+        I: Interpolation<f64, [f64; N]> + ?Sized,
+    {
+        let mut dense = |t: f64| {
+            if t >= t_curr {
+                *y_curr
+            } else {
+                interpolator
+                    .interpolate(t.max(t_prev))
+                    .expect("time inside the step")
+            }
+        };
+        match self.observer.step(t_prev, t_curr, y_curr, &mut dense) {
+            StepOutcome::Continue => ControlFlag::Continue,
+            StepOutcome::Restart(t, y) => ControlFlag::ModifyState(t, y),
+            StepOutcome::Stop => {
+                *self.stopped = true;
+                ControlFlag::Terminate
+            }
+        }
+    }
+}
+
+#[derive(Clone, Copy, Debug)]
+pub struct Tolerances {
+    pub rtol: f64,
+    pub atol: f64,
+}
+
+impl Default for Tolerances {
+    fn default() -> Self {
+        Tolerances {
+            rtol: 1e-12,
+            atol: 1e-12,
+        }
+    }
+}
+
+#[derive(Debug, thiserror::Error)]
+pub enum IntegrationError {
+    #[error("integration failed at t = {t}: {message}")]
+    Failed { t: f64, message: String },
+}
+
+/// Integrates from (t0, y0) to tf. Returns the number of right-hand-side evaluations and
+/// whether the observer stopped early.
+pub fn integrate<const N: usize, S: System<N>, O: Observer<N>>(
+    system: &S,
+    t0: f64,
+    tf: f64,
+    y0: [f64; N],
+    tol: Tolerances,
+    observer: &mut O,
+) -> Result<(usize, bool), IntegrationError> {
+    let mut stopped = false;
+    let method = ExplicitRungeKutta::dop853()
+        .rtol(tol.rtol)
+        .atol(tol.atol)
+        .max_steps(usize::MAX / 2);
+    let ode = Ode(system);
+    let result = IVP::ode(&ode, t0, tf, y0)
+        .solout(Adapter {
+            observer,
+            stopped: &mut stopped,
+        })
+        .method(method)
+        .solve();
+    match result {
+        Ok(solution) => Ok((solution.evals.function, stopped)),
+        Err(e) => Err(IntegrationError::Failed {
+            t: f64::NAN,
+            message: format!("{e:?}"),
+        }),
+    }
+}
+
+/// The root of g in [a, b] given g(a) and g(b) of opposite signs, by the Illinois variant of
+/// regula falsi (always bracketing, superlinear), to |b - a| <= 1e-15 (1 + |t|). Returns the
+/// end of the final bracket that lies past the crossing (where g has the sign of g(b) on entry).
+pub fn locate_root(mut g: impl FnMut(f64) -> f64, a: f64, b: f64, ga: f64, gb: f64) -> f64 {
+    debug_assert!(ga * gb <= 0.0, "no sign change in [{a}, {b}]");
+    if gb == 0.0 {
+        return b;
+    }
+    // `far` keeps the sign of g(b) on entry, `near` the other one
+    let (mut near, mut g_near, mut far, mut g_far) = (a, ga, b, gb);
+    for _ in 0..200 {
+        if (far - near).abs() <= 1e-15 * (1.0 + near.abs().max(far.abs())) || g_near == 0.0 {
+            break;
+        }
+        let mut c = (near * g_far - far * g_near) / (g_far - g_near);
+        if !(c > near.min(far) && c < near.max(far)) {
+            c = 0.5 * (near + far);
+        }
+        let gc = g(c);
+        if gc == 0.0 {
+            return c;
+        }
+        if gc * g_far > 0.0 {
+            // c replaces `far`; `near` is retained again, so halve its weight (Illinois)
+            (far, g_far) = (c, gc);
+            g_near *= 0.5;
+        } else {
+            (near, g_near) = (c, gc);
+            g_far *= 0.5;
+        }
+    }
+    far
+}

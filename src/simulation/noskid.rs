@@ -1,0 +1,231 @@
+//! The full constrained simulation of Section 2 (no skid), dimensional.
+//!
+//! State y = (x, y, theta, x', y', theta', W, D, int v1 dt): q without phi (prescribed), its
+//! rates, the input work W = int tau phi' dt, the frictional dissipation D (zero here; the hybrid
+//! model fills it), and the integral of the forward speed for per-period averages.
+
+use super::dynamics::{AxleRow, skid_velocities, solve_with};
+use super::input::Steering;
+use super::integrator::{Observer, StepOutcome, System, Tolerances, integrate};
+use crate::model::dynamics;
+use crate::params::Physical;
+
+pub const N: usize = 9;
+pub const WORK: usize = 6;
+pub const DISSIPATION: usize = 7;
+pub const INT_V1: usize = 8;
+
+#[derive(Clone, Copy, Debug)]
+pub struct Vehicle {
+    pub p: Physical,
+    pub steering: Steering,
+}
+
+impl Vehicle {
+    pub fn q_qd(&self, t: f64, y: &[f64; N]) -> ([f64; 4], [f64; 4], f64) {
+        let (phi, phid, phidd) = self.steering.at(t);
+        ([y[0], y[1], y[2], phi], [y[3], y[4], y[5], phid], phidd)
+    }
+
+    /// Rest as the paper starts: x = y = theta = 0, x' = 0, (y', theta') from W q' = 0 (eq 4).
+    pub fn initial_state(&self) -> [f64; N] {
+        let (phi, phid, _) = self.steering.at(0.0);
+        let w = dynamics::constraint_rows(&[0.0, 0.0, 0.0, phi], &self.p);
+        // [w_k1 w_k2] (y', theta') = -w_k3 phi'
+        let m = nalgebra::Matrix2::new(w[0][1], w[0][2], w[1][1], w[1][2]);
+        let r = nalgebra::Vector2::new(-w[0][3] * phid, -w[1][3] * phid);
+        let s = m
+            .lu()
+            .solve(&r)
+            .expect("initial constraint system is regular");
+        let mut y = [0.0; N];
+        (y[4], y[5]) = (s[0], s[1]);
+        y
+    }
+
+    /// Derivative of the state in the given skid state, with the accelerations.
+    pub fn derivative(
+        &self,
+        t: f64,
+        y: &[f64; N],
+        rows: [AxleRow; 2],
+        dydt: &mut [f64; N],
+    ) -> Option<super::dynamics::Accelerations> {
+        let (q, qd, phidd) = self.q_qd(t, y);
+        let terms = dynamics::constrained_terms(&q, &qd, &self.p);
+        let acc = solve_with(&terms, phidd, rows)?;
+        let w = &terms.constraint_rows;
+        let sigma: [f64; 2] = [0, 1].map(|k| (0..4).map(|j| w[k][j] * qd[j]).sum());
+        dydt[..3].copy_from_slice(&qd[..3]);
+        dydt[3..6].copy_from_slice(&acc.qdd[..3]);
+        dydt[WORK] = acc.tau * qd[3];
+        // lambda_k sigma_k is the power of a skidding axle's friction force (<= 0)
+        dydt[DISSIPATION] = rows
+            .iter()
+            .zip(acc.lambda)
+            .zip(sigma)
+            .map(|((r, l), s)| if *r == AxleRow::Sticking { 0.0 } else { -l * s })
+            .sum();
+        dydt[INT_V1] = terms.forward_speed;
+        Some(acc)
+    }
+
+    pub fn sample(&self, t: f64, y: &[f64; N], rows: [AxleRow; 2]) -> Sample {
+        let mut dydt = [0.0; N];
+        let acc = self
+            .derivative(t, y, rows, &mut dydt)
+            .expect("regular system");
+        let (q, qd, _) = self.q_qd(t, y);
+        let sigma = skid_velocities(&q, &qd, &self.p);
+        let sticking_residual = (0..2)
+            .filter(|&k| rows[k] == AxleRow::Sticking)
+            .map(|k| sigma[k].abs())
+            .fold(0.0, f64::max);
+        Sample {
+            t,
+            x: y[0],
+            y: y[1],
+            theta: y[2],
+            phi: q[3],
+            v1: dydt[INT_V1],
+            sigma,
+            lambda: acc.lambda,
+            residual: sticking_residual,
+            tau: acc.tau,
+            work: y[WORK],
+            dissipation: y[DISSIPATION],
+            kinetic_energy: dynamics::kinetic_energy(&q, &qd, &self.p),
+        }
+    }
+}
+
+/// One output row.
+#[derive(Clone, Copy, Debug, serde::Serialize)]
+pub struct Sample {
+    pub t: f64,
+    pub x: f64,
+    pub y: f64,
+    pub theta: f64,
+    pub phi: f64,
+    /// Rear-axle forward speed v1 = p1' . e1, m/s.
+    pub v1: f64,
+    pub sigma: [f64; 2],
+    pub lambda: [f64; 2],
+    /// Largest |sigma_k| over the sticking axles (the no-skid constraint residual), m/s.
+    pub residual: f64,
+    pub tau: f64,
+    pub work: f64,
+    pub dissipation: f64,
+    pub kinetic_energy: f64,
+}
+
+pub const CSV_HEADER: &str = "t,x,y,theta,phi,v1,sigma1,sigma2,lambda1,lambda2,residual";
+
+impl Sample {
+    pub fn csv_row(&self) -> String {
+        format!(
+            "{},{},{},{},{},{},{},{},{},{},{}",
+            self.t,
+            self.x,
+            self.y,
+            self.theta,
+            self.phi,
+            self.v1,
+            self.sigma[0],
+            self.sigma[1],
+            self.lambda[0],
+            self.lambda[1],
+            self.residual
+        )
+    }
+}
+
+struct NoSkid<'a>(&'a Vehicle);
+
+impl System<N> for NoSkid<'_> {
+    fn rhs(&self, t: f64, y: &[f64; N], dydt: &mut [f64; N]) {
+        if self
+            .0
+            .derivative(t, y, [AxleRow::Sticking; 2], dydt)
+            .is_none()
+        {
+            dydt.fill(f64::NAN);
+        }
+    }
+}
+
+/// Records the state on a uniform output grid and at multiples of the period.
+pub struct GridRecorder<const M: usize> {
+    pub dt: f64,
+    pub period: f64,
+    pub samples: Vec<(f64, [f64; M])>,
+    pub period_states: Vec<[f64; M]>,
+}
+
+impl<const M: usize> GridRecorder<M> {
+    pub fn new(dt: f64, period: f64, y0: [f64; M]) -> Self {
+        GridRecorder {
+            dt,
+            period,
+            samples: vec![(0.0, y0)],
+            period_states: vec![y0],
+        }
+    }
+}
+
+impl<const M: usize> Observer<M> for GridRecorder<M> {
+    fn step(
+        &mut self,
+        _t_prev: f64,
+        t_curr: f64,
+        _y: &[f64; M],
+        dense: &mut dyn FnMut(f64) -> [f64; M],
+    ) -> StepOutcome<M> {
+        let slack = 1e-12 * (1.0 + t_curr.abs());
+        loop {
+            let t = self.samples.len() as f64 * self.dt;
+            if t > t_curr + slack {
+                break;
+            }
+            self.samples.push((t, dense(t)));
+        }
+        loop {
+            let t = self.period_states.len() as f64 * self.period;
+            if t > t_curr + slack {
+                break;
+            }
+            self.period_states.push(dense(t));
+        }
+        StepOutcome::Continue
+    }
+}
+
+pub struct Run {
+    pub samples: Vec<Sample>,
+    /// int v1 dt at t = k t_p, k = 0, 1, ...
+    pub v1_integral_at_periods: Vec<f64>,
+    pub evaluations: usize,
+}
+
+/// Simulates from rest to `t_end`, output every `dt`.
+pub fn simulate(
+    vehicle: &Vehicle,
+    t_end: f64,
+    dt: f64,
+    tol: Tolerances,
+) -> Result<Run, super::integrator::IntegrationError> {
+    let y0 = vehicle.initial_state();
+    let mut rec = GridRecorder::new(dt, vehicle.steering.period(), y0);
+    let (evaluations, _) = integrate(&NoSkid(vehicle), 0.0, t_end, y0, tol, &mut rec)?;
+    let samples = rec
+        .samples
+        .iter()
+        .filter(|(t, _)| *t <= t_end * (1.0 + 1e-12))
+        .map(|(t, y)| vehicle.sample(*t, y, [AxleRow::Sticking; 2]))
+        .collect();
+    Ok(Run {
+        samples,
+        v1_integral_at_periods: rec.period_states.iter().map(|y| y[INT_V1]).collect(),
+        evaluations,
+    })
+}
