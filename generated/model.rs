@@ -3,47 +3,45 @@
 // Dimensional equations of motion in inertial coordinates q = (x, y, theta, phi).
 
 use crate::params::Physical;
+/// M, B, W, W' q' and v1 at one state, evaluated together (the trig functions once).
+#[derive(Clone, Copy, Debug)]
+pub struct Terms {
+    pub mass_matrix: [[f64; 4]; 4],
+    pub velocity_terms: [f64; 4],
+    pub constraint_rows: [[f64; 4]; 2],
+    pub constraint_drift: [f64; 2],
+    pub forward_speed: f64,
+}
 /// Kinetic energy T(q, q') of eq (6), J.
 ///
-/// T = 1/2 sum_i (m_i |c_i'|^2 + J_i omega_i^2), omega_1 = theta', omega_2 = theta' + phi'.
+/// T = 1/2 sum_i (m_i |c_i'|^2 + J_i omega_i^2), omega_1 = theta', omega_2 = theta' + phi'; h_i = l_i - b_i.
 #[allow(unused_variables, clippy::all)]
 pub fn kinetic_energy(q: &[f64; 4], qd: &[f64; 4], p: &Physical) -> f64 {
     let Physical { l1, l2, b1, b2, m1, m2, j1, j2 } = *p;
+    let (h1, h2) = (l1 - b1, l2 - b2);
     let [x, y, theta, phi] = *q;
     let (stheta, ctheta) = theta.sin_cos();
     let (sphi, cphi) = phi.sin_cos();
     let [xd, yd, thetad, phid] = *qd;
-    xd * ctheta * thetad * sphi * l2 * m2 - xd * ctheta * thetad * sphi * b2 * m2
-        + xd * ctheta * sphi * phid * l2 * m2 - xd * ctheta * sphi * phid * b2 * m2
-        + xd * stheta * thetad * cphi * l2 * m2 - xd * stheta * thetad * cphi * b2 * m2
-        - xd * stheta * thetad * l1 * m2 + xd * stheta * thetad * b1 * m2
-        + xd * stheta * cphi * phid * l2 * m2 - xd * stheta * cphi * phid * b2 * m2
-        - yd * ctheta * thetad * cphi * l2 * m2 + yd * ctheta * thetad * cphi * b2 * m2
-        + yd * ctheta * thetad * l1 * m2 - yd * ctheta * thetad * b1 * m2
-        - yd * ctheta * cphi * phid * l2 * m2 + yd * ctheta * cphi * phid * b2 * m2
-        + yd * stheta * thetad * sphi * l2 * m2 - yd * stheta * thetad * sphi * b2 * m2
-        + yd * stheta * sphi * phid * l2 * m2 - yd * stheta * sphi * phid * b2 * m2
-        - thetad * cphi * phid * l1 * l2 * m2 + thetad * cphi * phid * l1 * b2 * m2
-        + thetad * cphi * phid * l2 * b1 * m2 - thetad * cphi * phid * b1 * b2 * m2
-        - 2.0 * thetad * phid * l2 * b2 * m2 + thetad * phid * j2
-        + thetad * phid * l2.powi(2) * m2 + thetad * phid * b2.powi(2) * m2
-        + (1.0 / 2.0) * xd.powi(2) * m1 + (1.0 / 2.0) * xd.powi(2) * m2
-        + (1.0 / 2.0) * yd.powi(2) * m1 + (1.0 / 2.0) * yd.powi(2) * m2
-        - thetad.powi(2) * cphi * l1 * l2 * m2 + thetad.powi(2) * cphi * l1 * b2 * m2
-        + thetad.powi(2) * cphi * l2 * b1 * m2 - thetad.powi(2) * cphi * b1 * b2 * m2
-        - thetad.powi(2) * l1 * b1 * m2 - thetad.powi(2) * l2 * b2 * m2
+    xd * ctheta * thetad * sphi * m2 * h2 + xd * ctheta * sphi * phid * m2 * h2
+        + xd * stheta * thetad * cphi * m2 * h2 - xd * stheta * thetad * m2 * h1
+        + xd * stheta * cphi * phid * m2 * h2 - yd * ctheta * thetad * cphi * m2 * h2
+        + yd * ctheta * thetad * m2 * h1 - yd * ctheta * cphi * phid * m2 * h2
+        + yd * stheta * thetad * sphi * m2 * h2 + yd * stheta * sphi * phid * m2 * h2
+        - thetad * cphi * phid * m2 * h1 * h2 + thetad * phid * m2 * h2.powi(2)
+        + thetad * phid * j2 + (1.0 / 2.0) * xd.powi(2) * m1
+        + (1.0 / 2.0) * xd.powi(2) * m2 + (1.0 / 2.0) * yd.powi(2) * m1
+        + (1.0 / 2.0) * yd.powi(2) * m2 - thetad.powi(2) * cphi * m2 * h1 * h2
+        + (1.0 / 2.0) * thetad.powi(2) * m2 * h1.powi(2)
+        + (1.0 / 2.0) * thetad.powi(2) * m2 * h2.powi(2)
         + (1.0 / 2.0) * thetad.powi(2) * j1 + (1.0 / 2.0) * thetad.powi(2) * j2
-        + (1.0 / 2.0) * thetad.powi(2) * l1.powi(2) * m2
-        + (1.0 / 2.0) * thetad.powi(2) * l2.powi(2) * m2
-        + (1.0 / 2.0) * thetad.powi(2) * b1.powi(2) * m2
-        + (1.0 / 2.0) * thetad.powi(2) * b2.powi(2) * m2 - phid.powi(2) * l2 * b2 * m2
-        + (1.0 / 2.0) * phid.powi(2) * j2 + (1.0 / 2.0) * phid.powi(2) * l2.powi(2) * m2
-        + (1.0 / 2.0) * phid.powi(2) * b2.powi(2) * m2
+        + (1.0 / 2.0) * phid.powi(2) * m2 * h2.powi(2) + (1.0 / 2.0) * phid.powi(2) * j2
 }
 /// Inertia matrix M(q) of eqs (6)-(8): M_ij = d^2 T / dq'_i dq'_j. Rows/columns (x, y, theta, phi).
 #[allow(unused_variables, clippy::all)]
 pub fn mass_matrix(q: &[f64; 4], p: &Physical) -> [[f64; 4]; 4] {
     let Physical { l1, l2, b1, b2, m1, m2, j1, j2 } = *p;
+    let (h1, h2) = (l1 - b1, l2 - b2);
     let [x, y, theta, phi] = *q;
     let (stheta, ctheta) = theta.sin_cos();
     let (sphi, cphi) = phi.sin_cos();
@@ -51,41 +49,26 @@ pub fn mass_matrix(q: &[f64; 4], p: &Physical) -> [[f64; 4]; 4] {
         [
             m1 + m2,
             0.0,
-            ctheta * sphi * l2 * m2 - ctheta * sphi * b2 * m2 + stheta * cphi * l2 * m2
-                - stheta * cphi * b2 * m2 - stheta * l1 * m2 + stheta * b1 * m2,
-            ctheta * sphi * l2 * m2 - ctheta * sphi * b2 * m2 + stheta * cphi * l2 * m2
-                - stheta * cphi * b2 * m2,
+            ctheta * sphi * m2 * h2 + stheta * cphi * m2 * h2 - stheta * m2 * h1,
+            ctheta * sphi * m2 * h2 + stheta * cphi * m2 * h2,
         ],
         [
             0.0,
             m1 + m2,
-            -ctheta * cphi * l2 * m2 + ctheta * cphi * b2 * m2 + ctheta * l1 * m2
-                - ctheta * b1 * m2 + stheta * sphi * l2 * m2 - stheta * sphi * b2 * m2,
-            -ctheta * cphi * l2 * m2 + ctheta * cphi * b2 * m2 + stheta * sphi * l2 * m2
-                - stheta * sphi * b2 * m2,
+            -ctheta * cphi * m2 * h2 + ctheta * m2 * h1 + stheta * sphi * m2 * h2,
+            -ctheta * cphi * m2 * h2 + stheta * sphi * m2 * h2,
         ],
         [
-            ctheta * sphi * l2 * m2 - ctheta * sphi * b2 * m2 + stheta * cphi * l2 * m2
-                - stheta * cphi * b2 * m2 - stheta * l1 * m2 + stheta * b1 * m2,
-            -ctheta * cphi * l2 * m2 + ctheta * cphi * b2 * m2 + ctheta * l1 * m2
-                - ctheta * b1 * m2 + stheta * sphi * l2 * m2 - stheta * sphi * b2 * m2,
-            -2.0 * cphi * l1 * l2 * m2 + 2.0 * cphi * l1 * b2 * m2
-                + 2.0 * cphi * l2 * b1 * m2 - 2.0 * cphi * b1 * b2 * m2
-                - 2.0 * l1 * b1 * m2 - 2.0 * l2 * b2 * m2 + j1 + j2 + l1.powi(2) * m2
-                + l2.powi(2) * m2 + b1.powi(2) * m2 + b2.powi(2) * m2,
-            -cphi * l1 * l2 * m2 + cphi * l1 * b2 * m2 + cphi * l2 * b1 * m2
-                - cphi * b1 * b2 * m2 - 2.0 * l2 * b2 * m2 + j2 + l2.powi(2) * m2
-                + b2.powi(2) * m2,
+            ctheta * sphi * m2 * h2 + stheta * cphi * m2 * h2 - stheta * m2 * h1,
+            -ctheta * cphi * m2 * h2 + ctheta * m2 * h1 + stheta * sphi * m2 * h2,
+            -2.0 * cphi * m2 * h1 * h2 + m2 * h1.powi(2) + m2 * h2.powi(2) + j1 + j2,
+            -cphi * m2 * h1 * h2 + m2 * h2.powi(2) + j2,
         ],
         [
-            ctheta * sphi * l2 * m2 - ctheta * sphi * b2 * m2 + stheta * cphi * l2 * m2
-                - stheta * cphi * b2 * m2,
-            -ctheta * cphi * l2 * m2 + ctheta * cphi * b2 * m2 + stheta * sphi * l2 * m2
-                - stheta * sphi * b2 * m2,
-            -cphi * l1 * l2 * m2 + cphi * l1 * b2 * m2 + cphi * l2 * b1 * m2
-                - cphi * b1 * b2 * m2 - 2.0 * l2 * b2 * m2 + j2 + l2.powi(2) * m2
-                + b2.powi(2) * m2,
-            -2.0 * l2 * b2 * m2 + j2 + l2.powi(2) * m2 + b2.powi(2) * m2,
+            ctheta * sphi * m2 * h2 + stheta * cphi * m2 * h2,
+            -ctheta * cphi * m2 * h2 + stheta * sphi * m2 * h2,
+            -cphi * m2 * h1 * h2 + m2 * h2.powi(2) + j2,
+            m2 * h2.powi(2) + j2,
         ],
     ]
 }
@@ -93,51 +76,35 @@ pub fn mass_matrix(q: &[f64; 4], p: &Physical) -> [[f64; 4]; 4] {
 #[allow(unused_variables, clippy::all)]
 pub fn velocity_terms(q: &[f64; 4], qd: &[f64; 4], p: &Physical) -> [f64; 4] {
     let Physical { l1, l2, b1, b2, m1, m2, j1, j2 } = *p;
+    let (h1, h2) = (l1 - b1, l2 - b2);
     let [x, y, theta, phi] = *q;
     let (stheta, ctheta) = theta.sin_cos();
     let (sphi, cphi) = phi.sin_cos();
     let [xd, yd, thetad, phid] = *qd;
     [
-        2.0 * ctheta * thetad * cphi * phid * l2 * m2
-            - 2.0 * ctheta * thetad * cphi * phid * b2 * m2
-            + ctheta * cphi * phid.powi(2) * l2 * m2
-            - ctheta * cphi * phid.powi(2) * b2 * m2
-            + ctheta * thetad.powi(2) * cphi * l2 * m2
-            - ctheta * thetad.powi(2) * cphi * b2 * m2
-            - ctheta * thetad.powi(2) * l1 * m2 + ctheta * thetad.powi(2) * b1 * m2
-            - 2.0 * stheta * thetad * sphi * phid * l2 * m2
-            + 2.0 * stheta * thetad * sphi * phid * b2 * m2
-            - stheta * sphi * phid.powi(2) * l2 * m2
-            + stheta * sphi * phid.powi(2) * b2 * m2
-            - stheta * thetad.powi(2) * sphi * l2 * m2
-            + stheta * thetad.powi(2) * sphi * b2 * m2,
-        2.0 * ctheta * thetad * sphi * phid * l2 * m2
-            - 2.0 * ctheta * thetad * sphi * phid * b2 * m2
-            + ctheta * sphi * phid.powi(2) * l2 * m2
-            - ctheta * sphi * phid.powi(2) * b2 * m2
-            + ctheta * thetad.powi(2) * sphi * l2 * m2
-            - ctheta * thetad.powi(2) * sphi * b2 * m2
-            + 2.0 * stheta * thetad * cphi * phid * l2 * m2
-            - 2.0 * stheta * thetad * cphi * phid * b2 * m2
-            + stheta * cphi * phid.powi(2) * l2 * m2
-            - stheta * cphi * phid.powi(2) * b2 * m2
-            + stheta * thetad.powi(2) * cphi * l2 * m2
-            - stheta * thetad.powi(2) * cphi * b2 * m2
-            - stheta * thetad.powi(2) * l1 * m2 + stheta * thetad.powi(2) * b1 * m2,
-        2.0 * thetad * sphi * phid * l1 * l2 * m2
-            - 2.0 * thetad * sphi * phid * l1 * b2 * m2
-            - 2.0 * thetad * sphi * phid * l2 * b1 * m2
-            + 2.0 * thetad * sphi * phid * b1 * b2 * m2
-            + sphi * phid.powi(2) * l1 * l2 * m2 - sphi * phid.powi(2) * l1 * b2 * m2
-            - sphi * phid.powi(2) * l2 * b1 * m2 + sphi * phid.powi(2) * b1 * b2 * m2,
-        -thetad.powi(2) * sphi * l1 * l2 * m2 + thetad.powi(2) * sphi * l1 * b2 * m2
-            + thetad.powi(2) * sphi * l2 * b1 * m2 - thetad.powi(2) * sphi * b1 * b2 * m2,
+        2.0 * ctheta * thetad * cphi * phid * m2 * h2
+            + ctheta * cphi * phid.powi(2) * m2 * h2
+            + ctheta * thetad.powi(2) * cphi * m2 * h2
+            - ctheta * thetad.powi(2) * m2 * h1
+            - 2.0 * stheta * thetad * sphi * phid * m2 * h2
+            - stheta * sphi * phid.powi(2) * m2 * h2
+            - stheta * thetad.powi(2) * sphi * m2 * h2,
+        2.0 * ctheta * thetad * sphi * phid * m2 * h2
+            + ctheta * sphi * phid.powi(2) * m2 * h2
+            + ctheta * thetad.powi(2) * sphi * m2 * h2
+            + 2.0 * stheta * thetad * cphi * phid * m2 * h2
+            + stheta * cphi * phid.powi(2) * m2 * h2
+            + stheta * thetad.powi(2) * cphi * m2 * h2
+            - stheta * thetad.powi(2) * m2 * h1,
+        2.0 * thetad * sphi * phid * m2 * h1 * h2 + sphi * phid.powi(2) * m2 * h1 * h2,
+        -thetad.powi(2) * sphi * m2 * h1 * h2,
     ]
 }
 /// No-skid constraint rows W(q) = [w_1 w_2]^T of eqs (3)-(4): sigma_i = p_i' . e_i_perp = w_i(q) . q'.
 #[allow(unused_variables, clippy::all)]
 pub fn constraint_rows(q: &[f64; 4], p: &Physical) -> [[f64; 4]; 2] {
     let Physical { l1, l2, b1, b2, m1, m2, j1, j2 } = *p;
+    let (h1, h2) = (l1 - b1, l2 - b2);
     let [x, y, theta, phi] = *q;
     let (stheta, ctheta) = theta.sin_cos();
     let (sphi, cphi) = phi.sin_cos();
@@ -146,8 +113,8 @@ pub fn constraint_rows(q: &[f64; 4], p: &Physical) -> [[f64; 4]; 2] {
         [
             -ctheta * sphi - stheta * cphi,
             ctheta * cphi - stheta * sphi,
-            cphi * l1 - cphi * b1 - l2,
-            -l2,
+            cphi * h1 - b2 - h2,
+            -b2 - h2,
         ],
     ]
 }
@@ -155,6 +122,7 @@ pub fn constraint_rows(q: &[f64; 4], p: &Physical) -> [[f64; 4]; 2] {
 #[allow(unused_variables, clippy::all)]
 pub fn constraint_drift(q: &[f64; 4], qd: &[f64; 4], p: &Physical) -> [f64; 2] {
     let Physical { l1, l2, b1, b2, m1, m2, j1, j2 } = *p;
+    let (h1, h2) = (l1 - b1, l2 - b2);
     let [x, y, theta, phi] = *q;
     let (stheta, ctheta) = theta.sin_cos();
     let (sphi, cphi) = phi.sin_cos();
@@ -165,16 +133,92 @@ pub fn constraint_drift(q: &[f64; 4], qd: &[f64; 4], p: &Physical) -> [f64; 2] {
             + xd * stheta * thetad * sphi + xd * stheta * sphi * phid
             - yd * ctheta * thetad * sphi - yd * ctheta * sphi * phid
             - yd * stheta * thetad * cphi - yd * stheta * cphi * phid
-            - thetad * sphi * phid * l1 + thetad * sphi * phid * b1,
+            - thetad * sphi * phid * h1,
     ]
 }
 /// Rear-axle forward speed v1 = p_1' . e_1, m/s.
 #[allow(unused_variables, clippy::all)]
 pub fn forward_speed(q: &[f64; 4], qd: &[f64; 4], p: &Physical) -> f64 {
     let Physical { l1, l2, b1, b2, m1, m2, j1, j2 } = *p;
+    let (h1, h2) = (l1 - b1, l2 - b2);
     let [x, y, theta, phi] = *q;
     let (stheta, ctheta) = theta.sin_cos();
     let (sphi, cphi) = phi.sin_cos();
     let [xd, yd, thetad, phid] = *qd;
     xd * ctheta + yd * stheta
+}
+/// M, B, W, W' q' and v1 together, as the functions above compute them one by one.
+#[allow(unused_variables, clippy::all)]
+pub fn constrained_terms(q: &[f64; 4], qd: &[f64; 4], p: &Physical) -> Terms {
+    let Physical { l1, l2, b1, b2, m1, m2, j1, j2 } = *p;
+    let (h1, h2) = (l1 - b1, l2 - b2);
+    let [x, y, theta, phi] = *q;
+    let (stheta, ctheta) = theta.sin_cos();
+    let (sphi, cphi) = phi.sin_cos();
+    let [xd, yd, thetad, phid] = *qd;
+    Terms {
+        mass_matrix: [
+            [
+                m1 + m2,
+                0.0,
+                ctheta * sphi * m2 * h2 + stheta * cphi * m2 * h2 - stheta * m2 * h1,
+                ctheta * sphi * m2 * h2 + stheta * cphi * m2 * h2,
+            ],
+            [
+                0.0,
+                m1 + m2,
+                -ctheta * cphi * m2 * h2 + ctheta * m2 * h1 + stheta * sphi * m2 * h2,
+                -ctheta * cphi * m2 * h2 + stheta * sphi * m2 * h2,
+            ],
+            [
+                ctheta * sphi * m2 * h2 + stheta * cphi * m2 * h2 - stheta * m2 * h1,
+                -ctheta * cphi * m2 * h2 + ctheta * m2 * h1 + stheta * sphi * m2 * h2,
+                -2.0 * cphi * m2 * h1 * h2 + m2 * h1.powi(2) + m2 * h2.powi(2) + j1 + j2,
+                -cphi * m2 * h1 * h2 + m2 * h2.powi(2) + j2,
+            ],
+            [
+                ctheta * sphi * m2 * h2 + stheta * cphi * m2 * h2,
+                -ctheta * cphi * m2 * h2 + stheta * sphi * m2 * h2,
+                -cphi * m2 * h1 * h2 + m2 * h2.powi(2) + j2,
+                m2 * h2.powi(2) + j2,
+            ],
+        ],
+        velocity_terms: [
+            2.0 * ctheta * thetad * cphi * phid * m2 * h2
+                + ctheta * cphi * phid.powi(2) * m2 * h2
+                + ctheta * thetad.powi(2) * cphi * m2 * h2
+                - ctheta * thetad.powi(2) * m2 * h1
+                - 2.0 * stheta * thetad * sphi * phid * m2 * h2
+                - stheta * sphi * phid.powi(2) * m2 * h2
+                - stheta * thetad.powi(2) * sphi * m2 * h2,
+            2.0 * ctheta * thetad * sphi * phid * m2 * h2
+                + ctheta * sphi * phid.powi(2) * m2 * h2
+                + ctheta * thetad.powi(2) * sphi * m2 * h2
+                + 2.0 * stheta * thetad * cphi * phid * m2 * h2
+                + stheta * cphi * phid.powi(2) * m2 * h2
+                + stheta * thetad.powi(2) * cphi * m2 * h2
+                - stheta * thetad.powi(2) * m2 * h1,
+            2.0 * thetad * sphi * phid * m2 * h1 * h2
+                + sphi * phid.powi(2) * m2 * h1 * h2,
+            -thetad.powi(2) * sphi * m2 * h1 * h2,
+        ],
+        constraint_rows: [
+            [-stheta, ctheta, -b1, 0.0],
+            [
+                -ctheta * sphi - stheta * cphi,
+                ctheta * cphi - stheta * sphi,
+                cphi * h1 - b2 - h2,
+                -b2 - h2,
+            ],
+        ],
+        constraint_drift: [
+            -xd * ctheta * thetad - yd * stheta * thetad,
+            -xd * ctheta * thetad * cphi - xd * ctheta * cphi * phid
+                + xd * stheta * thetad * sphi + xd * stheta * sphi * phid
+                - yd * ctheta * thetad * sphi - yd * ctheta * sphi * phid
+                - yd * stheta * thetad * cphi - yd * stheta * cphi * phid
+                - thetad * sphi * phid * h1,
+        ],
+        forward_speed: xd * ctheta + yd * stheta,
+    }
 }

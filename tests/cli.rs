@@ -158,3 +158,153 @@ fn errata_json_lists_the_required_ids() {
         .collect();
     assert!(ids.contains(&"table1.a2") && ids.contains(&"eq29") && ids.len() == 18);
 }
+
+#[test]
+fn simulate_writes_csv_and_json() {
+    let dir = std::env::temp_dir().join(format!("twistcar-sim-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let csv = dir.join("run.csv");
+    let png = dir.join("run.png");
+    let v = json(&[
+        "simulate",
+        "--model",
+        "noskid",
+        "--preset",
+        "robot",
+        "--t-end",
+        "12.5",
+        "--dt",
+        "0.5",
+        "--out",
+        csv.to_str().unwrap(),
+        "--plot",
+        png.to_str().unwrap(),
+        "--json",
+    ]);
+    assert!((v["t"].as_f64().unwrap() - 12.5).abs() < 1e-12, "{v}");
+    let text = std::fs::read_to_string(&csv).unwrap();
+    let mut lines = text.lines();
+    assert_eq!(
+        lines.next(),
+        Some("t,x,y,theta,phi,v1,sigma1,sigma2,lambda1,lambda2,residual")
+    );
+    assert_eq!(lines.count(), 26);
+    assert!(std::fs::metadata(&png).unwrap().len() > 1000);
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn bad_simulation_input_is_refused_and_leaves_no_file() {
+    let dir = std::env::temp_dir().join(format!("twistcar-bad-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let out = dir.join("x.csv");
+    let o = out.to_str().unwrap();
+    let cases: [(&[&str], &str); 6] = [
+        (
+            &["simulate", "--preset", "robot", "--t-end", "-1", "--out", o],
+            "--t-end",
+        ),
+        (
+            &["simulate", "--preset", "robot", "--omega", "0", "--out", o],
+            "--omega",
+        ),
+        (
+            &["simulate", "--preset", "robot", "--dt", "0", "--out", o],
+            "--dt",
+        ),
+        (
+            &[
+                "simulate",
+                "--preset",
+                "robot",
+                "--out",
+                "/nonexistent-folder/x.csv",
+            ],
+            "--out",
+        ),
+        (&["verify", "--preset", "robot", "--eps", "0.1,0"], "--eps"),
+        (&["verify", "--preset", "robot", "--eps=-0.2,0.1"], "--eps"),
+    ];
+    for (args, flag) in cases {
+        let r = twistcar(args);
+        let err = String::from_utf8_lossy(&r.stderr);
+        assert!(!r.status.success(), "{args:?} succeeded");
+        assert_eq!(err.trim().lines().count(), 1, "{args:?}: {err}");
+        assert!(err.contains(flag), "{args:?}: {err}");
+    }
+    assert_eq!(
+        std::fs::read_dir(&dir).unwrap().count(),
+        0,
+        "a partial file was left"
+    );
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn verify_json_has_the_contract_keys_and_good_slopes() {
+    let v = json(&["verify", "--preset", "robot", "--phi0", "pi", "--json"]);
+    for key in ["eps", "abar", "series2", "series4", "err2", "err4"] {
+        assert_eq!(v[key].as_array().unwrap().len(), 5, "{key}");
+        assert_eq!(v["v1"][key].as_array().unwrap().len(), 5, "v1.{key}");
+    }
+    assert!(
+        (v["slope2"].as_f64().unwrap() - 4.0).abs() < 0.3
+            && (v["slope4"].as_f64().unwrap() - 6.0).abs() < 0.3
+    );
+}
+
+#[test]
+fn map_writes_png_and_csv() {
+    let dir = std::env::temp_dir().join(format!("twistcar-map-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let png = dir.join("m.png");
+    let r = twistcar(&[
+        "map",
+        "--preset",
+        "landshark",
+        "--phi0",
+        "pi",
+        "--x",
+        "kappa",
+        "--y",
+        "alpha",
+        "--x-range",
+        "0:3",
+        "--y-range",
+        "0.01:0.99",
+        "--nx",
+        "60",
+        "--ny",
+        "40",
+        "--marker",
+        "1.8,0.57",
+        "--out",
+        png.to_str().unwrap(),
+    ]);
+    assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
+    let csv = std::fs::read_to_string(dir.join("m.csv")).unwrap();
+    assert_eq!(csv.lines().count(), 1 + 60 * 40);
+    assert!(
+        csv.lines().skip(1).any(|l| l.ends_with(",1")),
+        "no reversal cell on the Landshark map"
+    );
+    let bad = twistcar(&[
+        "map",
+        "--preset",
+        "landshark",
+        "--phi0",
+        "pi",
+        "--x",
+        "kappa",
+        "--y",
+        "nope",
+        "--x-range",
+        "0:3",
+        "--y-range",
+        "0:1",
+        "--out",
+        png.to_str().unwrap(),
+    ]);
+    assert!(!bad.status.success() && String::from_utf8_lossy(&bad.stderr).contains("--y"));
+    std::fs::remove_dir_all(&dir).unwrap();
+}

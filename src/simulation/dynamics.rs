@@ -13,6 +13,7 @@
 
 use crate::model::dynamics;
 use crate::params::Physical;
+use nalgebra::{Matrix2, Matrix3, Vector2, Vector3};
 
 /// How each axle's row of the system is closed.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -31,7 +32,12 @@ pub struct Accelerations {
     pub tau: f64,
 }
 
-/// Solves the 5x5 system; None if it is singular.
+/// Solves the system by the null-space method: with a = (x'', y'', theta''), the sticking rows
+/// w_k . a = s_k fix a = a_p + N z (a_p a particular solution, N a basis of their null space),
+/// and projecting M a - W_S^T Lambda_S = r on N eliminates the unknown forces:
+/// (N^T M N) z = N^T (r - M a_p). The sticking forces then follow from
+/// (W_S W_S^T) Lambda_S = W_S (M a - r). The systems are 1x1 to 3x3 instead of 5x5; None if
+/// one is singular. [`solve_mode_dense`] solves the same equations as one 5x5 system.
 pub fn solve_mode(
     q: &[f64; 4],
     qd: &[f64; 4],
@@ -53,37 +59,132 @@ pub fn solve_with(
         &terms.velocity_terms,
         &terms.constraint_rows,
     );
-    let mut a = [[0.0; 5]; 5];
-    let mut rhs = [0.0; 5];
+    let m3 = Matrix3::from_fn(|i, j| m[i][j]);
+    let w3 = [
+        Vector3::new(w[0][0], w[0][1], w[0][2]),
+        Vector3::new(w[1][0], w[1][1], w[1][2]),
+    ];
+    // r = -B - M_i4 phi'' + sum over skidding axles of w_k f_k
+    let mut r = Vector3::from_fn(|i, _| -b[i] - m[i][3] * phidd);
+    let (mut sticking_buf, mut n_sticking) = ([0usize; 2], 0);
+    let mut lambda = [0.0; 2];
+    for k in 0..2 {
+        match rows[k] {
+            AxleRow::Sticking => {
+                sticking_buf[n_sticking] = k;
+                n_sticking += 1;
+            }
+            AxleRow::Force(f) => {
+                r += w3[k] * f;
+                lambda[k] = f;
+            }
+        }
+    }
+    let sticking = &sticking_buf[..n_sticking];
+    let s = |k: usize| -terms.constraint_drift[k] - w[k][3] * phidd;
+    let accel = match *sticking {
+        [k1, k2] => {
+            let (g, rhs) = gram2(&w3[k1], &w3[k2], s(k1), s(k2));
+            let c = g.lu().solve(&rhs)?;
+            let a_p = w3[k1] * c[0] + w3[k2] * c[1];
+            let n = w3[k1].cross(&w3[k2]);
+            let z = n.dot(&(r - m3 * a_p)) / nonzero(n.dot(&(m3 * n)))?;
+            a_p + n * z
+        }
+        [k] => {
+            let wk = w3[k];
+            let a_p = wk * (s(k) / nonzero(wk.norm_squared())?);
+            let helper = if wk.x.abs() < 0.9 * wk.norm() {
+                Vector3::x()
+            } else {
+                Vector3::y()
+            };
+            let n1 = wk.cross(&helper).normalize();
+            let n2 = wk.cross(&n1).normalize();
+            let basis = nalgebra::Matrix3x2::from_columns(&[n1, n2]);
+            let z = (basis.transpose() * m3 * basis)
+                .lu()
+                .solve(&(basis.transpose() * (r - m3 * a_p)))?;
+            a_p + basis * z
+        }
+        _ => m3.lu().solve(&r)?,
+    };
+    let residual = m3 * accel - r;
+    match *sticking {
+        [k1, k2] => {
+            let (g, rhs) = gram2(
+                &w3[k1],
+                &w3[k2],
+                w3[k1].dot(&residual),
+                w3[k2].dot(&residual),
+            );
+            let l = g.lu().solve(&rhs)?;
+            (lambda[k1], lambda[k2]) = (l[0], l[1]);
+        }
+        [k] => lambda[k] = w3[k].dot(&residual) / nonzero(w3[k].norm_squared())?,
+        _ => {}
+    }
+    let qdd = [accel.x, accel.y, accel.z, phidd];
+    if !qdd.iter().chain(&lambda).all(|v| v.is_finite()) {
+        return None;
+    }
+    let tau = (0..4).map(|j| m[3][j] * qdd[j]).sum::<f64>() + b[3]
+        - w[0][3] * lambda[0]
+        - w[1][3] * lambda[1];
+    Some(Accelerations { qdd, lambda, tau })
+}
+
+fn nonzero(x: f64) -> Option<f64> {
+    (x.abs() > f64::MIN_POSITIVE && x.is_finite()).then_some(x)
+}
+
+/// The Gram matrix of two rows and a right-hand side.
+fn gram2(a: &Vector3<f64>, b: &Vector3<f64>, ra: f64, rb: f64) -> (Matrix2<f64>, Vector2<f64>) {
+    (
+        Matrix2::new(a.dot(a), a.dot(b), a.dot(b), b.dot(b)),
+        Vector2::new(ra, rb),
+    )
+}
+
+/// The same equations as [`solve_mode`], as one dense 5x5 system (the reference in the tests).
+pub fn solve_mode_dense(
+    q: &[f64; 4],
+    qd: &[f64; 4],
+    phidd: f64,
+    rows: [AxleRow; 2],
+    p: &Physical,
+) -> Option<Accelerations> {
+    let terms = dynamics::constrained_terms(q, qd, p);
+    let (m, b, w) = (
+        &terms.mass_matrix,
+        &terms.velocity_terms,
+        &terms.constraint_rows,
+    );
+    let mut a = nalgebra::Matrix5::zeros();
+    let mut rhs = nalgebra::Vector5::zeros();
     for i in 0..3 {
         for j in 0..3 {
-            a[i][j] = m[i][j];
+            a[(i, j)] = m[i][j];
         }
-        a[i][3] = -w[0][i];
-        a[i][4] = -w[1][i];
+        a[(i, 3)] = -w[0][i];
+        a[(i, 4)] = -w[1][i];
         rhs[i] = -b[i] - m[i][3] * phidd;
     }
-    let drift = terms.constraint_drift;
     for k in 0..2 {
         match rows[k] {
             AxleRow::Sticking => {
                 for j in 0..3 {
-                    a[3 + k][j] = w[k][j];
+                    a[(3 + k, j)] = w[k][j];
                 }
-                rhs[3 + k] = -drift[k] - w[k][3] * phidd;
+                rhs[3 + k] = -terms.constraint_drift[k] - w[k][3] * phidd;
             }
             AxleRow::Force(f) => {
-                a[3 + k][3 + k] = 1.0;
+                a[(3 + k, 3 + k)] = 1.0;
                 rhs[3 + k] = f;
             }
         }
     }
-    let x = nalgebra::Matrix5::from_fn(|i, j| a[i][j])
-        .lu()
-        .solve(&nalgebra::Vector5::from_column_slice(&rhs))?;
-    if !x.iter().all(|v| v.is_finite()) {
-        return None;
-    }
+    let x = a.lu().solve(&rhs)?;
     let qdd = [x[0], x[1], x[2], phidd];
     let lambda = [x[3], x[4]];
     let tau = (0..4).map(|j| m[3][j] * qdd[j]).sum::<f64>() + b[3]
@@ -96,4 +197,41 @@ pub fn solve_with(
 pub fn skid_velocities(q: &[f64; 4], qd: &[f64; 4], p: &Physical) -> [f64; 2] {
     let w = dynamics::constraint_rows(q, p);
     [0, 1].map(|k| (0..4).map(|j| w[k][j] * qd[j]).sum())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn null_space_solve_matches_the_dense_system_in_every_mode() {
+        let p = crate::params::Preset::Robot.physical().unwrap();
+        let modes = [
+            [AxleRow::Sticking, AxleRow::Sticking],
+            [AxleRow::Force(0.3), AxleRow::Sticking],
+            [AxleRow::Sticking, AxleRow::Force(-0.2)],
+            [AxleRow::Force(0.1), AxleRow::Force(0.4)],
+        ];
+        for (i, phi) in [0.3, 1.9, -2.7, 3.1].iter().enumerate() {
+            let q = [0.1, -0.2, 0.7 * i as f64, *phi];
+            let qd = [0.3, -0.1, 0.5, 0.8];
+            for rows in modes {
+                let a = solve_mode(&q, &qd, 0.4, rows, &p).unwrap();
+                let b = solve_mode_dense(&q, &qd, 0.4, rows, &p).unwrap();
+                for k in 0..4 {
+                    assert!(
+                        (a.qdd[k] - b.qdd[k]).abs() < 1e-11 * (1.0 + b.qdd[k].abs()),
+                        "{rows:?}: {a:?} vs {b:?}"
+                    );
+                }
+                for k in 0..2 {
+                    assert!(
+                        (a.lambda[k] - b.lambda[k]).abs() < 1e-11 * (1.0 + b.lambda[k].abs()),
+                        "{rows:?}: {a:?} vs {b:?}"
+                    );
+                }
+                assert!((a.tau - b.tau).abs() < 1e-11 * (1.0 + b.tau.abs()));
+            }
+        }
+    }
 }

@@ -1,7 +1,10 @@
 //! Adaptive integration with dense output and event location.
 //!
-//! Steps are taken by the `differential-equations` crate's DOP853 (Dormand-Prince 8(5,3) with
-//! its 7th-order dense output). After each accepted step an [`Observer`] sees the step's
+//! Steps are taken by the `differential-equations` crate's Verner 9(8) pair `rkv989e` with its
+//! 9th-order interpolant. (Its DOP853 was the first choice, but in version 0.6.1 the DOP853
+//! dense output is wrong away from the step's end and midpoint: 3e-8 at a quarter step for
+//! y'' = -y at rtol 1e-12, against 5e-13 for rkv989e; `tests/integrator.rs` guards the
+//! interpolant.) After each accepted step an [`Observer`] sees the step's
 //! interpolant on [t_prev, t_curr]: it samples output, accumulates, and locates events. An event
 //! is a function g(t, y) whose sign change inside the step is located by [`locate_root`] on the
 //! interpolant; the observer may then restart the integration from the located state (a hybrid
@@ -111,7 +114,7 @@ pub fn integrate<const N: usize, S: System<N>, O: Observer<N>>(
     observer: &mut O,
 ) -> Result<(usize, bool), IntegrationError> {
     let mut stopped = false;
-    let method = ExplicitRungeKutta::dop853()
+    let method = ExplicitRungeKutta::rkv989e()
         .rtol(tol.rtol)
         .atol(tol.atol)
         .max_steps(usize::MAX / 2);
