@@ -121,3 +121,34 @@ pub fn verify_text(r: &crate::crosscheck::verify::VerifyReport) -> String {
     }
     s
 }
+
+pub fn periodic_text(r: &crate::simulation::periodic::PeriodicReport) -> String {
+    let f = &r.fraction;
+    format!(
+        "Steady periodic motion at omega = {} rad/s (psi = l1 omega^2/(mu g) = {:.4}){}\n\
+         skid states (fraction of the period): no skid {:.4}, rear skids {:.4}, front skids {:.4}, both skid {:.4}\n\
+         Delta theta = {:.3} deg\n\
+         displacement per cycle S = {:.6} m, mean speed v = S/t_p = {:.6} m/s\n\
+         input work per cycle W = {:.6} J, dissipation {:.6} J, cost of transport W/|S| = {:.6} J/m\n\
+         periods to converge {}, skid-state switches {}, rear wheel lifted (flat model) {:.1}% of the period\n\
+         checks: energy residual {:.2e}, half-period antisymmetry residual {:.2e}\n",
+        r.omega,
+        r.psi,
+        if r.converged { "" } else { " (NOT converged)" },
+        f.no_skid,
+        f.rear_skid,
+        f.front_skid,
+        f.both_skid,
+        r.delta_theta_deg,
+        r.s,
+        r.v,
+        r.w,
+        r.dissipation,
+        r.cot,
+        r.periods_to_converge,
+        r.events,
+        100.0 * r.lifted_fraction,
+        r.energy_residual,
+        r.antisymmetry_residual
+    )
+}

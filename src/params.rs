@@ -183,12 +183,21 @@ impl std::str::FromStr for Phi0 {
     }
 }
 
-/// Steering input of a preset: phi(t) = phi0 + eps sin(omega t) (or eps cos for Section 5).
+/// Steering input of a preset: phi(t) = phi0 + eps sin(omega t), or eps cos(omega t) (Section 5).
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
 pub struct Input {
     pub phi0: Phi0,
     pub eps: f64,
     pub omega: f64,
+    pub cosine: bool,
+}
+
+/// Friction and contact geometry of a preset (Section 5): mu, half track d (m), g (m/s^2).
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
+pub struct Contact {
+    pub mu: f64,
+    pub d: f64,
+    pub g: f64,
 }
 
 /// The vehicles of the paper.
@@ -303,13 +312,24 @@ impl Preset {
                 phi0: Phi0::Zero,
                 eps: 0.6,
                 omega: 2.5,
+                cosine: true,
             },
             _ => Input {
                 phi0: Phi0::Pi,
                 eps: 0.6,
                 omega: 1.0,
+                cosine: false,
             },
         }
+    }
+
+    /// Section 5's friction values; the other vehicles have none in the paper.
+    pub fn contact(self) -> Option<Contact> {
+        (self == Preset::RobotHybrid).then_some(Contact {
+            mu: 0.3,
+            d: 0.1,
+            g: 9.81,
+        })
     }
 }
 

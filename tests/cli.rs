@@ -308,3 +308,137 @@ fn map_writes_png_and_csv() {
     assert!(!bad.status.success() && String::from_utf8_lossy(&bad.stderr).contains("--y"));
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn periodic_json_has_the_contract_keys() {
+    let v = json(&[
+        "periodic",
+        "--preset",
+        "robot-hybrid",
+        "--omega",
+        "2.5",
+        "--json",
+    ]);
+    for key in [
+        "delta_theta_deg",
+        "S",
+        "v",
+        "W",
+        "cot",
+        "psi",
+        "periods_to_converge",
+        "energy_residual",
+    ] {
+        assert!(v[key].as_f64().is_some_and(f64::is_finite), "{key} in {v}");
+    }
+    for key in ["no_skid", "rear_skid", "front_skid", "both_skid"] {
+        assert!(v["fraction"][key].as_f64().is_some(), "fraction.{key}");
+    }
+}
+
+#[test]
+fn sweep_shards_concatenate_to_the_whole() {
+    let dir = std::env::temp_dir().join(format!("twistcar-sweep-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let p = |name: &str| dir.join(name).to_str().unwrap().to_string();
+    let base = [
+        "sweep",
+        "--preset",
+        "robot-hybrid",
+        "--omega-min",
+        "2.0",
+        "--omega-max",
+        "2.5",
+        "--step",
+        "0.1",
+    ];
+    let run = |extra: &[&str]| {
+        let mut args: Vec<&str> = base.to_vec();
+        args.extend(extra);
+        let r = twistcar(&args);
+        assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
+    };
+    let (whole, a, b) = (p("whole.csv"), p("a.csv"), p("b.csv"));
+    run(&["--out", &whole]);
+    run(&["--shard", "1/2", "--out", &a]);
+    run(&["--shard", "2/2", "--out", &b]);
+    let joined = std::fs::read_to_string(&a).unwrap() + &std::fs::read_to_string(&b).unwrap();
+    let whole = std::fs::read_to_string(&whole).unwrap();
+    assert_eq!(joined, whole);
+    assert!(whole.starts_with("omega,psi,no_skid,rear_skid,front_skid,both_skid,delta_theta_deg,S,v,W,cot,periods_to_converge"));
+    assert_eq!(whole.lines().count(), 1 + 6);
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn bad_friction_input_is_refused() {
+    let cases: [(&[&str], &str); 5] = [
+        (
+            &["periodic", "--preset", "robot-hybrid", "--mu", "0"],
+            "--mu",
+        ),
+        (
+            &["periodic", "--preset", "robot-hybrid", "--d", "-0.1"],
+            "--d",
+        ),
+        (
+            &["periodic", "--preset", "robot-hybrid", "--omega", "0"],
+            "--omega",
+        ),
+        (
+            &[
+                "sweep",
+                "--preset",
+                "robot-hybrid",
+                "--shard",
+                "3/2",
+                "--out",
+                "/tmp/never.csv",
+            ],
+            "--shard",
+        ),
+        (
+            &[
+                "simulate", "--model", "hybrid", "--preset", "robot", "--phi0", "0",
+            ],
+            "--mu",
+        ),
+    ];
+    for (args, flag) in cases {
+        let r = twistcar(args);
+        let err = String::from_utf8_lossy(&r.stderr);
+        assert!(!r.status.success(), "{args:?} succeeded");
+        assert_eq!(err.trim().lines().count(), 1, "{args:?}: {err}");
+        assert!(err.contains(flag), "{args:?}: {err}");
+    }
+    assert!(!std::path::Path::new("/tmp/never.csv").exists());
+}
+
+#[test]
+fn hybrid_simulation_csv_has_the_mode_columns() {
+    let path = std::env::temp_dir().join(format!("twistcar-hyb-{}.csv", std::process::id()));
+    let r = twistcar(&[
+        "simulate",
+        "--model",
+        "hybrid",
+        "--preset",
+        "robot-hybrid",
+        "--omega",
+        "6",
+        "--t-end",
+        "5",
+        "--dt",
+        "0.01",
+        "--out",
+        path.to_str().unwrap(),
+    ]);
+    assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
+    let text = std::fs::read_to_string(&path).unwrap();
+    assert!(
+        text.starts_with(
+            "t,x,y,theta,phi,v1,sigma1,sigma2,lambda1,lambda2,residual,mode,N1,N2,tau\n"
+        )
+    );
+    assert!(text.contains(",front_skid,") && text.contains(",both_skid,"));
+    std::fs::remove_file(&path).unwrap();
+}

@@ -7,10 +7,10 @@ use twistcar::crosscheck::errata::{
     table3_residuals,
 };
 use twistcar::crosscheck::mean_acceleration::fitted_a2_a4;
-use twistcar::crosscheck::normal_forces::{Variant, normal_forces};
 use twistcar::crosscheck::paper;
 use twistcar::params::{Nondimensional, Phi0, Preset};
 use twistcar::series::Wave;
+use twistcar::simulation::normal_forces::{Variant, normal_forces};
 
 const IDS: [&str; 18] = [
     "table1.a2",

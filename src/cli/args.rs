@@ -58,6 +58,11 @@ pub enum Command {
     /// Reversal-region map over two nondimensional parameters: signs of a2, a4 and the region
     /// a2 a4 < 0 where the direction of motion reverses with the amplitude. PNG and CSV.
     Map(MapArgs),
+    /// Steady periodic motion of the hybrid (friction) model from rest: skid-state fractions,
+    /// Delta theta, S, v, W, cost of transport, psi.
+    Periodic(PeriodicArgs),
+    /// Frequency sweep of the steady periodic motion, in parallel; one CSV row per frequency.
+    Sweep(SweepArgs),
     /// Time the hot paths in one run and print them as ratios.
     Bench {
         #[arg(long)]
@@ -71,13 +76,8 @@ pub enum Command {
     },
 }
 
-#[derive(Args, Debug)]
-pub struct SimulateArgs {
-    #[command(flatten)]
-    pub params: ParamArgs,
-    /// noskid: the constrained dynamics of Section 2.
-    #[arg(long, default_value = "noskid")]
-    pub model: String,
+#[derive(Args, Debug, Clone)]
+pub struct InputArgs {
     #[arg(long)]
     pub phi0: Option<Phi0>,
     /// Steering amplitude, rad.
@@ -86,9 +86,45 @@ pub struct SimulateArgs {
     /// Steering frequency, rad/s.
     #[arg(long, allow_negative_numbers = true)]
     pub omega: Option<f64>,
-    /// phi = phi0 + eps sin(omega t) (sin) or eps cos(omega t) (cos).
-    #[arg(long, value_enum, default_value = "sin")]
-    pub phase: PhaseArg,
+    /// phi = phi0 + eps sin(omega t) (sin) or eps cos(omega t) (cos; robot-hybrid's default).
+    #[arg(long, value_enum)]
+    pub phase: Option<PhaseArg>,
+}
+
+/// Coulomb friction and the flat vehicle's contact geometry (Section 4).
+#[derive(Args, Debug, Clone)]
+pub struct FrictionArgs {
+    /// Friction coefficient, > 0.
+    #[arg(long, allow_negative_numbers = true)]
+    pub mu: Option<f64>,
+    /// Half the rear axle's track, m, > 0.
+    #[arg(long, allow_negative_numbers = true)]
+    pub d: Option<f64>,
+    /// Gravity, m/s^2, > 0.
+    #[arg(long, allow_negative_numbers = true)]
+    pub g: Option<f64>,
+    /// vector: eq (28) with the true positions; printed: eq (29) as printed.
+    #[arg(long, value_enum, default_value = "vector")]
+    pub normal_forces: NormalForcesArg,
+}
+
+#[derive(clap::ValueEnum, Clone, Copy, Debug)]
+pub enum NormalForcesArg {
+    Vector,
+    Printed,
+}
+
+#[derive(Args, Debug)]
+pub struct SimulateArgs {
+    #[command(flatten)]
+    pub params: ParamArgs,
+    /// noskid: the constrained dynamics of Section 2; hybrid: Coulomb friction (Section 4).
+    #[arg(long, default_value = "noskid")]
+    pub model: String,
+    #[command(flatten)]
+    pub input: InputArgs,
+    #[command(flatten)]
+    pub friction: FrictionArgs,
     /// End time, s.
     #[arg(long, default_value_t = 100.0, allow_negative_numbers = true)]
     pub t_end: f64,
@@ -107,6 +143,40 @@ pub struct SimulateArgs {
     /// Print the final sample as JSON.
     #[arg(long)]
     pub json: bool,
+}
+
+#[derive(Args, Debug)]
+pub struct PeriodicArgs {
+    #[command(flatten)]
+    pub params: ParamArgs,
+    #[command(flatten)]
+    pub input: InputArgs,
+    #[command(flatten)]
+    pub friction: FrictionArgs,
+    #[arg(long)]
+    pub json: bool,
+}
+
+#[derive(Args, Debug)]
+pub struct SweepArgs {
+    #[command(flatten)]
+    pub params: ParamArgs,
+    #[command(flatten)]
+    pub input: InputArgs,
+    #[command(flatten)]
+    pub friction: FrictionArgs,
+    #[arg(long, default_value_t = 0.3, allow_negative_numbers = true)]
+    pub omega_min: f64,
+    #[arg(long, default_value_t = 8.5, allow_negative_numbers = true)]
+    pub omega_max: f64,
+    #[arg(long, default_value_t = 0.05, allow_negative_numbers = true)]
+    pub step: f64,
+    /// Run only shard K of N (K/N, 1-based): contiguous blocks whose CSVs concatenate, in
+    /// order, to the whole (only shard 1 writes the header).
+    #[arg(long)]
+    pub shard: Option<String>,
+    #[arg(long, default_value = "sweep.csv")]
+    pub out: std::path::PathBuf,
 }
 
 #[derive(clap::ValueEnum, Clone, Copy, Debug)]

@@ -1,12 +1,18 @@
-use super::args::{Cli, Command, MapArgs, PhaseArg, SimulateArgs, VelocityArg};
+use super::args::{
+    Cli, Command, FrictionArgs, InputArgs, MapArgs, NormalForcesArg, PeriodicArgs, PhaseArg,
+    SimulateArgs, SweepArgs, VelocityArg,
+};
 use crate::coefficients::{Coefficients, DETERMINANT_NAMES, determinants};
 use crate::crosscheck::{errata, verify};
 use crate::output::{self, write_atomic};
 use crate::params::{ParameterSpec, Phi0};
 use crate::reversal::{self, Axis, MapSpec, Velocity};
+use crate::simulation::hybrid::{self, Friction, HybridModel, MODE_NAMES, mode_index};
 use crate::simulation::input::{Phase, Steering};
 use crate::simulation::integrator::Tolerances;
+use crate::simulation::normal_forces::Variant;
 use crate::simulation::noskid::{self, CSV_HEADER, Vehicle};
+use crate::simulation::periodic;
 use anyhow::{Context, bail, ensure};
 use std::io::IsTerminal;
 use std::path::Path;
@@ -140,6 +146,8 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
             );
         }
         Command::Map(args) => map(args)?,
+        Command::Periodic(args) => periodic_cmd(args)?,
+        Command::Sweep(args) => sweep_cmd(args)?,
         Command::Bench { json } => crate::bench::run(json)?,
         Command::Figures { out } => {
             std::fs::create_dir_all(&out)
@@ -155,25 +163,26 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
     Ok(())
 }
 
-fn simulate(a: SimulateArgs) -> anyhow::Result<()> {
-    ensure!(
-        a.model == "noskid",
-        "`--model` must be noskid, got `{}`",
-        a.model
-    );
-    let spec = a.params.spec();
+/// The vehicle and its steering input, from the flags (a nondimensional-only vehicle gets
+/// l1 = 1 m, m1 = 1 kg).
+fn vehicle_of(
+    params: &super::args::ParamArgs,
+    input: &InputArgs,
+    omega_override: Option<f64>,
+) -> anyhow::Result<Vehicle> {
+    let spec = params.spec();
     let p = match spec.physical()? {
         Some(p) => p,
         None => spec.nondimensional()?.to_physical_unit(),
     };
     let preset_input = spec.preset()?.map(|pr| pr.input());
-    let phi0 = phi0_of(a.phi0, &spec)?;
-    let eps = a
+    let phi0 = phi0_of(input.phi0, &spec)?;
+    let eps = input
         .eps
         .or(preset_input.map(|i| i.eps))
         .context("missing parameter `--eps`")?;
-    let omega = a
-        .omega
+    let omega = omega_override
+        .or(input.omega)
         .or(preset_input.map(|i| i.omega))
         .context("missing parameter `--omega`")?;
     ensure!(
@@ -184,6 +193,68 @@ fn simulate(a: SimulateArgs) -> anyhow::Result<()> {
         omega.is_finite() && omega > 0.0,
         "`--omega` must lie in (0, inf) rad/s, got {omega}"
     );
+    let phase = match (input.phase, preset_input) {
+        (Some(PhaseArg::Sin), _) => Phase::Sin,
+        (Some(PhaseArg::Cos), _) => Phase::Cos,
+        (None, Some(i)) if i.cosine => Phase::Cos,
+        (None, _) => Phase::Sin,
+    };
+    Ok(Vehicle {
+        p,
+        steering: Steering {
+            phi0: phi0.radians(),
+            eps,
+            omega,
+            phase,
+        },
+    })
+}
+
+fn friction_of(params: &super::args::ParamArgs, f: &FrictionArgs) -> anyhow::Result<Friction> {
+    let contact = params.spec().preset()?.and_then(|p| p.contact());
+    let mu =
+        f.mu.or(contact.map(|c| c.mu))
+            .context("missing parameter `--mu` (or `--preset robot-hybrid`)")?;
+    let d =
+        f.d.or(contact.map(|c| c.d))
+            .context("missing parameter `--d` (or `--preset robot-hybrid`)")?;
+    let g = f.g.or(contact.map(|c| c.g)).unwrap_or(9.81);
+    ensure!(
+        mu.is_finite() && mu > 0.0,
+        "`--mu` must lie in (0, inf), got {mu}"
+    );
+    ensure!(
+        d.is_finite() && d > 0.0,
+        "`--d` must lie in (0, inf) m, got {d}"
+    );
+    ensure!(
+        g.is_finite() && g > 0.0,
+        "`--g` must lie in (0, inf) m/s^2, got {g}"
+    );
+    let normal_forces = match f.normal_forces {
+        NormalForcesArg::Vector => Variant::Vector,
+        NormalForcesArg::Printed => Variant::Printed,
+    };
+    Ok(Friction {
+        mu,
+        d,
+        g,
+        normal_forces,
+    })
+}
+
+fn simulate(a: SimulateArgs) -> anyhow::Result<()> {
+    let hybrid = match a.model.as_str() {
+        "noskid" => false,
+        "hybrid" => true,
+        other => bail!("`--model` must be noskid or hybrid, got `{other}`"),
+    };
+    let vehicle = vehicle_of(&a.params, &a.input, None)?;
+    let friction = if hybrid {
+        Some(friction_of(&a.params, &a.friction)?)
+    } else {
+        None
+    };
     ensure!(
         a.t_end.is_finite() && a.t_end > 0.0,
         "`--t-end` must lie in (0, inf) s, got {}",
@@ -210,34 +281,61 @@ fn simulate(a: SimulateArgs) -> anyhow::Result<()> {
     if let Some(plot) = &a.plot {
         check_writable(plot, "--plot")?;
     }
-    let phase = match a.phase {
-        PhaseArg::Sin => Phase::Sin,
-        PhaseArg::Cos => Phase::Cos,
+    let tol = Tolerances {
+        rtol: a.rtol,
+        atol: a.rtol * 1e-2,
     };
-    let vehicle = Vehicle {
-        p,
-        steering: Steering {
-            phi0: phi0.radians(),
-            eps,
-            omega,
-            phase,
-        },
-    };
-    let run = noskid::simulate(
-        &vehicle,
-        a.t_end,
-        a.dt,
-        Tolerances {
-            rtol: a.rtol,
-            atol: a.rtol * 1e-2,
-        },
-    )?;
-    if let Some(out) = &a.out {
-        let mut csv = format!("{CSV_HEADER}\n");
-        for s in &run.samples {
-            csv += &s.csv_row();
-            csv += "\n";
+    let (run, csv) = match friction {
+        None => {
+            let run = noskid::simulate(&vehicle, a.t_end, a.dt, tol)?;
+            let mut csv = format!("{CSV_HEADER}\n");
+            for s in &run.samples {
+                csv += &s.csv_row();
+                csv += "\n";
+            }
+            (run, csv)
         }
+        Some(friction) => {
+            let model = HybridModel::new(vehicle, friction);
+            let h = hybrid::simulate(&model, a.t_end, a.dt, tol, None)?;
+            let mut csv = format!("{CSV_HEADER},mode,N1,N2,tau\n");
+            let mut samples = vec![];
+            for r in h.samples.iter().filter(|r| r.t <= a.t_end * (1.0 + 1e-12)) {
+                let rows = hybrid::axle_rows(&model, r);
+                let s = vehicle.sample(r.t, &r.y, rows);
+                let e = model
+                    .evaluate(r.t, &r.y, r.mode)
+                    .context("singular state")?;
+                csv += &format!(
+                    "{},{},{},{},{}\n",
+                    s.csv_row(),
+                    MODE_NAMES[mode_index(r.mode)],
+                    e.normals[0],
+                    e.normals[1],
+                    e.acc.tau
+                );
+                samples.push(s);
+            }
+            eprintln!(
+                "{} skid-state switches; a rear wheel is lifted (flat model) for {:.1}% of the period",
+                h.events,
+                100.0 * h.lifted_fraction
+            );
+            (
+                noskid::Run {
+                    samples,
+                    v1_integral_at_periods: h
+                        .period_states
+                        .iter()
+                        .map(|r| r.y[noskid::INT_V1])
+                        .collect(),
+                    evaluations: 0,
+                },
+                csv,
+            )
+        }
+    };
+    if let Some(out) = &a.out {
         write_atomic(out, csv.as_bytes())?;
     }
     if let Some(plot) = &a.plot {
@@ -247,27 +345,131 @@ fn simulate(a: SimulateArgs) -> anyhow::Result<()> {
     if a.json {
         println!("{}", serde_json::to_string_pretty(last)?);
     } else {
-        let abar = crate::simulation::reduced::mean_acceleration(
-            &run.v1_integral_at_periods,
-            vehicle.steering.period(),
-        );
         println!(
-            "simulated {} samples to t = {} s ({} right-hand-side evaluations)",
+            "simulated {} samples to t = {} s",
             run.samples.len(),
-            last.t,
-            run.evaluations
+            last.t
         );
         println!(
             "final: x = {:.6} m, y = {:.6} m, theta = {:.6} rad, v1 = {:.6} m/s, residual = {:.2e} m/s",
             last.x, last.y, last.theta, last.v1, last.residual
         );
         if run.v1_integral_at_periods.len() >= 3 {
+            let abar = crate::simulation::reduced::mean_acceleration(
+                &run.v1_integral_at_periods,
+                vehicle.steering.period(),
+            );
             println!(
                 "mean acceleration of v1: {abar:.6e} m/s^2 ({})",
                 crate::cli_text::MEAN_ACCELERATION
             );
         }
     }
+    Ok(())
+}
+
+fn periodic_cmd(a: PeriodicArgs) -> anyhow::Result<()> {
+    let vehicle = vehicle_of(&a.params, &a.input, None)?;
+    let friction = friction_of(&a.params, &a.friction)?;
+    let model = HybridModel::new(vehicle, friction);
+    let (report, _) = periodic::periodic(&model, periodic::TOLERANCES)?;
+    if a.json {
+        println!("{}", serde_json::to_string_pretty(&report)?);
+    } else {
+        print!("{}", output::periodic_text(&report));
+    }
+    ensure!(
+        report.converged,
+        "not periodic after {} periods (tolerance {:e})",
+        periodic::MAX_PERIODS,
+        periodic::PERIODIC_TOLERANCE
+    );
+    Ok(())
+}
+
+fn parse_shard(text: &str) -> anyhow::Result<(usize, usize)> {
+    let (k, n) = text
+        .split_once('/')
+        .with_context(|| format!("`--shard` must be K/N, got `{text}`"))?;
+    let (k, n): (usize, usize) = (
+        k.trim()
+            .parse()
+            .with_context(|| format!("`--shard`: `{k}` is not a whole number"))?,
+        n.trim()
+            .parse()
+            .with_context(|| format!("`--shard`: `{n}` is not a whole number"))?,
+    );
+    ensure!(
+        n >= 1 && (1..=n).contains(&k),
+        "`--shard` K/N needs 1 <= K <= N, got {k}/{n}"
+    );
+    Ok((k, n))
+}
+
+fn sweep_cmd(a: SweepArgs) -> anyhow::Result<()> {
+    ensure!(
+        a.omega_min.is_finite() && a.omega_min > 0.0,
+        "`--omega-min` must lie in (0, inf) rad/s, got {}",
+        a.omega_min
+    );
+    ensure!(
+        a.omega_max.is_finite() && a.omega_max >= a.omega_min,
+        "`--omega-max` must be >= --omega-min, got {}",
+        a.omega_max
+    );
+    ensure!(
+        a.step.is_finite() && a.step > 0.0,
+        "`--step` must lie in (0, inf) rad/s, got {}",
+        a.step
+    );
+    let (k, n) = a
+        .shard
+        .as_deref()
+        .map(parse_shard)
+        .transpose()?
+        .unwrap_or((1, 1));
+    let all = periodic::frequencies(a.omega_min, a.omega_max, a.step);
+    ensure!(
+        all.len() <= 100_000,
+        "{} frequencies; at most 100000",
+        all.len()
+    );
+    let (lo, hi) = ((k - 1) * all.len() / n, k * all.len() / n);
+    let omegas = &all[lo..hi];
+    // validate everything once before the long run
+    vehicle_of(&a.params, &a.input, Some(a.omega_min))?;
+    let friction = friction_of(&a.params, &a.friction)?;
+    check_writable(&a.out, "--out")?;
+    let start = std::time::Instant::now();
+    let results = periodic::sweep(
+        |omega| {
+            HybridModel::new(
+                vehicle_of(&a.params, &a.input, Some(omega)).expect("validated"),
+                friction,
+            )
+        },
+        omegas,
+        periodic::TOLERANCES,
+        |done, total| progress(&format!("sweep: {done}/{total} frequencies")),
+    );
+    progress_done();
+    let mut csv = if k == 1 {
+        format!("{}\n", periodic::SWEEP_HEADER)
+    } else {
+        String::new()
+    };
+    for (omega, r) in omegas.iter().zip(&results) {
+        csv += &periodic::sweep_row(*omega, r);
+        csv += "\n";
+    }
+    write_atomic(&a.out, csv.as_bytes())?;
+    let failed = results.iter().filter(|r| r.is_err()).count();
+    println!(
+        "{} frequencies (shard {k}/{n}) in {:.2} s, {failed} failed; wrote {}",
+        omegas.len(),
+        start.elapsed().as_secs_f64(),
+        a.out.display()
+    );
     Ok(())
 }
 

@@ -3,12 +3,12 @@
 //! (reduced-ODE simulation, nalgebra determinants, the vector force balance).
 
 use super::mean_acceleration::{STEPS_PER_PERIOD, fitted_a2_a4, simulate_reduced};
-use super::normal_forces::{Variant, normal_forces};
 use super::paper;
 use crate::coefficients::{Coefficients, DETERMINANT_NAMES, determinants, v2_v4_terms};
 use crate::model::{dynamics, expansion as ex};
 use crate::params::{Nondimensional, Phi0, Preset};
 use crate::series::{self, FourierTerm, Wave};
+use crate::simulation::normal_forces::{Variant, normal_forces};
 use std::f64::consts::TAU;
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]

@@ -2,6 +2,5 @@
 
 pub mod errata;
 pub mod mean_acceleration;
-pub mod normal_forces;
 pub mod paper;
 pub mod verify;

@@ -1,5 +1,6 @@
 //! Figures and reports written by `twistcar figures`, each with machine-readable data beside it.
 
+pub mod hybrid_figures;
 pub mod map;
 pub mod paper_figures;
 pub mod plot;
@@ -30,6 +31,13 @@ pub fn write_all(out: &Path, progress: &mut dyn FnMut(&str)) -> anyhow::Result<V
     written.extend(paper_figures::fig5b(out)?);
     progress("fig5b");
     written.extend(paper_figures::fig5c(out, progress)?);
+    written.extend(hybrid_figures::fig6(out)?);
+    progress("fig6");
+    written.extend(hybrid_figures::fig7(out)?);
+    progress("fig7");
+    let rows = hybrid_figures::section5_sweep(&|_, _| {});
+    written.extend(hybrid_figures::fig8_fig9(out, &rows)?);
+    progress("fig8, fig9");
     Ok(written)
 }
 

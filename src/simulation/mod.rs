@@ -1,7 +1,10 @@
 //! The numeric runtime: integrator, the constrained (no-skid) simulation, the reduced ODE.
 
 pub mod dynamics;
+pub mod hybrid;
 pub mod input;
 pub mod integrator;
+pub mod normal_forces;
 pub mod noskid;
+pub mod periodic;
 pub mod reduced;

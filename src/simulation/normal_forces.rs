@@ -15,6 +15,7 @@ use crate::params::Physical;
 use nalgebra::{Matrix3, Vector3};
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "lowercase")]
 pub enum Variant {
     Vector,
     Printed,

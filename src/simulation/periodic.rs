@@ -1,0 +1,251 @@
+//! Steady periodic motion of the hybrid model (Section 5) and frequency sweeps.
+//!
+//! The run from rest stops when the body-frame velocities (v_x, v_y, theta') and the skid
+//! state at t and t + t_p agree to [`PERIODIC_TOLERANCE`]; the last period is then measured:
+//! the fraction of t_p in each skid state, Delta theta = theta_max - theta_min, the
+//! displacement per cycle S = (c1(t + t_p) - c1(t)) . e_bar (e_bar along the period's mean
+//! heading), v = S / t_p, the input work per cycle W = int tau phi' dt, the cost of transport
+//! W / |S|, psi = l1 omega^2 / (mu g), and the half-period antisymmetry f(t + t_p/2) = -f(t) of
+//! theta', lambda_i, sigma_i.
+
+use super::hybrid::{HybridError, HybridModel, HybridRun, Record, simulate};
+use super::integrator::Tolerances;
+use super::noskid::{DISSIPATION, WORK};
+use crate::model::dynamics;
+
+pub const PERIODIC_TOLERANCE: f64 = 1e-7;
+pub const MAX_PERIODS: usize = 400;
+pub const SAMPLES_PER_PERIOD: usize = 512;
+pub const TOLERANCES: Tolerances = Tolerances {
+    rtol: 1e-10,
+    atol: 1e-12,
+};
+
+#[derive(Clone, Copy, Debug, serde::Serialize)]
+pub struct Fractions {
+    pub no_skid: f64,
+    pub rear_skid: f64,
+    pub front_skid: f64,
+    pub both_skid: f64,
+}
+
+#[derive(Clone, Debug, serde::Serialize)]
+pub struct PeriodicReport {
+    /// rad/s
+    pub omega: f64,
+    pub psi: f64,
+    pub fraction: Fractions,
+    pub delta_theta_deg: f64,
+    /// m
+    #[serde(rename = "S")]
+    pub s: f64,
+    /// m/s
+    pub v: f64,
+    /// J per cycle
+    #[serde(rename = "W")]
+    pub w: f64,
+    /// J/m
+    pub cot: f64,
+    pub periods_to_converge: usize,
+    pub converged: bool,
+    /// |W - dT - D| over the whole run, relative to the largest of |W|, |dT|, D.
+    pub energy_residual: f64,
+    /// max |f(t + t_p/2) + f(t)| in the last period over f = theta', lambda_i, sigma_i, each
+    /// relative to the largest |theta'|, |lambda_i|, |sigma_i| respectively.
+    pub antisymmetry_residual: f64,
+    /// Fraction of the period with a rear wheel's normal force negative (lifted, flat model).
+    pub lifted_fraction: f64,
+    /// Frictional dissipation per cycle, J.
+    pub dissipation: f64,
+    /// Skid-state switches over the whole run.
+    pub events: usize,
+}
+
+fn kinetic(model: &HybridModel, r: &Record) -> f64 {
+    let (q, qd, _) = model.vehicle.q_qd(r.t, &r.y);
+    dynamics::kinetic_energy(&q, &qd, &model.vehicle.p)
+}
+
+/// Measures the last recorded period of a run.
+pub fn analyze(model: &HybridModel, run: &HybridRun) -> PeriodicReport {
+    let tp = model.vehicle.steering.period();
+    let k = run.period_states.len() - 1;
+    let (a, b) = (&run.period_states[k - 1], &run.period_states[k]);
+    let last: Vec<&Record> = run
+        .samples
+        .iter()
+        .filter(|r| r.t >= a.t - 1e-9 * tp && r.t <= b.t + 1e-9 * tp)
+        .collect();
+    let thetas: Vec<f64> = last.iter().map(|r| r.y[2]).collect();
+    let (tmin, tmax) = thetas
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &x| {
+            (lo.min(x), hi.max(x))
+        });
+    let mean_theta = thetas.iter().sum::<f64>() / thetas.len() as f64;
+    let s = (b.y[0] - a.y[0]) * mean_theta.cos() + (b.y[1] - a.y[1]) * mean_theta.sin();
+    let w = b.y[WORK] - a.y[WORK];
+    let times = &run.mode_time[k - 1];
+    let f = |i: usize| times[i] / tp;
+    let first = run.period_states.first().unwrap();
+    let (work, dt_kin, diss) = (
+        b.y[WORK] - first.y[WORK],
+        kinetic(model, b) - kinetic(model, first),
+        b.y[DISSIPATION] - first.y[DISSIPATION],
+    );
+    let energy_residual =
+        (work - dt_kin - diss).abs() / work.abs().max(dt_kin.abs()).max(diss).max(1e-300);
+    let fr = &model.friction;
+    PeriodicReport {
+        omega: model.vehicle.steering.omega,
+        psi: model.vehicle.p.l1 * model.vehicle.steering.omega.powi(2) / (fr.mu * fr.g),
+        fraction: Fractions {
+            no_skid: f(0),
+            rear_skid: f(1),
+            front_skid: f(2),
+            both_skid: f(3),
+        },
+        delta_theta_deg: (tmax - tmin).to_degrees(),
+        s,
+        v: s / tp,
+        w,
+        cot: w / s.abs(),
+        periods_to_converge: k,
+        converged: run.converged_at.is_some(),
+        energy_residual,
+        antisymmetry_residual: antisymmetry(model, &last),
+        lifted_fraction: run.lifted_fraction,
+        dissipation: b.y[DISSIPATION] - a.y[DISSIPATION],
+        events: run.events,
+    }
+}
+
+fn antisymmetry(model: &HybridModel, last: &[&Record]) -> f64 {
+    let half = SAMPLES_PER_PERIOD / 2;
+    if last.len() < SAMPLES_PER_PERIOD {
+        return f64::NAN;
+    }
+    let values: Vec<[f64; 5]> = last
+        .iter()
+        .map(|r| {
+            let e = model
+                .evaluate(r.t, &r.y, r.mode)
+                .expect("recorded state evaluates");
+            [
+                r.y[5],
+                e.acc.lambda[0],
+                e.acc.lambda[1],
+                e.sigma[0],
+                e.sigma[1],
+            ]
+        })
+        .collect();
+    // quantities of one kind share a scale (a sticking axle's sigma is residual noise)
+    let groups: [&[usize]; 3] = [&[0], &[1, 2], &[3, 4]];
+    let values = &values;
+    groups
+        .iter()
+        .map(|group| {
+            let scale = values
+                .iter()
+                .flat_map(|v| group.iter().map(move |&c| v[c].abs()))
+                .fold(1e-300f64, f64::max);
+            let worst = group
+                .iter()
+                .flat_map(|&c| (0..half).map(move |j| (values[j][c] + values[j + half][c]).abs()))
+                .fold(0.0, f64::max);
+            worst / scale
+        })
+        .fold(0.0, f64::max)
+}
+
+/// From rest to the steady periodic motion (or MAX_PERIODS periods).
+pub fn periodic(
+    model: &HybridModel,
+    tol: Tolerances,
+) -> Result<(PeriodicReport, HybridRun), HybridError> {
+    let tp = model.vehicle.steering.period();
+    let run = simulate(
+        model,
+        MAX_PERIODS as f64 * tp,
+        tp / SAMPLES_PER_PERIOD as f64,
+        tol,
+        Some(PERIODIC_TOLERANCE),
+    )?;
+    Ok((analyze(model, &run), run))
+}
+
+pub const SWEEP_HEADER: &str = "omega,psi,no_skid,rear_skid,front_skid,both_skid,delta_theta_deg,S,v,W,cot,periods_to_converge,converged,lifted_fraction,energy_residual,error";
+
+pub fn sweep_row(omega: f64, result: &Result<PeriodicReport, HybridError>) -> String {
+    match result {
+        Ok(r) => format!(
+            "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},",
+            r.omega,
+            r.psi,
+            r.fraction.no_skid,
+            r.fraction.rear_skid,
+            r.fraction.front_skid,
+            r.fraction.both_skid,
+            r.delta_theta_deg,
+            r.s,
+            r.v,
+            r.w,
+            r.cot,
+            r.periods_to_converge,
+            r.converged,
+            r.lifted_fraction,
+            r.energy_residual
+        ),
+        Err(e) => format!(
+            "{omega},,,,,,,,,,,,false,,,\"{}\"",
+            e.to_string().replace('"', "'")
+        ),
+    }
+}
+
+/// Frequencies min, min + step, ... up to max (inclusive within half a step).
+pub fn frequencies(min: f64, max: f64, step: f64) -> Vec<f64> {
+    let n = ((max - min) / step + 0.5).floor() as usize;
+    (0..=n).map(|i| min + step * i as f64).collect()
+}
+
+/// Runs `periodic` for each frequency on all cores; `progress(done, total)` after each.
+pub fn sweep(
+    make: impl Fn(f64) -> HybridModel + Sync,
+    omegas: &[f64],
+    tol: Tolerances,
+    progress: impl Fn(usize, usize) + Sync,
+) -> Vec<Result<PeriodicReport, HybridError>> {
+    use std::sync::Mutex;
+    use std::sync::atomic::{AtomicUsize, Ordering};
+    let next = AtomicUsize::new(0);
+    let done = AtomicUsize::new(0);
+    let results: Mutex<Vec<Option<Result<PeriodicReport, HybridError>>>> =
+        Mutex::new((0..omegas.len()).map(|_| None).collect());
+    let workers = std::thread::available_parallelism()
+        .map_or(1, |n| n.get())
+        .min(omegas.len().max(1));
+    std::thread::scope(|scope| {
+        for _ in 0..workers {
+            scope.spawn(|| {
+                loop {
+                    let i = next.fetch_add(1, Ordering::Relaxed);
+                    if i >= omegas.len() {
+                        break;
+                    }
+                    let model = make(omegas[i]);
+                    let r = periodic(&model, tol).map(|(report, _)| report);
+                    results.lock().unwrap()[i] = Some(r);
+                    progress(done.fetch_add(1, Ordering::Relaxed) + 1, omegas.len());
+                }
+            });
+        }
+    });
+    results
+        .into_inner()
+        .unwrap()
+        .into_iter()
+        .map(|r| r.expect("every frequency ran"))
+        .collect()
+}
