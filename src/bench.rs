@@ -14,6 +14,7 @@ use std::time::Instant;
 
 /// Reference timings quoted in the issues for comparable SciPy runs on these machines (s).
 pub const SCIPY_DAE_200_PERIODS: f64 = 3.4;
+pub const SCIPY_SWEEP_165: f64 = 55.0;
 
 fn time<T>(mut f: impl FnMut() -> T, repeats: usize) -> f64 {
     let mut best = f64::INFINITY;
@@ -112,11 +113,16 @@ pub fn run(json: bool) -> anyhow::Result<()> {
         ny: 1000,
     };
     let map_time = time(|| reversal::compute(&spec).cells.len(), 3);
+    let omegas = crate::simulation::periodic::frequencies(0.3, 8.5, 0.05);
+    let sweep_time = time(
+        || crate::figures::hybrid_figures::section5_sweep_at(&omegas).len(),
+        1,
+    );
     let rows = [
         ("F evaluation (one call)", f_time, None),
         ("generated M, B, W, W'q' (one state)", terms_time, None),
         (
-            "5x5 constrained solve incl. terms (one state)",
+            "constrained solve incl. terms (one state)",
             solve_time,
             None,
         ),
@@ -131,6 +137,11 @@ pub fn run(json: bool) -> anyhow::Result<()> {
             None,
         ),
         ("reversal map 1000 x 1000 (compute)", map_time, None),
+        (
+            "hybrid sweep, 165 frequencies to steady state (all cores)",
+            sweep_time,
+            Some(SCIPY_SWEEP_165),
+        ),
     ];
     if json {
         let v: Vec<_> = rows
@@ -154,11 +165,6 @@ pub fn run(json: bool) -> anyhow::Result<()> {
                 .unwrap_or_default();
             println!("{name:<52} {shown:>14} {ratio:>12}");
         }
-        println!(
-            "DAE / F-call ratio: {:.0}; map cells per F-call time: {:.1}",
-            dae_time / f_time,
-            1e6 * f_time / map_time
-        );
     }
     Ok(())
 }

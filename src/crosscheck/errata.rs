@@ -477,6 +477,48 @@ fn table3_entry() -> Entry {
     }
 }
 
+/// Which normal-force variant reproduces Section 5's numbers: Delta theta at omega = 2.5 and 6
+/// (paper: 124 and 38 deg) and where the both-skid state appears (paper: near 3.25 rad/s).
+pub fn section5_comparison() -> String {
+    use crate::figures::hybrid_figures::section5_model;
+    use crate::simulation::hybrid::{Friction, HybridModel};
+    use crate::simulation::periodic::{self, TOLERANCES};
+    let model = |w: f64, variant: Variant| {
+        let m = section5_model(w);
+        HybridModel::new(
+            m.vehicle,
+            Friction {
+                normal_forces: variant,
+                ..m.friction
+            },
+        )
+    };
+    let mut s = String::from(
+        "Section 5 (paper: Delta theta = 124 and 38 deg at omega = 2.5 and 6 rad/s; both-skid from about 3.25 rad/s):",
+    );
+    for variant in [Variant::Vector, Variant::Printed] {
+        let dtheta = |w: f64| {
+            periodic::periodic(&model(w, variant), TOLERANCES)
+                .map(|r| r.0.delta_theta_deg)
+                .unwrap_or(f64::NAN)
+        };
+        let omegas = periodic::frequencies(2.5, 4.0, 0.05);
+        let rows = periodic::sweep(|w| model(w, variant), &omegas, TOLERANCES, |_, _| {});
+        let onset = omegas
+            .iter()
+            .zip(&rows)
+            .find(|(_, r)| r.as_ref().is_ok_and(|r| r.fraction.both_skid > 0.0))
+            .map(|(w, _)| *w);
+        s += &format!(
+            " {variant:?}: Delta theta = {:.1} and {:.1} deg, both-skid from {};",
+            dtheta(2.5),
+            dtheta(6.0),
+            onset.map_or("-".into(), |w| format!("{w:.2} rad/s"))
+        );
+    }
+    s.trim_end_matches(';').to_string() + "."
+}
+
 fn eq29_entry() -> Entry {
     let p = Preset::RobotHybrid.physical().unwrap();
     let (d, g) = (0.1, 9.81);
@@ -492,6 +534,7 @@ fn eq29_entry() -> Entry {
             v[0], v[1], v[2], pr[0], pr[1], pr[2]
         );
     }
+    text += &section5_comparison();
     Entry {
         id: "eq29",
         status: if max_gap > 1e-9 { Status::Disagrees } else { Status::Agrees },

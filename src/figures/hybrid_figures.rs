@@ -203,11 +203,16 @@ pub fn fig7(out: &Path) -> anyhow::Result<Vec<PathBuf>> {
 }
 
 /// The sweep of Section 5.2 (0.3 to 8.5 rad/s in steps of 0.05).
-pub fn section5_sweep(progress: &(dyn Fn(usize, usize) + Sync)) -> Vec<(f64, PeriodicReport)> {
-    let omegas = periodic::frequencies(0.3, 8.5, 0.05);
-    let results = periodic::sweep(section5_model, &omegas, periodic::TOLERANCES, progress);
+pub fn section5_sweep() -> Vec<(f64, PeriodicReport)> {
+    section5_sweep_at(&periodic::frequencies(0.3, 8.5, 0.05))
+}
+
+/// Section 5's robot at the given frequencies; failed frequencies are left out.
+pub fn section5_sweep_at(omegas: &[f64]) -> Vec<(f64, PeriodicReport)> {
+    let results = periodic::sweep(section5_model, omegas, periodic::TOLERANCES, |_, _| {});
     omegas
-        .into_iter()
+        .iter()
+        .copied()
         .zip(results)
         .filter_map(|(w, r)| r.ok().map(|r| (w, r)))
         .collect()
@@ -312,13 +317,19 @@ pub fn fig8_fig9(out: &Path, rows: &[(f64, PeriodicReport)]) -> anyhow::Result<V
         Stroke::Solid,
     ));
     if let Some(w) = optimum(rows, |r| r.s.abs()) {
-        c.vlines.push((w, format!("max |S| at omega = {w:.2}")));
+        c.vlines.push((
+            w,
+            format!("max S at omega = {w:.2} (S > 0, Delta theta < 360 deg)"),
+        ));
     }
     if let Some(w) = optimum(rows, |r| r.v.abs()) {
-        c.vlines.push((w, format!("max |v| at omega = {w:.2}")));
+        c.vlines.push((w, format!("max v at omega = {w:.2}")));
     }
     if let Some(w) = optimum(rows, |r| -r.cot) {
-        d.vlines.push((w, format!("min W/|S| at omega = {w:.2}")));
+        d.vlines.push((
+            w,
+            format!("min W/|S| at omega = {w:.2} (S > 0, Delta theta < 360 deg)"),
+        ));
     }
     let (png, data) = (out.join("fig9.png"), out.join("fig9.csv"));
     write_atomic(&data, csv.as_bytes())?;

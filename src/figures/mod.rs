@@ -35,7 +35,7 @@ pub fn write_all(out: &Path, progress: &mut dyn FnMut(&str)) -> anyhow::Result<V
     progress("fig6");
     written.extend(hybrid_figures::fig7(out)?);
     progress("fig7");
-    let rows = hybrid_figures::section5_sweep(&|_, _| {});
+    let rows = hybrid_figures::section5_sweep();
     written.extend(hybrid_figures::fig8_fig9(out, &rows)?);
     progress("fig8, fig9");
     Ok(written)

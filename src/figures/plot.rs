@@ -162,6 +162,9 @@ pub fn draw(
                 });
             }
         }
+        if panel.vlines.is_empty() && panel.series.iter().all(|s| s.label.is_empty()) {
+            continue;
+        }
         chart
             .configure_series_labels()
             .label_font(("sans-serif", 14))
