@@ -98,14 +98,29 @@ fn halving_rtol_changes_s_by_less_than_1e6() {
     }
 }
 
+/// Near-frictionless axles and friction near the no-skid requirement invite chattering: every
+/// run must end, either periodic with finite measures or with a named report, never a hang or NaN.
 #[test]
-fn chattering_prone_runs_end() {
-    // nearly frictionless and nearly frictionless-rear: every run must end, converged or with a report
-    for mu in [0.01, 0.05] {
-        let m = section5_model(4.0);
-        let model = HybridModel::new(m.vehicle, Friction { mu, ..m.friction });
-        let _ = periodic::periodic(&model, TOLERANCES);
+fn chattering_prone_runs_end_with_a_result_or_a_report() {
+    let mut outcomes = vec![];
+    for mu in [0.01, 0.05, 0.15, 0.6, 2.0] {
+        for omega in [1.0, 4.0, 8.0] {
+            let m = section5_model(omega);
+            let model = HybridModel::new(m.vehicle, Friction { mu, ..m.friction });
+            match periodic::periodic(&model, TOLERANCES) {
+                Ok((r, _)) => {
+                    for x in [r.delta_theta_deg, r.s, r.v, r.w, r.energy_residual] {
+                        assert!(x.is_finite(), "mu = {mu}, omega = {omega}: {r:?}");
+                    }
+                    assert!(r.energy_residual < 1e-8, "mu = {mu}, omega = {omega}: {}", r.energy_residual);
+                    outcomes.push((mu, omega, format!("periodic: {}", r.converged)));
+                }
+                Err(e @ (hybrid::HybridError::Chattering { .. } | hybrid::HybridError::NoConsistentMode { .. })) => outcomes.push((mu, omega, e.to_string())),
+                Err(e) => panic!("mu = {mu}, omega = {omega}: unexpected {e}"),
+            }
+        }
     }
+    assert_eq!(outcomes.len(), 15);
 }
 
 #[test]

@@ -301,7 +301,7 @@ fn simulate(a: SimulateArgs) -> anyhow::Result<()> {
             let mut csv = format!("{CSV_HEADER},mode,N1,N2,tau\n");
             let mut samples = vec![];
             for r in h.samples.iter().filter(|r| r.t <= a.t_end * (1.0 + 1e-12)) {
-                let rows = hybrid::axle_rows(&model, r);
+                let rows = model.rows(r.t, r.mode).context("singular normal forces")?;
                 let s = vehicle.sample(r.t, &r.y, rows);
                 let e = model
                     .evaluate(r.t, &r.y, r.mode)

@@ -635,14 +635,7 @@ fn eq24_entry() -> Entry {
 }
 
 fn eq26_entries() -> Vec<Entry> {
-    let landshark = |alpha: f64, kappa: f64| Nondimensional {
-        alpha,
-        beta1: 0.0,
-        beta2: 0.0,
-        eta1: 1.0,
-        eta2: 1.0,
-        kappa,
-    };
+    let landshark = Nondimensional::landshark;
     let points = [(0.5, 1.8), (0.57, 1.8), (0.75, 1.8), (0.3, 0.4)];
     let mut out = vec![];
     for (id, printed, pick, fit_pick) in [

@@ -279,17 +279,6 @@ pub fn fig5a(out: &Path, progress: &mut dyn FnMut(&str)) -> anyhow::Result<Vec<P
     Ok(written)
 }
 
-pub fn landshark(alpha: f64, kappa: f64) -> Nondimensional {
-    Nondimensional {
-        alpha,
-        beta1: 0.0,
-        beta2: 0.0,
-        eta1: 1.0,
-        eta2: 1.0,
-        kappa,
-    }
-}
-
 pub const LANDSHARK_MARKERS: [(f64, f64, &str); 3] = [
     (1.8, 0.5, "x: alpha = 0.5"),
     (1.8, 0.57, "+: alpha = 0.57"),
@@ -299,7 +288,7 @@ pub const LANDSHARK_MARKERS: [(f64, f64, &str); 3] = [
 /// Figure 5b: the Landshark's (kappa, alpha) map about phi0 = pi.
 pub fn fig5b(out: &Path) -> anyhow::Result<Vec<PathBuf>> {
     let spec = MapSpec {
-        base: landshark(0.5, 1.0),
+        base: Nondimensional::landshark(0.5, 1.0),
         phi0: Phi0::Pi,
         velocity: Velocity::V,
         x: Axis::parse("kappa").unwrap(),
@@ -337,7 +326,7 @@ pub fn fig5c(out: &Path, progress: &mut dyn FnMut(&str)) -> anyhow::Result<Vec<P
     let eps_numeric: Vec<f64> = (1..=24).map(|i| 0.05 * i as f64).collect();
     let mut csv = String::from("alpha,eps,asymptotic,numeric\n");
     for (k, (kappa, alpha, label)) in LANDSHARK_MARKERS.iter().enumerate() {
-        let p = landshark(*alpha, *kappa);
+        let p = Nondimensional::landshark(*alpha, *kappa);
         let c = Coefficients::new(&p, Phi0::Pi);
         panel.series.push(Series::new(
             format!("{label}: a2 eps^2 + a4 eps^4"),
@@ -395,7 +384,9 @@ pub fn fig5c(out: &Path, progress: &mut dyn FnMut(&str)) -> anyhow::Result<Vec<P
         plotters::style::RGBColor(0, 0, 0),
         Stroke::Solid,
     ));
-    if let Some(e0) = Coefficients::new(&landshark(alpha, kappa), Phi0::Pi).critical_amplitude() {
+    if let Some(e0) =
+        Coefficients::new(&Nondimensional::landshark(alpha, kappa), Phi0::Pi).critical_amplitude()
+    {
         zoom.vlines
             .push((e0, format!("eps0 = sqrt(|a2/a4|) = {e0:.3}")));
     }

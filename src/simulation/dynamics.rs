@@ -37,7 +37,7 @@ pub struct Accelerations {
 /// and projecting M a - W_S^T Lambda_S = r on N eliminates the unknown forces:
 /// (N^T M N) z = N^T (r - M a_p). The sticking forces then follow from
 /// (W_S W_S^T) Lambda_S = W_S (M a - r). The systems are 1x1 to 3x3 instead of 5x5; None if
-/// one is singular. [`solve_mode_dense`] solves the same equations as one 5x5 system.
+/// one is singular. (The tests check it against one dense 5x5 system.)
 pub fn solve_mode(
     q: &[f64; 4],
     qd: &[f64; 4],
@@ -146,53 +146,6 @@ fn gram2(a: &Vector3<f64>, b: &Vector3<f64>, ra: f64, rb: f64) -> (Matrix2<f64>,
     )
 }
 
-/// The same equations as [`solve_mode`], as one dense 5x5 system (the reference in the tests).
-pub fn solve_mode_dense(
-    q: &[f64; 4],
-    qd: &[f64; 4],
-    phidd: f64,
-    rows: [AxleRow; 2],
-    p: &Physical,
-) -> Option<Accelerations> {
-    let terms = dynamics::constrained_terms(q, qd, p);
-    let (m, b, w) = (
-        &terms.mass_matrix,
-        &terms.velocity_terms,
-        &terms.constraint_rows,
-    );
-    let mut a = nalgebra::Matrix5::zeros();
-    let mut rhs = nalgebra::Vector5::zeros();
-    for i in 0..3 {
-        for j in 0..3 {
-            a[(i, j)] = m[i][j];
-        }
-        a[(i, 3)] = -w[0][i];
-        a[(i, 4)] = -w[1][i];
-        rhs[i] = -b[i] - m[i][3] * phidd;
-    }
-    for k in 0..2 {
-        match rows[k] {
-            AxleRow::Sticking => {
-                for j in 0..3 {
-                    a[(3 + k, j)] = w[k][j];
-                }
-                rhs[3 + k] = -terms.constraint_drift[k] - w[k][3] * phidd;
-            }
-            AxleRow::Force(f) => {
-                a[(3 + k, 3 + k)] = 1.0;
-                rhs[3 + k] = f;
-            }
-        }
-    }
-    let x = a.lu().solve(&rhs)?;
-    let qdd = [x[0], x[1], x[2], phidd];
-    let lambda = [x[3], x[4]];
-    let tau = (0..4).map(|j| m[3][j] * qdd[j]).sum::<f64>() + b[3]
-        - w[0][3] * lambda[0]
-        - w[1][3] * lambda[1];
-    Some(Accelerations { qdd, lambda, tau })
-}
-
 /// Skid velocities sigma = W(q) q' (eq 2).
 pub fn skid_velocities(q: &[f64; 4], qd: &[f64; 4], p: &Physical) -> [f64; 2] {
     let w = dynamics::constraint_rows(q, p);
@@ -202,6 +155,53 @@ pub fn skid_velocities(q: &[f64; 4], qd: &[f64; 4], p: &Physical) -> [f64; 2] {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The same equations as [`solve_mode`], as one dense 5x5 system (the reference in the tests).
+    fn solve_mode_dense(
+        q: &[f64; 4],
+        qd: &[f64; 4],
+        phidd: f64,
+        rows: [AxleRow; 2],
+        p: &Physical,
+    ) -> Option<Accelerations> {
+        let terms = dynamics::constrained_terms(q, qd, p);
+        let (m, b, w) = (
+            &terms.mass_matrix,
+            &terms.velocity_terms,
+            &terms.constraint_rows,
+        );
+        let mut a = nalgebra::Matrix5::zeros();
+        let mut rhs = nalgebra::Vector5::zeros();
+        for i in 0..3 {
+            for j in 0..3 {
+                a[(i, j)] = m[i][j];
+            }
+            a[(i, 3)] = -w[0][i];
+            a[(i, 4)] = -w[1][i];
+            rhs[i] = -b[i] - m[i][3] * phidd;
+        }
+        for k in 0..2 {
+            match rows[k] {
+                AxleRow::Sticking => {
+                    for j in 0..3 {
+                        a[(3 + k, j)] = w[k][j];
+                    }
+                    rhs[3 + k] = -terms.constraint_drift[k] - w[k][3] * phidd;
+                }
+                AxleRow::Force(f) => {
+                    a[(3 + k, 3 + k)] = 1.0;
+                    rhs[3 + k] = f;
+                }
+            }
+        }
+        let x = a.lu().solve(&rhs)?;
+        let qdd = [x[0], x[1], x[2], phidd];
+        let lambda = [x[3], x[4]];
+        let tau = (0..4).map(|j| m[3][j] * qdd[j]).sum::<f64>() + b[3]
+            - w[0][3] * lambda[0]
+            - w[1][3] * lambda[1];
+        Some(Accelerations { qdd, lambda, tau })
+    }
 
     #[test]
     fn null_space_solve_matches_the_dense_system_in_every_mode() {

@@ -23,7 +23,7 @@ use super::integrator::{
     IntegrationError, Observer, StepOutcome, System, Tolerances, integrate, locate_root,
 };
 use super::normal_forces::{Variant, normal_forces};
-use super::noskid::{DISSIPATION, INT_V1, N, Vehicle, WORK};
+use super::noskid::{N, Vehicle};
 use crate::model::dynamics;
 use std::cell::Cell;
 
@@ -148,16 +148,25 @@ impl HybridModel {
         Ok(lifted as f64 / SAMPLES as f64)
     }
 
+    /// Axle totals (N1a + N1b, N2) at time t.
+    fn axle_normals(&self, t: f64) -> Option<[f64; 2]> {
+        let n = self.wheel_forces(self.vehicle.steering.at(t).0)?;
+        Some([n[0] + n[1], n[2]])
+    }
+
+    /// The rows of the constrained system in `mode`: a skidding axle carries -mu N_k s.
+    pub fn rows(&self, t: f64, mode: Mode) -> Option<[AxleRow; 2]> {
+        let normals = self.axle_normals(t)?;
+        Some([0, 1].map(|k| match mode[k] {
+            Axle::Stick => AxleRow::Sticking,
+            Axle::Skid(s) => AxleRow::Force(-self.friction.mu * normals[k] * s as f64),
+        }))
+    }
+
     pub fn evaluate(&self, t: f64, y: &[f64; N], mode: Mode) -> Option<Evaluation> {
         let (q, qd, phidd) = self.vehicle.q_qd(t, y);
-        let n = self.wheel_forces(q[3])?;
-        let normals = [n[0] + n[1], n[2]];
-        let mut rows = [AxleRow::Sticking; 2];
-        for k in 0..2 {
-            if let Axle::Skid(s) = mode[k] {
-                rows[k] = AxleRow::Force(-self.friction.mu * normals[k] * s as f64);
-            }
-        }
+        let normals = self.axle_normals(t)?;
+        let rows = self.rows(t, mode)?;
         let terms = dynamics::constrained_terms(&q, &qd, &self.vehicle.p);
         let acc = solve_with(&terms, phidd, rows)?;
         let w = &terms.constraint_rows;
@@ -224,22 +233,12 @@ impl HybridModel {
 
 impl System<N> for HybridModel {
     fn rhs(&self, t: f64, y: &[f64; N], dydt: &mut [f64; N]) {
-        let mode = self.mode.get();
-        let (q, qd, _) = self.vehicle.q_qd(t, y);
-        match self.evaluate(t, y, mode) {
-            Some(e) => {
-                dydt[..3].copy_from_slice(&qd[..3]);
-                dydt[3..6].copy_from_slice(&e.acc.qdd[..3]);
-                dydt[WORK] = e.acc.tau * qd[3];
-                // a skidding axle dissipates -lambda_k sigma_k = mu N_k |sigma_k|
-                dydt[DISSIPATION] = (0..2)
-                    .filter(|&k| mode[k] != Axle::Stick)
-                    .map(|k| -e.acc.lambda[k] * e.sigma[k])
-                    .sum();
-                dydt[INT_V1] = e.terms_forward_speed;
-                let _ = q;
-            }
-            None => dydt.fill(f64::NAN),
+        let rows = self.rows(t, self.mode.get());
+        if rows
+            .and_then(|rows| self.vehicle.derivative(t, y, rows, dydt))
+            .is_none()
+        {
+            dydt.fill(f64::NAN);
         }
     }
 }
@@ -473,17 +472,6 @@ pub fn simulate(
         events: tracker.events,
         converged_at: tracker.converged_at,
         lifted_fraction,
-    })
-}
-
-/// The rows of the constrained system for a recorded state (for output samples).
-pub fn axle_rows(model: &HybridModel, r: &Record) -> [AxleRow; 2] {
-    let e = model
-        .evaluate(r.t, &r.y, r.mode)
-        .expect("recorded state evaluates");
-    [0, 1].map(|k| match r.mode[k] {
-        Axle::Stick => AxleRow::Sticking,
-        Axle::Skid(_) => AxleRow::Force(e.acc.lambda[k]),
     })
 }
 
