@@ -2,11 +2,10 @@
 mod common;
 use common::rel;
 use twistcar::figures::hybrid_figures::section5_model;
-use twistcar::params::Preset;
 use twistcar::simulation::hybrid::{self, Friction, HybridModel, mode_index};
 use twistcar::simulation::integrator::Tolerances;
 use twistcar::simulation::normal_forces::Variant;
-use twistcar::simulation::noskid::{self, Vehicle};
+use twistcar::simulation::noskid;
 use twistcar::simulation::periodic::{self, TOLERANCES};
 
 #[test]
@@ -112,10 +111,17 @@ fn chattering_prone_runs_end_with_a_result_or_a_report() {
                     for x in [r.delta_theta_deg, r.s, r.v, r.w, r.energy_residual] {
                         assert!(x.is_finite(), "mu = {mu}, omega = {omega}: {r:?}");
                     }
-                    assert!(r.energy_residual < 1e-8, "mu = {mu}, omega = {omega}: {}", r.energy_residual);
+                    assert!(
+                        r.energy_residual < 1e-8,
+                        "mu = {mu}, omega = {omega}: {}",
+                        r.energy_residual
+                    );
                     outcomes.push((mu, omega, format!("periodic: {}", r.converged)));
                 }
-                Err(e @ (hybrid::HybridError::Chattering { .. } | hybrid::HybridError::NoConsistentMode { .. })) => outcomes.push((mu, omega, e.to_string())),
+                Err(
+                    e @ (hybrid::HybridError::Chattering { .. }
+                    | hybrid::HybridError::NoConsistentMode { .. }),
+                ) => outcomes.push((mu, omega, e.to_string())),
                 Err(e) => panic!("mu = {mu}, omega = {omega}: unexpected {e}"),
             }
         }
@@ -136,6 +142,4 @@ fn printed_normal_forces_are_selectable_and_differ() {
     let (a, _) = periodic::periodic(&m, TOLERANCES).unwrap();
     let (b, _) = periodic::periodic(&printed, TOLERANCES).unwrap();
     assert!(rel(a.s, b.s) > 1e-6, "{} {}", a.s, b.s);
-    let _ = Vehicle { ..m.vehicle };
-    let _ = Preset::RobotHybrid;
 }

@@ -4,7 +4,7 @@ use common::rel;
 use twistcar::crosscheck::mean_acceleration::numeric_mean_acceleration;
 use twistcar::crosscheck::verify::{DEFAULT_EPS, verify};
 use twistcar::model::dynamics;
-use twistcar::params::{Nondimensional, Phi0, Physical, Preset};
+use twistcar::params::{Nondimensional, Phi0, Preset};
 use twistcar::reversal::Velocity;
 use twistcar::simulation::input::{Phase, Steering};
 use twistcar::simulation::integrator::Tolerances;
@@ -69,17 +69,12 @@ fn constraint_forces_match_the_solution() {
         m.max(x.lambda[0].abs()).max(x.lambda[1].abs())
     });
     for i in (1000..s.len() - 1).step_by(997) {
-        let (phi, phid, phidd) = vehicle.steering.at(s[i].t);
-        let rate = |k: &noskid::Sample| {
-            let (q, qd) = state(k, &vehicle);
-            (q, qd)
-        };
-        let (q, qd) = rate(&s[i]);
-        let (_, qd_prev) = rate(&s[i - 1]);
-        let (_, qd_next) = rate(&s[i + 1]);
+        let phidd = vehicle.steering.at(s[i].t).2;
+        let (q, qd) = state(&s[i], &vehicle);
+        let (_, qd_prev) = state(&s[i - 1], &vehicle);
+        let (_, qd_next) = state(&s[i + 1], &vehicle);
         let mut qdd: [f64; 4] = std::array::from_fn(|j| (qd_next[j] - qd_prev[j]) / (2.0 * dt));
         qdd[3] = phidd;
-        let _ = (phi, phid);
         let m = dynamics::mass_matrix(&q, &vehicle.p);
         let b = dynamics::velocity_terms(&q, &qd, &vehicle.p);
         let w = dynamics::constraint_rows(&q, &vehicle.p);
@@ -255,5 +250,4 @@ fn halving_the_tolerance_does_not_move_the_solution() {
         x.v1,
         y.v1
     );
-    let _ = Physical { ..vehicle.p };
 }
