@@ -156,23 +156,12 @@ fn eq24_belongs_to_v1() {
     }
 }
 
-fn landshark(alpha: f64, kappa: f64) -> Nondimensional {
-    Nondimensional {
-        alpha,
-        beta1: 0.0,
-        beta2: 0.0,
-        eta1: 1.0,
-        eta2: 1.0,
-        kappa,
-    }
-}
-
 #[test]
 fn eq26_a2_agrees_and_a4_has_a_sign_slip() {
     assert_eq!(status("eq26.a2"), Status::Agrees);
     assert_eq!(status("eq26.a4"), Status::Disagrees);
     for (a, k) in [(0.5, 1.8), (0.57, 1.8), (0.75, 1.8), (0.3, 0.4)] {
-        let c = Coefficients::new(&landshark(a, k), Phi0::Pi);
+        let c = Coefficients::new(&Nondimensional::landshark(a, k), Phi0::Pi);
         assert!(rel(paper::eq26_a2(a, k), c.a2) < 1e-13);
         // the sign of the lone alpha in the bracket is flipped in print
         let corrected =
@@ -180,8 +169,8 @@ fn eq26_a2_agrees_and_a4_has_a_sign_slip() {
         assert!(rel(corrected, c.a4) < 1e-13);
         assert!(rel(paper::eq26_a4(a, k), c.a4) > 1e-3);
     }
-    let fit = fitted_a2_a4(&landshark(0.57, 1.8), Phi0::Pi);
-    assert!(rel(fit.1, Coefficients::new(&landshark(0.57, 1.8), Phi0::Pi).a4) < 1e-4);
+    let fit = fitted_a2_a4(&Nondimensional::landshark(0.57, 1.8), Phi0::Pi);
+    assert!(rel(fit.1, Coefficients::new(&Nondimensional::landshark(0.57, 1.8), Phi0::Pi).a4) < 1e-4);
 }
 
 #[test]
