@@ -170,7 +170,12 @@ fn eq26_a2_agrees_and_a4_has_a_sign_slip() {
         assert!(rel(paper::eq26_a4(a, k), c.a4) > 1e-3);
     }
     let fit = fitted_a2_a4(&Nondimensional::landshark(0.57, 1.8), Phi0::Pi);
-    assert!(rel(fit.1, Coefficients::new(&Nondimensional::landshark(0.57, 1.8), Phi0::Pi).a4) < 1e-4);
+    assert!(
+        rel(
+            fit.1,
+            Coefficients::new(&Nondimensional::landshark(0.57, 1.8), Phi0::Pi).a4
+        ) < 1e-4
+    );
 }
 
 #[test]

@@ -146,10 +146,9 @@ fn gram2(a: &Vector3<f64>, b: &Vector3<f64>, ra: f64, rb: f64) -> (Matrix2<f64>,
     )
 }
 
-/// Skid velocities sigma = W(q) q' (eq 2).
-pub fn skid_velocities(q: &[f64; 4], qd: &[f64; 4], p: &Physical) -> [f64; 2] {
-    let w = dynamics::constraint_rows(q, p);
-    [0, 1].map(|k| (0..4).map(|j| w[k][j] * qd[j]).sum())
+/// W v for the two constraint rows: the skid velocities sigma = W q' (eq 2) for v = q'.
+pub fn apply_rows(w: &[[f64; 4]; 2], v: &[f64; 4]) -> [f64; 2] {
+    w.map(|row| (0..4).map(|j| row[j] * v[j]).sum())
 }
 
 #[cfg(test)]

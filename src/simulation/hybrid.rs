@@ -17,7 +17,7 @@
 //! one whose skid velocity just vanished cannot keep its sign. Switches are counted: more than
 //! [`MAX_EVENTS_PER_PERIOD`] in one period stops the run as chattering.
 
-use super::dynamics::{Accelerations, AxleRow, solve_with};
+use super::dynamics::{Accelerations, AxleRow, apply_rows, solve_with};
 use super::input::Steering;
 use super::integrator::{
     IntegrationError, Observer, StepOutcome, System, Tolerances, integrate, locate_root,
@@ -111,10 +111,6 @@ impl HybridModel {
         }
     }
 
-    pub fn mode(&self) -> Mode {
-        self.mode.get()
-    }
-
     /// [N1a, N1b, N2] at steering angle phi.
     pub fn wheel_forces(&self, phi: f64) -> Option<[f64; 3]> {
         let f = &self.friction;
@@ -170,9 +166,9 @@ impl HybridModel {
         let terms = dynamics::constrained_terms(&q, &qd, &self.vehicle.p);
         let acc = solve_with(&terms, phidd, rows)?;
         let w = &terms.constraint_rows;
-        let sigma = [0, 1].map(|k| (0..4).map(|j| w[k][j] * qd[j]).sum::<f64>());
-        let sigma_dot = [0, 1]
-            .map(|k| (0..4).map(|j| w[k][j] * acc.qdd[j]).sum::<f64>() + terms.constraint_drift[k]);
+        let sigma = apply_rows(w, &qd);
+        let w_qdd = apply_rows(w, &acc.qdd);
+        let sigma_dot = [0, 1].map(|k| w_qdd[k] + terms.constraint_drift[k]);
         Some(Evaluation {
             acc,
             sigma,

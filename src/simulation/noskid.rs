@@ -4,7 +4,7 @@
 //! rates, the input work W = int tau phi' dt, the frictional dissipation D (zero here; the hybrid
 //! model fills it), and the integral of the forward speed for per-period averages.
 
-use super::dynamics::{AxleRow, skid_velocities, solve_with};
+use super::dynamics::{Accelerations, AxleRow, apply_rows, solve_with};
 use super::input::Steering;
 use super::integrator::{Observer, StepOutcome, System, Tolerances, integrate};
 use crate::model::dynamics;
@@ -43,19 +43,18 @@ impl Vehicle {
         y
     }
 
-    /// Derivative of the state in the given skid state, with the accelerations.
+    /// Derivative of the state in the given skid state, with the accelerations and sigma.
     pub fn derivative(
         &self,
         t: f64,
         y: &[f64; N],
         rows: [AxleRow; 2],
         dydt: &mut [f64; N],
-    ) -> Option<super::dynamics::Accelerations> {
+    ) -> Option<(Accelerations, [f64; 2])> {
         let (q, qd, phidd) = self.q_qd(t, y);
         let terms = dynamics::constrained_terms(&q, &qd, &self.p);
         let acc = solve_with(&terms, phidd, rows)?;
-        let w = &terms.constraint_rows;
-        let sigma: [f64; 2] = [0, 1].map(|k| (0..4).map(|j| w[k][j] * qd[j]).sum());
+        let sigma = apply_rows(&terms.constraint_rows, &qd);
         dydt[..3].copy_from_slice(&qd[..3]);
         dydt[3..6].copy_from_slice(&acc.qdd[..3]);
         dydt[WORK] = acc.tau * qd[3];
@@ -67,16 +66,15 @@ impl Vehicle {
             .map(|((r, l), s)| if *r == AxleRow::Sticking { 0.0 } else { -l * s })
             .sum();
         dydt[INT_V1] = terms.forward_speed;
-        Some(acc)
+        Some((acc, sigma))
     }
 
     pub fn sample(&self, t: f64, y: &[f64; N], rows: [AxleRow; 2]) -> Sample {
         let mut dydt = [0.0; N];
-        let acc = self
+        let (acc, sigma) = self
             .derivative(t, y, rows, &mut dydt)
             .expect("regular system");
         let (q, qd, _) = self.q_qd(t, y);
-        let sigma = skid_velocities(&q, &qd, &self.p);
         let sticking_residual = (0..2)
             .filter(|&k| rows[k] == AxleRow::Sticking)
             .map(|k| sigma[k].abs())
