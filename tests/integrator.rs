@@ -176,3 +176,29 @@ fn resets_restart_from_the_located_state() {
         t += 2.0 * v / g;
     }
 }
+
+/// The right-hand side stops being defined at t = 2 (as a singular constrained system does):
+/// the error must say where the integration stopped.
+struct BlowUp;
+impl System<1> for BlowUp {
+    fn rhs(&self, t: f64, _y: &[f64; 1], d: &mut [f64; 1]) {
+        d[0] = if t < 2.0 { 1.0 } else { f64::NAN };
+    }
+}
+
+#[test]
+fn a_failed_integration_reports_where_it_failed() {
+    let err = integrate(
+        &BlowUp,
+        0.0,
+        3.0,
+        [0.0],
+        Tolerances::default(),
+        &mut Probe::<1>::new(0.5),
+    )
+    .expect_err("the solution blows up at t = 2");
+    let twistcar::simulation::integrator::IntegrationError::Failed { t, message } = err;
+    // the last time with a finite state: the step after it crossed t = 2
+    assert!(t.is_finite() && t > 0.0 && t < 2.0, "reported t = {t}");
+    assert!(message.contains("non-finite"), "{message}");
+}

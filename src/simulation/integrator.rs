@@ -47,6 +47,8 @@ impl<const N: usize, S: System<N>> ODE<f64, [f64; N]> for Ode<'_, S> {
 struct Adapter<'a, O> {
     observer: &'a mut O,
     stopped: &'a mut bool,
+    /// The last time with a finite state, once a step produced a non-finite one.
+    non_finite_after: &'a mut Option<f64>,
 }
 
 impl<const N: usize, O: Observer<N>> Solout<f64, [f64; N]> for Adapter<'_, O> {
@@ -62,6 +64,11 @@ impl<const N: usize, O: Observer<N>> Solout<f64, [f64; N]> for Adapter<'_, O> {
     where
         I: Interpolation<f64, [f64; N]> + ?Sized,
     {
+        // a NaN right-hand side (an undefined model) does not fail the step control: stop here
+        if y_curr.iter().any(|v| !v.is_finite()) {
+            *self.non_finite_after = Some(t_prev);
+            return ControlFlag::Terminate;
+        }
         let mut dense = |t: f64| {
             if t >= t_curr {
                 *y_curr
@@ -114,6 +121,7 @@ pub fn integrate<const N: usize, S: System<N>, O: Observer<N>>(
     observer: &mut O,
 ) -> Result<(usize, bool), IntegrationError> {
     let mut stopped = false;
+    let mut non_finite_after = None;
     let method = ExplicitRungeKutta::rkv989e()
         .rtol(tol.rtol)
         .atol(tol.atol)
@@ -123,15 +131,30 @@ pub fn integrate<const N: usize, S: System<N>, O: Observer<N>>(
         .solout(Adapter {
             observer,
             stopped: &mut stopped,
+            non_finite_after: &mut non_finite_after,
         })
         .method(method)
         .solve();
+    if let Some(t) = non_finite_after {
+        return Err(IntegrationError::Failed {
+            t,
+            message: "the state became non-finite in the next step (the right-hand side is undefined there)".into(),
+        });
+    }
     match result {
         Ok(solution) => Ok((solution.evals.function, stopped)),
-        Err(e) => Err(IntegrationError::Failed {
-            t: f64::NAN,
-            message: format!("{e:?}"),
-        }),
+        Err(e) => {
+            let (t, message) = match e {
+                Error::MaxSteps { t, .. } => (t, "too many steps".to_string()),
+                Error::StepSize { t, .. } => (t, "the step size fell below its minimum".into()),
+                Error::Stiffness { t, .. } => (t, "the problem looks stiff".into()),
+                Error::LinearAlgebra { t, msg, .. } => (t, msg),
+                Error::OutOfBounds { t_curr, .. } => (t_curr, "interpolation out of bounds".into()),
+                // raised before the first step
+                other => (t0, format!("{other:?}")),
+            };
+            Err(IntegrationError::Failed { t, message })
+        }
     }
 }
 
