@@ -14,6 +14,8 @@ pub fn a2_phi0_0(p: &Nondimensional) -> f64 {
             + beta2 * kappa + eta1 + beta1.powi(2))
         / ((-1.0 + alpha).powi(3) * (1.0 + kappa))
 }
+/// `a2_phi0_0` as plain text.
+pub const A2_PHI0_0_TEXT: &str = "-1/2 * alpha * (alpha * beta1 + alpha * eta2 * kappa + alpha * beta2^2 * kappa + beta2 * kappa + eta1 + beta1^2) / ((-1 + alpha)^3 * (1 + kappa))";
 /// b2 about phi0 = 0: coefficient of sin(2t) in v2.
 /// v is the constraint-free velocity of eq (13); nondimensional (eq 10).
 #[allow(unused_variables, clippy::all)]
@@ -24,6 +26,8 @@ pub fn b2_phi0_0(p: &Nondimensional) -> f64 {
             + alpha * beta2.powi(2) * kappa - beta2 * kappa + eta1 - beta1.powi(2)
             - 2.0 * beta1.powi(2) * kappa) / ((-1.0 + alpha).powi(3) * (1.0 + kappa))
 }
+/// `b2_phi0_0` as plain text.
+pub const B2_PHI0_0_TEXT: &str = "1/4 * alpha * (-2 - alpha * beta1 + alpha * eta2 * kappa - 2 * alpha * kappa + alpha * beta2^2 * kappa - beta2 * kappa + eta1 - beta1^2 - 2 * beta1^2 * kappa) / ((-1 + alpha)^3 * (1 + kappa))";
 /// a4 about phi0 = 0: secular (t) coefficient of v4: mean acceleration of v at order eps^4.
 /// v is the constraint-free velocity of eq (13); nondimensional (eq 10).
 #[allow(unused_variables, clippy::all)]
@@ -433,6 +437,8 @@ pub fn a2_phi0_pi(p: &Nondimensional) -> f64 {
             - beta2 * kappa - eta1 - beta1.powi(2))
         / ((1.0 + alpha).powi(3) * (1.0 + kappa))
 }
+/// `a2_phi0_pi` as plain text.
+pub const A2_PHI0_PI_TEXT: &str = "-1/2 * alpha * (alpha * beta1 + alpha * eta2 * kappa + alpha * beta2^2 * kappa - beta2 * kappa - eta1 - beta1^2) / ((1 + alpha)^3 * (1 + kappa))";
 /// b2 about phi0 = pi: coefficient of sin(2t) in v2.
 /// v is the constraint-free velocity of eq (13); nondimensional (eq 10).
 #[allow(unused_variables, clippy::all)]
@@ -443,6 +449,8 @@ pub fn b2_phi0_pi(p: &Nondimensional) -> f64 {
             + alpha * beta2.powi(2) * kappa + beta2 * kappa - eta1 + beta1.powi(2)
             + 2.0 * beta1.powi(2) * kappa) / ((1.0 + alpha).powi(3) * (1.0 + kappa))
 }
+/// `b2_phi0_pi` as plain text.
+pub const B2_PHI0_PI_TEXT: &str = "1/4 * alpha * (2 - alpha * beta1 + alpha * eta2 * kappa - 2 * alpha * kappa + alpha * beta2^2 * kappa + beta2 * kappa - eta1 + beta1^2 + 2 * beta1^2 * kappa) / ((1 + alpha)^3 * (1 + kappa))";
 /// a4 about phi0 = pi: secular (t) coefficient of v4: mean acceleration of v at order eps^4.
 /// v is the constraint-free velocity of eq (13); nondimensional (eq 10).
 #[allow(unused_variables, clippy::all)]

@@ -222,3 +222,33 @@ pub fn constrained_terms(q: &[f64; 4], qd: &[f64; 4], p: &Physical) -> Terms {
         forward_speed: xd * ctheta + yd * stheta,
     }
 }
+/// The normal-force balance of eq (28) at theta = 0: A N = rhs for N = (N1a, N1b, N2), N.
+///
+/// Rows: vertical forces; moments about p1 across link 1 (y) and along it (x), with the rear wheels at p1 +- d e1_perp, the front axle at p2 and the masses at c1, c2; d = half the rear track (m), g gravity (m/s^2).
+#[allow(unused_variables, clippy::all)]
+pub fn normal_force_system(
+    phi: f64,
+    p: &Physical,
+    d: f64,
+    g: f64,
+) -> ([[f64; 3]; 3], [f64; 3]) {
+    let Physical { l1, l2, b1, b2, m1, m2, j1, j2 } = *p;
+    let (h1, h2) = (l1 - b1, l2 - b2);
+    let (sphi, cphi) = phi.sin_cos();
+    (
+        [
+            [1.0, 1.0, 1.0],
+            [d, -d, -sphi * b2 - sphi * h2],
+            [0.0, 0.0, -cphi * b2 - cphi * h2 + b1 + h1],
+        ],
+        [
+            m1 * g + m2 * g,
+            -sphi * m2 * g * h2,
+            -cphi * m2 * g * h2 + b1 * m1 * g + b1 * m2 * g + m2 * g * h1,
+        ],
+    )
+}
+/// `normal_force_system` as plain text: the matrix A, rows separated by `;`.
+pub const NORMAL_FORCE_MATRIX_TEXT: &str = "[1, 1, 1]; [d, -d, -sin(phi) * l2]; [0, 0, -(cos(phi) * l2 - l1)]";
+/// `normal_force_system` as plain text: the right-hand side.
+pub const NORMAL_FORCE_RHS_TEXT: &str = "[g * (m1 + m2); -sin(phi) * m2 * g * (l2 - b2); -g * (cos(phi) * l2 * m2 - cos(phi) * b2 * m2 - l1 * m2 - b1 * m1)]";

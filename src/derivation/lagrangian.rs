@@ -13,13 +13,24 @@ use super::algebra::{Matrix, Vector, int, rational, reduce_trig_polynomial, time
 use super::symbols::Symbols;
 use symbolica::prelude::*;
 
-type Planar = [Atom; 2];
+pub type Planar = [Atom; 2];
 
-fn add(a: &Planar, b: &Planar) -> Planar {
+/// The points of the vehicle in the plane (inertial coordinates).
+pub struct Positions {
+    /// Rear axle midpoint, centre of mass of link 1, of link 2, front axle.
+    pub p1: Planar,
+    pub c1: Planar,
+    pub c2: Planar,
+    pub p2: Planar,
+    /// Across link 1 (the rear axle's direction).
+    pub e1_perp: Planar,
+}
+
+pub fn add(a: &Planar, b: &Planar) -> Planar {
     [&a[0] + &b[0], &a[1] + &b[1]]
 }
 
-fn scale(k: &Atom, a: &Planar) -> Planar {
+pub fn scale(k: &Atom, a: &Planar) -> Planar {
     [k * &a[0], k * &a[1]]
 }
 
@@ -36,6 +47,7 @@ pub struct Mechanics {
     pub constraint_drift: Vector,
     /// Rear-axle forward speed v1 = p1' . e1.
     pub forward_speed: Atom,
+    pub positions: Positions,
 }
 
 pub fn derive(s: &Symbols) -> Mechanics {
@@ -131,5 +143,12 @@ pub fn derive(s: &Symbols) -> Mechanics {
         constraint_rows,
         constraint_drift,
         forward_speed,
+        positions: Positions {
+            p1,
+            c1,
+            c2,
+            p2,
+            e1_perp,
+        },
     }
 }

@@ -14,6 +14,7 @@ pub mod emit;
 pub mod expansion;
 pub mod fourier;
 pub mod lagrangian;
+pub mod normal_forces;
 pub mod reduction;
 pub mod symbols;
 
@@ -43,7 +44,8 @@ pub fn run() -> Vec<(&'static str, String)> {
          velocity of eq (13), $v_1 = \\dot p_1 \\cdot e_1$ the rear-axle forward speed. Input \
          $\\phi = \\phi_0 + \\varepsilon \\sin t$ from rest.",
     );
-    let model = emit_model(&mech);
+    let normals = normal_forces::derive(&s, &mech);
+    let model = emit_model(&mech, &normals);
     let reduced = emit_reduced(&red, &mut md);
     let coefficients = emit_expansion(&expansions, &mut md);
     let determinants = emit_determinants(&dets, &mut md);
@@ -110,7 +112,7 @@ fn in_h(a: &Atom, s: &symbols::Symbols) -> Atom {
     algebra::reduce_trig_polynomial(&algebra::substitute(a, &rules), &s.trig_pairs())
 }
 
-fn emit_model(mech: &lagrangian::Mechanics) -> String {
+fn emit_model(mech: &lagrangian::Mechanics, normals: &normal_forces::NormalForceSystem) -> String {
     let s = symbols::Symbols::new();
     let h = |a: &Atom| in_h(a, &s);
     let hm = |m: &Matrix| algebra::map_matrix(m, h);
@@ -167,7 +169,51 @@ fn emit_model(mech: &lagrangian::Mechanics) -> String {
             rust_vector(&hv(&mech.constraint_drift)),
             rust(&h(&mech.forward_speed))
         ));
+    let (a, r) = (hm(&normals.matrix), hv(&normals.rhs));
+    f.append_fn(
+        "The normal-force balance of eq (28) at theta = 0: A N = rhs for N = (N1a, N1b, N2), N.\n\n\
+         Rows: vertical forces; moments about p1 across link 1 (y) and along it (x), with the rear \
+         wheels at p1 +- d e1_perp, the front axle at p2 and the masses at c1, c2; d = half the rear \
+         track (m), g gravity (m/s^2).",
+        "normal_force_system",
+        "phi: f64, p: &Physical, d: f64, g: f64",
+        "([[f64; 3]; 3], [f64; 3])",
+        &format!("{PHYSICAL}\n{H}\n{PHI}"),
+        &format!("({}, {})", rust_matrix(&a), rust_vector(&r)),
+    );
+    // the text in l_i, b_i as the paper prints (29), each entry factored
+    let shown = |x: &Atom| readable(&factor_for_display(x));
+    let join = |v: &[Atom], sep: &str| v.iter().map(shown).collect::<Vec<_>>().join(sep);
+    let rows: Vec<String> = normals
+        .matrix
+        .iter()
+        .map(|row| format!("[{}]", join(row, ", ")))
+        .collect();
+    f.append_raw(&format!(
+        "/// `normal_force_system` as plain text: the matrix A, rows separated by `;`.\npub const NORMAL_FORCE_MATRIX_TEXT: &str = {:?};\n",
+        rows.join("; ")
+    ));
+    f.append_raw(&format!(
+        "/// `normal_force_system` as plain text: the right-hand side.\npub const NORMAL_FORCE_RHS_TEXT: &str = {:?};\n",
+        format!("[{}]", join(&normals.rhs, "; "))
+    ));
     f.finish()
+}
+
+/// Plain text with the trig symbols spelled out (cos(phi), sin(phi)), for reports.
+fn readable(a: &Atom) -> String {
+    let rename = |n: &str| match n {
+        "cphi" => "cos(phi)".to_string(),
+        "sphi" => "sin(phi)".to_string(),
+        "ctheta" => "cos(theta)".to_string(),
+        "stheta" => "sin(theta)".to_string(),
+        other => other.to_string(),
+    };
+    Printer {
+        dialect: Dialect::Plain,
+        rename: &rename,
+    }
+    .print(a)
 }
 
 fn emit_reduced(red: &reduction::Reduction, md: &mut MarkdownFile) -> String {
@@ -314,6 +360,15 @@ fn emit_expansion(expansions: &[Expansion], md: &mut MarkdownFile) -> String {
             f.append_fn(
                 &format!("{name} about phi0 = {at}: {what}.\nv is the constraint-free velocity of eq (13); nondimensional (eq 10)."),
                 &format!("{name}_phi0_{at}"), args, "f64", NONDIM, &rust(&shown));
+            // the short ones as text too, for the errata report
+            if ["a2", "b2"].contains(name) {
+                f.append_raw(&format!(
+                    "/// `{name}_phi0_{at}` as plain text.\npub const {}_PHI0_{}_TEXT: &str = {:?};\n",
+                    name.to_uppercase(),
+                    at.to_uppercase(),
+                    plain(&shown)
+                ));
+            }
             md.equation(tex, &latex(&shown));
         }
         for (name, fp) in [("v2", &e.v2), ("v4", &e.v4)] {

@@ -9,7 +9,9 @@
 //! ```
 //!
 //! `Vector` solves eq (28) with these true positions: total force along z and the moments about
-//! the x and y axes, sum_k N_k r_k = g sum_i m_i c_i. `Printed` solves eq (29) exactly as printed.
+//! the x and y axes, sum_k N_k r_k = g sum_i m_i c_i; the system is derived at build time
+//! (`normal_force_system` in `generated/model.rs`, moments taken about p1). `Printed` solves
+//! eq (29) exactly as printed.
 
 use crate::params::Physical;
 use nalgebra::{Matrix3, Vector3};
@@ -21,28 +23,24 @@ pub enum Variant {
     Printed,
 }
 
+impl Variant {
+    /// The name used by `--normal-forces` and in file names.
+    pub fn name(self) -> &'static str {
+        match self {
+            Variant::Vector => "vector",
+            Variant::Printed => "printed",
+        }
+    }
+}
+
 /// [N1a, N1b, N2] in N, or None if the system is singular.
 pub fn normal_forces(variant: Variant, phi: f64, p: &Physical, d: f64, g: f64) -> Option<[f64; 3]> {
     let (s, c) = phi.sin_cos();
-    let (h1, h2) = (p.l1 - p.b1, p.l2 - p.b2);
+    let h2 = p.l2 - p.b2;
     let (a, rhs) = match variant {
         Variant::Vector => {
-            let wheels = [(-p.b1, d), (-p.b1, -d), (h1 - p.l2 * c, -p.l2 * s)];
-            let com2 = (h1 - h2 * c, -h2 * s);
-            (
-                Matrix3::new(
-                    1.0,
-                    1.0,
-                    1.0,
-                    wheels[0].1,
-                    wheels[1].1,
-                    wheels[2].1,
-                    wheels[0].0,
-                    wheels[1].0,
-                    wheels[2].0,
-                ),
-                Vector3::new(p.m1 + p.m2, p.m2 * com2.1, p.m2 * com2.0) * g,
-            )
+            let (a, r) = crate::model::dynamics::normal_force_system(phi, p, d, g);
+            (Matrix3::from_fn(|i, j| a[i][j]), Vector3::from(r))
         }
         Variant::Printed => (
             Matrix3::new(1.0, 1.0, 1.0, d, -d, -p.l2 * s, 0.0, 0.0, p.l1 - p.l2 * c),
