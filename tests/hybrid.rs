@@ -1,7 +1,7 @@
 //! The hybrid friction dynamics (Sections 4, 5).
 mod common;
 use common::rel;
-use twistcar::figures::hybrid_figures::section5_model;
+use twistcar::scenarios;
 use twistcar::simulation::hybrid::{self, Friction, HybridModel, mode_index};
 use twistcar::simulation::integrator::Tolerances;
 use twistcar::simulation::normal_forces::Variant;
@@ -10,7 +10,7 @@ use twistcar::simulation::periodic::{self, TOLERANCES};
 
 #[test]
 fn with_ample_friction_the_hybrid_model_is_the_no_skid_model() {
-    let m = section5_model(2.5);
+    let m = scenarios::section5_model(2.5, Variant::Vector);
     let model = HybridModel::new(
         m.vehicle,
         Friction {
@@ -45,7 +45,11 @@ fn with_ample_friction_the_hybrid_model_is_the_no_skid_model() {
 #[test]
 fn energy_balances_in_every_mode_sequence() {
     for omega in [2.5, 3.3, 6.0] {
-        let (r, _) = periodic::periodic(&section5_model(omega), TOLERANCES).unwrap();
+        let (r, _) = periodic::periodic(
+            &scenarios::section5_model(omega, Variant::Vector),
+            TOLERANCES,
+        )
+        .unwrap();
         assert!(
             r.energy_residual < 1e-8,
             "omega = {omega}: energy residual {}",
@@ -58,7 +62,11 @@ fn energy_balances_in_every_mode_sequence() {
 #[test]
 fn steady_motion_is_half_period_antisymmetric() {
     for omega in [2.5, 6.0] {
-        let (r, _) = periodic::periodic(&section5_model(omega), TOLERANCES).unwrap();
+        let (r, _) = periodic::periodic(
+            &scenarios::section5_model(omega, Variant::Vector),
+            TOLERANCES,
+        )
+        .unwrap();
         assert!(
             r.antisymmetry_residual < 1e-5,
             "omega = {omega}: {}",
@@ -70,7 +78,7 @@ fn steady_motion_is_half_period_antisymmetric() {
 #[test]
 fn halving_rtol_changes_s_by_less_than_1e6() {
     for omega in [2.5, 6.0] {
-        let model = section5_model(omega);
+        let model = scenarios::section5_model(omega, Variant::Vector);
         let (a, _) = periodic::periodic(
             &model,
             Tolerances {
@@ -79,7 +87,7 @@ fn halving_rtol_changes_s_by_less_than_1e6() {
             },
         )
         .unwrap();
-        let model = section5_model(omega);
+        let model = scenarios::section5_model(omega, Variant::Vector);
         let (b, _) = periodic::periodic(
             &model,
             Tolerances {
@@ -99,12 +107,12 @@ fn halving_rtol_changes_s_by_less_than_1e6() {
 
 /// Near-frictionless axles and friction near the no-skid requirement invite chattering: every
 /// run must end, either periodic with finite measures or with a named report, never a hang or NaN.
+/// Which of the two happened is recorded per run; the cap itself is tested below.
 #[test]
 fn chattering_prone_runs_end_with_a_result_or_a_report() {
-    let mut outcomes = vec![];
     for mu in [0.01, 0.05, 0.15, 0.6, 2.0] {
         for omega in [1.0, 4.0, 8.0] {
-            let m = section5_model(omega);
+            let m = scenarios::section5_model(omega, Variant::Vector);
             let model = HybridModel::new(m.vehicle, Friction { mu, ..m.friction });
             match periodic::periodic(&model, TOLERANCES) {
                 Ok((r, _)) => {
@@ -116,22 +124,99 @@ fn chattering_prone_runs_end_with_a_result_or_a_report() {
                         "mu = {mu}, omega = {omega}: {}",
                         r.energy_residual
                     );
-                    outcomes.push((mu, omega, format!("periodic: {}", r.converged)));
                 }
                 Err(
-                    e @ (hybrid::HybridError::Chattering { .. }
-                    | hybrid::HybridError::NoConsistentMode { .. }),
-                ) => outcomes.push((mu, omega, e.to_string())),
+                    hybrid::HybridError::Chattering { .. }
+                    | hybrid::HybridError::NoConsistentMode { .. },
+                ) => {}
                 Err(e) => panic!("mu = {mu}, omega = {omega}: unexpected {e}"),
             }
         }
     }
-    assert_eq!(outcomes.len(), 15);
+}
+
+/// At omega = 6 rad/s the front axle reverses and the rear alternates stick and skid: several
+/// switches per period. With the cap set below that count the run must stop as chattering and say
+/// so; with the default cap the same run is periodic.
+#[test]
+fn the_switch_cap_stops_a_run_that_switches_more_often_than_allowed() {
+    let m = scenarios::section5_model(6.0, Variant::Vector);
+    let (free, _) = periodic::periodic(&m, TOLERANCES).unwrap();
+    let per_period = free.events as f64 / free.periods_to_converge.unwrap() as f64;
+    assert!(per_period > 3.0, "{per_period} switches per period");
+    let mut capped = scenarios::section5_model(6.0, Variant::Vector);
+    capped.max_events_per_period = 2;
+    match periodic::periodic(&capped, TOLERANCES) {
+        Err(e @ hybrid::HybridError::Chattering { events, limit, .. }) => {
+            assert_eq!((events, limit), (3, 2));
+            let text = e.to_string();
+            assert!(
+                text.starts_with("chattering: 3 skid-state switches in one period (limit 2)"),
+                "{text}"
+            );
+        }
+        other => panic!("expected the cap to fire, got {:?}", other.map(|r| r.0)),
+    }
+}
+
+/// Friction must oppose slip: every hybrid run checks at each sample that a skidding axle moves
+/// in its skid direction (s sigma >= 0) against its force (lambda sigma <= 0), and stops with an
+/// error otherwise. These runs pass that check and between them visit all four skid states:
+/// omega = 2.5 (no skid, front skids), 3.5 (rear skids, among others), 6 (front, both).
+#[test]
+fn skidding_axles_dissipate_in_runs_that_visit_every_state() {
+    let mut visited = [false; 4];
+    for omega in [2.5, 3.5, 6.0] {
+        let (r, _) = periodic::periodic(
+            &scenarios::section5_model(omega, Variant::Vector),
+            TOLERANCES,
+        )
+        .unwrap_or_else(|e| panic!("omega = {omega}: {e}"));
+        let f = [
+            r.fraction.no_skid,
+            r.fraction.rear_skid,
+            r.fraction.front_skid,
+            r.fraction.both_skid,
+        ];
+        for k in 0..4 {
+            visited[k] |= f[k] > 0.0;
+        }
+    }
+    assert_eq!(visited, [true; 4], "states visited");
+}
+
+/// The check itself: a skidding axle moving against its skid sign, or pushed along its slip, is
+/// reported with the axle and the time.
+#[test]
+fn the_dissipation_check_reports_a_wrong_slip_direction() {
+    use twistcar::simulation::dynamics::Accelerations;
+    use twistcar::simulation::hybrid::{Axle, Evaluation, check_dissipation};
+    let e = |sigma: f64, lambda: f64| Evaluation {
+        acc: Accelerations {
+            qdd: [0.0; 4],
+            lambda: [lambda, 0.0],
+            tau: 0.0,
+        },
+        sigma: [sigma, 0.0],
+        sigma_dot: [0.0; 2],
+        normals: [10.0, 5.0],
+        terms_forward_speed: 0.0,
+    };
+    let rear_skids_forward = [Axle::Skid(1), Axle::Stick];
+    assert!(check_dissipation(1.0, rear_skids_forward, &e(0.2, -3.0), 1.0).is_ok());
+    for (sigma, lambda) in [(-0.2, -3.0), (0.2, 3.0)] {
+        let err = check_dissipation(1.5, rear_skids_forward, &e(sigma, lambda), 1.0).unwrap_err();
+        assert!(
+            err.to_string()
+                .starts_with("friction does not oppose the slip of the rear axle at t = 1.5"),
+            "{err}"
+        );
+    }
 }
 
 #[test]
 fn printed_normal_forces_are_selectable_and_differ() {
-    let m = section5_model(2.5);
+    let m = scenarios::section5_model(2.5, Variant::Vector);
     let printed = HybridModel::new(
         m.vehicle,
         Friction {

@@ -18,7 +18,6 @@
 //! [`MAX_EVENTS_PER_PERIOD`] in one period stops the run as chattering.
 
 use super::dynamics::{Accelerations, AxleRow, apply_rows, solve_with};
-use super::input::Steering;
 use super::integrator::{
     IntegrationError, Observer, StepOutcome, System, Tolerances, integrate, locate_root,
 };
@@ -81,13 +80,54 @@ pub enum HybridError {
         "chattering: {events} skid-state switches in one period (limit {limit}) before t = {t:.6} s; stopped"
     )]
     Chattering { t: f64, events: usize, limit: usize },
+    #[error(
+        "friction does not oppose the slip of the {axle} axle at t = {t:.9} s: s sigma = {s_sigma:.3e} m/s, lambda sigma = {lambda_sigma:.3e} W (a skidding axle must have s sigma >= 0 and lambda sigma <= 0)"
+    )]
+    SlipNotOpposed {
+        t: f64,
+        axle: &'static str,
+        s_sigma: f64,
+        lambda_sigma: f64,
+    },
     #[error(transparent)]
     Integration(#[from] IntegrationError),
+}
+
+/// Slack of the dissipation check, relative to 1 + the largest |q'| of the state (m/s): the
+/// sample right at a located event may sit a rounding error past it.
+pub const SLIP_SIGN_TOLERANCE: f64 = 1e-9;
+
+/// Checks that each skidding axle dissipates: it moves in its skid direction (s sigma >= 0) and
+/// its friction force opposes that motion (lambda sigma <= 0).
+pub fn check_dissipation(
+    t: f64,
+    mode: Mode,
+    e: &Evaluation,
+    speed_scale: f64,
+) -> Result<(), HybridError> {
+    let slack = SLIP_SIGN_TOLERANCE * (1.0 + speed_scale);
+    for k in 0..2 {
+        if let Axle::Skid(s) = mode[k] {
+            let (s_sigma, lambda_sigma) = (s as f64 * e.sigma[k], e.acc.lambda[k] * e.sigma[k]);
+            if s_sigma < -slack || lambda_sigma > slack * e.acc.lambda[k].abs() {
+                return Err(HybridError::SlipNotOpposed {
+                    t,
+                    axle: ["rear", "front"][k],
+                    s_sigma,
+                    lambda_sigma,
+                });
+            }
+        }
+    }
+    Ok(())
 }
 
 pub struct HybridModel {
     pub vehicle: Vehicle,
     pub friction: Friction,
+    /// More switches than this in one period stop the run as chattering
+    /// ([`MAX_EVENTS_PER_PERIOD`] unless changed).
+    pub max_events_per_period: usize,
     mode: Cell<Mode>,
 }
 
@@ -107,6 +147,7 @@ impl HybridModel {
         HybridModel {
             vehicle,
             friction,
+            max_events_per_period: MAX_EVENTS_PER_PERIOD,
             mode: Cell::new([Axle::Stick; 2]),
         }
     }
@@ -281,7 +322,8 @@ impl Tracker<'_> {
         }
     }
 
-    /// Records grid samples and period states in (a, b]; true when periodicity is reached.
+    /// Records grid samples and period states in (a, b]; true when periodicity is reached or a
+    /// sample fails the dissipation check (then `error` is set).
     fn record(&mut self, b: f64, mode: Mode, dense: &mut dyn FnMut(f64) -> [f64; N]) -> bool {
         let slack = 1e-12 * (1.0 + b.abs());
         loop {
@@ -289,11 +331,24 @@ impl Tracker<'_> {
             if t > b + slack {
                 break;
             }
-            self.samples.push(Record {
-                t,
-                y: dense(t.min(b)),
-                mode,
-            });
+            let y = dense(t.min(b));
+            if mode.iter().any(|a| matches!(a, Axle::Skid(_))) {
+                let checked = match self.model.evaluate(t, &y, mode) {
+                    Some(e) => {
+                        let scale = y[3..6].iter().fold(0.0f64, |m, v| m.max(v.abs()));
+                        check_dissipation(t, mode, &e, scale)
+                    }
+                    None => Err(HybridError::Singular {
+                        t,
+                        mode: MODE_NAMES[mode_index(mode)],
+                    }),
+                };
+                if let Err(e) = checked {
+                    self.error = Some(e);
+                    return true;
+                }
+            }
+            self.samples.push(Record { t, y, mode });
         }
         loop {
             let k = self.period_states.len();
@@ -393,11 +448,11 @@ impl Observer<N> for Tracker<'_> {
         };
         self.events += 1;
         self.events_this_period += 1;
-        if self.events_this_period > MAX_EVENTS_PER_PERIOD {
+        if self.events_this_period > model.max_events_per_period {
             self.error = Some(HybridError::Chattering {
                 t: t_event,
                 events: self.events_this_period,
-                limit: MAX_EVENTS_PER_PERIOD,
+                limit: model.max_events_per_period,
             });
             return StepOutcome::Stop;
         }
@@ -405,11 +460,13 @@ impl Observer<N> for Tracker<'_> {
         let e = model
             .evaluate(t_event, &y, next)
             .expect("consistent mode evaluates");
-        // a freshly skidding axle starts at sigma = 0: its event cannot fire before it moves
+        // a freshly skidding axle starts at sigma = 0, on its event surface: taken as just
+        // positive, so that moving against its skid direction fires the event at once (and the
+        // axle then sticks or reverses) instead of passing unseen
         let mut g = model.event_values(&e, next);
         for j in 0..2 {
             if next[j] != mode[j] && matches!(next[j], Axle::Skid(_)) {
-                g[j] = 0.0;
+                g[j] = f64::MIN_POSITIVE;
             }
         }
         self.g_prev = Some(g);
@@ -469,14 +526,4 @@ pub fn simulate(
         converged_at: tracker.converged_at,
         lifted_fraction,
     })
-}
-
-/// The steering input of Section 5: phi = eps cos(omega t) about 0.
-pub fn section5_steering(omega: f64, eps: f64) -> Steering {
-    Steering {
-        phi0: 0.0,
-        eps,
-        omega,
-        phase: super::input::Phase::Cos,
-    }
 }
