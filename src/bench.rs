@@ -1,5 +1,8 @@
-//! `twistcar bench`: the hot paths timed in one run, reported as times and ratios (these machines
-//! are noisy: compare ratios measured together, not absolute times across runs).
+//! `twistcar bench`: the hot paths timed in one run. A speed-up is printed only against a peer
+//! measured in the same run: with `--peer-python PATH` the SciPy peers in `benches/peers/` run
+//! beside the Rust code (and must arrive at the same final state); without it only absolute
+//! times are printed. These machines are noisy: compare ratios measured together, not absolute
+//! times across runs.
 
 use crate::crosscheck::verify::{DEFAULT_EPS, verify};
 use crate::model::reduced;
@@ -12,9 +15,47 @@ use crate::simulation::noskid::{self, Vehicle};
 use std::hint::black_box;
 use std::time::Instant;
 
-/// Reference timings quoted in the issues for comparable SciPy runs on these machines (s).
-pub const SCIPY_DAE_200_PERIODS: f64 = 3.4;
-pub const SCIPY_SWEEP_165: f64 = 55.0;
+/// Where the peer scripts live in the source tree.
+pub fn default_peer_dir() -> std::path::PathBuf {
+    std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("benches/peers")
+}
+
+/// A peer's report: its best wall time and the final state it reached.
+#[derive(Debug, serde::Deserialize)]
+pub struct PeerReport {
+    pub name: String,
+    pub seconds: f64,
+    pub final_state: Option<[f64; 3]>,
+}
+
+/// Runs `python script --repeats 3` and reads its one-line JSON report.
+fn run_peer(python: &std::path::Path, script: &std::path::Path) -> anyhow::Result<PeerReport> {
+    use anyhow::Context;
+    let out = std::process::Command::new(python)
+        .arg(script)
+        .args(["--repeats", "3"])
+        .output()
+        .with_context(|| format!("`--peer-python` {}: cannot run it", python.display()))?;
+    anyhow::ensure!(
+        out.status.success(),
+        "peer {} failed: {}",
+        script.display(),
+        String::from_utf8_lossy(&out.stderr).trim()
+    );
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout)
+        .with_context(|| format!("peer {} printed no JSON", script.display()))?;
+    let f = &v["final"];
+    Ok(PeerReport {
+        name: v["name"].as_str().unwrap_or("peer").to_string(),
+        seconds: v["seconds"]
+            .as_f64()
+            .context("peer report lacks `seconds`")?,
+        final_state: match (f["x"].as_f64(), f["y"].as_f64(), f["theta"].as_f64()) {
+            (Some(x), Some(y), Some(t)) => Some([x, y, t]),
+            _ => None,
+        },
+    })
+}
 
 fn time<T>(mut f: impl FnMut() -> T, repeats: usize) -> f64 {
     let mut best = f64::INFINITY;
@@ -26,7 +67,13 @@ fn time<T>(mut f: impl FnMut() -> T, repeats: usize) -> f64 {
     best
 }
 
-pub fn run(json: bool) -> anyhow::Result<()> {
+/// The peers to run, if any: the interpreter and the folder of scripts.
+pub struct Peers {
+    pub python: std::path::PathBuf,
+    pub dir: std::path::PathBuf,
+}
+
+pub fn run(json: bool, peers: Option<Peers>) -> anyhow::Result<()> {
     let robot = Preset::Robot.physical().unwrap();
     let p = robot.nondimensional();
     const F_CALLS: usize = 1_000_000;
@@ -85,9 +132,10 @@ pub fn run(json: bool) -> anyhow::Result<()> {
         },
     };
     let t_end = 200.0 * vehicle.steering.period();
+    let mut dae_final = [0.0; 3];
     let dae_time = time(
         || {
-            noskid::simulate(
+            let run = noskid::simulate(
                 &vehicle,
                 t_end,
                 t_end / 200.0,
@@ -96,10 +144,28 @@ pub fn run(json: bool) -> anyhow::Result<()> {
                     atol: 1e-12,
                 },
             )
-            .unwrap()
+            .expect("the robot's no-skid run integrates");
+            let last = run.samples.last().expect("samples");
+            dae_final = [last.x, last.y, last.theta];
         },
         3,
     );
+    let dae_peer = match &peers {
+        Some(p) => {
+            let r = run_peer(&p.python, &p.dir.join("noskid_dae.py"))?;
+            let fin = r.final_state.unwrap_or([f64::NAN; 3]);
+            let gap = (0..3)
+                .map(|i| (fin[i] - dae_final[i]).abs())
+                .fold(0.0, f64::max)
+                / dae_final.iter().fold(1e-300f64, |m, v| m.max(v.abs()));
+            anyhow::ensure!(
+                gap < 1e-6,
+                "the SciPy peer ends at (x, y, theta) = {fin:?}, the Rust run at {dae_final:?}: they do not compute the same motion (relative gap {gap:.1e})"
+            );
+            Some(r.seconds)
+        }
+        None => None,
+    };
     let verify_time = time(|| verify(&p, Phi0::Pi, &DEFAULT_EPS, |_, _| {}), 1);
     let spec = MapSpec {
         base: p,
@@ -113,9 +179,16 @@ pub fn run(json: bool) -> anyhow::Result<()> {
         ny: 1000,
     };
     let map_time = time(|| reversal::compute(&spec).cells.len(), 3);
-    let omegas = crate::simulation::periodic::frequencies(0.3, 8.5, 0.05);
+    let omegas = crate::scenarios::section5_frequencies();
+    let mut sweep_problems = 0;
     let sweep_time = time(
-        || crate::figures::hybrid_figures::section5_sweep_at(&omegas).len(),
+        || {
+            let rows = crate::figures::hybrid_figures::section5_sweep_at(
+                &omegas,
+                crate::simulation::normal_forces::Variant::Vector,
+            );
+            sweep_problems = rows.iter().filter(|r| r.problem().is_some()).count();
+        },
         1,
     );
     let rows = [
@@ -126,11 +199,7 @@ pub fn run(json: bool) -> anyhow::Result<()> {
             solve_time,
             None,
         ),
-        (
-            "no-skid DAE, 200 periods, rtol 1e-10",
-            dae_time,
-            Some(SCIPY_DAE_200_PERIODS),
-        ),
+        ("no-skid DAE, 200 periods, rtol 1e-10", dae_time, dae_peer),
         (
             "verify at the defaults (5 amplitudes, v and v1)",
             verify_time,
@@ -140,15 +209,22 @@ pub fn run(json: bool) -> anyhow::Result<()> {
         (
             "hybrid sweep, 165 frequencies to steady state (all cores)",
             sweep_time,
-            Some(SCIPY_SWEEP_165),
+            None,
         ),
     ];
     if json {
         let v: Vec<_> = rows
             .iter()
-            .map(|(name, t, reference)| serde_json::json!({"name": name, "seconds": t, "scipy_seconds": reference, "speedup_vs_scipy": reference.map(|r| r / t)}))
+            .map(|(name, t, reference)| serde_json::json!({"name": name, "seconds": t, "scipy_seconds_same_run": reference, "speedup_vs_scipy": reference.map(|r| r / t)}))
             .collect();
-        println!("{}", serde_json::to_string_pretty(&v)?);
+        println!(
+            "{}",
+            serde_json::to_string_pretty(&serde_json::json!({
+                "benchmarks": v,
+                "peers_measured": peers.is_some(),
+                "sweep_rows_without_steady_state": sweep_problems,
+            }))?
+        );
     } else {
         println!(
             "{:<52} {:>14} {:>12}",
@@ -164,6 +240,17 @@ pub fn run(json: bool) -> anyhow::Result<()> {
                 .map(|r| format!("{:.0}x", r / t))
                 .unwrap_or_default();
             println!("{name:<52} {shown:>14} {ratio:>12}");
+        }
+        println!(
+            "hybrid sweep: {sweep_problems} of {} frequencies without a steady state",
+            omegas.len()
+        );
+        if peers.is_none() {
+            println!(
+                "no peer was measured, so no speed-up is shown (`--peer-python PATH` runs the SciPy peers of benches/peers/ in this run)"
+            );
+        } else {
+            println!("the hybrid sweep has no SciPy peer yet: no ratio is shown for it");
         }
     }
     Ok(())

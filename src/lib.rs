@@ -39,5 +39,6 @@ pub mod model;
 pub mod output;
 pub mod params;
 pub mod reversal;
+pub mod scenarios;
 pub mod series;
 pub mod simulation;

@@ -158,7 +158,8 @@ pub fn periodic_text(r: &crate::simulation::periodic::PeriodicReport) -> String 
         r.w,
         r.dissipation,
         r.cot,
-        r.periods_to_converge,
+        r.periods_to_converge
+            .map_or("none (not converged)".to_string(), |k| k.to_string()),
         r.events,
         100.0 * r.lifted_fraction,
         r.energy_residual,

@@ -96,15 +96,21 @@ impl Nondimensional {
 
     /// The dimensional vehicle with l1 = 1 m, m1 = 1 kg that has these ratios.
     pub fn to_physical_unit(&self) -> Physical {
-        let (l2, m2) = (self.alpha, self.kappa);
+        self.to_physical(1.0, 1.0)
+    }
+
+    /// The dimensional vehicle with link 1's length `l1` (m) and mass `m1` (kg) that has these
+    /// ratios (eq 10 inverted).
+    pub fn to_physical(&self, l1: f64, m1: f64) -> Physical {
+        let (l2, m2) = (self.alpha * l1, self.kappa * m1);
         Physical {
-            l1: 1.0,
+            l1,
             l2,
-            b1: self.beta1,
+            b1: self.beta1 * l1,
             b2: self.beta2 * l2,
-            m1: 1.0,
+            m1,
             m2,
-            j1: self.eta1,
+            j1: self.eta1 * m1 * l1 * l1,
             j2: self.eta2 * m2 * l2 * l2,
         }
     }
@@ -135,6 +141,14 @@ impl Physical {
         check("m2", self.m2, self.m2 >= 0.0, "[0, inf) kg")?;
         check("j1", self.j1, self.j1 >= 0.0, "[0, inf) kg m^2")?;
         check("j2", self.j2, self.j2 >= 0.0, "[0, inf) kg m^2")?;
+        // eq (10)'s eta2 = J2/(m2 l2^2): a massless link has no inertia to keep
+        if self.m2 == 0.0 && self.j2 > 0.0 {
+            return Err(ParamError::OutOfBounds {
+                name: "j2",
+                bound: "{0} kg m^2 when m2 = 0 (a massless link has no inertia)",
+                value: self.j2,
+            });
+        }
         Ok(())
     }
 
@@ -364,8 +378,35 @@ impl ParameterSpec {
         self.preset.as_deref().map(Preset::parse).transpose()
     }
 
-    /// The dimensional vehicle, if the spec determines one.
+    /// The nondimensional flags given on top of a dimensional vehicle: `physical` converts them
+    /// by eq (10), keeping l1 and m1.
+    pub fn converted_flags(&self) -> Result<Vec<&'static str>, ParamError> {
+        Ok(if self.dimensional_base()?.is_some() {
+            (0..6)
+                .filter(|&i| self.nondimensional[i].is_some())
+                .map(|i| NONDIM_NAMES[i])
+                .collect()
+        } else {
+            vec![]
+        })
+    }
+
+    /// The dimensional vehicle, if the spec determines one. Nondimensional flags win: they are
+    /// converted by eq (10) keeping the vehicle's l1 and m1 (see [`Self::converted_flags`]).
     pub fn physical(&self) -> Result<Option<Physical>, ParamError> {
+        let Some(base) = self.dimensional_base()? else {
+            return Ok(None);
+        };
+        if self.nondimensional.iter().all(Option::is_none) {
+            return Ok(Some(base));
+        }
+        let p = self.nondimensional()?.to_physical(base.l1, base.m1);
+        p.validate()?;
+        Ok(Some(p))
+    }
+
+    /// The dimensional vehicle of the preset and the dimensional flags alone.
+    fn dimensional_base(&self) -> Result<Option<Physical>, ParamError> {
         let preset = self.preset()?;
         let base = preset.and_then(Preset::physical);
         if base.is_none() && self.physical.iter().all(Option::is_none) {
@@ -407,7 +448,7 @@ impl ParameterSpec {
     }
 
     pub fn nondimensional(&self) -> Result<Nondimensional, ParamError> {
-        let from_physical = self.physical()?.map(|p| {
+        let from_physical = self.dimensional_base()?.map(|p| {
             let n = p.nondimensional();
             [n.alpha, n.beta1, n.beta2, n.eta1, n.eta2, n.kappa]
         });

@@ -78,7 +78,8 @@ pub fn a2_a4(p: &Nondimensional, phi0: Phi0, velocity: Velocity) -> (f64, f64) {
 }
 
 /// Cell centres of the grid.
-fn centre(range: (f64, f64), n: usize, i: usize) -> f64 {
+/// The centre of cell `i` of `n` across `range`: where the map evaluates.
+pub fn centre(range: (f64, f64), n: usize, i: usize) -> f64 {
     range.0 + (range.1 - range.0) * (i as f64 + 0.5) / n as f64
 }
 

@@ -4,7 +4,8 @@ use common::*;
 use twistcar::coefficients::{Coefficients, v2_v4_terms};
 use twistcar::crosscheck::errata::series_error_ratio;
 use twistcar::crosscheck::mean_acceleration::{
-    STEPS_PER_PERIOD, fitted_a2_a4, mean_acceleration, simulate_reduced,
+    FIT_A2_TOLERANCE, FIT_A4_TOLERANCE, FIT_B2_TOLERANCE, STEPS_PER_PERIOD, fitted_a2_a4,
+    fitted_b2, mean_acceleration,
 };
 use twistcar::params::{Phi0, Preset};
 
@@ -33,12 +34,12 @@ fn a2_and_a4_match_amplitude_fits_of_the_simulated_mean_acceleration() {
             let c = Coefficients::new(&p, phi0);
             let (a2, a4) = fitted_a2_a4(&p, phi0);
             assert!(
-                rel(c.a2, a2) < 1e-7,
+                rel(c.a2, a2) < FIT_A2_TOLERANCE,
                 "a2 {} vs fit {a2} at {p:?}, phi0 = {phi0}",
                 c.a2
             );
             assert!(
-                rel(c.a4, a4) < 1e-4,
+                rel(c.a4, a4) < FIT_A4_TOLERANCE,
                 "a4 {} vs fit {a4} at {p:?}, phi0 = {phi0}",
                 c.a4
             );
@@ -67,45 +68,47 @@ fn b2_matches_the_sin2t_projection_of_the_simulation() {
     for p in points() {
         for phi0 in [Phi0::Zero, Phi0::Pi] {
             let c = Coefficients::new(&p, phi0);
-            // (1/pi) int_0^{2pi} (v/eps^2 - a2 t) sin 2t dt = b2 + O(eps^2), with a2 from the
-            // simulation fit (not the closed form); Richardson over eps, eps/2
-            let a2_numeric = fitted_a2_a4(&p, phi0).0;
-            let projection = |eps: f64| {
-                let v = simulate_reduced(&p, phi0, eps, 1, STEPS_PER_PERIOD);
-                let h = std::f64::consts::TAU / STEPS_PER_PERIOD as f64;
-                let f: Vec<f64> = v
-                    .iter()
-                    .enumerate()
-                    .map(|(j, x)| {
-                        (x / (eps * eps) - a2_numeric * j as f64 * h) * (2.0 * j as f64 * h).sin()
-                    })
-                    .collect();
-                let inner: f64 = (1..STEPS_PER_PERIOD)
-                    .map(|i| f[i] * if i % 2 == 1 { 4.0 } else { 2.0 })
-                    .sum();
-                (f[0] + f[STEPS_PER_PERIOD] + inner) * h / 3.0 / std::f64::consts::PI
-            };
-            let b2 = (4.0 * projection(0.01) - projection(0.02)) / 3.0;
-            assert!(rel(c.b2, b2) < 1e-6, "b2 {} vs {b2}", c.b2);
+            let b2 = fitted_b2(&p, phi0);
+            assert!(rel(c.b2, b2) < FIT_B2_TOLERANCE, "b2 {} vs {b2}", c.b2);
         }
     }
 }
 
+/// The reduced-ODE runs behind every fit are converged in the integrator's tolerance: loosening
+/// it 100-fold changes v by far less than the fits resolve, and 10^4-fold changes it more (so
+/// the comparison is sensitive to the tolerance at all).
 #[test]
-fn integrator_step_is_converged() {
+fn reduced_runs_are_converged_in_the_tolerance() {
+    use twistcar::crosscheck::mean_acceleration::{FIT_TOLERANCES, simulate_reduced_at};
+    use twistcar::simulation::integrator::Tolerances;
     let p = Preset::Robot.physical().unwrap().nondimensional();
-    let coarse = simulate_reduced(&p, Phi0::Pi, 0.3, 4, STEPS_PER_PERIOD / 2);
-    let fine = simulate_reduced(&p, Phi0::Pi, 0.3, 4, STEPS_PER_PERIOD);
-    let scale = fine.iter().fold(0.0f64, |a, x| a.max(x.abs()));
-    let diff = coarse
-        .iter()
-        .zip(fine.iter().step_by(2))
-        .map(|(a, b)| (a - b).abs())
-        .fold(0.0, f64::max);
-    // RK4: the error at STEPS_PER_PERIOD is ~1/15 of this difference
+    let at = |rtol: f64| {
+        let tol = Tolerances {
+            rtol,
+            atol: rtol * FIT_TOLERANCES.atol / FIT_TOLERANCES.rtol,
+        };
+        simulate_reduced_at(&p, Phi0::Pi, 0.3, 4, STEPS_PER_PERIOD, tol)
+    };
+    let reference = at(FIT_TOLERANCES.rtol);
+    let scale = reference.iter().fold(0.0f64, |a, x| a.max(x.abs()));
+    let gap = |v: &[f64]| {
+        v.iter()
+            .zip(&reference)
+            .map(|(a, b)| (a - b).abs())
+            .fold(0.0, f64::max)
+            / scale
+    };
+    let (looser, loosest) = (
+        gap(&at(1e2 * FIT_TOLERANCES.rtol)),
+        gap(&at(1e4 * FIT_TOLERANCES.rtol)),
+    );
     assert!(
-        diff < 1e-10 * scale,
-        "step halving changed v by {diff} (scale {scale})"
+        looser < 1e-10,
+        "100x looser tolerance changes v by {looser:e} of its scale"
+    );
+    assert!(
+        loosest > looser,
+        "the gap does not grow with the tolerance: {loosest:e} vs {looser:e}"
     );
 }
 

@@ -33,20 +33,22 @@ const IDS: [&str; 18] = [
     "eq29",
 ];
 
+/// The report, computed once for all tests of this file.
+fn report() -> &'static [errata::Entry] {
+    static REPORT: std::sync::OnceLock<Vec<errata::Entry>> = std::sync::OnceLock::new();
+    REPORT.get_or_init(|| errata::report().expect("Section 5 runs"))
+}
+
 fn status(id: &str) -> Status {
-    errata::report()
-        .into_iter()
-        .find(|e| e.id == id)
-        .unwrap()
-        .status
+    report().iter().find(|e| e.id == id).unwrap().status
 }
 
 #[test]
 fn report_has_every_required_id_once_and_serialises() {
-    let report = errata::report();
+    let report = report();
     let ids: Vec<&str> = report.iter().map(|e| e.id).collect();
     assert_eq!(ids, IDS);
-    let json: serde_json::Value = serde_json::to_value(&report).unwrap();
+    let json: serde_json::Value = serde_json::to_value(report).unwrap();
     for e in json.as_array().unwrap() {
         for key in ["id", "status", "printed", "derived", "evidence"] {
             assert!(
@@ -54,7 +56,7 @@ fn report_has_every_required_id_once_and_serialises() {
                 "{key} missing in {e}"
             );
         }
-        assert!(["agrees", "disagrees"].contains(&e["status"].as_str().unwrap()));
+        assert!(["agrees", "disagrees", "unresolved"].contains(&e["status"].as_str().unwrap()));
     }
 }
 
@@ -203,30 +205,77 @@ fn table2_agrees_except_delta456_which_is_delta46_again() {
 #[test]
 fn table3_conditions_are_singular() {
     assert_eq!(status("table3"), Status::Agrees);
-    for (text, residual) in table3_residuals() {
-        assert!(residual < 1e-12, "{text}: {residual}");
+    for (text, closed, numeric) in table3_residuals() {
+        assert!(
+            closed < 1e-12 && numeric < 1e-12,
+            "{text}: {closed} {numeric}"
+        );
     }
 }
 
-/// Eq (29) as printed violates the moment balance (28) with the true centres of mass.
+/// Eq (29) as printed violates the moment balance (28) with the true centres of mass; the derived
+/// system (generated, moments about p1) satisfies it about c1.
 #[test]
 fn eq29_printed_forces_violate_the_moment_balance() {
     assert_eq!(status("eq29"), Status::Disagrees);
     let p = Preset::RobotHybrid.physical().unwrap();
-    let (d, g) = (0.1, 9.81);
+    let c = Preset::RobotHybrid.contact().unwrap();
     for phi in [0.2, 0.5, -0.4] {
-        let (s, c) = f64::sin_cos(phi);
-        let (h1, h2) = (p.l1 - p.b1, p.l2 - p.b2);
-        // moments about c1 of the wheel forces minus the weights, body frame
-        let residual = |n: [f64; 3]| {
-            let wheels = [(-p.b1, d), (-p.b1, -d), (h1 - p.l2 * c, -p.l2 * s)];
-            let (cx, cy) = (h1 - h2 * c, -h2 * s);
-            let mx: f64 = (0..3).map(|k| n[k] * wheels[k].1).sum::<f64>() - p.m2 * g * cy;
-            let my: f64 = (0..3).map(|k| n[k] * wheels[k].0).sum::<f64>() - p.m2 * g * cx;
-            let fz: f64 = n.iter().sum::<f64>() - (p.m1 + p.m2) * g;
-            mx.abs().max(my.abs()).max(fz.abs())
-        };
-        assert!(residual(normal_forces(Variant::Vector, phi, &p, d, g).unwrap()) < 1e-12);
-        assert!(residual(normal_forces(Variant::Printed, phi, &p, d, g).unwrap()) > 1e-2);
+        let n = |v| normal_forces(v, phi, &p, c.d, c.g).unwrap();
+        assert!(errata::static_balance_residual(n(Variant::Vector), phi, &p, c.d, c.g) < 1e-14);
+        assert!(errata::static_balance_residual(n(Variant::Printed), phi, &p, c.d, c.g) > 1e-3);
     }
+}
+
+/// The verdict needs the numerical evidence: formulas that differ while the evidence backs
+/// neither, or cannot tell them apart, are `unresolved`; and the sentence follows the numbers.
+#[test]
+fn a_verdict_without_backing_evidence_is_unresolved() {
+    use errata::{Comparison, verdict};
+    let c = |numeric: f64| Comparison {
+        printed: 2.0,
+        derived: 1.0,
+        numeric,
+        tolerance: 1e-6,
+    };
+    let backs_derived = c(1.0 + 1e-9);
+    let backs_printed = c(2.0);
+    let backs_neither = c(1.5);
+    assert_eq!(
+        verdict(
+            false,
+            backs_derived.backs_derived(),
+            backs_derived.rejects_printed()
+        ),
+        Status::Disagrees
+    );
+    for c in [backs_printed, backs_neither] {
+        assert_eq!(
+            verdict(false, c.backs_derived(), c.rejects_printed()),
+            Status::Unresolved
+        );
+        assert_eq!(
+            verdict(true, c.backs_derived(), c.rejects_printed()),
+            Status::Unresolved
+        );
+    }
+    // numbers that cannot tell printed from derived apart
+    let blind = Comparison {
+        tolerance: 10.0,
+        ..backs_derived
+    };
+    assert_eq!(
+        verdict(false, blind.backs_derived(), blind.rejects_printed()),
+        Status::Unresolved
+    );
+    assert!(
+        backs_derived
+            .describe("fit")
+            .contains("is within the tolerance 1e-6 of the derived value")
+    );
+    assert!(
+        backs_neither
+            .describe("fit")
+            .contains("is outside the tolerance 1e-6 of the derived value")
+    );
 }

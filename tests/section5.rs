@@ -1,12 +1,14 @@
 //! Section 5's reported behaviour of the robot (mu = 0.3, d = 0.1 m, phi = 0.6 cos(omega t)).
-use twistcar::figures::hybrid_figures::section5_model;
-use twistcar::simulation::hybrid::{Friction, HybridModel};
+use twistcar::scenarios;
+use twistcar::simulation::hybrid::MODE_NAMES;
 use twistcar::simulation::normal_forces::Variant;
 use twistcar::simulation::periodic::{self, TOLERANCES};
+use twistcar::simulation::sweep::{self, Change, SweepSummary};
 
 #[test]
 fn at_omega_2_5_only_the_front_axle_skids() {
-    let (r, _) = periodic::periodic(&section5_model(2.5), TOLERANCES).unwrap();
+    let (r, _) =
+        periodic::periodic(&scenarios::section5_model(2.5, Variant::Vector), TOLERANCES).unwrap();
     assert!(r.converged);
     assert_eq!(
         r.fraction.rear_skid + r.fraction.both_skid,
@@ -29,7 +31,8 @@ fn at_omega_2_5_only_the_front_axle_skids() {
 
 #[test]
 fn at_omega_6_the_front_always_skids_and_the_rear_alternates() {
-    let (r, _) = periodic::periodic(&section5_model(6.0), TOLERANCES).unwrap();
+    let (r, _) =
+        periodic::periodic(&scenarios::section5_model(6.0, Variant::Vector), TOLERANCES).unwrap();
     assert!(r.converged);
     assert!(
         (r.fraction.front_skid + r.fraction.both_skid - 1.0).abs() < 1e-12,
@@ -49,39 +52,70 @@ fn at_omega_6_the_front_always_skids_and_the_rear_alternates() {
     );
 }
 
-/// The paper: the both-skid state appears near 3.25 rad/s and the no-skid state is gone by 3.5.
-/// This model: both-skid from 3.05 (vector normal forces) or 3.30 (printed), no-skid gone there.
+/// Every transition located by bisection is checked by a local sweep run here, independently of
+/// the bisection (steps of 1e-4 rad/s across the located frequency): where the state's presence
+/// flips once, the flip must lie in the bisection's bracket; where it flips more often (nearby
+/// frequencies reach different steady motions from rest), the summary must say so. Checked for
+/// both normal-force variants; the paper's qualitative claims (both axles come to skid, the
+/// no-skid state vanishes) must hold in each.
 #[test]
-fn sweep_transitions_are_near_the_papers() {
-    for (variant, onset) in [(Variant::Vector, 3.05), (Variant::Printed, 3.30)] {
-        let omegas = periodic::frequencies(2.8, 3.6, 0.05);
-        let make = |w: f64| {
-            let m = section5_model(w);
-            HybridModel::new(
-                m.vehicle,
-                Friction {
-                    normal_forces: variant,
-                    ..m.friction
-                },
-            )
-        };
-        let rows = periodic::sweep(make, &omegas, TOLERANCES, |_, _| {});
-        let first_both = omegas
-            .iter()
-            .zip(&rows)
-            .find(|(_, r)| r.as_ref().unwrap().fraction.both_skid > 0.0)
-            .map(|(w, _)| *w)
-            .unwrap();
+fn located_transitions_agree_with_a_local_sweep() {
+    for variant in [Variant::Vector, Variant::Printed] {
+        let make = |w: f64| scenarios::section5_model(w, variant);
+        let omegas = sweep::frequencies(2.8, 3.6, 0.05);
+        let rows = sweep::sweep(make, &omegas, TOLERANCES, |_, _| {});
+        let summary = SweepSummary::new(make, &rows, TOLERANCES, variant);
         assert!(
-            (first_both - onset).abs() < 1e-9,
-            "{variant:?}: both-skid from {first_both}"
+            summary.failed.is_empty(),
+            "{variant:?}: {:?}",
+            summary.failed
         );
-        for (w, r) in omegas.iter().zip(&rows) {
-            if *w >= 3.5 {
+        assert!(
+            summary.first("both_skid", Change::Appears).is_some(),
+            "{variant:?}: both-skid never appears: {:?}",
+            summary.transitions
+        );
+        assert!(
+            summary.first("no_skid", Change::Disappears).is_some(),
+            "{variant:?}: the no-skid state never ends: {:?}",
+            summary.transitions
+        );
+        for t in &summary.transitions {
+            if !t.located {
+                // a run inside the bracket failed: the summary must name it and why
+                let (w, why) = summary
+                    .bisection_failed
+                    .iter()
+                    .find(|(w, _)| t.bracket[0] <= *w && *w <= t.bracket[1])
+                    .unwrap_or_else(|| panic!("{variant:?}: {t:?} unlocated without a reason"));
+                assert!(
+                    !why.is_empty(),
+                    "{variant:?}: failed run at {w} without a reason"
+                );
+                continue;
+            }
+            assert!(t.bracket[1] - t.bracket[0] <= sweep::TRANSITION_TOLERANCE);
+            let state = MODE_NAMES.iter().position(|m| *m == t.state).unwrap();
+            let local: Vec<f64> = (-3..=3).map(|k| t.omega + 1e-4 * k as f64).collect();
+            let present: Vec<bool> = sweep::sweep(make, &local, TOLERANCES, |_, _| {})
+                .iter()
+                .map(|r| sweep::visited(r.steady().expect("steady near a transition"))[state])
+                .collect();
+            let flips: Vec<usize> = (0..present.len() - 1)
+                .filter(|&i| present[i] != present[i + 1])
+                .collect();
+            let in_bracket =
+                |i: usize| local[i] - 1e-12 <= t.bracket[1] && t.bracket[0] <= local[i + 1] + 1e-12;
+            let clean_here = flips.len() == 1 && in_bracket(flips[0]);
+            assert_eq!(
+                clean_here, t.clean,
+                "{variant:?} {t:?}: local presence {present:?} at {local:?}"
+            );
+            if t.clean {
                 assert_eq!(
-                    r.as_ref().unwrap().fraction.no_skid,
-                    0.0,
-                    "{variant:?}: no-skid at omega = {w}"
+                    present[0],
+                    t.change == Change::Disappears,
+                    "{variant:?} {t:?}: wrong direction"
                 );
             }
         }

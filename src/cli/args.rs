@@ -63,10 +63,16 @@ pub enum Command {
     Periodic(PeriodicArgs),
     /// Frequency sweep of the steady periodic motion, in parallel; one CSV row per frequency.
     Sweep(SweepArgs),
-    /// Time the hot paths in one run and print them as ratios.
+    /// Time the hot paths in one run; with --peer-python, also the SciPy peers, as ratios.
     Bench {
         #[arg(long)]
         json: bool,
+        /// Python with SciPy: run the peer scripts beside the Rust code and print speed-ups.
+        #[arg(long)]
+        peer_python: Option<std::path::PathBuf>,
+        /// Folder of the peer scripts.
+        #[arg(long, default_value_os_t = crate::bench::default_peer_dir())]
+        peers: std::path::PathBuf,
     },
     /// Write every figure and report this version can make into a folder.
     Figures {
@@ -177,6 +183,10 @@ pub struct SweepArgs {
     pub shard: Option<String>,
     #[arg(long, default_value = "sweep.csv")]
     pub out: std::path::PathBuf,
+    /// JSON summary: the skid-state transitions located by bisection on omega (to 1e-4 rad/s),
+    /// the optimal frequencies in the practical range, and the failed frequencies.
+    #[arg(long)]
+    pub summary: Option<std::path::PathBuf>,
 }
 
 #[derive(clap::ValueEnum, Clone, Copy, Debug)]

@@ -13,6 +13,7 @@ use crate::simulation::integrator::Tolerances;
 use crate::simulation::normal_forces::Variant;
 use crate::simulation::noskid::{self, CSV_HEADER, Vehicle};
 use crate::simulation::periodic;
+use crate::simulation::sweep::{self, SweepSummary};
 use anyhow::{Context, bail, ensure};
 use std::io::IsTerminal;
 use std::path::Path;
@@ -101,7 +102,7 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
             }
         }
         Command::Errata { json } => {
-            let report = errata::report();
+            let report = errata::report()?;
             if json {
                 println!("{}", serde_json::to_string_pretty(&report)?);
             } else {
@@ -148,7 +149,14 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
         Command::Map(args) => map(args)?,
         Command::Periodic(args) => periodic_cmd(args)?,
         Command::Sweep(args) => sweep_cmd(args)?,
-        Command::Bench { json } => crate::bench::run(json)?,
+        Command::Bench {
+            json,
+            peer_python,
+            peers,
+        } => crate::bench::run(
+            json,
+            peer_python.map(|python| crate::bench::Peers { python, dir: peers }),
+        )?,
         Command::Figures { out } => {
             std::fs::create_dir_all(&out)
                 .with_context(|| format!("cannot create `{}`", out.display()))?;
@@ -158,6 +166,41 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
             for path in written {
                 println!("wrote {}", path.display());
             }
+        }
+    }
+    Ok(())
+}
+
+/// A header line saying which nondimensional flags were converted onto a dimensional vehicle.
+fn conversion_note(params: &super::args::ParamArgs) -> anyhow::Result<Option<String>> {
+    let spec = params.spec();
+    let flags = spec.converted_flags()?;
+    if flags.is_empty() {
+        return Ok(None);
+    }
+    let p = spec.physical()?.context("a dimensional vehicle")?;
+    let given: Vec<String> = flags.iter().map(|f| format!("--{f}")).collect();
+    Ok(Some(format!(
+        "parameters: {} converted by eq (10) keeping l1 = {} m, m1 = {} kg: l2 = {} m, b1 = {} m, b2 = {} m, m2 = {} kg, J1 = {} kg m^2, J2 = {} kg m^2",
+        given.join(", "),
+        p.l1,
+        p.m1,
+        p.l2,
+        p.b1,
+        p.b2,
+        p.m2,
+        p.j1,
+        p.j2
+    )))
+}
+
+/// Prints the conversion note: on stdout as the header of text output, on stderr beside JSON.
+fn print_conversion_note(params: &super::args::ParamArgs, json: bool) -> anyhow::Result<()> {
+    if let Some(note) = conversion_note(params)? {
+        if json {
+            eprintln!("{note}");
+        } else {
+            println!("{note}");
         }
     }
     Ok(())
@@ -250,6 +293,7 @@ fn simulate(a: SimulateArgs) -> anyhow::Result<()> {
         other => bail!("`--model` must be noskid or hybrid, got `{other}`"),
     };
     let vehicle = vehicle_of(&a.params, &a.input, None)?;
+    print_conversion_note(&a.params, a.json)?;
     let friction = if hybrid {
         Some(friction_of(&a.params, &a.friction)?)
     } else {
@@ -371,6 +415,7 @@ fn simulate(a: SimulateArgs) -> anyhow::Result<()> {
 fn periodic_cmd(a: PeriodicArgs) -> anyhow::Result<()> {
     let vehicle = vehicle_of(&a.params, &a.input, None)?;
     let friction = friction_of(&a.params, &a.friction)?;
+    print_conversion_note(&a.params, a.json)?;
     let model = HybridModel::new(vehicle, friction);
     let (report, _) = periodic::periodic(&model, periodic::TOLERANCES)?;
     if a.json {
@@ -428,7 +473,7 @@ fn sweep_cmd(a: SweepArgs) -> anyhow::Result<()> {
         .map(parse_shard)
         .transpose()?
         .unwrap_or((1, 1));
-    let all = periodic::frequencies(a.omega_min, a.omega_max, a.step);
+    let all = sweep::frequencies(a.omega_min, a.omega_max, a.step);
     ensure!(
         all.len() <= 100_000,
         "{} frequencies; at most 100000",
@@ -437,38 +482,59 @@ fn sweep_cmd(a: SweepArgs) -> anyhow::Result<()> {
     let (lo, hi) = ((k - 1) * all.len() / n, k * all.len() / n);
     let omegas = &all[lo..hi];
     // validate everything once before the long run
-    vehicle_of(&a.params, &a.input, Some(a.omega_min))?;
+    let base = vehicle_of(&a.params, &a.input, Some(a.omega_min))?;
     let friction = friction_of(&a.params, &a.friction)?;
     check_writable(&a.out, "--out")?;
+    if let Some(path) = &a.summary {
+        check_writable(path, "--summary")?;
+    }
+    print_conversion_note(&a.params, false)?;
+    let make = |omega: f64| {
+        let mut vehicle = base;
+        vehicle.steering.omega = omega;
+        HybridModel::new(vehicle, friction)
+    };
     let start = std::time::Instant::now();
-    let results = periodic::sweep(
-        |omega| {
-            HybridModel::new(
-                vehicle_of(&a.params, &a.input, Some(omega)).expect("validated"),
-                friction,
-            )
-        },
-        omegas,
-        periodic::TOLERANCES,
-        |done, total| progress(&format!("sweep: {done}/{total} frequencies")),
-    );
+    let rows = sweep::sweep(make, omegas, periodic::TOLERANCES, |done, total| {
+        progress(&format!("sweep: {done}/{total} frequencies"))
+    });
     progress_done();
     let mut csv = if k == 1 {
-        format!("{}\n", periodic::SWEEP_HEADER)
+        format!("{}\n", sweep::CSV_HEADER)
     } else {
         String::new()
     };
-    for (omega, r) in omegas.iter().zip(&results) {
-        csv += &periodic::sweep_row(*omega, r);
+    for row in &rows {
+        csv += &row.csv();
         csv += "\n";
     }
+    let summary = match &a.summary {
+        Some(_) => {
+            progress("sweep: locating the skid-state transitions");
+            let s = SweepSummary::new(make, &rows, periodic::TOLERANCES, friction.normal_forces);
+            progress_done();
+            Some(s)
+        }
+        None => None,
+    };
     write_atomic(&a.out, csv.as_bytes())?;
-    let failed = results.iter().filter(|r| r.is_err()).count();
+    if let (Some(path), Some(s)) = (&a.summary, &summary) {
+        write_atomic(path, serde_json::to_string_pretty(&s.to_json())?.as_bytes())?;
+    }
+    let failed = rows.iter().filter(|r| r.outcome.is_err()).count();
+    let unconverged = rows
+        .iter()
+        .filter(|r| r.outcome.as_ref().is_ok_and(|r| !r.converged))
+        .count();
     println!(
-        "{} frequencies (shard {k}/{n}) in {:.2} s, {failed} failed; wrote {}",
+        "{} frequencies (shard {k}/{n}) in {:.2} s: {} steady, {failed} failed, {unconverged} not converged; wrote {}{}",
         omegas.len(),
         start.elapsed().as_secs_f64(),
-        a.out.display()
+        omegas.len() - failed - unconverged,
+        a.out.display(),
+        a.summary
+            .as_ref()
+            .map_or(String::new(), |p| format!(" and {}", p.display()))
     );
     Ok(())
 }
@@ -500,15 +566,38 @@ fn map(a: MapArgs) -> anyhow::Result<()> {
         parse_range(&a.x_range, "--x-range")?,
         parse_range(&a.y_range, "--y-range")?,
     );
-    ensure!(
-        (1..=10_000).contains(&a.nx) && (1..=10_000).contains(&a.ny),
-        "`--nx`, `--ny` must lie in [1, 10000]"
-    );
+    for (flag, n) in [("--nx", a.nx), ("--ny", a.ny)] {
+        ensure!(
+            (1..=10_000).contains(&n),
+            "`{flag}` must lie in [1, 10000], got {n}"
+        );
+    }
     // the fixed parameters: the mapped two are filled from the ranges so they need no flag
     let mut spec_args = a.params.spec();
     spec_args.nondimensional[x.0] = Some(0.5 * (x_range.0 + x_range.1));
     spec_args.nondimensional[y.0] = Some(0.5 * (y_range.0 + y_range.1));
     let base = spec_args.nondimensional()?;
+    // every computed cell centre must lie inside the bounds; the extreme ones suffice
+    for (axis, range, n, flag) in [
+        (x, x_range, a.nx, "--x-range"),
+        (y, y_range, a.ny, "--y-range"),
+    ] {
+        for centre in [
+            reversal::centre(range, n, 0),
+            reversal::centre(range, n, n - 1),
+        ] {
+            let mut p = base;
+            axis.set(&mut p, centre);
+            p.validate().map_err(|e| {
+                anyhow::anyhow!(
+                    "`{flag}` {}:{} puts a cell centre at {} = {centre}, outside its bounds ({e})",
+                    range.0,
+                    range.1,
+                    axis.name()
+                )
+            })?;
+        }
+    }
     let phi0 = phi0_of(a.phi0, &spec_args)?;
     let mut markers = vec![];
     for m in &a.marker {
@@ -518,6 +607,10 @@ fn map(a: MapArgs) -> anyhow::Result<()> {
         let (mx, my): (f64, f64) = (
             mx.parse().context("`--marker` X is not a number")?,
             my.parse().context("`--marker` Y is not a number")?,
+        );
+        ensure!(
+            mx.is_finite() && my.is_finite(),
+            "`--marker` must be two finite numbers X,Y, got `{m}`"
         );
         markers.push((mx, my, format!("({mx}, {my})")));
     }

@@ -1,12 +1,22 @@
 //! The errata report: every printed formula the derivation covers, whether it agrees with the
 //! derivation, and the numerical evidence from a path independent of the symbolic algebra
 //! (reduced-ODE simulation, nalgebra determinants, the vector force balance).
+//!
+//! The verdict takes both into account ([`verdict`]): `agrees` when printed and derived formulas
+//! agree and the numerical evidence backs them; `disagrees` when they differ, the evidence
+//! matches the derived value and rejects the printed one; `unresolved` otherwise (the evidence
+//! backs neither, or cannot tell them apart). Every sentence of evidence is built from the
+//! values just computed.
 
-use super::mean_acceleration::{STEPS_PER_PERIOD, fitted_a2_a4, simulate_reduced};
+use super::mean_acceleration::{
+    FIT_A2_TOLERANCE, FIT_A4_TOLERANCE, FIT_B2_TOLERANCE, STEPS_PER_PERIOD, fitted_a2_a4,
+    fitted_b2, fitted_coefficients, simulate_reduced,
+};
 use super::paper;
 use crate::coefficients::{Coefficients, DETERMINANT_NAMES, determinants, v2_v4_terms};
 use crate::model::{dynamics, expansion as ex};
 use crate::params::{Nondimensional, Phi0, Preset};
+use crate::scenarios::{FIG6_OMEGA, FIG7_OMEGA, Section5};
 use crate::series::{self, FourierTerm, Wave};
 use crate::simulation::normal_forces::{Variant, normal_forces};
 use std::f64::consts::TAU;
@@ -16,6 +26,66 @@ use std::f64::consts::TAU;
 pub enum Status {
     Agrees,
     Disagrees,
+    Unresolved,
+}
+
+/// The verdict from the formula comparison and the independent numerical evidence.
+pub fn verdict(
+    formulas_agree: bool,
+    evidence_backs_derived: bool,
+    evidence_rejects_printed: bool,
+) -> Status {
+    match (
+        formulas_agree,
+        evidence_backs_derived,
+        evidence_rejects_printed,
+    ) {
+        (true, true, _) => Status::Agrees,
+        (false, true, true) => Status::Disagrees,
+        _ => Status::Unresolved,
+    }
+}
+
+/// One quantity three ways: printed, derived, and by the independent numerical path.
+#[derive(Clone, Copy, Debug)]
+pub struct Comparison {
+    pub printed: f64,
+    pub derived: f64,
+    pub numeric: f64,
+    /// Relative accuracy of the numerical path.
+    pub tolerance: f64,
+}
+
+impl Comparison {
+    pub fn backs_derived(&self) -> bool {
+        relative_difference(self.numeric, self.derived) <= self.tolerance
+    }
+    pub fn rejects_printed(&self) -> bool {
+        relative_difference(self.numeric, self.printed) > self.tolerance
+    }
+    /// "printed P, derived D, <what> N: N is within/outside T of D (gap), outside/within T of P (gap)".
+    pub fn describe(&self, what: &str) -> String {
+        let (gd, gp) = (
+            relative_difference(self.numeric, self.derived),
+            relative_difference(self.numeric, self.printed),
+        );
+        let side = |gap: f64| {
+            if gap <= self.tolerance {
+                "within"
+            } else {
+                "outside"
+            }
+        };
+        format!(
+            "printed {:.9e}, derived {:.9e}, {what} {:.9e}: the {what} is {} the tolerance {:.0e} of the derived value ({gd:.1e} relative) and {} it of the printed one ({gp:.1e})",
+            self.printed,
+            self.derived,
+            self.numeric,
+            side(gd),
+            self.tolerance,
+            side(gp),
+        )
+    }
 }
 
 #[derive(Clone, Debug, serde::Serialize)]
@@ -64,8 +134,68 @@ fn fmt_point(p: &Nondimensional) -> String {
     )
 }
 
-/// Picks a2 or a4 from the simulation fit (a2, a4).
-type FitPick = fn(&(f64, f64)) -> f64;
+/// The independent numerical value of a coefficient at a parameter point, and its tolerance.
+pub struct NumericPath {
+    pub name: &'static str,
+    pub value: fn(&Nondimensional, Phi0) -> f64,
+    pub tolerance: f64,
+}
+
+pub const FIT_A2: NumericPath = NumericPath {
+    name: "reduced-ODE fit (no series used)",
+    value: |p, phi0| fitted_a2_a4(p, phi0).0,
+    tolerance: FIT_A2_TOLERANCE,
+};
+pub const FIT_A4: NumericPath = NumericPath {
+    name: "reduced-ODE fit (no series used)",
+    value: |p, phi0| fitted_a2_a4(p, phi0).1,
+    tolerance: FIT_A4_TOLERANCE,
+};
+pub const FIT_B2: NumericPath = NumericPath {
+    name: "sin(2t) projection of the reduced-ODE run",
+    value: fitted_b2,
+    tolerance: FIT_B2_TOLERANCE,
+};
+
+/// Printed against derived at every sample point for one phi0; the numerical path at the first
+/// point where they differ (or at the first point if they agree everywhere).
+fn compare_at_phi0(
+    phi0: Phi0,
+    points: &[Nondimensional],
+    printed_fn: &dyn Fn(&Nondimensional, Phi0) -> f64,
+    derived_fn: &dyn Fn(&Nondimensional, Phi0) -> f64,
+    numeric: &NumericPath,
+) -> (bool, Comparison, String) {
+    let differs = |p: &Nondimensional| {
+        relative_difference(printed_fn(p, phi0), derived_fn(p, phi0)) > RELATIVE_TOLERANCE
+    };
+    let failing = points.iter().filter(|p| differs(p)).count();
+    let at = points.iter().find(|p| differs(p)).unwrap_or(&points[0]);
+    let c = Comparison {
+        printed: printed_fn(at, phi0),
+        derived: derived_fn(at, phi0),
+        numeric: (numeric.value)(at, phi0),
+        tolerance: numeric.tolerance,
+    };
+    let text = format!(
+        "phi0 = {phi0}: printed and derived differ (relative > {RELATIVE_TOLERANCE:.0e}) at {failing} of {} points; at {}: {}",
+        points.len(),
+        fmt_point(at),
+        c.describe(numeric.name)
+    );
+    (failing == 0, c, text)
+}
+
+/// The verdict over several comparisons, each with whether its formulas agreed.
+fn combined_verdict(parts: &[(bool, Comparison)]) -> Status {
+    let agree = parts.iter().all(|(a, _)| *a);
+    let backs = parts.iter().all(|(_, c)| c.backs_derived());
+    let rejects = parts
+        .iter()
+        .filter(|(a, _)| !a)
+        .all(|(_, c)| c.rejects_printed());
+    verdict(agree, backs, rejects)
+}
 
 /// A coefficient printed for both phi0 (through zeta) compared with the derivation.
 fn coefficient_entry(
@@ -73,55 +203,29 @@ fn coefficient_entry(
     printed: &str,
     printed_fn: impl Fn(&Nondimensional, f64) -> f64,
     derived_fn: impl Fn(&Coefficients) -> f64,
-    fitted: Option<FitPick>,
+    derived: String,
+    numeric: &NumericPath,
 ) -> Entry {
-    let mut failures = vec![];
+    let points = sample_points();
+    let mut parts = vec![];
+    let mut texts = vec![];
     for phi0 in [Phi0::Zero, Phi0::Pi] {
-        for p in sample_points() {
-            let (pr, de) = (
-                printed_fn(&p, phi0.zeta()),
-                derived_fn(&Coefficients::new(&p, phi0)),
-            );
-            if relative_difference(pr, de) > RELATIVE_TOLERANCE {
-                failures.push((phi0, p, pr, de));
-            }
-        }
-    }
-    let phis: Vec<Phi0> = failures.iter().map(|f| f.0).collect();
-    let about = |phi0: Phi0| {
-        if phis.contains(&phi0) {
-            "disagrees"
-        } else {
-            "agrees"
-        }
-    };
-    let mut evidence = format!(
-        "compared at {} parameter points for phi0 = 0 and pi: phi0 = 0 {}, phi0 = pi {}.",
-        sample_points().len(),
-        about(Phi0::Zero),
-        about(Phi0::Pi)
-    );
-    if let Some((phi0, p, pr, de)) = failures.first() {
-        evidence += &format!(
-            " At phi0 = {phi0}, {}: printed {pr:.9e}, derived {de:.9e}",
-            fmt_point(p)
+        let (agree, c, text) = compare_at_phi0(
+            phi0,
+            &points,
+            &|p, phi0| printed_fn(p, phi0.zeta()),
+            &|p, phi0| derived_fn(&Coefficients::new(p, phi0)),
+            numeric,
         );
-        if let Some(pick) = fitted {
-            let fit = pick(&fitted_a2_a4(p, *phi0));
-            evidence += &format!("; fitted to reduced-ODE simulations (no series used): {fit:.9e}");
-        }
-        evidence += ".";
+        parts.push((agree, c));
+        texts.push(text);
     }
     Entry {
         id,
-        status: if failures.is_empty() {
-            Status::Agrees
-        } else {
-            Status::Disagrees
-        },
+        status: combined_verdict(&parts),
         printed: printed.into(),
-        derived: String::new(),
-        evidence,
+        derived,
+        evidence: texts.join(". ") + ".",
     }
 }
 
@@ -165,6 +269,12 @@ fn describe_terms(terms: &[FourierTerm]) -> String {
     names.join(", ")
 }
 
+/// The remainder of the series eps^2 v2 + eps^4 v4 is O(eps^6); an observed order within this of
+/// 6 counts as complete, one below 6 minus this as incomplete.
+pub const SERIES_ORDER_SLACK: f64 = 0.5;
+
+/// The terms of v2 or v4 (eq 20 or 21) as printed against the derived ones, judged by the error
+/// of the series against the reduced-ODE simulation (`series_error_ratio`).
 fn structure_entry(
     id: &'static str,
     printed: &str,
@@ -172,54 +282,78 @@ fn structure_entry(
     expected: &[(u32, u32, Wave)],
 ) -> Entry {
     let p = sample_points()[0];
-    let mut evidence = String::new();
-    let mut agrees = true;
-    let mut derived = String::new();
+    let mut texts = vec![];
+    let mut derived = vec![];
+    let (mut agree, mut backs, mut rejects) = (true, true, true);
+    let eps = 0.1;
     for phi0 in [Phi0::Zero, Phi0::Pi] {
         let (v2, v4) = v2_v4_terms(&p, phi0);
         let terms = if order == 2 { &v2 } else { &v4 };
+        let key = |t: &FourierTerm| (t.t_power, t.harmonic, t.wave);
         let extra: Vec<FourierTerm> = terms
             .iter()
-            .filter(|t| !expected.contains(&(t.t_power, t.harmonic, t.wave)))
+            .filter(|t| !expected.contains(&key(t)))
             .copied()
             .collect();
-        agrees &= extra.is_empty() && terms.len() == expected.len();
-        derived = format!("v{order}(t) has the terms: {}", describe_terms(terms));
-        let printed_v4: Vec<FourierTerm> = v4
+        let missing = expected
             .iter()
-            .filter(|t| expected.contains(&(t.t_power, t.harmonic, t.wave)) || order == 2)
-            .copied()
-            .collect();
-        let eps = 0.1;
+            .filter(|e| !terms.iter().any(|t| key(t) == **e))
+            .count();
+        let formulas_agree = extra.is_empty() && missing == 0;
+        derived.push(format!(
+            "about phi0 = {phi0}: v{order}(t) has the terms {}",
+            describe_terms(terms)
+        ));
         let (err_all, ratio_all) = series_error_ratio(&p, phi0, eps, &v2, &v4);
-        evidence += &format!(
-            "phi0 = {phi0}, {}: extra terms {}; max |v - series| over two periods at eps = {eps}: {err_all:.3e} with every derived term of v2, v4 (halving eps divides it by {ratio_all:.1}, i.e. O(eps^6))",
+        let order_all = ratio_all.log2();
+        let complete = (order_all - 6.0).abs() < SERIES_ORDER_SLACK;
+        let mut text = format!(
+            "phi0 = {phi0}, {}: the derived v{order} has {} term(s) the printed one lacks{} and lacks {missing} printed term(s); with every derived term of v2 and v4, max |v - series| over two periods at eps = {eps} is {err_all:.3e} and halving eps divides it by {ratio_all:.1} (observed order {order_all:.2}; {} for a complete series, which has an O(eps^6) remainder)",
             fmt_point(&p),
+            extra.len(),
             if extra.is_empty() {
-                "none".to_string()
+                String::new()
             } else {
-                describe_terms(&extra)
+                format!(" ({})", describe_terms(&extra))
+            },
+            if complete {
+                "as expected"
+            } else {
+                "NOT as expected"
             },
         );
-        if order == 4 && !extra.is_empty() {
-            let (err_pr, ratio_pr) = series_error_ratio(&p, phi0, eps, &v2, &printed_v4);
-            evidence += &format!(
-                "; with v4 as printed ({} dropped): {err_pr:.3e}, divided by only {ratio_pr:.1} when halving eps (O(eps^4): a term is missing)",
-                describe_terms(&extra)
+        if !formulas_agree {
+            let keep = |terms: &[FourierTerm], this_order: usize| -> Vec<FourierTerm> {
+                terms
+                    .iter()
+                    .filter(|t| this_order != order || expected.contains(&key(t)))
+                    .copied()
+                    .collect()
+            };
+            let (err_pr, ratio_pr) =
+                series_error_ratio(&p, phi0, eps, &keep(&v2, 2), &keep(&v4, 4));
+            let order_pr = ratio_pr.log2();
+            let incomplete = order_pr < 6.0 - SERIES_ORDER_SLACK;
+            rejects &= incomplete;
+            text += &format!(
+                "; with v{order} as printed: {err_pr:.3e}, divided by {ratio_pr:.1} (observed order {order_pr:.2}: {})",
+                if incomplete {
+                    "the printed terms leave a lower-order remainder"
+                } else {
+                    "as complete as the derived series, so the comparison cannot tell them apart"
+                }
             );
         }
-        evidence += ". ";
+        agree &= formulas_agree;
+        backs &= complete;
+        texts.push(text);
     }
     Entry {
         id,
-        status: if agrees {
-            Status::Agrees
-        } else {
-            Status::Disagrees
-        },
+        status: verdict(agree, backs, rejects),
         printed: printed.into(),
-        derived,
-        evidence: evidence.trim_end().into(),
+        derived: derived.join("; ") + " (from rest)",
+        evidence: texts.join(". ") + ".",
     }
 }
 
@@ -248,6 +382,9 @@ pub fn removed_indices(name: &str) -> Vec<usize> {
         .collect()
 }
 
+/// Angles at which Table 2 is compared.
+const DETERMINANT_ANGLES: [f64; 3] = [0.3, 1.1, 2.5];
+
 fn determinant_entries() -> Vec<Entry> {
     let ids = [
         "table2.D",
@@ -259,36 +396,62 @@ fn determinant_entries() -> Vec<Entry> {
         "table2.D56",
         "table2.D456",
     ];
-    let phis = [0.3, 1.1, 2.5];
+    let points = sample_points();
+    let compared = points.len() * DETERMINANT_ANGLES.len();
     (0..8)
         .map(|k| {
-            let mut worst: Option<(f64, Nondimensional, f64, f64, f64)> = None;
+            let mut first_difference: Option<(f64, Nondimensional, Comparison)> = None;
+            let mut differing = 0;
+            let mut backs = true;
             let mut max_numeric_gap: f64 = 0.0;
-            for p in sample_points() {
-                for &phi in &phis {
-                    let printed = paper::table2(phi, &p)[k];
-                    let derived = determinants(phi, &p)[k];
-                    let numeric = numeric_minor(phi, &p, &removed_indices(DETERMINANT_NAMES[k]));
-                    max_numeric_gap = max_numeric_gap.max(relative_difference(derived, numeric));
-                    if relative_difference(printed, derived) > RELATIVE_TOLERANCE && worst.is_none() {
-                        worst = Some((phi, p, printed, derived, numeric));
+            for p in &points {
+                for &phi in &DETERMINANT_ANGLES {
+                    let c = Comparison {
+                        printed: paper::table2(phi, p)[k],
+                        derived: determinants(phi, p)[k],
+                        numeric: numeric_minor(phi, p, &removed_indices(DETERMINANT_NAMES[k])),
+                        tolerance: RELATIVE_TOLERANCE,
+                    };
+                    max_numeric_gap = max_numeric_gap.max(relative_difference(c.derived, c.numeric));
+                    backs &= c.backs_derived();
+                    if relative_difference(c.printed, c.derived) > RELATIVE_TOLERANCE {
+                        differing += 1;
+                        first_difference.get_or_insert((phi, *p, c));
                     }
                 }
             }
             let mut evidence = format!(
-                "derived closed form equals nalgebra's determinant of the numerically assembled A (generated M, W) to {max_numeric_gap:.1e} relative at every point"
+                "the derived closed form and nalgebra's LU determinant of the numerically assembled A (generated M, W) differ by at most {max_numeric_gap:.1e} relative over {compared} points (tolerance {RELATIVE_TOLERANCE:.0e}); printed and derived differ at {differing} of them"
             );
-            if let Some((phi, p, pr, de, nu)) = worst {
-                evidence += &format!("; at phi = {phi}, {}: printed {pr:.9e}, derived {de:.9e}, numeric {nu:.9e}", fmt_point(&p));
-                if let Some(other) = matching_minor(k) {
-                    evidence += &format!("; the printed formula equals the derived {} at every point: it is that determinant, printed again under this name", DETERMINANT_NAMES[other].replace('D', "Delta"));
+            let rejects = match &first_difference {
+                Some((phi, p, c)) => {
+                    evidence += &format!(
+                        "; at phi = {phi}, {}: {}",
+                        fmt_point(p),
+                        c.describe("numeric determinant")
+                    );
+                    if let Some(other) = matching_minor(k) {
+                        evidence += &format!(
+                            "; the printed formula equals the derived {} at all {compared} points (relative {RELATIVE_TOLERANCE:.0e})",
+                            DETERMINANT_NAMES[other].replace('D', "Delta")
+                        );
+                    }
+                    c.rejects_printed()
                 }
-            }
+                None => true,
+            };
             Entry {
                 id: ids[k],
-                status: if worst.is_none() { Status::Agrees } else { Status::Disagrees },
-                printed: format!("Table 2, {}", if k == 7 { "D_456 (printed as D_456)".into() } else { DETERMINANT_NAMES[k].replace('D', "Delta") }),
-                derived: format!("generated/determinants.rs `det_a{}`", if k == 0 { String::new() } else { format!("_{}", &DETERMINANT_NAMES[k][1..]) }),
+                status: verdict(first_difference.is_none(), backs, rejects),
+                printed: format!("Table 2, {}", DETERMINANT_NAMES[k].replace('D', "Delta")),
+                derived: format!(
+                    "generated/determinants.rs `det_a{}`",
+                    if k == 0 {
+                        String::new()
+                    } else {
+                        format!("_{}", &DETERMINANT_NAMES[k][1..])
+                    }
+                ),
                 evidence,
             }
         })
@@ -299,7 +462,7 @@ fn determinant_entries() -> Vec<Entry> {
 pub fn matching_minor(k: usize) -> Option<usize> {
     (0..8).find(|&j| {
         sample_points().iter().all(|p| {
-            [0.3, 1.1, 2.5].iter().all(|&phi| {
+            DETERMINANT_ANGLES.iter().all(|&phi| {
                 relative_difference(paper::table2(phi, p)[k], determinants(phi, p)[j])
                     < RELATIVE_TOLERANCE
             })
@@ -421,13 +584,18 @@ pub fn table3_conditions() -> Vec<Condition> {
     ]
 }
 
+/// |Delta| / scale below this counts as vanishing (scale: |Delta| at the unconstrained point).
+pub const VANISHING: f64 = 1e-9;
+
 /// For each condition of Table 3: the largest |Delta| / (Delta's scale at the unconstrained
-/// point) over the sample points and angles; ~1e-16 means the condition is a true singularity.
-pub fn table3_residuals() -> Vec<(&'static str, f64)> {
+/// point) over the sample points and angles, for the generated closed form and for nalgebra's
+/// determinant of the numerically assembled A; ~1e-16 means the condition is a true singularity.
+pub fn table3_residuals() -> Vec<(&'static str, f64, f64)> {
     table3_conditions()
         .iter()
         .map(|cond| {
-            let mut worst: f64 = 0.0;
+            let (mut closed, mut numeric): (f64, f64) = (0.0, 0.0);
+            let removed = removed_indices(DETERMINANT_NAMES[cond.determinant]);
             for base in sample_points() {
                 for phi0 in [0.4, 1.3, 2.2] {
                     let (mut p, mut phi) = (base, phi0);
@@ -435,42 +603,52 @@ pub fn table3_residuals() -> Vec<(&'static str, f64)> {
                     let scale = determinants(phi0, &base)[cond.determinant]
                         .abs()
                         .max(1e-300);
-                    worst = worst.max(determinants(phi, &p)[cond.determinant].abs() / scale);
+                    closed = closed.max(determinants(phi, &p)[cond.determinant].abs() / scale);
+                    numeric = numeric.max(numeric_minor(phi, &p, &removed).abs() / scale);
                 }
             }
-            (cond.text, worst)
+            (cond.text, closed, numeric)
         })
         .collect()
 }
 
 fn table3_entry() -> Entry {
     let residuals = table3_residuals();
+    let describe = |(t, c, n): &(&str, f64, f64)| {
+        format!("{t} (|Delta|/scale: closed form {c:.2e}, nalgebra {n:.2e})")
+    };
     let failing: Vec<String> = residuals
         .iter()
-        .filter(|(_, r)| *r > 1e-9)
-        .map(|(t, r)| format!("{t} (|Delta|/scale = {r:.2e})"))
+        .filter(|(_, c, _)| *c > VANISHING)
+        .map(describe)
         .collect();
+    // the independent determinant must agree with the closed form on which conditions vanish
+    let backs = residuals
+        .iter()
+        .all(|(_, c, n)| (*c > VANISHING) == (*n > VANISHING));
+    let worst = residuals
+        .iter()
+        .fold((0.0f64, 0.0f64), |(a, b), (_, c, n)| (a.max(*c), b.max(*n)));
     Entry {
         id: "table3",
-        status: if failing.is_empty() {
-            Status::Agrees
-        } else {
-            Status::Disagrees
-        },
+        status: verdict(failing.is_empty(), backs, !failing.is_empty()),
         printed:
             "Table 3: singularity conditions of each skid state (controlled tau and controlled phi)"
                 .into(),
-        derived:
-            "each condition imposed on the generated determinants at 3 parameter points x 3 angles"
-                .into(),
+        derived: format!(
+            "each condition imposed on the generated determinants and on nalgebra's determinant of the assembled A, at {} parameter points x 3 angles",
+            sample_points().len()
+        ),
         evidence: if failing.is_empty() {
             format!(
-                "all {} conditions make the named determinant vanish (|Delta|/scale < 1e-9)",
-                residuals.len()
+                "all {} conditions make the named determinant vanish (largest |Delta|/scale: closed form {:.2e}, nalgebra {:.2e}; threshold {VANISHING:.0e}); this checks that each printed condition is sufficient, not that the table is complete",
+                residuals.len(),
+                worst.0,
+                worst.1
             )
         } else {
             format!(
-                "conditions that do not make the determinant vanish: {}",
+                "conditions that do not make the determinant vanish (threshold {VANISHING:.0e}): {}",
                 failing.join("; ")
             )
         },
@@ -478,222 +656,271 @@ fn table3_entry() -> Entry {
 }
 
 /// Which normal-force variant reproduces Section 5's numbers: Delta theta at omega = 2.5 and 6
-/// (paper: 124 and 38 deg) and where the both-skid state appears (paper: near 3.25 rad/s).
-pub fn section5_comparison() -> String {
-    use crate::figures::hybrid_figures::section5_model;
-    use crate::simulation::hybrid::{Friction, HybridModel};
-    use crate::simulation::periodic::{self, TOLERANCES};
-    let model = |w: f64, variant: Variant| {
-        let m = section5_model(w);
-        HybridModel::new(
-            m.vehicle,
-            Friction {
-                normal_forces: variant,
-                ..m.friction
-            },
-        )
-    };
-    let mut s = String::from(
-        "Section 5 (paper: Delta theta = 124 and 38 deg at omega = 2.5 and 6 rad/s; both-skid from about 3.25 rad/s):",
+/// rad/s and where the both-skid state appears and the no-skid state ends, located by bisection.
+pub fn section5_comparison(s5: &Section5) -> String {
+    use crate::simulation::sweep::Change;
+    let mut s = format!(
+        "Section 5 (paper: Delta theta = {} and {} deg at omega = {} and {} rad/s; both-skid from about {} rad/s; no-skid gone by about {} rad/s):",
+        paper::SECTION5_DELTA_THETA_DEG[0],
+        paper::SECTION5_DELTA_THETA_DEG[1],
+        FIG6_OMEGA,
+        FIG7_OMEGA,
+        paper::SECTION5_BOTH_SKID_ONSET,
+        paper::SECTION5_NO_SKID_GONE,
     );
-    for variant in [Variant::Vector, Variant::Printed] {
-        let dtheta = |w: f64| {
-            periodic::periodic(&model(w, variant), TOLERANCES)
-                .map(|r| r.0.delta_theta_deg)
-                .unwrap_or(f64::NAN)
-        };
-        let omegas = periodic::frequencies(2.5, 4.0, 0.05);
-        let rows = periodic::sweep(|w| model(w, variant), &omegas, TOLERANCES, |_, _| {});
-        let onset = omegas
+    let located = |t: Option<&crate::simulation::sweep::Transition>| match t {
+        None => "not found in the sweep".to_string(),
+        Some(t) if !t.located => format!(
+            "{:.4} rad/s (bracket [{:.5}, {:.5}]: a run inside it failed)",
+            t.omega, t.bracket[0], t.bracket[1]
+        ),
+        Some(t) if t.clean => format!("{:.4} rad/s", t.omega),
+        Some(t) => format!(
+            "{:.4} rad/s (not a single frequency: runs from rest reach different steady motions within {:.0e} rad/s, {} flips in the local scan)",
+            t.omega,
+            crate::simulation::sweep::TRANSITION_TOLERANCE * 3.0,
+            t.local_flips
+        ),
+    };
+    for v in s5.variants() {
+        let sum = &v.summary;
+        let no_skid_end = sum
+            .transitions
             .iter()
-            .zip(&rows)
-            .find(|(_, r)| r.as_ref().is_ok_and(|r| r.fraction.both_skid > 0.0))
-            .map(|(w, _)| *w);
+            .rev()
+            .find(|t| t.state == "no_skid" && t.change == Change::Disappears);
         s += &format!(
-            " {variant:?}: Delta theta = {:.1} and {:.1} deg, both-skid from {};",
-            dtheta(2.5),
-            dtheta(6.0),
-            onset.map_or("-".into(), |w| format!("{w:.2} rad/s"))
+            " {:?}: Delta theta = {:.1} and {:.1} deg, both-skid from {}, no-skid gone from {};",
+            v.normal_forces,
+            v.at_fig6.delta_theta_deg,
+            v.at_fig7.delta_theta_deg,
+            located(sum.first("both_skid", Change::Appears)),
+            located(no_skid_end),
         );
     }
     s.trim_end_matches(';').to_string() + "."
 }
 
-fn eq29_entry() -> Entry {
-    let p = Preset::RobotHybrid.physical().unwrap();
-    let (d, g) = (0.1, 9.81);
+/// The largest residual of the static balance (28) for wheel forces N = (N1a, N1b, N2):
+/// vertical force and the two moments about c1, with the positions written from the geometry
+/// (body frame, origin c1), relative to the weight (m1 + m2) g. Independent of the generated
+/// system, which takes moments about p1.
+pub fn static_balance_residual(
+    n: [f64; 3],
+    phi: f64,
+    p: &crate::params::Physical,
+    d: f64,
+    g: f64,
+) -> f64 {
+    let (s, c) = phi.sin_cos();
+    let (h1, h2) = (p.l1 - p.b1, p.l2 - p.b2);
+    let wheels = [(-p.b1, d), (-p.b1, -d), (h1 - p.l2 * c, -p.l2 * s)];
+    let c2 = (h1 - h2 * c, -h2 * s);
+    let across: f64 = (0..3).map(|k| n[k] * wheels[k].1).sum::<f64>() - p.m2 * g * c2.1;
+    let along: f64 = (0..3).map(|k| n[k] * wheels[k].0).sum::<f64>() - p.m2 * g * c2.0;
+    let vertical: f64 = n.iter().sum::<f64>() - (p.m1 + p.m2) * g;
+    across.abs().max(along.abs()).max(vertical.abs()) / ((p.m1 + p.m2) * g)
+}
+
+/// Angles at which eq (29) is compared, rad.
+const EQ29_ANGLES: [f64; 3] = [0.0, 0.3, 0.6];
+
+fn eq29_entry(s5: &Section5) -> Entry {
+    let p = Preset::RobotHybrid
+        .physical()
+        .expect("robot-hybrid is dimensional");
+    let contact = Preset::RobotHybrid
+        .contact()
+        .expect("robot-hybrid has contact values");
+    let (d, g) = (contact.d, contact.g);
     let mut text = String::new();
-    let mut max_gap: f64 = 0.0;
-    for phi in [0.0, 0.3, 0.6] {
-        let v = normal_forces(Variant::Vector, phi, &p, d, g).unwrap();
-        let pr = normal_forces(Variant::Printed, phi, &p, d, g).unwrap();
+    let (mut max_gap, mut vector_residual, mut printed_residual): (f64, f64, f64) = (0.0, 0.0, 0.0);
+    for phi in EQ29_ANGLES {
+        let v = normal_forces(Variant::Vector, phi, &p, d, g).expect("regular at the robot");
+        let pr = normal_forces(Variant::Printed, phi, &p, d, g).expect("regular at the robot");
         let gap = (0..3).map(|i| (v[i] - pr[i]).abs()).fold(0.0, f64::max);
-        max_gap = max_gap.max(gap);
+        max_gap = max_gap.max(gap / ((p.m1 + p.m2) * g));
+        vector_residual = vector_residual.max(static_balance_residual(v, phi, &p, d, g));
+        printed_residual = printed_residual.max(static_balance_residual(pr, phi, &p, d, g));
         text += &format!(
-            "phi = {phi}: vector (N1a, N1b, N2) = ({:.5}, {:.5}, {:.5}) N, printed ({:.5}, {:.5}, {:.5}) N. ",
+            "phi = {phi}: derived (N1a, N1b, N2) = ({:.5}, {:.5}, {:.5}) N, printed ({:.5}, {:.5}, {:.5}) N. ",
             v[0], v[1], v[2], pr[0], pr[1], pr[2]
         );
     }
-    text += &section5_comparison();
+    let backs = vector_residual < RELATIVE_TOLERANCE;
+    let rejects = printed_residual > RELATIVE_TOLERANCE;
+    text += &format!(
+        "The static balance (28) about c1, written from the geometry independently of both: residual {vector_residual:.1e} of the weight for the derived forces, {printed_residual:.1e} for the printed ones (tolerance {RELATIVE_TOLERANCE:.0e}). "
+    );
+    text += &section5_comparison(s5);
     Entry {
         id: "eq29",
-        status: if max_gap > 1e-9 { Status::Disagrees } else { Status::Agrees },
+        status: verdict(max_gap < RELATIVE_TOLERANCE, backs, rejects),
         printed: "(29): rows [1 1 1; d -d -l2 sin phi; 0 0 l1 - l2 cos phi] N = [m1 + m2; m2 h2 sin phi; m1 b1 + m2 (l1 - l2 cos phi)] g".into(),
-        derived: "(28) with the true positions (c2 = joint - h2 e2 carries m2): [1 1 1; d -d -l2 sin phi; 0 0 l1 - l2 cos phi] N = [m1 + m2; -m2 h2 sin phi; m1 b1 + m2 (l1 - h2 cos phi)] g (moments about p1). The printed form flips the sign of the x-moment of m2 and puts m2 at the front axle p2 in the y-moment (as (28) itself does, writing p1 m1 g + p2 m2 g)".into(),
-        evidence: format!("Section 5's robot, d = 0.1 m, g = 9.81 m/s^2: {}", text.trim_end()),
+        derived: format!(
+            "(28) with the true positions, moments about p1 (generated `normal_force_system`): A = [{}], rhs = {}",
+            dynamics::NORMAL_FORCE_MATRIX_TEXT,
+            dynamics::NORMAL_FORCE_RHS_TEXT
+        ),
+        evidence: format!("Section 5's robot, d = {d} m, g = {g} m/s^2: {}", text.trim_end()),
     }
 }
 
-pub fn report() -> Vec<Entry> {
-    let table1_a2 = "Table 1: a2 = alpha [(beta1^2 + eta1 + beta2 kappa) + zeta alpha (kappa beta2^2 + beta1 + eta2 kappa)] / [2 (alpha + 1)^3 (kappa + 1)]";
-    let mut entries = vec![];
-    let mut a2 = coefficient_entry(
-        "table1.a2",
-        table1_a2,
-        paper::table1_a2,
-        |c| c.a2,
-        Some(|f| f.0),
-    );
-    a2.derived = "a2 = alpha [(beta1^2 + eta1 + beta2 kappa) + zeta alpha (kappa beta2^2 + beta1 + eta2 kappa)] / [2 (1 - zeta alpha)^3 (kappa + 1)]: the printed denominator (alpha + 1)^3 holds for phi0 = pi only".into();
-    entries.push(a2);
-    let mut b2 = coefficient_entry(
-        "table1.b2",
-        "Table 1: b2 = [alpha (beta2 kappa - eta1 + 2 beta1^2 kappa + beta1^2 + 2) + zeta alpha^2 (beta1 - kappa beta2^2 + 2 kappa - eta2 kappa)] / [4 (1 - alpha zeta)^3 (kappa + 1)]",
-        paper::table1_b2,
-        |c| c.b2,
-        None,
-    );
-    b2.derived = "generated/expansion.rs `b2_phi0_0`, `b2_phi0_pi`".into();
-    entries.push(b2);
-    let mut a4 = coefficient_entry(
-        "table1.a4",
-        "Table 1: a4 (OCR-damaged; read from its unmangled lines, the mangled duplicate dropped)",
-        paper::table1_a4,
-        |c| c.a4,
-        Some(|f| f.1),
-    );
-    a4.derived = "generated/closed_forms.md (a_4 about phi0 = 0 and pi); generated/expansion.rs `a4_phi0_0`, `a4_phi0_pi`".into();
-    entries.push(a4);
-
-    let mut eq20 = structure_entry(
-        "eq20",
-        "(20): v2(t) = a2 t + b2 sin(2t)",
-        2,
-        &[(1, 0, Wave::Cos), (0, 2, Wave::Sin)],
-    );
-    eq20.derived += " (from rest)";
-    entries.push(eq20);
-    let mut eq21 = structure_entry(
-        "eq21",
-        "(21): v4(t) = a4 t + b4 sin(2t) + d4 t cos(2t)",
-        4,
-        &[(1, 0, Wave::Cos), (0, 2, Wave::Sin), (1, 2, Wave::Cos)],
-    );
-    eq21.derived += " (from rest)";
-    entries.push(eq21);
-
-    entries.push(eq24_entry());
-    entries.extend(eq26_entries());
-    entries.extend(determinant_entries());
-    entries.push(table3_entry());
-    entries.push(eq29_entry());
-    entries
+/// The whole report; runs Section 5's sweeps for eq (29).
+pub fn report() -> anyhow::Result<Vec<Entry>> {
+    Ok(report_with(&Section5::compute()?))
 }
 
+/// The whole report, with Section 5's results computed once by the caller.
+pub fn report_with(s5: &Section5) -> Vec<Entry> {
+    let about_both =
+        |zero: &str, pi: &str| format!("about phi0 = 0: {zero}; about phi0 = pi: {pi}");
+    vec![
+        coefficient_entry(
+            "table1.a2",
+            "Table 1: a2 = alpha [(beta1^2 + eta1 + beta2 kappa) + zeta alpha (kappa beta2^2 + beta1 + eta2 kappa)] / [2 (alpha + 1)^3 (kappa + 1)]",
+            paper::table1_a2,
+            |c| c.a2,
+            format!("a2 {}", about_both(ex::A2_PHI0_0_TEXT, ex::A2_PHI0_PI_TEXT)),
+            &FIT_A2,
+        ),
+        coefficient_entry(
+            "table1.b2",
+            "Table 1: b2 = [alpha (beta2 kappa - eta1 + 2 beta1^2 kappa + beta1^2 + 2) + zeta alpha^2 (beta1 - kappa beta2^2 + 2 kappa - eta2 kappa)] / [4 (1 - alpha zeta)^3 (kappa + 1)]",
+            paper::table1_b2,
+            |c| c.b2,
+            format!("b2 {}", about_both(ex::B2_PHI0_0_TEXT, ex::B2_PHI0_PI_TEXT)),
+            &FIT_B2,
+        ),
+        coefficient_entry(
+            "table1.a4",
+            "Table 1: a4 (OCR-damaged; read from its unmangled lines, the mangled duplicate dropped)",
+            paper::table1_a4,
+            |c| c.a4,
+            "generated/closed_forms.md (a_4 about phi0 = 0 and pi); generated/expansion.rs `a4_phi0_0`, `a4_phi0_pi`".into(),
+            &FIT_A4,
+        ),
+        structure_entry(
+            "eq20",
+            "(20): v2(t) = a2 t + b2 sin(2t)",
+            2,
+            &[(1, 0, Wave::Cos), (0, 2, Wave::Sin)],
+        ),
+        structure_entry(
+            "eq21",
+            "(21): v4(t) = a4 t + b4 sin(2t) + d4 t cos(2t)",
+            4,
+            &[(1, 0, Wave::Cos), (0, 2, Wave::Sin), (1, 2, Wave::Cos)],
+        ),
+        eq24_entry(),
+    ]
+    .into_iter()
+    .chain(eq26_entries())
+    .chain(determinant_entries())
+    .chain([table3_entry(), eq29_entry(s5)])
+    .collect()
+}
+
+/// Eq (24) names its formula the a2 of v; it is compared with the derived a2 of v and with the
+/// derived mean acceleration of the forward speed v1, both checked against simulation fits.
 fn eq24_entry() -> Entry {
-    let mut failures = vec![];
-    let mut v1_gap: f64 = 0.0;
-    for base in sample_points() {
-        let p = Nondimensional { beta2: 0.5, ..base };
-        let c = Coefficients::new(&p, Phi0::Pi);
-        let printed = paper::eq24_a2(&p);
-        v1_gap = v1_gap.max(relative_difference(printed, c.v1_a2));
-        if relative_difference(printed, c.a2) > RELATIVE_TOLERANCE {
-            failures.push((p, printed, c.a2, c.v1_a2));
-        }
-    }
-    let mut evidence = format!(
-        "printed eq (24) equals the derived mean acceleration of the forward speed v1 (v1_a2 = (zeta - alpha) a2 = -(1 + alpha) a2) to {v1_gap:.1e} relative at every point"
+    use crate::reversal::Velocity;
+    let points: Vec<Nondimensional> = sample_points()
+        .into_iter()
+        .map(|p| Nondimensional { beta2: 0.5, ..p })
+        .collect();
+    let (agree, c, text) = compare_at_phi0(
+        Phi0::Pi,
+        &points,
+        &|p, _| paper::eq24_a2(p),
+        &|p, phi0| Coefficients::new(p, phi0).a2,
+        &FIT_A2,
     );
-    if let Some((p, pr, a2, v1)) = failures.first() {
-        let fit = fitted_a2_a4(p, Phi0::Pi).0;
-        evidence += &format!(
-            "; at {}: printed {pr:.9e}, derived a2 of v {a2:.9e} (reduced-ODE fit {fit:.9e}), derived v1_a2 {v1:.9e}",
-            fmt_point(p)
-        );
-    }
+    // the forward speed's coefficient, checked the same way
+    let (v1_agree, v1, v1_text) = compare_at_phi0(
+        Phi0::Pi,
+        &points,
+        &|p, _| paper::eq24_a2(p),
+        &|p, phi0| Coefficients::new(p, phi0).v1_a2,
+        &NumericPath {
+            name: "reduced-ODE fit of v1 (no series used)",
+            value: |p, phi0| fitted_coefficients(p, phi0, Velocity::V1).0,
+            tolerance: FIT_A2_TOLERANCE,
+        },
+    );
+    let ratio_gap = points
+        .iter()
+        .map(|p| {
+            let c = Coefficients::new(p, Phi0::Pi);
+            relative_difference(c.v1_a2 / c.a2, -(1.0 + p.alpha))
+        })
+        .fold(0.0, f64::max);
+    let identified = v1_agree && v1.backs_derived();
     Entry {
         id: "eq24",
-        status: if failures.is_empty() { Status::Agrees } else { Status::Disagrees },
+        status: verdict(agree, c.backs_derived(), c.rejects_printed()),
         printed: "(24): a2 = alpha [4 beta1 (alpha - beta1) - 4 eta1 - kappa (2 - alpha) + 4 alpha eta2 kappa] / [8 (alpha + 1)^2 (kappa + 1)] (phi0 = pi, beta2 = 1/2), named the a2 of v".into(),
         derived: format!(
-            "a2 of v = {}; the printed formula is the mean acceleration of the forward speed v1 instead, v1_a2 = {} (opposite sign, one power of 1 + alpha less)",
+            "a2 of v = {}; the mean acceleration of the forward speed v1 at order eps^2, v1_a2 = {}",
             ex::A2_BETA2_HALF_PHI0_PI_TEXT, ex::V1_A2_BETA2_HALF_PHI0_PI_TEXT
         ),
-        evidence,
+        evidence: format!(
+            "against the a2 of v: {text}. Against v1_a2: {v1_text}. v1_a2 / a2 = -(1 + alpha) to {ratio_gap:.1e} relative at every point. {}",
+            if identified {
+                "The printed formula is the forward speed's v1_a2."
+            } else {
+                "The printed formula is not the forward speed's v1_a2 either."
+            }
+        ),
     }
 }
 
+/// Eq (26): the Landshark's a2 and a4 about phi0 = pi.
 fn eq26_entries() -> Vec<Entry> {
-    let landshark = Nondimensional::landshark;
-    let points = [(0.5, 1.8), (0.57, 1.8), (0.75, 1.8), (0.3, 0.4)];
-    let mut out = vec![];
-    for (id, printed, pick, fit_pick) in [
+    let points: Vec<Nondimensional> = [(0.5, 1.8), (0.57, 1.8), (0.75, 1.8), (0.3, 0.4)]
+        .iter()
+        .map(|&(a, k)| Nondimensional::landshark(a, k))
+        .collect();
+    [
         (
             "eq26.a2",
             "(26): a2 = alpha (1 - alpha kappa) / [2 (1 + alpha)^3 (1 + kappa)]",
             paper::eq26_a2 as fn(f64, f64) -> f64,
-            0usize,
+            (|c: &Coefficients| c.a2) as fn(&Coefficients) -> f64,
+            format!(
+                "a2 = {} (generated `landshark_a2_phi0_pi`)",
+                ex::LANDSHARK_A2_PHI0_PI_TEXT
+            ),
+            &FIT_A2,
         ),
         (
             "eq26.a4",
             "(26): a4 = alpha^2 [kappa (1 - 4 alpha) + 4 + alpha] / [16 (1 + alpha)^5 (1 + kappa)]",
             paper::eq26_a4,
-            1,
-        ),
-    ] {
-        let mut first_failure = None;
-        for &(a, k) in &points {
-            let c = Coefficients::new(&landshark(a, k), Phi0::Pi);
-            let derived = if fit_pick == 0 { c.a2 } else { c.a4 };
-            let pr = pick(a, k);
-            if relative_difference(pr, derived) > RELATIVE_TOLERANCE && first_failure.is_none() {
-                first_failure = Some((a, k, pr, derived));
-            }
-        }
-        let mut evidence = format!(
-            "Landshark (eta_i = 1, beta_i = 0, phi0 = pi) at (alpha, kappa) in {points:?}: "
-        );
-        match first_failure {
-            None => evidence += "printed and derived agree at every point",
-            Some((a, k, pr, de)) => {
-                let fit = fitted_a2_a4(&landshark(a, k), Phi0::Pi);
-                let f = if fit_pick == 0 { fit.0 } else { fit.1 };
-                evidence += &format!(
-                    "at (alpha, kappa) = ({a}, {k}): printed {pr:.9e}, derived {de:.9e}, reduced-ODE fit {f:.9e}"
-                );
-            }
-        }
-        out.push(Entry {
-            id,
-            status: if first_failure.is_none() {
-                Status::Agrees
-            } else {
-                Status::Disagrees
-            },
-            printed: printed.into(),
-            derived: format!(
-                "{} = {} (generated `landshark_{}_phi0_pi`)",
-                if fit_pick == 0 { "a2" } else { "a4" },
-                if fit_pick == 0 {
-                    ex::LANDSHARK_A2_PHI0_PI_TEXT
-                } else {
-                    ex::LANDSHARK_A4_PHI0_PI_TEXT
-                },
-                if fit_pick == 0 { "a2" } else { "a4" }
+            |c: &Coefficients| c.a4,
+            format!(
+                "a4 = {} (generated `landshark_a4_phi0_pi`)",
+                ex::LANDSHARK_A4_PHI0_PI_TEXT
             ),
-            evidence,
-        });
-    }
-    out
+            &FIT_A4,
+        ),
+    ]
+    .into_iter()
+    .map(|(id, printed, printed_fn, pick, derived, numeric)| {
+        let (agree, c, text) = compare_at_phi0(
+            Phi0::Pi,
+            &points,
+            &|p, _| printed_fn(p.alpha, p.kappa),
+            &|p, phi0| pick(&Coefficients::new(p, phi0)),
+            numeric,
+        );
+        Entry {
+            id,
+            status: verdict(agree, c.backs_derived(), c.rejects_printed()),
+            printed: printed.into(),
+            derived,
+            evidence: format!("Landshark (eta_i = 1, beta_i = 0), {text}."),
+        }
+    })
+    .collect()
 }

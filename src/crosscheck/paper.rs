@@ -142,3 +142,10 @@ pub fn table2(phi: f64, p: &Nondimensional) -> [f64; 8] {
         + k * k * (1.0 - a * (1.0 - b2) * c).powi(2);
     [d, d4, d5, d6, d45, d46, d56, d456]
 }
+
+/// Section 5.1: Delta theta read off Figures 6 and 7 (omega = 2.5 and 6 rad/s), deg.
+pub const SECTION5_DELTA_THETA_DEG: [f64; 2] = [124.0, 38.0];
+/// Section 5.2: "both wheels skid" from about this frequency, rad/s.
+pub const SECTION5_BOTH_SKID_ONSET: f64 = 3.25;
+/// Section 5.2: the no-skid state is gone by about this frequency, rad/s.
+pub const SECTION5_NO_SKID_GONE: f64 = 3.5;

@@ -2,42 +2,23 @@
 
 use super::plot::{PALETTE, Panel, Series, Stroke, draw, render_atomic};
 use crate::output::write_atomic;
-use crate::params::Preset;
-use crate::simulation::hybrid::{
-    Friction, HybridModel, MODE_NAMES, Record, mode_index, section5_steering,
-};
+use crate::scenarios::section5_model;
+use crate::simulation::hybrid::{MODE_NAMES, Record, mode_index};
 use crate::simulation::normal_forces::Variant;
-use crate::simulation::noskid::Vehicle;
 use crate::simulation::periodic::{self, PeriodicReport};
+use crate::simulation::sweep::{self, SweepRow, SweepSummary};
 use std::path::{Path, PathBuf};
 
-pub fn section5_model(omega: f64) -> HybridModel {
-    let p = Preset::RobotHybrid.physical().unwrap();
-    let c = Preset::RobotHybrid.contact().unwrap();
-    HybridModel::new(
-        Vehicle {
-            p,
-            steering: section5_steering(omega, 0.6),
-        },
-        Friction {
-            mu: c.mu,
-            d: c.d,
-            g: c.g,
-            normal_forces: Variant::Vector,
-        },
-    )
-}
-
-/// Line style of each skid state (no skid, rear, front, both).
-const STROKES: [Stroke; 4] = [
+/// Line style of each skid state (no skid, rear, front, both): four distinct dash patterns.
+pub const STROKES: [Stroke; 4] = [
     Stroke::Solid,
-    Stroke::Dotted,
+    Stroke::LongDash,
     Stroke::Dashed,
     Stroke::Dotted,
 ];
 const STATE_LABELS: [&str; 4] = [
     "no skid (solid)",
-    "rear skids",
+    "rear skids (long dash)",
     "front skids (dashed)",
     "both skid (dotted)",
 ];
@@ -81,7 +62,7 @@ fn time_plot(
     omega: f64,
     steady_only: bool,
 ) -> anyhow::Result<Vec<PathBuf>> {
-    let model = section5_model(omega);
+    let model = section5_model(omega, Variant::Vector);
     let (report, run) = periodic::periodic(&model, periodic::TOLERANCES)?;
     let tp = model.vehicle.steering.period();
     let t_last = run.period_states.last().unwrap().t;
@@ -202,73 +183,82 @@ pub fn fig7(out: &Path) -> anyhow::Result<Vec<PathBuf>> {
     time_plot(out, "fig7", 6.0, true)
 }
 
-/// The sweep of Section 5.2 (0.3 to 8.5 rad/s in steps of 0.05).
-pub fn section5_sweep() -> Vec<(f64, PeriodicReport)> {
-    section5_sweep_at(&periodic::frequencies(0.3, 8.5, 0.05))
+/// The sweep of Section 5.2 (0.3 to 8.5 rad/s in steps of 0.05) with the given normal forces.
+pub fn section5_sweep(variant: Variant) -> Vec<SweepRow> {
+    section5_sweep_at(&crate::scenarios::section5_frequencies(), variant)
 }
 
-/// Section 5's robot at the given frequencies; failed frequencies are left out.
-pub fn section5_sweep_at(omegas: &[f64]) -> Vec<(f64, PeriodicReport)> {
-    let results = periodic::sweep(section5_model, omegas, periodic::TOLERANCES, |_, _| {});
-    omegas
-        .iter()
-        .copied()
-        .zip(results)
-        .filter_map(|(w, r)| r.ok().map(|r| (w, r)))
-        .collect()
+/// Section 5's robot at the given frequencies: one row per frequency, failures included.
+pub fn section5_sweep_at(omegas: &[f64], variant: Variant) -> Vec<SweepRow> {
+    sweep::sweep(
+        |w| section5_model(w, variant),
+        omegas,
+        periodic::TOLERANCES,
+        |_, _| {},
+    )
 }
 
-/// The frequency (>= 0.9 rad/s, where the body turns less than a revolution per cycle) that
-/// maximises `score`.
-fn optimum(rows: &[(f64, PeriodicReport)], score: impl Fn(&PeriodicReport) -> f64) -> Option<f64> {
-    rows.iter()
-        .filter(|(w, _)| *w >= 0.9)
-        .max_by(|a, b| score(&a.1).total_cmp(&score(&b.1)))
-        .map(|(w, _)| *w)
+/// The summary (located transitions, optima, failures) of a Section 5 sweep.
+pub fn section5_summary(rows: &[SweepRow], variant: Variant) -> SweepSummary {
+    SweepSummary::new(
+        |w| section5_model(w, variant),
+        rows,
+        periodic::TOLERANCES,
+        variant,
+    )
 }
 
-pub fn fig8_fig9(out: &Path, rows: &[(f64, PeriodicReport)]) -> anyhow::Result<Vec<PathBuf>> {
-    let mut csv = format!("{}\n", periodic::SWEEP_HEADER);
-    for (w, r) in rows {
-        csv += &periodic::sweep_row(*w, &Ok(r.clone()));
+pub fn fig8_fig9(
+    out: &Path,
+    rows: &[SweepRow],
+    summary: &SweepSummary,
+) -> anyhow::Result<Vec<PathBuf>> {
+    let mut csv = format!("{}\n", sweep::CSV_HEADER);
+    for row in rows {
+        csv += &row.csv();
         csv += "\n";
     }
+    let failures: Vec<f64> = summary.failed.clone();
     let marks = |p: &mut Panel| {
         p.vlines.push((2.5, "omega = 2.5 (Fig. 6)".into()));
         p.vlines.push((6.0, "omega = 6 (Fig. 7)".into()));
+        p.failures = failures.clone();
     };
+    // a row without a steady state is a gap in every curve (and a cross on the axis)
     let pts = |f: &dyn Fn(&PeriodicReport) -> f64| {
-        rows.iter().map(|(w, r)| (*w, f(r))).collect::<Vec<_>>()
+        rows.iter()
+            .map(|row| (row.omega, row.steady().map_or(f64::NAN, f)))
+            .collect::<Vec<_>>()
     };
     let mut a = Panel::new(
         "Fig. 8 (a) time in each skid state",
         "omega (rad/s)",
         "percentage of the period",
     );
-    a.series.push(Series::new(
-        "no skid",
-        pts(&|r| 100.0 * r.fraction.no_skid),
-        PALETTE[0],
-        Stroke::Solid,
-    ));
-    a.series.push(Series::new(
-        "front skids, rear sticks",
-        pts(&|r| 100.0 * r.fraction.front_skid),
-        PALETTE[1],
-        Stroke::Dashed,
-    ));
-    a.series.push(Series::new(
-        "both skid",
-        pts(&|r| 100.0 * r.fraction.both_skid),
-        PALETTE[2],
-        Stroke::Dotted,
-    ));
-    a.series.push(Series::new(
-        "rear skids, front sticks",
-        pts(&|r| 100.0 * r.fraction.rear_skid),
-        PALETTE[3],
-        Stroke::Solid,
-    ));
+    let fraction = |k: usize| {
+        move |r: &PeriodicReport| {
+            100.0
+                * [
+                    r.fraction.no_skid,
+                    r.fraction.rear_skid,
+                    r.fraction.front_skid,
+                    r.fraction.both_skid,
+                ][k]
+        }
+    };
+    for (k, label) in [
+        (0, "no skid"),
+        (2, "front skids, rear sticks"),
+        (3, "both skid"),
+        (1, "rear skids, front sticks"),
+    ] {
+        a.series.push(Series::new(
+            label,
+            pts(&fraction(k)),
+            PALETTE[k],
+            STROKES[k],
+        ));
+    }
     marks(&mut a);
     let mut b = Panel::new(
         "Fig. 8 (b) Delta theta = theta_max - theta_min",
@@ -316,19 +306,25 @@ pub fn fig8_fig9(out: &Path, rows: &[(f64, PeriodicReport)]) -> anyhow::Result<V
         PALETTE[0],
         Stroke::Solid,
     ));
-    if let Some(w) = optimum(rows, |r| r.s.abs()) {
+    c.failures = failures.clone();
+    d.failures = failures;
+    let o = &summary.optima;
+    if let Some(m) = o.max_s {
         c.vlines.push((
-            w,
-            format!("max S at omega = {w:.2} (S > 0, Delta theta < 360 deg)"),
+            m.omega,
+            format!("max S at omega = {:.2} (practical range)", m.omega),
         ));
     }
-    if let Some(w) = optimum(rows, |r| r.v.abs()) {
-        c.vlines.push((w, format!("max v at omega = {w:.2}")));
+    if let Some(m) = o.max_v {
+        c.vlines.push((
+            m.omega,
+            format!("max v at omega = {:.2} (practical range)", m.omega),
+        ));
     }
-    if let Some(w) = optimum(rows, |r| -r.cot) {
+    if let Some(m) = o.min_cot {
         d.vlines.push((
-            w,
-            format!("min W/|S| at omega = {w:.2} (S > 0, Delta theta < 360 deg)"),
+            m.omega,
+            format!("min W/|S| at omega = {:.2} (practical range)", m.omega),
         ));
     }
     let (png, data) = (out.join("fig9.png"), out.join("fig9.csv"));

@@ -4,17 +4,21 @@ pub mod hybrid_figures;
 pub mod map;
 pub mod paper_figures;
 pub mod plot;
+pub mod summary;
 
 use crate::coefficients::Coefficients;
 use crate::crosscheck::errata;
 use crate::output::write_atomic;
 use crate::params::{Phi0, Preset};
+use crate::scenarios::Section5;
 use std::path::{Path, PathBuf};
 
 /// Writes every figure and report; `progress` gets a line per finished item.
 pub fn write_all(out: &Path, progress: &mut dyn FnMut(&str)) -> anyhow::Result<Vec<PathBuf>> {
     let mut written = vec![];
-    let report = errata::report();
+    let s5 = Section5::compute()?;
+    progress("Section 5 sweeps (both normal-force variants)");
+    let report = errata::report_with(&s5);
     let path = out.join("errata.json");
     write_atomic(&path, serde_json::to_string_pretty(&report)?.as_bytes())?;
     written.push(path);
@@ -30,14 +34,30 @@ pub fn write_all(out: &Path, progress: &mut dyn FnMut(&str)) -> anyhow::Result<V
     written.extend(paper_figures::fig5a(out, progress)?);
     written.extend(paper_figures::fig5b(out)?);
     progress("fig5b");
-    written.extend(paper_figures::fig5c(out, progress)?);
+    let (files, fig5c) = paper_figures::fig5c(out, progress)?;
+    written.extend(files);
     written.extend(hybrid_figures::fig6(out)?);
     progress("fig6");
     written.extend(hybrid_figures::fig7(out)?);
     progress("fig7");
-    let rows = hybrid_figures::section5_sweep();
-    written.extend(hybrid_figures::fig8_fig9(out, &rows)?);
+    written.extend(hybrid_figures::fig8_fig9(
+        out,
+        &s5.vector.rows,
+        &s5.vector.summary,
+    )?);
+    for v in s5.variants() {
+        let path = out.join(format!("sweep_summary_{}.json", v.normal_forces.name()));
+        write_atomic(
+            &path,
+            serde_json::to_string_pretty(&v.summary.to_json())?.as_bytes(),
+        )?;
+        written.push(path);
+    }
     progress("fig8, fig9");
+    let path = out.join("summary.json");
+    let summary = summary::summary(&s5, &fig5c);
+    write_atomic(&path, serde_json::to_string_pretty(&summary)?.as_bytes())?;
+    written.push(path);
     Ok(written)
 }
 

@@ -315,8 +315,49 @@ pub fn fig5b(out: &Path) -> anyhow::Result<Vec<PathBuf>> {
     Ok(vec![png, data])
 }
 
-/// Figure 5c: mean acceleration of v against eps for the three Landshark vehicles (kappa = 1.8).
-pub fn fig5c(out: &Path, progress: &mut dyn FnMut(&str)) -> anyhow::Result<Vec<PathBuf>> {
+/// What Figure 5c shows about the reversing Landshark (alpha = 0.57, kappa = 1.8, phi0 = pi).
+#[derive(Clone, Debug, serde::Serialize)]
+pub struct Fig5cSummary {
+    pub alpha: f64,
+    pub kappa: f64,
+    /// Amplitude at which the simulated mean acceleration changes sign (bisection to
+    /// [`SIGN_CHANGE_TOLERANCE`]), if it does below the plotted maximum.
+    pub simulated_sign_change_eps: Option<f64>,
+    /// eps0 = sqrt(|a2/a4|) with the derived a2, a4 (`None` if a2 a4 >= 0).
+    pub series_eps0: Option<f64>,
+    /// eps0 with eq (26)'s a2 and a4 as printed.
+    pub printed_eq26_eps0: f64,
+}
+
+/// Tolerance in eps of the simulated sign change of Figure 5c.
+pub const SIGN_CHANGE_TOLERANCE: f64 = 1e-4;
+/// Periods of the reduced ODE behind each simulated mean acceleration of Figure 5c.
+const FIG5C_PERIODS: usize = 10;
+
+/// The first eps in `grid` after which the simulated mean acceleration changes sign, refined by
+/// bisection.
+fn simulated_sign_change(p: &Nondimensional, grid: &[(f64, f64)]) -> Option<f64> {
+    let pair = grid.windows(2).find(|w| w[0].1 * w[1].1 < 0.0)?;
+    let (mut lo, mut hi, sign_lo) = (pair[0].0, pair[1].0, pair[0].1.signum());
+    while hi - lo > SIGN_CHANGE_TOLERANCE {
+        let mid = 0.5 * (lo + hi);
+        let a = numeric_mean_acceleration(p, Phi0::Pi, mid, FIG5C_PERIODS, Velocity::V);
+        if a.signum() == sign_lo {
+            lo = mid
+        } else {
+            hi = mid
+        }
+    }
+    Some(0.5 * (lo + hi))
+}
+
+/// Figure 5c: mean acceleration of v against eps for the three Landshark vehicles of Fig 5b
+/// (kappa = 1.8; series and simulation, eps0 of each marked), and the reversing one
+/// (alpha = 0.57) alone with the series' eps0 and the simulated sign change marked.
+pub fn fig5c(
+    out: &Path,
+    progress: &mut dyn FnMut(&str),
+) -> anyhow::Result<(Vec<PathBuf>, Fig5cSummary)> {
     let mut panel = Panel::new(
         "(c) Landshark mean acceleration vs amplitude (kappa = 1.8, phi0 = pi)",
         "eps (rad)",
@@ -325,6 +366,7 @@ pub fn fig5c(out: &Path, progress: &mut dyn FnMut(&str)) -> anyhow::Result<Vec<P
     let eps_fine: Vec<f64> = (1..=120).map(|i| 0.01 * i as f64).collect();
     let eps_numeric: Vec<f64> = (1..=24).map(|i| 0.05 * i as f64).collect();
     let mut csv = String::from("alpha,eps,asymptotic,numeric\n");
+    let mut numerics = vec![];
     for (k, (kappa, alpha, label)) in LANDSHARK_MARKERS.iter().enumerate() {
         let p = Nondimensional::landshark(*alpha, *kappa);
         let c = Coefficients::new(&p, Phi0::Pi);
@@ -342,7 +384,7 @@ pub fn fig5c(out: &Path, progress: &mut dyn FnMut(&str)) -> anyhow::Result<Vec<P
             .map(|&e| {
                 (
                     e,
-                    numeric_mean_acceleration(&p, Phi0::Pi, e, 10, Velocity::V),
+                    numeric_mean_acceleration(&p, Phi0::Pi, e, FIG5C_PERIODS, Velocity::V),
                 )
             })
             .collect();
@@ -350,11 +392,12 @@ pub fn fig5c(out: &Path, progress: &mut dyn FnMut(&str)) -> anyhow::Result<Vec<P
             csv += &format!("{alpha},{e},{},{a}\n", c.mean_acceleration(*e));
         }
         panel.series.push(Series::new(
-            "simulated",
-            numeric,
+            format!("{label}: simulated"),
+            numeric.clone(),
             PALETTE[k],
             Stroke::Dashed,
         ));
+        numerics.push(numeric);
         if let Some(e0) = c.critical_amplitude() {
             panel.vlines.push((
                 e0,
@@ -363,33 +406,56 @@ pub fn fig5c(out: &Path, progress: &mut dyn FnMut(&str)) -> anyhow::Result<Vec<P
         }
         progress(&format!("fig5c: vehicle {} of 3", k + 1));
     }
-    panel.series.push(Series::new(
-        "",
-        vec![(0.0, 0.0), (1.2, 0.0)],
-        plotters::style::RGBColor(0, 0, 0),
-        Stroke::Solid,
-    ));
+    let zero_line = || {
+        Series::new(
+            "",
+            vec![(0.0, 0.0), (1.2, 0.0)],
+            plotters::style::RGBColor(0, 0, 0),
+            Stroke::Solid,
+        )
+    };
+    panel.series.push(zero_line());
     // the reversing vehicle alone, where its sign change is visible
     let (kappa, alpha, label) = LANDSHARK_MARKERS[1];
+    let p = Nondimensional::landshark(alpha, kappa);
+    let summary = Fig5cSummary {
+        alpha,
+        kappa,
+        simulated_sign_change_eps: simulated_sign_change(&p, &numerics[1]),
+        series_eps0: Coefficients::new(&p, Phi0::Pi).critical_amplitude(),
+        printed_eq26_eps0: (super::super::crosscheck::paper::eq26_a2(alpha, kappa)
+            / super::super::crosscheck::paper::eq26_a4(alpha, kappa))
+        .abs()
+        .sqrt(),
+    };
     let mut zoom = Panel::new(
-        format!("(c') alpha = {alpha} alone: the direction reverses at eps0"),
+        format!("(c') alpha = {alpha} alone: where the direction of motion reverses"),
         "eps (rad)",
         "a_bar of v (nondimensional)",
     );
-    zoom.series = panel.series.drain(2..4).collect();
-    zoom.series[0].label = format!("{label}: a2 eps^2 + a4 eps^4");
-    zoom.series.push(Series::new(
-        "",
-        vec![(0.0, 0.0), (1.2, 0.0)],
-        plotters::style::RGBColor(0, 0, 0),
-        Stroke::Solid,
-    ));
-    if let Some(e0) =
-        Coefficients::new(&Nondimensional::landshark(alpha, kappa), Phi0::Pi).critical_amplitude()
-    {
+    zoom.series = vec![
+        Series::new(
+            format!("{label}: a2 eps^2 + a4 eps^4"),
+            panel.series[2].points.clone(),
+            PALETTE[1],
+            Stroke::Solid,
+        ),
+        Series::new(
+            format!("{label}: simulated"),
+            panel.series[3].points.clone(),
+            PALETTE[1],
+            Stroke::Dashed,
+        ),
+        zero_line(),
+    ];
+    if let Some(e0) = summary.series_eps0 {
         zoom.vlines
-            .push((e0, format!("eps0 = sqrt(|a2/a4|) = {e0:.3}")));
+            .push((e0, format!("series: eps0 = sqrt(|a2/a4|) = {e0:.3}")));
     }
-    panel.vlines.clear();
-    write_pair(out, "fig5c", &csv, &[panel, zoom], 2, 1, (1000, 1100))
+    if let Some(e) = summary.simulated_sign_change_eps {
+        zoom.vlines
+            .push((e, format!("simulation: sign change at eps = {e:.3}")));
+    }
+    let files = write_pair(out, "fig5c", &csv, &[panel, zoom], 2, 1, (1000, 1100))?;
+    Ok((files, summary))
 }

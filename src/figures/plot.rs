@@ -9,6 +9,19 @@ pub enum Stroke {
     Solid,
     Dashed,
     Dotted,
+    LongDash,
+}
+
+impl Stroke {
+    /// (dash, gap) in pixels; `None` for a solid line.
+    fn pattern(self) -> Option<(u32, u32)> {
+        match self {
+            Stroke::Solid => None,
+            Stroke::Dashed => Some((10, 6)),
+            Stroke::Dotted => Some((3, 4)),
+            Stroke::LongDash => Some((24, 5)),
+        }
+    }
 }
 
 pub struct Series {
@@ -41,6 +54,8 @@ pub struct Panel {
     pub series: Vec<Series>,
     /// Vertical marker lines (x, label).
     pub vlines: Vec<(f64, String)>,
+    /// Abscissae with no value (a failed or unconverged run), marked by crosses on the x axis.
+    pub failures: Vec<f64>,
 }
 
 impl Panel {
@@ -55,6 +70,7 @@ impl Panel {
             y_label: y_label.into(),
             series: vec![],
             vlines: vec![],
+            failures: vec![],
         }
     }
 }
@@ -139,30 +155,73 @@ pub fn draw(
                 .label(label.as_str())
                 .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], style));
         }
+        let (top, bottom) = (y1 - 0.03 * (y1 - y0), y0 + 0.03 * (y1 - y0));
         for s in &panel.series {
             let style = ShapeStyle::from(&s.color).stroke_width(2);
-            let pts = s
-                .points
-                .iter()
-                .copied()
-                .filter(|p| p.0.is_finite() && p.1.is_finite());
-            let drawn = match s.stroke {
-                Stroke::Solid => chart.draw_series(LineSeries::new(pts, style))?,
-                Stroke::Dashed => chart.draw_series(DashedLineSeries::new(pts, 10, 6, style))?,
-                Stroke::Dotted => chart.draw_series(DashedLineSeries::new(pts, 3, 4, style))?,
-            };
-            if !s.label.is_empty() {
-                let stroke = s.stroke;
-                drawn.label(s.label.as_str()).legend(move |(x, y)| {
-                    let pts: Vec<(i32, i32)> = match stroke {
-                        Stroke::Solid => vec![(x, y), (x + 24, y)],
-                        _ => vec![(x, y), (x + 8, y)],
-                    };
-                    PathElement::new(pts, style)
-                });
+            // a non-finite value breaks the line and is marked at the top edge, never joined over
+            let mut segments: Vec<Vec<(f64, f64)>> = vec![vec![]];
+            let mut non_finite = vec![];
+            for &(x, y) in &s.points {
+                if x.is_finite() && y.is_finite() {
+                    segments.last_mut().unwrap().push((x, y));
+                } else {
+                    if x.is_finite() {
+                        non_finite.push(x);
+                    }
+                    segments.push(vec![]);
+                }
+            }
+            let mut labelled = s.label.is_empty();
+            for segment in segments.into_iter().filter(|p| !p.is_empty()) {
+                let drawn = match s.stroke.pattern() {
+                    None => chart.draw_series(LineSeries::new(segment, style))?,
+                    Some((dash, gap)) => {
+                        chart.draw_series(DashedLineSeries::new(segment, dash, gap, style))?
+                    }
+                };
+                if !labelled {
+                    labelled = true;
+                    let stroke = s.stroke;
+                    drawn.label(s.label.as_str()).legend(move |(x, y)| {
+                        let pts: Vec<(i32, i32)> = match stroke {
+                            Stroke::Solid | Stroke::LongDash => vec![(x, y), (x + 24, y)],
+                            _ => vec![(x, y), (x + 8, y)],
+                        };
+                        PathElement::new(pts, style)
+                    });
+                }
+            }
+            if !non_finite.is_empty() {
+                let label = format!("{}: non-finite value ({})", s.label, non_finite.len());
+                chart
+                    .draw_series(
+                        non_finite
+                            .iter()
+                            .map(|&x| TriangleMarker::new((x, top), 6, style.filled())),
+                    )?
+                    .label(label)
+                    .legend(move |(x, y)| TriangleMarker::new((x + 8, y), 6, style.filled()));
             }
         }
-        if panel.vlines.is_empty() && panel.series.iter().all(|s| s.label.is_empty()) {
+        if !panel.failures.is_empty() {
+            let style = ShapeStyle::from(&BLACK).stroke_width(2);
+            chart
+                .draw_series(
+                    panel
+                        .failures
+                        .iter()
+                        .map(|&x| Cross::new((x, bottom), 5, style)),
+                )?
+                .label(format!(
+                    "failed or not converged ({})",
+                    panel.failures.len()
+                ))
+                .legend(move |(x, y)| Cross::new((x + 8, y), 5, style));
+        }
+        if panel.vlines.is_empty()
+            && panel.failures.is_empty()
+            && panel.series.iter().all(|s| s.label.is_empty())
+        {
             continue;
         }
         chart

@@ -8,3 +8,4 @@ pub mod normal_forces;
 pub mod noskid;
 pub mod periodic;
 pub mod reduced;
+pub mod sweep;

@@ -46,7 +46,9 @@ pub struct PeriodicReport {
     pub w: f64,
     /// J/m
     pub cot: f64,
-    pub periods_to_converge: usize,
+    /// Periods from rest until the motion repeated; `None` when it did not within
+    /// [`MAX_PERIODS`] (the numbers then describe the last period run, not a steady state).
+    pub periods_to_converge: Option<usize>,
     pub converged: bool,
     /// |W - dT - D| over the whole run, relative to the largest of |W|, |dT|, D.
     pub energy_residual: f64,
@@ -110,7 +112,7 @@ pub fn analyze(model: &HybridModel, run: &HybridRun) -> PeriodicReport {
         v: s / tp,
         w,
         cot: w / s.abs(),
-        periods_to_converge: k,
+        periods_to_converge: run.converged_at,
         converged: run.converged_at.is_some(),
         energy_residual,
         antisymmetry_residual: antisymmetry(model, &last),
@@ -173,79 +175,4 @@ pub fn periodic(
         Some(PERIODIC_TOLERANCE),
     )?;
     Ok((analyze(model, &run), run))
-}
-
-pub const SWEEP_HEADER: &str = "omega,psi,no_skid,rear_skid,front_skid,both_skid,delta_theta_deg,S,v,W,cot,periods_to_converge,converged,lifted_fraction,energy_residual,error";
-
-pub fn sweep_row(omega: f64, result: &Result<PeriodicReport, HybridError>) -> String {
-    match result {
-        Ok(r) => format!(
-            "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},",
-            r.omega,
-            r.psi,
-            r.fraction.no_skid,
-            r.fraction.rear_skid,
-            r.fraction.front_skid,
-            r.fraction.both_skid,
-            r.delta_theta_deg,
-            r.s,
-            r.v,
-            r.w,
-            r.cot,
-            r.periods_to_converge,
-            r.converged,
-            r.lifted_fraction,
-            r.energy_residual
-        ),
-        Err(e) => format!(
-            "{omega},,,,,,,,,,,,false,,,\"{}\"",
-            e.to_string().replace('"', "'")
-        ),
-    }
-}
-
-/// Frequencies min, min + step, ... up to max (inclusive within half a step).
-pub fn frequencies(min: f64, max: f64, step: f64) -> Vec<f64> {
-    let n = ((max - min) / step + 0.5).floor() as usize;
-    (0..=n).map(|i| min + step * i as f64).collect()
-}
-
-/// Runs `periodic` for each frequency on all cores; `progress(done, total)` after each.
-pub fn sweep(
-    make: impl Fn(f64) -> HybridModel + Sync,
-    omegas: &[f64],
-    tol: Tolerances,
-    progress: impl Fn(usize, usize) + Sync,
-) -> Vec<Result<PeriodicReport, HybridError>> {
-    use std::sync::Mutex;
-    use std::sync::atomic::{AtomicUsize, Ordering};
-    let next = AtomicUsize::new(0);
-    let done = AtomicUsize::new(0);
-    let results: Mutex<Vec<Option<Result<PeriodicReport, HybridError>>>> =
-        Mutex::new((0..omegas.len()).map(|_| None).collect());
-    let workers = std::thread::available_parallelism()
-        .map_or(1, |n| n.get())
-        .min(omegas.len().max(1));
-    std::thread::scope(|scope| {
-        for _ in 0..workers {
-            scope.spawn(|| {
-                loop {
-                    let i = next.fetch_add(1, Ordering::Relaxed);
-                    if i >= omegas.len() {
-                        break;
-                    }
-                    let model = make(omegas[i]);
-                    let r = periodic(&model, tol).map(|(report, _)| report);
-                    results.lock().unwrap()[i] = Some(r);
-                    progress(done.fetch_add(1, Ordering::Relaxed) + 1, omegas.len());
-                }
-            });
-        }
-    });
-    results
-        .into_inner()
-        .unwrap()
-        .into_iter()
-        .map(|r| r.expect("every frequency ran"))
-        .collect()
 }

@@ -1,0 +1,62 @@
+//! `figures/summary.json`: every number the README quotes about the figures, taken from the runs
+//! that drew them (`tests/readme_numbers.rs` checks the README against this file).
+
+use super::paper_figures::Fig5cSummary;
+use crate::crosscheck::paper;
+use crate::scenarios::{FIG6_OMEGA, FIG7_OMEGA, Section5, Section5Variant};
+use crate::simulation::sweep::Change;
+use serde_json::{Value, json};
+
+fn variant(v: &Section5Variant) -> Value {
+    let s = &v.summary;
+    let find = |state: &str, change: Change, last: bool| {
+        let mut it = s
+            .transitions
+            .iter()
+            .filter(|t| t.state == state && t.change == change);
+        let t = if last { it.next_back() } else { it.next() };
+        t.map(|t| t.omega)
+    };
+    let steady = || v.rows.iter().filter_map(|r| r.steady());
+    let max_omega = |pred: &dyn Fn(&crate::simulation::periodic::PeriodicReport) -> bool| {
+        steady()
+            .filter(|r| pred(r))
+            .map(|r| r.omega)
+            .fold(None, |m: Option<f64>, w| Some(m.map_or(w, |m| m.max(w))))
+    };
+    let f6 = &v.at_fig6;
+    json!({
+        "delta_theta_deg_fig6": f6.delta_theta_deg,
+        "delta_theta_deg_fig7": v.at_fig7.delta_theta_deg,
+        "front_skid_percent_fig6": 100.0 * f6.fraction.front_skid,
+        "rear_skids_fig6": f6.fraction.rear_skid + f6.fraction.both_skid > 0.0,
+        "front_always_skids_fig7": v.at_fig7.fraction.no_skid + v.at_fig7.fraction.rear_skid == 0.0,
+        "lifted_percent": 100.0 * f6.lifted_fraction,
+        "both_skid_appears": find("both_skid", Change::Appears, false),
+        "no_skid_last_disappears": find("no_skid", Change::Disappears, true),
+        "rear_skid_first_appears": find("rear_skid", Change::Appears, false),
+        "rear_skid_last_disappears": find("rear_skid", Change::Disappears, true),
+        "max_omega_with_full_turn": max_omega(&|r| r.delta_theta_deg >= 360.0),
+        "max_omega_with_negative_S": max_omega(&|r| r.s < 0.0),
+        "failed": s.failed,
+        "summary": s.to_json(),
+    })
+}
+
+pub fn summary(s5: &Section5, fig5c: &Fig5cSummary) -> Value {
+    json!({
+        "section5": {
+            "fig6_omega": FIG6_OMEGA,
+            "fig7_omega": FIG7_OMEGA,
+            "vector": variant(&s5.vector),
+            "printed": variant(&s5.printed),
+            "paper": {
+                "delta_theta_deg_fig6": paper::SECTION5_DELTA_THETA_DEG[0],
+                "delta_theta_deg_fig7": paper::SECTION5_DELTA_THETA_DEG[1],
+                "both_skid_appears": paper::SECTION5_BOTH_SKID_ONSET,
+                "no_skid_gone": paper::SECTION5_NO_SKID_GONE,
+            },
+        },
+        "fig5c": fig5c,
+    })
+}

@@ -1,0 +1,99 @@
+//! The paper's scenarios, each built once from its preset and used by the figures, the errata,
+//! the tests and the bench.
+//!
+//! Section 5: the robot of [`Preset::RobotHybrid`], steered by phi = 0.6 cos(omega t) about
+//! phi0 = 0, with the preset's Coulomb friction and contact geometry, swept over
+//! omega = 0.3, 0.35, ..., 8.5 rad/s.
+
+use crate::params::Preset;
+use crate::simulation::hybrid::{Friction, HybridError, HybridModel};
+use crate::simulation::input::{Phase, Steering};
+use crate::simulation::normal_forces::Variant;
+use crate::simulation::noskid::Vehicle;
+use crate::simulation::periodic::{self, PeriodicReport, TOLERANCES};
+use crate::simulation::sweep::{self, SweepRow, SweepSummary};
+
+/// Section 5.2's frequency grid (rad/s): minimum, maximum, step.
+pub const SECTION5_SWEEP: (f64, f64, f64) = (0.3, 8.5, 0.05);
+
+/// Section 5's robot at steering frequency `omega` (rad/s) with the given normal-force variant.
+pub fn section5_model(omega: f64, normal_forces: Variant) -> HybridModel {
+    let preset = Preset::RobotHybrid;
+    let p = preset.physical().expect("robot-hybrid is dimensional");
+    let c = preset.contact().expect("robot-hybrid has friction values");
+    let input = preset.input();
+    HybridModel::new(
+        Vehicle {
+            p,
+            steering: Steering {
+                phi0: input.phi0.radians(),
+                eps: input.eps,
+                omega,
+                phase: if input.cosine { Phase::Cos } else { Phase::Sin },
+            },
+        },
+        Friction {
+            mu: c.mu,
+            d: c.d,
+            g: c.g,
+            normal_forces,
+        },
+    )
+}
+
+/// Section 5.2's sweep frequencies.
+pub fn section5_frequencies() -> Vec<f64> {
+    let (min, max, step) = SECTION5_SWEEP;
+    crate::simulation::sweep::frequencies(min, max, step)
+}
+
+/// Section 5's results for one normal-force variant: the sweep, its summary, and the steady
+/// motions at the two frequencies of Figures 6 and 7.
+pub struct Section5Variant {
+    pub normal_forces: Variant,
+    pub rows: Vec<SweepRow>,
+    pub summary: SweepSummary,
+    /// Steady motion at omega = 2.5 rad/s (Figure 6).
+    pub at_fig6: PeriodicReport,
+    /// Steady motion at omega = 6 rad/s (Figure 7).
+    pub at_fig7: PeriodicReport,
+}
+
+/// Steering frequencies of Figures 6 and 7, rad/s.
+pub const FIG6_OMEGA: f64 = 2.5;
+pub const FIG7_OMEGA: f64 = 6.0;
+
+impl Section5Variant {
+    pub fn compute(normal_forces: Variant) -> Result<Self, HybridError> {
+        let make = |w: f64| section5_model(w, normal_forces);
+        let rows = sweep::sweep(make, &section5_frequencies(), TOLERANCES, |_, _| {});
+        let summary = SweepSummary::new(make, &rows, TOLERANCES, normal_forces);
+        let at = |w: f64| periodic::periodic(&make(w), TOLERANCES).map(|(r, _)| r);
+        Ok(Section5Variant {
+            normal_forces,
+            rows,
+            summary,
+            at_fig6: at(FIG6_OMEGA)?,
+            at_fig7: at(FIG7_OMEGA)?,
+        })
+    }
+}
+
+/// Section 5 for both normal-force variants (eq 28 with the true positions, eq 29 as printed).
+pub struct Section5 {
+    pub vector: Section5Variant,
+    pub printed: Section5Variant,
+}
+
+impl Section5 {
+    pub fn compute() -> Result<Self, HybridError> {
+        Ok(Section5 {
+            vector: Section5Variant::compute(Variant::Vector)?,
+            printed: Section5Variant::compute(Variant::Printed)?,
+        })
+    }
+
+    pub fn variants(&self) -> [&Section5Variant; 2] {
+        [&self.vector, &self.printed]
+    }
+}
