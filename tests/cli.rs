@@ -442,3 +442,260 @@ fn hybrid_simulation_csv_has_the_mode_columns() {
     assert!(text.contains(",front_skid,") && text.contains(",both_skid,"));
     std::fs::remove_file(&path).unwrap();
 }
+
+/// A nondimensional flag on a dimensional preset is converted by eq (10) keeping l1 and m1, and
+/// the header says so: `--preset robot --kappa 0.3` simulates the robot with m2 = 0.3 m1 (and
+/// J2 = eta2 m2 l2^2), the same motion as those dimensional values given directly.
+#[test]
+fn nondimensional_flags_on_a_dimensional_preset_are_converted_and_announced() {
+    let common = ["--t-end", "6", "--dt", "0.5"];
+    let mut converted = vec!["simulate", "--preset", "robot", "--kappa", "0.3"];
+    converted.extend(common);
+    let out = twistcar(&converted);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = String::from_utf8_lossy(&out.stdout);
+    let header = text.lines().next().unwrap();
+    assert!(
+        header.starts_with(
+            "parameters: --kappa converted by eq (10) keeping l1 = 0.36 m, m1 = 2.3 kg"
+        ) && header.contains("m2 = 0.69"),
+        "{header}"
+    );
+    let last = |args: &[&str]| {
+        let mut a = args.to_vec();
+        a.push("--json");
+        let v = json(&a);
+        ["x", "y", "theta"].map(|k| v[k].as_f64().unwrap())
+    };
+    let (m2, j2) = (0.3 * 2.3, 0.3 * 2.3 * 0.19 * 0.19 / 12.0);
+    let (m2, j2) = (m2.to_string(), j2.to_string());
+    let mut direct = vec![
+        "simulate",
+        "--preset",
+        "robot",
+        "--m2",
+        m2.as_str(),
+        "--j2",
+        j2.as_str(),
+    ];
+    direct.extend(common);
+    let (a, b) = (last(&converted), last(&direct));
+    for i in 0..3 {
+        assert!(
+            (a[i] - b[i]).abs() <= 1e-9 * a[i].abs().max(1e-3),
+            "{a:?} vs {b:?}"
+        );
+    }
+    let mut unchanged = vec!["simulate", "--preset", "robot"];
+    unchanged.extend(common);
+    assert!(
+        (last(&unchanged)[0] - a[0]).abs() > 1e-6,
+        "--kappa was ignored"
+    );
+    // the same conversion reaches the friction model
+    let p = json(&[
+        "periodic",
+        "--preset",
+        "robot-hybrid",
+        "--kappa",
+        "0.3",
+        "--json",
+    ]);
+    let q = json(&["periodic", "--preset", "robot-hybrid", "--json"]);
+    assert_ne!(p["S"], q["S"], "--kappa was ignored by periodic");
+}
+
+#[test]
+fn more_bad_input_is_refused_naming_the_flag_and_leaves_no_file() {
+    let dir = std::env::temp_dir().join(format!("twistcar-bad2-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let (png, csv, summary) = (dir.join("m.png"), dir.join("s.csv"), dir.join("s.json"));
+    let (png, csv) = (png.to_str().unwrap(), csv.to_str().unwrap());
+    let file = dir.join("a-file");
+    std::fs::write(&file, "x").unwrap();
+    let landshark = [
+        "map",
+        "--preset",
+        "landshark",
+        "--phi0",
+        "pi",
+        "--x",
+        "kappa",
+        "--y",
+        "alpha",
+    ];
+    let with = |extra: &[&'static str]| -> Vec<String> {
+        landshark
+            .iter()
+            .chain(extra)
+            .map(|s| s.to_string())
+            .collect()
+    };
+    let cases: Vec<(Vec<String>, &str)> = vec![
+        // the midpoint is inside, an end is not: the cell centres reach alpha > 1
+        (
+            with(&["--x-range", "0:3", "--y-range", "0.5:1.4", "--out"]),
+            "--y-range",
+        ),
+        (
+            with(&["--x-range", "0:3", "--y-range", "0:1", "--nx", "0", "--out"]),
+            "--nx",
+        ),
+        (
+            with(&["--x-range", "0:inf", "--y-range", "0:1", "--out"]),
+            "--x-range",
+        ),
+        (
+            with(&[
+                "--x-range",
+                "0:3",
+                "--y-range",
+                "0:1",
+                "--marker",
+                "inf,0.5",
+                "--out",
+            ]),
+            "--marker",
+        ),
+        (
+            [
+                "coeffs", "--l1", "0.5", "--l2", "0.1", "--b1", "0.3", "--b2", "0.05", "--m1", "1",
+                "--m2", "0", "--j1", "0", "--j2", "0.01", "--phi0", "pi",
+            ]
+            .map(String::from)
+            .to_vec(),
+            "--j2",
+        ),
+        (
+            [
+                "sweep",
+                "--preset",
+                "robot-hybrid",
+                "--omega-min",
+                "2",
+                "--omega-max",
+                "2.1",
+                "--out",
+                csv,
+                "--summary",
+                "/nonexistent-folder/s.json",
+            ]
+            .map(String::from)
+            .to_vec(),
+            "--summary",
+        ),
+        (
+            ["figures", "--out", file.to_str().unwrap()]
+                .map(String::from)
+                .to_vec(),
+            "--out",
+        ),
+    ];
+    for (mut args, flag) in cases {
+        if args.last().is_some_and(|a| a == "--out") {
+            args.push(png.to_string());
+        }
+        let refs: Vec<&str> = args.iter().map(String::as_str).collect();
+        let r = twistcar(&refs);
+        let err = String::from_utf8_lossy(&r.stderr);
+        assert!(!r.status.success(), "{args:?} succeeded");
+        assert_eq!(err.trim().lines().count(), 1, "{args:?}: {err}");
+        assert!(err.contains(flag), "{args:?}: {err}");
+    }
+    std::fs::remove_file(&file).unwrap();
+    assert!(!summary.exists());
+    assert_eq!(
+        std::fs::read_dir(&dir).unwrap().count(),
+        0,
+        "a partial file was left"
+    );
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+/// `sweep --summary`: every requested frequency is a CSV row, and the summary has the located
+/// transitions, the optima inside the practical range and the failed frequencies.
+#[test]
+fn sweep_summary_has_transitions_optima_and_failures() {
+    let dir = std::env::temp_dir().join(format!("twistcar-sum-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let (csv, summary) = (dir.join("s.csv"), dir.join("s.json"));
+    for variant in ["vector", "printed"] {
+        let out = twistcar(&[
+            "sweep",
+            "--preset",
+            "robot-hybrid",
+            "--omega-min",
+            "2.8",
+            "--omega-max",
+            "3.4",
+            "--step",
+            "0.1",
+            "--normal-forces",
+            variant,
+            "--out",
+            csv.to_str().unwrap(),
+            "--summary",
+            summary.to_str().unwrap(),
+        ]);
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let rows = std::fs::read_to_string(&csv).unwrap();
+        assert_eq!(rows.lines().count(), 1 + 7, "{rows}");
+        let s: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(&summary).unwrap()).unwrap();
+        assert_eq!(s["normal_forces"], variant);
+        let transitions = s["transitions"].as_array().unwrap();
+        assert!(!transitions.is_empty(), "{s}");
+        let omegas: Vec<f64> = transitions
+            .iter()
+            .map(|t| t["omega"].as_f64().unwrap())
+            .collect();
+        assert!(
+            omegas.windows(2).all(|w| w[0] <= w[1]),
+            "not sorted: {omegas:?}"
+        );
+        for t in transitions {
+            assert!(
+                ["no_skid", "rear_skid", "front_skid", "both_skid"]
+                    .contains(&t["state"].as_str().unwrap())
+            );
+            assert!(["appears", "disappears"].contains(&t["change"].as_str().unwrap()));
+        }
+        for key in ["max_S", "max_v", "min_cot"] {
+            let w = s["optima"][key]["omega"].as_f64().unwrap();
+            assert!((2.8..=3.4 + 1e-9).contains(&w), "{key}: {w}");
+        }
+        assert!(
+            s["optima"]["range"]
+                .as_str()
+                .unwrap()
+                .starts_with("omega in")
+        );
+        assert!(s["failed"].is_array());
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+/// Without a peer, `bench` prints absolute times and says that no speed-up was measured.
+#[test]
+fn bench_without_a_peer_prints_no_ratio() {
+    let out = twistcar(&["bench", "--json"]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v["peers_measured"], false);
+    for b in v["benchmarks"].as_array().unwrap() {
+        assert!(b["speedup_vs_scipy"].is_null(), "{b}");
+        assert!(b["seconds"].as_f64().unwrap() > 0.0);
+    }
+}

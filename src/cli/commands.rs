@@ -158,8 +158,13 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
             peer_python.map(|python| crate::bench::Peers { python, dir: peers }),
         )?,
         Command::Figures { out } => {
+            ensure!(
+                !out.exists() || out.is_dir(),
+                "`--out` {} is a file, not a folder",
+                out.display()
+            );
             std::fs::create_dir_all(&out)
-                .with_context(|| format!("cannot create `{}`", out.display()))?;
+                .with_context(|| format!("`--out`: cannot create folder `{}`", out.display()))?;
             let written =
                 crate::figures::write_all(&out, &mut |m| progress(&format!("figures: {m} done")))?;
             progress_done();
