@@ -67,6 +67,21 @@ fn time<T>(mut f: impl FnMut() -> T, repeats: usize) -> f64 {
     best
 }
 
+/// The processor model (from /proc/cpuinfo where there is one) and the cores available.
+fn machine() -> serde_json::Value {
+    let cpu = std::fs::read_to_string("/proc/cpuinfo")
+        .ok()
+        .and_then(|s| {
+            s.lines()
+                .find(|l| l.starts_with("model name"))
+                .and_then(|l| l.split_once(':'))
+                .map(|(_, v)| v.trim().to_string())
+        })
+        .unwrap_or_else(|| "unknown".into());
+    let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
+    serde_json::json!({"cpu": cpu, "cores": cores})
+}
+
 /// The peers to run, if any: the interpreter and the folder of scripts.
 pub struct Peers {
     pub python: std::path::PathBuf,
@@ -220,12 +235,19 @@ pub fn run(json: bool, peers: Option<Peers>) -> anyhow::Result<()> {
         println!(
             "{}",
             serde_json::to_string_pretty(&serde_json::json!({
+                "machine": machine(),
                 "benchmarks": v,
                 "peers_measured": peers.is_some(),
                 "sweep_rows_without_steady_state": sweep_problems,
             }))?
         );
     } else {
+        let m = machine();
+        println!(
+            "machine: {}, {} cores",
+            m["cpu"].as_str().unwrap_or("?"),
+            m["cores"]
+        );
         println!(
             "{:<52} {:>14} {:>12}",
             "benchmark (best of repeats)", "time", "vs SciPy"

@@ -189,23 +189,12 @@ fn skidding_axles_dissipate_in_runs_that_visit_every_state() {
 /// reported with the axle and the time.
 #[test]
 fn the_dissipation_check_reports_a_wrong_slip_direction() {
-    use twistcar::simulation::dynamics::Accelerations;
-    use twistcar::simulation::hybrid::{Axle, Evaluation, check_dissipation};
-    let e = |sigma: f64, lambda: f64| Evaluation {
-        acc: Accelerations {
-            qdd: [0.0; 4],
-            lambda: [lambda, 0.0],
-            tau: 0.0,
-        },
-        sigma: [sigma, 0.0],
-        sigma_dot: [0.0; 2],
-        normals: [10.0, 5.0],
-        terms_forward_speed: 0.0,
-    };
+    use twistcar::simulation::hybrid::{Axle, check_dissipation};
     let rear_skids_forward = [Axle::Skid(1), Axle::Stick];
-    assert!(check_dissipation(1.0, rear_skids_forward, &e(0.2, -3.0), 1.0).is_ok());
+    assert!(check_dissipation(1.0, rear_skids_forward, [0.2, 0.0], [-3.0, 0.0], 1.0).is_ok());
     for (sigma, lambda) in [(-0.2, -3.0), (0.2, 3.0)] {
-        let err = check_dissipation(1.5, rear_skids_forward, &e(sigma, lambda), 1.0).unwrap_err();
+        let err = check_dissipation(1.5, rear_skids_forward, [sigma, 0.0], [lambda, 0.0], 1.0)
+            .unwrap_err();
         assert!(
             err.to_string()
                 .starts_with("friction does not oppose the slip of the rear axle at t = 1.5"),

@@ -55,7 +55,7 @@ pub fn write_all(out: &Path, progress: &mut dyn FnMut(&str)) -> anyhow::Result<V
     }
     progress("fig8, fig9");
     let path = out.join("summary.json");
-    let summary = summary::summary(&s5, &fig5c);
+    let summary = summary::summary(&s5, &fig5c, &report);
     write_atomic(&path, serde_json::to_string_pretty(&summary)?.as_bytes())?;
     written.push(path);
     Ok(written)

@@ -177,10 +177,10 @@ pub fn fig4(out: &Path) -> anyhow::Result<Vec<PathBuf>> {
 
 /// The three vehicles of Section 3.3 (beta2 = 1/2, phi0 = pi). Cases (i), (ii) as the text
 /// gives them (alpha = 0.5). Case (iii) is the disc vehicle of Section 2 with its own ratios
-/// (alpha = 0.528, eta1 = 0.045, kappa = 0.23/4.3 = 0.053): the text's alpha = 0.5, eta1 = 1/22,
-/// kappa = 0.1 make eq (24)'s numerator negative for every beta1 (its maximum is
-/// 0.25 - 0.18 - 0.15 + 0.02 < 0), so they cannot show the narrow reversal range it describes.
-pub fn fig5a_cases() -> [(&'static str, Nondimensional); 3] {
+/// (its ratios from the preset): the text's alpha = 0.5, eta1 = 1/22, kappa = 0.1 make eq (24)
+/// negative for every beta1 (`figures/summary.json`, `fig5a.text_case_max_v1_a2`), so they cannot
+/// show the narrow reversal range it describes.
+pub fn fig5a_cases() -> [(String, Nondimensional); 3] {
     let base = Nondimensional {
         alpha: 0.5,
         beta1: 0.0,
@@ -191,9 +191,9 @@ pub fn fig5a_cases() -> [(&'static str, Nondimensional); 3] {
     };
     let disc = Preset::Disc.physical().unwrap().nondimensional();
     [
-        ("(i) point mass, alpha = 0.5: eta1 = kappa = 0", base),
+        ("(i) point mass, alpha = 0.5: eta1 = kappa = 0".into(), base),
         (
-            "(ii) alpha = 0.5, eta1 = eta2 = 1/12, kappa = 0.22",
+            "(ii) alpha = 0.5, eta1 = eta2 = 1/12, kappa = 0.22".into(),
             Nondimensional {
                 eta1: 1.0 / 12.0,
                 eta2: 1.0 / 12.0,
@@ -202,7 +202,10 @@ pub fn fig5a_cases() -> [(&'static str, Nondimensional); 3] {
             },
         ),
         (
-            "(iii) disc vehicle: alpha = 0.528, eta1 = 0.045, kappa = 0.053",
+            format!(
+                "(iii) disc vehicle: alpha = {:.3}, eta1 = {:.3}, kappa = {:.3}",
+                disc.alpha, disc.eta1, disc.kappa
+            ),
             disc,
         ),
     ]

@@ -15,7 +15,7 @@ fn variant(v: &Section5Variant) -> Value {
             .iter()
             .filter(|t| t.state == state && t.change == change);
         let t = if last { it.next_back() } else { it.next() };
-        t.map(|t| t.omega)
+        t.map(|t| json!({"omega": t.omega, "clean": t.clean, "located": t.located}))
     };
     let steady = || v.rows.iter().filter_map(|r| r.steady());
     let max_omega = |pred: &dyn Fn(&crate::simulation::periodic::PeriodicReport) -> bool| {
@@ -43,8 +43,59 @@ fn variant(v: &Section5Variant) -> Value {
     })
 }
 
-pub fn summary(s5: &Section5, fig5c: &Fig5cSummary) -> Value {
+/// Figure 5a case (iii): the disc vehicle's ratios, the beta1 range where its forward speed
+/// reverses (v1_a2 > 0, scanned in steps of 1e-4), and the largest v1_a2 over beta1 for the
+/// ratios the text quotes (alpha = 0.5, eta1 = 1/22, kappa = 0.1; eta2 = 1/12, beta2 = 1/2).
+fn fig5a() -> Value {
+    use crate::coefficients::Coefficients;
+    use crate::params::{Nondimensional, Phi0, Preset};
+    let disc = Preset::Disc
+        .physical()
+        .expect("disc is dimensional")
+        .nondimensional();
+    let betas: Vec<f64> = (0..=10_000).map(|i| 1e-4 * i as f64).collect();
+    let v1_a2 = |p: &Nondimensional, b: f64| {
+        Coefficients::new(&Nondimensional { beta1: b, ..*p }, Phi0::Pi).v1_a2
+    };
+    let reversing: Vec<f64> = betas
+        .iter()
+        .copied()
+        .filter(|&b| v1_a2(&disc, b) > 0.0)
+        .collect();
+    let text = Nondimensional {
+        alpha: 0.5,
+        beta1: 0.0,
+        beta2: 0.5,
+        eta1: 1.0 / 22.0,
+        eta2: 1.0 / 12.0,
+        kappa: 0.1,
+    };
+    let text_max = betas
+        .iter()
+        .map(|&b| v1_a2(&text, b))
+        .fold(f64::NEG_INFINITY, f64::max);
     json!({
+        "disc": {"alpha": disc.alpha, "eta1": disc.eta1, "kappa": disc.kappa},
+        "disc_reversal_beta1": reversing.first().map(|lo| [*lo, *reversing.last().unwrap()]),
+        "text_case_max_v1_a2": text_max,
+    })
+}
+
+pub fn summary(
+    s5: &Section5,
+    fig5c: &Fig5cSummary,
+    errata: &[crate::crosscheck::errata::Entry],
+) -> Value {
+    use crate::crosscheck::errata::Status;
+    let count = |s: Status| errata.iter().filter(|e| e.status == s).count();
+    json!({
+        "errata": {
+            "entries": errata.len(),
+            "agrees": count(Status::Agrees),
+            "disagrees": count(Status::Disagrees),
+            "unresolved": count(Status::Unresolved),
+        },
+        "fig5a": fig5a(),
         "section5": {
             "fig6_omega": FIG6_OMEGA,
             "fig7_omega": FIG7_OMEGA,

@@ -98,18 +98,20 @@ pub enum HybridError {
 pub const SLIP_SIGN_TOLERANCE: f64 = 1e-9;
 
 /// Checks that each skidding axle dissipates: it moves in its skid direction (s sigma >= 0) and
-/// its friction force opposes that motion (lambda sigma <= 0).
+/// its friction force opposes that motion (lambda sigma <= 0). `sigma` are the skid velocities
+/// (m/s), `lambda` the lateral axle forces (N).
 pub fn check_dissipation(
     t: f64,
     mode: Mode,
-    e: &Evaluation,
+    sigma: [f64; 2],
+    lambda: [f64; 2],
     speed_scale: f64,
 ) -> Result<(), HybridError> {
     let slack = SLIP_SIGN_TOLERANCE * (1.0 + speed_scale);
     for k in 0..2 {
         if let Axle::Skid(s) = mode[k] {
-            let (s_sigma, lambda_sigma) = (s as f64 * e.sigma[k], e.acc.lambda[k] * e.sigma[k]);
-            if s_sigma < -slack || lambda_sigma > slack * e.acc.lambda[k].abs() {
+            let (s_sigma, lambda_sigma) = (s as f64 * sigma[k], lambda[k] * sigma[k]);
+            if s_sigma < -slack || lambda_sigma > slack * lambda[k].abs() {
                 return Err(HybridError::SlipNotOpposed {
                     t,
                     axle: ["rear", "front"][k],
@@ -333,14 +335,21 @@ impl Tracker<'_> {
             }
             let y = dense(t.min(b));
             if mode.iter().any(|a| matches!(a, Axle::Skid(_))) {
-                let checked = match self.model.evaluate(t, &y, mode) {
-                    Some(e) => {
-                        let scale = y[3..6].iter().fold(0.0f64, |m, v| m.max(v.abs()));
-                        check_dissipation(t, mode, &e, scale)
+                let (q, qd, _) = self.model.vehicle.q_qd(t, &y);
+                let sigma = apply_rows(&dynamics::constraint_rows(&q, &self.model.vehicle.p), &qd);
+                let forces = self.model.rows(t, mode).map(|rows| {
+                    rows.map(|r| match r {
+                        AxleRow::Force(f) => f,
+                        AxleRow::Sticking => 0.0,
+                    })
+                });
+                let checked = match forces {
+                    Some(lambda) => {
+                        let scale = qd.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+                        check_dissipation(t, mode, sigma, lambda, scale)
                     }
-                    None => Err(HybridError::Singular {
-                        t,
-                        mode: MODE_NAMES[mode_index(mode)],
+                    None => Err(HybridError::SingularNormalForces {
+                        phi: self.model.vehicle.steering.at(t).0,
                     }),
                 };
                 if let Err(e) = checked {

@@ -1,0 +1,200 @@
+//! The README quotes only computed numbers: those of `figures/summary.json` (written by
+//! `twistcar figures`, checked here to be what the current code computes) and of
+//! `benches/last_run.json` (written by `twistcar bench --json`, with the machine it ran on).
+use serde_json::Value;
+use std::path::Path;
+
+fn read_json(path: &Path) -> Value {
+    serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap()
+}
+
+fn root() -> &'static Path {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+}
+
+/// Equal up to rounding: numbers to 1e-9 relative, everything else exactly.
+fn same(a: &Value, b: &Value, at: &str) {
+    match (a, b) {
+        (Value::Number(x), Value::Number(y)) => {
+            let (x, y) = (x.as_f64().unwrap(), y.as_f64().unwrap());
+            assert!(
+                (x - y).abs() <= 1e-9 * x.abs().max(y.abs()),
+                "{at}: {x} vs {y}"
+            );
+        }
+        (Value::Object(x), Value::Object(y)) => {
+            assert_eq!(x.len(), y.len(), "{at}: keys differ");
+            for (k, v) in x {
+                same(v, &y[k], &format!("{at}.{k}"));
+            }
+        }
+        (Value::Array(x), Value::Array(y)) => {
+            assert_eq!(x.len(), y.len(), "{at}: lengths differ");
+            for (i, (v, w)) in x.iter().zip(y).enumerate() {
+                same(v, w, &format!("{at}[{i}]"));
+            }
+        }
+        _ => assert_eq!(a, b, "{at}"),
+    }
+}
+
+/// A located transition as the README prints it.
+fn transition(t: &Value) -> String {
+    let omega = t["omega"].as_f64().unwrap();
+    if t["located"] == false {
+        format!("{omega:.3} rad/s (a run in the bracket failed)")
+    } else if t["clean"] == false {
+        format!("{omega:.4} rad/s (not a single frequency)")
+    } else {
+        format!("{omega:.4} rad/s")
+    }
+}
+
+fn figure_sentences(s: &Value) -> Vec<String> {
+    let s5 = &s["section5"];
+    let (v, p, paper) = (&s5["vector"], &s5["printed"], &s5["paper"]);
+    let f = |x: &Value| x.as_f64().unwrap();
+    let fig5a = &s["fig5a"];
+    let fig5c = &s["fig5c"];
+    assert_eq!(
+        v["rear_skids_fig6"], false,
+        "the README says the rear never skids at 2.5"
+    );
+    assert_eq!(
+        v["front_always_skids_fig7"], true,
+        "the README says the front always skids at 6"
+    );
+    let e = &s["errata"];
+    vec![
+        format!(
+            "`twistcar errata` checks {} printed formulas: {} disagree, {} unresolved, {} agree.",
+            e["entries"], e["disagrees"], e["unresolved"], e["agrees"]
+        ),
+        format!(
+            "| Delta theta at omega = 2.5 / 6 rad/s | {:.1} / {:.1} deg | {:.1} / {:.1} deg | {} / {} deg |",
+            f(&v["delta_theta_deg_fig6"]),
+            f(&v["delta_theta_deg_fig7"]),
+            f(&p["delta_theta_deg_fig6"]),
+            f(&p["delta_theta_deg_fig7"]),
+            paper["delta_theta_deg_fig6"],
+            paper["delta_theta_deg_fig7"],
+        ),
+        format!(
+            "| both axles skid from | {} | {} | about {} rad/s |",
+            transition(&v["both_skid_appears"]),
+            transition(&p["both_skid_appears"]),
+            paper["both_skid_appears"]
+        ),
+        format!(
+            "| no-skid state gone from | {} | {} | about {} rad/s |",
+            transition(&v["no_skid_last_disappears"]),
+            transition(&p["no_skid_last_disappears"]),
+            paper["no_skid_gone"]
+        ),
+        format!(
+            "| rear axle alone skids | from {} to {} | from {} to {} | not mentioned |",
+            transition(&v["rear_skid_first_appears"]),
+            transition(&v["rear_skid_last_disappears"]),
+            transition(&p["rear_skid_first_appears"]),
+            transition(&p["rear_skid_last_disappears"]),
+        ),
+        format!(
+            "the front skids for {:.0}% of the period",
+            f(&v["front_skid_percent_fig6"])
+        ),
+        format!(
+            "negative (the wheel would lift) for {:.0}% (vector) and {:.0}% (printed) of the period",
+            f(&v["lifted_percent"]),
+            f(&p["lifted_percent"])
+        ),
+        format!(
+            "S < 0 (the vehicle moves backwards) at grid frequencies up to {:.2} rad/s, and up to {:.2} rad/s the body turns a full revolution or more per cycle",
+            f(&v["max_omega_with_negative_S"]),
+            f(&v["max_omega_with_full_turn"])
+        ),
+        format!(
+            "alpha = {:.3}, eta1 = {:.3}, kappa = {:.3} and reverses for beta1 in about ({:.2}, {:.2})",
+            f(&fig5a["disc"]["alpha"]),
+            f(&fig5a["disc"]["eta1"]),
+            f(&fig5a["disc"]["kappa"]),
+            f(&fig5a["disc_reversal_beta1"][0]),
+            f(&fig5a["disc_reversal_beta1"][1]),
+        ),
+        format!(
+            "the largest v1_a2 over beta1 is {:.1e}",
+            f(&fig5a["text_case_max_v1_a2"])
+        ),
+        format!(
+            "changes sign at eps = {:.3}, the 4th-order series at eps0 = {:.3} (the printed a4 of eq 26 would put it at {:.3})",
+            f(&fig5c["simulated_sign_change_eps"]),
+            f(&fig5c["series_eps0"]),
+            f(&fig5c["printed_eq26_eps0"])
+        ),
+    ]
+}
+
+fn bench_sentences(b: &Value) -> Vec<String> {
+    let m = &b["machine"];
+    let mut out = vec![format!(
+        "`twistcar bench --peer-python PATH` on a {}, {} cores (one run, best of 3; `benches/last_run.json`):",
+        m["cpu"].as_str().unwrap(),
+        m["cores"]
+    )];
+    for row in b["benchmarks"].as_array().unwrap() {
+        let t = row["seconds"].as_f64().unwrap();
+        let time = if t < 1e-3 {
+            format!("{:.0} ns", t * 1e9)
+        } else {
+            format!("{:.1} ms", t * 1e3)
+        };
+        let peer = match (
+            row["scipy_seconds_same_run"].as_f64(),
+            row["speedup_vs_scipy"].as_f64(),
+        ) {
+            (Some(s), Some(r)) => format!("{:.2} s, {r:.0}x", s),
+            _ => "no peer".into(),
+        };
+        out.push(format!(
+            "| {} | {time} | {peer} |",
+            row["name"].as_str().unwrap()
+        ));
+    }
+    out
+}
+
+#[test]
+fn readme_numbers_are_the_computed_ones() {
+    let readme = std::fs::read_to_string(root().join("README.md")).unwrap();
+    let committed = read_json(&root().join("figures/summary.json"));
+    let bench = read_json(&root().join("benches/last_run.json"));
+    assert_eq!(
+        bench["peers_measured"], true,
+        "the README's speed table needs a peer run"
+    );
+    let missing: Vec<String> = figure_sentences(&committed)
+        .into_iter()
+        .chain(bench_sentences(&bench))
+        .filter(|s| !readme.contains(s.as_str()))
+        .collect();
+    assert!(missing.is_empty(), "README lacks:\n{}", missing.join("\n"));
+}
+
+/// The committed summary is what the current code computes: `twistcar figures` into a fresh
+/// folder gives the same numbers.
+#[test]
+fn committed_figure_summary_is_current() {
+    let dir = std::env::temp_dir().join(format!("twistcar-readme-{}", std::process::id()));
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_twistcar"))
+        .args(["figures", "--out", dir.to_str().unwrap()])
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let fresh = read_json(&dir.join("summary.json"));
+    let committed = read_json(&root().join("figures/summary.json"));
+    same(&fresh, &committed, "summary");
+    std::fs::remove_dir_all(&dir).unwrap();
+}
