@@ -4,21 +4,27 @@ use common::*;
 use twistcar::coefficients::{Coefficients, determinants, v2_v4_terms};
 use twistcar::crosscheck::errata::{
     self, Status, matching_minor, numeric_minor, sample_points, series_error_ratio,
-    table3_residuals,
 };
 use twistcar::crosscheck::mean_acceleration::fitted_a2_a4;
 use twistcar::crosscheck::paper;
+use twistcar::crosscheck::table3_errata::table3_residuals;
 use twistcar::params::{Nondimensional, Phi0, Preset};
 use twistcar::series::Wave;
 use twistcar::simulation::normal_forces::{Variant, normal_forces};
 
-const IDS: [&str; 18] = [
+const IDS: [&str; 31] = [
     "table1.a2",
     "table1.b2",
     "table1.a4",
     "eq20",
     "eq21",
     "eq24",
+    "eq12",
+    "eq13",
+    "eq14",
+    "eq15",
+    "eq16",
+    "eq17",
     "eq26.a2",
     "eq26.a4",
     "table2.D",
@@ -29,7 +35,14 @@ const IDS: [&str; 18] = [
     "table2.D46",
     "table2.D56",
     "table2.D456",
-    "table3",
+    "table3.D",
+    "table3.D4",
+    "table3.D5",
+    "table3.D6",
+    "table3.D45",
+    "table3.D46",
+    "table3.D56",
+    "table3.D456",
     "eq29",
 ];
 
@@ -204,7 +217,6 @@ fn table2_agrees_except_delta456_which_is_delta46_again() {
 
 #[test]
 fn table3_conditions_are_singular() {
-    assert_eq!(status("table3"), Status::Agrees);
     for (text, closed, numeric) in table3_residuals() {
         assert!(
             closed < 1e-12 && numeric < 1e-12,
@@ -278,4 +290,107 @@ fn a_verdict_without_backing_evidence_is_unresolved() {
             .describe("fit")
             .contains("is outside the tolerance 1e-6 of the derived value")
     );
+}
+
+/// Eq (12)'s B_b column lacks a factor alpha on delta2 (h2 = alpha (1 - beta2) in units of l1):
+/// checked with eq (8)'s B typed by hand and the printed column corrected here.
+#[test]
+fn eq12_bb_column_lacks_alpha_on_delta2() {
+    use twistcar::crosscheck::body_frame_errata::printed_body_velocity_terms;
+    use twistcar::model::reduced;
+    assert_eq!(status("eq12"), Status::Disagrees);
+    let mut r = rng(12);
+    for _ in 0..100 {
+        let p = random_nondimensional(&mut r);
+        let (q, qd) = random_state(&mut r);
+        let (phi, vb) = (q[3], qd);
+        let b = paper_velocity_terms(&[0.0, 0.0, 0.0, phi], &vb, &p.to_physical_unit());
+        let [vx, vy, thd, _] = vb;
+        let (d1, h2) = (1.0 - p.beta1, p.alpha * (1.0 - p.beta2));
+        let (s, c, k) = (phi.sin(), phi.cos(), p.kappa);
+        let corrected = [
+            b[0] - (1.0 + k) * thd * vy,
+            b[1] + (1.0 + k) * thd * vx,
+            b[2] + k * thd * (vx * (d1 - h2 * c) - vy * h2 * s),
+            b[3] - k * thd * h2 * (vx * c + vy * s),
+        ];
+        let derived = reduced::body_velocity_terms(phi, &vb, &p);
+        let printed = printed_body_velocity_terms(phi, &vb, &p);
+        let scale = derived.iter().fold(1e-12f64, |m, x| m.max(x.abs()));
+        for i in 0..4 {
+            assert!(close(corrected[i], derived[i], scale, 1e-12), "entry {i}");
+        }
+        assert!((0..2).all(|i| close(printed[i], derived[i], scale, 1e-12)));
+    }
+}
+
+#[test]
+fn eqs_13_to_17_agree() {
+    for id in ["eq13", "eq14", "eq15", "eq16", "eq17"] {
+        assert_eq!(status(id), Status::Agrees, "{id}");
+    }
+}
+
+/// Table 3's completeness findings, each checked here by hand at random vehicles with both the
+/// closed form and nalgebra's determinant: Delta456 also vanishes on eta1 = eta2 = 0, phi = 0,
+/// l1 - b1 = l2 - b2 (a family the table lacks), and without beta1 = 0; Delta5 vanishes on
+/// eta1 = eta2 = beta2 = sin phi = 0 for any beta1; Delta56's eta1 = eta2 = 0, beta_i = 1 rows are
+/// special cases of its eta_i = 0, beta_i = 1 rows.
+#[test]
+fn table3_rows_that_are_incomplete_or_over_constrained() {
+    for id in [
+        "table3.D",
+        "table3.D4",
+        "table3.D6",
+        "table3.D45",
+        "table3.D46",
+    ] {
+        assert_eq!(status(id), Status::Agrees, "{id}");
+    }
+    for id in ["table3.D5", "table3.D56", "table3.D456"] {
+        assert_eq!(status(id), Status::Disagrees, "{id}");
+    }
+    let vanishes = |k: usize, phi: f64, p: &Nondimensional, removed: &[usize]| {
+        let generic = Nondimensional {
+            eta1: 0.3,
+            eta2: 0.2,
+            ..*p
+        };
+        let scale = determinants(0.7, &generic)[k].abs();
+        determinants(phi, p)[k].abs() < 1e-12 * scale
+            && numeric_minor(phi, p, removed).abs() < 1e-12 * scale
+    };
+    let mut r = rng(33);
+    for _ in 0..30 {
+        let base = random_nondimensional(&mut r);
+        // Delta456: h1 = h2 with massless-inertia links, straight
+        let h_equal = Nondimensional {
+            eta1: 0.0,
+            eta2: 0.0,
+            beta1: 1.0 - base.alpha * (1.0 - base.beta2),
+            ..base
+        };
+        assert!(vanishes(7, 0.0, &h_equal, &[4, 5, 6]), "{h_equal:?}");
+        let no_beta1 = Nondimensional {
+            kappa: 0.0,
+            eta1: 0.0,
+            ..base
+        };
+        assert!(vanishes(7, 1.1, &no_beta1, &[4, 5, 6]), "{no_beta1:?}");
+        // Delta5 with beta1 free
+        let d5 = Nondimensional {
+            eta1: 0.0,
+            eta2: 0.0,
+            beta2: 0.0,
+            ..base
+        };
+        assert!(vanishes(2, std::f64::consts::PI, &d5, &[5]), "{d5:?}");
+        // Delta56: eta1 = 0, beta1 = 1 is enough
+        let d56 = Nondimensional {
+            eta1: 0.0,
+            beta1: 1.0,
+            ..base
+        };
+        assert!(vanishes(6, 0.9, &d56, &[5, 6]), "{d56:?}");
+    }
 }

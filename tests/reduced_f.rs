@@ -4,12 +4,13 @@
 mod common;
 use common::*;
 use nalgebra::{Matrix5, Vector5};
+use twistcar::crosscheck::body_frame_errata::printed_null_space;
 use twistcar::model::reduced;
 use twistcar::params::Nondimensional;
 
 fn numeric_f(v: f64, phi: f64, phid: f64, phidd: f64, p: &Nondimensional) -> f64 {
     let phys = p.to_physical_unit();
-    let (w_u, w_v, g) = paper_null_space(phi, p);
+    let (w_u, w_v, g) = printed_null_space(phi, p);
     let u = phid / g;
     let vb: [f64; 4] = std::array::from_fn(|i| w_u[i] * u + w_v[i] * v);
     let q = [0.0, 0.0, 0.0, phi];
@@ -62,7 +63,7 @@ fn generated_f_matches_the_numeric_constrained_dynamics() {
         );
         // g = 0 is the kinematic singularity of eq (14) (u = phi'/g unbounded): near it both paths
         // cancel large terms and lose digits, so compare only well-conditioned states.
-        if paper_null_space(phi, &p).2 < 0.05 {
+        if printed_null_space(phi, &p).2 < 0.05 {
             continue;
         }
         let (f, n) = (
@@ -83,7 +84,7 @@ fn generated_null_space_matches_eq13() {
         let p = random_nondimensional(&mut r);
         let phi = rand::Rng::random_range(&mut r, -3.1..3.1);
         let s = reduced::null_space(phi, &p);
-        let (w_u, w_v, g) = paper_null_space(phi, &p);
+        let (w_u, w_v, g) = printed_null_space(phi, &p);
         for i in 0..4 {
             assert!(close(s[i][0], w_u[i], 1.0, 1e-14) && close(s[i][1], w_v[i], 1.0, 1e-14));
         }

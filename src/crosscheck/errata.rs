@@ -470,190 +470,8 @@ pub fn matching_minor(k: usize) -> Option<usize> {
     })
 }
 
-/// One singularity condition of Table 3: which determinant, and how to impose it on a generic
-/// parameter point and angle.
-pub struct Condition {
-    pub determinant: usize,
-    pub text: &'static str,
-    pub impose: fn(&mut Nondimensional, &mut f64),
-}
-
-pub fn table3_conditions() -> Vec<Condition> {
-    fn c(
-        determinant: usize,
-        text: &'static str,
-        impose: fn(&mut Nondimensional, &mut f64),
-    ) -> Condition {
-        Condition {
-            determinant,
-            text,
-            impose,
-        }
-    }
-    vec![
-        c(0, "Delta = 0: kappa = eta1 = beta1 = 0", |p, _| {
-            (p.kappa, p.eta1, p.beta1) = (0.0, 0.0, 0.0)
-        }),
-        c(
-            0,
-            "Delta = 0: eta1 = eta2 = beta1 = beta2 = sin phi = 0",
-            |p, f| {
-                (p.eta1, p.eta2, p.beta1, p.beta2) = (0.0, 0.0, 0.0, 0.0);
-                *f = 0.0
-            },
-        ),
-        c(
-            1,
-            "Delta4 = 0: kappa = eta1 = beta1 = 0, alpha = cos phi",
-            |p, f| {
-                (p.kappa, p.eta1, p.beta1) = (0.0, 0.0, 0.0);
-                *f = p.alpha.acos()
-            },
-        ),
-        c(2, "Delta5 = 0: kappa = eta1 = 0", |p, _| {
-            (p.kappa, p.eta1) = (0.0, 0.0)
-        }),
-        c(2, "Delta5 = 0: eta1 = 0, beta1 = 1", |p, _| {
-            (p.eta1, p.beta1) = (0.0, 1.0)
-        }),
-        c(
-            2,
-            "Delta5 = 0: eta1 = eta2 = beta1 = beta2 = sin phi = 0",
-            |p, f| {
-                (p.eta1, p.eta2, p.beta1, p.beta2) = (0.0, 0.0, 0.0, 0.0);
-                *f = 0.0
-            },
-        ),
-        c(
-            4,
-            "Delta45 = 0: kappa = eta1 = 0, alpha = (1 - beta1) cos phi",
-            |p, f| {
-                (p.kappa, p.eta1) = (0.0, 0.0);
-                p.beta1 = 0.2;
-                *f = (p.alpha / (1.0 - p.beta1)).acos()
-            },
-        ),
-        c(
-            4,
-            "Delta45 = 0: eta1 = eta2 = beta2 = phi = 0, beta1 = 1 - alpha",
-            |p, f| {
-                (p.eta1, p.eta2, p.beta2) = (0.0, 0.0, 0.0);
-                p.beta1 = 1.0 - p.alpha;
-                *f = 0.0
-            },
-        ),
-        c(3, "Delta6 = 0: kappa = 0", |p, _| p.kappa = 0.0),
-        c(3, "Delta6 = 0: eta2 = 0, beta2 = 1", |p, _| {
-            (p.eta2, p.beta2) = (0.0, 1.0)
-        }),
-        c(
-            3,
-            "Delta6 = 0: eta1 = eta2 = beta1 = 0, sin phi = 0",
-            |p, f| {
-                (p.eta1, p.eta2, p.beta1) = (0.0, 0.0, 0.0);
-                *f = 0.0
-            },
-        ),
-        c(5, "Delta46 = 0: kappa = eta1 = beta1 = 0", |p, _| {
-            (p.kappa, p.eta1, p.beta1) = (0.0, 0.0, 0.0)
-        }),
-        c(6, "Delta56 = 0: kappa = 0", |p, _| p.kappa = 0.0),
-        c(6, "Delta56 = 0: eta1 = eta2 = 0, sin phi = 0", |p, f| {
-            (p.eta1, p.eta2) = (0.0, 0.0);
-            *f = 0.0
-        }),
-        c(6, "Delta56 = 0: eta1 = eta2 = 0, beta1 = 1", |p, _| {
-            (p.eta1, p.eta2, p.beta1) = (0.0, 0.0, 1.0)
-        }),
-        c(6, "Delta56 = 0: eta1 = eta2 = 0, beta2 = 1", |p, _| {
-            (p.eta1, p.eta2, p.beta2) = (0.0, 0.0, 1.0)
-        }),
-        c(
-            6,
-            "Delta56 = 0: eta1 = 0, beta1 = 1 (kappa, eta2 != 0)",
-            |p, _| (p.eta1, p.beta1) = (0.0, 1.0),
-        ),
-        c(
-            6,
-            "Delta56 = 0: eta2 = 0, beta2 = 1 (kappa, eta1 != 0)",
-            |p, _| (p.eta2, p.beta2) = (0.0, 1.0),
-        ),
-        c(7, "Delta456 = 0: kappa = beta1 = eta1 = 0", |p, _| {
-            (p.kappa, p.beta1, p.eta1) = (0.0, 0.0, 0.0)
-        }),
-    ]
-}
-
 /// |Delta| / scale below this counts as vanishing (scale: |Delta| at the unconstrained point).
 pub const VANISHING: f64 = 1e-9;
-
-/// For each condition of Table 3: the largest |Delta| / (Delta's scale at the unconstrained
-/// point) over the sample points and angles, for the generated closed form and for nalgebra's
-/// determinant of the numerically assembled A; ~1e-16 means the condition is a true singularity.
-pub fn table3_residuals() -> Vec<(&'static str, f64, f64)> {
-    table3_conditions()
-        .iter()
-        .map(|cond| {
-            let (mut closed, mut numeric): (f64, f64) = (0.0, 0.0);
-            let removed = removed_indices(DETERMINANT_NAMES[cond.determinant]);
-            for base in sample_points() {
-                for phi0 in [0.4, 1.3, 2.2] {
-                    let (mut p, mut phi) = (base, phi0);
-                    (cond.impose)(&mut p, &mut phi);
-                    let scale = determinants(phi0, &base)[cond.determinant]
-                        .abs()
-                        .max(1e-300);
-                    closed = closed.max(determinants(phi, &p)[cond.determinant].abs() / scale);
-                    numeric = numeric.max(numeric_minor(phi, &p, &removed).abs() / scale);
-                }
-            }
-            (cond.text, closed, numeric)
-        })
-        .collect()
-}
-
-fn table3_entry() -> Entry {
-    let residuals = table3_residuals();
-    let describe = |(t, c, n): &(&str, f64, f64)| {
-        format!("{t} (|Delta|/scale: closed form {c:.2e}, nalgebra {n:.2e})")
-    };
-    let failing: Vec<String> = residuals
-        .iter()
-        .filter(|(_, c, _)| *c > VANISHING)
-        .map(describe)
-        .collect();
-    // the independent determinant must agree with the closed form on which conditions vanish
-    let backs = residuals
-        .iter()
-        .all(|(_, c, n)| (*c > VANISHING) == (*n > VANISHING));
-    let worst = residuals
-        .iter()
-        .fold((0.0f64, 0.0f64), |(a, b), (_, c, n)| (a.max(*c), b.max(*n)));
-    Entry {
-        id: "table3",
-        status: verdict(failing.is_empty(), backs, !failing.is_empty()),
-        printed:
-            "Table 3: singularity conditions of each skid state (controlled tau and controlled phi)"
-                .into(),
-        derived: format!(
-            "each condition imposed on the generated determinants and on nalgebra's determinant of the assembled A, at {} parameter points x 3 angles",
-            sample_points().len()
-        ),
-        evidence: if failing.is_empty() {
-            format!(
-                "all {} conditions make the named determinant vanish (largest |Delta|/scale: closed form {:.2e}, nalgebra {:.2e}; threshold {VANISHING:.0e}); this checks that each printed condition is sufficient, not that the table is complete",
-                residuals.len(),
-                worst.0,
-                worst.1
-            )
-        } else {
-            format!(
-                "conditions that do not make the determinant vanish (threshold {VANISHING:.0e}): {}",
-                failing.join("; ")
-            )
-        },
-    }
-}
 
 /// Which normal-force variant reproduces Section 5's numbers: Delta theta at omega = 2.5 and 6
 /// rad/s and where the both-skid state appears and the no-skid state ends, located by bisection.
@@ -815,9 +633,11 @@ pub fn report_with(s5: &Section5) -> Vec<Entry> {
         eq24_entry(),
     ]
     .into_iter()
+    .chain(super::body_frame_errata::entries())
     .chain(eq26_entries())
     .chain(determinant_entries())
-    .chain([table3_entry(), eq29_entry(s5)])
+    .chain(super::table3_errata::entries())
+    .chain([eq29_entry(s5)])
     .collect()
 }
 

@@ -1,4 +1,4 @@
-//! The paper's printed formulas, typed as printed (OCR damage read as NOTES.md says), so that
+//! The paper's printed formulas, typed as printed (OCR damage read as docs/paper-notes.md says), so that
 //! the errata report can test them. These are claims under test, never used by the runtime.
 //! zeta = cos phi0.
 

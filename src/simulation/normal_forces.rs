@@ -1,7 +1,7 @@
 //! Normal forces of the flat vehicle (Section 4.1), two variants.
 //!
 //! Body frame (theta = 0), origin at c1. Rear wheels p1a,b = p1 +- d e1_perp, front wheel p2,
-//! centres of mass c1, c2 (NOTES.md geometry):
+//! centres of mass c1, c2 (the geometry of docs/paper-notes.md):
 //!
 //! ```text
 //!   p1a = (-b1, d), p1b = (-b1, -d), p2 = (h1 - l2 cos phi, -l2 sin phi),

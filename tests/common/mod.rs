@@ -1,4 +1,4 @@
-//! The paper's eqs (3), (8) and (13) typed by hand (eq 8's B1, B2 with the OCR fix of NOTES.md:
+//! The paper's eqs (3) and (8) typed by hand (eq 8's B1, B2 with the OCR fix of docs/paper-notes.md:
 //! (phi' + theta')^2), as an independent reference for the generated code, plus random states.
 #![allow(dead_code)]
 
@@ -110,16 +110,6 @@ pub fn paper_constraint_drift(q: &[f64; 4], qd: &[f64; 4], p: &Physical) -> [f64
             - (th + ph).sin() * (thd + phd) * yd
             - h1 * ph.sin() * phd * thd,
     ]
-}
-
-/// Eq (13): (w_u, w_v) and eq (14): g.
-pub fn paper_null_space(phi: f64, p: &Nondimensional) -> ([f64; 4], [f64; 4], f64) {
-    let (s, c) = phi.sin_cos();
-    let (a, b1) = (p.alpha, p.beta1);
-    let g = (a - c).powi(2) + (1.0 + b1 * b1) * s * s;
-    let w_v = [c - a, b1 * s, s, 0.0];
-    let w_u = [-a * s * (1.0 + b1 * b1), -a * b1 * (a - c), -a * (a - c), g];
-    (w_u, w_v, g)
 }
 
 pub fn rel(a: f64, b: f64) -> f64 {

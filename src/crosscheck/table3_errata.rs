@@ -1,0 +1,520 @@
+//! Errata entries for Table 3: the conditions under which each determinant of eq (31) vanishes
+//! (a skid state whose constrained dynamics is singular), one entry per row.
+//!
+//! Takes the generated determinants (`generated/determinants.rs`) and nalgebra's determinant of
+//! A assembled from the generated M and W ([`numeric_minor`]); gives entries `table3.D`, ...,
+//! `table3.D456`. A row is checked three ways:
+//! - **sufficient**: each printed condition, imposed on generic vehicles and angles, makes the
+//!   determinant vanish;
+//! - **not over-constrained**: with any one equality of a condition dropped, the determinant no
+//!   longer vanishes (otherwise that equality is reported as not needed);
+//! - **complete**: a search for zeros over the admissible box (alpha in (0, 1), beta_i in
+//!   [0, 1], eta_i and kappa in [0, 4], any phi; alpha kept [`ALPHA_MARGIN`] inside its open
+//!   interval) finds none that no printed condition explains.
+//!   The search minimises |Delta| / (Hadamard bound of the assembled matrix) by Nelder-Mead from
+//!   [`SEARCH_STARTS`] seeded starts; a search can miss a family, so an `agrees` says that none
+//!   was found, not that none exists.
+//!
+//! Nelder-Mead is written here (60 lines) rather than taken from a crate: the search needs one
+//! unconstrained minimiser in 7 variables (the box is mapped smoothly onto R^7), and that does
+//! not justify a general optimisation framework's dependencies.
+
+use super::errata::{Entry, VANISHING, numeric_minor, removed_indices, sample_points, verdict};
+use crate::coefficients::{DETERMINANT_NAMES, determinants};
+use crate::params::Nondimensional;
+
+/// Seeded random starts of the zero search, per determinant.
+pub const SEARCH_STARTS: usize = 120;
+/// Function evaluations per Nelder-Mead run.
+const SEARCH_EVALUATIONS: usize = 3000;
+/// |Delta| / Hadamard bound below this at a search's end counts as a zero.
+pub const ZERO: f64 = 1e-11;
+/// A zero satisfies a printed equality when its residual is below this.
+pub const MATCH: f64 = 1e-3;
+
+/// One equality of a printed condition.
+#[derive(Clone, Copy)]
+pub enum Part {
+    /// A parameter (index into alpha, beta1, beta2, eta1, eta2, kappa) takes a value.
+    Param(usize, f64),
+    /// A relation with the angle: its residual at (p, phi), and how to impose it.
+    Relation {
+        residual: fn(&Nondimensional, f64) -> f64,
+        impose: fn(&mut Nondimensional, &mut f64),
+    },
+}
+
+/// One singularity condition of Table 3: which determinant, its text, its equalities.
+pub struct Condition {
+    pub determinant: usize,
+    pub text: &'static str,
+    pub parts: Vec<Part>,
+}
+
+fn slot(p: &mut Nondimensional, i: usize) -> &mut f64 {
+    match i {
+        0 => &mut p.alpha,
+        1 => &mut p.beta1,
+        2 => &mut p.beta2,
+        3 => &mut p.eta1,
+        4 => &mut p.eta2,
+        _ => &mut p.kappa,
+    }
+}
+
+fn value(p: &Nondimensional, i: usize) -> f64 {
+    [p.alpha, p.beta1, p.beta2, p.eta1, p.eta2, p.kappa][i]
+}
+
+impl Condition {
+    /// Imposes every part except `skip` on (p, phi), parameters first.
+    pub fn impose(&self, p: &mut Nondimensional, phi: &mut f64, skip: Option<usize>) {
+        for (i, part) in self.parts.iter().enumerate() {
+            if let (Part::Param(k, v), false) = (part, skip == Some(i)) {
+                *slot(p, *k) = *v;
+            }
+        }
+        for (i, part) in self.parts.iter().enumerate() {
+            if let (Part::Relation { impose, .. }, false) = (part, skip == Some(i)) {
+                impose(p, phi);
+            }
+        }
+    }
+
+    /// Whether (p, phi) satisfies every part to [`MATCH`].
+    pub fn holds_at(&self, p: &Nondimensional, phi: f64) -> bool {
+        self.parts.iter().all(|part| match part {
+            Part::Param(k, v) => (value(p, *k) - v).abs() < MATCH,
+            Part::Relation { residual, .. } => residual(p, phi).abs() < MATCH,
+        })
+    }
+}
+
+const BETA1: usize = 1;
+const BETA2: usize = 2;
+const ETA1: usize = 3;
+const ETA2: usize = 4;
+const KAPPA: usize = 5;
+
+fn sin_phi_zero() -> Part {
+    Part::Relation {
+        residual: |_, phi| phi.sin(),
+        impose: |_, phi| *phi = 0.0,
+    }
+}
+
+/// The conditions of Table 3 as printed.
+pub fn table3_conditions() -> Vec<Condition> {
+    use Part::Param;
+    let c = |determinant: usize, text: &'static str, parts: Vec<Part>| Condition {
+        determinant,
+        text,
+        parts,
+    };
+    vec![
+        c(
+            0,
+            "Delta = 0: kappa = eta1 = beta1 = 0",
+            vec![Param(KAPPA, 0.0), Param(ETA1, 0.0), Param(BETA1, 0.0)],
+        ),
+        c(
+            0,
+            "Delta = 0: eta1 = eta2 = beta1 = beta2 = sin phi = 0",
+            vec![
+                Param(ETA1, 0.0),
+                Param(ETA2, 0.0),
+                Param(BETA1, 0.0),
+                Param(BETA2, 0.0),
+                sin_phi_zero(),
+            ],
+        ),
+        c(
+            1,
+            "Delta4 = 0: kappa = eta1 = beta1 = 0, alpha = cos phi",
+            vec![
+                Param(KAPPA, 0.0),
+                Param(ETA1, 0.0),
+                Param(BETA1, 0.0),
+                Part::Relation {
+                    residual: |p, phi| p.alpha - phi.cos(),
+                    impose: |p, phi| *phi = p.alpha.acos(),
+                },
+            ],
+        ),
+        c(
+            2,
+            "Delta5 = 0: kappa = eta1 = 0",
+            vec![Param(KAPPA, 0.0), Param(ETA1, 0.0)],
+        ),
+        c(
+            2,
+            "Delta5 = 0: eta1 = 0, beta1 = 1",
+            vec![Param(ETA1, 0.0), Param(BETA1, 1.0)],
+        ),
+        c(
+            2,
+            "Delta5 = 0: eta1 = eta2 = beta1 = beta2 = sin phi = 0",
+            vec![
+                Param(ETA1, 0.0),
+                Param(ETA2, 0.0),
+                Param(BETA1, 0.0),
+                Param(BETA2, 0.0),
+                sin_phi_zero(),
+            ],
+        ),
+        c(
+            4,
+            "Delta45 = 0: kappa = eta1 = 0, alpha = (1 - beta1) cos phi",
+            vec![
+                Param(KAPPA, 0.0),
+                Param(ETA1, 0.0),
+                Part::Relation {
+                    residual: |p, phi| p.alpha - (1.0 - p.beta1) * phi.cos(),
+                    impose: |p, phi| {
+                        p.beta1 = 0.2;
+                        *phi = (p.alpha / (1.0 - p.beta1)).acos()
+                    },
+                },
+            ],
+        ),
+        c(
+            4,
+            "Delta45 = 0: eta1 = eta2 = beta2 = phi = 0, beta1 = 1 - alpha",
+            vec![
+                Param(ETA1, 0.0),
+                Param(ETA2, 0.0),
+                Param(BETA2, 0.0),
+                sin_phi_zero(),
+                Part::Relation {
+                    residual: |p, _| p.beta1 - (1.0 - p.alpha),
+                    impose: |p, _| p.beta1 = 1.0 - p.alpha,
+                },
+            ],
+        ),
+        c(3, "Delta6 = 0: kappa = 0", vec![Param(KAPPA, 0.0)]),
+        c(
+            3,
+            "Delta6 = 0: eta2 = 0, beta2 = 1",
+            vec![Param(ETA2, 0.0), Param(BETA2, 1.0)],
+        ),
+        c(
+            3,
+            "Delta6 = 0: eta1 = eta2 = beta1 = 0, sin phi = 0",
+            vec![
+                Param(ETA1, 0.0),
+                Param(ETA2, 0.0),
+                Param(BETA1, 0.0),
+                sin_phi_zero(),
+            ],
+        ),
+        c(
+            5,
+            "Delta46 = 0: kappa = eta1 = beta1 = 0",
+            vec![Param(KAPPA, 0.0), Param(ETA1, 0.0), Param(BETA1, 0.0)],
+        ),
+        c(6, "Delta56 = 0: kappa = 0", vec![Param(KAPPA, 0.0)]),
+        c(
+            6,
+            "Delta56 = 0: eta1 = eta2 = 0, sin phi = 0",
+            vec![Param(ETA1, 0.0), Param(ETA2, 0.0), sin_phi_zero()],
+        ),
+        c(
+            6,
+            "Delta56 = 0: eta1 = eta2 = 0, beta1 = 1",
+            vec![Param(ETA1, 0.0), Param(ETA2, 0.0), Param(BETA1, 1.0)],
+        ),
+        c(
+            6,
+            "Delta56 = 0: eta1 = eta2 = 0, beta2 = 1",
+            vec![Param(ETA1, 0.0), Param(ETA2, 0.0), Param(BETA2, 1.0)],
+        ),
+        c(
+            6,
+            "Delta56 = 0: eta1 = 0, beta1 = 1 (kappa, eta2 != 0)",
+            vec![Param(ETA1, 0.0), Param(BETA1, 1.0)],
+        ),
+        c(
+            6,
+            "Delta56 = 0: eta2 = 0, beta2 = 1 (kappa, eta1 != 0)",
+            vec![Param(ETA2, 0.0), Param(BETA2, 1.0)],
+        ),
+        c(
+            7,
+            "Delta456 = 0: kappa = beta1 = eta1 = 0",
+            vec![Param(KAPPA, 0.0), Param(BETA1, 0.0), Param(ETA1, 0.0)],
+        ),
+    ]
+}
+
+/// |det| / (product of the column norms) of the assembled minor: 0 when singular, at most 1.
+pub fn singularity_ratio(phi: f64, p: &Nondimensional, k: usize) -> f64 {
+    let removed = removed_indices(DETERMINANT_NAMES[k]);
+    let (det, hadamard) = minor_and_bound(phi, p, &removed);
+    det.abs() / hadamard.max(1e-300)
+}
+
+fn minor_and_bound(phi: f64, p: &Nondimensional, removed: &[usize]) -> (f64, f64) {
+    use crate::model::dynamics;
+    let phys = p.to_physical_unit();
+    let q = [0.0, 0.0, 0.0, phi];
+    let m = dynamics::mass_matrix(&q, &phys);
+    let w = dynamics::constraint_rows(&q, &phys);
+    let entry = |i: usize, j: usize| match (i, j) {
+        (i, j) if i < 4 && j < 4 => m[i][j],
+        (i, j) if i < 4 => -w[j - 4][i],
+        (i, j) if j < 4 => w[i - 4][j],
+        _ => 0.0,
+    };
+    let keep: Vec<usize> = (0..6).filter(|k| !removed.contains(&(k + 1))).collect();
+    let bound: f64 = keep
+        .iter()
+        .map(|&j| {
+            keep.iter()
+                .map(|&i| entry(i, j).powi(2))
+                .sum::<f64>()
+                .sqrt()
+        })
+        .product();
+    (numeric_minor(phi, p, removed), bound)
+}
+
+/// The closed-form and the nalgebra determinant relative to the unconstrained point, after
+/// imposing `cond` (all parts but `skip`) on the sample points at three angles; the largest.
+fn residual(cond: &Condition, skip: Option<usize>) -> (f64, f64) {
+    let k = cond.determinant;
+    let removed = removed_indices(DETERMINANT_NAMES[k]);
+    let (mut closed, mut numeric): (f64, f64) = (0.0, 0.0);
+    for base in sample_points() {
+        for phi0 in [0.4, 1.3, 2.2] {
+            let (mut p, mut phi) = (base, phi0);
+            cond.impose(&mut p, &mut phi, skip);
+            let scale = determinants(phi0, &base)[k].abs().max(1e-300);
+            closed = closed.max(determinants(phi, &p)[k].abs() / scale);
+            numeric = numeric.max(numeric_minor(phi, &p, &removed).abs() / scale);
+        }
+    }
+    (closed, numeric)
+}
+
+/// For each condition: the largest |Delta| / scale with the condition imposed, closed form and
+/// nalgebra; ~1e-16 means the condition is a true singularity.
+pub fn table3_residuals() -> Vec<(&'static str, f64, f64)> {
+    table3_conditions()
+        .iter()
+        .map(|c| {
+            let (a, b) = residual(c, None);
+            (c.text, a, b)
+        })
+        .collect()
+}
+
+/// A reproducible uniform sequence (SplitMix64).
+struct Sequence(u64);
+
+impl Sequence {
+    fn next(&mut self, lo: f64, hi: f64) -> f64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^= z >> 31;
+        lo + (hi - lo) * (z >> 11) as f64 / (1u64 << 53) as f64
+    }
+}
+
+/// alpha stays this far inside (0, 1), the open interval of the paper's analysis.
+pub const ALPHA_MARGIN: f64 = 0.01;
+
+/// R^7 onto the admissible box: alpha in [0.01, 0.99], beta_i in [0, 1], eta_i, kappa in
+/// [0, 4], phi.
+fn to_box(x: &[f64; 7]) -> (Nondimensional, f64) {
+    let unit = |t: f64| 0.5 + 0.5 * t.sin();
+    let bounded = |t: f64| 4.0 * t.sin().powi(2);
+    (
+        Nondimensional {
+            alpha: ALPHA_MARGIN + (1.0 - 2.0 * ALPHA_MARGIN) * unit(x[0]),
+            beta1: unit(x[1]),
+            beta2: unit(x[2]),
+            eta1: bounded(x[3]),
+            eta2: bounded(x[4]),
+            kappa: bounded(x[5]),
+        },
+        x[6],
+    )
+}
+
+/// Nelder-Mead from `start` with initial step 0.5, for `evaluations` evaluations of f.
+fn nelder_mead(
+    f: &dyn Fn(&[f64; 7]) -> f64,
+    start: [f64; 7],
+    evaluations: usize,
+) -> ([f64; 7], f64) {
+    const N: usize = 7;
+    let mut simplex: Vec<([f64; N], f64)> = (0..=N)
+        .map(|i| {
+            let mut x = start;
+            if i > 0 {
+                x[i - 1] += 0.5;
+            }
+            (x, f(&x))
+        })
+        .collect();
+    let mut used = N + 1;
+    let combine = |a: &[f64; N], b: &[f64; N], t: f64| -> [f64; N] {
+        std::array::from_fn(|i| a[i] + t * (b[i] - a[i]))
+    };
+    while used < evaluations {
+        simplex.sort_by(|a, b| a.1.total_cmp(&b.1));
+        let centroid: [f64; N] =
+            std::array::from_fn(|i| simplex[..N].iter().map(|s| s.0[i]).sum::<f64>() / N as f64);
+        let worst = simplex[N];
+        let reflected = combine(&centroid, &worst.0, -1.0);
+        let fr = f(&reflected);
+        used += 1;
+        if fr < simplex[0].1 {
+            let expanded = combine(&centroid, &worst.0, -2.0);
+            let fe = f(&expanded);
+            used += 1;
+            simplex[N] = if fe < fr {
+                (expanded, fe)
+            } else {
+                (reflected, fr)
+            };
+        } else if fr < simplex[N - 1].1 {
+            simplex[N] = (reflected, fr);
+        } else {
+            let contracted = combine(&centroid, &worst.0, 0.5);
+            let fc = f(&contracted);
+            used += 1;
+            if fc < worst.1 {
+                simplex[N] = (contracted, fc);
+            } else {
+                let best = simplex[0].0;
+                for s in simplex.iter_mut().skip(1) {
+                    s.0 = combine(&best, &s.0, 0.5);
+                    s.1 = f(&s.0);
+                }
+                used += N;
+            }
+        }
+    }
+    simplex.sort_by(|a, b| a.1.total_cmp(&b.1));
+    simplex[0]
+}
+
+/// Zeros of determinant k found by the search that no printed condition of its row explains.
+fn unexplained_zeros(k: usize, conditions: &[&Condition]) -> (usize, Vec<(Nondimensional, f64)>) {
+    let mut seq = Sequence(31 + k as u64);
+    let f = |x: &[f64; 7]| {
+        let (p, phi) = to_box(x);
+        singularity_ratio(phi, &p, k)
+    };
+    let mut zeros = 0;
+    let mut unexplained = vec![];
+    for _ in 0..SEARCH_STARTS {
+        let start: [f64; 7] = std::array::from_fn(|_| seq.next(-3.0, 3.0));
+        let (x, value) = nelder_mead(&f, start, SEARCH_EVALUATIONS);
+        if value < ZERO {
+            zeros += 1;
+            let (p, phi) = to_box(&x);
+            // the closed form must vanish there too, or the zero is nalgebra's alone
+            let closed = determinants(phi, &p)[k].abs()
+                / minor_and_bound(phi, &p, &removed_indices(DETERMINANT_NAMES[k])).1;
+            if !conditions.iter().any(|c| c.holds_at(&p, phi)) && closed < 1e3 * ZERO {
+                unexplained.push((p, phi));
+            }
+        }
+    }
+    (zeros, unexplained)
+}
+
+fn fmt_point(p: &Nondimensional, phi: f64) -> String {
+    format!(
+        "(alpha, beta1, beta2, eta1, eta2, kappa, phi) = ({:.4}, {:.4}, {:.4}, {:.4}, {:.4}, {:.4}, {:.4})",
+        p.alpha, p.beta1, p.beta2, p.eta1, p.eta2, p.kappa, phi
+    )
+}
+
+/// One entry per row of Table 3.
+pub fn entries() -> Vec<Entry> {
+    let conditions = table3_conditions();
+    let ids = [
+        "table3.D",
+        "table3.D4",
+        "table3.D5",
+        "table3.D6",
+        "table3.D45",
+        "table3.D46",
+        "table3.D56",
+        "table3.D456",
+    ];
+    (0..8)
+        .map(|k| {
+            let row: Vec<&Condition> = conditions.iter().filter(|c| c.determinant == k).collect();
+            let mut insufficient = vec![];
+            let mut extra = vec![];
+            let mut backs = true;
+            for c in &row {
+                let (closed, numeric) = residual(c, None);
+                backs &= (closed > VANISHING) == (numeric > VANISHING);
+                if closed > VANISHING {
+                    insufficient.push(format!("{} (|Delta|/scale {closed:.1e})", c.text));
+                }
+                for i in 0..c.parts.len() {
+                    let (closed, numeric) = residual(c, Some(i));
+                    backs &= (closed > VANISHING) == (numeric > VANISHING);
+                    if closed <= VANISHING {
+                        extra.push(format!(
+                            "{}: still vanishes without its equality no. {} (|Delta|/scale {closed:.1e})",
+                            c.text,
+                            i + 1
+                        ));
+                    }
+                }
+            }
+            let (zeros, unexplained) = unexplained_zeros(k, &row);
+            let agree = insufficient.is_empty() && extra.is_empty() && unexplained.is_empty();
+            let mut evidence = format!(
+                "{} printed condition(s): {} not sufficient, {} equality(ies) not needed; zero search: {zeros} of {SEARCH_STARTS} starts reached |Delta| / Hadamard bound < {ZERO:.0e}, {} of them outside every printed condition (matched to {MATCH:.0e})",
+                row.len(),
+                insufficient.len(),
+                extra.len(),
+                unexplained.len()
+            );
+            if !insufficient.is_empty() {
+                evidence += &format!("; not sufficient: {}", insufficient.join("; "));
+            }
+            if !extra.is_empty() {
+                evidence += &format!("; over-constrained: {}", extra.join("; "));
+            }
+            if let Some((p, phi)) = unexplained.first() {
+                evidence += &format!(
+                    "; a zero no printed condition explains: {} (|Delta| / bound {:.1e})",
+                    fmt_point(p, *phi),
+                    singularity_ratio(*phi, p, k)
+                );
+            }
+            Entry {
+                id: ids[k],
+                status: verdict(agree, backs, !agree),
+                printed: format!(
+                    "Table 3, {}: {}",
+                    DETERMINANT_NAMES[k].replace('D', "Delta"),
+                    row.iter()
+                        .map(|c| c.text.split_once(": ").map_or(c.text, |t| t.1))
+                        .collect::<Vec<_>>()
+                        .join("; or ")
+                ),
+                derived: format!(
+                    "generated/determinants.rs `det_a{}`, and nalgebra's determinant of the assembled A",
+                    if k == 0 {
+                        String::new()
+                    } else {
+                        format!("_{}", &DETERMINANT_NAMES[k][1..])
+                    }
+                ),
+                evidence,
+            }
+        })
+        .collect()
+}
