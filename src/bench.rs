@@ -20,20 +20,16 @@ pub fn default_peer_dir() -> std::path::PathBuf {
     std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("benches/peers")
 }
 
-/// A peer's report: its best wall time and the final state it reached.
-#[derive(Debug, serde::Deserialize)]
-pub struct PeerReport {
-    pub name: String,
-    pub seconds: f64,
-    pub final_state: Option<[f64; 3]>,
-}
-
-/// Runs `python script --repeats 3` and reads its one-line JSON report.
-fn run_peer(python: &std::path::Path, script: &std::path::Path) -> anyhow::Result<PeerReport> {
+/// Runs `python script --repeats N` and reads its one-line JSON report (which has `seconds`).
+fn run_peer(
+    python: &std::path::Path,
+    script: &std::path::Path,
+    repeats: usize,
+) -> anyhow::Result<serde_json::Value> {
     use anyhow::Context;
     let out = std::process::Command::new(python)
         .arg(script)
-        .args(["--repeats", "3"])
+        .args(["--repeats", &repeats.to_string()])
         .output()
         .with_context(|| format!("`--peer-python` {}: cannot run it", python.display()))?;
     anyhow::ensure!(
@@ -44,19 +40,21 @@ fn run_peer(python: &std::path::Path, script: &std::path::Path) -> anyhow::Resul
     );
     let v: serde_json::Value = serde_json::from_slice(&out.stdout)
         .with_context(|| format!("peer {} printed no JSON", script.display()))?;
-    let f = &v["final"];
-    Ok(PeerReport {
-        name: v["name"].as_str().unwrap_or("peer").to_string(),
-        seconds: v["seconds"]
-            .as_f64()
-            .context("peer report lacks `seconds`")?,
-        final_state: match (f["x"].as_f64(), f["y"].as_f64(), f["theta"].as_f64()) {
-            (Some(x), Some(y), Some(t)) => Some([x, y, t]),
-            _ => None,
-        },
-    })
+    anyhow::ensure!(
+        v["seconds"].as_f64().is_some(),
+        "peer {} reports no `seconds`",
+        script.display()
+    );
+    Ok(v)
 }
 
+/// Relative gap of S beyond which a frequency counts as a different motion in the peer.
+const PEER_S_TOLERANCE: f64 = 1e-5;
+/// The share of frequencies on which the peer may reach another steady motion (near skid-state
+/// transitions nearby frequencies reach different motions from rest) before no ratio is shown.
+const PEER_MAX_MISMATCH: f64 = 0.1;
+
+/// The best wall time of `repeats` calls of `f`, s.
 fn time<T>(mut f: impl FnMut() -> T, repeats: usize) -> f64 {
     let mut best = f64::INFINITY;
     for _ in 0..repeats {
@@ -167,8 +165,9 @@ pub fn run(json: bool, peers: Option<Peers>) -> anyhow::Result<()> {
     );
     let dae_peer = match &peers {
         Some(p) => {
-            let r = run_peer(&p.python, &p.dir.join("noskid_dae.py"))?;
-            let fin = r.final_state.unwrap_or([f64::NAN; 3]);
+            let r = run_peer(&p.python, &p.dir.join("noskid_dae.py"), 3)?;
+            let f = &r["final"];
+            let fin = ["x", "y", "theta"].map(|k| f[k].as_f64().unwrap_or(f64::NAN));
             let gap = (0..3)
                 .map(|i| (fin[i] - dae_final[i]).abs())
                 .fold(0.0, f64::max)
@@ -177,7 +176,7 @@ pub fn run(json: bool, peers: Option<Peers>) -> anyhow::Result<()> {
                 gap < 1e-6,
                 "the SciPy peer ends at (x, y, theta) = {fin:?}, the Rust run at {dae_final:?}: they do not compute the same motion (relative gap {gap:.1e})"
             );
-            Some(r.seconds)
+            r["seconds"].as_f64()
         }
         None => None,
     };
@@ -196,16 +195,51 @@ pub fn run(json: bool, peers: Option<Peers>) -> anyhow::Result<()> {
     let map_time = time(|| reversal::compute(&spec).cells.len(), 3);
     let omegas = crate::scenarios::section5_frequencies();
     let mut sweep_problems = 0;
+    let mut sweep_rows = vec![];
     let sweep_time = time(
         || {
-            let rows = crate::figures::hybrid_figures::section5_sweep_at(
+            sweep_rows = crate::figures::hybrid_figures::section5_sweep_at(
                 &omegas,
                 crate::simulation::normal_forces::Variant::Vector,
             );
-            sweep_problems = rows.iter().filter(|r| r.problem().is_some()).count();
+            sweep_problems = sweep_rows.iter().filter(|r| r.problem().is_some()).count();
         },
         1,
     );
+    let mut sweep_mismatches = None;
+    let sweep_peer = match &peers {
+        Some(p) => {
+            let r = run_peer(&p.python, &p.dir.join("hybrid_sweep.py"), 1)?;
+            let peer_rows = r["rows"].as_array().cloned().unwrap_or_default();
+            anyhow::ensure!(
+                peer_rows.len() == sweep_rows.len(),
+                "the SciPy sweep has {} rows, the Rust one {}",
+                peer_rows.len(),
+                sweep_rows.len()
+            );
+            let differ = sweep_rows
+                .iter()
+                .zip(&peer_rows)
+                .filter(
+                    |(ours, theirs)| match (ours.steady().map(|r| r.s), theirs["S"].as_f64()) {
+                        (Some(a), Some(b)) => {
+                            (a - b).abs() > PEER_S_TOLERANCE * a.abs().max(b.abs())
+                        }
+                        (None, None) => false,
+                        _ => true,
+                    },
+                )
+                .count();
+            sweep_mismatches = Some(differ);
+            anyhow::ensure!(
+                differ as f64 <= PEER_MAX_MISMATCH * sweep_rows.len() as f64,
+                "the SciPy sweep reaches another S (beyond {PEER_S_TOLERANCE:e} relative) at {differ} of {} frequencies: they do not compute the same motions",
+                sweep_rows.len()
+            );
+            r["seconds"].as_f64()
+        }
+        None => None,
+    };
     let rows = [
         ("F evaluation (one call)", f_time, None),
         ("generated M, B, W, W'q' (one state)", terms_time, None),
@@ -224,7 +258,7 @@ pub fn run(json: bool, peers: Option<Peers>) -> anyhow::Result<()> {
         (
             "hybrid sweep, 165 frequencies to steady state (all cores)",
             sweep_time,
-            None,
+            sweep_peer,
         ),
     ];
     if json {
@@ -239,6 +273,7 @@ pub fn run(json: bool, peers: Option<Peers>) -> anyhow::Result<()> {
                 "benchmarks": v,
                 "peers_measured": peers.is_some(),
                 "sweep_rows_without_steady_state": sweep_problems,
+                "sweep_rows_where_the_peer_differs": sweep_mismatches,
             }))?
         );
     } else {
@@ -271,8 +306,11 @@ pub fn run(json: bool, peers: Option<Peers>) -> anyhow::Result<()> {
             println!(
                 "no peer was measured, so no speed-up is shown (`--peer-python PATH` runs the SciPy peers of benches/peers/ in this run)"
             );
-        } else {
-            println!("the hybrid sweep has no SciPy peer yet: no ratio is shown for it");
+        } else if let Some(n) = sweep_mismatches {
+            println!(
+                "hybrid sweep: the SciPy peer (2 processes) reaches another S at {n} of {} frequencies",
+                omegas.len()
+            );
         }
     }
     Ok(())

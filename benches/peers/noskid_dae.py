@@ -18,11 +18,9 @@ import time
 import numpy as np
 from scipy.integrate import solve_ivp
 
-L1, L2, B1 = 0.36, 0.19, 0.206
-B2 = 0.5 * L2
-M1, M2 = 2.3, 0.23
-J1, J2 = M1 * L1**2 / 12.0, M2 * L2**2 / 12.0
-H1, H2 = L1 - B1, L2 - B2
+from twistcar_model import initial_velocity, robot
+
+VEHICLE = robot()
 PHI0, EPS, OMEGA = math.pi, 0.6, 1.0
 
 
@@ -34,53 +32,18 @@ def steering(t):
 def rhs(t, y):
     x, yy, th, xd, yd, thd, _work, _int_v1 = y
     ph, phd, phdd = steering(t)
-    s_t, c_t = math.sin(th), math.cos(th)
-    s_tp, c_tp = math.sin(th + ph), math.cos(th + ph)
-    s_p, c_p = math.sin(ph), math.cos(ph)
-    m = M1 + M2
-    m13 = M2 * (H2 * s_tp - H1 * s_t)
-    m14 = M2 * H2 * s_tp
-    m23 = M2 * (H1 * c_t - H2 * c_tp)
-    m24 = -M2 * H2 * c_tp
-    m33 = J1 + J2 + M2 * (H1 * H1 + H2 * H2 - 2.0 * H1 * H2 * c_p)
-    m34 = J2 + M2 * (H2 * H2 - H1 * H2 * c_p)
-    m44 = J2 + M2 * H2 * H2
-    w = (thd + phd) ** 2
-    b = (
-        M2 * (H2 * w * c_tp - H1 * thd * thd * c_t),
-        M2 * (H2 * w * s_tp - H1 * thd * thd * s_t),
-        M2 * H1 * H2 * phd * (phd + 2.0 * thd) * s_p,
-    )
-    w1 = (-s_t, c_t, -B1, 0.0)
-    w2 = (-s_tp, c_tp, H1 * c_p - L2, -L2)
-    drift = (
-        -c_t * thd * xd - s_t * thd * yd,
-        -c_tp * (thd + phd) * xd - s_tp * (thd + phd) * yd - H1 * s_p * phd * thd,
-    )
-    a = np.array(
-        [
-            [m, 0.0, m13, -w1[0], -w2[0]],
-            [0.0, m, m23, -w1[1], -w2[1]],
-            [m13, m23, m33, -w1[2], -w2[2]],
-            [w1[0], w1[1], w1[2], 0.0, 0.0],
-            [w2[0], w2[1], w2[2], 0.0, 0.0],
-        ]
-    )
-    r = np.array(
-        [
-            -b[0] - m14 * phdd,
-            -b[1] - m24 * phdd,
-            -b[2] - m34 * phdd,
-            -drift[0] - w1[3] * phdd,
-            -drift[1] - w2[3] * phdd,
-        ]
-    )
+    mass, b, w, drift = VEHICLE.terms((x, yy, th, ph), (xd, yd, thd, phd))
+    # rows 1-3 of eq (7) and eq (9), unknowns (x'', y'', theta'', lambda1, lambda2)
+    a = np.zeros((5, 5))
+    a[:3, :3] = mass[:3, :3]
+    a[:3, 3:] = -w[:, :3].T
+    a[3:, :3] = w[:, :3]
+    r = np.concatenate((-b[:3] - mass[:3, 3] * phdd, -drift - w[:, 3] * phdd))
     sol = np.linalg.solve(a, r)
-    xdd, ydd, thdd = sol[0], sol[1], sol[2]
     # row 4 of eq (7): tau = M4 . q'' + B4
-    tau = m14 * xdd + m24 * ydd + m34 * thdd + m44 * phdd - M2 * H1 * H2 * thd * thd * s_p
-    v1 = c_t * xd + s_t * yd  # p1' . e1 = c1' . e1: b1 e1' is normal to e1
-    return [xd, yd, thd, xdd, ydd, thdd, tau * phd, v1]
+    tau = mass[3, :3] @ sol[:3] + mass[3, 3] * phdd + b[3]
+    v1 = math.cos(th) * xd + math.sin(th) * yd  # p1' . e1 = c1' . e1: b1 e1' is normal to e1
+    return [xd, yd, thd, sol[0], sol[1], sol[2], tau * phd, v1]
 
 
 def run():
@@ -100,8 +63,7 @@ def run():
 def initial_state():
     """As the Rust runtime starts: x = y = theta = 0, x' = 0, and (y', theta') from eq (9)."""
     ph, phd, _ = steering(0.0)
-    w = np.array([[1.0, -B1], [math.cos(ph), H1 * math.cos(ph) - L2]])
-    y_dot, theta_dot = np.linalg.solve(w, np.array([0.0, L2 * phd]))
+    y_dot, theta_dot = initial_velocity(VEHICLE, ph, phd)
     return [0.0, 0.0, 0.0, 0.0, y_dot, theta_dot, 0.0, 0.0]
 
 

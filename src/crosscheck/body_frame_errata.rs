@@ -7,26 +7,13 @@
 //! use the symbolic reduction. The other entries evaluate the printed claims on the generated
 //! functions at seeded pseudo-random states.
 
+use super::Sequence;
 use super::errata::{Entry, RELATIVE_TOLERANCE, relative_difference, sample_points, verdict};
 use crate::model::{dynamics, reduced};
 use crate::params::Nondimensional;
 
 /// States at which the body-frame claims are evaluated (a fixed pseudo-random sequence).
 const STATES: usize = 200;
-
-/// A reproducible uniform sequence in [lo, hi) (SplitMix64), so that the report is deterministic.
-struct Sequence(u64);
-
-impl Sequence {
-    fn next(&mut self, lo: f64, hi: f64) -> f64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^= z >> 31;
-        lo + (hi - lo) * (z >> 11) as f64 / (1u64 << 53) as f64
-    }
-}
 
 /// Eq (12) as printed: B_b = B(theta = 0) + the column printed after it, with delta_i = 1 - beta_i.
 pub fn printed_body_velocity_terms(phi: f64, vb: &[f64; 4], p: &Nondimensional) -> [f64; 4] {

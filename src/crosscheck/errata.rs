@@ -444,18 +444,19 @@ fn determinant_entries() -> Vec<Entry> {
                 id: ids[k],
                 status: verdict(first_difference.is_none(), backs, rejects),
                 printed: format!("Table 2, {}", DETERMINANT_NAMES[k].replace('D', "Delta")),
-                derived: format!(
-                    "generated/determinants.rs `det_a{}`",
-                    if k == 0 {
-                        String::new()
-                    } else {
-                        format!("_{}", &DETERMINANT_NAMES[k][1..])
-                    }
-                ),
+                derived: format!("generated/determinants.rs `{}`", generated_determinant(k)),
                 evidence,
             }
         })
         .collect()
+}
+
+/// The name of determinant `k`'s function in `generated/determinants.rs` (`det_a`, `det_a_45`, ...).
+pub fn generated_determinant(k: usize) -> String {
+    match &DETERMINANT_NAMES[k][1..] {
+        "" => "det_a".into(),
+        removed => format!("det_a_{removed}"),
+    }
 }
 
 /// The derived minor that the printed determinant `k` of Table 2 equals everywhere, if any.

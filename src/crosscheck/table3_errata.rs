@@ -19,7 +19,10 @@
 //! unconstrained minimiser in 7 variables (the box is mapped smoothly onto R^7), and that does
 //! not justify a general optimisation framework's dependencies.
 
-use super::errata::{Entry, VANISHING, numeric_minor, removed_indices, sample_points, verdict};
+use super::Sequence;
+use super::errata::{
+    Entry, VANISHING, generated_determinant, numeric_minor, removed_indices, sample_points, verdict,
+};
 use crate::coefficients::{DETERMINANT_NAMES, determinants};
 use crate::params::Nondimensional;
 
@@ -51,17 +54,6 @@ pub struct Condition {
     pub parts: Vec<Part>,
 }
 
-fn slot(p: &mut Nondimensional, i: usize) -> &mut f64 {
-    match i {
-        0 => &mut p.alpha,
-        1 => &mut p.beta1,
-        2 => &mut p.beta2,
-        3 => &mut p.eta1,
-        4 => &mut p.eta2,
-        _ => &mut p.kappa,
-    }
-}
-
 fn value(p: &Nondimensional, i: usize) -> f64 {
     [p.alpha, p.beta1, p.beta2, p.eta1, p.eta2, p.kappa][i]
 }
@@ -71,7 +63,7 @@ impl Condition {
     pub fn impose(&self, p: &mut Nondimensional, phi: &mut f64, skip: Option<usize>) {
         for (i, part) in self.parts.iter().enumerate() {
             if let (Part::Param(k, v), false) = (part, skip == Some(i)) {
-                *slot(p, *k) = *v;
+                crate::reversal::Axis(*k).set(p, *v);
             }
         }
         for (i, part) in self.parts.iter().enumerate() {
@@ -308,20 +300,6 @@ pub fn table3_residuals() -> Vec<(&'static str, f64, f64)> {
         .collect()
 }
 
-/// A reproducible uniform sequence (SplitMix64).
-struct Sequence(u64);
-
-impl Sequence {
-    fn next(&mut self, lo: f64, hi: f64) -> f64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^= z >> 31;
-        lo + (hi - lo) * (z >> 11) as f64 / (1u64 << 53) as f64
-    }
-}
-
 /// alpha stays this far inside (0, 1), the open interval of the paper's analysis.
 pub const ALPHA_MARGIN: f64 = 0.01;
 
@@ -506,12 +484,8 @@ pub fn entries() -> Vec<Entry> {
                         .join("; or ")
                 ),
                 derived: format!(
-                    "generated/determinants.rs `det_a{}`, and nalgebra's determinant of the assembled A",
-                    if k == 0 {
-                        String::new()
-                    } else {
-                        format!("_{}", &DETERMINANT_NAMES[k][1..])
-                    }
+                    "generated/determinants.rs `{}`, and nalgebra's determinant of the assembled A",
+                    generated_determinant(k)
                 ),
                 evidence,
             }

@@ -4,7 +4,7 @@
 //!   M(q) q'' + B(q, q') = E tau + W(q)^T Lambda,      W(q) q'' + W'(q, q') q' = 0      (7), (9)
 //! ```
 //!
-//! Only the positions are written by hand (geometry of NOTES.md):
+//! Only the positions are written by hand (the geometry of docs/paper-notes.md):
 //! p1 = c1 - b1 e1, joint = c1 + h1 e1, c2 = joint - h2 e2, p2 = joint - l2 e2, h_i = l_i - b_i,
 //! link 2 at heading theta + phi. The kinetic energy, M, B (Euler-Lagrange), the no-skid rows
 //! W (from sigma_i = p_i' . e_i_perp) and the drift W' q' all follow by differentiation.
