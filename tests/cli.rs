@@ -157,8 +157,22 @@ fn errata_json_lists_the_required_ids() {
         .map(|e| e["id"].as_str().unwrap())
         .collect();
     for id in [
-        "table1.a2", "eq12", "eq13", "eq14", "eq15", "eq16", "eq17", "table3.D", "table3.D4",
-        "table3.D5", "table3.D6", "table3.D45", "table3.D46", "table3.D56", "table3.D456", "eq29",
+        "table1.a2",
+        "eq12",
+        "eq13",
+        "eq14",
+        "eq15",
+        "eq16",
+        "eq17",
+        "table3.D",
+        "table3.D4",
+        "table3.D5",
+        "table3.D6",
+        "table3.D45",
+        "table3.D46",
+        "table3.D56",
+        "table3.D456",
+        "eq29",
     ] {
         assert!(ids.contains(&id), "{id} missing from {ids:?}");
     }

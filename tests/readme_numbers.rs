@@ -136,7 +136,7 @@ fn figure_sentences(s: &Value) -> Vec<String> {
 fn bench_sentences(b: &Value) -> Vec<String> {
     let m = &b["machine"];
     let mut out = vec![format!(
-        "`twistcar bench --peer-python PATH` on a {}, {} cores (one run, best of 3; `benches/last_run.json`):",
+        "`twistcar bench --peer-python PATH` on a {}, {} cores (one run; the two sweeps and the verify run once, everything else best of 3; `benches/last_run.json`):",
         m["cpu"].as_str().unwrap(),
         m["cores"]
     )];

@@ -333,3 +333,17 @@ pub fn fig8_fig9(
     files.extend([png, data]);
     Ok(files)
 }
+
+#[cfg(test)]
+mod tests {
+    /// Figs 6 and 7 draw four skid states: each needs its own line style and legend label.
+    #[test]
+    fn the_four_skid_states_have_four_styles() {
+        for i in 0..4 {
+            for j in 0..i {
+                assert!(super::STROKES[i] != super::STROKES[j], "states {j} and {i}");
+                assert_ne!(super::STATE_LABELS[i], super::STATE_LABELS[j]);
+            }
+        }
+    }
+}
