@@ -89,16 +89,19 @@ pub fn errata_text(entries: &[Entry]) -> String {
     let mut s = String::from(
         "Errata report: printed formulas of the Twistcar paper against the derivation\n",
     );
-    let bad = entries
-        .iter()
-        .filter(|e| e.status == Status::Disagrees)
-        .count();
-    s += &format!("{} formulas checked, {bad} disagree\n", entries.len());
+    let count = |status: Status| entries.iter().filter(|e| e.status == status).count();
+    s += &format!(
+        "{} formulas checked: {} disagree, {} unresolved, {} agree\n",
+        entries.len(),
+        count(Status::Disagrees),
+        count(Status::Unresolved),
+        count(Status::Agrees)
+    );
     for e in entries {
-        let word = if e.status == Status::Agrees {
-            "agrees"
-        } else {
-            "DISAGREES"
+        let word = match e.status {
+            Status::Agrees => "agrees",
+            Status::Disagrees => "DISAGREES",
+            Status::Unresolved => "UNRESOLVED (the numerical evidence does not settle it)",
         };
         s += &format!(
             "\n[{}] {word}\n  printed:  {}\n  derived:  {}\n  evidence: {}\n",
@@ -107,6 +110,7 @@ pub fn errata_text(entries: &[Entry]) -> String {
     }
     s
 }
+
 
 pub fn verify_text(r: &crate::crosscheck::verify::VerifyReport) -> String {
     let mut s = format!(
@@ -165,4 +169,28 @@ pub fn periodic_text(r: &crate::simulation::periodic::PeriodicReport) -> String 
         r.energy_residual,
         r.antisymmetry_residual
     )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn an_unresolved_entry_is_printed_as_unresolved() {
+        let entry = |id, status| Entry {
+            id,
+            status,
+            printed: String::new(),
+            derived: String::new(),
+            evidence: String::new(),
+        };
+        let text = errata_text(&[
+            entry("a", Status::Unresolved),
+            entry("b", Status::Disagrees),
+            entry("c", Status::Agrees),
+        ]);
+        assert!(text.contains("3 formulas checked: 1 disagree, 1 unresolved, 1 agree"));
+        assert!(text.contains("[a] UNRESOLVED"));
+        assert!(text.contains("[b] DISAGREES") && text.contains("[c] agrees"));
+    }
 }
