@@ -198,7 +198,7 @@ pub fn run(json: bool, peers: Option<Peers>) -> anyhow::Result<()> {
     let mut sweep_rows = vec![];
     let sweep_time = time(
         || {
-            sweep_rows = crate::figures::hybrid_figures::section5_sweep_at(
+            sweep_rows = crate::scenarios::section5_sweep(
                 &omegas,
                 crate::simulation::normal_forces::Variant::Vector,
             );

@@ -111,7 +111,6 @@ pub fn errata_text(entries: &[Entry]) -> String {
     s
 }
 
-
 pub fn verify_text(r: &crate::crosscheck::verify::VerifyReport) -> String {
     let mut s = format!(
         "Series against simulation about phi0 = {} ({})\n",

@@ -41,6 +41,16 @@ pub fn section5_model(omega: f64, normal_forces: Variant) -> HybridModel {
     )
 }
 
+/// Section 5's robot at the given frequencies: one row per frequency, failures included.
+pub fn section5_sweep(omegas: &[f64], normal_forces: Variant) -> Vec<SweepRow> {
+    sweep::sweep(
+        |w| section5_model(w, normal_forces),
+        omegas,
+        TOLERANCES,
+        |_, _| {},
+    )
+}
+
 /// Section 5.2's sweep frequencies.
 pub fn section5_frequencies() -> Vec<f64> {
     let (min, max, step) = SECTION5_SWEEP;
@@ -66,7 +76,7 @@ pub const FIG7_OMEGA: f64 = 6.0;
 impl Section5Variant {
     pub fn compute(normal_forces: Variant) -> Result<Self, HybridError> {
         let make = |w: f64| section5_model(w, normal_forces);
-        let rows = sweep::sweep(make, &section5_frequencies(), TOLERANCES, |_, _| {});
+        let rows = section5_sweep(&section5_frequencies(), normal_forces);
         let summary = SweepSummary::new(make, &rows, TOLERANCES, normal_forces);
         let at = |w: f64| periodic::periodic(&make(w), TOLERANCES).map(|(r, _)| r);
         Ok(Section5Variant {

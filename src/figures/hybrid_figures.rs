@@ -183,31 +183,6 @@ pub fn fig7(out: &Path) -> anyhow::Result<Vec<PathBuf>> {
     time_plot(out, "fig7", 6.0, true)
 }
 
-/// The sweep of Section 5.2 (0.3 to 8.5 rad/s in steps of 0.05) with the given normal forces.
-pub fn section5_sweep(variant: Variant) -> Vec<SweepRow> {
-    section5_sweep_at(&crate::scenarios::section5_frequencies(), variant)
-}
-
-/// Section 5's robot at the given frequencies: one row per frequency, failures included.
-pub fn section5_sweep_at(omegas: &[f64], variant: Variant) -> Vec<SweepRow> {
-    sweep::sweep(
-        |w| section5_model(w, variant),
-        omegas,
-        periodic::TOLERANCES,
-        |_, _| {},
-    )
-}
-
-/// The summary (located transitions, optima, failures) of a Section 5 sweep.
-pub fn section5_summary(rows: &[SweepRow], variant: Variant) -> SweepSummary {
-    SweepSummary::new(
-        |w| section5_model(w, variant),
-        rows,
-        periodic::TOLERANCES,
-        variant,
-    )
-}
-
 pub fn fig8_fig9(
     out: &Path,
     rows: &[SweepRow],
