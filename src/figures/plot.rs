@@ -1,6 +1,7 @@
 //! Line charts with plotters: panels of labelled series, PNG output with the bundled DejaVu Sans
 //! (no system fonts needed).
 
+use plotters::element::DashedPathElement;
 use plotters::prelude::*;
 use std::path::Path;
 
@@ -17,9 +18,9 @@ impl Stroke {
     fn pattern(self) -> Option<(u32, u32)> {
         match self {
             Stroke::Solid => None,
-            Stroke::Dashed => Some((10, 6)),
-            Stroke::Dotted => Some((3, 4)),
-            Stroke::LongDash => Some((24, 5)),
+            Stroke::Dashed => Some((8, 5)),
+            Stroke::Dotted => Some((2, 4)),
+            Stroke::LongDash => Some((16, 5)),
         }
     }
 }
@@ -74,6 +75,9 @@ impl Panel {
         }
     }
 }
+
+/// Length of a legend's line swatch, px: long enough to show two periods of the longest dash.
+const LEGEND_SWATCH: i32 = 40;
 
 pub const PALETTE: [RGBColor; 6] = [
     RGBColor(31, 119, 180),
@@ -182,12 +186,15 @@ pub fn draw(
                 if !labelled {
                     labelled = true;
                     let stroke = s.stroke;
+                    // the swatch shows the line's own dash pattern (a solid line: one long dash)
+                    let (dash, gap) = stroke.pattern().unwrap_or((100, 1));
                     drawn.label(s.label.as_str()).legend(move |(x, y)| {
-                        let pts: Vec<(i32, i32)> = match stroke {
-                            Stroke::Solid | Stroke::LongDash => vec![(x, y), (x + 24, y)],
-                            _ => vec![(x, y), (x + 8, y)],
-                        };
-                        PathElement::new(pts, style)
+                        DashedPathElement::new(
+                            vec![(x, y), (x + LEGEND_SWATCH, y)],
+                            dash,
+                            gap,
+                            style,
+                        )
                     });
                 }
             }
@@ -229,6 +236,7 @@ pub fn draw(
             .label_font(("sans-serif", 14))
             .background_style(WHITE.mix(0.85))
             .border_style(BLACK.mix(0.4))
+            .legend_area_size(LEGEND_SWATCH + 8)
             .position(SeriesLabelPosition::UpperLeft)
             .draw()?;
     }
