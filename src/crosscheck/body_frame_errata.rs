@@ -243,6 +243,9 @@ fn null_space_entries() -> Vec<Entry> {
     ]
 }
 
+/// Eqs (16) and (17) are claims about F itself, so they are evaluated on the derived F.
+const DERIVED_F_NOTE: &str = " (evaluated on the derived F, which tests/reduced_f.rs checks against a path through the inertial DAE that does not use the body-frame algebra)";
+
 /// Eq (16)'s structure (F linear in v and phi'', quadratic in phi') and eq (17)'s evenness,
 /// from finite differences of the generated F (exact for polynomials of the stated degree).
 fn structure_entries() -> Vec<Entry> {
@@ -303,7 +306,7 @@ fn structure_entries() -> Vec<Entry> {
                 } else {
                     "the stated structure does not hold"
                 }
-            ),
+            ) + DERIVED_F_NOTE,
         },
         Entry {
             id: "eq17",
@@ -316,7 +319,7 @@ fn structure_entries() -> Vec<Entry> {
             derived: "generated/reduced.rs `reduced_f`".into(),
             evidence: format!(
                 "at {count} states: |F(v, -phi, -phi', -phi'') - F| <= {even0:.1e} and |F(v, 2 pi - phi, -phi', -phi'') - F| <= {even_pi:.1e} of F's scale (tolerance {tol:.0e})"
-            ),
+            ) + DERIVED_F_NOTE,
         },
     ]
 }
