@@ -18,6 +18,25 @@ fn json(args: &[&str]) -> serde_json::Value {
     serde_json::from_slice(&out.stdout).unwrap()
 }
 
+/// The command fails with one line on stderr that names `flag`.
+fn assert_refused(args: &[&str], flag: &str) {
+    let r = twistcar(args);
+    let err = String::from_utf8_lossy(&r.stderr);
+    assert!(!r.status.success(), "{args:?} succeeded");
+    assert_eq!(err.trim().lines().count(), 1, "{args:?}: {err}");
+    assert!(err.contains(flag), "{args:?}: {err}");
+}
+
+/// Nothing is left in `dir`; then it is removed.
+fn assert_no_file_left(dir: &std::path::Path) {
+    assert_eq!(
+        std::fs::read_dir(dir).unwrap().count(),
+        0,
+        "a partial file was left"
+    );
+    std::fs::remove_dir_all(dir).unwrap();
+}
+
 const ROBOT: [&str; 12] = [
     "--alpha", "0.5277", "--beta1", "0.572", "--beta2", "0.5", "--eta1", "0.0833", "--eta2",
     "0.0833", "--kappa", "0.1",
@@ -246,18 +265,9 @@ fn bad_simulation_input_is_refused_and_leaves_no_file() {
         (&["verify", "--preset", "robot", "--eps=-0.2,0.1"], "--eps"),
     ];
     for (args, flag) in cases {
-        let r = twistcar(args);
-        let err = String::from_utf8_lossy(&r.stderr);
-        assert!(!r.status.success(), "{args:?} succeeded");
-        assert_eq!(err.trim().lines().count(), 1, "{args:?}: {err}");
-        assert!(err.contains(flag), "{args:?}: {err}");
+        assert_refused(args, flag);
     }
-    assert_eq!(
-        std::fs::read_dir(&dir).unwrap().count(),
-        0,
-        "a partial file was left"
-    );
-    std::fs::remove_dir_all(&dir).unwrap();
+    assert_no_file_left(&dir);
 }
 
 #[test]
@@ -425,11 +435,7 @@ fn bad_friction_input_is_refused() {
         ),
     ];
     for (args, flag) in cases {
-        let r = twistcar(args);
-        let err = String::from_utf8_lossy(&r.stderr);
-        assert!(!r.status.success(), "{args:?} succeeded");
-        assert_eq!(err.trim().lines().count(), 1, "{args:?}: {err}");
-        assert!(err.contains(flag), "{args:?}: {err}");
+        assert_refused(args, flag);
     }
     assert!(!std::path::Path::new("/tmp/never.csv").exists());
 }
@@ -620,20 +626,11 @@ fn more_bad_input_is_refused_naming_the_flag_and_leaves_no_file() {
             args.push(png.to_string());
         }
         let refs: Vec<&str> = args.iter().map(String::as_str).collect();
-        let r = twistcar(&refs);
-        let err = String::from_utf8_lossy(&r.stderr);
-        assert!(!r.status.success(), "{args:?} succeeded");
-        assert_eq!(err.trim().lines().count(), 1, "{args:?}: {err}");
-        assert!(err.contains(flag), "{args:?}: {err}");
+        assert_refused(&refs, flag);
     }
     std::fs::remove_file(&file).unwrap();
     assert!(!summary.exists());
-    assert_eq!(
-        std::fs::read_dir(&dir).unwrap().count(),
-        0,
-        "a partial file was left"
-    );
-    std::fs::remove_dir_all(&dir).unwrap();
+    assert_no_file_left(&dir);
 }
 
 /// `sweep --summary`: every requested frequency is a CSV row, and the summary has the located

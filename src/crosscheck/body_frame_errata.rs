@@ -219,11 +219,11 @@ fn null_space_entries() -> Vec<Entry> {
         },
         Entry {
             id: "eq14",
-            status: verdict(holds(g_gap), holds(w_gap), !holds(g_gap)),
+            status: verdict(holds(g_gap), holds(in_kernel), !holds(g_gap)),
             printed: "(14): phi' = ((alpha - cos phi)^2 + sin^2 phi (1 + beta1^2)) u = g(phi) u".into(),
             derived: "generated/reduced.rs `g` (the phi' component of w_u)".into(),
             evidence: format!(
-                "at {count} angles: printed and derived g differ by at most {g_gap:.1e} relative (tolerance {tol:.0e})"
+                "at {count} angles: printed and derived g differ by at most {g_gap:.1e} relative; the derived w_u, whose phi' component is g, lies in the kernel of W_b to {in_kernel:.1e} (tolerance {tol:.0e})"
             ),
         },
         Entry {

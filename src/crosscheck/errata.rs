@@ -360,6 +360,12 @@ fn structure_entry(
 /// The determinant of eq (31)'s A assembled numerically from the generated M and W at theta = 0
 /// (l1 = m1 = 1), with the rows/columns in `removed` (1-based) deleted, by nalgebra's LU.
 pub fn numeric_minor(phi: f64, p: &Nondimensional, removed: &[usize]) -> f64 {
+    assembled_minor(phi, p, removed).determinant()
+}
+
+/// Eq (31)'s A assembled from the generated M and W at theta = 0 (l1 = m1 = 1), without the
+/// rows/columns in `removed` (1-based).
+pub fn assembled_minor(phi: f64, p: &Nondimensional, removed: &[usize]) -> nalgebra::DMatrix<f64> {
     let phys = p.to_physical_unit();
     let q = [0.0, 0.0, 0.0, phi];
     let m = dynamics::mass_matrix(&q, &phys);
@@ -371,8 +377,7 @@ pub fn numeric_minor(phi: f64, p: &Nondimensional, removed: &[usize]) -> f64 {
         _ => 0.0,
     });
     let keep: Vec<usize> = (0..6).filter(|k| !removed.contains(&(k + 1))).collect();
-    let sub = nalgebra::DMatrix::from_fn(keep.len(), keep.len(), |i, j| a[(keep[i], keep[j])]);
-    sub.determinant()
+    nalgebra::DMatrix::from_fn(keep.len(), keep.len(), |i, j| a[(keep[i], keep[j])])
 }
 
 pub fn removed_indices(name: &str) -> Vec<usize> {

@@ -21,7 +21,8 @@
 
 use super::Sequence;
 use super::errata::{
-    Entry, VANISHING, generated_determinant, numeric_minor, removed_indices, sample_points, verdict,
+    Entry, VANISHING, assembled_minor, generated_determinant, numeric_minor, removed_indices,
+    sample_points, verdict,
 };
 use crate::coefficients::{DETERMINANT_NAMES, determinants};
 use crate::params::Nondimensional;
@@ -245,29 +246,11 @@ pub fn singularity_ratio(phi: f64, p: &Nondimensional, k: usize) -> f64 {
     det.abs() / hadamard.max(1e-300)
 }
 
+/// The assembled minor's determinant and its Hadamard bound (the product of its column norms).
 fn minor_and_bound(phi: f64, p: &Nondimensional, removed: &[usize]) -> (f64, f64) {
-    use crate::model::dynamics;
-    let phys = p.to_physical_unit();
-    let q = [0.0, 0.0, 0.0, phi];
-    let m = dynamics::mass_matrix(&q, &phys);
-    let w = dynamics::constraint_rows(&q, &phys);
-    let entry = |i: usize, j: usize| match (i, j) {
-        (i, j) if i < 4 && j < 4 => m[i][j],
-        (i, j) if i < 4 => -w[j - 4][i],
-        (i, j) if j < 4 => w[i - 4][j],
-        _ => 0.0,
-    };
-    let keep: Vec<usize> = (0..6).filter(|k| !removed.contains(&(k + 1))).collect();
-    let bound: f64 = keep
-        .iter()
-        .map(|&j| {
-            keep.iter()
-                .map(|&i| entry(i, j).powi(2))
-                .sum::<f64>()
-                .sqrt()
-        })
-        .product();
-    (numeric_minor(phi, p, removed), bound)
+    let a = assembled_minor(phi, p, removed);
+    let bound: f64 = a.column_iter().map(|c| c.norm()).product();
+    (a.determinant(), bound)
 }
 
 /// The closed-form and the nalgebra determinant relative to the unconstrained point, after
