@@ -13,7 +13,7 @@
 
 use crate::model::dynamics;
 use crate::params::Physical;
-use nalgebra::{Matrix2, Matrix3, Vector2, Vector3};
+use nalgebra::{Matrix3, Vector3};
 
 /// How each axle's row of the system is closed.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -84,8 +84,7 @@ pub fn solve_with(
     let s = |k: usize| -terms.constraint_drift[k] - w[k][3] * phidd;
     let accel = match *sticking {
         [k1, k2] => {
-            let (g, rhs) = gram2(&w3[k1], &w3[k2], s(k1), s(k2));
-            let c = g.lu().solve(&rhs)?;
+            let c = solve2(&gram2(&w3[k1], &w3[k2]), [s(k1), s(k2)])?;
             let a_p = w3[k1] * c[0] + w3[k2] * c[1];
             let n = w3[k1].cross(&w3[k2]);
             let z = n.dot(&(r - m3 * a_p)) / nonzero(n.dot(&(m3 * n)))?;
@@ -102,24 +101,22 @@ pub fn solve_with(
             let n1 = wk.cross(&helper).normalize();
             let n2 = wk.cross(&n1).normalize();
             let basis = nalgebra::Matrix3x2::from_columns(&[n1, n2]);
-            let z = (basis.transpose() * m3 * basis)
-                .lu()
-                .solve(&(basis.transpose() * (r - m3 * a_p)))?;
-            a_p + basis * z
+            let projected = basis.transpose() * m3 * basis;
+            let rhs = basis.transpose() * (r - m3 * a_p);
+            let reduced = [
+                [projected[(0, 0)], projected[(0, 1)]],
+                [projected[(1, 0)], projected[(1, 1)]],
+            ];
+            let z = solve2(&reduced, [rhs.x, rhs.y])?;
+            a_p + n1 * z[0] + n2 * z[1]
         }
-        _ => m3.lu().solve(&r)?,
+        _ => solve3(&m3, &r)?,
     };
     let residual = m3 * accel - r;
     match *sticking {
         [k1, k2] => {
-            let (g, rhs) = gram2(
-                &w3[k1],
-                &w3[k2],
-                w3[k1].dot(&residual),
-                w3[k2].dot(&residual),
-            );
-            let l = g.lu().solve(&rhs)?;
-            (lambda[k1], lambda[k2]) = (l[0], l[1]);
+            let rhs = [w3[k1].dot(&residual), w3[k2].dot(&residual)];
+            [lambda[k1], lambda[k2]] = solve2(&gram2(&w3[k1], &w3[k2]), rhs)?;
         }
         [k] => lambda[k] = w3[k].dot(&residual) / nonzero(w3[k].norm_squared())?,
         _ => {}
@@ -138,11 +135,34 @@ fn nonzero(x: f64) -> Option<f64> {
     (x.abs() > f64::MIN_POSITIVE && x.is_finite()).then_some(x)
 }
 
-/// The Gram matrix of two rows and a right-hand side.
-fn gram2(a: &Vector3<f64>, b: &Vector3<f64>, ra: f64, rb: f64) -> (Matrix2<f64>, Vector2<f64>) {
-    (
-        Matrix2::new(a.dot(a), a.dot(b), a.dot(b), b.dot(b)),
-        Vector2::new(ra, rb),
+/// The Gram matrix of two rows.
+fn gram2(a: &Vector3<f64>, b: &Vector3<f64>) -> [[f64; 2]; 2] {
+    let ab = a.dot(b);
+    [[a.dot(a), ab], [ab, b.dot(b)]]
+}
+
+// The systems here are 2x2 and 3x3 and well scaled (Gram matrices, projected inertias), so
+// Cramer's rule is exact enough and several times faster than a general LU.
+
+/// A x = r by Cramer's rule; None if A is singular.
+fn solve2(a: &[[f64; 2]; 2], r: [f64; 2]) -> Option<[f64; 2]> {
+    let det = nonzero(a[0][0] * a[1][1] - a[0][1] * a[1][0])?;
+    Some([
+        (r[0] * a[1][1] - a[0][1] * r[1]) / det,
+        (a[0][0] * r[1] - a[1][0] * r[0]) / det,
+    ])
+}
+
+/// M x = r by the adjugate; None if M is singular.
+fn solve3(m: &Matrix3<f64>, r: &Vector3<f64>) -> Option<Vector3<f64>> {
+    let (c0, c1, c2) = (m.column(0), m.column(1), m.column(2));
+    let det = nonzero(c0.dot(&c1.cross(&c2)))?;
+    Some(
+        Vector3::new(
+            r.dot(&c1.cross(&c2)),
+            c0.dot(&r.cross(&c2)),
+            c0.dot(&c1.cross(r)),
+        ) / det,
     )
 }
 

@@ -1,16 +1,23 @@
 //! Adaptive integration with dense output and event location.
 //!
-//! Steps are taken by the `differential-equations` crate's Verner 9(8) pair `rkv989e` with its
-//! 9th-order interpolant. (Its DOP853 was the first choice, but in version 0.6.1 the DOP853
-//! dense output is wrong away from the step's end and midpoint: 3e-8 at a quarter step for
-//! y'' = -y at rtol 1e-12, against 5e-13 for rkv989e; `tests/integrator.rs` guards the
-//! interpolant.) After each accepted step an [`Observer`] sees the step's
-//! interpolant on [t_prev, t_curr]: it samples output, accumulates, and locates events. An event
-//! is a function g(t, y) whose sign change inside the step is located by [`locate_root`] on the
-//! interpolant; the observer may then restart the integration from the located state (a hybrid
-//! reset: the state stays, the right-hand side changes), which discards the rest of the step.
+//! Steps use Verner's "most efficient" 9(8) pair with its 9th-order interpolant (16 stages, 10
+//! more for the interpolant), with the coefficients of the `differential-equations` crate
+//! (`ButcherTableau::rkv989e`). The stepping loop is our own, for two reasons: the crate
+//! evaluates the 10 interpolant stages after every accepted step, although an observer here
+//! needs the interpolant only in the few steps that hold an output time or an event (about one
+//! step in fifty in a periodic run), which made a third of all right-hand-side calls wasted; and
+//! its dense output for DOP853 is wrong away from the step's end and midpoint in version 0.6.1
+//! (3e-8 at a quarter step for y'' = -y at rtol 1e-12). `tests/integrator.rs` guards the
+//! interpolant and the event location.
+//!
+//! After each accepted step an [`Observer`] sees the step's interpolant on [t_prev, t_curr]: it
+//! samples output, accumulates, and locates events. An event is a function g(t, y) whose sign
+//! change inside the step is located by [`locate_root`] on the interpolant; the observer may
+//! then restart the integration from the located state (a hybrid reset: the state stays, the
+//! right-hand side changes), which discards the rest of the step.
 
-use differential_equations::prelude::*;
+use differential_equations::tableau::ButcherTableau;
+use std::sync::LazyLock;
 
 /// What to do after a step.
 pub enum StepOutcome<const N: usize> {
@@ -36,59 +43,6 @@ pub trait System<const N: usize> {
     fn rhs(&self, t: f64, y: &[f64; N], dydt: &mut [f64; N]);
 }
 
-struct Ode<'a, S>(&'a S);
-
-impl<const N: usize, S: System<N>> ODE<f64, [f64; N]> for Ode<'_, S> {
-    fn diff(&self, t: f64, y: &[f64; N], dydt: &mut [f64; N]) {
-        self.0.rhs(t, y, dydt);
-    }
-}
-
-struct Adapter<'a, O> {
-    observer: &'a mut O,
-    stopped: &'a mut bool,
-    /// The last time with a finite state, once a step produced a non-finite one.
-    non_finite_after: &'a mut Option<f64>,
-}
-
-impl<const N: usize, O: Observer<N>> Solout<f64, [f64; N]> for Adapter<'_, O> {
-    fn solout<I>(
-        &mut self,
-        t_curr: f64,
-        t_prev: f64,
-        y_curr: &[f64; N],
-        _y_prev: &[f64; N],
-        interpolator: &mut I,
-        _solution: &mut Solution<f64, [f64; N]>,
-    ) -> ControlFlag<f64, [f64; N]>
-    where
-        I: Interpolation<f64, [f64; N]> + ?Sized,
-    {
-        // a NaN right-hand side (an undefined model) does not fail the step control: stop here
-        if y_curr.iter().any(|v| !v.is_finite()) {
-            *self.non_finite_after = Some(t_prev);
-            return ControlFlag::Terminate;
-        }
-        let mut dense = |t: f64| {
-            if t >= t_curr {
-                *y_curr
-            } else {
-                interpolator
-                    .interpolate(t.max(t_prev))
-                    .expect("time inside the step")
-            }
-        };
-        match self.observer.step(t_prev, t_curr, y_curr, &mut dense) {
-            StepOutcome::Continue => ControlFlag::Continue,
-            StepOutcome::Restart(t, y) => ControlFlag::ModifyState(t, y),
-            StepOutcome::Stop => {
-                *self.stopped = true;
-                ControlFlag::Terminate
-            }
-        }
-    }
-}
-
 #[derive(Clone, Copy, Debug)]
 pub struct Tolerances {
     pub rtol: f64,
@@ -110,6 +64,150 @@ pub enum IntegrationError {
     Failed { t: f64, message: String },
 }
 
+const STAGES: usize = 16;
+const ALL_STAGES: usize = 26;
+const ORDER: usize = 9;
+/// Step-size control: h_new = h * clamp(SAFETY * err^(-1/9), MIN_SCALE, MAX_SCALE).
+const SAFETY: f64 = 0.9;
+const MIN_SCALE: f64 = 0.2;
+const MAX_SCALE: f64 = 10.0;
+/// A step shorter than this fraction of |t| (or of 1) counts as a failure.
+const MIN_RELATIVE_STEP: f64 = 1e-14;
+const MAX_STEPS: usize = 50_000_000;
+
+/// The tableau with each row's nonzero coefficients listed, so a stage costs only its terms.
+struct Method {
+    c: [f64; ALL_STAGES],
+    rows: Vec<Vec<(usize, f64)>>,
+    b: [f64; STAGES],
+    /// b - b_hat: the error estimate's weights.
+    e: [f64; STAGES],
+    /// Interpolant weights: stage i's weight at s = (t - t_prev)/h is s * sum_j bi[i][j] s^j.
+    bi: [[f64; ALL_STAGES]; ALL_STAGES],
+}
+
+static VERNER: LazyLock<Method> = LazyLock::new(|| {
+    let t = ButcherTableau::<f64, STAGES, ALL_STAGES>::rkv989e();
+    let rows =
+        t.a.iter()
+            .map(|row| {
+                row.iter()
+                    .enumerate()
+                    .filter(|(_, a)| **a != 0.0)
+                    .map(|(j, a)| (j, *a))
+                    .collect()
+            })
+            .collect();
+    let bh = t.bh.expect("an embedded pair");
+    Method {
+        c: t.c,
+        rows,
+        b: t.b,
+        e: std::array::from_fn(|i| t.b[i] - bh[i]),
+        bi: t.bi.expect("an interpolant"),
+    }
+});
+
+/// One accepted step's data, enough for the interpolant.
+struct Step<'a, const N: usize, S> {
+    system: &'a S,
+    method: &'a Method,
+    t: f64,
+    h: f64,
+    y: [f64; N],
+    k: [[f64; N]; ALL_STAGES],
+    /// Whether the interpolant's extra stages of this step have been evaluated.
+    extended: bool,
+    evaluations: usize,
+}
+
+impl<const N: usize, S: System<N>> Step<'_, N, S> {
+    /// y + h sum_j a_ij k_j for row i.
+    fn stage_state(&self, i: usize) -> [f64; N] {
+        let mut y = self.y;
+        for &(j, a) in &self.method.rows[i] {
+            let ah = a * self.h;
+            for n in 0..N {
+                y[n] += ah * self.k[j][n];
+            }
+        }
+        y
+    }
+
+    fn stage(&mut self, i: usize) {
+        let y = self.stage_state(i);
+        let mut k = [0.0; N];
+        self.system
+            .rhs(self.t + self.method.c[i] * self.h, &y, &mut k);
+        self.k[i] = k;
+        self.evaluations += 1;
+    }
+
+    fn dense(&mut self, t: f64) -> [f64; N] {
+        if !self.extended {
+            for i in STAGES..ALL_STAGES {
+                self.stage(i);
+            }
+            self.extended = true;
+        }
+        let s = ((t - self.t) / self.h).clamp(0.0, 1.0);
+        let mut y = self.y;
+        for (i, bi) in self.method.bi.iter().enumerate() {
+            let w = s * bi[..ORDER].iter().rev().fold(0.0, |acc, b| acc * s + b) * self.h;
+            if w != 0.0 {
+                for n in 0..N {
+                    y[n] += w * self.k[i][n];
+                }
+            }
+        }
+        y
+    }
+}
+
+/// The error norm max_n |err_n| / (atol + rtol max(|y_n|, |y_new_n|)).
+fn error_norm<const N: usize>(
+    y: &[f64; N],
+    y_new: &[f64; N],
+    err: &[f64; N],
+    tol: Tolerances,
+) -> f64 {
+    (0..N)
+        .map(|n| (err[n] / (tol.atol + tol.rtol * y[n].abs().max(y_new[n].abs()))).abs())
+        .fold(0.0, f64::max)
+}
+
+/// Hairer's starting step (Solving ODEs I, II.4): an Euler step estimates the second
+/// derivative, and h^9 max(|f|, |f'|) = 0.01 in the error norm.
+fn initial_step<const N: usize, S: System<N>>(
+    system: &S,
+    t0: f64,
+    y0: &[f64; N],
+    f0: &[f64; N],
+    interval: f64,
+    tol: Tolerances,
+) -> f64 {
+    let scale: [f64; N] = std::array::from_fn(|n| tol.atol + tol.rtol * y0[n].abs());
+    let norm = |v: &[f64; N]| (0..N).map(|n| (v[n] / scale[n]).powi(2)).sum::<f64>();
+    let (dnf, dny) = (norm(f0), norm(y0));
+    let h = if dnf <= 1e-10 || dny <= 1e-10 {
+        1e-6
+    } else {
+        0.01 * (dny / dnf).sqrt()
+    };
+    let y1: [f64; N] = std::array::from_fn(|n| y0[n] + h * f0[n]);
+    let mut f1 = [0.0; N];
+    system.rhs(t0 + h, &y1, &mut f1);
+    let diff: [f64; N] = std::array::from_fn(|n| f1[n] - f0[n]);
+    let der2 = norm(&diff).sqrt() / h;
+    let der12 = dnf.sqrt().max(der2);
+    let h1 = if der12 <= 1e-15 {
+        (h * 1e-3).max(1e-6)
+    } else {
+        (0.01 / der12).powf(1.0 / ORDER as f64)
+    };
+    (100.0 * h).min(h1).min(interval)
+}
+
 /// Integrates from (t0, y0) to tf. Returns the number of right-hand-side evaluations and
 /// whether the observer stopped early.
 pub fn integrate<const N: usize, S: System<N>, O: Observer<N>>(
@@ -120,42 +218,90 @@ pub fn integrate<const N: usize, S: System<N>, O: Observer<N>>(
     tol: Tolerances,
     observer: &mut O,
 ) -> Result<(usize, bool), IntegrationError> {
-    let mut stopped = false;
-    let mut non_finite_after = None;
-    let method = ExplicitRungeKutta::rkv989e()
-        .rtol(tol.rtol)
-        .atol(tol.atol)
-        .max_steps(usize::MAX / 2);
-    let ode = Ode(system);
-    let result = IVP::ode(&ode, t0, tf, y0)
-        .solout(Adapter {
-            observer,
-            stopped: &mut stopped,
-            non_finite_after: &mut non_finite_after,
-        })
-        .method(method)
-        .solve();
-    if let Some(t) = non_finite_after {
-        return Err(IntegrationError::Failed {
-            t,
-            message: "the state became non-finite in the next step (the right-hand side is undefined there)".into(),
-        });
-    }
-    match result {
-        Ok(solution) => Ok((solution.evals.function, stopped)),
-        Err(e) => {
-            let (t, message) = match e {
-                Error::MaxSteps { t, .. } => (t, "too many steps".to_string()),
-                Error::StepSize { t, .. } => (t, "the step size fell below its minimum".into()),
-                Error::Stiffness { t, .. } => (t, "the problem looks stiff".into()),
-                Error::LinearAlgebra { t, msg, .. } => (t, msg),
-                Error::OutOfBounds { t_curr, .. } => (t_curr, "interpolation out of bounds".into()),
-                // raised before the first step
-                other => (t0, format!("{other:?}")),
-            };
-            Err(IntegrationError::Failed { t, message })
+    let method: &Method = &VERNER;
+    let fail = |t: f64, message: &str| IntegrationError::Failed {
+        t,
+        message: message.to_string(),
+    };
+    let mut step = Step {
+        system,
+        method,
+        t: t0,
+        h: 0.0,
+        y: y0,
+        k: [[0.0; N]; ALL_STAGES],
+        extended: false,
+        evaluations: 0,
+    };
+    let mut f0 = [0.0; N];
+    let mut restart = true;
+    let mut steps = 0;
+    while step.t < tf {
+        if restart {
+            system.rhs(step.t, &step.y, &mut f0);
+            step.h = initial_step(system, step.t, &step.y, &f0, tf - step.t, tol);
+            step.evaluations += 2;
+            restart = false;
+        }
+        steps += 1;
+        if steps > MAX_STEPS {
+            return Err(fail(step.t, "too many steps"));
+        }
+        if step.h < MIN_RELATIVE_STEP * step.t.abs().max(1.0) {
+            return Err(fail(step.t, "the step size fell below its minimum"));
+        }
+        let last = step.t + step.h >= tf;
+        if last {
+            step.h = tf - step.t;
+        }
+        step.k[0] = f0;
+        step.extended = false;
+        for i in 1..STAGES {
+            step.stage(i);
+        }
+        let mut y_new = step.y;
+        let mut err = [0.0; N];
+        for i in 0..STAGES {
+            let (b, e) = (method.b[i] * step.h, method.e[i] * step.h);
+            for n in 0..N {
+                y_new[n] += b * step.k[i][n];
+                err[n] += e * step.k[i][n];
+            }
+        }
+        let norm = error_norm(&step.y, &y_new, &err, tol);
+        if y_new.iter().any(|v| !v.is_finite()) || norm.is_nan() {
+            // an undefined right-hand side does not fail the step control: stop here
+            return Err(fail(
+                step.t,
+                "the state became non-finite in the next step (the right-hand side is undefined there)",
+            ));
+        }
+        let scale = (SAFETY * norm.powf(-1.0 / ORDER as f64)).clamp(MIN_SCALE, MAX_SCALE);
+        if norm > 1.0 {
+            step.h *= scale.min(1.0);
+            continue;
+        }
+        let (t_prev, t_curr) = (step.t, if last { tf } else { step.t + step.h });
+        let mut f_new = [0.0; N];
+        system.rhs(t_curr, &y_new, &mut f_new);
+        step.evaluations += 1;
+        let outcome = {
+            let mut dense = |t: f64| if t >= t_curr { y_new } else { step.dense(t) };
+            observer.step(t_prev, t_curr, &y_new, &mut dense)
+        };
+        match outcome {
+            StepOutcome::Continue => {
+                (step.t, step.y, f0) = (t_curr, y_new, f_new);
+                step.h *= scale;
+            }
+            StepOutcome::Restart(t, y) => {
+                (step.t, step.y) = (t, y);
+                restart = true;
+            }
+            StepOutcome::Stop => return Ok((step.evaluations, true)),
         }
     }
+    Ok((step.evaluations, false))
 }
 
 /// The root of g in [a, b] given g(a) and g(b) of opposite signs, by the Illinois variant of
