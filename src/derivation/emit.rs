@@ -3,6 +3,7 @@
 //! says what it is and where it comes from.
 
 use super::algebra::natural_number;
+use symbolica::evaluate::{ExportedInstructions, Instruction, Slot};
 use symbolica::prelude::*;
 
 #[derive(Clone, Copy, PartialEq)]
@@ -229,6 +230,24 @@ impl RustFile {
         );
     }
 
+    /// As [`RustFile::append_fn`], with the body computed from `exprs` by [`straight_line`]
+    /// and returned as `shape` of the outputs' names.
+    #[allow(clippy::too_many_arguments)]
+    pub fn append_computed(
+        &mut self,
+        doc: &str,
+        name: &str,
+        args: &str,
+        ret: &str,
+        prelude: &str,
+        exprs: &[Atom],
+        shape: impl Fn(&[String]) -> String,
+    ) {
+        let (statements, outputs) = straight_line(exprs);
+        let body = format!("{statements}{}", shape(&outputs));
+        self.append_fn(doc, name, args, ret, prelude, &body);
+    }
+
     /// Formatted with prettyplease so that long expressions break over lines deterministically.
     pub fn finish(self) -> String {
         let file = syn::parse_file(&self.buf)
@@ -259,4 +278,91 @@ impl MarkdownFile {
     pub fn equation(&mut self, lhs: &str, rhs: &str) {
         self.buf += &format!("$$\n{lhs} = {rhs}\n$$\n\n");
     }
+}
+
+/// Iterations of Symbolica's search for a Horner scheme (seeded, so the output is reproducible).
+const HORNER_ITERATIONS: usize = 100;
+
+/// Straight-line Rust that evaluates every expression of `exprs` at once: Symbolica's evaluator
+/// puts the sums in a Horner scheme over the most frequent variables and eliminates the common
+/// subexpressions across all of them; its instruction list is printed as `let` statements
+/// (`t*` temporaries, which may be rebound; `o*` outputs). Every free symbol becomes an input of
+/// the same name, so the caller's prelude must bind them. Returns the statements and the names
+/// holding the outputs, in the order of `exprs`.
+pub fn straight_line(exprs: &[Atom]) -> (String, Vec<String>) {
+    let mut symbols: Vec<Symbol> = exprs
+        .iter()
+        .flat_map(|e| e.get_all_symbols(false))
+        .collect::<std::collections::HashSet<_>>()
+        .into_iter()
+        .collect();
+    symbols.sort_by_key(|s| s.get_stripped_name().to_string());
+    let params: Vec<Atom> = symbols.iter().map(|s| Atom::var(*s)).collect();
+    let names: Vec<String> = symbols
+        .iter()
+        .map(|s| s.get_stripped_name().to_string())
+        .collect();
+    let evaluator = Atom::evaluator_multiple(exprs, &params)
+        .horner_iterations(HORNER_ITERATIONS)
+        .cores(1)
+        .build()
+        .unwrap_or_else(|e| panic!("no evaluator for the emitted expressions: {e:?}"));
+    let exported: ExportedInstructions<_> = evaluator.export_instructions();
+    let constant = |i: usize| {
+        let c = &exported.constants[i];
+        assert!(c.im.is_zero(), "complex constant {c:?} in a real expression");
+        let text = format!("{}", c.re);
+        let (neg, mag) = match text.strip_prefix('-') {
+            Some(m) => (true, m.to_string()),
+            None => (false, text),
+        };
+        let mag = match mag.split_once('/') {
+            Some((n, d)) => format!("({n}.0 / {d}.0)"),
+            None => format!("{mag}.0"),
+        };
+        if neg { format!("(-{mag})") } else { mag }
+    };
+    let slot = |s: &Slot| match *s {
+        Slot::Param(i) => names[i].clone(),
+        Slot::Const(i) => constant(i),
+        Slot::Temp(i) => format!("t{i}"),
+        Slot::Out(i) => format!("o{i}"),
+    };
+    let mut out = String::new();
+    for instruction in &exported.instructions {
+        let (target, value) = match instruction {
+            Instruction::Add(o, args, _) => {
+                (o, args.iter().map(slot).collect::<Vec<_>>().join(" + "))
+            }
+            Instruction::Mul(o, args, _) => {
+                (o, args.iter().map(slot).collect::<Vec<_>>().join(" * "))
+            }
+            Instruction::Pow(o, b, e, _) => {
+                let b = slot(b);
+                let value = match *e {
+                    -1 => format!("1.0 / {b}"),
+                    2 => format!("{b} * {b}"),
+                    e if e < 0 => format!("1.0 / {b}.powi({})", -e),
+                    e => format!("{b}.powi({e})"),
+                };
+                (o, value)
+            }
+            Instruction::Assign(o, v) => (o, slot(v)),
+            other => panic!("unexpected instruction in an emitted expression: {other}"),
+        };
+        out += &format!("let {} = {value};\n", slot(target));
+    }
+    let outputs = (0..exprs.len()).map(|i| format!("o{i}")).collect();
+    (out, outputs)
+}
+
+/// `[o0, o1, ...]`
+pub fn vector_of(outputs: &[String]) -> String {
+    format!("[{}]", outputs.join(", "))
+}
+
+/// Row-major `[[...], ...]` with `cols` columns.
+pub fn matrix_of(outputs: &[String], cols: usize) -> String {
+    let rows: Vec<String> = outputs.chunks(cols).map(vector_of).collect();
+    format!("[{}]", rows.join(", "))
 }

@@ -58,14 +58,6 @@ pub fn run() -> Vec<(&'static str, String)> {
     ]
 }
 
-fn rust(a: &Atom) -> String {
-    let rename = |n: &str| n.to_string();
-    Printer {
-        dialect: Dialect::Rust,
-        rename: &rename,
-    }
-    .print(a)
-}
 
 fn latex(a: &Atom) -> String {
     let rename = |n: &str| n.to_string();
@@ -85,17 +77,7 @@ fn plain(a: &Atom) -> String {
     .print(a)
 }
 
-fn rust_matrix(m: &Matrix) -> String {
-    let rows: Vec<String> = m
-        .iter()
-        .map(|r| format!("[{}]", r.iter().map(rust).collect::<Vec<_>>().join(", ")))
-        .collect();
-    format!("[{}]", rows.join(", "))
-}
 
-fn rust_vector(v: &[Atom]) -> String {
-    format!("[{}]", v.iter().map(rust).collect::<Vec<_>>().join(", "))
-}
 
 const PHYSICAL: &str = "let Physical { l1, l2, b1, b2, m1, m2, j1, j2 } = *p;";
 const H: &str = "let (h1, h2) = (l1 - b1, l2 - b2);";
@@ -129,48 +111,40 @@ fn emit_model(mech: &lagrangian::Mechanics, normals: &normal_forces::NormalForce
     let q_args = "q: &[f64; 4], p: &Physical";
     let qqd_args = "q: &[f64; 4], qd: &[f64; 4], p: &Physical";
     let both = format!("{PHYSICAL}\n{H}\n{Q}\n{QD}");
-    let pos = format!("{PHYSICAL}\n{H}\n{Q}");
-    f.append_fn(
+    f.append_computed(
         "Kinetic energy T(q, q') of eq (6), J.\n\nT = 1/2 sum_i (m_i |c_i'|^2 + J_i omega_i^2), omega_1 = theta', omega_2 = theta' + phi'; h_i = l_i - b_i.",
-        "kinetic_energy", qqd_args, "f64", &both, &rust(&h(&mech.kinetic_energy)));
-    f.append_fn(
-        "Inertia matrix M(q) of eqs (6)-(8): M_ij = d^2 T / dq'_i dq'_j. Rows/columns (x, y, theta, phi).",
-        "mass_matrix", q_args, "[[f64; 4]; 4]", &pos, &rust_matrix(&hm(&mech.mass_matrix)));
-    f.append_fn(
-        "Velocity terms B(q, q') of eq (7) from Euler-Lagrange: B_i = sum_j d(dT/dq'_i)/dq_j q'_j - dT/dq_i.",
-        "velocity_terms", qqd_args, "[f64; 4]", &both, &rust_vector(&hv(&mech.velocity_terms)));
-    f.append_fn(
-        "No-skid constraint rows W(q) = [w_1 w_2]^T of eqs (3)-(4): sigma_i = p_i' . e_i_perp = w_i(q) . q'.",
-        "constraint_rows", q_args, "[[f64; 4]; 2]", &pos, &rust_matrix(&hm(&mech.constraint_rows)));
-    f.append_fn(
-        "Constraint drift W'(q, q') q' of eq (9): sum_j d(W q')/dq_j q'_j.",
-        "constraint_drift",
-        qqd_args,
-        "[f64; 2]",
-        &both,
-        &rust_vector(&hv(&mech.constraint_drift)),
-    );
-    f.append_fn(
-        "Rear-axle forward speed v1 = p_1' . e_1, m/s.",
-        "forward_speed",
-        qqd_args,
-        "f64",
-        &both,
-        &rust(&h(&mech.forward_speed)),
-    );
-    f.append_fn(
-        "M, B, W, W' q' and v1 together, as the functions above compute them one by one.",
-        "constrained_terms", qqd_args, "Terms", &both,
-        &format!(
+        "kinetic_energy", qqd_args, "f64", &both, &[h(&mech.kinetic_energy)], |o| o[0].clone());
+    let flat = |m: &Matrix| hm(m).into_iter().flatten().collect::<Vec<_>>();
+    let mut all = flat(&mech.mass_matrix);
+    all.extend(hv(&mech.velocity_terms));
+    all.extend(flat(&mech.constraint_rows));
+    all.extend(hv(&mech.constraint_drift));
+    all.push(h(&mech.forward_speed));
+    f.append_computed(
+        "The terms of eqs (7)-(9) at one state, evaluated together (common subexpressions once):\n\n         - M(q), eqs (6)-(8): M_ij = d^2 T / dq'_i dq'_j, rows/columns (x, y, theta, phi);\n         - B(q, q'), eq (7), from Euler-Lagrange: B_i = sum_j d(dT/dq'_i)/dq_j q'_j - dT/dq_i;\n         - W(q) = [w_1 w_2]^T, eqs (3)-(4): the skid velocities sigma_i = p_i' . e_i_perp = w_i(q) . q';\n         - W'(q, q') q', eq (9): sum_j d(W q')/dq_j q'_j;\n         - the rear-axle forward speed v1 = p_1' . e_1, m/s.\n\n         SI units; h_i = l_i - b_i.",
+        "constrained_terms", qqd_args, "Terms", &both, &all,
+        |o| format!(
             "Terms {{ mass_matrix: {}, velocity_terms: {}, constraint_rows: {}, constraint_drift: {}, forward_speed: {} }}",
-            rust_matrix(&hm(&mech.mass_matrix)),
-            rust_vector(&hv(&mech.velocity_terms)),
-            rust_matrix(&hm(&mech.constraint_rows)),
-            rust_vector(&hv(&mech.constraint_drift)),
-            rust(&h(&mech.forward_speed))
+            emit::matrix_of(&o[..16], 4),
+            emit::vector_of(&o[16..20]),
+            emit::matrix_of(&o[20..28], 4),
+            emit::vector_of(&o[28..30]),
+            o[30]
         ));
+    for (name, what, args, ret) in [
+        ("mass_matrix", "M(q)", q_args, "[[f64; 4]; 4]"),
+        ("velocity_terms", "B(q, q')", qqd_args, "[f64; 4]"),
+        ("constraint_rows", "W(q)", q_args, "[[f64; 4]; 2]"),
+        ("constraint_drift", "W'(q, q') q'", qqd_args, "[f64; 2]"),
+        ("forward_speed", "v1 = p_1' . e_1", qqd_args, "f64"),
+    ] {
+        let qd = if args == q_args { "&[0.0; 4]" } else { "qd" };
+        f.append_fn(
+            &format!("{what} alone: the `{name}` of [`constrained_terms`]."),
+            name, args, ret, "", &format!("constrained_terms(q, {qd}, p).{name}"));
+    }
     let (a, r) = (hm(&normals.matrix), hv(&normals.rhs));
-    f.append_fn(
+    f.append_computed(
         "The normal-force balance of eq (28) at theta = 0: A N = rhs for N = (N1a, N1b, N2), N.\n\n\
          Rows: vertical forces; moments about p1 across link 1 (y) and along it (x), with the rear \
          wheels at p1 +- d e1_perp, the front axle at p2 and the masses at c1, c2; d = half the rear \
@@ -179,7 +153,8 @@ fn emit_model(mech: &lagrangian::Mechanics, normals: &normal_forces::NormalForce
         "phi: f64, p: &Physical, d: f64, g: f64",
         "([[f64; 3]; 3], [f64; 3])",
         &format!("{PHYSICAL}\n{H}\n{PHI}"),
-        &format!("({}, {})", rust_matrix(&a), rust_vector(&r)),
+        &a.iter().flatten().chain(&r).cloned().collect::<Vec<_>>(),
+        |o| format!("({}, {})", emit::matrix_of(&o[..9], 3), emit::vector_of(&o[9..])),
     );
     // the text in l_i, b_i as the paper prints (29), each entry factored
     let shown = |x: &Atom| readable(&factor_for_display(x));
@@ -223,51 +198,46 @@ fn emit_reduced(red: &reduction::Reduction, md: &mut MarkdownFile) -> String {
     f.append_raw("use crate::params::Nondimensional;\n");
     let phi_args = "phi: f64, p: &Nondimensional";
     let pre = format!("{NONDIM}\n{PHI}");
-    f.append_fn(
+    let flat = |m: &Matrix| m.iter().flatten().cloned().collect::<Vec<_>>();
+    f.append_computed(
         "Body-frame inertia matrix M_b(phi) = M(theta = 0) of eq (12), nondimensional (eq 10).",
-        "body_mass_matrix",
-        phi_args,
-        "[[f64; 4]; 4]",
-        &pre,
-        &rust_matrix(&red.body_mass_matrix),
-    );
-    f.append_fn(
+        "body_mass_matrix", phi_args, "[[f64; 4]; 4]", &pre, &flat(&red.body_mass_matrix),
+        |o| emit::matrix_of(o, 4));
+    f.append_computed(
         "Body-frame velocity terms B_b(phi, v_b) = M_b R'(0) v_b + B(theta = 0, q' = v_b) of eq (12),\nv_b = (v_x, v_y, theta', phi'), nondimensional.",
         "body_velocity_terms", "phi: f64, vb: &[f64; 4], p: &Nondimensional", "[f64; 4]",
-        &format!("{pre}\nlet [vx, vy, thetad, phid] = *vb;"), &rust_vector(&red.body_velocity_terms));
-    f.append_fn(
-        "Body-frame constraint rows W_b(phi) = W(theta = 0); skid velocities are sigma = W_b v_b.",
-        "body_constraint_rows",
-        phi_args,
-        "[[f64; 4]; 2]",
-        &pre,
-        &rust_matrix(&red.body_constraint_rows),
-    );
-    let s_matrix: Matrix = (0..4)
-        .map(|i| vec![red.w_u[i].clone(), red.w_v[i].clone()])
+        &format!("{pre}\nlet [vx, vy, thetad, phid] = *vb;"), &red.body_velocity_terms, emit::vector_of);
+    f.append_computed(
+        "Body-frame constraint rows W_b(phi) = W(theta = 0) of eq (12); the skid velocities are sigma = W_b v_b.",
+        "body_constraint_rows", phi_args, "[[f64; 4]; 2]", &pre, &flat(&red.body_constraint_rows),
+        |o| emit::matrix_of(o, 4));
+    let s_matrix: Vec<Atom> = (0..4)
+        .flat_map(|i| [red.w_u[i].clone(), red.w_v[i].clone()])
         .collect();
+    f.append_computed(
+        "S(phi) = [w_u w_v] of eq (13): v_b = S (u, v)^T spans the body velocities that satisfy the constraints.\nw_v: null vector of W_b with phi' = 0; w_u: orthogonal to W_b's rows and to w_v, phi' component g = |w_v|^2.",
+        "null_space", phi_args, "[[f64; 2]; 4]", &pre, &s_matrix, |o| emit::matrix_of(o, 2));
+    f.append_computed(
+        &format!("g(phi) = phi'/u of eq (14): g = {}.", readable(&red.g)),
+        "g", phi_args, "f64", &pre, std::slice::from_ref(&red.g), |o| o[0].clone());
+    // factored, so that the evaluator sees the shared denominators g and w_v^T M_b w_v
+    f.append_computed(
+        "(f1, f2, f3)(phi) of eq (16): F = f1 phi'' + f2 phi'^2 + f3 phi' v, with v the velocity\n         coordinate of eq (13) along w_v. Nondimensional (eq 10); the closed forms are in closed_forms.md.",
+        "f_coefficients", phi_args, "[f64; 3]", &pre,
+        &red.f123.clone().map(|f| factor_for_display(&f)), emit::vector_of);
+    for (k, what) in ["phi''", "phi'^2", "phi' v"].iter().enumerate() {
+        f.append_fn(
+            &format!("f{}(phi) of eq (16): the coefficient of {what} in F.", k + 1),
+            &format!("f{}", k + 1), phi_args, "f64", "", &format!("f_coefficients(phi, p)[{k}]"));
+    }
     f.append_fn(
-        "S(phi) = [w_u w_v] of eq (13): v_b = S (u, v)^T spans the constraint-free body velocities.\nw_v: null vector of W_b with phi' = 0; w_u: orthogonal to W_b's rows and to w_v, phi' component g = |w_v|^2.",
-        "null_space", phi_args, "[[f64; 2]; 4]", &pre, &rust_matrix(&s_matrix));
-    f.append_fn(
-        "g(phi) = phi'/u of eq (14).",
-        "g",
-        phi_args,
-        "f64",
-        &pre,
-        &rust(&red.g),
-    );
-    f.append_fn(
-        "F(v, phi, phi', phi'') of eq (16): v' = F, with v the constraint-free velocity of eq (13).\nAll quantities nondimensional (eq 10), time in units of 1/omega.",
-        "reduced_f", "v: f64, phi: f64, phid: f64, phidd: f64, p: &Nondimensional", "f64", &pre, &rust(&red.f));
-    f.append_fn(
-        "Rear-axle forward speed v1 = p_1' . e_1 in units of l1 omega, from (phi, u, v).",
-        "forward_speed_uv",
-        "phi: f64, u: f64, v: f64, p: &Nondimensional",
-        "f64",
-        &pre,
-        &rust(&red.forward_speed_uv),
-    );
+        "F(v, phi, phi', phi'') of eq (16): v' = F, with v the velocity coordinate of eq (13) along w_v.\n         All quantities nondimensional (eq 10), time in units of 1/omega.",
+        "reduced_f", "v: f64, phi: f64, phid: f64, phidd: f64, p: &Nondimensional", "f64", "",
+        "let [f1, f2, f3] = f_coefficients(phi, p);\nf1 * phidd + f2 * phid * phid + f3 * phid * v");
+    f.append_computed(
+        "Rear-axle forward speed v1 = p_1' . e_1 in units of l1 omega, from (phi, u, v) of eq (13).",
+        "forward_speed_uv", "phi: f64, u: f64, v: f64, p: &Nondimensional", "f64", &pre,
+        std::slice::from_ref(&red.forward_speed_uv), |o| o[0].clone());
 
     md.heading(2, "Reduction (eqs 13-16)");
     for (name, w) in [("w_u", &red.w_u), ("w_v", &red.w_v)] {
@@ -281,6 +251,10 @@ fn emit_reduced(red: &reduction::Reduction, md: &mut MarkdownFile) -> String {
         );
     }
     md.equation("g(\\phi)", &latex(&red.g));
+    md.paragraph("$F = f_1(\\phi)\\,\\ddot\\phi + f_2(\\phi)\\,\\dot\\phi^2 + f_3(\\phi)\\,\\dot\\phi\\, v$ (eq 16), with");
+    for (k, fk) in red.f123.iter().enumerate() {
+        md.equation(&format!("f_{}(\\phi)", k + 1), &latex(&factor_for_display(fk)));
+    }
     f.finish()
 }
 
@@ -357,9 +331,9 @@ fn emit_expansion(expansions: &[Expansion], md: &mut MarkdownFile) -> String {
         ];
         for (name, value, tex, what) in &named {
             let shown = factor_for_display(value);
-            f.append_fn(
-                &format!("{name} about phi0 = {at}: {what}.\nv is the constraint-free velocity of eq (13); nondimensional (eq 10)."),
-                &format!("{name}_phi0_{at}"), args, "f64", NONDIM, &rust(&shown));
+            f.append_computed(
+                &format!("{name} about phi0 = {at} (Section 3.2): {what}.\nNondimensional (eq 10); the closed form is in closed_forms.md."),
+                &format!("{name}_phi0_{at}"), args, "f64", NONDIM, std::slice::from_ref(&shown), |o| o[0].clone());
             // the short ones as text too, for the errata report
             if ["a2", "b2"].contains(name) {
                 f.append_raw(&format!(
@@ -372,23 +346,27 @@ fn emit_expansion(expansions: &[Expansion], md: &mut MarkdownFile) -> String {
             md.equation(tex, &latex(&shown));
         }
         for (name, fp) in [("v2", &e.v2), ("v4", &e.v4)] {
-            let terms: Vec<String> = fp
-                .terms
-                .iter()
-                .map(|(t, c)| {
-                    format!(
-                        "FourierTerm {{ t_power: {}, harmonic: {}, wave: Wave::{}, coeff: {} }}",
-                        t.t_power,
-                        t.harmonic,
-                        wave_name(t.wave),
-                        rust(&factor_for_display(c))
-                    )
-                })
-                .collect();
-            f.append_fn(
-                &format!("Every term of {name}(t) about phi0 = {at}: sum of coeff t^t_power cos|sin(harmonic t)."),
-                &format!("{name}_terms_phi0_{at}"), args, &format!("[FourierTerm; {}]", terms.len()), NONDIM,
-                &format!("[{}]", terms.join(", ")));
+            let coefficients: Vec<Atom> = fp.terms.iter().map(|(_, c)| factor_for_display(c)).collect();
+            let terms = |o: &[String]| {
+                let terms: Vec<String> = fp
+                    .terms
+                    .iter()
+                    .zip(o)
+                    .map(|((t, _), c)| {
+                        format!(
+                            "FourierTerm {{ t_power: {}, harmonic: {}, wave: Wave::{}, coeff: {c} }}",
+                            t.t_power,
+                            t.harmonic,
+                            wave_name(t.wave),
+                        )
+                    })
+                    .collect();
+                format!("[{}]", terms.join(", "))
+            };
+            f.append_computed(
+                &format!("Every term of {name}(t) about phi0 = {at} (Section 3.2): sum of coeff t^t_power cos|sin(harmonic t)."),
+                &format!("{name}_terms_phi0_{at}"), args, &format!("[FourierTerm; {}]", fp.terms.len()), NONDIM,
+                &coefficients, terms);
             md.paragraph(&format!("All terms of ${name}(t)$:"));
             md.equation(
                 &format!("{}_{{{}}}(t)", &name[..1], &name[1..]),
@@ -448,13 +426,14 @@ fn emit_specialisations(about_pi: &Expansion, f: &mut RustFile, md: &mut Markdow
     );
     for (name, what, value, rules, tex) in cases {
         let shown = factor_for_display(&algebra::substitute(&value, rules));
-        f.append_fn(
-            &format!("{what}; v is the constraint-free velocity of eq (13)."),
+        f.append_computed(
+            &format!("{what}; nondimensional (eq 10)."),
             name,
             "p: &Nondimensional",
             "f64",
             NONDIM,
-            &rust(&shown),
+            std::slice::from_ref(&shown),
+            |o| o[0].clone(),
         );
         f.append_raw(&format!(
             "/// `{name}` as plain text.\npub const {}_TEXT: &str = {:?};\n",
@@ -492,13 +471,14 @@ fn emit_determinants(dets: &[determinants::Determinant], md: &mut MarkdownFile) 
             )
         };
         let shown = factor_for_display(&d.value);
-        f.append_fn(
-            &format!("{what}; A of eq (31), nondimensional, theta = 0."),
+        f.append_computed(
+            &format!("{what}; A of eq (31), nondimensional, theta = 0 (Table 2)."),
             &name,
             "phi: f64, p: &Nondimensional",
             "f64",
             &format!("{NONDIM}\n{PHI}"),
-            &rust(&shown),
+            std::slice::from_ref(&shown),
+            |o| o[0].clone(),
         );
         let tex = if d.removed.is_empty() {
             "\\Delta".into()

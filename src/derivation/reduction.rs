@@ -20,8 +20,8 @@
 //! ```
 
 use super::algebra::{
-    Coordinate, Matrix, Vector, determinant, dot, int, map_matrix, map_vector, mat_vec,
-    reduce_trig, substitute,
+    Coordinate, Matrix, Vector, coefficients, determinant, dot, int, map_matrix, map_vector,
+    mat_vec, numerator_denominator, reduce_trig, substitute,
 };
 use super::lagrangian::Mechanics;
 use super::symbols::Symbols;
@@ -38,6 +38,12 @@ pub struct Reduction {
     pub g: Atom,
     /// F(v, phi, phi', phi'') of eq (16).
     pub f: Atom,
+    /// F = f1(phi) phi'' + f2(phi) phi'^2 + f3(phi) phi' v, the structure stated under eq (16).
+    pub f123: [Atom; 3],
+    /// The same over F's common denominator: f_i = numerators[i] / denominator (one division
+    /// when evaluated).
+    pub f_numerators: [Atom; 3],
+    pub f_denominator: Atom,
     /// Rear-axle forward speed v1 = p1' . e1 as a function of (phi, u, v).
     pub forward_speed_uv: Atom,
     /// The constraint-free velocity symbols (u, v).
@@ -71,6 +77,34 @@ fn cross4(a: &[Atom], b: &[Atom], c: &[Atom]) -> Vector {
             int(sign) * determinant(&minor)
         })
         .collect()
+}
+
+/// The numerators of (f1, f2, f3) over F's denominator, and that denominator, with
+/// F = f1 phi'' + f2 phi'^2 + f3 phi' v: the denominator w_v^T M_b w_v depends on phi only, so
+/// F's numerator is read term by term; panics if F has another term.
+fn split_f(
+    f: &Atom,
+    phidd: &Atom,
+    phid: &Atom,
+    v: &Atom,
+    simplify: impl Fn(&Atom) -> Atom,
+) -> ([Atom; 3], Atom) {
+    let (numerator, denominator) = numerator_denominator(f);
+    let vars = [phidd, phid, v].map(|a| a.get_symbol().expect("a symbol"));
+    let mut parts = [int(0), int(0), int(0)];
+    for (exponents, coefficient) in coefficients(&numerator, &vars) {
+        let k = match exponents.as_slice() {
+            [1, 0, 0] => 0,
+            [0, 2, 0] => 1,
+            [0, 1, 1] => 2,
+            other => panic!("F has a term phi''^a phi'^b v^c with (a, b, c) = {other:?}"),
+        };
+        parts[k] = &parts[k] + coefficient;
+    }
+    let rebuilt = (&parts[0] * phidd + &parts[1] * phid.pow(int(2)) + &parts[2] * phid * v)
+        / &denominator;
+    assert_eq!(simplify(&(rebuilt - f)), int(0), "F = f1 phi'' + f2 phi'^2 + f3 phi' v");
+    (parts, denominator)
 }
 
 pub fn derive(s: &Symbols, mech: &Mechanics) -> Reduction {
@@ -158,6 +192,11 @@ pub fn derive(s: &Symbols, mech: &Mechanics) -> Reduction {
         .collect();
     let f = simplify(&(-dot(&w_v, &generalized_force) / dot(&w_v, &mat_vec(&m_b, &w_v))));
 
+    let (f_numerators, f_denominator) = split_f(&f, &phidd, &phid, &Atom::var(v), simplify);
+    let f123 = f_numerators
+        .clone()
+        .map(|n| simplify(&(n / &f_denominator)));
+
     let v1_body = substitute(&nondim_body(&mech.forward_speed), &q_dot_to_body);
     let uv_of_body = [
         (
@@ -184,6 +223,9 @@ pub fn derive(s: &Symbols, mech: &Mechanics) -> Reduction {
         w_v,
         g,
         f,
+        f123,
+        f_numerators,
+        f_denominator,
         forward_speed_uv,
         u,
         v,

@@ -65,34 +65,37 @@ pub fn solve_with(
         Vector3::new(w[1][0], w[1][1], w[1][2]),
     ];
     // r = -B - M_i4 phi'' + sum over skidding axles of w_k f_k
-    let mut r = Vector3::from_fn(|i, _| -b[i] - m[i][3] * phidd);
-    let (mut sticking_buf, mut n_sticking) = ([0usize; 2], 0);
+    let mut r = Vector3::new(
+        -b[0] - m[0][3] * phidd,
+        -b[1] - m[1][3] * phidd,
+        -b[2] - m[2][3] * phidd,
+    );
     let mut lambda = [0.0; 2];
     for k in 0..2 {
-        match rows[k] {
-            AxleRow::Sticking => {
-                sticking_buf[n_sticking] = k;
-                n_sticking += 1;
-            }
-            AxleRow::Force(f) => {
-                r += w3[k] * f;
-                lambda[k] = f;
-            }
+        if let AxleRow::Force(f) = rows[k] {
+            r += w3[k] * f;
+            lambda[k] = f;
         }
     }
-    let sticking = &sticking_buf[..n_sticking];
     let s = |k: usize| -terms.constraint_drift[k] - w[k][3] * phidd;
-    let accel = match *sticking {
-        [k1, k2] => {
-            let c = solve2(&gram2(&w3[k1], &w3[k2]), [s(k1), s(k2)])?;
-            let a_p = w3[k1] * c[0] + w3[k2] * c[1];
-            let n = w3[k1].cross(&w3[k2]);
+    let accel = match rows {
+        [AxleRow::Sticking, AxleRow::Sticking] => {
+            // one inverse of the Gram matrix serves the particular solution and the forces
+            let g = gram2_inverse(&w3[0], &w3[1])?;
+            let c = mul2(&g, [s(0), s(1)]);
+            let a_p = w3[0] * c[0] + w3[1] * c[1];
+            let n = w3[0].cross(&w3[1]);
             let z = n.dot(&(r - m3 * a_p)) / nonzero(n.dot(&(m3 * n)))?;
-            a_p + n * z
+            let accel = a_p + n * z;
+            let residual = m3 * accel - r;
+            lambda = mul2(&g, [w3[0].dot(&residual), w3[1].dot(&residual)]);
+            accel
         }
-        [k] => {
+        [AxleRow::Sticking, AxleRow::Force(_)] | [AxleRow::Force(_), AxleRow::Sticking] => {
+            let k = if rows[0] == AxleRow::Sticking { 0 } else { 1 };
             let wk = w3[k];
-            let a_p = wk * (s(k) / nonzero(wk.norm_squared())?);
+            let wk2 = nonzero(wk.norm_squared())?;
+            let a_p = wk * (s(k) / wk2);
             let helper = if wk.x.abs() < 0.9 * wk.norm() {
                 Vector3::x()
             } else {
@@ -100,27 +103,16 @@ pub fn solve_with(
             };
             let n1 = wk.cross(&helper).normalize();
             let n2 = wk.cross(&n1).normalize();
-            let basis = nalgebra::Matrix3x2::from_columns(&[n1, n2]);
-            let projected = basis.transpose() * m3 * basis;
-            let rhs = basis.transpose() * (r - m3 * a_p);
-            let reduced = [
-                [projected[(0, 0)], projected[(0, 1)]],
-                [projected[(1, 0)], projected[(1, 1)]],
-            ];
-            let z = solve2(&reduced, [rhs.x, rhs.y])?;
-            a_p + n1 * z[0] + n2 * z[1]
+            let (mn1, mn2) = (m3 * n1, m3 * n2);
+            let projected = [[n1.dot(&mn1), n1.dot(&mn2)], [n2.dot(&mn1), n2.dot(&mn2)]];
+            let rest = r - m3 * a_p;
+            let z = mul2(&inverse2(&projected)?, [n1.dot(&rest), n2.dot(&rest)]);
+            let accel = a_p + n1 * z[0] + n2 * z[1];
+            lambda[k] = wk.dot(&(m3 * accel - r)) / wk2;
+            accel
         }
         _ => solve3(&m3, &r)?,
     };
-    let residual = m3 * accel - r;
-    match *sticking {
-        [k1, k2] => {
-            let rhs = [w3[k1].dot(&residual), w3[k2].dot(&residual)];
-            [lambda[k1], lambda[k2]] = solve2(&gram2(&w3[k1], &w3[k2]), rhs)?;
-        }
-        [k] => lambda[k] = w3[k].dot(&residual) / nonzero(w3[k].norm_squared())?,
-        _ => {}
-    }
     let qdd = [accel.x, accel.y, accel.z, phidd];
     if !qdd.iter().chain(&lambda).all(|v| v.is_finite()) {
         return None;
@@ -135,35 +127,39 @@ fn nonzero(x: f64) -> Option<f64> {
     (x.abs() > f64::MIN_POSITIVE && x.is_finite()).then_some(x)
 }
 
-/// The Gram matrix of two rows.
-fn gram2(a: &Vector3<f64>, b: &Vector3<f64>) -> [[f64; 2]; 2] {
+// The systems here are 2x2 and 3x3 and well scaled (Gram matrices, projected inertias), so
+// explicit inverses are accurate enough and several times faster than a general LU.
+
+/// The inverse of the Gram matrix of two rows; None if they are parallel.
+fn gram2_inverse(a: &Vector3<f64>, b: &Vector3<f64>) -> Option<[[f64; 2]; 2]> {
     let ab = a.dot(b);
-    [[a.dot(a), ab], [ab, b.dot(b)]]
+    inverse2(&[[a.dot(a), ab], [ab, b.dot(b)]])
 }
 
-// The systems here are 2x2 and 3x3 and well scaled (Gram matrices, projected inertias), so
-// Cramer's rule is exact enough and several times faster than a general LU.
-
-/// A x = r by Cramer's rule; None if A is singular.
-fn solve2(a: &[[f64; 2]; 2], r: [f64; 2]) -> Option<[f64; 2]> {
-    let det = nonzero(a[0][0] * a[1][1] - a[0][1] * a[1][0])?;
+fn inverse2(a: &[[f64; 2]; 2]) -> Option<[[f64; 2]; 2]> {
+    let inv_det = 1.0 / nonzero(a[0][0] * a[1][1] - a[0][1] * a[1][0])?;
     Some([
-        (r[0] * a[1][1] - a[0][1] * r[1]) / det,
-        (a[0][0] * r[1] - a[1][0] * r[0]) / det,
+        [a[1][1] * inv_det, -a[0][1] * inv_det],
+        [-a[1][0] * inv_det, a[0][0] * inv_det],
     ])
+}
+
+fn mul2(a: &[[f64; 2]; 2], x: [f64; 2]) -> [f64; 2] {
+    [
+        a[0][0] * x[0] + a[0][1] * x[1],
+        a[1][0] * x[0] + a[1][1] * x[1],
+    ]
 }
 
 /// M x = r by the adjugate; None if M is singular.
 fn solve3(m: &Matrix3<f64>, r: &Vector3<f64>) -> Option<Vector3<f64>> {
     let (c0, c1, c2) = (m.column(0), m.column(1), m.column(2));
     let det = nonzero(c0.dot(&c1.cross(&c2)))?;
-    Some(
-        Vector3::new(
-            r.dot(&c1.cross(&c2)),
-            c0.dot(&r.cross(&c2)),
-            c0.dot(&c1.cross(r)),
-        ) / det,
-    )
+    Some(Vector3::new(
+        r.dot(&c1.cross(&c2)),
+        c0.dot(&r.cross(&c2)),
+        c0.dot(&c1.cross(r)),
+    ) / det)
 }
 
 /// W v for the two constraint rows: the skid velocities sigma = W q' (eq 2) for v = q'.
