@@ -3,139 +3,260 @@
 // Determinants of the constrained-dynamics matrix A of eq (31) and its principal minors (Table 2).
 
 use crate::params::Nondimensional;
-/// Delta = det A; A of eq (31), nondimensional, theta = 0.
+/// Delta = det A; A of eq (31), nondimensional, theta = 0 (Table 2).
 #[allow(unused_variables, clippy::all)]
 pub fn det_a(phi: f64, p: &Nondimensional) -> f64 {
     let Nondimensional { alpha, beta1, beta2, eta1, eta2, kappa } = *p;
     let (sphi, cphi) = phi.sin_cos();
-    -alpha.powi(2)
-        * (-eta1 - eta1 * eta2 * kappa - eta2 * kappa.powi(2) - kappa
-            + cphi.powi(2) * eta1 * eta2 * kappa - cphi.powi(2) * eta1 * kappa
-            - cphi.powi(2) * eta2 * kappa + cphi.powi(2) * kappa
-            + cphi.powi(2) * beta1.powi(2) * eta2 * kappa
-            - cphi.powi(2) * beta1.powi(2) * kappa
-            + cphi.powi(2) * beta1.powi(2) * beta2.powi(2) * kappa
-            + cphi.powi(2) * beta2.powi(2) * eta1 * kappa
-            - cphi.powi(2) * beta2.powi(2) * kappa - beta1.powi(2)
-            - beta1.powi(2) * eta2 * kappa - beta1.powi(2) * beta2.powi(2) * kappa
-            - beta2.powi(2) * eta1 * kappa - beta2.powi(2) * kappa.powi(2))
+    let t0 = alpha * alpha;
+    let t1 = beta2 * beta2;
+    let t1 = eta2 + t1;
+    let t2 = -t1;
+    let t3 = cphi * cphi;
+    let o0 = (-1.0) + t1;
+    let o0 = t3 * o0;
+    let o0 = t2 + o0;
+    let o0 = kappa * o0;
+    let o0 = (-1.0) + o0;
+    let t5 = eta1 * o0;
+    let t1 = kappa * t1;
+    let t1 = 1.0 + t1;
+    let t1 = -t1;
+    let t2 = 1.0 + t2;
+    let t2 = t3 * t2;
+    let t3 = t1 + t2;
+    let t1 = kappa * t3;
+    let t2 = beta1 * beta1;
+    let t3 = o0 * t2;
+    let t2 = t5 + t1 + t3;
+    let o0 = -(t0 * t2);
+    o0
 }
-/// Delta_4 = det of A without rows/columns 4; A of eq (31), nondimensional, theta = 0.
+/// Delta_4 = det of A without rows/columns 4; A of eq (31), nondimensional, theta = 0 (Table 2).
 #[allow(unused_variables, clippy::all)]
 pub fn det_a_4(phi: f64, p: &Nondimensional) -> f64 {
     let Nondimensional { alpha, beta1, beta2, eta1, eta2, kappa } = *p;
     let (sphi, cphi) = phi.sin_cos();
-    -(2.0 * cphi * alpha + 2.0 * cphi * alpha * kappa - eta1 - kappa - cphi.powi(2)
-        + cphi.powi(2) * eta1 + cphi.powi(2) * alpha.powi(2) * eta2 * kappa
-        - cphi.powi(2) * alpha.powi(2) * kappa
-        + cphi.powi(2) * alpha.powi(2) * beta2.powi(2) * kappa
-        + cphi.powi(2) * beta1.powi(2) - alpha.powi(2) - alpha.powi(2) * eta2 * kappa
-        - alpha.powi(2) * beta2.powi(2) * kappa - beta1.powi(2))
+    let o0 = beta2 * beta2;
+    let o0 = eta2 + o0;
+    let t1 = -o0;
+    let t2 = cphi * cphi;
+    let o0 = (-1.0) + o0;
+    let o0 = t2 * o0;
+    let o0 = t1 + o0;
+    let t1 = kappa * o0;
+    let o0 = (-1.0) + t1;
+    let t1 = alpha * o0;
+    let o0 = cphi * kappa;
+    let o0 = cphi + o0;
+    let o0 = 2.0 * o0;
+    let o0 = t1 + o0;
+    let t1 = alpha * o0;
+    let o0 = beta1 * beta1;
+    let o0 = eta1 + o0;
+    let t3 = kappa + o0;
+    let t3 = -t3;
+    let o0 = (-1.0) + o0;
+    let o0 = t2 * o0;
+    let t2 = t1 + t3 + o0;
+    let o0 = -t2;
+    o0
 }
-/// Delta_5 = det of A without rows/columns 5; A of eq (31), nondimensional, theta = 0.
+/// Delta_5 = det of A without rows/columns 5; A of eq (31), nondimensional, theta = 0 (Table 2).
 #[allow(unused_variables, clippy::all)]
 pub fn det_a_5(phi: f64, p: &Nondimensional) -> f64 {
     let Nondimensional { alpha, beta1, beta2, eta1, eta2, kappa } = *p;
     let (sphi, cphi) = phi.sin_cos();
-    alpha.powi(2)
-        * (-2.0 * beta1 * eta2 * kappa.powi(2) - 2.0 * beta1 * kappa
-            - 2.0 * beta1 * beta2.powi(2) * kappa.powi(2) + eta1 + eta1 * eta2 * kappa
-            + eta1 * eta2 * kappa.powi(2) + eta1 * kappa + eta2 * kappa.powi(2) + kappa
-            - 2.0 * cphi.powi(2) * beta1 * eta2 * kappa
-            + 2.0 * cphi.powi(2) * beta1 * kappa
-            - 2.0 * cphi.powi(2) * beta1 * beta2.powi(2) * kappa
-            + cphi.powi(2) * eta2 * kappa - cphi.powi(2) * kappa
-            + cphi.powi(2) * beta1.powi(2) * eta2 * kappa
-            - cphi.powi(2) * beta1.powi(2) * kappa
-            + cphi.powi(2) * beta1.powi(2) * beta2.powi(2) * kappa
-            + cphi.powi(2) * beta2.powi(2) * kappa + beta1.powi(2) * eta2 * kappa.powi(2)
-            + beta1.powi(2) * kappa + beta1.powi(2) * beta2.powi(2) * kappa.powi(2)
-            + beta2.powi(2) * eta1 * kappa + beta2.powi(2) * eta1 * kappa.powi(2)
-            + beta2.powi(2) * kappa.powi(2))
+    let t0 = alpha * alpha;
+    let t1 = beta1 + (-2.0);
+    let t1 = beta1 * t1;
+    let t1 = 1.0 + t1;
+    let t2 = eta1 + t1;
+    let t3 = kappa * t2;
+    let o0 = cphi * cphi;
+    let t1 = t1 * o0;
+    let t1 = eta1 + t3 + t1;
+    let t3 = kappa * t1;
+    let t1 = eta2 * t3;
+    let t5 = -beta1;
+    let t5 = 2.0 + t5;
+    let t5 = beta1 * t5;
+    let t5 = (-1.0) + t5;
+    let o0 = o0 * t5;
+    let t5 = t2 + o0;
+    let t2 = kappa * t5;
+    let o0 = beta2 * beta2;
+    let t5 = t3 * o0;
+    let t3 = eta1 + t1 + t2 + t5;
+    let o0 = t0 * t3;
+    o0
 }
-/// Delta_6 = det of A without rows/columns 6; A of eq (31), nondimensional, theta = 0.
+/// Delta_6 = det of A without rows/columns 6; A of eq (31), nondimensional, theta = 0 (Table 2).
 #[allow(unused_variables, clippy::all)]
 pub fn det_a_6(phi: f64, p: &Nondimensional) -> f64 {
     let Nondimensional { alpha, beta1, beta2, eta1, eta2, kappa } = *p;
     let (sphi, cphi) = phi.sin_cos();
-    alpha.powi(2) * kappa
-        * (-2.0 * beta2 * eta1 - 2.0 * beta2 * kappa + eta1 + eta1 * eta2
-            + eta1 * eta2 * kappa + eta2 * kappa + eta2 * kappa.powi(2) + kappa
-            - 2.0 * cphi.powi(2) * beta2 * eta1 * kappa
-            + 2.0 * cphi.powi(2) * beta2 * kappa + cphi.powi(2) * eta1 * kappa
-            - cphi.powi(2) * kappa - 2.0 * cphi.powi(2) * beta1.powi(2) * beta2 * kappa
-            + cphi.powi(2) * beta1.powi(2) * kappa
-            + cphi.powi(2) * beta1.powi(2) * beta2.powi(2) * kappa
-            + cphi.powi(2) * beta2.powi(2) * eta1 * kappa
-            - cphi.powi(2) * beta2.powi(2) * kappa + beta1.powi(2)
-            - 2.0 * beta1.powi(2) * beta2 + beta1.powi(2) * eta2
-            + beta1.powi(2) * eta2 * kappa + beta1.powi(2) * beta2.powi(2)
-            + beta2.powi(2) * eta1 + beta2.powi(2) * kappa)
+    let t0 = alpha * alpha;
+    let t1 = cphi * cphi;
+    let t2 = beta1 * beta1;
+    let t2 = eta1 + t2;
+    let t3 = (-1.0) + t2;
+    let t3 = t1 * t3;
+    let t3 = 1.0 + t3;
+    let t3 = kappa * t3;
+    let t3 = t2 + t3;
+    let t4 = beta2 * t3;
+    let o0 = (-2.0) * t2;
+    let t6 = 2.0 + o0;
+    let t1 = t1 * t6;
+    let t6 = (-2.0) + t1;
+    let t1 = kappa * t6;
+    let t6 = t4 + o0 + t1;
+    let t1 = beta2 * t6;
+    let t4 = kappa + 1.0 + t2;
+    let o0 = kappa * t4;
+    let t6 = t2 + o0;
+    let t4 = eta2 * t6;
+    let t2 = t3 + t1 + t4;
+    let o0 = kappa * t0 * t2;
+    o0
 }
-/// Delta_45 = det of A without rows/columns 4, 5; A of eq (31), nondimensional, theta = 0.
+/// Delta_45 = det of A without rows/columns 4, 5; A of eq (31), nondimensional, theta = 0 (Table 2).
 #[allow(unused_variables, clippy::all)]
 pub fn det_a_45(phi: f64, p: &Nondimensional) -> f64 {
     let Nondimensional { alpha, beta1, beta2, eta1, eta2, kappa } = *p;
     let (sphi, cphi) = phi.sin_cos();
-    -2.0 * cphi * alpha + 2.0 * cphi * alpha * beta1 + 2.0 * cphi * alpha * beta1 * kappa
-        - 2.0 * cphi * alpha * kappa - 2.0 * beta1 * kappa + eta1 + eta1 * kappa + kappa
-        + cphi.powi(2) - 2.0 * cphi.powi(2) * beta1 + cphi.powi(2) * beta1.powi(2)
-        + alpha.powi(2) + alpha.powi(2) * eta2 * kappa
-        + alpha.powi(2) * eta2 * kappa.powi(2) + alpha.powi(2) * kappa
-        + alpha.powi(2) * beta2.powi(2) * kappa
-        + alpha.powi(2) * beta2.powi(2) * kappa.powi(2) + beta1.powi(2) * kappa
+    let t0 = 2.0 * beta1;
+    let t0 = (-2.0) + t0;
+    let t1 = kappa * t0;
+    let t0 = t0 + t1;
+    let t1 = cphi * t0;
+    let t0 = beta2 * beta2;
+    let t0 = eta2 + t0;
+    let t2 = kappa * t0;
+    let t0 = 1.0 + t0 + t2;
+    let t2 = kappa * t0;
+    let t0 = 1.0 + t2;
+    let t2 = alpha * t0;
+    let t0 = t1 + t2;
+    let t1 = alpha * t0;
+    let t2 = beta1 + (-2.0);
+    let t0 = beta1 * t2;
+    let t2 = 1.0 + t0;
+    let t0 = eta1 + t2;
+    let t0 = kappa * t0;
+    let o0 = cphi * cphi;
+    let t2 = t2 * o0;
+    let o0 = eta1 + t1 + t0 + t2;
+    o0
 }
-/// Delta_46 = det of A without rows/columns 4, 6; A of eq (31), nondimensional, theta = 0.
+/// Delta_46 = det of A without rows/columns 4, 6; A of eq (31), nondimensional, theta = 0 (Table 2).
 #[allow(unused_variables, clippy::all)]
 pub fn det_a_46(phi: f64, p: &Nondimensional) -> f64 {
     let Nondimensional { alpha, beta1, beta2, eta1, eta2, kappa } = *p;
     let (sphi, cphi) = phi.sin_cos();
-    2.0 * cphi * alpha * beta2 * kappa + 2.0 * cphi * alpha * beta2 * kappa.powi(2)
-        - 2.0 * cphi * alpha * kappa - 2.0 * cphi * alpha * kappa.powi(2) + eta1
-        + eta1 * kappa + kappa
-        - 2.0 * cphi.powi(2) * alpha.powi(2) * beta2 * kappa.powi(2)
-        + cphi.powi(2) * alpha.powi(2) * beta2.powi(2) * kappa.powi(2)
-        + cphi.powi(2) * alpha.powi(2) * kappa.powi(2)
-        - 2.0 * alpha.powi(2) * beta2 * kappa + alpha.powi(2) * eta2 * kappa
-        + alpha.powi(2) * eta2 * kappa.powi(2) + alpha.powi(2) * kappa
-        + alpha.powi(2) * beta2.powi(2) * kappa + beta1.powi(2) + beta1.powi(2) * kappa
-        + kappa.powi(2)
+    let t0 = 2.0 * beta2;
+    let t0 = (-2.0) + t0;
+    let t0 = cphi * t0;
+    let t1 = beta2 + (-2.0);
+    let t1 = beta2 * t1;
+    let t1 = 1.0 + t1;
+    let t2 = eta2 + t1;
+    let t2 = alpha * t2;
+    let t2 = t0 + t2;
+    let t2 = alpha * t2;
+    let o0 = cphi * cphi;
+    let t1 = t1 * o0;
+    let o0 = eta2 + t1;
+    let t1 = alpha * o0;
+    let o0 = t0 + t1;
+    let t0 = alpha * o0;
+    let t1 = 1.0 + t0;
+    let o0 = kappa * t1;
+    let t0 = beta1 * beta1;
+    let t1 = eta1 + t0;
+    let t0 = 1.0 + t2 + o0 + t1;
+    let t2 = kappa * t0;
+    let o0 = t1 + t2;
+    o0
 }
-/// Delta_56 = det of A without rows/columns 5, 6; A of eq (31), nondimensional, theta = 0.
+/// Delta_56 = det of A without rows/columns 5, 6; A of eq (31), nondimensional, theta = 0 (Table 2).
 #[allow(unused_variables, clippy::all)]
 pub fn det_a_56(phi: f64, p: &Nondimensional) -> f64 {
     let Nondimensional { alpha, beta1, beta2, eta1, eta2, kappa } = *p;
     let (sphi, cphi) = phi.sin_cos();
-    -alpha.powi(2) * kappa
-        * (-4.0 * beta1 * beta2 * kappa + 2.0 * beta1 * eta2 * kappa
-            + 2.0 * beta1 * eta2 * kappa.powi(2) + 2.0 * beta1 * kappa
-            + 2.0 * beta1 * beta2.powi(2) * kappa + 2.0 * beta2 * eta1
-            + 2.0 * beta2 * eta1 * kappa + 2.0 * beta2 * kappa - eta1 - eta1 * eta2
-            - 2.0 * eta1 * eta2 * kappa - eta1 * eta2 * kappa.powi(2) - eta1 * kappa
-            - eta2 * kappa - eta2 * kappa.powi(2) - kappa
-            + 4.0 * cphi.powi(2) * beta1 * beta2 * kappa
-            - 2.0 * cphi.powi(2) * beta1 * kappa
-            - 2.0 * cphi.powi(2) * beta1 * beta2.powi(2) * kappa
-            - 2.0 * cphi.powi(2) * beta2 * kappa + cphi.powi(2) * kappa
-            - 2.0 * cphi.powi(2) * beta1.powi(2) * beta2 * kappa
-            + cphi.powi(2) * beta1.powi(2) * kappa
-            + cphi.powi(2) * beta1.powi(2) * beta2.powi(2) * kappa
-            + cphi.powi(2) * beta2.powi(2) * kappa + 2.0 * beta1.powi(2) * beta2 * kappa
-            - beta1.powi(2) * eta2 * kappa - beta1.powi(2) * eta2 * kappa.powi(2)
-            - beta1.powi(2) * kappa - beta1.powi(2) * beta2.powi(2) * kappa
-            - beta2.powi(2) * eta1 - beta2.powi(2) * eta1 * kappa
-            - beta2.powi(2) * kappa)
+    let t0 = alpha * alpha;
+    let t1 = -beta2;
+    let t1 = 2.0 + t1;
+    let t1 = beta2 * t1;
+    let t2 = eta2 + 1.0;
+    let t2 = -t2;
+    let t2 = t1 + t2;
+    let t2 = eta1 * t2;
+    let t3 = cphi * cphi;
+    let t4 = (-1.0) + t3;
+    let o0 = beta1 * t4;
+    let t6 = (-2.0) * t3;
+    let t6 = 2.0 + t6;
+    let o0 = o0 + t6;
+    let o0 = beta1 * o0;
+    let t7 = beta1 * t6;
+    let t3 = 4.0 * t3;
+    let t3 = (-4.0) + t7 + t3;
+    let t7 = beta1 * t3;
+    let t3 = t4 + o0;
+    let t4 = beta2 * t3;
+    let o0 = t6 + t7 + t4;
+    let t4 = beta2 * o0;
+    let t6 = (-2.0) * eta2;
+    let t7 = (-1.0) + t1 + t6;
+    let o0 = eta1 * t7;
+    let t1 = -beta1;
+    let t6 = 2.0 + t1;
+    let t7 = beta1 * t6;
+    let t1 = (-1.0) + t7;
+    let t6 = eta2 * t1;
+    let t7 = -(eta1 * eta2);
+    let t1 = t6 + t7;
+    let t7 = kappa * t1;
+    let t1 = t3 + t4 + o0 + t6 + t7;
+    let t3 = kappa * t1;
+    let t4 = t2 + t3;
+    let o0 = -(kappa * t0 * t4);
+    o0
 }
-/// Delta_456 = det of A without rows/columns 4, 5, 6; A of eq (31), nondimensional, theta = 0.
+/// Delta_456 = det of A without rows/columns 4, 5, 6; A of eq (31), nondimensional, theta = 0 (Table 2).
 #[allow(unused_variables, clippy::all)]
 pub fn det_a_456(phi: f64, p: &Nondimensional) -> f64 {
     let Nondimensional { alpha, beta1, beta2, eta1, eta2, kappa } = *p;
     let (sphi, cphi) = phi.sin_cos();
-    -(1.0 + kappa)
-        * (2.0 * cphi * alpha * beta1 * beta2 * kappa
-            - 2.0 * cphi * alpha * beta1 * kappa - 2.0 * cphi * alpha * beta2 * kappa
-            + 2.0 * cphi * alpha * kappa + 2.0 * beta1 * kappa - eta1 - eta1 * kappa
-            - kappa + 2.0 * alpha.powi(2) * beta2 * kappa - alpha.powi(2) * eta2 * kappa
-            - alpha.powi(2) * eta2 * kappa.powi(2) - alpha.powi(2) * kappa
-            - alpha.powi(2) * beta2.powi(2) * kappa - beta1.powi(2) * kappa)
+    let t0 = kappa + 1.0;
+    let t1 = -eta1;
+    let o0 = 2.0 * beta2;
+    let o0 = (-2.0) + o0;
+    let o0 = beta1 * o0;
+    let t3 = (-2.0) * beta2;
+    let o0 = 2.0 + o0 + t3;
+    let t3 = cphi * o0;
+    let o0 = -beta2;
+    let o0 = 2.0 + o0;
+    let o0 = beta2 * o0;
+    let t4 = eta2 + 1.0;
+    let t4 = -t4;
+    let o0 = o0 + t4;
+    let t4 = alpha * o0;
+    let o0 = t3 + t4;
+    let t3 = alpha * o0;
+    let t4 = -beta1;
+    let o0 = 2.0 + t4;
+    let t4 = beta1 * o0;
+    let o0 = alpha * alpha;
+    let o0 = eta2 * kappa * o0;
+    let o0 = eta1 + 1.0 + o0;
+    let o0 = -o0;
+    let o0 = t3 + t4 + o0;
+    let t3 = kappa * o0;
+    let t4 = t1 + t3;
+    let o0 = -(t0 * t4);
+    o0
 }

@@ -4,889 +4,1636 @@
 
 use crate::params::Nondimensional;
 use crate::series::{FourierTerm, Wave};
-/// a2 about phi0 = 0: secular (t) coefficient of v2: mean acceleration of v at order eps^2.
-/// v is the constraint-free velocity of eq (13); nondimensional (eq 10).
+/// a2 about phi0 = 0 (Section 3.2): secular (t) coefficient of v2: mean acceleration of v at order eps^2.
+/// Nondimensional (eq 10); the closed form is in closed_forms.md.
 #[allow(unused_variables, clippy::all)]
 pub fn a2_phi0_0(p: &Nondimensional) -> f64 {
     let Nondimensional { alpha, beta1, beta2, eta1, eta2, kappa } = *p;
-    -(1.0 / 2.0) * alpha
-        * (alpha * beta1 + alpha * eta2 * kappa + alpha * beta2.powi(2) * kappa
-            + beta2 * kappa + eta1 + beta1.powi(2))
-        / ((-1.0 + alpha).powi(3) * (1.0 + kappa))
+    let t0 = alpha + (-1.0);
+    let t0 = t0 * t0 * t0;
+    let t0 = 1.0 / t0;
+    let t1 = kappa + 1.0;
+    let t1 = 1.0 / t1;
+    let t2 = alpha + beta1;
+    let t2 = beta1 * t2;
+    let o0 = beta2 * beta2;
+    let o0 = eta2 + o0;
+    let o0 = alpha * o0;
+    let o0 = beta2 + o0;
+    let o0 = kappa * o0;
+    let t2 = eta1 + t2 + o0;
+    let o0 = (-(1.0 / 2.0)) * alpha * t0 * t1 * t2;
+    o0
 }
 /// `a2_phi0_0` as plain text.
 pub const A2_PHI0_0_TEXT: &str = "-1/2 * alpha * (alpha * beta1 + alpha * eta2 * kappa + alpha * beta2^2 * kappa + beta2 * kappa + eta1 + beta1^2) / ((-1 + alpha)^3 * (1 + kappa))";
-/// b2 about phi0 = 0: coefficient of sin(2t) in v2.
-/// v is the constraint-free velocity of eq (13); nondimensional (eq 10).
+/// b2 about phi0 = 0 (Section 3.2): coefficient of sin(2t) in v2.
+/// Nondimensional (eq 10); the closed form is in closed_forms.md.
 #[allow(unused_variables, clippy::all)]
 pub fn b2_phi0_0(p: &Nondimensional) -> f64 {
     let Nondimensional { alpha, beta1, beta2, eta1, eta2, kappa } = *p;
-    (1.0 / 4.0) * alpha
-        * (-2.0 - alpha * beta1 + alpha * eta2 * kappa - 2.0 * alpha * kappa
-            + alpha * beta2.powi(2) * kappa - beta2 * kappa + eta1 - beta1.powi(2)
-            - 2.0 * beta1.powi(2) * kappa) / ((-1.0 + alpha).powi(3) * (1.0 + kappa))
+    let t0 = alpha + (-1.0);
+    let t0 = t0 * t0 * t0;
+    let t0 = 1.0 / t0;
+    let t1 = kappa + 1.0;
+    let t1 = 1.0 / t1;
+    let t2 = alpha + beta1;
+    let t2 = -(beta1 * t2);
+    let o0 = eta2 + (-2.0);
+    let o0 = alpha * o0;
+    let t4 = alpha * beta2;
+    let t4 = (-1.0) + t4;
+    let t4 = beta2 * t4;
+    let t5 = beta1 * beta1;
+    let t5 = (-2.0) * t5;
+    let o0 = o0 + t4 + t5;
+    let t4 = kappa * o0;
+    let t5 = eta1 + (-2.0) + t2 + t4;
+    let o0 = (1.0 / 4.0) * alpha * t0 * t1 * t5;
+    o0
 }
 /// `b2_phi0_0` as plain text.
 pub const B2_PHI0_0_TEXT: &str = "1/4 * alpha * (-2 - alpha * beta1 + alpha * eta2 * kappa - 2 * alpha * kappa + alpha * beta2^2 * kappa - beta2 * kappa + eta1 - beta1^2 - 2 * beta1^2 * kappa) / ((-1 + alpha)^3 * (1 + kappa))";
-/// a4 about phi0 = 0: secular (t) coefficient of v4: mean acceleration of v at order eps^4.
-/// v is the constraint-free velocity of eq (13); nondimensional (eq 10).
+/// a4 about phi0 = 0 (Section 3.2): secular (t) coefficient of v4: mean acceleration of v at order eps^4.
+/// Nondimensional (eq 10); the closed form is in closed_forms.md.
 #[allow(unused_variables, clippy::all)]
 pub fn a4_phi0_0(p: &Nondimensional) -> f64 {
     let Nondimensional { alpha, beta1, beta2, eta1, eta2, kappa } = *p;
-    (1.0 / 16.0) * alpha
-        * (-4.0 * alpha * beta1 - alpha * beta1 * beta2 * kappa
-            + 4.0 * alpha * beta1 * eta1 + alpha * beta1 * kappa
-            + alpha * beta2 * eta1 * kappa + 2.0 * alpha * beta2 * kappa
-            + 4.0 * alpha * beta2 * kappa.powi(2) + 4.0 * alpha * eta1
-            + 5.0 * alpha * eta1 * eta2 * kappa + 2.0 * alpha * eta1 * kappa
-            - 4.0 * alpha * eta2 * kappa + alpha * eta2 * kappa.powi(2)
-            + 2.0 * alpha * kappa + 4.0 * alpha * beta1.powi(2)
-            + alpha * beta1.powi(2) * beta2 * kappa
-            + 5.0 * alpha * beta1.powi(2) * eta2 * kappa
-            + 2.0 * alpha * beta1.powi(2) * kappa
-            + 5.0 * alpha * beta1.powi(2) * beta2.powi(2) * kappa
-            + 4.0 * alpha * beta1.powi(3) + 5.0 * alpha * beta2.powi(2) * eta1 * kappa
-            - 4.0 * alpha * beta2.powi(2) * kappa + 3.0 * beta2 * eta1 * kappa
-            - 3.0 * beta2 * kappa - 5.0 * eta1 + 2.0 * eta1 * kappa - 2.0 * kappa
-            + 4.0 * alpha.powi(2) * beta1 - alpha.powi(2) * beta1 * beta2 * kappa
-            + alpha.powi(2) * beta1 * eta2 * kappa + 2.0 * alpha.powi(2) * beta1 * kappa
-            + alpha.powi(2) * beta1 * beta2.powi(2) * kappa
-            + 4.0 * alpha.powi(2) * beta2 * eta2 * kappa.powi(2)
-            + alpha.powi(2) * beta2 * kappa - 4.0 * alpha.powi(2) * beta2 * kappa.powi(2)
-            + alpha.powi(2) * eta1 + 5.0 * alpha.powi(2) * eta1 * eta2 * kappa
-            - 4.0 * alpha.powi(2) * eta1 * kappa + 2.0 * alpha.powi(2) * eta2 * kappa
-            + 4.0 * alpha.powi(2) * eta2 * kappa.powi(2) + 2.0 * alpha.powi(2) * kappa
-            + 5.0 * alpha.powi(2) * beta1.powi(2) * eta2 * kappa
-            - 4.0 * alpha.powi(2) * beta1.powi(2) * kappa
-            + 5.0 * alpha.powi(2) * beta1.powi(2) * beta2.powi(2) * kappa
-            + 5.0 * alpha.powi(2) * beta2.powi(2) * eta1 * kappa
-            + 2.0 * alpha.powi(2) * beta2.powi(2) * kappa
-            + 4.0 * alpha.powi(2) * beta2.powi(2) * kappa.powi(2)
-            + 4.0 * alpha.powi(2) * beta2.powi(3) * kappa.powi(2)
-            + 3.0 * alpha.powi(3) * beta1 * eta2 * kappa
-            - 3.0 * alpha.powi(3) * beta1 * kappa
-            + 3.0 * alpha.powi(3) * beta1 * beta2.powi(2) * kappa
-            + 2.0 * alpha.powi(3) * eta2 * kappa
-            - 5.0 * alpha.powi(3) * eta2 * kappa.powi(2) - 2.0 * alpha.powi(3) * kappa
-            + 10.0 * alpha.powi(3) * beta2.powi(2) * eta2 * kappa.powi(2)
-            + 2.0 * alpha.powi(3) * beta2.powi(2) * kappa
-            - 5.0 * alpha.powi(3) * beta2.powi(2) * kappa.powi(2)
-            + 5.0 * alpha.powi(3) * beta2.powi(4) * kappa.powi(2)
-            + 5.0 * alpha.powi(3) * eta2.powi(2) * kappa.powi(2) - 5.0 * beta1.powi(2)
-            + 3.0 * beta1.powi(2) * beta2 * kappa + 10.0 * beta1.powi(2) * eta1
-            + 2.0 * beta1.powi(2) * kappa + 5.0 * beta1.powi(4) + 5.0 * eta1.powi(2))
-        / ((-1.0 + alpha).powi(5) * (1.0 + kappa).powi(2))
+    let t0 = alpha + (-1.0);
+    let t1 = t0 * t0;
+    let t0 = t0 * t1 * t1;
+    let t1 = 1.0 / t0;
+    let t0 = kappa + 1.0;
+    let t0 = t0 * t0;
+    let t0 = 1.0 / t0;
+    let t2 = beta2 * beta2;
+    let t3 = eta2 + t2;
+    let t4 = 3.0 * t3;
+    let t4 = (-3.0) + t4;
+    let t4 = alpha * t4;
+    let t5 = beta2 + (-1.0);
+    let t5 = beta2 * t5;
+    let t4 = eta2 + 2.0 + t4 + t5;
+    let t5 = alpha * t4;
+    let t4 = -beta2;
+    let t4 = 1.0 + t5 + t4;
+    let t5 = alpha * kappa;
+    let t4 = t4 * t5;
+    let t6 = 4.0 * alpha;
+    let t7 = (-4.0) + t6;
+    let t7 = alpha * t7;
+    let t8 = 5.0 * beta1;
+    let t8 = t6 + t8;
+    let t8 = beta1 * t8;
+    let o0 = 5.0 * t3;
+    let o0 = (-4.0) + o0;
+    let o0 = alpha * o0;
+    let t10 = 5.0 * beta2;
+    let t10 = 1.0 + t10;
+    let t10 = beta2 * t10;
+    let t11 = 5.0 * eta2;
+    let o0 = 2.0 + o0 + t10 + t11;
+    let t10 = alpha * o0;
+    let o0 = 3.0 * beta2;
+    let o0 = 2.0 + t10 + o0;
+    let t10 = kappa * o0;
+    let o0 = (-5.0) + t10;
+    let t10 = t6 + t8 + o0;
+    let t8 = beta1 * t10;
+    let t10 = t4 + t7 + t8;
+    let t4 = beta1 * t10;
+    let t7 = alpha + 4.0;
+    let t8 = alpha * t7;
+    let t10 = 10.0 * beta1;
+    let t7 = t6 + t10;
+    let t6 = beta1 * t7;
+    let t10 = 5.0 * eta1;
+    let t7 = o0 + t8 + t6 + t10;
+    let t6 = eta1 * t7;
+    let t8 = (-5.0) + t11;
+    let o0 = eta2 * t8;
+    let t10 = 10.0 * eta2;
+    let t7 = 5.0 * t2;
+    let t11 = (-5.0) + t10 + t7;
+    let t8 = t2 * t11;
+    let t7 = o0 + t8;
+    let t10 = alpha * t7;
+    let t2 = beta2 + 1.0;
+    let t11 = beta2 * t2;
+    let t8 = eta2 + t11;
+    let o0 = 4.0 * t8;
+    let t7 = (-4.0) + o0;
+    let t2 = beta2 * t7;
+    let t11 = 4.0 * eta2;
+    let t8 = t10 + t2 + t11;
+    let o0 = alpha * t8;
+    let t7 = 4.0 * beta2;
+    let t2 = eta2 + o0 + t7;
+    let t10 = t5 * t2;
+    let t11 = 2.0 * t3;
+    let t8 = (-2.0) + t11;
+    let t7 = alpha * t8;
+    let o0 = 2.0 * beta2;
+    let t2 = 1.0 + o0;
+    let t5 = beta2 * t2;
+    let t3 = eta2 + 1.0;
+    let t11 = 2.0 * t3;
+    let t8 = t7 + t5 + t11;
+    let o0 = alpha * t8;
+    let t2 = (-4.0) * beta2;
+    let t3 = 2.0 + t2;
+    let t5 = beta2 * t3;
+    let t7 = (-4.0) * eta2;
+    let t11 = 2.0 + o0 + t5 + t7;
+    let t8 = alpha * t11;
+    let t2 = (-3.0) * beta2;
+    let t3 = (-2.0) + t10 + t8 + t2;
+    let t5 = kappa * t3;
+    let t7 = t4 + t6 + t5;
+    let o0 = (1.0 / 16.0) * alpha * t1 * t0 * t7;
+    o0
 }
-/// b4 about phi0 = 0: coefficient of sin(2t) in v4.
-/// v is the constraint-free velocity of eq (13); nondimensional (eq 10).
+/// b4 about phi0 = 0 (Section 3.2): coefficient of sin(2t) in v4.
+/// Nondimensional (eq 10); the closed form is in closed_forms.md.
 #[allow(unused_variables, clippy::all)]
 pub fn b4_phi0_0(p: &Nondimensional) -> f64 {
     let Nondimensional { alpha, beta1, beta2, eta1, eta2, kappa } = *p;
-    -(1.0 / 48.0) * alpha
-        * (4.0 - 14.0 * alpha + 3.0 * alpha * beta1 + 3.0 * alpha * beta1 * beta2 * kappa
-            + 3.0 * alpha * beta2 * eta1 * kappa - 3.0 * alpha * beta2 * kappa
-            - 3.0 * alpha * beta2 * kappa.powi(2) + 11.0 * alpha * eta1
-            + 9.0 * alpha * eta1 * eta2 * kappa - alpha * eta1 * kappa
-            - 7.0 * alpha * eta2 * kappa + 2.0 * alpha * eta2 * kappa.powi(2)
-            - 4.0 * alpha * kappa - 3.0 * alpha * beta1.powi(2)
-            + 3.0 * alpha * beta1.powi(2) * beta2 * kappa
-            + 9.0 * alpha * beta1.powi(2) * eta2 * kappa
-            - 29.0 * alpha * beta1.powi(2) * kappa
-            + 9.0 * alpha * beta1.powi(2) * beta2.powi(2) * kappa
-            - 14.0 * alpha * beta1.powi(2) * kappa.powi(2)
-            + 9.0 * alpha * beta2.powi(2) * eta1 * kappa
-            - 7.0 * alpha * beta2.powi(2) * kappa
-            + 5.0 * alpha * beta2.powi(2) * kappa.powi(2) - 2.0 * alpha * kappa.powi(2)
-            - 3.0 * beta2 * eta1 * kappa + 3.0 * beta2 * kappa - 13.0 * eta1
-            + 8.0 * eta1 * kappa - 8.0 * kappa - 2.0 * alpha.powi(2)
-            - 3.0 * alpha.powi(2) * beta1 + 3.0 * alpha.powi(2) * beta1 * beta2 * kappa
-            + 3.0 * alpha.powi(2) * beta1 * eta2 * kappa
-            - 3.0 * alpha.powi(2) * beta1 * kappa
-            + 3.0 * alpha.powi(2) * beta1 * beta2.powi(2) * kappa
-            + 3.0 * alpha.powi(2) * beta2 * kappa.powi(2) + 2.0 * alpha.powi(2) * eta1
-            + 9.0 * alpha.powi(2) * eta1 * eta2 * kappa
-            - 7.0 * alpha.powi(2) * eta1 * kappa - alpha.powi(2) * eta2 * kappa
-            + 11.0 * alpha.powi(2) * eta2 * kappa.powi(2) - 4.0 * alpha.powi(2) * kappa
-            + 3.0 * alpha.powi(2) * beta1.powi(2)
-            + 9.0 * alpha.powi(2) * beta1.powi(2) * eta2 * kappa
-            - 11.0 * alpha.powi(2) * beta1.powi(2) * kappa
-            + 9.0 * alpha.powi(2) * beta1.powi(2) * beta2.powi(2) * kappa
-            - 2.0 * alpha.powi(2) * beta1.powi(2) * kappa.powi(2)
-            + 9.0 * alpha.powi(2) * beta2.powi(2) * eta1 * kappa
-            - alpha.powi(2) * beta2.powi(2) * kappa
-            + 11.0 * alpha.powi(2) * beta2.powi(2) * kappa.powi(2)
-            - 14.0 * alpha.powi(2) * kappa.powi(2)
-            - 3.0 * alpha.powi(3) * beta1 * eta2 * kappa
-            + 3.0 * alpha.powi(3) * beta1 * kappa
-            - 3.0 * alpha.powi(3) * beta1 * beta2.powi(2) * kappa
-            + 8.0 * alpha.powi(3) * eta2 * kappa
-            - 13.0 * alpha.powi(3) * eta2 * kappa.powi(2) - 8.0 * alpha.powi(3) * kappa
-            + 18.0 * alpha.powi(3) * beta2.powi(2) * eta2 * kappa.powi(2)
-            + 8.0 * alpha.powi(3) * beta2.powi(2) * kappa
-            - 13.0 * alpha.powi(3) * beta2.powi(2) * kappa.powi(2)
-            + 9.0 * alpha.powi(3) * beta2.powi(4) * kappa.powi(2)
-            + 9.0 * alpha.powi(3) * eta2.powi(2) * kappa.powi(2)
-            + 4.0 * alpha.powi(3) * kappa.powi(2) - 21.0 * beta1.powi(2)
-            - 3.0 * beta1.powi(2) * beta2 * kappa + 18.0 * beta1.powi(2) * eta1
-            - 8.0 * beta1.powi(2) * kappa - 8.0 * beta1.powi(2) * kappa.powi(2)
-            - 3.0 * beta1.powi(4) - 24.0 * beta1.powi(4) * kappa
-            - 12.0 * beta1.powi(4) * kappa.powi(2) + 9.0 * eta1.powi(2))
-        / ((-1.0 + alpha).powi(5) * (1.0 + kappa).powi(2))
+    let t0 = alpha + (-1.0);
+    let t1 = t0 * t0;
+    let t0 = t0 * t1 * t1;
+    let t1 = 1.0 / t0;
+    let t0 = kappa + 1.0;
+    let t0 = t0 * t0;
+    let t0 = 1.0 / t0;
+    let t2 = (-2.0) * alpha;
+    let t2 = (-14.0) + t2;
+    let t2 = alpha * t2;
+    let t3 = (-3.0) * alpha;
+    let t3 = 3.0 + t3;
+    let t3 = alpha * t3;
+    let t4 = 3.0 * alpha;
+    let t4 = (-3.0) + t4;
+    let t4 = alpha * t4;
+    let t5 = beta1 * beta1;
+    let t6 = (-3.0) * t5;
+    let t4 = (-21.0) + t4 + t6;
+    let t6 = beta1 * t4;
+    let t4 = t3 + t6;
+    let t3 = beta1 * t4;
+    let t6 = 2.0 * alpha;
+    let t4 = 11.0 + t6;
+    let t6 = alpha * t4;
+    let t4 = 9.0 * eta1;
+    let o0 = 18.0 * t5;
+    let t4 = (-13.0) + t6 + t4 + o0;
+    let t6 = eta1 * t4;
+    let o0 = beta2 * beta2;
+    let t4 = eta2 + o0;
+    let t8 = 8.0 * t4;
+    let t8 = (-8.0) + t8;
+    let t8 = alpha * t8;
+    let t9 = -t4;
+    let t8 = (-4.0) + t8 + t9;
+    let t9 = alpha * t8;
+    let t8 = (-7.0) * beta2;
+    let t8 = (-3.0) + t8;
+    let t8 = beta2 * t8;
+    let t10 = (-7.0) * eta2;
+    let t8 = (-4.0) + t9 + t8 + t10;
+    let t9 = alpha * t8;
+    let t10 = (-3.0) * t4;
+    let t8 = 3.0 + t10;
+    let t10 = alpha * t8;
+    let t8 = beta2 + 1.0;
+    let t8 = beta2 * t8;
+    let t8 = eta2 + t8;
+    let t8 = 3.0 * t8;
+    let t8 = (-3.0) + t10 + t8;
+    let t10 = alpha * t8;
+    let t8 = 3.0 * beta2;
+    let t10 = t10 + t8;
+    let t10 = alpha * t10;
+    let t4 = 9.0 * t4;
+    let t11 = (-11.0) + t4;
+    let t11 = alpha * t11;
+    let t12 = 9.0 * beta2;
+    let t12 = 3.0 + t12;
+    let t12 = beta2 * t12;
+    let t13 = 9.0 * eta2;
+    let t12 = t12 + t13;
+    let t11 = (-29.0) + t11 + t12;
+    let t11 = alpha * t11;
+    let t14 = (-3.0) * beta2;
+    let t15 = (-24.0) * t5;
+    let t11 = (-8.0) + t11 + t14 + t15;
+    let t15 = beta1 * t11;
+    let t11 = t10 + t15;
+    let t10 = beta1 * t11;
+    let t15 = (-7.0) + t4;
+    let t11 = alpha * t15;
+    let t4 = (-1.0) + t12 + t11;
+    let t15 = alpha * t4;
+    let t11 = 8.0 + t14 + t15;
+    let t12 = eta1 * t11;
+    let t4 = 18.0 * o0;
+    let t14 = (-13.0) + t13 + t4;
+    let t15 = eta2 * t14;
+    let t11 = 9.0 * o0;
+    let t4 = (-13.0) + t11;
+    let t13 = o0 * t4;
+    let t14 = 4.0 + t15 + t13;
+    let t11 = alpha * t14;
+    let t4 = 11.0 * beta2;
+    let o0 = 3.0 + t4;
+    let t13 = beta2 * o0;
+    let t15 = 11.0 * eta2;
+    let t14 = (-14.0) + t11 + t13 + t15;
+    let t4 = alpha * t14;
+    let o0 = 5.0 * beta2;
+    let t11 = (-3.0) + o0;
+    let t13 = beta2 * t11;
+    let t15 = 2.0 * eta2;
+    let t14 = (-2.0) + t4 + t13 + t15;
+    let o0 = alpha * t14;
+    let t11 = (-12.0) * t5;
+    let t4 = (-8.0) + t2 + t11;
+    let t13 = t5 * t4;
+    let t15 = o0 + t13;
+    let t14 = kappa * t15;
+    let t11 = (-8.0) + t9 + t8 + t10 + t12 + t14;
+    let t4 = kappa * t11;
+    let t5 = 4.0 + t2 + t3 + t6 + t4;
+    let o0 = (-(1.0 / 48.0)) * alpha * t1 * t0 * t5;
+    o0
 }
-/// d4 about phi0 = 0: coefficient of t cos(2t) in v4.
-/// v is the constraint-free velocity of eq (13); nondimensional (eq 10).
+/// d4 about phi0 = 0 (Section 3.2): coefficient of t cos(2t) in v4.
+/// Nondimensional (eq 10); the closed form is in closed_forms.md.
 #[allow(unused_variables, clippy::all)]
 pub fn d4_phi0_0(p: &Nondimensional) -> f64 {
     let Nondimensional { alpha, beta1, beta2, eta1, eta2, kappa } = *p;
-    -(1.0 / 8.0) * alpha
-        * (alpha * beta1 + alpha * eta2 * kappa + alpha * beta2.powi(2) * kappa
-            + beta2 * kappa + eta1 + beta1.powi(2))
-        * (-1.0 + alpha - alpha * beta1 - alpha * beta2 * kappa + alpha * kappa + eta1
-            + alpha.powi(2) * eta2 * kappa - alpha.powi(2) * kappa
-            + alpha.powi(2) * beta2.powi(2) * kappa + beta1.powi(2))
-        / ((-1.0 + alpha).powi(5) * (1.0 + kappa).powi(2))
+    let t0 = alpha + (-1.0);
+    let t1 = t0 * t0;
+    let t1 = t0 * t1 * t1;
+    let t1 = 1.0 / t1;
+    let t2 = kappa + 1.0;
+    let t2 = t2 * t2;
+    let t2 = 1.0 / t2;
+    let t3 = alpha + beta1;
+    let t3 = beta1 * t3;
+    let o0 = beta2 * beta2;
+    let o0 = eta2 + o0;
+    let t5 = alpha * o0;
+    let t5 = beta2 + t5;
+    let t5 = kappa * t5;
+    let t3 = eta1 + t3 + t5;
+    let t5 = (-1.0) + o0;
+    let o0 = alpha * t5;
+    let t5 = -beta2;
+    let o0 = 1.0 + o0 + t5;
+    let t5 = alpha * kappa * o0;
+    let o0 = -alpha;
+    let o0 = beta1 + o0;
+    let o0 = beta1 * o0;
+    let t0 = eta1 + t0 + t5 + o0;
+    let o0 = (-(1.0 / 8.0)) * alpha * t1 * t2 * t3 * t0;
+    o0
 }
-/// v1_a2 about phi0 = 0: mean acceleration of the forward speed v1 at order eps^2 (slope of its per-period average).
-/// v is the constraint-free velocity of eq (13); nondimensional (eq 10).
+/// v1_a2 about phi0 = 0 (Section 3.2): mean acceleration of the forward speed v1 at order eps^2 (slope of its per-period average).
+/// Nondimensional (eq 10); the closed form is in closed_forms.md.
 #[allow(unused_variables, clippy::all)]
 pub fn v1_a2_phi0_0(p: &Nondimensional) -> f64 {
     let Nondimensional { alpha, beta1, beta2, eta1, eta2, kappa } = *p;
-    (1.0 / 2.0) * alpha
-        * (alpha * beta1 + alpha * eta2 * kappa + alpha * beta2.powi(2) * kappa
-            + beta2 * kappa + eta1 + beta1.powi(2))
-        / ((-1.0 + alpha).powi(2) * (1.0 + kappa))
+    let t0 = alpha + (-1.0);
+    let t0 = t0 * t0;
+    let t0 = 1.0 / t0;
+    let t1 = kappa + 1.0;
+    let t1 = 1.0 / t1;
+    let t2 = alpha + beta1;
+    let t2 = beta1 * t2;
+    let o0 = beta2 * beta2;
+    let o0 = eta2 + o0;
+    let o0 = alpha * o0;
+    let o0 = beta2 + o0;
+    let o0 = kappa * o0;
+    let t2 = eta1 + t2 + o0;
+    let o0 = (1.0 / 2.0) * alpha * t0 * t1 * t2;
+    o0
 }
-/// v1_a4 about phi0 = 0: mean acceleration of the forward speed v1 at order eps^4 (slope of its per-period average).
-/// v is the constraint-free velocity of eq (13); nondimensional (eq 10).
+/// v1_a4 about phi0 = 0 (Section 3.2): mean acceleration of the forward speed v1 at order eps^4 (slope of its per-period average).
+/// Nondimensional (eq 10); the closed form is in closed_forms.md.
 #[allow(unused_variables, clippy::all)]
 pub fn v1_a4_phi0_0(p: &Nondimensional) -> f64 {
     let Nondimensional { alpha, beta1, beta2, eta1, eta2, kappa } = *p;
-    -(1.0 / 16.0) * alpha
-        * (-2.0 * alpha * beta1 - alpha * beta1 * beta2 * kappa
-            + 4.0 * alpha * beta1 * eta1 + 3.0 * alpha * beta1 * kappa
-            + alpha * beta2 * eta1 * kappa + 2.0 * alpha * beta2 * kappa.powi(2)
-            + 2.0 * alpha * eta1 + 5.0 * alpha * eta1 * eta2 * kappa
-            - 2.0 * alpha * eta2 * kappa + 3.0 * alpha * eta2 * kappa.powi(2)
-            + 2.0 * alpha * kappa + 2.0 * alpha * beta1.powi(2)
-            + alpha * beta1.powi(2) * beta2 * kappa
-            + 5.0 * alpha * beta1.powi(2) * eta2 * kappa
-            + 5.0 * alpha * beta1.powi(2) * beta2.powi(2) * kappa
-            + 4.0 * alpha * beta1.powi(3) + 5.0 * alpha * beta2.powi(2) * eta1 * kappa
-            - 2.0 * alpha * beta2.powi(2) * kappa
-            + 2.0 * alpha * beta2.powi(2) * kappa.powi(2) + 3.0 * beta2 * eta1 * kappa
-            - beta2 * kappa + 2.0 * beta2 * kappa.powi(2) - 3.0 * eta1
-            + 4.0 * eta1 * kappa - 2.0 * kappa + 2.0 * alpha.powi(2) * beta1
-            - alpha.powi(2) * beta1 * beta2 * kappa
-            + alpha.powi(2) * beta1 * eta2 * kappa
-            + alpha.powi(2) * beta1 * beta2.powi(2) * kappa
-            + 4.0 * alpha.powi(2) * beta2 * eta2 * kappa.powi(2)
-            + alpha.powi(2) * beta2 * kappa - 4.0 * alpha.powi(2) * beta2 * kappa.powi(2)
-            + alpha.powi(2) * eta1 + 5.0 * alpha.powi(2) * eta1 * eta2 * kappa
-            - 4.0 * alpha.powi(2) * eta1 * kappa
-            + 2.0 * alpha.powi(2) * eta2 * kappa.powi(2) + 2.0 * alpha.powi(2) * kappa
-            + 5.0 * alpha.powi(2) * beta1.powi(2) * eta2 * kappa
-            - 4.0 * alpha.powi(2) * beta1.powi(2) * kappa
-            + 5.0 * alpha.powi(2) * beta1.powi(2) * beta2.powi(2) * kappa
-            + 5.0 * alpha.powi(2) * beta2.powi(2) * eta1 * kappa
-            + 2.0 * alpha.powi(2) * beta2.powi(2) * kappa.powi(2)
-            + 4.0 * alpha.powi(2) * beta2.powi(3) * kappa.powi(2)
-            + 3.0 * alpha.powi(3) * beta1 * eta2 * kappa
-            - 3.0 * alpha.powi(3) * beta1 * kappa
-            + 3.0 * alpha.powi(3) * beta1 * beta2.powi(2) * kappa
-            + 2.0 * alpha.powi(3) * eta2 * kappa
-            - 5.0 * alpha.powi(3) * eta2 * kappa.powi(2) - 2.0 * alpha.powi(3) * kappa
-            + 10.0 * alpha.powi(3) * beta2.powi(2) * eta2 * kappa.powi(2)
-            + 2.0 * alpha.powi(3) * beta2.powi(2) * kappa
-            - 5.0 * alpha.powi(3) * beta2.powi(2) * kappa.powi(2)
-            + 5.0 * alpha.powi(3) * beta2.powi(4) * kappa.powi(2)
-            + 5.0 * alpha.powi(3) * eta2.powi(2) * kappa.powi(2) - 3.0 * beta1.powi(2)
-            + 3.0 * beta1.powi(2) * beta2 * kappa + 10.0 * beta1.powi(2) * eta1
-            + 4.0 * beta1.powi(2) * kappa + 5.0 * beta1.powi(4) + 5.0 * eta1.powi(2))
-        / ((-1.0 + alpha).powi(4) * (1.0 + kappa).powi(2))
+    let t0 = alpha + (-1.0);
+    let t0 = t0 * t0;
+    let t0 = t0 * t0;
+    let t0 = 1.0 / t0;
+    let t1 = kappa + 1.0;
+    let t1 = t1 * t1;
+    let t1 = 1.0 / t1;
+    let t2 = 2.0 * beta1;
+    let t2 = eta1 + t2;
+    let t2 = alpha * t2;
+    let t3 = 4.0 * beta1;
+    let t3 = 2.0 + t3;
+    let t4 = beta1 * t3;
+    let t4 = (-2.0) + t4;
+    let t4 = beta1 * t4;
+    let t3 = eta1 * t3;
+    let t2 = t2 + t4 + t3;
+    let t3 = alpha * t2;
+    let t4 = 5.0 * eta1;
+    let t2 = beta1 * beta1;
+    let t5 = 10.0 * t2;
+    let t5 = (-3.0) + t4 + t5;
+    let t5 = eta1 * t5;
+    let t6 = (-3.0) * beta1;
+    let t7 = 3.0 * beta1;
+    let t7 = 2.0 + t7;
+    let t8 = eta2 * t7;
+    let t9 = beta2 * beta2;
+    let t10 = t7 * t9;
+    let t6 = (-2.0) + t6 + t8 + t10;
+    let t8 = alpha * t6;
+    let t10 = -beta1;
+    let t6 = 5.0 * beta1;
+    let t6 = 1.0 + t6;
+    let t6 = beta1 * t6;
+    let t4 = t4 + t6;
+    let t6 = beta2 * t4;
+    let t6 = 1.0 + t10 + t6;
+    let t10 = beta2 * t6;
+    let t6 = eta2 * t4;
+    let t4 = eta1 + t2;
+    let o0 = (-4.0) * t4;
+    let t6 = 2.0 + t8 + t10 + t6 + o0;
+    let t8 = alpha * t6;
+    let t10 = beta1 + (-1.0);
+    let o0 = beta1 * t10;
+    let t6 = 5.0 * t4;
+    let t10 = (-2.0) + t6;
+    let t6 = beta2 * t10;
+    let t6 = eta1 + o0 + t6;
+    let o0 = beta2 * t6;
+    let t6 = eta2 * t10;
+    let t10 = t7 + t8 + o0 + t6;
+    let t6 = alpha * t10;
+    let t7 = 3.0 * t4;
+    let t8 = (-1.0) + t7;
+    let o0 = beta2 * t8;
+    let t10 = 5.0 * eta2;
+    let t7 = 10.0 * t9;
+    let t8 = (-5.0) + t10 + t7;
+    let t7 = eta2 * t8;
+    let t10 = 5.0 * t9;
+    let t8 = (-5.0) + t10;
+    let t10 = t9 * t8;
+    let t8 = t7 + t10;
+    let t9 = alpha * t8;
+    let t7 = 4.0 * beta2;
+    let t10 = 2.0 + t7;
+    let t8 = beta2 * t10;
+    let t7 = (-4.0) + t8;
+    let t8 = beta2 * t7;
+    let t7 = eta2 * t10;
+    let t10 = t9 + t8 + t7;
+    let t7 = alpha * t10;
+    let t8 = beta2 + 1.0;
+    let t9 = 2.0 * beta2;
+    let t10 = t8 * t9;
+    let t8 = 3.0 * eta2;
+    let t7 = t7 + t10 + t8;
+    let t8 = alpha * t7;
+    let t10 = t9 + t8;
+    let t7 = kappa * t10;
+    let t8 = 4.0 * t4;
+    let t9 = (-2.0) + t6 + o0 + t7 + t8;
+    let t10 = kappa * t9;
+    let t4 = 5.0 * t2;
+    let t6 = (-3.0) + t4;
+    let t7 = t2 * t6;
+    let t8 = t3 + t5 + t10 + t7;
+    let o0 = (-(1.0 / 16.0)) * alpha * t0 * t1 * t8;
+    o0
 }
-/// Every term of v2(t) about phi0 = 0: sum of coeff t^t_power cos|sin(harmonic t).
+/// Every term of v2(t) about phi0 = 0 (Section 3.2): sum of coeff t^t_power cos|sin(harmonic t).
 #[allow(unused_variables, clippy::all)]
 pub fn v2_terms_phi0_0(p: &Nondimensional) -> [FourierTerm; 2] {
     let Nondimensional { alpha, beta1, beta2, eta1, eta2, kappa } = *p;
+    let t0 = alpha + (-1.0);
+    let t0 = t0 * t0 * t0;
+    let t0 = 1.0 / t0;
+    let o0 = kappa + 1.0;
+    let o0 = 1.0 / o0;
+    let t2 = alpha * eta2;
+    let t3 = alpha * beta2;
+    let t4 = (-1.0) + t3;
+    let t4 = beta2 * t4;
+    let o1 = beta1 * beta1;
+    let t6 = alpha + o1;
+    let t6 = (-2.0) * t6;
+    let t4 = t2 + t4 + t6;
+    let t6 = kappa * t4;
+    let t4 = alpha * beta1;
+    let t4 = o1 + t4;
+    let o1 = -t4;
+    let o1 = eta1 + (-2.0) + t6 + o1;
+    let t6 = t0 * o0;
+    let t0 = alpha * t6;
+    let o0 = (1.0 / 4.0) * o1 * t0;
+    let t6 = 1.0 + t3;
+    let o1 = beta2 * t6;
+    let t3 = t2 + o1;
+    let t6 = kappa * t3;
+    let t2 = eta1 + t4 + t6;
+    let o1 = (-(1.0 / 2.0)) * t0 * t2;
     [
         FourierTerm {
             t_power: 0,
             harmonic: 2,
             wave: Wave::Sin,
-            coeff: (1.0 / 4.0) * alpha
-                * (-2.0 - alpha * beta1 + alpha * eta2 * kappa - 2.0 * alpha * kappa
-                    + alpha * beta2.powi(2) * kappa - beta2 * kappa + eta1
-                    - beta1.powi(2) - 2.0 * beta1.powi(2) * kappa)
-                / ((-1.0 + alpha).powi(3) * (1.0 + kappa)),
+            coeff: o0,
         },
         FourierTerm {
             t_power: 1,
             harmonic: 0,
             wave: Wave::Cos,
-            coeff: -(1.0 / 2.0) * alpha
-                * (alpha * beta1 + alpha * eta2 * kappa + alpha * beta2.powi(2) * kappa
-                    + beta2 * kappa + eta1 + beta1.powi(2))
-                / ((-1.0 + alpha).powi(3) * (1.0 + kappa)),
+            coeff: o1,
         },
     ]
 }
-/// Every term of v4(t) about phi0 = 0: sum of coeff t^t_power cos|sin(harmonic t).
+/// Every term of v4(t) about phi0 = 0 (Section 3.2): sum of coeff t^t_power cos|sin(harmonic t).
 #[allow(unused_variables, clippy::all)]
 pub fn v4_terms_phi0_0(p: &Nondimensional) -> [FourierTerm; 4] {
     let Nondimensional { alpha, beta1, beta2, eta1, eta2, kappa } = *p;
+    let t0 = alpha + (-1.0);
+    let t1 = t0 * t0;
+    let t1 = t0 * t1 * t1;
+    let t1 = 1.0 / t1;
+    let t2 = kappa + 1.0;
+    let t2 = t2 * t2;
+    let t2 = 1.0 / t2;
+    let t3 = (-2.0) * alpha;
+    let t3 = (-14.0) + t3;
+    let t3 = alpha * t3;
+    let t4 = (-3.0) * alpha;
+    let t4 = 3.0 + t4;
+    let t4 = alpha * t4;
+    let o3 = 3.0 * alpha;
+    let o3 = (-3.0) + o3;
+    let o3 = alpha * o3;
+    let t6 = beta1 * beta1;
+    let t7 = (-3.0) * t6;
+    let o3 = (-21.0) + o3 + t7;
+    let t7 = beta1 * o3;
+    let o3 = t4 + t7;
+    let t4 = beta1 * o3;
+    let t7 = 2.0 * alpha;
+    let o3 = 11.0 + t7;
+    let t7 = alpha * o3;
+    let o3 = 9.0 * eta1;
+    let t8 = 18.0 * t6;
+    let t7 = (-13.0) + t7 + o3 + t8;
+    let t8 = eta1 * t7;
+    let t7 = beta2 * beta2;
+    let t9 = eta2 + t7;
+    let t10 = 8.0 * t9;
+    let t10 = (-8.0) + t10;
+    let t10 = alpha * t10;
+    let t11 = -t9;
+    let t10 = (-4.0) + t10 + t11;
+    let t11 = alpha * t10;
+    let t10 = (-7.0) * beta2;
+    let t10 = (-3.0) + t10;
+    let t10 = beta2 * t10;
+    let t12 = (-7.0) * eta2;
+    let t10 = (-4.0) + t11 + t10 + t12;
+    let t11 = alpha * t10;
+    let t12 = (-3.0) * t9;
+    let t10 = 3.0 + t12;
+    let t12 = alpha * t10;
+    let t10 = beta2 + 1.0;
+    let t10 = beta2 * t10;
+    let t10 = eta2 + t10;
+    let o2 = 3.0 * t10;
+    let t12 = (-3.0) + t12 + o2;
+    let o2 = alpha * t12;
+    let t12 = 3.0 * beta2;
+    let o2 = o2 + t12;
+    let o2 = alpha * o2;
+    let t14 = 9.0 * t9;
+    let t15 = (-11.0) + t14;
+    let t15 = alpha * t15;
+    let t16 = 9.0 * beta2;
+    let t17 = 3.0 + t16;
+    let t17 = beta2 * t17;
+    let t18 = 9.0 * eta2;
+    let t17 = t17 + t18;
+    let t15 = (-29.0) + t15 + t17;
+    let t15 = alpha * t15;
+    let t19 = (-3.0) * beta2;
+    let t20 = (-24.0) * t6;
+    let t15 = (-8.0) + t15 + t19 + t20;
+    let t15 = beta1 * t15;
+    let o2 = o2 + t15;
+    let t15 = beta1 * o2;
+    let o2 = (-7.0) + t14;
+    let o2 = alpha * o2;
+    let o2 = (-1.0) + t17 + o2;
+    let t17 = alpha * o2;
+    let o2 = 8.0 + t19 + t17;
+    let t17 = eta1 * o2;
+    let o2 = (-13.0) + t18;
+    let o2 = eta2 * o2;
+    let o1 = 18.0 * eta2;
+    let o0 = 9.0 * t7;
+    let o1 = o1 + o0;
+    let o0 = (-13.0) + o1;
+    let o0 = t7 * o0;
+    let o2 = 4.0 + o2 + o0;
+    let o0 = alpha * o2;
+    let o2 = 11.0 * beta2;
+    let o2 = 3.0 + o2;
+    let o2 = beta2 * o2;
+    let t23 = 11.0 * eta2;
+    let o2 = (-14.0) + o0 + o2 + t23;
+    let o0 = alpha * o2;
+    let t23 = 5.0 * beta2;
+    let o2 = (-3.0) + t23;
+    let o2 = beta2 * o2;
+    let t24 = 2.0 * eta2;
+    let o2 = (-2.0) + o0 + o2 + t24;
+    let o0 = alpha * o2;
+    let t24 = (-12.0) * t6;
+    let o2 = (-8.0) + t3 + t24;
+    let t24 = t6 * o2;
+    let o2 = o0 + t24;
+    let o0 = kappa * o2;
+    let t24 = (-8.0) + t11 + t12 + t15 + t17 + o0;
+    let o2 = kappa * t24;
+    let t11 = 4.0 + t3 + t4 + t8 + o2;
+    let t15 = t1 * t2;
+    let t17 = alpha * t15;
+    let o0 = (-(1.0 / 48.0)) * t11 * t17;
+    let t24 = (-4.0) * alpha;
+    let t3 = (-28.0) + t24;
+    let t4 = alpha * t3;
+    let t8 = (-12.0) * alpha;
+    let o2 = 12.0 + t8;
+    let t1 = alpha * o2;
+    let t2 = (-15.0) * beta1;
+    let t15 = t8 + t2;
+    let t11 = beta1 * t15;
+    let t24 = (-33.0) + t8 + t11;
+    let t3 = beta1 * t24;
+    let o2 = t1 + t3;
+    let t2 = beta1 * o2;
+    let t15 = alpha + 16.0;
+    let t11 = alpha * t15;
+    let t24 = 18.0 * beta1;
+    let t1 = t8 + t24;
+    let t3 = beta1 * t1;
+    let o2 = (-17.0) + o3 + t11 + t3;
+    let t15 = eta1 * o2;
+    let t8 = 10.0 * t9;
+    let t24 = (-10.0) + t8;
+    let t1 = alpha * t24;
+    let t3 = (-2.0) * beta2;
+    let o3 = (-3.0) + t3;
+    let t11 = beta2 * o3;
+    let o2 = (-2.0) * eta2;
+    let t8 = (-14.0) + t1 + t11 + o2;
+    let t24 = alpha * t8;
+    let t3 = (-8.0) * beta2;
+    let o3 = (-6.0) + t3;
+    let t1 = beta2 * o3;
+    let t11 = (-8.0) * eta2;
+    let o2 = (-14.0) + t24 + t1 + t11;
+    let t8 = alpha * o2;
+    let t3 = (-9.0) * t9;
+    let o3 = 9.0 + t3;
+    let t1 = alpha * o3;
+    let t11 = 3.0 + t19;
+    let t24 = beta2 * t11;
+    let o2 = (-3.0) * eta2;
+    let t3 = (-6.0) + t1 + t24 + o2;
+    let o3 = alpha * t3;
+    let t11 = (-3.0) + t12 + o3;
+    let t1 = alpha * t11;
+    let o2 = (-16.0) + t14;
+    let t24 = alpha * o2;
+    let t3 = (-3.0) + t16;
+    let o3 = beta2 * t3;
+    let t11 = t18 + o3;
+    let o2 = (-58.0) + t24 + t11;
+    let t3 = alpha * o2;
+    let o3 = (-9.0) * beta2;
+    let t24 = (-48.0) * t6;
+    let o2 = (-22.0) + t3 + o3 + t24;
+    let t3 = beta1 * o2;
+    let t24 = t1 + t3;
+    let o2 = beta1 * t24;
+    let t1 = (-8.0) + t14;
+    let t3 = alpha * t1;
+    let t24 = (-2.0) + t11 + t3;
+    let t14 = alpha * t24;
+    let t1 = 10.0 + o3 + t14;
+    let t3 = eta1 * t1;
+    let t11 = (-17.0) + t18;
+    let t24 = eta2 * t11;
+    let o3 = (-17.0) + o1;
+    let t14 = t7 * o3;
+    let t1 = 8.0 + t24 + t14;
+    let t18 = alpha * t1;
+    let t11 = (-12.0) * beta2;
+    let o1 = 16.0 + t11;
+    let o3 = beta2 * o1;
+    let t14 = (-12.0) * eta2;
+    let t24 = 12.0 + o3 + t14;
+    let t1 = beta2 * t24;
+    let t11 = 16.0 * eta2;
+    let o1 = (-28.0) + t18 + t1 + t11;
+    let o3 = alpha * o1;
+    let t14 = 4.0 * beta2;
+    let t24 = (-12.0) + t14;
+    let t1 = beta2 * t24;
+    let t11 = eta2 + (-4.0) + o3 + t1;
+    let t18 = alpha * t11;
+    let o1 = (-16.0) + t20 + t4;
+    let t24 = t6 * o1;
+    let t1 = t18 + t24;
+    let o3 = kappa * t1;
+    let t11 = (-10.0) + t16 + t8 + o2 + t3 + o3;
+    let t20 = kappa * t11;
+    let t6 = 8.0 + t4 + t2 + t15 + t20;
+    let o1 = (1.0 / 192.0) * t17 * t6;
+    let t18 = 4.0 * alpha;
+    let t24 = (-4.0) + t18;
+    let t1 = alpha * t24;
+    let t3 = 5.0 * beta1;
+    let o3 = t18 + t3;
+    let t8 = beta1 * o3;
+    let o2 = (-5.0) + t18 + t8;
+    let t16 = beta1 * o2;
+    let t11 = t1 + t16;
+    let t2 = beta1 * t11;
+    let t4 = alpha + 4.0;
+    let t15 = alpha * t4;
+    let t20 = 10.0 * beta1;
+    let t6 = t18 + t20;
+    let t24 = beta1 * t6;
+    let t3 = 5.0 * eta1;
+    let o3 = (-5.0) + t15 + t24 + t3;
+    let t8 = eta1 * o3;
+    let o2 = 5.0 * eta2;
+    let t1 = (-5.0) + o2;
+    let t16 = eta2 * t1;
+    let t11 = 10.0 * eta2;
+    let t4 = 5.0 * t7;
+    let t18 = (-5.0) + t11 + t4;
+    let t20 = t7 * t18;
+    let t6 = t16 + t20;
+    let t3 = alpha * t6;
+    let t15 = 4.0 * t10;
+    let t24 = (-4.0) + t15;
+    let o3 = beta2 * t24;
+    let t1 = 4.0 * eta2;
+    let t4 = t3 + o3 + t1;
+    let t11 = alpha * t4;
+    let t7 = eta2 + t14 + t11;
+    let t18 = alpha * kappa;
+    let t16 = t7 * t18;
+    let t20 = 2.0 * t9;
+    let t6 = (-2.0) + t20;
+    let t10 = alpha * t6;
+    let t15 = 2.0 * beta2;
+    let t24 = 1.0 + t15;
+    let t1 = beta2 * t24;
+    let t3 = eta2 + 1.0;
+    let o3 = 2.0 * t3;
+    let t4 = t10 + t1 + o3;
+    let t11 = alpha * t4;
+    let t14 = (-4.0) * beta2;
+    let t7 = 2.0 + t14;
+    let t20 = beta2 * t7;
+    let t6 = (-4.0) * eta2;
+    let t15 = 2.0 + t11 + t20 + t6;
+    let t24 = alpha * t15;
+    let t3 = 3.0 * t9;
+    let t1 = (-3.0) + t3;
+    let o3 = alpha * t1;
+    let t10 = beta2 + (-1.0);
+    let t4 = beta2 * t10;
+    let t14 = eta2 + 2.0 + o3 + t4;
+    let t7 = alpha * t14;
+    let t6 = -beta2;
+    let t11 = 1.0 + t6;
+    let t20 = t7 + t11;
+    let t15 = alpha * t20;
+    let t3 = 5.0 * t9;
+    let t1 = (-4.0) + t3;
+    let t10 = alpha * t1;
+    let t4 = 1.0 + t23;
+    let o3 = beta2 * t4;
+    let t14 = 2.0 + o2 + t10 + o3;
+    let t6 = alpha * t14;
+    let t7 = 2.0 + t12 + t6;
+    let t20 = beta1 * t7;
+    let t3 = t15 + t20;
+    let t1 = beta1 * t3;
+    let t23 = eta1 * t7;
+    let t4 = (-2.0) + t19 + t16 + t24 + t1 + t23;
+    let o3 = kappa * t4;
+    let t10 = t2 + t8 + o3;
+    let o2 = (1.0 / 16.0) * t17 * t10;
+    let t14 = alpha + beta1;
+    let t6 = beta1 * t14;
+    let t12 = alpha * t9;
+    let t15 = beta2 + t12;
+    let t20 = kappa * t15;
+    let t3 = eta1 + t6 + t20;
+    let t7 = (-1.0) + t9;
+    let t1 = alpha * t7;
+    let t16 = t11 + t1;
+    let t19 = t18 * t16;
+    let t23 = -alpha;
+    let t24 = beta1 + t23;
+    let t4 = beta1 * t24;
+    let t2 = eta1 + t0 + t19 + t4;
+    let o3 = (-(1.0 / 8.0)) * t17 * t3 * t2;
     [
         FourierTerm {
             t_power: 0,
             harmonic: 2,
             wave: Wave::Sin,
-            coeff: -(1.0 / 48.0) * alpha
-                * (4.0 - 14.0 * alpha + 3.0 * alpha * beta1
-                    + 3.0 * alpha * beta1 * beta2 * kappa
-                    + 3.0 * alpha * beta2 * eta1 * kappa - 3.0 * alpha * beta2 * kappa
-                    - 3.0 * alpha * beta2 * kappa.powi(2) + 11.0 * alpha * eta1
-                    + 9.0 * alpha * eta1 * eta2 * kappa - alpha * eta1 * kappa
-                    - 7.0 * alpha * eta2 * kappa + 2.0 * alpha * eta2 * kappa.powi(2)
-                    - 4.0 * alpha * kappa - 3.0 * alpha * beta1.powi(2)
-                    + 3.0 * alpha * beta1.powi(2) * beta2 * kappa
-                    + 9.0 * alpha * beta1.powi(2) * eta2 * kappa
-                    - 29.0 * alpha * beta1.powi(2) * kappa
-                    + 9.0 * alpha * beta1.powi(2) * beta2.powi(2) * kappa
-                    - 14.0 * alpha * beta1.powi(2) * kappa.powi(2)
-                    + 9.0 * alpha * beta2.powi(2) * eta1 * kappa
-                    - 7.0 * alpha * beta2.powi(2) * kappa
-                    + 5.0 * alpha * beta2.powi(2) * kappa.powi(2)
-                    - 2.0 * alpha * kappa.powi(2) - 3.0 * beta2 * eta1 * kappa
-                    + 3.0 * beta2 * kappa - 13.0 * eta1 + 8.0 * eta1 * kappa
-                    - 8.0 * kappa - 2.0 * alpha.powi(2) - 3.0 * alpha.powi(2) * beta1
-                    + 3.0 * alpha.powi(2) * beta1 * beta2 * kappa
-                    + 3.0 * alpha.powi(2) * beta1 * eta2 * kappa
-                    - 3.0 * alpha.powi(2) * beta1 * kappa
-                    + 3.0 * alpha.powi(2) * beta1 * beta2.powi(2) * kappa
-                    + 3.0 * alpha.powi(2) * beta2 * kappa.powi(2)
-                    + 2.0 * alpha.powi(2) * eta1
-                    + 9.0 * alpha.powi(2) * eta1 * eta2 * kappa
-                    - 7.0 * alpha.powi(2) * eta1 * kappa - alpha.powi(2) * eta2 * kappa
-                    + 11.0 * alpha.powi(2) * eta2 * kappa.powi(2)
-                    - 4.0 * alpha.powi(2) * kappa + 3.0 * alpha.powi(2) * beta1.powi(2)
-                    + 9.0 * alpha.powi(2) * beta1.powi(2) * eta2 * kappa
-                    - 11.0 * alpha.powi(2) * beta1.powi(2) * kappa
-                    + 9.0 * alpha.powi(2) * beta1.powi(2) * beta2.powi(2) * kappa
-                    - 2.0 * alpha.powi(2) * beta1.powi(2) * kappa.powi(2)
-                    + 9.0 * alpha.powi(2) * beta2.powi(2) * eta1 * kappa
-                    - alpha.powi(2) * beta2.powi(2) * kappa
-                    + 11.0 * alpha.powi(2) * beta2.powi(2) * kappa.powi(2)
-                    - 14.0 * alpha.powi(2) * kappa.powi(2)
-                    - 3.0 * alpha.powi(3) * beta1 * eta2 * kappa
-                    + 3.0 * alpha.powi(3) * beta1 * kappa
-                    - 3.0 * alpha.powi(3) * beta1 * beta2.powi(2) * kappa
-                    + 8.0 * alpha.powi(3) * eta2 * kappa
-                    - 13.0 * alpha.powi(3) * eta2 * kappa.powi(2)
-                    - 8.0 * alpha.powi(3) * kappa
-                    + 18.0 * alpha.powi(3) * beta2.powi(2) * eta2 * kappa.powi(2)
-                    + 8.0 * alpha.powi(3) * beta2.powi(2) * kappa
-                    - 13.0 * alpha.powi(3) * beta2.powi(2) * kappa.powi(2)
-                    + 9.0 * alpha.powi(3) * beta2.powi(4) * kappa.powi(2)
-                    + 9.0 * alpha.powi(3) * eta2.powi(2) * kappa.powi(2)
-                    + 4.0 * alpha.powi(3) * kappa.powi(2) - 21.0 * beta1.powi(2)
-                    - 3.0 * beta1.powi(2) * beta2 * kappa + 18.0 * beta1.powi(2) * eta1
-                    - 8.0 * beta1.powi(2) * kappa - 8.0 * beta1.powi(2) * kappa.powi(2)
-                    - 3.0 * beta1.powi(4) - 24.0 * beta1.powi(4) * kappa
-                    - 12.0 * beta1.powi(4) * kappa.powi(2) + 9.0 * eta1.powi(2))
-                / ((-1.0 + alpha).powi(5) * (1.0 + kappa).powi(2)),
+            coeff: o0,
         },
         FourierTerm {
             t_power: 0,
             harmonic: 4,
             wave: Wave::Sin,
-            coeff: (1.0 / 192.0) * alpha
-                * (8.0 - 28.0 * alpha + 12.0 * alpha * beta1
-                    + 3.0 * alpha * beta1 * beta2 * kappa - 12.0 * alpha * beta1 * eta1
-                    - 3.0 * alpha * beta1 * kappa - 3.0 * alpha * beta2 * eta1 * kappa
-                    - 6.0 * alpha * beta2 * kappa - 12.0 * alpha * beta2 * kappa.powi(2)
-                    + 16.0 * alpha * eta1 + 9.0 * alpha * eta1 * eta2 * kappa
-                    - 2.0 * alpha * eta1 * kappa - 8.0 * alpha * eta2 * kappa
-                    + alpha * eta2 * kappa.powi(2) - 14.0 * alpha * kappa
-                    - 12.0 * alpha * beta1.powi(2)
-                    - 3.0 * alpha * beta1.powi(2) * beta2 * kappa
-                    + 9.0 * alpha * beta1.powi(2) * eta2 * kappa
-                    - 58.0 * alpha * beta1.powi(2) * kappa
-                    + 9.0 * alpha * beta1.powi(2) * beta2.powi(2) * kappa
-                    - 28.0 * alpha * beta1.powi(2) * kappa.powi(2)
-                    - 12.0 * alpha * beta1.powi(3)
-                    + 9.0 * alpha * beta2.powi(2) * eta1 * kappa
-                    - 8.0 * alpha * beta2.powi(2) * kappa
-                    + 4.0 * alpha * beta2.powi(2) * kappa.powi(2)
-                    - 4.0 * alpha * kappa.powi(2) - 9.0 * beta2 * eta1 * kappa
-                    + 9.0 * beta2 * kappa - 17.0 * eta1 + 10.0 * eta1 * kappa
-                    - 10.0 * kappa - 4.0 * alpha.powi(2) - 12.0 * alpha.powi(2) * beta1
-                    + 3.0 * alpha.powi(2) * beta1 * beta2 * kappa
-                    - 3.0 * alpha.powi(2) * beta1 * eta2 * kappa
-                    - 6.0 * alpha.powi(2) * beta1 * kappa
-                    - 3.0 * alpha.powi(2) * beta1 * beta2.powi(2) * kappa
-                    - 12.0 * alpha.powi(2) * beta2 * eta2 * kappa.powi(2)
-                    - 3.0 * alpha.powi(2) * beta2 * kappa
-                    + 12.0 * alpha.powi(2) * beta2 * kappa.powi(2) + alpha.powi(2) * eta1
-                    + 9.0 * alpha.powi(2) * eta1 * eta2 * kappa
-                    - 8.0 * alpha.powi(2) * eta1 * kappa
-                    - 2.0 * alpha.powi(2) * eta2 * kappa
-                    + 16.0 * alpha.powi(2) * eta2 * kappa.powi(2)
-                    - 14.0 * alpha.powi(2) * kappa
-                    + 9.0 * alpha.powi(2) * beta1.powi(2) * eta2 * kappa
-                    - 16.0 * alpha.powi(2) * beta1.powi(2) * kappa
-                    + 9.0 * alpha.powi(2) * beta1.powi(2) * beta2.powi(2) * kappa
-                    - 4.0 * alpha.powi(2) * beta1.powi(2) * kappa.powi(2)
-                    + 9.0 * alpha.powi(2) * beta2.powi(2) * eta1 * kappa
-                    - 2.0 * alpha.powi(2) * beta2.powi(2) * kappa
-                    + 16.0 * alpha.powi(2) * beta2.powi(2) * kappa.powi(2)
-                    - 12.0 * alpha.powi(2) * beta2.powi(3) * kappa.powi(2)
-                    - 28.0 * alpha.powi(2) * kappa.powi(2)
-                    - 9.0 * alpha.powi(3) * beta1 * eta2 * kappa
-                    + 9.0 * alpha.powi(3) * beta1 * kappa
-                    - 9.0 * alpha.powi(3) * beta1 * beta2.powi(2) * kappa
-                    + 10.0 * alpha.powi(3) * eta2 * kappa
-                    - 17.0 * alpha.powi(3) * eta2 * kappa.powi(2)
-                    - 10.0 * alpha.powi(3) * kappa
-                    + 18.0 * alpha.powi(3) * beta2.powi(2) * eta2 * kappa.powi(2)
-                    + 10.0 * alpha.powi(3) * beta2.powi(2) * kappa
-                    - 17.0 * alpha.powi(3) * beta2.powi(2) * kappa.powi(2)
-                    + 9.0 * alpha.powi(3) * beta2.powi(4) * kappa.powi(2)
-                    + 9.0 * alpha.powi(3) * eta2.powi(2) * kappa.powi(2)
-                    + 8.0 * alpha.powi(3) * kappa.powi(2) - 33.0 * beta1.powi(2)
-                    - 9.0 * beta1.powi(2) * beta2 * kappa + 18.0 * beta1.powi(2) * eta1
-                    - 22.0 * beta1.powi(2) * kappa - 16.0 * beta1.powi(2) * kappa.powi(2)
-                    - 15.0 * beta1.powi(4) - 48.0 * beta1.powi(4) * kappa
-                    - 24.0 * beta1.powi(4) * kappa.powi(2) + 9.0 * eta1.powi(2))
-                / ((-1.0 + alpha).powi(5) * (1.0 + kappa).powi(2)),
+            coeff: o1,
         },
         FourierTerm {
             t_power: 1,
             harmonic: 0,
             wave: Wave::Cos,
-            coeff: (1.0 / 16.0) * alpha
-                * (-4.0 * alpha * beta1 - alpha * beta1 * beta2 * kappa
-                    + 4.0 * alpha * beta1 * eta1 + alpha * beta1 * kappa
-                    + alpha * beta2 * eta1 * kappa + 2.0 * alpha * beta2 * kappa
-                    + 4.0 * alpha * beta2 * kappa.powi(2) + 4.0 * alpha * eta1
-                    + 5.0 * alpha * eta1 * eta2 * kappa + 2.0 * alpha * eta1 * kappa
-                    - 4.0 * alpha * eta2 * kappa + alpha * eta2 * kappa.powi(2)
-                    + 2.0 * alpha * kappa + 4.0 * alpha * beta1.powi(2)
-                    + alpha * beta1.powi(2) * beta2 * kappa
-                    + 5.0 * alpha * beta1.powi(2) * eta2 * kappa
-                    + 2.0 * alpha * beta1.powi(2) * kappa
-                    + 5.0 * alpha * beta1.powi(2) * beta2.powi(2) * kappa
-                    + 4.0 * alpha * beta1.powi(3)
-                    + 5.0 * alpha * beta2.powi(2) * eta1 * kappa
-                    - 4.0 * alpha * beta2.powi(2) * kappa + 3.0 * beta2 * eta1 * kappa
-                    - 3.0 * beta2 * kappa - 5.0 * eta1 + 2.0 * eta1 * kappa - 2.0 * kappa
-                    + 4.0 * alpha.powi(2) * beta1 - alpha.powi(2) * beta1 * beta2 * kappa
-                    + alpha.powi(2) * beta1 * eta2 * kappa
-                    + 2.0 * alpha.powi(2) * beta1 * kappa
-                    + alpha.powi(2) * beta1 * beta2.powi(2) * kappa
-                    + 4.0 * alpha.powi(2) * beta2 * eta2 * kappa.powi(2)
-                    + alpha.powi(2) * beta2 * kappa
-                    - 4.0 * alpha.powi(2) * beta2 * kappa.powi(2) + alpha.powi(2) * eta1
-                    + 5.0 * alpha.powi(2) * eta1 * eta2 * kappa
-                    - 4.0 * alpha.powi(2) * eta1 * kappa
-                    + 2.0 * alpha.powi(2) * eta2 * kappa
-                    + 4.0 * alpha.powi(2) * eta2 * kappa.powi(2)
-                    + 2.0 * alpha.powi(2) * kappa
-                    + 5.0 * alpha.powi(2) * beta1.powi(2) * eta2 * kappa
-                    - 4.0 * alpha.powi(2) * beta1.powi(2) * kappa
-                    + 5.0 * alpha.powi(2) * beta1.powi(2) * beta2.powi(2) * kappa
-                    + 5.0 * alpha.powi(2) * beta2.powi(2) * eta1 * kappa
-                    + 2.0 * alpha.powi(2) * beta2.powi(2) * kappa
-                    + 4.0 * alpha.powi(2) * beta2.powi(2) * kappa.powi(2)
-                    + 4.0 * alpha.powi(2) * beta2.powi(3) * kappa.powi(2)
-                    + 3.0 * alpha.powi(3) * beta1 * eta2 * kappa
-                    - 3.0 * alpha.powi(3) * beta1 * kappa
-                    + 3.0 * alpha.powi(3) * beta1 * beta2.powi(2) * kappa
-                    + 2.0 * alpha.powi(3) * eta2 * kappa
-                    - 5.0 * alpha.powi(3) * eta2 * kappa.powi(2)
-                    - 2.0 * alpha.powi(3) * kappa
-                    + 10.0 * alpha.powi(3) * beta2.powi(2) * eta2 * kappa.powi(2)
-                    + 2.0 * alpha.powi(3) * beta2.powi(2) * kappa
-                    - 5.0 * alpha.powi(3) * beta2.powi(2) * kappa.powi(2)
-                    + 5.0 * alpha.powi(3) * beta2.powi(4) * kappa.powi(2)
-                    + 5.0 * alpha.powi(3) * eta2.powi(2) * kappa.powi(2)
-                    - 5.0 * beta1.powi(2) + 3.0 * beta1.powi(2) * beta2 * kappa
-                    + 10.0 * beta1.powi(2) * eta1 + 2.0 * beta1.powi(2) * kappa
-                    + 5.0 * beta1.powi(4) + 5.0 * eta1.powi(2))
-                / ((-1.0 + alpha).powi(5) * (1.0 + kappa).powi(2)),
+            coeff: o2,
         },
         FourierTerm {
             t_power: 1,
             harmonic: 2,
             wave: Wave::Cos,
-            coeff: -(1.0 / 8.0) * alpha
-                * (alpha * beta1 + alpha * eta2 * kappa + alpha * beta2.powi(2) * kappa
-                    + beta2 * kappa + eta1 + beta1.powi(2))
-                * (-1.0 + alpha - alpha * beta1 - alpha * beta2 * kappa + alpha * kappa
-                    + eta1 + alpha.powi(2) * eta2 * kappa - alpha.powi(2) * kappa
-                    + alpha.powi(2) * beta2.powi(2) * kappa + beta1.powi(2))
-                / ((-1.0 + alpha).powi(5) * (1.0 + kappa).powi(2)),
+            coeff: o3,
         },
     ]
 }
-/// a2 about phi0 = pi: secular (t) coefficient of v2: mean acceleration of v at order eps^2.
-/// v is the constraint-free velocity of eq (13); nondimensional (eq 10).
+/// a2 about phi0 = pi (Section 3.2): secular (t) coefficient of v2: mean acceleration of v at order eps^2.
+/// Nondimensional (eq 10); the closed form is in closed_forms.md.
 #[allow(unused_variables, clippy::all)]
 pub fn a2_phi0_pi(p: &Nondimensional) -> f64 {
     let Nondimensional { alpha, beta1, beta2, eta1, eta2, kappa } = *p;
-    -(1.0 / 2.0) * alpha
-        * (alpha * beta1 + alpha * eta2 * kappa + alpha * beta2.powi(2) * kappa
-            - beta2 * kappa - eta1 - beta1.powi(2))
-        / ((1.0 + alpha).powi(3) * (1.0 + kappa))
+    let t0 = alpha + 1.0;
+    let t0 = t0 * t0 * t0;
+    let t0 = 1.0 / t0;
+    let t1 = kappa + 1.0;
+    let t1 = 1.0 / t1;
+    let o0 = beta2 * beta2;
+    let o0 = eta2 + o0;
+    let o0 = kappa * o0;
+    let o0 = beta1 + o0;
+    let o0 = alpha * o0;
+    let t3 = beta2 * kappa;
+    let t4 = beta1 * beta1;
+    let t3 = eta1 + t3 + t4;
+    let t4 = -t3;
+    let t3 = o0 + t4;
+    let o0 = (-(1.0 / 2.0)) * alpha * t0 * t1 * t3;
+    o0
 }
 /// `a2_phi0_pi` as plain text.
 pub const A2_PHI0_PI_TEXT: &str = "-1/2 * alpha * (alpha * beta1 + alpha * eta2 * kappa + alpha * beta2^2 * kappa - beta2 * kappa - eta1 - beta1^2) / ((1 + alpha)^3 * (1 + kappa))";
-/// b2 about phi0 = pi: coefficient of sin(2t) in v2.
-/// v is the constraint-free velocity of eq (13); nondimensional (eq 10).
+/// b2 about phi0 = pi (Section 3.2): coefficient of sin(2t) in v2.
+/// Nondimensional (eq 10); the closed form is in closed_forms.md.
 #[allow(unused_variables, clippy::all)]
 pub fn b2_phi0_pi(p: &Nondimensional) -> f64 {
     let Nondimensional { alpha, beta1, beta2, eta1, eta2, kappa } = *p;
-    (1.0 / 4.0) * alpha
-        * (2.0 - alpha * beta1 + alpha * eta2 * kappa - 2.0 * alpha * kappa
-            + alpha * beta2.powi(2) * kappa + beta2 * kappa - eta1 + beta1.powi(2)
-            + 2.0 * beta1.powi(2) * kappa) / ((1.0 + alpha).powi(3) * (1.0 + kappa))
+    let t0 = alpha + 1.0;
+    let t0 = t0 * t0 * t0;
+    let t0 = 1.0 / t0;
+    let t1 = kappa + 1.0;
+    let t1 = 1.0 / t1;
+    let t2 = beta2 * beta2;
+    let t2 = eta2 + (-2.0) + t2;
+    let t2 = alpha * t2;
+    let o0 = beta1 * beta1;
+    let t4 = 2.0 * o0;
+    let t2 = beta2 + t2 + t4;
+    let t4 = kappa * t2;
+    let t2 = alpha * beta1;
+    let t2 = eta1 + t2;
+    let t2 = -t2;
+    let t2 = 2.0 + o0 + t4 + t2;
+    let o0 = (1.0 / 4.0) * alpha * t0 * t1 * t2;
+    o0
 }
 /// `b2_phi0_pi` as plain text.
 pub const B2_PHI0_PI_TEXT: &str = "1/4 * alpha * (2 - alpha * beta1 + alpha * eta2 * kappa - 2 * alpha * kappa + alpha * beta2^2 * kappa + beta2 * kappa - eta1 + beta1^2 + 2 * beta1^2 * kappa) / ((1 + alpha)^3 * (1 + kappa))";
-/// a4 about phi0 = pi: secular (t) coefficient of v4: mean acceleration of v at order eps^4.
-/// v is the constraint-free velocity of eq (13); nondimensional (eq 10).
+/// a4 about phi0 = pi (Section 3.2): secular (t) coefficient of v4: mean acceleration of v at order eps^4.
+/// Nondimensional (eq 10); the closed form is in closed_forms.md.
 #[allow(unused_variables, clippy::all)]
 pub fn a4_phi0_pi(p: &Nondimensional) -> f64 {
     let Nondimensional { alpha, beta1, beta2, eta1, eta2, kappa } = *p;
-    (1.0 / 16.0) * alpha
-        * (-4.0 * alpha * beta1 - alpha * beta1 * beta2 * kappa
-            + 4.0 * alpha * beta1 * eta1 + alpha * beta1 * kappa
-            + alpha * beta2 * eta1 * kappa + 2.0 * alpha * beta2 * kappa
-            + 4.0 * alpha * beta2 * kappa.powi(2) + 4.0 * alpha * eta1
-            + 5.0 * alpha * eta1 * eta2 * kappa + 2.0 * alpha * eta1 * kappa
-            - 4.0 * alpha * eta2 * kappa + alpha * eta2 * kappa.powi(2)
-            + 2.0 * alpha * kappa + 4.0 * alpha * beta1.powi(2)
-            + alpha * beta1.powi(2) * beta2 * kappa
-            + 5.0 * alpha * beta1.powi(2) * eta2 * kappa
-            + 2.0 * alpha * beta1.powi(2) * kappa
-            + 5.0 * alpha * beta1.powi(2) * beta2.powi(2) * kappa
-            + 4.0 * alpha * beta1.powi(3) + 5.0 * alpha * beta2.powi(2) * eta1 * kappa
-            - 4.0 * alpha * beta2.powi(2) * kappa - 3.0 * beta2 * eta1 * kappa
-            + 3.0 * beta2 * kappa + 5.0 * eta1 - 2.0 * eta1 * kappa + 2.0 * kappa
-            - 4.0 * alpha.powi(2) * beta1 + alpha.powi(2) * beta1 * beta2 * kappa
-            - alpha.powi(2) * beta1 * eta2 * kappa - 2.0 * alpha.powi(2) * beta1 * kappa
-            - alpha.powi(2) * beta1 * beta2.powi(2) * kappa
-            - 4.0 * alpha.powi(2) * beta2 * eta2 * kappa.powi(2)
-            - alpha.powi(2) * beta2 * kappa + 4.0 * alpha.powi(2) * beta2 * kappa.powi(2)
-            - alpha.powi(2) * eta1 - 5.0 * alpha.powi(2) * eta1 * eta2 * kappa
-            + 4.0 * alpha.powi(2) * eta1 * kappa - 2.0 * alpha.powi(2) * eta2 * kappa
-            - 4.0 * alpha.powi(2) * eta2 * kappa.powi(2) - 2.0 * alpha.powi(2) * kappa
-            - 5.0 * alpha.powi(2) * beta1.powi(2) * eta2 * kappa
-            + 4.0 * alpha.powi(2) * beta1.powi(2) * kappa
-            - 5.0 * alpha.powi(2) * beta1.powi(2) * beta2.powi(2) * kappa
-            - 5.0 * alpha.powi(2) * beta2.powi(2) * eta1 * kappa
-            - 2.0 * alpha.powi(2) * beta2.powi(2) * kappa
-            - 4.0 * alpha.powi(2) * beta2.powi(2) * kappa.powi(2)
-            - 4.0 * alpha.powi(2) * beta2.powi(3) * kappa.powi(2)
-            + 3.0 * alpha.powi(3) * beta1 * eta2 * kappa
-            - 3.0 * alpha.powi(3) * beta1 * kappa
-            + 3.0 * alpha.powi(3) * beta1 * beta2.powi(2) * kappa
-            + 2.0 * alpha.powi(3) * eta2 * kappa
-            - 5.0 * alpha.powi(3) * eta2 * kappa.powi(2) - 2.0 * alpha.powi(3) * kappa
-            + 10.0 * alpha.powi(3) * beta2.powi(2) * eta2 * kappa.powi(2)
-            + 2.0 * alpha.powi(3) * beta2.powi(2) * kappa
-            - 5.0 * alpha.powi(3) * beta2.powi(2) * kappa.powi(2)
-            + 5.0 * alpha.powi(3) * beta2.powi(4) * kappa.powi(2)
-            + 5.0 * alpha.powi(3) * eta2.powi(2) * kappa.powi(2) + 5.0 * beta1.powi(2)
-            - 3.0 * beta1.powi(2) * beta2 * kappa - 10.0 * beta1.powi(2) * eta1
-            - 2.0 * beta1.powi(2) * kappa - 5.0 * beta1.powi(4) - 5.0 * eta1.powi(2))
-        / ((1.0 + alpha).powi(5) * (1.0 + kappa).powi(2))
+    let t0 = alpha + 1.0;
+    let t1 = t0 * t0;
+    let t0 = t0 * t1 * t1;
+    let t1 = 1.0 / t0;
+    let t0 = kappa + 1.0;
+    let t0 = t0 * t0;
+    let t0 = 1.0 / t0;
+    let t2 = (-4.0) * beta1;
+    let t3 = -eta1;
+    let t2 = t2 + t3;
+    let t3 = alpha * t2;
+    let t2 = beta1 + 1.0;
+    let t2 = beta1 * t2;
+    let t2 = eta1 + t2;
+    let t2 = 4.0 * t2;
+    let t2 = (-4.0) + t2;
+    let t2 = beta1 * t2;
+    let t4 = 4.0 * eta1;
+    let t2 = t3 + t2 + t4;
+    let t3 = alpha * t2;
+    let t2 = (-5.0) * eta1;
+    let t5 = 5.0 + t2;
+    let t5 = eta1 * t5;
+    let t6 = 5.0 * eta2;
+    let t6 = (-5.0) + t6;
+    let t6 = eta2 * t6;
+    let t7 = beta2 * beta2;
+    let t8 = 10.0 * eta2;
+    let o0 = 5.0 * t7;
+    let t8 = (-5.0) + t8 + o0;
+    let o0 = t7 * t8;
+    let t8 = t6 + o0;
+    let t6 = alpha * t8;
+    let o0 = beta2 + 1.0;
+    let t8 = beta2 * o0;
+    let o0 = eta2 + t8;
+    let t8 = (-4.0) * o0;
+    let o0 = 4.0 + t8;
+    let t8 = beta2 * o0;
+    let o0 = (-4.0) * eta2;
+    let t6 = t6 + t8 + o0;
+    let t8 = alpha * t6;
+    let o0 = 4.0 * beta2;
+    let t6 = eta2 + t8 + o0;
+    let t8 = alpha * kappa * t6;
+    let o0 = (-3.0) * beta1;
+    let t6 = 3.0 * beta1;
+    let t6 = 2.0 + t6;
+    let t10 = eta2 * t6;
+    let t6 = t7 * t6;
+    let t7 = (-2.0) + o0 + t10 + t6;
+    let t6 = alpha * t7;
+    let o0 = 4.0 * beta1;
+    let t10 = (-2.0) + o0;
+    let t7 = beta1 * t10;
+    let o0 = (-5.0) * beta1;
+    let t10 = (-1.0) + o0;
+    let o0 = beta1 * t10;
+    let t10 = (-2.0) + t2 + o0;
+    let t2 = beta2 * t10;
+    let o0 = beta1 + (-1.0);
+    let t2 = t2 + o0;
+    let t2 = beta2 * t2;
+    let t10 = eta2 * t10;
+    let t2 = (-2.0) + t4 + t6 + t7 + t2 + t10;
+    let t4 = alpha * t2;
+    let t6 = 2.0 * beta1;
+    let t7 = 1.0 + t6;
+    let t10 = beta1 * t7;
+    let t2 = beta1 * o0;
+    let t6 = beta1 * beta1;
+    let t7 = eta1 + t6;
+    let o0 = 5.0 * t7;
+    let o0 = (-4.0) + o0;
+    let t11 = beta2 * o0;
+    let t2 = eta1 + 2.0 + t2 + t11;
+    let t11 = beta2 * t2;
+    let t2 = eta2 * o0;
+    let o0 = eta1 + 1.0;
+    let o0 = 2.0 * o0;
+    let t2 = t4 + t10 + t11 + t2 + o0;
+    let t4 = alpha * t2;
+    let o0 = (-3.0) * t7;
+    let t10 = 3.0 + o0;
+    let t11 = beta2 * t10;
+    let t2 = (-2.0) * t7;
+    let o0 = 2.0 + t8 + t4 + t11 + t2;
+    let t10 = kappa * o0;
+    let t7 = (-10.0) * eta1;
+    let t2 = (-5.0) * t6;
+    let t4 = 5.0 + t7 + t2;
+    let t8 = t6 * t4;
+    let t11 = t3 + t5 + t10 + t8;
+    let o0 = (1.0 / 16.0) * alpha * t1 * t0 * t11;
+    o0
 }
-/// b4 about phi0 = pi: coefficient of sin(2t) in v4.
-/// v is the constraint-free velocity of eq (13); nondimensional (eq 10).
+/// b4 about phi0 = pi (Section 3.2): coefficient of sin(2t) in v4.
+/// Nondimensional (eq 10); the closed form is in closed_forms.md.
 #[allow(unused_variables, clippy::all)]
 pub fn b4_phi0_pi(p: &Nondimensional) -> f64 {
     let Nondimensional { alpha, beta1, beta2, eta1, eta2, kappa } = *p;
-    -(1.0 / 48.0) * alpha
-        * (-4.0 - 14.0 * alpha + 3.0 * alpha * beta1
-            + 3.0 * alpha * beta1 * beta2 * kappa + 3.0 * alpha * beta2 * eta1 * kappa
-            - 3.0 * alpha * beta2 * kappa - 3.0 * alpha * beta2 * kappa.powi(2)
-            + 11.0 * alpha * eta1 + 9.0 * alpha * eta1 * eta2 * kappa
-            - alpha * eta1 * kappa - 7.0 * alpha * eta2 * kappa
-            + 2.0 * alpha * eta2 * kappa.powi(2) - 4.0 * alpha * kappa
-            - 3.0 * alpha * beta1.powi(2) + 3.0 * alpha * beta1.powi(2) * beta2 * kappa
-            + 9.0 * alpha * beta1.powi(2) * eta2 * kappa
-            - 29.0 * alpha * beta1.powi(2) * kappa
-            + 9.0 * alpha * beta1.powi(2) * beta2.powi(2) * kappa
-            - 14.0 * alpha * beta1.powi(2) * kappa.powi(2)
-            + 9.0 * alpha * beta2.powi(2) * eta1 * kappa
-            - 7.0 * alpha * beta2.powi(2) * kappa
-            + 5.0 * alpha * beta2.powi(2) * kappa.powi(2) - 2.0 * alpha * kappa.powi(2)
-            + 3.0 * beta2 * eta1 * kappa - 3.0 * beta2 * kappa + 13.0 * eta1
-            - 8.0 * eta1 * kappa + 8.0 * kappa + 2.0 * alpha.powi(2)
-            + 3.0 * alpha.powi(2) * beta1 - 3.0 * alpha.powi(2) * beta1 * beta2 * kappa
-            - 3.0 * alpha.powi(2) * beta1 * eta2 * kappa
-            + 3.0 * alpha.powi(2) * beta1 * kappa
-            - 3.0 * alpha.powi(2) * beta1 * beta2.powi(2) * kappa
-            - 3.0 * alpha.powi(2) * beta2 * kappa.powi(2) - 2.0 * alpha.powi(2) * eta1
-            - 9.0 * alpha.powi(2) * eta1 * eta2 * kappa
-            + 7.0 * alpha.powi(2) * eta1 * kappa + alpha.powi(2) * eta2 * kappa
-            - 11.0 * alpha.powi(2) * eta2 * kappa.powi(2) + 4.0 * alpha.powi(2) * kappa
-            - 3.0 * alpha.powi(2) * beta1.powi(2)
-            - 9.0 * alpha.powi(2) * beta1.powi(2) * eta2 * kappa
-            + 11.0 * alpha.powi(2) * beta1.powi(2) * kappa
-            - 9.0 * alpha.powi(2) * beta1.powi(2) * beta2.powi(2) * kappa
-            + 2.0 * alpha.powi(2) * beta1.powi(2) * kappa.powi(2)
-            - 9.0 * alpha.powi(2) * beta2.powi(2) * eta1 * kappa
-            + alpha.powi(2) * beta2.powi(2) * kappa
-            - 11.0 * alpha.powi(2) * beta2.powi(2) * kappa.powi(2)
-            + 14.0 * alpha.powi(2) * kappa.powi(2)
-            - 3.0 * alpha.powi(3) * beta1 * eta2 * kappa
-            + 3.0 * alpha.powi(3) * beta1 * kappa
-            - 3.0 * alpha.powi(3) * beta1 * beta2.powi(2) * kappa
-            + 8.0 * alpha.powi(3) * eta2 * kappa
-            - 13.0 * alpha.powi(3) * eta2 * kappa.powi(2) - 8.0 * alpha.powi(3) * kappa
-            + 18.0 * alpha.powi(3) * beta2.powi(2) * eta2 * kappa.powi(2)
-            + 8.0 * alpha.powi(3) * beta2.powi(2) * kappa
-            - 13.0 * alpha.powi(3) * beta2.powi(2) * kappa.powi(2)
-            + 9.0 * alpha.powi(3) * beta2.powi(4) * kappa.powi(2)
-            + 9.0 * alpha.powi(3) * eta2.powi(2) * kappa.powi(2)
-            + 4.0 * alpha.powi(3) * kappa.powi(2) + 21.0 * beta1.powi(2)
-            + 3.0 * beta1.powi(2) * beta2 * kappa - 18.0 * beta1.powi(2) * eta1
-            + 8.0 * beta1.powi(2) * kappa + 8.0 * beta1.powi(2) * kappa.powi(2)
-            + 3.0 * beta1.powi(4) + 24.0 * beta1.powi(4) * kappa
-            + 12.0 * beta1.powi(4) * kappa.powi(2) - 9.0 * eta1.powi(2))
-        / ((1.0 + alpha).powi(5) * (1.0 + kappa).powi(2))
+    let t0 = alpha + 1.0;
+    let t1 = t0 * t0;
+    let t0 = t0 * t1 * t1;
+    let t1 = 1.0 / t0;
+    let t0 = kappa + 1.0;
+    let t0 = t0 * t0;
+    let t0 = 1.0 / t0;
+    let t2 = (-3.0) * beta1;
+    let t2 = 3.0 + t2;
+    let t2 = beta1 * t2;
+    let t3 = 2.0 + t2;
+    let t3 = alpha * t3;
+    let t2 = (-14.0) + t2 + t3;
+    let t3 = alpha * t2;
+    let t2 = (-2.0) * alpha;
+    let t2 = 11.0 + t2;
+    let t2 = alpha * t2;
+    let t4 = (-9.0) * eta1;
+    let t5 = beta1 * beta1;
+    let t6 = (-18.0) * t5;
+    let t2 = 13.0 + t2 + t4 + t6;
+    let t4 = eta1 * t2;
+    let t6 = beta2 * beta2;
+    let t2 = eta2 + t6;
+    let t7 = (-3.0) * t2;
+    let t7 = 3.0 + t7;
+    let t7 = beta1 * t7;
+    let t8 = 8.0 * t2;
+    let t7 = (-8.0) + t7 + t8;
+    let t8 = alpha * t7;
+    let t7 = (-9.0) * t2;
+    let t9 = 11.0 + t7;
+    let t9 = beta1 * t9;
+    let o0 = beta2 + 1.0;
+    let o0 = beta2 * o0;
+    let o0 = eta2 + o0;
+    let o0 = (-3.0) * o0;
+    let t9 = 3.0 + t9 + o0;
+    let o0 = beta1 * t9;
+    let t9 = 4.0 + t2 + t8 + o0;
+    let t2 = alpha * t9;
+    let t8 = 9.0 * beta2;
+    let o0 = 3.0 + t8;
+    let t9 = beta2 * o0;
+    let t8 = 9.0 * eta2;
+    let o0 = t9 + t8;
+    let t9 = (-29.0) + o0;
+    let t9 = beta1 * t9;
+    let t11 = 3.0 * beta2;
+    let t9 = t9 + t11;
+    let t9 = beta1 * t9;
+    let t12 = (-7.0) * beta2;
+    let t12 = (-3.0) + t12;
+    let t12 = beta2 * t12;
+    let t13 = (-7.0) * eta2;
+    let t2 = (-4.0) + t2 + t9 + t12 + t13;
+    let t9 = alpha * t2;
+    let t12 = (-3.0) * beta2;
+    let t13 = 7.0 + t7;
+    let t2 = alpha * t13;
+    let t7 = (-1.0) + o0 + t2;
+    let t13 = alpha * t7;
+    let t2 = (-8.0) + t11 + t13;
+    let o0 = eta1 * t2;
+    let t7 = 18.0 * t6;
+    let t13 = (-13.0) + t8 + t7;
+    let t2 = eta2 * t13;
+    let t7 = 9.0 * t6;
+    let t8 = (-13.0) + t7;
+    let t13 = t6 * t8;
+    let t7 = 4.0 + t2 + t13;
+    let t6 = alpha * t7;
+    let t8 = (-11.0) * beta2;
+    let t2 = (-3.0) + t8;
+    let t13 = beta2 * t2;
+    let t7 = (-11.0) * eta2;
+    let t8 = 2.0 * t5;
+    let t2 = 14.0 + t6 + t13 + t7 + t8;
+    let t6 = alpha * t2;
+    let t7 = 5.0 * beta2;
+    let t8 = (-3.0) + t7;
+    let t13 = beta2 * t8;
+    let t2 = 2.0 * eta2;
+    let t7 = (-14.0) * t5;
+    let t8 = (-2.0) + t6 + t13 + t2 + t7;
+    let t2 = alpha * t8;
+    let t6 = 12.0 * t5;
+    let t7 = 8.0 + t6;
+    let t13 = t5 * t7;
+    let t8 = t2 + t13;
+    let t6 = kappa * t8;
+    let t7 = 24.0 * t5;
+    let t2 = 8.0 + t11 + t7;
+    let t13 = t5 * t2;
+    let t8 = 8.0 + t9 + t12 + o0 + t6 + t13;
+    let t7 = kappa * t8;
+    let t11 = 3.0 * t5;
+    let t2 = 21.0 + t11;
+    let t6 = t5 * t2;
+    let t9 = (-4.0) + t3 + t4 + t7 + t6;
+    let o0 = (-(1.0 / 48.0)) * alpha * t1 * t0 * t9;
+    o0
 }
-/// d4 about phi0 = pi: coefficient of t cos(2t) in v4.
-/// v is the constraint-free velocity of eq (13); nondimensional (eq 10).
+/// d4 about phi0 = pi (Section 3.2): coefficient of t cos(2t) in v4.
+/// Nondimensional (eq 10); the closed form is in closed_forms.md.
 #[allow(unused_variables, clippy::all)]
 pub fn d4_phi0_pi(p: &Nondimensional) -> f64 {
     let Nondimensional { alpha, beta1, beta2, eta1, eta2, kappa } = *p;
-    -(1.0 / 8.0) * alpha
-        * (alpha * beta1 + alpha * eta2 * kappa + alpha * beta2.powi(2) * kappa
-            - beta2 * kappa - eta1 - beta1.powi(2))
-        * (-1.0 - alpha + alpha * beta1 + alpha * beta2 * kappa - alpha * kappa + eta1
-            + alpha.powi(2) * eta2 * kappa - alpha.powi(2) * kappa
-            + alpha.powi(2) * beta2.powi(2) * kappa + beta1.powi(2))
-        / ((1.0 + alpha).powi(5) * (1.0 + kappa).powi(2))
+    let t0 = alpha + 1.0;
+    let t1 = t0 * t0;
+    let t0 = t0 * t1 * t1;
+    let t1 = 1.0 / t0;
+    let t0 = kappa + 1.0;
+    let t0 = t0 * t0;
+    let t0 = 1.0 / t0;
+    let t2 = beta2 * beta2;
+    let t2 = eta2 + t2;
+    let t3 = kappa * t2;
+    let t3 = beta1 + t3;
+    let t3 = alpha * t3;
+    let o0 = beta2 * kappa;
+    let t5 = beta1 * beta1;
+    let t5 = eta1 + t5;
+    let o0 = o0 + t5;
+    let o0 = -o0;
+    let t3 = t3 + o0;
+    let o0 = (-1.0) + t2;
+    let t2 = alpha * kappa * o0;
+    let o0 = beta2 + (-1.0);
+    let o0 = kappa * o0;
+    let t2 = beta1 + (-1.0) + t2 + o0;
+    let o0 = alpha * t2;
+    let t2 = (-1.0) + t5 + o0;
+    let o0 = (-(1.0 / 8.0)) * alpha * t1 * t0 * t3 * t2;
+    o0
 }
-/// v1_a2 about phi0 = pi: mean acceleration of the forward speed v1 at order eps^2 (slope of its per-period average).
-/// v is the constraint-free velocity of eq (13); nondimensional (eq 10).
+/// v1_a2 about phi0 = pi (Section 3.2): mean acceleration of the forward speed v1 at order eps^2 (slope of its per-period average).
+/// Nondimensional (eq 10); the closed form is in closed_forms.md.
 #[allow(unused_variables, clippy::all)]
 pub fn v1_a2_phi0_pi(p: &Nondimensional) -> f64 {
     let Nondimensional { alpha, beta1, beta2, eta1, eta2, kappa } = *p;
-    (1.0 / 2.0) * alpha
-        * (alpha * beta1 + alpha * eta2 * kappa + alpha * beta2.powi(2) * kappa
-            - beta2 * kappa - eta1 - beta1.powi(2))
-        / ((1.0 + alpha).powi(2) * (1.0 + kappa))
+    let t0 = alpha + 1.0;
+    let t0 = t0 * t0;
+    let t0 = 1.0 / t0;
+    let t1 = kappa + 1.0;
+    let t1 = 1.0 / t1;
+    let o0 = beta2 * beta2;
+    let o0 = eta2 + o0;
+    let o0 = kappa * o0;
+    let o0 = beta1 + o0;
+    let o0 = alpha * o0;
+    let t3 = beta2 * kappa;
+    let t4 = beta1 * beta1;
+    let t3 = eta1 + t3 + t4;
+    let t4 = -t3;
+    let t3 = o0 + t4;
+    let o0 = (1.0 / 2.0) * alpha * t0 * t1 * t3;
+    o0
 }
-/// v1_a4 about phi0 = pi: mean acceleration of the forward speed v1 at order eps^4 (slope of its per-period average).
-/// v is the constraint-free velocity of eq (13); nondimensional (eq 10).
+/// v1_a4 about phi0 = pi (Section 3.2): mean acceleration of the forward speed v1 at order eps^4 (slope of its per-period average).
+/// Nondimensional (eq 10); the closed form is in closed_forms.md.
 #[allow(unused_variables, clippy::all)]
 pub fn v1_a4_phi0_pi(p: &Nondimensional) -> f64 {
     let Nondimensional { alpha, beta1, beta2, eta1, eta2, kappa } = *p;
-    -(1.0 / 16.0) * alpha
-        * (-2.0 * alpha * beta1 - alpha * beta1 * beta2 * kappa
-            + 4.0 * alpha * beta1 * eta1 + 3.0 * alpha * beta1 * kappa
-            + alpha * beta2 * eta1 * kappa + 2.0 * alpha * beta2 * kappa.powi(2)
-            + 2.0 * alpha * eta1 + 5.0 * alpha * eta1 * eta2 * kappa
-            - 2.0 * alpha * eta2 * kappa + 3.0 * alpha * eta2 * kappa.powi(2)
-            + 2.0 * alpha * kappa + 2.0 * alpha * beta1.powi(2)
-            + alpha * beta1.powi(2) * beta2 * kappa
-            + 5.0 * alpha * beta1.powi(2) * eta2 * kappa
-            + 5.0 * alpha * beta1.powi(2) * beta2.powi(2) * kappa
-            + 4.0 * alpha * beta1.powi(3) + 5.0 * alpha * beta2.powi(2) * eta1 * kappa
-            - 2.0 * alpha * beta2.powi(2) * kappa
-            + 2.0 * alpha * beta2.powi(2) * kappa.powi(2) - 3.0 * beta2 * eta1 * kappa
-            + beta2 * kappa - 2.0 * beta2 * kappa.powi(2) + 3.0 * eta1
-            - 4.0 * eta1 * kappa + 2.0 * kappa - 2.0 * alpha.powi(2) * beta1
-            + alpha.powi(2) * beta1 * beta2 * kappa
-            - alpha.powi(2) * beta1 * eta2 * kappa
-            - alpha.powi(2) * beta1 * beta2.powi(2) * kappa
-            - 4.0 * alpha.powi(2) * beta2 * eta2 * kappa.powi(2)
-            - alpha.powi(2) * beta2 * kappa + 4.0 * alpha.powi(2) * beta2 * kappa.powi(2)
-            - alpha.powi(2) * eta1 - 5.0 * alpha.powi(2) * eta1 * eta2 * kappa
-            + 4.0 * alpha.powi(2) * eta1 * kappa
-            - 2.0 * alpha.powi(2) * eta2 * kappa.powi(2) - 2.0 * alpha.powi(2) * kappa
-            - 5.0 * alpha.powi(2) * beta1.powi(2) * eta2 * kappa
-            + 4.0 * alpha.powi(2) * beta1.powi(2) * kappa
-            - 5.0 * alpha.powi(2) * beta1.powi(2) * beta2.powi(2) * kappa
-            - 5.0 * alpha.powi(2) * beta2.powi(2) * eta1 * kappa
-            - 2.0 * alpha.powi(2) * beta2.powi(2) * kappa.powi(2)
-            - 4.0 * alpha.powi(2) * beta2.powi(3) * kappa.powi(2)
-            + 3.0 * alpha.powi(3) * beta1 * eta2 * kappa
-            - 3.0 * alpha.powi(3) * beta1 * kappa
-            + 3.0 * alpha.powi(3) * beta1 * beta2.powi(2) * kappa
-            + 2.0 * alpha.powi(3) * eta2 * kappa
-            - 5.0 * alpha.powi(3) * eta2 * kappa.powi(2) - 2.0 * alpha.powi(3) * kappa
-            + 10.0 * alpha.powi(3) * beta2.powi(2) * eta2 * kappa.powi(2)
-            + 2.0 * alpha.powi(3) * beta2.powi(2) * kappa
-            - 5.0 * alpha.powi(3) * beta2.powi(2) * kappa.powi(2)
-            + 5.0 * alpha.powi(3) * beta2.powi(4) * kappa.powi(2)
-            + 5.0 * alpha.powi(3) * eta2.powi(2) * kappa.powi(2) + 3.0 * beta1.powi(2)
-            - 3.0 * beta1.powi(2) * beta2 * kappa - 10.0 * beta1.powi(2) * eta1
-            - 4.0 * beta1.powi(2) * kappa - 5.0 * beta1.powi(4) - 5.0 * eta1.powi(2))
-        / ((1.0 + alpha).powi(4) * (1.0 + kappa).powi(2))
+    let t0 = alpha + 1.0;
+    let t0 = t0 * t0;
+    let t0 = t0 * t0;
+    let t0 = 1.0 / t0;
+    let t1 = kappa + 1.0;
+    let t1 = t1 * t1;
+    let t1 = 1.0 / t1;
+    let t2 = (-2.0) * beta1;
+    let t3 = -eta1;
+    let t2 = t2 + t3;
+    let t3 = alpha * t2;
+    let t2 = 4.0 * beta1;
+    let t2 = 2.0 + t2;
+    let t4 = beta1 * t2;
+    let t4 = (-2.0) + t4;
+    let t4 = beta1 * t4;
+    let t2 = eta1 * t2;
+    let t2 = t3 + t4 + t2;
+    let t3 = alpha * t2;
+    let t4 = (-5.0) * eta1;
+    let t2 = beta1 * beta1;
+    let t5 = (-10.0) * t2;
+    let t5 = 3.0 + t4 + t5;
+    let t5 = eta1 * t5;
+    let t6 = (-3.0) * beta1;
+    let t7 = 3.0 * beta1;
+    let t7 = 2.0 + t7;
+    let t8 = eta2 * t7;
+    let t9 = beta2 * beta2;
+    let o0 = t7 * t9;
+    let t6 = (-2.0) + t6 + t8 + o0;
+    let t8 = alpha * t6;
+    let o0 = (-5.0) * beta1;
+    let t6 = (-1.0) + o0;
+    let o0 = beta1 * t6;
+    let t6 = t4 + o0;
+    let t4 = beta2 * t6;
+    let o0 = beta1 + (-1.0);
+    let t4 = t4 + o0;
+    let t4 = beta2 * t4;
+    let t6 = eta2 * t6;
+    let t11 = eta1 + t2;
+    let t12 = 4.0 * t11;
+    let t4 = (-2.0) + t8 + t4 + t6 + t12;
+    let t6 = alpha * t4;
+    let t8 = beta1 * o0;
+    let t12 = 5.0 * t11;
+    let t4 = (-2.0) + t12;
+    let o0 = beta2 * t4;
+    let t12 = eta1 + t8 + o0;
+    let t8 = beta2 * t12;
+    let o0 = eta2 * t4;
+    let t12 = t7 + t6 + t8 + o0;
+    let t4 = alpha * t12;
+    let t6 = (-3.0) * t11;
+    let t7 = 1.0 + t6;
+    let t8 = beta2 * t7;
+    let o0 = 5.0 * eta2;
+    let t12 = 10.0 * t9;
+    let t6 = (-5.0) + o0 + t12;
+    let t7 = eta2 * t6;
+    let o0 = 5.0 * t9;
+    let t12 = (-5.0) + o0;
+    let t6 = t9 * t12;
+    let o0 = t7 + t6;
+    let t9 = alpha * o0;
+    let t12 = (-4.0) * beta2;
+    let t6 = (-2.0) + t12;
+    let t7 = beta2 * t6;
+    let o0 = 4.0 + t7;
+    let t12 = beta2 * o0;
+    let t7 = eta2 * t6;
+    let o0 = t9 + t12 + t7;
+    let t6 = alpha * o0;
+    let t7 = beta2 + 1.0;
+    let t9 = 2.0 * beta2 * t7;
+    let t12 = 3.0 * eta2;
+    let o0 = t6 + t9 + t12;
+    let t7 = alpha * o0;
+    let t6 = (-2.0) * beta2;
+    let t9 = t7 + t6;
+    let t12 = kappa * t9;
+    let o0 = (-4.0) * t11;
+    let t6 = 2.0 + t4 + t8 + t12 + o0;
+    let t7 = kappa * t6;
+    let t9 = (-5.0) * t2;
+    let t11 = 3.0 + t9;
+    let t4 = t2 * t11;
+    let t8 = t3 + t5 + t7 + t4;
+    let o0 = (-(1.0 / 16.0)) * alpha * t0 * t1 * t8;
+    o0
 }
-/// Every term of v2(t) about phi0 = pi: sum of coeff t^t_power cos|sin(harmonic t).
+/// Every term of v2(t) about phi0 = pi (Section 3.2): sum of coeff t^t_power cos|sin(harmonic t).
 #[allow(unused_variables, clippy::all)]
 pub fn v2_terms_phi0_pi(p: &Nondimensional) -> [FourierTerm; 2] {
     let Nondimensional { alpha, beta1, beta2, eta1, eta2, kappa } = *p;
+    let t0 = alpha + 1.0;
+    let t0 = t0 * t0 * t0;
+    let t0 = 1.0 / t0;
+    let o0 = kappa + 1.0;
+    let o0 = 1.0 / o0;
+    let t2 = beta2 * beta2;
+    let t2 = eta2 + t2;
+    let t3 = (-2.0) + t2;
+    let t3 = alpha * t3;
+    let t4 = beta1 * beta1;
+    let t5 = 2.0 * t4;
+    let t3 = beta2 + t3 + t5;
+    let t5 = kappa * t3;
+    let t3 = alpha * beta1;
+    let o1 = eta1 + t3;
+    let o1 = -o1;
+    let t5 = 2.0 + t4 + t5 + o1;
+    let o1 = t0 * o0;
+    let t0 = alpha * o1;
+    let o0 = (1.0 / 4.0) * t5 * t0;
+    let o1 = alpha * t2;
+    let t5 = -beta2;
+    let t2 = o1 + t5;
+    let t5 = kappa * t2;
+    let o1 = eta1 + t4;
+    let t2 = -o1;
+    let t4 = t3 + t5 + t2;
+    let o1 = (-(1.0 / 2.0)) * t0 * t4;
     [
         FourierTerm {
             t_power: 0,
             harmonic: 2,
             wave: Wave::Sin,
-            coeff: (1.0 / 4.0) * alpha
-                * (2.0 - alpha * beta1 + alpha * eta2 * kappa - 2.0 * alpha * kappa
-                    + alpha * beta2.powi(2) * kappa + beta2 * kappa - eta1
-                    + beta1.powi(2) + 2.0 * beta1.powi(2) * kappa)
-                / ((1.0 + alpha).powi(3) * (1.0 + kappa)),
+            coeff: o0,
         },
         FourierTerm {
             t_power: 1,
             harmonic: 0,
             wave: Wave::Cos,
-            coeff: -(1.0 / 2.0) * alpha
-                * (alpha * beta1 + alpha * eta2 * kappa + alpha * beta2.powi(2) * kappa
-                    - beta2 * kappa - eta1 - beta1.powi(2))
-                / ((1.0 + alpha).powi(3) * (1.0 + kappa)),
+            coeff: o1,
         },
     ]
 }
-/// Every term of v4(t) about phi0 = pi: sum of coeff t^t_power cos|sin(harmonic t).
+/// Every term of v4(t) about phi0 = pi (Section 3.2): sum of coeff t^t_power cos|sin(harmonic t).
 #[allow(unused_variables, clippy::all)]
 pub fn v4_terms_phi0_pi(p: &Nondimensional) -> [FourierTerm; 4] {
     let Nondimensional { alpha, beta1, beta2, eta1, eta2, kappa } = *p;
+    let o1 = alpha + 1.0;
+    let t1 = o1 * o1;
+    let o1 = o1 * t1 * t1;
+    let t1 = 1.0 / o1;
+    let o1 = kappa + 1.0;
+    let o1 = o1 * o1;
+    let o1 = 1.0 / o1;
+    let t2 = (-3.0) * beta1;
+    let t3 = 3.0 + t2;
+    let t4 = beta1 * t3;
+    let o3 = (-2.0) * eta1;
+    let t6 = 2.0 + t4 + o3;
+    let t6 = alpha * t6;
+    let o0 = 11.0 * eta1;
+    let t6 = (-14.0) + t4 + t6 + o0;
+    let o0 = alpha * t6;
+    let t6 = (-9.0) * eta1;
+    let t8 = 13.0 + t6;
+    let t8 = eta1 * t8;
+    let t9 = 3.0 * beta1;
+    let t10 = 8.0 + t2;
+    let t11 = eta2 * t10;
+    let t12 = beta2 * beta2;
+    let t10 = t10 * t12;
+    let t10 = (-8.0) + t9 + t11 + t10;
+    let t11 = alpha * t10;
+    let t10 = 11.0 * beta1;
+    let t10 = 3.0 + t10;
+    let t10 = beta1 * t10;
+    let o2 = (-9.0) * beta1;
+    let t14 = (-3.0) + o2;
+    let t14 = beta1 * t14;
+    let t14 = 1.0 + t6 + t14;
+    let t15 = beta2 * t14;
+    let t15 = t2 + t15;
+    let t15 = beta2 * t15;
+    let t16 = 7.0 * eta1;
+    let t14 = eta2 * t14;
+    let t10 = 4.0 + t11 + t10 + t15 + t16 + t14;
+    let t11 = alpha * t10;
+    let t14 = beta1 * beta1;
+    let t15 = eta1 + t14;
+    let t16 = 9.0 * t15;
+    let t10 = (-7.0) + t16;
+    let t17 = beta2 * t10;
+    let t18 = beta1 + 1.0;
+    let t18 = beta1 * t18;
+    let t18 = eta1 + t18;
+    let t19 = 3.0 * t18;
+    let t17 = (-3.0) + t17 + t19;
+    let t19 = beta2 * t17;
+    let t17 = -eta1;
+    let t10 = eta2 * t10;
+    let t20 = (-29.0) * t14;
+    let t10 = (-4.0) + t11 + t19 + t17 + t10 + t20;
+    let t11 = alpha * t10;
+    let t19 = 3.0 * t15;
+    let t20 = (-3.0) + t19;
+    let t10 = beta2 * t20;
+    let t19 = (-8.0) * eta1;
+    let t20 = 9.0 * eta2;
+    let t21 = 18.0 * t12;
+    let t20 = t20 + t21;
+    let t21 = (-13.0) + t20;
+    let t21 = eta2 * t21;
+    let t22 = 9.0 * t12;
+    let t23 = (-13.0) + t22;
+    let t23 = t12 * t23;
+    let t21 = 4.0 + t21 + t23;
+    let t23 = alpha * t21;
+    let t21 = (-11.0) * beta2;
+    let t21 = (-3.0) + t21;
+    let t21 = beta2 * t21;
+    let t24 = (-11.0) * eta2;
+    let t25 = 2.0 * t14;
+    let t21 = 14.0 + t23 + t21 + t24 + t25;
+    let t23 = alpha * t21;
+    let t24 = 5.0 * beta2;
+    let t25 = (-3.0) + t24;
+    let t21 = beta2 * t25;
+    let t24 = 2.0 * eta2;
+    let t25 = (-14.0) * t14;
+    let t21 = (-2.0) + t23 + t21 + t24 + t25;
+    let t23 = alpha * t21;
+    let t24 = 12.0 * t14;
+    let t25 = 8.0 + t24;
+    let t21 = t14 * t25;
+    let t24 = t23 + t21;
+    let t25 = kappa * t24;
+    let t21 = 24.0 * t14;
+    let t23 = 8.0 + t21;
+    let t24 = t14 * t23;
+    let t23 = 8.0 + t11 + t10 + t19 + t25 + t24;
+    let t10 = kappa * t23;
+    let t11 = (-18.0) * eta1;
+    let t19 = 3.0 * t14;
+    let t24 = 21.0 + t11 + t19;
+    let t25 = t14 * t24;
+    let t23 = (-4.0) + o0 + t8 + t10 + t25;
+    let t19 = t1 * o1;
+    let t24 = alpha * t19;
+    let o0 = (-(1.0 / 48.0)) * t23 * t24;
+    let t8 = 12.0 * beta1;
+    let t10 = 4.0 + t17 + t8;
+    let t25 = alpha * t10;
+    let o1 = (-12.0) * t18;
+    let t1 = 12.0 + o1;
+    let t19 = beta1 * t1;
+    let t23 = 16.0 * eta1;
+    let t8 = (-28.0) + t25 + t19 + t23;
+    let t10 = alpha * t8;
+    let o1 = 17.0 + t6;
+    let t1 = eta1 * o1;
+    let t19 = 9.0 * beta1;
+    let t23 = 10.0 + o2;
+    let t25 = eta2 * t23;
+    let t8 = t12 * t23;
+    let o1 = (-10.0) + t19 + t25 + t8;
+    let t23 = alpha * o1;
+    let t8 = 16.0 * beta1;
+    let t19 = 6.0 + t8;
+    let t25 = beta1 * t19;
+    let o1 = 3.0 + o2;
+    let t8 = beta1 * o1;
+    let t19 = 2.0 + t6 + t8;
+    let o2 = beta2 * t19;
+    let o1 = t3 + o2;
+    let t6 = beta2 * o1;
+    let t8 = 8.0 * eta1;
+    let t3 = eta2 * t19;
+    let o2 = 14.0 + t23 + t25 + t6 + t8 + t3;
+    let o1 = alpha * o2;
+    let t19 = (-58.0) * beta1;
+    let t3 = (-3.0) + t19;
+    let t6 = beta1 * t3;
+    let t8 = (-8.0) + t16;
+    let t23 = beta2 * t8;
+    let t25 = (-3.0) * eta1;
+    let o2 = (-6.0) + t4 + t23 + t25;
+    let t19 = beta2 * o2;
+    let t3 = eta2 * t8;
+    let t4 = (-14.0) + o3 + o1 + t6 + t19 + t3;
+    let t23 = alpha * t4;
+    let t25 = (-9.0) + t16;
+    let o2 = beta2 * t25;
+    let t8 = (-10.0) * eta1;
+    let o1 = (-17.0) + t20;
+    let t3 = eta2 * o1;
+    let o3 = (-17.0) + t22;
+    let t6 = t12 * o3;
+    let t19 = 8.0 + t3 + t6;
+    let t4 = alpha * t19;
+    let t16 = 12.0 * beta2;
+    let t25 = (-16.0) + t16;
+    let t20 = beta2 * t25;
+    let o1 = (-12.0) + t20;
+    let t22 = beta2 * o1;
+    let o3 = eta2 * t25;
+    let t3 = 4.0 * t14;
+    let t6 = 28.0 + t4 + t22 + o3 + t3;
+    let t19 = alpha * t6;
+    let t16 = 4.0 * beta2;
+    let t20 = (-12.0) + t16;
+    let o1 = beta2 * t20;
+    let t25 = (-28.0) * t14;
+    let t3 = eta2 + (-4.0) + t19 + o1 + t25;
+    let t4 = alpha * t3;
+    let o3 = 16.0 + t21;
+    let t22 = t14 * o3;
+    let t6 = t4 + t22;
+    let t20 = kappa * t6;
+    let o1 = 48.0 * t14;
+    let t19 = 22.0 + o1;
+    let t25 = t14 * t19;
+    let t3 = 10.0 + t23 + o2 + t8 + t20 + t25;
+    let t21 = kappa * t3;
+    let o3 = 15.0 * t14;
+    let t4 = 33.0 + t11 + o3;
+    let t22 = t14 * t4;
+    let t6 = (-8.0) + t10 + t1 + t21 + t22;
+    let o1 = (1.0 / 192.0) * t24 * t6;
+    let t19 = (-4.0) * beta1;
+    let o2 = t17 + t19;
+    let t20 = alpha * o2;
+    let t23 = 4.0 * t18;
+    let t25 = (-4.0) + t23;
+    let t3 = beta1 * t25;
+    let o3 = 4.0 * eta1;
+    let t11 = t20 + t3 + o3;
+    let t4 = alpha * t11;
+    let t1 = (-5.0) * eta1;
+    let t10 = 5.0 + t1;
+    let t21 = eta1 * t10;
+    let t22 = 5.0 * eta2;
+    let t6 = 10.0 * t12;
+    let t17 = (-5.0) + t22 + t6;
+    let t19 = eta2 * t17;
+    let o2 = 5.0 * t12;
+    let t18 = (-5.0) + o2;
+    let t23 = t12 * t18;
+    let t25 = t19 + t23;
+    let t3 = alpha * t25;
+    let t20 = beta2 + 1.0;
+    let t11 = (-4.0) * t20;
+    let t10 = beta2 * t11;
+    let t6 = 4.0 + t10;
+    let t22 = beta2 * t6;
+    let t17 = eta2 * t11;
+    let o2 = t3 + t22 + t17;
+    let t18 = alpha * o2;
+    let t19 = eta2 + t16 + t18;
+    let t23 = alpha * kappa;
+    let t25 = t19 * t23;
+    let t20 = 2.0 + t9;
+    let t10 = eta2 * t20;
+    let t6 = t12 * t20;
+    let t11 = (-2.0) + t2 + t10 + t6;
+    let t3 = alpha * t11;
+    let t17 = 4.0 * beta1;
+    let t22 = (-2.0) + t17;
+    let o2 = beta1 * t22;
+    let t16 = (-5.0) * beta1;
+    let t18 = (-1.0) + t16;
+    let t19 = beta1 * t18;
+    let t9 = (-2.0) + t1 + t19;
+    let t20 = beta2 * t9;
+    let t2 = beta1 + (-1.0);
+    let t6 = t20 + t2;
+    let t10 = beta2 * t6;
+    let t11 = eta2 * t9;
+    let t17 = (-2.0) + o3 + t3 + o2 + t10 + t11;
+    let t22 = alpha * t17;
+    let t16 = 2.0 * beta1;
+    let t18 = 1.0 + t16;
+    let t1 = beta1 * t18;
+    let t19 = beta1 * t2;
+    let t20 = 5.0 * t15;
+    let t6 = (-4.0) + t20;
+    let t9 = beta2 * t6;
+    let t3 = eta1 + 2.0 + t19 + t9;
+    let o3 = beta2 * t3;
+    let t10 = eta2 * t6;
+    let t11 = eta1 + 1.0;
+    let o2 = 2.0 * t11;
+    let t17 = t22 + t1 + o3 + t10 + o2;
+    let t16 = alpha * t17;
+    let t18 = (-3.0) * t15;
+    let t20 = 3.0 + t18;
+    let t9 = beta2 * t20;
+    let t19 = (-2.0) * t15;
+    let t3 = 2.0 + t25 + t16 + t9 + t19;
+    let t6 = kappa * t3;
+    let t11 = (-5.0) * t14;
+    let t1 = 5.0 + t8 + t11;
+    let o3 = t14 * t1;
+    let t10 = t4 + t21 + t6 + o3;
+    let o2 = (1.0 / 16.0) * t24 * t10;
+    let t22 = alpha * beta1;
+    let t17 = eta2 + t12;
+    let t18 = alpha * t17;
+    let t20 = -beta2;
+    let t9 = t18 + t20;
+    let t16 = kappa * t9;
+    let t19 = -t15;
+    let t25 = t22 + t16 + t19;
+    let t3 = (-1.0) + t17;
+    let t8 = alpha * t3;
+    let t11 = beta2 + (-1.0) + t8;
+    let t1 = t23 * t11;
+    let t14 = alpha * t2;
+    let t4 = (-1.0) + t15 + t1 + t14;
+    let o3 = (-(1.0 / 8.0)) * t24 * t25 * t4;
     [
         FourierTerm {
             t_power: 0,
             harmonic: 2,
             wave: Wave::Sin,
-            coeff: -(1.0 / 48.0) * alpha
-                * (-4.0 - 14.0 * alpha + 3.0 * alpha * beta1
-                    + 3.0 * alpha * beta1 * beta2 * kappa
-                    + 3.0 * alpha * beta2 * eta1 * kappa - 3.0 * alpha * beta2 * kappa
-                    - 3.0 * alpha * beta2 * kappa.powi(2) + 11.0 * alpha * eta1
-                    + 9.0 * alpha * eta1 * eta2 * kappa - alpha * eta1 * kappa
-                    - 7.0 * alpha * eta2 * kappa + 2.0 * alpha * eta2 * kappa.powi(2)
-                    - 4.0 * alpha * kappa - 3.0 * alpha * beta1.powi(2)
-                    + 3.0 * alpha * beta1.powi(2) * beta2 * kappa
-                    + 9.0 * alpha * beta1.powi(2) * eta2 * kappa
-                    - 29.0 * alpha * beta1.powi(2) * kappa
-                    + 9.0 * alpha * beta1.powi(2) * beta2.powi(2) * kappa
-                    - 14.0 * alpha * beta1.powi(2) * kappa.powi(2)
-                    + 9.0 * alpha * beta2.powi(2) * eta1 * kappa
-                    - 7.0 * alpha * beta2.powi(2) * kappa
-                    + 5.0 * alpha * beta2.powi(2) * kappa.powi(2)
-                    - 2.0 * alpha * kappa.powi(2) + 3.0 * beta2 * eta1 * kappa
-                    - 3.0 * beta2 * kappa + 13.0 * eta1 - 8.0 * eta1 * kappa
-                    + 8.0 * kappa + 2.0 * alpha.powi(2) + 3.0 * alpha.powi(2) * beta1
-                    - 3.0 * alpha.powi(2) * beta1 * beta2 * kappa
-                    - 3.0 * alpha.powi(2) * beta1 * eta2 * kappa
-                    + 3.0 * alpha.powi(2) * beta1 * kappa
-                    - 3.0 * alpha.powi(2) * beta1 * beta2.powi(2) * kappa
-                    - 3.0 * alpha.powi(2) * beta2 * kappa.powi(2)
-                    - 2.0 * alpha.powi(2) * eta1
-                    - 9.0 * alpha.powi(2) * eta1 * eta2 * kappa
-                    + 7.0 * alpha.powi(2) * eta1 * kappa + alpha.powi(2) * eta2 * kappa
-                    - 11.0 * alpha.powi(2) * eta2 * kappa.powi(2)
-                    + 4.0 * alpha.powi(2) * kappa - 3.0 * alpha.powi(2) * beta1.powi(2)
-                    - 9.0 * alpha.powi(2) * beta1.powi(2) * eta2 * kappa
-                    + 11.0 * alpha.powi(2) * beta1.powi(2) * kappa
-                    - 9.0 * alpha.powi(2) * beta1.powi(2) * beta2.powi(2) * kappa
-                    + 2.0 * alpha.powi(2) * beta1.powi(2) * kappa.powi(2)
-                    - 9.0 * alpha.powi(2) * beta2.powi(2) * eta1 * kappa
-                    + alpha.powi(2) * beta2.powi(2) * kappa
-                    - 11.0 * alpha.powi(2) * beta2.powi(2) * kappa.powi(2)
-                    + 14.0 * alpha.powi(2) * kappa.powi(2)
-                    - 3.0 * alpha.powi(3) * beta1 * eta2 * kappa
-                    + 3.0 * alpha.powi(3) * beta1 * kappa
-                    - 3.0 * alpha.powi(3) * beta1 * beta2.powi(2) * kappa
-                    + 8.0 * alpha.powi(3) * eta2 * kappa
-                    - 13.0 * alpha.powi(3) * eta2 * kappa.powi(2)
-                    - 8.0 * alpha.powi(3) * kappa
-                    + 18.0 * alpha.powi(3) * beta2.powi(2) * eta2 * kappa.powi(2)
-                    + 8.0 * alpha.powi(3) * beta2.powi(2) * kappa
-                    - 13.0 * alpha.powi(3) * beta2.powi(2) * kappa.powi(2)
-                    + 9.0 * alpha.powi(3) * beta2.powi(4) * kappa.powi(2)
-                    + 9.0 * alpha.powi(3) * eta2.powi(2) * kappa.powi(2)
-                    + 4.0 * alpha.powi(3) * kappa.powi(2) + 21.0 * beta1.powi(2)
-                    + 3.0 * beta1.powi(2) * beta2 * kappa - 18.0 * beta1.powi(2) * eta1
-                    + 8.0 * beta1.powi(2) * kappa + 8.0 * beta1.powi(2) * kappa.powi(2)
-                    + 3.0 * beta1.powi(4) + 24.0 * beta1.powi(4) * kappa
-                    + 12.0 * beta1.powi(4) * kappa.powi(2) - 9.0 * eta1.powi(2))
-                / ((1.0 + alpha).powi(5) * (1.0 + kappa).powi(2)),
+            coeff: o0,
         },
         FourierTerm {
             t_power: 0,
             harmonic: 4,
             wave: Wave::Sin,
-            coeff: (1.0 / 192.0) * alpha
-                * (-8.0 - 28.0 * alpha + 12.0 * alpha * beta1
-                    + 3.0 * alpha * beta1 * beta2 * kappa - 12.0 * alpha * beta1 * eta1
-                    - 3.0 * alpha * beta1 * kappa - 3.0 * alpha * beta2 * eta1 * kappa
-                    - 6.0 * alpha * beta2 * kappa - 12.0 * alpha * beta2 * kappa.powi(2)
-                    + 16.0 * alpha * eta1 + 9.0 * alpha * eta1 * eta2 * kappa
-                    - 2.0 * alpha * eta1 * kappa - 8.0 * alpha * eta2 * kappa
-                    + alpha * eta2 * kappa.powi(2) - 14.0 * alpha * kappa
-                    - 12.0 * alpha * beta1.powi(2)
-                    - 3.0 * alpha * beta1.powi(2) * beta2 * kappa
-                    + 9.0 * alpha * beta1.powi(2) * eta2 * kappa
-                    - 58.0 * alpha * beta1.powi(2) * kappa
-                    + 9.0 * alpha * beta1.powi(2) * beta2.powi(2) * kappa
-                    - 28.0 * alpha * beta1.powi(2) * kappa.powi(2)
-                    - 12.0 * alpha * beta1.powi(3)
-                    + 9.0 * alpha * beta2.powi(2) * eta1 * kappa
-                    - 8.0 * alpha * beta2.powi(2) * kappa
-                    + 4.0 * alpha * beta2.powi(2) * kappa.powi(2)
-                    - 4.0 * alpha * kappa.powi(2) + 9.0 * beta2 * eta1 * kappa
-                    - 9.0 * beta2 * kappa + 17.0 * eta1 - 10.0 * eta1 * kappa
-                    + 10.0 * kappa + 4.0 * alpha.powi(2) + 12.0 * alpha.powi(2) * beta1
-                    - 3.0 * alpha.powi(2) * beta1 * beta2 * kappa
-                    + 3.0 * alpha.powi(2) * beta1 * eta2 * kappa
-                    + 6.0 * alpha.powi(2) * beta1 * kappa
-                    + 3.0 * alpha.powi(2) * beta1 * beta2.powi(2) * kappa
-                    + 12.0 * alpha.powi(2) * beta2 * eta2 * kappa.powi(2)
-                    + 3.0 * alpha.powi(2) * beta2 * kappa
-                    - 12.0 * alpha.powi(2) * beta2 * kappa.powi(2) - alpha.powi(2) * eta1
-                    - 9.0 * alpha.powi(2) * eta1 * eta2 * kappa
-                    + 8.0 * alpha.powi(2) * eta1 * kappa
-                    + 2.0 * alpha.powi(2) * eta2 * kappa
-                    - 16.0 * alpha.powi(2) * eta2 * kappa.powi(2)
-                    + 14.0 * alpha.powi(2) * kappa
-                    - 9.0 * alpha.powi(2) * beta1.powi(2) * eta2 * kappa
-                    + 16.0 * alpha.powi(2) * beta1.powi(2) * kappa
-                    - 9.0 * alpha.powi(2) * beta1.powi(2) * beta2.powi(2) * kappa
-                    + 4.0 * alpha.powi(2) * beta1.powi(2) * kappa.powi(2)
-                    - 9.0 * alpha.powi(2) * beta2.powi(2) * eta1 * kappa
-                    + 2.0 * alpha.powi(2) * beta2.powi(2) * kappa
-                    - 16.0 * alpha.powi(2) * beta2.powi(2) * kappa.powi(2)
-                    + 12.0 * alpha.powi(2) * beta2.powi(3) * kappa.powi(2)
-                    + 28.0 * alpha.powi(2) * kappa.powi(2)
-                    - 9.0 * alpha.powi(3) * beta1 * eta2 * kappa
-                    + 9.0 * alpha.powi(3) * beta1 * kappa
-                    - 9.0 * alpha.powi(3) * beta1 * beta2.powi(2) * kappa
-                    + 10.0 * alpha.powi(3) * eta2 * kappa
-                    - 17.0 * alpha.powi(3) * eta2 * kappa.powi(2)
-                    - 10.0 * alpha.powi(3) * kappa
-                    + 18.0 * alpha.powi(3) * beta2.powi(2) * eta2 * kappa.powi(2)
-                    + 10.0 * alpha.powi(3) * beta2.powi(2) * kappa
-                    - 17.0 * alpha.powi(3) * beta2.powi(2) * kappa.powi(2)
-                    + 9.0 * alpha.powi(3) * beta2.powi(4) * kappa.powi(2)
-                    + 9.0 * alpha.powi(3) * eta2.powi(2) * kappa.powi(2)
-                    + 8.0 * alpha.powi(3) * kappa.powi(2) + 33.0 * beta1.powi(2)
-                    + 9.0 * beta1.powi(2) * beta2 * kappa - 18.0 * beta1.powi(2) * eta1
-                    + 22.0 * beta1.powi(2) * kappa + 16.0 * beta1.powi(2) * kappa.powi(2)
-                    + 15.0 * beta1.powi(4) + 48.0 * beta1.powi(4) * kappa
-                    + 24.0 * beta1.powi(4) * kappa.powi(2) - 9.0 * eta1.powi(2))
-                / ((1.0 + alpha).powi(5) * (1.0 + kappa).powi(2)),
+            coeff: o1,
         },
         FourierTerm {
             t_power: 1,
             harmonic: 0,
             wave: Wave::Cos,
-            coeff: (1.0 / 16.0) * alpha
-                * (-4.0 * alpha * beta1 - alpha * beta1 * beta2 * kappa
-                    + 4.0 * alpha * beta1 * eta1 + alpha * beta1 * kappa
-                    + alpha * beta2 * eta1 * kappa + 2.0 * alpha * beta2 * kappa
-                    + 4.0 * alpha * beta2 * kappa.powi(2) + 4.0 * alpha * eta1
-                    + 5.0 * alpha * eta1 * eta2 * kappa + 2.0 * alpha * eta1 * kappa
-                    - 4.0 * alpha * eta2 * kappa + alpha * eta2 * kappa.powi(2)
-                    + 2.0 * alpha * kappa + 4.0 * alpha * beta1.powi(2)
-                    + alpha * beta1.powi(2) * beta2 * kappa
-                    + 5.0 * alpha * beta1.powi(2) * eta2 * kappa
-                    + 2.0 * alpha * beta1.powi(2) * kappa
-                    + 5.0 * alpha * beta1.powi(2) * beta2.powi(2) * kappa
-                    + 4.0 * alpha * beta1.powi(3)
-                    + 5.0 * alpha * beta2.powi(2) * eta1 * kappa
-                    - 4.0 * alpha * beta2.powi(2) * kappa - 3.0 * beta2 * eta1 * kappa
-                    + 3.0 * beta2 * kappa + 5.0 * eta1 - 2.0 * eta1 * kappa + 2.0 * kappa
-                    - 4.0 * alpha.powi(2) * beta1 + alpha.powi(2) * beta1 * beta2 * kappa
-                    - alpha.powi(2) * beta1 * eta2 * kappa
-                    - 2.0 * alpha.powi(2) * beta1 * kappa
-                    - alpha.powi(2) * beta1 * beta2.powi(2) * kappa
-                    - 4.0 * alpha.powi(2) * beta2 * eta2 * kappa.powi(2)
-                    - alpha.powi(2) * beta2 * kappa
-                    + 4.0 * alpha.powi(2) * beta2 * kappa.powi(2) - alpha.powi(2) * eta1
-                    - 5.0 * alpha.powi(2) * eta1 * eta2 * kappa
-                    + 4.0 * alpha.powi(2) * eta1 * kappa
-                    - 2.0 * alpha.powi(2) * eta2 * kappa
-                    - 4.0 * alpha.powi(2) * eta2 * kappa.powi(2)
-                    - 2.0 * alpha.powi(2) * kappa
-                    - 5.0 * alpha.powi(2) * beta1.powi(2) * eta2 * kappa
-                    + 4.0 * alpha.powi(2) * beta1.powi(2) * kappa
-                    - 5.0 * alpha.powi(2) * beta1.powi(2) * beta2.powi(2) * kappa
-                    - 5.0 * alpha.powi(2) * beta2.powi(2) * eta1 * kappa
-                    - 2.0 * alpha.powi(2) * beta2.powi(2) * kappa
-                    - 4.0 * alpha.powi(2) * beta2.powi(2) * kappa.powi(2)
-                    - 4.0 * alpha.powi(2) * beta2.powi(3) * kappa.powi(2)
-                    + 3.0 * alpha.powi(3) * beta1 * eta2 * kappa
-                    - 3.0 * alpha.powi(3) * beta1 * kappa
-                    + 3.0 * alpha.powi(3) * beta1 * beta2.powi(2) * kappa
-                    + 2.0 * alpha.powi(3) * eta2 * kappa
-                    - 5.0 * alpha.powi(3) * eta2 * kappa.powi(2)
-                    - 2.0 * alpha.powi(3) * kappa
-                    + 10.0 * alpha.powi(3) * beta2.powi(2) * eta2 * kappa.powi(2)
-                    + 2.0 * alpha.powi(3) * beta2.powi(2) * kappa
-                    - 5.0 * alpha.powi(3) * beta2.powi(2) * kappa.powi(2)
-                    + 5.0 * alpha.powi(3) * beta2.powi(4) * kappa.powi(2)
-                    + 5.0 * alpha.powi(3) * eta2.powi(2) * kappa.powi(2)
-                    + 5.0 * beta1.powi(2) - 3.0 * beta1.powi(2) * beta2 * kappa
-                    - 10.0 * beta1.powi(2) * eta1 - 2.0 * beta1.powi(2) * kappa
-                    - 5.0 * beta1.powi(4) - 5.0 * eta1.powi(2))
-                / ((1.0 + alpha).powi(5) * (1.0 + kappa).powi(2)),
+            coeff: o2,
         },
         FourierTerm {
             t_power: 1,
             harmonic: 2,
             wave: Wave::Cos,
-            coeff: -(1.0 / 8.0) * alpha
-                * (alpha * beta1 + alpha * eta2 * kappa + alpha * beta2.powi(2) * kappa
-                    - beta2 * kappa - eta1 - beta1.powi(2))
-                * (-1.0 - alpha + alpha * beta1 + alpha * beta2 * kappa - alpha * kappa
-                    + eta1 + alpha.powi(2) * eta2 * kappa - alpha.powi(2) * kappa
-                    + alpha.powi(2) * beta2.powi(2) * kappa + beta1.powi(2))
-                / ((1.0 + alpha).powi(5) * (1.0 + kappa).powi(2)),
+            coeff: o3,
         },
     ]
 }
-/// a2 about phi0 = pi with beta2 = 1/2 (the case of eq 24); v is the constraint-free velocity of eq (13).
+/// a2 about phi0 = pi with beta2 = 1/2 (the case of eq 24); nondimensional (eq 10).
 #[allow(unused_variables, clippy::all)]
 pub fn a2_beta2_half_phi0_pi(p: &Nondimensional) -> f64 {
     let Nondimensional { alpha, beta1, beta2, eta1, eta2, kappa } = *p;
-    -(1.0 / 8.0) * alpha
-        * (4.0 * alpha * beta1 + 4.0 * alpha * eta2 * kappa + alpha * kappa - 4.0 * eta1
-            - 2.0 * kappa - 4.0 * beta1.powi(2))
-        / ((1.0 + alpha).powi(3) * (1.0 + kappa))
+    let t0 = alpha + 1.0;
+    let t0 = t0 * t0 * t0;
+    let t0 = 1.0 / t0;
+    let t1 = kappa + 1.0;
+    let t1 = 1.0 / t1;
+    let t2 = 4.0 * alpha;
+    let o0 = (-4.0) * beta1;
+    let t2 = t2 + o0;
+    let o0 = beta1 * t2;
+    let t2 = (-4.0) * eta1;
+    let t4 = 4.0 * eta2;
+    let t4 = 1.0 + t4;
+    let t4 = alpha * t4;
+    let t4 = (-2.0) + t4;
+    let t4 = kappa * t4;
+    let t2 = o0 + t2 + t4;
+    let o0 = (-(1.0 / 8.0)) * alpha * t0 * t1 * t2;
+    o0
 }
 /// `a2_beta2_half_phi0_pi` as plain text.
 pub const A2_BETA2_HALF_PHI0_PI_TEXT: &str = "-1/8 * alpha * (4 * alpha * beta1 + 4 * alpha * eta2 * kappa + alpha * kappa - 4 * eta1 - 2 * kappa - 4 * beta1^2) / ((1 + alpha)^3 * (1 + kappa))";
-/// v1_a2 about phi0 = pi with beta2 = 1/2 (the case of eq 24); v is the constraint-free velocity of eq (13).
+/// v1_a2 about phi0 = pi with beta2 = 1/2 (the case of eq 24); nondimensional (eq 10).
 #[allow(unused_variables, clippy::all)]
 pub fn v1_a2_beta2_half_phi0_pi(p: &Nondimensional) -> f64 {
     let Nondimensional { alpha, beta1, beta2, eta1, eta2, kappa } = *p;
-    (1.0 / 8.0) * alpha
-        * (4.0 * alpha * beta1 + 4.0 * alpha * eta2 * kappa + alpha * kappa - 4.0 * eta1
-            - 2.0 * kappa - 4.0 * beta1.powi(2))
-        / ((1.0 + alpha).powi(2) * (1.0 + kappa))
+    let t0 = alpha + 1.0;
+    let t0 = t0 * t0;
+    let t0 = 1.0 / t0;
+    let t1 = kappa + 1.0;
+    let t1 = 1.0 / t1;
+    let t2 = 4.0 * alpha;
+    let o0 = (-4.0) * beta1;
+    let t2 = t2 + o0;
+    let o0 = beta1 * t2;
+    let t2 = (-4.0) * eta1;
+    let t4 = 4.0 * eta2;
+    let t4 = 1.0 + t4;
+    let t4 = alpha * t4;
+    let t4 = (-2.0) + t4;
+    let t4 = kappa * t4;
+    let t2 = o0 + t2 + t4;
+    let o0 = (1.0 / 8.0) * alpha * t0 * t1 * t2;
+    o0
 }
 /// `v1_a2_beta2_half_phi0_pi` as plain text.
 pub const V1_A2_BETA2_HALF_PHI0_PI_TEXT: &str = "1/8 * alpha * (4 * alpha * beta1 + 4 * alpha * eta2 * kappa + alpha * kappa - 4 * eta1 - 2 * kappa - 4 * beta1^2) / ((1 + alpha)^2 * (1 + kappa))";
-/// Landshark a2 about phi0 = pi: eta1 = eta2 = 1, beta1 = beta2 = 0 (eq 26); v is the constraint-free velocity of eq (13).
+/// Landshark a2 about phi0 = pi: eta1 = eta2 = 1, beta1 = beta2 = 0 (eq 26); nondimensional (eq 10).
 #[allow(unused_variables, clippy::all)]
 pub fn landshark_a2_phi0_pi(p: &Nondimensional) -> f64 {
     let Nondimensional { alpha, beta1, beta2, eta1, eta2, kappa } = *p;
-    -(1.0 / 2.0) * alpha * (-1.0 + alpha * kappa)
-        / ((1.0 + alpha).powi(3) * (1.0 + kappa))
+    let o0 = alpha * kappa;
+    let o0 = (-1.0) + o0;
+    let t1 = alpha + 1.0;
+    let t1 = t1 * t1 * t1;
+    let t1 = 1.0 / t1;
+    let t2 = kappa + 1.0;
+    let t2 = 1.0 / t2;
+    let o0 = (-(1.0 / 2.0)) * alpha * o0 * t1 * t2;
+    o0
 }
 /// `landshark_a2_phi0_pi` as plain text.
 pub const LANDSHARK_A2_PHI0_PI_TEXT: &str = "-1/2 * alpha * (-1 + alpha * kappa) / ((1 + alpha)^3 * (1 + kappa))";
-/// Landshark a4 about phi0 = pi: eta1 = eta2 = 1, beta1 = beta2 = 0 (eq 26); v is the constraint-free velocity of eq (13).
+/// Landshark a4 about phi0 = pi: eta1 = eta2 = 1, beta1 = beta2 = 0 (eq 26); nondimensional (eq 10).
 #[allow(unused_variables, clippy::all)]
 pub fn landshark_a4_phi0_pi(p: &Nondimensional) -> f64 {
     let Nondimensional { alpha, beta1, beta2, eta1, eta2, kappa } = *p;
-    -(1.0 / 16.0) * alpha.powi(2) * (-4.0 + alpha + 4.0 * alpha * kappa - kappa)
-        / ((1.0 + alpha).powi(5) * (1.0 + kappa))
+    let o0 = alpha * alpha;
+    let t1 = alpha + 1.0;
+    let t2 = t1 * t1;
+    let t1 = t1 * t2 * t2;
+    let t2 = 1.0 / t1;
+    let t1 = kappa + 1.0;
+    let t1 = 1.0 / t1;
+    let t3 = 4.0 * alpha;
+    let t3 = (-1.0) + t3;
+    let t3 = kappa * t3;
+    let t3 = alpha + (-4.0) + t3;
+    let o0 = (-(1.0 / 16.0)) * o0 * t2 * t1 * t3;
+    o0
 }
 /// `landshark_a4_phi0_pi` as plain text.
 pub const LANDSHARK_A4_PHI0_PI_TEXT: &str = "-1/16 * alpha^2 * (-4 + alpha + 4 * alpha * kappa - kappa) / ((1 + alpha)^5 * (1 + kappa))";

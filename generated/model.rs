@@ -23,131 +23,68 @@ pub fn kinetic_energy(q: &[f64; 4], qd: &[f64; 4], p: &Physical) -> f64 {
     let (stheta, ctheta) = theta.sin_cos();
     let (sphi, cphi) = phi.sin_cos();
     let [xd, yd, thetad, phid] = *qd;
-    xd * ctheta * thetad * sphi * m2 * h2 + xd * ctheta * sphi * phid * m2 * h2
-        + xd * stheta * thetad * cphi * m2 * h2 - xd * stheta * thetad * m2 * h1
-        + xd * stheta * cphi * phid * m2 * h2 - yd * ctheta * thetad * cphi * m2 * h2
-        + yd * ctheta * thetad * m2 * h1 - yd * ctheta * cphi * phid * m2 * h2
-        + yd * stheta * thetad * sphi * m2 * h2 + yd * stheta * sphi * phid * m2 * h2
-        - thetad * cphi * phid * m2 * h1 * h2 + thetad * phid * m2 * h2.powi(2)
-        + thetad * phid * j2 + (1.0 / 2.0) * xd.powi(2) * m1
-        + (1.0 / 2.0) * xd.powi(2) * m2 + (1.0 / 2.0) * yd.powi(2) * m1
-        + (1.0 / 2.0) * yd.powi(2) * m2 - thetad.powi(2) * cphi * m2 * h1 * h2
-        + (1.0 / 2.0) * thetad.powi(2) * m2 * h1.powi(2)
-        + (1.0 / 2.0) * thetad.powi(2) * m2 * h2.powi(2)
-        + (1.0 / 2.0) * thetad.powi(2) * j1 + (1.0 / 2.0) * thetad.powi(2) * j2
-        + (1.0 / 2.0) * phid.powi(2) * m2 * h2.powi(2) + (1.0 / 2.0) * phid.powi(2) * j2
+    let t0 = cphi * h2;
+    let t1 = -h1;
+    let t2 = t0 * t1;
+    let t3 = h1 * h1;
+    let o0 = h2 * h2;
+    let t3 = t3 + o0;
+    let t3 = (1.0 / 2.0) * t3;
+    let t3 = t2 + t3;
+    let t3 = m2 * t3;
+    let t5 = j1 + j2;
+    let t5 = (1.0 / 2.0) * t5;
+    let t3 = t3 + t5;
+    let t5 = thetad * t3;
+    let t3 = t2 + o0;
+    let t2 = m2 * t3;
+    let t3 = j2 + t2;
+    let t2 = phid * t3;
+    let t3 = h2 * sphi;
+    let t6 = ctheta * t3;
+    let t7 = stheta * t0;
+    let t1 = stheta * t1;
+    let t6 = t6 + t7;
+    let t7 = t1 + t6;
+    let t1 = xd * t7;
+    let t7 = -(ctheta * t0);
+    let t0 = ctheta * h1;
+    let t3 = stheta * t3;
+    let t3 = t7 + t3;
+    let t7 = t0 + t3;
+    let t0 = yd * t7;
+    let t7 = t1 + t0;
+    let t0 = m2 * t7;
+    let t1 = t5 + t2 + t0;
+    let t7 = thetad * t1;
+    let t0 = m2 * o0;
+    let t2 = j2 + t0;
+    let t5 = (1.0 / 2.0) * phid * t2;
+    let t1 = xd * t6;
+    let o0 = yd * t3;
+    let t0 = t1 + o0;
+    let t2 = m2 * t0;
+    let t6 = t5 + t2;
+    let t3 = phid * t6;
+    let t1 = xd * xd;
+    let o0 = yd * yd;
+    let t0 = t1 + o0;
+    let t2 = m1 * t0;
+    let t5 = m2 * t0;
+    let t6 = t2 + t5;
+    let t1 = (1.0 / 2.0) * t6;
+    let o0 = t7 + t3 + t1;
+    o0
 }
-/// Inertia matrix M(q) of eqs (6)-(8): M_ij = d^2 T / dq'_i dq'_j. Rows/columns (x, y, theta, phi).
-#[allow(unused_variables, clippy::all)]
-pub fn mass_matrix(q: &[f64; 4], p: &Physical) -> [[f64; 4]; 4] {
-    let Physical { l1, l2, b1, b2, m1, m2, j1, j2 } = *p;
-    let (h1, h2) = (l1 - b1, l2 - b2);
-    let [x, y, theta, phi] = *q;
-    let (stheta, ctheta) = theta.sin_cos();
-    let (sphi, cphi) = phi.sin_cos();
-    [
-        [
-            m1 + m2,
-            0.0,
-            ctheta * sphi * m2 * h2 + stheta * cphi * m2 * h2 - stheta * m2 * h1,
-            ctheta * sphi * m2 * h2 + stheta * cphi * m2 * h2,
-        ],
-        [
-            0.0,
-            m1 + m2,
-            -ctheta * cphi * m2 * h2 + ctheta * m2 * h1 + stheta * sphi * m2 * h2,
-            -ctheta * cphi * m2 * h2 + stheta * sphi * m2 * h2,
-        ],
-        [
-            ctheta * sphi * m2 * h2 + stheta * cphi * m2 * h2 - stheta * m2 * h1,
-            -ctheta * cphi * m2 * h2 + ctheta * m2 * h1 + stheta * sphi * m2 * h2,
-            -2.0 * cphi * m2 * h1 * h2 + m2 * h1.powi(2) + m2 * h2.powi(2) + j1 + j2,
-            -cphi * m2 * h1 * h2 + m2 * h2.powi(2) + j2,
-        ],
-        [
-            ctheta * sphi * m2 * h2 + stheta * cphi * m2 * h2,
-            -ctheta * cphi * m2 * h2 + stheta * sphi * m2 * h2,
-            -cphi * m2 * h1 * h2 + m2 * h2.powi(2) + j2,
-            m2 * h2.powi(2) + j2,
-        ],
-    ]
-}
-/// Velocity terms B(q, q') of eq (7) from Euler-Lagrange: B_i = sum_j d(dT/dq'_i)/dq_j q'_j - dT/dq_i.
-#[allow(unused_variables, clippy::all)]
-pub fn velocity_terms(q: &[f64; 4], qd: &[f64; 4], p: &Physical) -> [f64; 4] {
-    let Physical { l1, l2, b1, b2, m1, m2, j1, j2 } = *p;
-    let (h1, h2) = (l1 - b1, l2 - b2);
-    let [x, y, theta, phi] = *q;
-    let (stheta, ctheta) = theta.sin_cos();
-    let (sphi, cphi) = phi.sin_cos();
-    let [xd, yd, thetad, phid] = *qd;
-    [
-        2.0 * ctheta * thetad * cphi * phid * m2 * h2
-            + ctheta * cphi * phid.powi(2) * m2 * h2
-            + ctheta * thetad.powi(2) * cphi * m2 * h2
-            - ctheta * thetad.powi(2) * m2 * h1
-            - 2.0 * stheta * thetad * sphi * phid * m2 * h2
-            - stheta * sphi * phid.powi(2) * m2 * h2
-            - stheta * thetad.powi(2) * sphi * m2 * h2,
-        2.0 * ctheta * thetad * sphi * phid * m2 * h2
-            + ctheta * sphi * phid.powi(2) * m2 * h2
-            + ctheta * thetad.powi(2) * sphi * m2 * h2
-            + 2.0 * stheta * thetad * cphi * phid * m2 * h2
-            + stheta * cphi * phid.powi(2) * m2 * h2
-            + stheta * thetad.powi(2) * cphi * m2 * h2
-            - stheta * thetad.powi(2) * m2 * h1,
-        2.0 * thetad * sphi * phid * m2 * h1 * h2 + sphi * phid.powi(2) * m2 * h1 * h2,
-        -thetad.powi(2) * sphi * m2 * h1 * h2,
-    ]
-}
-/// No-skid constraint rows W(q) = [w_1 w_2]^T of eqs (3)-(4): sigma_i = p_i' . e_i_perp = w_i(q) . q'.
-#[allow(unused_variables, clippy::all)]
-pub fn constraint_rows(q: &[f64; 4], p: &Physical) -> [[f64; 4]; 2] {
-    let Physical { l1, l2, b1, b2, m1, m2, j1, j2 } = *p;
-    let (h1, h2) = (l1 - b1, l2 - b2);
-    let [x, y, theta, phi] = *q;
-    let (stheta, ctheta) = theta.sin_cos();
-    let (sphi, cphi) = phi.sin_cos();
-    [
-        [-stheta, ctheta, -b1, 0.0],
-        [
-            -ctheta * sphi - stheta * cphi,
-            ctheta * cphi - stheta * sphi,
-            cphi * h1 - b2 - h2,
-            -b2 - h2,
-        ],
-    ]
-}
-/// Constraint drift W'(q, q') q' of eq (9): sum_j d(W q')/dq_j q'_j.
-#[allow(unused_variables, clippy::all)]
-pub fn constraint_drift(q: &[f64; 4], qd: &[f64; 4], p: &Physical) -> [f64; 2] {
-    let Physical { l1, l2, b1, b2, m1, m2, j1, j2 } = *p;
-    let (h1, h2) = (l1 - b1, l2 - b2);
-    let [x, y, theta, phi] = *q;
-    let (stheta, ctheta) = theta.sin_cos();
-    let (sphi, cphi) = phi.sin_cos();
-    let [xd, yd, thetad, phid] = *qd;
-    [
-        -xd * ctheta * thetad - yd * stheta * thetad,
-        -xd * ctheta * thetad * cphi - xd * ctheta * cphi * phid
-            + xd * stheta * thetad * sphi + xd * stheta * sphi * phid
-            - yd * ctheta * thetad * sphi - yd * ctheta * sphi * phid
-            - yd * stheta * thetad * cphi - yd * stheta * cphi * phid
-            - thetad * sphi * phid * h1,
-    ]
-}
-/// Rear-axle forward speed v1 = p_1' . e_1, m/s.
-#[allow(unused_variables, clippy::all)]
-pub fn forward_speed(q: &[f64; 4], qd: &[f64; 4], p: &Physical) -> f64 {
-    let Physical { l1, l2, b1, b2, m1, m2, j1, j2 } = *p;
-    let (h1, h2) = (l1 - b1, l2 - b2);
-    let [x, y, theta, phi] = *q;
-    let (stheta, ctheta) = theta.sin_cos();
-    let (sphi, cphi) = phi.sin_cos();
-    let [xd, yd, thetad, phid] = *qd;
-    xd * ctheta + yd * stheta
-}
-/// M, B, W, W' q' and v1 together, as the functions above compute them one by one.
+/// The terms of eqs (7)-(9) at one state, evaluated together (common subexpressions once):
+///
+/// - M(q), eqs (6)-(8): M_ij = d^2 T / dq'_i dq'_j, rows/columns (x, y, theta, phi);
+/// - B(q, q'), eq (7), from Euler-Lagrange: B_i = sum_j d(dT/dq'_i)/dq_j q'_j - dT/dq_i;
+/// - W(q) = [w_1 w_2]^T, eqs (3)-(4): the skid velocities sigma_i = p_i' . e_i_perp = w_i(q) . q';
+/// - W'(q, q') q', eq (9): sum_j d(W q')/dq_j q'_j;
+/// - the rear-axle forward speed v1 = p_1' . e_1, m/s.
+///
+/// SI units; h_i = l_i - b_i.
 #[allow(unused_variables, clippy::all)]
 pub fn constrained_terms(q: &[f64; 4], qd: &[f64; 4], p: &Physical) -> Terms {
     let Physical { l1, l2, b1, b2, m1, m2, j1, j2 } = *p;
@@ -156,71 +93,153 @@ pub fn constrained_terms(q: &[f64; 4], qd: &[f64; 4], p: &Physical) -> Terms {
     let (stheta, ctheta) = theta.sin_cos();
     let (sphi, cphi) = phi.sin_cos();
     let [xd, yd, thetad, phid] = *qd;
+    let o0 = m1 + m2;
+    let o25 = -h1;
+    let o24 = stheta * o25;
+    let o19 = ctheta * sphi;
+    let o29 = cphi * stheta;
+    let o27 = o19 + o29;
+    let o2 = h2 * o27;
+    let o24 = o24 + o2;
+    let o2 = m2 * o24;
+    let o24 = h2 * m2;
+    let o3 = o27 * o24;
+    let o7 = ctheta * h1;
+    let t9 = cphi * ctheta;
+    let t10 = -t9;
+    let o22 = sphi * stheta;
+    let t10 = t10 + o22;
+    let o6 = h2 * t10;
+    let o7 = o7 + o6;
+    let o6 = m2 * o7;
+    let o7 = o24 * t10;
+    let t10 = cphi * h1;
+    let o10 = (-2.0) * t10;
+    let o10 = h2 + o10;
+    let o10 = h2 * o10;
+    let o11 = h1 * h1;
+    let o10 = o10 + o11;
+    let o11 = m2 * o10;
+    let o10 = j1 + j2 + o11;
+    let o11 = cphi * o25;
+    let o11 = h2 + o11;
+    let o11 = o24 * o11;
+    let o11 = j2 + o11;
+    let o15 = h2 * h2;
+    let o15 = m2 * o15;
+    let o15 = j2 + o15;
+    let t16 = thetad * thetad;
+    let o25 = o25 * t16;
+    let o26 = ctheta * o25;
+    let o20 = 2.0 * thetad;
+    let o17 = phid + o20;
+    let o17 = phid * o17;
+    let o17 = t16 + o17;
+    let o16 = t9 * o17;
+    let o18 = (-2.0) * thetad;
+    let t22 = -phid;
+    let o18 = o18 + t22;
+    let t22 = phid * o18;
+    let o18 = -t16;
+    let t16 = t22 + o18;
+    let o18 = o22 * t16;
+    let t22 = o16 + o18;
+    let o22 = h2 * t22;
+    let t16 = o26 + o22;
+    let o16 = m2 * t16;
+    let o18 = stheta * o25;
+    let t22 = o19 * o17;
+    let o22 = o29 * o17;
+    let o26 = t22 + o22;
+    let t16 = h2 * o26;
+    let o19 = o18 + t16;
+    let o17 = m2 * o19;
+    let o22 = h1 * o20;
+    let t22 = h1 * phid;
+    let o26 = o22 + t22;
+    let t16 = sphi * o24;
+    let o18 = phid * o26 * t16;
+    let o19 = o25 * t16;
+    let o20 = -stheta;
+    let o22 = -b1;
+    let o24 = -o27;
+    let o26 = sphi * o20;
+    let o25 = t9 + o26;
+    let t16 = b2 + h2;
+    let o27 = -t16;
+    let o26 = t10 + o27;
+    let t16 = thetad * xd;
+    let t10 = ctheta * t16;
+    let t23 = thetad * yd;
+    let o28 = stheta * t23;
+    let t10 = t10 + o28;
+    let o28 = -t10;
+    let t10 = phid * xd;
+    let t10 = t16 + t10;
+    let t16 = stheta * t10;
+    let o30 = phid * yd;
+    let t23 = t23 + o30;
+    let o30 = ctheta * t23;
+    let t22 = thetad * t22;
+    let t22 = o30 + t22;
+    let o30 = -t22;
+    let t22 = t16 + o30;
+    let t16 = sphi * t22;
+    let o30 = t9 * t10;
+    let t22 = o29 * t23;
+    let t9 = o30 + t22;
+    let t10 = -t9;
+    let o29 = t16 + t10;
+    let t23 = ctheta * xd;
+    let t22 = stheta * yd;
+    let o30 = t23 + t22;
+    let o1 = 0.0;
+    let o4 = 0.0;
+    let o5 = o0;
+    let o8 = o2;
+    let o9 = o6;
+    let o12 = o3;
+    let o13 = o7;
+    let o14 = o11;
+    let o21 = ctheta;
+    let o23 = 0.0;
     Terms {
         mass_matrix: [
-            [
-                m1 + m2,
-                0.0,
-                ctheta * sphi * m2 * h2 + stheta * cphi * m2 * h2 - stheta * m2 * h1,
-                ctheta * sphi * m2 * h2 + stheta * cphi * m2 * h2,
-            ],
-            [
-                0.0,
-                m1 + m2,
-                -ctheta * cphi * m2 * h2 + ctheta * m2 * h1 + stheta * sphi * m2 * h2,
-                -ctheta * cphi * m2 * h2 + stheta * sphi * m2 * h2,
-            ],
-            [
-                ctheta * sphi * m2 * h2 + stheta * cphi * m2 * h2 - stheta * m2 * h1,
-                -ctheta * cphi * m2 * h2 + ctheta * m2 * h1 + stheta * sphi * m2 * h2,
-                -2.0 * cphi * m2 * h1 * h2 + m2 * h1.powi(2) + m2 * h2.powi(2) + j1 + j2,
-                -cphi * m2 * h1 * h2 + m2 * h2.powi(2) + j2,
-            ],
-            [
-                ctheta * sphi * m2 * h2 + stheta * cphi * m2 * h2,
-                -ctheta * cphi * m2 * h2 + stheta * sphi * m2 * h2,
-                -cphi * m2 * h1 * h2 + m2 * h2.powi(2) + j2,
-                m2 * h2.powi(2) + j2,
-            ],
+            [o0, o1, o2, o3],
+            [o4, o5, o6, o7],
+            [o8, o9, o10, o11],
+            [o12, o13, o14, o15],
         ],
-        velocity_terms: [
-            2.0 * ctheta * thetad * cphi * phid * m2 * h2
-                + ctheta * cphi * phid.powi(2) * m2 * h2
-                + ctheta * thetad.powi(2) * cphi * m2 * h2
-                - ctheta * thetad.powi(2) * m2 * h1
-                - 2.0 * stheta * thetad * sphi * phid * m2 * h2
-                - stheta * sphi * phid.powi(2) * m2 * h2
-                - stheta * thetad.powi(2) * sphi * m2 * h2,
-            2.0 * ctheta * thetad * sphi * phid * m2 * h2
-                + ctheta * sphi * phid.powi(2) * m2 * h2
-                + ctheta * thetad.powi(2) * sphi * m2 * h2
-                + 2.0 * stheta * thetad * cphi * phid * m2 * h2
-                + stheta * cphi * phid.powi(2) * m2 * h2
-                + stheta * thetad.powi(2) * cphi * m2 * h2
-                - stheta * thetad.powi(2) * m2 * h1,
-            2.0 * thetad * sphi * phid * m2 * h1 * h2
-                + sphi * phid.powi(2) * m2 * h1 * h2,
-            -thetad.powi(2) * sphi * m2 * h1 * h2,
-        ],
-        constraint_rows: [
-            [-stheta, ctheta, -b1, 0.0],
-            [
-                -ctheta * sphi - stheta * cphi,
-                ctheta * cphi - stheta * sphi,
-                cphi * h1 - b2 - h2,
-                -b2 - h2,
-            ],
-        ],
-        constraint_drift: [
-            -xd * ctheta * thetad - yd * stheta * thetad,
-            -xd * ctheta * thetad * cphi - xd * ctheta * cphi * phid
-                + xd * stheta * thetad * sphi + xd * stheta * sphi * phid
-                - yd * ctheta * thetad * sphi - yd * ctheta * sphi * phid
-                - yd * stheta * thetad * cphi - yd * stheta * cphi * phid
-                - thetad * sphi * phid * h1,
-        ],
-        forward_speed: xd * ctheta + yd * stheta,
+        velocity_terms: [o16, o17, o18, o19],
+        constraint_rows: [[o20, o21, o22, o23], [o24, o25, o26, o27]],
+        constraint_drift: [o28, o29],
+        forward_speed: o30,
     }
+}
+/// M(q) alone: the `mass_matrix` of [`constrained_terms`].
+#[allow(unused_variables, clippy::all)]
+pub fn mass_matrix(q: &[f64; 4], p: &Physical) -> [[f64; 4]; 4] {
+    constrained_terms(q, &[0.0; 4], p).mass_matrix
+}
+/// B(q, q') alone: the `velocity_terms` of [`constrained_terms`].
+#[allow(unused_variables, clippy::all)]
+pub fn velocity_terms(q: &[f64; 4], qd: &[f64; 4], p: &Physical) -> [f64; 4] {
+    constrained_terms(q, qd, p).velocity_terms
+}
+/// W(q) alone: the `constraint_rows` of [`constrained_terms`].
+#[allow(unused_variables, clippy::all)]
+pub fn constraint_rows(q: &[f64; 4], p: &Physical) -> [[f64; 4]; 2] {
+    constrained_terms(q, &[0.0; 4], p).constraint_rows
+}
+/// W'(q, q') q' alone: the `constraint_drift` of [`constrained_terms`].
+#[allow(unused_variables, clippy::all)]
+pub fn constraint_drift(q: &[f64; 4], qd: &[f64; 4], p: &Physical) -> [f64; 2] {
+    constrained_terms(q, qd, p).constraint_drift
+}
+/// v1 = p_1' . e_1 alone: the `forward_speed` of [`constrained_terms`].
+#[allow(unused_variables, clippy::all)]
+pub fn forward_speed(q: &[f64; 4], qd: &[f64; 4], p: &Physical) -> f64 {
+    constrained_terms(q, qd, p).forward_speed
 }
 /// The normal-force balance of eq (28) at theta = 0: A N = rhs for N = (N1a, N1b, N2), N.
 ///
@@ -235,18 +254,29 @@ pub fn normal_force_system(
     let Physical { l1, l2, b1, b2, m1, m2, j1, j2 } = *p;
     let (h1, h2) = (l1 - b1, l2 - b2);
     let (sphi, cphi) = phi.sin_cos();
-    (
-        [
-            [1.0, 1.0, 1.0],
-            [d, -d, -sphi * b2 - sphi * h2],
-            [0.0, 0.0, -cphi * b2 - cphi * h2 + b1 + h1],
-        ],
-        [
-            m1 * g + m2 * g,
-            -sphi * m2 * g * h2,
-            -cphi * m2 * g * h2 + b1 * m1 * g + b1 * m2 * g + m2 * g * h1,
-        ],
-    )
+    let o4 = -d;
+    let o8 = b2 + h2;
+    let o8 = -o8;
+    let o5 = sphi * o8;
+    let o8 = cphi * o8;
+    let o8 = b1 + h1 + o8;
+    let t3 = m1 + m2;
+    let o9 = g * t3;
+    let o11 = -h2;
+    let o10 = g * m2 * sphi * o11;
+    let t3 = b1 * t3;
+    let o11 = cphi * o11;
+    let o11 = h1 + o11;
+    let o11 = m2 * o11;
+    let t3 = t3 + o11;
+    let o11 = g * t3;
+    let o0 = 1.0;
+    let o1 = 1.0;
+    let o2 = 1.0;
+    let o3 = d;
+    let o6 = 0.0;
+    let o7 = 0.0;
+    ([[o0, o1, o2], [o3, o4, o5], [o6, o7, o8]], [o9, o10, o11])
 }
 /// `normal_force_system` as plain text: the matrix A, rows separated by `;`.
 pub const NORMAL_FORCE_MATRIX_TEXT: &str = "[1, 1, 1]; [d, -d, -sin(phi) * l2]; [0, 0, -(cos(phi) * l2 - l1)]";

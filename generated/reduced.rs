@@ -8,44 +8,48 @@ use crate::params::Nondimensional;
 pub fn body_mass_matrix(phi: f64, p: &Nondimensional) -> [[f64; 4]; 4] {
     let Nondimensional { alpha, beta1, beta2, eta1, eta2, kappa } = *p;
     let (sphi, cphi) = phi.sin_cos();
-    [
-        [
-            1.0 + kappa,
-            0.0,
-            -sphi * alpha * beta2 * kappa + sphi * alpha * kappa,
-            -sphi * alpha * beta2 * kappa + sphi * alpha * kappa,
-        ],
-        [
-            0.0,
-            1.0 + kappa,
-            cphi * alpha * beta2 * kappa - cphi * alpha * kappa - beta1 * kappa + kappa,
-            cphi * alpha * beta2 * kappa - cphi * alpha * kappa,
-        ],
-        [
-            -sphi * alpha * beta2 * kappa + sphi * alpha * kappa,
-            cphi * alpha * beta2 * kappa - cphi * alpha * kappa - beta1 * kappa + kappa,
-            -2.0 * cphi * alpha * beta1 * beta2 * kappa
-                + 2.0 * cphi * alpha * beta1 * kappa + 2.0 * cphi * alpha * beta2 * kappa
-                - 2.0 * cphi * alpha * kappa - 2.0 * beta1 * kappa + eta1 + kappa
-                - 2.0 * alpha.powi(2) * beta2 * kappa + alpha.powi(2) * eta2 * kappa
-                + alpha.powi(2) * kappa + alpha.powi(2) * beta2.powi(2) * kappa
-                + beta1.powi(2) * kappa,
-            -cphi * alpha * beta1 * beta2 * kappa + cphi * alpha * beta1 * kappa
-                + cphi * alpha * beta2 * kappa - cphi * alpha * kappa
-                - 2.0 * alpha.powi(2) * beta2 * kappa + alpha.powi(2) * eta2 * kappa
-                + alpha.powi(2) * kappa + alpha.powi(2) * beta2.powi(2) * kappa,
-        ],
-        [
-            -sphi * alpha * beta2 * kappa + sphi * alpha * kappa,
-            cphi * alpha * beta2 * kappa - cphi * alpha * kappa,
-            -cphi * alpha * beta1 * beta2 * kappa + cphi * alpha * beta1 * kappa
-                + cphi * alpha * beta2 * kappa - cphi * alpha * kappa
-                - 2.0 * alpha.powi(2) * beta2 * kappa + alpha.powi(2) * eta2 * kappa
-                + alpha.powi(2) * kappa + alpha.powi(2) * beta2.powi(2) * kappa,
-            -2.0 * alpha.powi(2) * beta2 * kappa + alpha.powi(2) * eta2 * kappa
-                + alpha.powi(2) * kappa + alpha.powi(2) * beta2.powi(2) * kappa,
-        ],
-    ]
+    let o0 = kappa + 1.0;
+    let o2 = -beta2;
+    let o2 = 1.0 + o2;
+    let t2 = alpha * kappa;
+    let o2 = sphi * o2 * t2;
+    let o7 = beta2 + (-1.0);
+    let t2 = cphi * t2;
+    let o7 = o7 * t2;
+    let t4 = -beta1;
+    let t4 = 1.0 + t4;
+    let o6 = kappa * t4;
+    let o6 = o7 + o6;
+    let o11 = 2.0 * beta1;
+    let t7 = (-2.0) * beta1;
+    let t7 = 2.0 + t7;
+    let t7 = beta2 * t7;
+    let o11 = (-2.0) + o11 + t7;
+    let t7 = t2 * o11;
+    let o11 = beta1 + (-2.0);
+    let o11 = beta1 * o11;
+    let o11 = 1.0 + o11;
+    let o11 = kappa * o11;
+    let o15 = alpha * alpha;
+    let o10 = beta2 + (-2.0);
+    let o10 = beta2 * o10;
+    let o10 = eta2 + 1.0 + o10;
+    let o15 = kappa * o15 * o10;
+    let o10 = eta1 + t7 + o11 + o15;
+    let o11 = beta2 * t4;
+    let t7 = beta1 + (-1.0) + o11;
+    let t4 = t2 * t7;
+    let o11 = o15 + t4;
+    let o1 = 0.0;
+    let o3 = o2;
+    let o4 = 0.0;
+    let o5 = o0;
+    let o8 = o2;
+    let o9 = o6;
+    let o12 = o2;
+    let o13 = o7;
+    let o14 = o11;
+    [[o0, o1, o2, o3], [o4, o5, o6, o7], [o8, o9, o10, o11], [o12, o13, o14, o15]]
 }
 /// Body-frame velocity terms B_b(phi, v_b) = M_b R'(0) v_b + B(theta = 0, q' = v_b) of eq (12),
 /// v_b = (v_x, v_y, theta', phi'), nondimensional.
@@ -54,483 +58,313 @@ pub fn body_velocity_terms(phi: f64, vb: &[f64; 4], p: &Nondimensional) -> [f64;
     let Nondimensional { alpha, beta1, beta2, eta1, eta2, kappa } = *p;
     let (sphi, cphi) = phi.sin_cos();
     let [vx, vy, thetad, phid] = *vb;
-    [
-        -2.0 * thetad * cphi * phid * alpha * beta2 * kappa
-            + 2.0 * thetad * cphi * phid * alpha * kappa - thetad * kappa * vy
-            - thetad * vy - cphi * phid.powi(2) * alpha * beta2 * kappa
-            + cphi * phid.powi(2) * alpha * kappa
-            - thetad.powi(2) * cphi * alpha * beta2 * kappa
-            + thetad.powi(2) * cphi * alpha * kappa + thetad.powi(2) * beta1 * kappa
-            - thetad.powi(2) * kappa,
-        -2.0 * thetad * sphi * phid * alpha * beta2 * kappa
-            + 2.0 * thetad * sphi * phid * alpha * kappa + thetad * kappa * vx
-            + thetad * vx - sphi * phid.powi(2) * alpha * beta2 * kappa
-            + sphi * phid.powi(2) * alpha * kappa
-            - thetad.powi(2) * sphi * alpha * beta2 * kappa
-            + thetad.powi(2) * sphi * alpha * kappa,
-        thetad * cphi * alpha * beta2 * kappa * vx - thetad * cphi * alpha * kappa * vx
-            + 2.0 * thetad * sphi * phid * alpha * beta1 * beta2 * kappa
-            - 2.0 * thetad * sphi * phid * alpha * beta1 * kappa
-            - 2.0 * thetad * sphi * phid * alpha * beta2 * kappa
-            + 2.0 * thetad * sphi * phid * alpha * kappa
-            + thetad * sphi * alpha * beta2 * kappa * vy
-            - thetad * sphi * alpha * kappa * vy - thetad * beta1 * kappa * vx
-            + thetad * kappa * vx + sphi * phid.powi(2) * alpha * beta1 * beta2 * kappa
-            - sphi * phid.powi(2) * alpha * beta1 * kappa
-            - sphi * phid.powi(2) * alpha * beta2 * kappa
-            + sphi * phid.powi(2) * alpha * kappa,
-        thetad * cphi * alpha * beta2 * kappa * vx - thetad * cphi * alpha * kappa * vx
-            + thetad * sphi * alpha * beta2 * kappa * vy
-            - thetad * sphi * alpha * kappa * vy
-            - thetad.powi(2) * sphi * alpha * beta1 * beta2 * kappa
-            + thetad.powi(2) * sphi * alpha * beta1 * kappa
-            + thetad.powi(2) * sphi * alpha * beta2 * kappa
-            - thetad.powi(2) * sphi * alpha * kappa,
-    ]
+    let o2 = thetad * vy;
+    let o3 = -o2;
+    let t2 = (-2.0) * beta2;
+    let t2 = 2.0 + t2;
+    let t2 = thetad * t2;
+    let o0 = -beta2;
+    let o0 = 1.0 + o0;
+    let o1 = phid * o0;
+    let t2 = t2 + o1;
+    let o1 = phid * t2;
+    let t2 = thetad * thetad;
+    let o0 = o0 * t2;
+    let o0 = o1 + o0;
+    let o1 = alpha * o0;
+    let o0 = cphi * o1;
+    let t5 = beta1 + (-1.0);
+    let t6 = t2 * t5;
+    let o0 = o3 + o0 + t6;
+    let t6 = kappa * o0;
+    let o0 = o3 + t6;
+    let o3 = thetad * vx;
+    let t6 = sphi * o1;
+    let o1 = o3 + t6;
+    let t6 = kappa * o1;
+    let o1 = o3 + t6;
+    let t6 = -beta1;
+    let t6 = 1.0 + t6;
+    let o3 = o3 * t6;
+    let t7 = beta2 * vx;
+    let t8 = -vx;
+    let t7 = t7 + t8;
+    let t8 = cphi * thetad * t7;
+    let t7 = beta2 + (-1.0);
+    let o2 = sphi * o2 * t7;
+    let t7 = (-2.0) * beta1;
+    let t9 = 2.0 * beta1;
+    let t9 = (-2.0) + t9;
+    let t9 = beta2 * t9;
+    let t7 = 2.0 + t7 + t9;
+    let t9 = thetad * t7;
+    let t7 = beta2 * t5;
+    let t7 = t6 + t7;
+    let t7 = phid * t7;
+    let t7 = t9 + t7;
+    let t9 = phid * sphi * t7;
+    let t7 = t8 + o2;
+    let o2 = t9 + t7;
+    let t8 = alpha * o2;
+    let t9 = o3 + t8;
+    let o2 = kappa * t9;
+    let o3 = beta2 * t6;
+    let t8 = t5 + o3;
+    let t9 = sphi * t2 * t8;
+    let t6 = t7 + t9;
+    let o3 = alpha * kappa * t6;
+    [o0, o1, o2, o3]
 }
-/// Body-frame constraint rows W_b(phi) = W(theta = 0); skid velocities are sigma = W_b v_b.
+/// Body-frame constraint rows W_b(phi) = W(theta = 0) of eq (12); the skid velocities are sigma = W_b v_b.
 #[allow(unused_variables, clippy::all)]
 pub fn body_constraint_rows(phi: f64, p: &Nondimensional) -> [[f64; 4]; 2] {
     let Nondimensional { alpha, beta1, beta2, eta1, eta2, kappa } = *p;
     let (sphi, cphi) = phi.sin_cos();
-    [[0.0, 1.0, -beta1, 0.0], [-sphi, cphi, cphi - cphi * beta1 - alpha, -alpha]]
+    let o2 = -beta1;
+    let o4 = -sphi;
+    let o6 = 1.0 + o2;
+    let o6 = cphi * o6;
+    let o7 = -alpha;
+    let o6 = o6 + o7;
+    let o0 = 0.0;
+    let o1 = 1.0;
+    let o3 = 0.0;
+    let o5 = cphi;
+    [[o0, o1, o2, o3], [o4, o5, o6, o7]]
 }
-/// S(phi) = [w_u w_v] of eq (13): v_b = S (u, v)^T spans the constraint-free body velocities.
+/// S(phi) = [w_u w_v] of eq (13): v_b = S (u, v)^T spans the body velocities that satisfy the constraints.
 /// w_v: null vector of W_b with phi' = 0; w_u: orthogonal to W_b's rows and to w_v, phi' component g = |w_v|^2.
 #[allow(unused_variables, clippy::all)]
 pub fn null_space(phi: f64, p: &Nondimensional) -> [[f64; 2]; 4] {
     let Nondimensional { alpha, beta1, beta2, eta1, eta2, kappa } = *p;
     let (sphi, cphi) = phi.sin_cos();
-    [
-        [-sphi * alpha - sphi * alpha * beta1.powi(2), cphi - alpha],
-        [cphi * alpha * beta1 - alpha.powi(2) * beta1, sphi * beta1],
-        [cphi * alpha - alpha.powi(2), sphi],
-        [
-            1.0 - 2.0 * cphi * alpha - cphi.powi(2) * beta1.powi(2) + alpha.powi(2)
-                + beta1.powi(2),
-            0.0,
-        ],
-    ]
+    let t0 = beta1 * beta1;
+    let o0 = alpha * t0;
+    let o0 = alpha + o0;
+    let o0 = -(sphi * o0);
+    let o1 = -alpha;
+    let o1 = cphi + o1;
+    let o4 = alpha * o1;
+    let o2 = beta1 * o4;
+    let o3 = beta1 * sphi;
+    let t6 = (-2.0) * cphi;
+    let t6 = alpha + t6;
+    let t6 = alpha * t6;
+    let o6 = cphi * cphi;
+    let o6 = -o6;
+    let o6 = 1.0 + o6;
+    let t0 = t0 * o6;
+    let o6 = 1.0 + t6 + t0;
+    let o5 = sphi;
+    let o7 = 0.0;
+    [[o0, o1], [o2, o3], [o4, o5], [o6, o7]]
 }
-/// g(phi) = phi'/u of eq (14).
+/// g(phi) = phi'/u of eq (14): g = 1 - 2 * cos(phi) * alpha - cos(phi)^2 * beta1^2 + alpha^2 + beta1^2.
 #[allow(unused_variables, clippy::all)]
 pub fn g(phi: f64, p: &Nondimensional) -> f64 {
     let Nondimensional { alpha, beta1, beta2, eta1, eta2, kappa } = *p;
     let (sphi, cphi) = phi.sin_cos();
-    1.0 - 2.0 * cphi * alpha - cphi.powi(2) * beta1.powi(2) + alpha.powi(2)
-        + beta1.powi(2)
+    let t0 = (-2.0) * cphi;
+    let t0 = alpha + t0;
+    let t0 = alpha * t0;
+    let t1 = beta1 * beta1;
+    let o0 = cphi * cphi;
+    let o0 = -o0;
+    let o0 = 1.0 + o0;
+    let t1 = t1 * o0;
+    let o0 = 1.0 + t0 + t1;
+    o0
 }
-/// F(v, phi, phi', phi'') of eq (16): v' = F, with v the constraint-free velocity of eq (13).
+/// (f1, f2, f3)(phi) of eq (16): F = f1 phi'' + f2 phi'^2 + f3 phi' v, with v the velocity
+/// coordinate of eq (13) along w_v. Nondimensional (eq 10); the closed forms are in closed_forms.md.
+#[allow(unused_variables, clippy::all)]
+pub fn f_coefficients(phi: f64, p: &Nondimensional) -> [f64; 3] {
+    let Nondimensional { alpha, beta1, beta2, eta1, eta2, kappa } = *p;
+    let (sphi, cphi) = phi.sin_cos();
+    let t0 = beta1 * beta1;
+    let t1 = cphi * t0;
+    let t2 = 2.0 * alpha;
+    let t3 = t1 + t2;
+    let t3 = cphi * t3;
+    let o1 = alpha * alpha;
+    let o2 = 1.0 + t0 + o1;
+    let o2 = -o2;
+    let t3 = t3 + o2;
+    let o2 = 1.0 / t3;
+    let t6 = eta2 * kappa;
+    let t7 = -kappa;
+    let t8 = beta2 * beta2;
+    let t8 = kappa * t8;
+    let t8 = t6 + t8;
+    let t9 = t7 + t8;
+    let t10 = o1 * t9;
+    let o0 = eta1 + t0;
+    let t12 = (-1.0) + t10 + o0;
+    let t12 = cphi * t12;
+    let t13 = kappa + 1.0;
+    let t2 = t2 * t13;
+    let t2 = t12 + t2;
+    let t2 = cphi * t2;
+    let t14 = 1.0 + t8;
+    let t15 = o1 * t14;
+    let o0 = kappa + o0 + t15;
+    let t15 = -o0;
+    let o0 = t2 + t15;
+    let t2 = 1.0 / o0;
+    let t15 = alpha * t1 * t9;
+    let o0 = -eta1;
+    let t1 = kappa * t0;
+    let t9 = 1.0 + t10 + t15 + o0 + t1;
+    let t1 = cphi * t9;
+    let o0 = t0 * t8;
+    let t15 = t14 + o0;
+    let t9 = -t15;
+    let o0 = eta1 + kappa + t9;
+    let t14 = alpha * o0;
+    let t15 = t1 + t14;
+    let t9 = sphi * t2;
+    let o0 = alpha * o2 * t15 * t9;
+    let t1 = t3 * t3;
+    let t14 = 1.0 / t1;
+    let o2 = t0 * t10;
+    let t15 = beta2 * kappa;
+    let t3 = t0 * t15;
+    let t1 = 1.0 + t3;
+    let t10 = -t1;
+    let t3 = eta1 + t10;
+    let t1 = t0 * t3;
+    let t10 = o2 + t1;
+    let t3 = cphi * t10;
+    let t1 = 2.0 * kappa;
+    let o2 = (-2.0) * t8;
+    let t10 = t1 + o2;
+    let o2 = t0 * o1 * t10;
+    let t10 = kappa + (-1.0);
+    let t10 = beta1 * t10;
+    let t10 = 1.0 + t10;
+    let t10 = beta1 * t10;
+    let t16 = (-3.0) * t15;
+    let t17 = (-2.0) * eta1;
+    let t18 = 3.0 * kappa;
+    let t10 = 1.0 + t10 + t16 + t17 + t18;
+    let t16 = t0 * t10;
+    let t17 = o2 + t16;
+    let t18 = alpha * t17;
+    let t10 = t3 + t18;
+    let o2 = cphi * t10;
+    let t16 = -beta1;
+    let t17 = (-3.0) * kappa;
+    let t3 = t15 + t17;
+    let t18 = (-2.0) + t16 + t3;
+    let t10 = beta1 * t18;
+    let t17 = 2.0 + t10;
+    let t16 = beta1 * t17;
+    let t18 = (-2.0) * kappa;
+    let t10 = t15 + t18;
+    let t17 = beta2 * t10;
+    let t10 = eta1 + 1.0;
+    let t19 = -t10;
+    let t20 = -t8;
+    let t20 = kappa + t20;
+    let t20 = o1 * t20;
+    let t19 = kappa + t19;
+    let t16 = t6 + t16 + t17 + t20 + t19;
+    let t17 = o1 * t16;
+    let t20 = 2.0 * t15;
+    let t16 = 1.0 + t7;
+    let t21 = t20 + t16;
+    let t21 = t0 * t21;
+    let t18 = 1.0 + t18 + t20 + t21;
+    let t20 = t0 * t18;
+    let t21 = eta1 + (-1.0) + o2 + t17 + t20;
+    let t18 = cphi * t21;
+    let o2 = beta1 * t16;
+    let t17 = (-1.0) + o2;
+    let t20 = beta1 * t17;
+    let t21 = 3.0 * t15;
+    let o2 = 2.0 * t10;
+    let t17 = t20 + t21 + o2;
+    let t10 = beta1 * t17;
+    let o2 = (-1.0) + t10;
+    let t20 = beta1 * o2;
+    let t21 = 1.0 + t15;
+    let t17 = 3.0 * t21;
+    let t10 = 2.0 * t8;
+    let o2 = t16 + t10;
+    let t10 = beta1 * o2;
+    let t16 = (-3.0) + t10;
+    let o2 = beta1 * t16;
+    let t10 = 1.0 + t3 + o2;
+    let t16 = o1 * t10;
+    let t3 = t7 + t20 + t17 + t16;
+    let o2 = alpha * t3;
+    let t10 = t18 + o2;
+    let t7 = cphi * t10;
+    let t16 = eta1 + t15;
+    let t17 = -t16;
+    let t20 = kappa + t15;
+    let t3 = beta2 * t20;
+    let o2 = t6 + t3;
+    let t18 = 1.0 + o2;
+    let t10 = -t18;
+    let t16 = beta1 + kappa + t10;
+    let t20 = beta1 * t16;
+    let t3 = 1.0 + t20;
+    let t6 = beta1 * t3;
+    let t18 = -o2;
+    let t10 = beta1 + t8;
+    let t16 = o1 * t10;
+    let t20 = eta1 + (-2.0) + t1 + t6 + t18 + t16;
+    let t3 = o1 * t20;
+    let o2 = (-2.0) * t15;
+    let t8 = -t21;
+    let t10 = kappa + t8;
+    let t1 = t0 * t10;
+    let t6 = t19 + o2 + t1;
+    let t16 = t0 * t6;
+    let t18 = t7 + t17 + t3 + t16;
+    let o1 = alpha * t2 * t14 * t18;
+    let t20 = beta1 + t15;
+    let t21 = -t20;
+    let t8 = t13 + t21;
+    let t10 = alpha * t8;
+    let t1 = t12 + t10;
+    let o2 = t9 * t1;
+    [o0, o1, o2]
+}
+/// f1(phi) of eq (16): the coefficient of phi'' in F.
+#[allow(unused_variables, clippy::all)]
+pub fn f1(phi: f64, p: &Nondimensional) -> f64 {
+    f_coefficients(phi, p)[0]
+}
+/// f2(phi) of eq (16): the coefficient of phi'^2 in F.
+#[allow(unused_variables, clippy::all)]
+pub fn f2(phi: f64, p: &Nondimensional) -> f64 {
+    f_coefficients(phi, p)[1]
+}
+/// f3(phi) of eq (16): the coefficient of phi' v in F.
+#[allow(unused_variables, clippy::all)]
+pub fn f3(phi: f64, p: &Nondimensional) -> f64 {
+    f_coefficients(phi, p)[2]
+}
+/// F(v, phi, phi', phi'') of eq (16): v' = F, with v the velocity coordinate of eq (13) along w_v.
 /// All quantities nondimensional (eq 10), time in units of 1/omega.
 #[allow(unused_variables, clippy::all)]
 pub fn reduced_f(v: f64, phi: f64, phid: f64, phidd: f64, p: &Nondimensional) -> f64 {
-    let Nondimensional { alpha, beta1, beta2, eta1, eta2, kappa } = *p;
-    let (sphi, cphi) = phi.sin_cos();
-    (cphi * sphi * phid * eta1 * v - cphi * sphi * phid * v
-        + 4.0 * cphi * sphi * phid * alpha.powi(2) * beta1 * v
-        + 4.0 * cphi * sphi * phid * alpha.powi(2) * beta2 * kappa * v
-        + 2.0 * cphi * sphi * phid * alpha.powi(2) * eta1 * v
-        + cphi * sphi * phid * alpha.powi(2) * eta2 * kappa * v
-        - 5.0 * cphi * sphi * phid * alpha.powi(2) * kappa * v
-        - 6.0 * cphi * sphi * phid * alpha.powi(2) * v
-        + 4.0 * cphi * sphi * phid * alpha.powi(2) * beta1.powi(2) * beta2 * kappa * v
-        + 2.0 * cphi * sphi * phid * alpha.powi(2) * beta1.powi(2) * eta1 * v
-        + 2.0 * cphi * sphi * phid * alpha.powi(2) * beta1.powi(2) * eta2 * kappa * v
-        - 6.0 * cphi * sphi * phid * alpha.powi(2) * beta1.powi(2) * kappa * v
-        - 4.0 * cphi * sphi * phid * alpha.powi(2) * beta1.powi(2) * v
-        + 2.0 * cphi * sphi * phid * alpha.powi(2) * beta1.powi(2) * beta2.powi(2)
-            * kappa * v + 4.0 * cphi * sphi * phid * alpha.powi(2) * beta1.powi(3) * v
-        + cphi * sphi * phid * alpha.powi(2) * beta1.powi(4) * eta2 * kappa * v
-        - cphi * sphi * phid * alpha.powi(2) * beta1.powi(4) * kappa * v
-        + 2.0 * cphi * sphi * phid * alpha.powi(2) * beta1.powi(4) * v
-        + cphi * sphi * phid * alpha.powi(2) * beta1.powi(4) * beta2.powi(2) * kappa * v
-        + cphi * sphi * phid * alpha.powi(2) * beta2.powi(2) * kappa * v
-        + 4.0 * cphi * sphi * phid * alpha.powi(4) * beta1 * v
-        + 4.0 * cphi * sphi * phid * alpha.powi(4) * beta2 * kappa * v
-        + cphi * sphi * phid * alpha.powi(4) * eta1 * v
-        + 2.0 * cphi * sphi * phid * alpha.powi(4) * eta2 * kappa * v
-        - 6.0 * cphi * sphi * phid * alpha.powi(4) * kappa * v
-        - 5.0 * cphi * sphi * phid * alpha.powi(4) * v
-        + 2.0 * cphi * sphi * phid * alpha.powi(4) * beta1.powi(2) * eta2 * kappa * v
-        - 2.0 * cphi * sphi * phid * alpha.powi(4) * beta1.powi(2) * kappa * v
-        + cphi * sphi * phid * alpha.powi(4) * beta1.powi(2) * v
-        + 2.0 * cphi * sphi * phid * alpha.powi(4) * beta1.powi(2) * beta2.powi(2)
-            * kappa * v
-        + 2.0 * cphi * sphi * phid * alpha.powi(4) * beta2.powi(2) * kappa * v
-        + cphi * sphi * phid * alpha.powi(6) * eta2 * kappa * v
-        - cphi * sphi * phid * alpha.powi(6) * kappa * v
-        + cphi * sphi * phid * alpha.powi(6) * beta2.powi(2) * kappa * v
-        + 2.0 * cphi * sphi * phid * beta1.powi(2) * eta1 * v
-        - cphi * sphi * phid * beta1.powi(2) * v
-        + cphi * sphi * phid * beta1.powi(4) * eta1 * v
-        + cphi * sphi * phid * beta1.powi(4) * v + cphi * sphi * phid * beta1.powi(6) * v
-        - cphi * sphi * phidd * alpha + cphi * sphi * phidd * alpha * eta1
-        - cphi * sphi * phidd * alpha * beta1.powi(2)
-        + cphi * sphi * phidd * alpha * beta1.powi(2) * eta1
-        - cphi * sphi * phidd * alpha * beta1.powi(2) * kappa
-        - cphi * sphi * phidd * alpha * beta1.powi(4) * kappa
-        - 3.0 * cphi * sphi * phidd * alpha.powi(3)
-        + 3.0 * cphi * sphi * phidd * alpha.powi(3) * eta1
-        - 3.0 * cphi * sphi * phidd * alpha.powi(3) * eta2 * kappa
-        + 3.0 * cphi * sphi * phidd * alpha.powi(3) * kappa
-        - 3.0 * cphi * sphi * phidd * alpha.powi(3) * beta1.powi(2) * eta2 * kappa
-        - 3.0 * cphi * sphi * phidd * alpha.powi(3) * beta1.powi(2) * beta2.powi(2)
-            * kappa - 3.0 * cphi * sphi * phidd * alpha.powi(3) * beta2.powi(2) * kappa
-        - cphi * sphi * phidd * alpha.powi(5) * eta2 * kappa
-        + cphi * sphi * phidd * alpha.powi(5) * kappa
-        - cphi * sphi * phidd * alpha.powi(5) * beta2.powi(2) * kappa
-        + 3.0 * cphi * phid.powi(2) * alpha.powi(2)
-        - cphi * phid.powi(2) * alpha.powi(2) * beta1
-        + 3.0 * cphi * phid.powi(2) * alpha.powi(2) * beta2 * kappa
-        - cphi * phid.powi(2) * alpha.powi(2) * kappa
-        + 2.0 * cphi * phid.powi(2) * alpha.powi(2) * beta1.powi(2)
-        + 3.0 * cphi * phid.powi(2) * alpha.powi(2) * beta1.powi(2) * beta2 * kappa
-        + 2.0 * cphi * phid.powi(2) * alpha.powi(2) * beta1.powi(2) * eta1
-        - cphi * phid.powi(2) * alpha.powi(2) * beta1.powi(3)
-        + cphi * phid.powi(2) * alpha.powi(2) * beta1.powi(4)
-        - cphi * phid.powi(2) * alpha.powi(2) * beta1.powi(4) * kappa
-        + cphi * phid.powi(2) * alpha.powi(4)
-        - 3.0 * cphi * phid.powi(2) * alpha.powi(4) * beta1
-        + cphi * phid.powi(2) * alpha.powi(4) * beta2 * kappa
-        - 3.0 * cphi * phid.powi(2) * alpha.powi(4) * kappa
-        + cphi * phid.powi(2) * alpha.powi(4) * beta1.powi(2)
-        + 2.0 * cphi * phid.powi(2) * alpha.powi(4) * beta1.powi(2) * eta2 * kappa
-        - cphi * phid.powi(2) * alpha.powi(4) * beta1.powi(2) * kappa
-        + 2.0 * cphi * phid.powi(2) * alpha.powi(4) * beta1.powi(2) * beta2.powi(2)
-            * kappa - sphi * phid * alpha * beta1 * v
-        - sphi * phid * alpha * beta2 * kappa * v + sphi * phid * alpha * kappa * v
-        + sphi * phid * alpha * v
-        - 2.0 * sphi * phid * alpha * beta1.powi(2) * beta2 * kappa * v
-        + 2.0 * sphi * phid * alpha * beta1.powi(2) * kappa * v
-        + 2.0 * sphi * phid * alpha * beta1.powi(2) * v
-        - 2.0 * sphi * phid * alpha * beta1.powi(3) * v
-        - sphi * phid * alpha * beta1.powi(4) * beta2 * kappa * v
-        + sphi * phid * alpha * beta1.powi(4) * kappa * v
-        + sphi * phid * alpha * beta1.powi(4) * v
-        - sphi * phid * alpha * beta1.powi(5) * v
-        - 2.0 * sphi * phid * alpha.powi(3) * beta1 * v
-        - 2.0 * sphi * phid * alpha.powi(3) * beta2 * kappa * v
-        + 2.0 * sphi * phid * alpha.powi(3) * kappa * v
-        + 2.0 * sphi * phid * alpha.powi(3) * v
-        - 2.0 * sphi * phid * alpha.powi(3) * beta1.powi(2) * beta2 * kappa * v
-        + 2.0 * sphi * phid * alpha.powi(3) * beta1.powi(2) * kappa * v
-        + 2.0 * sphi * phid * alpha.powi(3) * beta1.powi(2) * v
-        - 2.0 * sphi * phid * alpha.powi(3) * beta1.powi(3) * v
-        - sphi * phid * alpha.powi(5) * beta1 * v
-        - sphi * phid * alpha.powi(5) * beta2 * kappa * v
-        + sphi * phid * alpha.powi(5) * kappa * v + sphi * phid * alpha.powi(5) * v
-        + sphi * phidd * alpha.powi(2) - sphi * phidd * alpha.powi(2) * eta1
-        + sphi * phidd * alpha.powi(2) * eta2 * kappa
-        - sphi * phidd * alpha.powi(2) * kappa
-        + sphi * phidd * alpha.powi(2) * beta1.powi(2)
-        - sphi * phidd * alpha.powi(2) * beta1.powi(2) * eta1
-        + 2.0 * sphi * phidd * alpha.powi(2) * beta1.powi(2) * eta2 * kappa
-        - sphi * phidd * alpha.powi(2) * beta1.powi(2) * kappa
-        + 2.0 * sphi * phidd * alpha.powi(2) * beta1.powi(2) * beta2.powi(2) * kappa
-        + sphi * phidd * alpha.powi(2) * beta1.powi(4) * eta2 * kappa
-        + sphi * phidd * alpha.powi(2) * beta1.powi(4) * beta2.powi(2) * kappa
-        + sphi * phidd * alpha.powi(2) * beta2.powi(2) * kappa
-        + sphi * phidd * alpha.powi(4) - sphi * phidd * alpha.powi(4) * eta1
-        + sphi * phidd * alpha.powi(4) * eta2 * kappa
-        - sphi * phidd * alpha.powi(4) * kappa
-        + sphi * phidd * alpha.powi(4) * beta1.powi(2) * eta2 * kappa
-        + sphi * phidd * alpha.powi(4) * beta1.powi(2) * beta2.powi(2) * kappa
-        + sphi * phidd * alpha.powi(4) * beta2.powi(2) * kappa
-        - 4.0 * cphi.powi(2) * sphi * phid * alpha * eta1 * v
-        + 4.0 * cphi.powi(2) * sphi * phid * alpha * v
-        + 2.0 * cphi.powi(2) * sphi * phid * alpha * beta1.powi(2) * beta2 * kappa * v
-        - 4.0 * cphi.powi(2) * sphi * phid * alpha * beta1.powi(2) * eta1 * v
-        - 2.0 * cphi.powi(2) * sphi * phid * alpha * beta1.powi(2) * kappa * v
-        - 2.0 * cphi.powi(2) * sphi * phid * alpha * beta1.powi(2) * v
-        + 2.0 * cphi.powi(2) * sphi * phid * alpha * beta1.powi(3) * v
-        + 2.0 * cphi.powi(2) * sphi * phid * alpha * beta1.powi(4) * beta2 * kappa * v
-        - 2.0 * cphi.powi(2) * sphi * phid * alpha * beta1.powi(4) * kappa * v
-        - 6.0 * cphi.powi(2) * sphi * phid * alpha * beta1.powi(4) * v
-        + 2.0 * cphi.powi(2) * sphi * phid * alpha * beta1.powi(5) * v
-        - 4.0 * cphi.powi(2) * sphi * phid * alpha.powi(3) * beta1 * v
-        - 4.0 * cphi.powi(2) * sphi * phid * alpha.powi(3) * beta2 * kappa * v
-        - 4.0 * cphi.powi(2) * sphi * phid * alpha.powi(3) * eta1 * v
-        - 4.0 * cphi.powi(2) * sphi * phid * alpha.powi(3) * eta2 * kappa * v
-        + 8.0 * cphi.powi(2) * sphi * phid * alpha.powi(3) * kappa * v
-        + 8.0 * cphi.powi(2) * sphi * phid * alpha.powi(3) * v
-        + 2.0 * cphi.powi(2) * sphi * phid * alpha.powi(3) * beta1.powi(2) * beta2
-            * kappa * v
-        - 4.0 * cphi.powi(2) * sphi * phid * alpha.powi(3) * beta1.powi(2) * eta2 * kappa
-            * v
-        + 2.0 * cphi.powi(2) * sphi * phid * alpha.powi(3) * beta1.powi(2) * kappa * v
-        - 6.0 * cphi.powi(2) * sphi * phid * alpha.powi(3) * beta1.powi(2) * v
-        - 4.0 * cphi.powi(2) * sphi * phid * alpha.powi(3) * beta1.powi(2)
-            * beta2.powi(2) * kappa * v
-        + 2.0 * cphi.powi(2) * sphi * phid * alpha.powi(3) * beta1.powi(3) * v
-        - 4.0 * cphi.powi(2) * sphi * phid * alpha.powi(3) * beta2.powi(2) * kappa * v
-        - 4.0 * cphi.powi(2) * sphi * phid * alpha.powi(5) * eta2 * kappa * v
-        + 4.0 * cphi.powi(2) * sphi * phid * alpha.powi(5) * kappa * v
-        - 4.0 * cphi.powi(2) * sphi * phid * alpha.powi(5) * beta2.powi(2) * kappa * v
-        + 2.0 * cphi.powi(2) * sphi * phidd * alpha.powi(2)
-        - 2.0 * cphi.powi(2) * sphi * phidd * alpha.powi(2) * eta1
-        - cphi.powi(2) * sphi * phidd * alpha.powi(2) * beta1.powi(2)
-        + cphi.powi(2) * sphi * phidd * alpha.powi(2) * beta1.powi(2) * eta1
-        - 2.0 * cphi.powi(2) * sphi * phidd * alpha.powi(2) * beta1.powi(2) * eta2
-            * kappa
-        + 4.0 * cphi.powi(2) * sphi * phidd * alpha.powi(2) * beta1.powi(2) * kappa
-        - 2.0 * cphi.powi(2) * sphi * phidd * alpha.powi(2) * beta1.powi(2)
-            * beta2.powi(2) * kappa
-        - 2.0 * cphi.powi(2) * sphi * phidd * alpha.powi(2) * beta1.powi(4) * eta2
-            * kappa + cphi.powi(2) * sphi * phidd * alpha.powi(2) * beta1.powi(4) * kappa
-        - 2.0 * cphi.powi(2) * sphi * phidd * alpha.powi(2) * beta1.powi(4)
-            * beta2.powi(2) * kappa
-        + 2.0 * cphi.powi(2) * sphi * phidd * alpha.powi(4) * eta2 * kappa
-        - 2.0 * cphi.powi(2) * sphi * phidd * alpha.powi(4) * kappa
-        - cphi.powi(2) * sphi * phidd * alpha.powi(4) * beta1.powi(2) * eta2 * kappa
-        + cphi.powi(2) * sphi * phidd * alpha.powi(4) * beta1.powi(2) * kappa
-        - cphi.powi(2) * sphi * phidd * alpha.powi(4) * beta1.powi(2) * beta2.powi(2)
-            * kappa
-        + 2.0 * cphi.powi(2) * sphi * phidd * alpha.powi(4) * beta2.powi(2) * kappa
-        - cphi.powi(2) * phid.powi(2) * alpha
-        + cphi.powi(2) * phid.powi(2) * alpha * eta1
-        + cphi.powi(2) * phid.powi(2) * alpha * beta1.powi(2)
-        + 2.0 * cphi.powi(2) * phid.powi(2) * alpha * beta1.powi(2) * beta2 * kappa
-        - 2.0 * cphi.powi(2) * phid.powi(2) * alpha * beta1.powi(2) * kappa
-        + cphi.powi(2) * phid.powi(2) * alpha * beta1.powi(4)
-        + 2.0 * cphi.powi(2) * phid.powi(2) * alpha * beta1.powi(4) * beta2 * kappa
-        - cphi.powi(2) * phid.powi(2) * alpha * beta1.powi(4) * kappa
-        - cphi.powi(2) * phid.powi(2) * alpha.powi(3)
-        + 2.0 * cphi.powi(2) * phid.powi(2) * alpha.powi(3) * beta1
-        - 2.0 * cphi.powi(2) * phid.powi(2) * alpha.powi(3) * beta2 * kappa
-        - cphi.powi(2) * phid.powi(2) * alpha.powi(3) * eta1
-        + cphi.powi(2) * phid.powi(2) * alpha.powi(3) * eta2 * kappa
-        + cphi.powi(2) * phid.powi(2) * alpha.powi(3) * kappa
-        - 2.0 * cphi.powi(2) * phid.powi(2) * alpha.powi(3) * beta1.powi(2)
-        + cphi.powi(2) * phid.powi(2) * alpha.powi(3) * beta1.powi(2) * beta2 * kappa
-        - 3.0 * cphi.powi(2) * phid.powi(2) * alpha.powi(3) * beta1.powi(2) * kappa
-        - cphi.powi(2) * phid.powi(2) * alpha.powi(3) * beta1.powi(3)
-        + cphi.powi(2) * phid.powi(2) * alpha.powi(3) * beta2.powi(2) * kappa
-        - cphi.powi(2) * phid.powi(2) * alpha.powi(5) * eta2 * kappa
-        + cphi.powi(2) * phid.powi(2) * alpha.powi(5) * kappa
-        - cphi.powi(2) * phid.powi(2) * alpha.powi(5) * beta2.powi(2) * kappa
-        + 4.0 * cphi.powi(3) * sphi * phid * alpha.powi(2) * eta1 * v
-        - 4.0 * cphi.powi(3) * sphi * phid * alpha.powi(2) * v
-        - 4.0 * cphi.powi(3) * sphi * phid * alpha.powi(2) * beta1.powi(2) * beta2
-            * kappa * v
-        - 2.0 * cphi.powi(3) * sphi * phid * alpha.powi(2) * beta1.powi(2) * eta1 * v
-        - 2.0 * cphi.powi(3) * sphi * phid * alpha.powi(2) * beta1.powi(2) * eta2 * kappa
-            * v
-        + 6.0 * cphi.powi(3) * sphi * phid * alpha.powi(2) * beta1.powi(2) * kappa * v
-        + 10.0 * cphi.powi(3) * sphi * phid * alpha.powi(2) * beta1.powi(2) * v
-        - 2.0 * cphi.powi(3) * sphi * phid * alpha.powi(2) * beta1.powi(2)
-            * beta2.powi(2) * kappa * v
-        - 4.0 * cphi.powi(3) * sphi * phid * alpha.powi(2) * beta1.powi(3) * v
-        - 2.0 * cphi.powi(3) * sphi * phid * alpha.powi(2) * beta1.powi(4) * eta2 * kappa
-            * v
-        + 2.0 * cphi.powi(3) * sphi * phid * alpha.powi(2) * beta1.powi(4) * kappa * v
-        - 2.0 * cphi.powi(3) * sphi * phid * alpha.powi(2) * beta1.powi(4) * v
-        - 2.0 * cphi.powi(3) * sphi * phid * alpha.powi(2) * beta1.powi(4)
-            * beta2.powi(2) * kappa * v
-        + 4.0 * cphi.powi(3) * sphi * phid * alpha.powi(4) * eta2 * kappa * v
-        - 4.0 * cphi.powi(3) * sphi * phid * alpha.powi(4) * kappa * v
-        - 2.0 * cphi.powi(3) * sphi * phid * alpha.powi(4) * beta1.powi(2) * eta2 * kappa
-            * v
-        + 2.0 * cphi.powi(3) * sphi * phid * alpha.powi(4) * beta1.powi(2) * kappa * v
-        - 2.0 * cphi.powi(3) * sphi * phid * alpha.powi(4) * beta1.powi(2)
-            * beta2.powi(2) * kappa * v
-        + 4.0 * cphi.powi(3) * sphi * phid * alpha.powi(4) * beta2.powi(2) * kappa * v
-        - 2.0 * cphi.powi(3) * sphi * phid * beta1.powi(2) * eta1 * v
-        + 2.0 * cphi.powi(3) * sphi * phid * beta1.powi(2) * v
-        - 2.0 * cphi.powi(3) * sphi * phid * beta1.powi(4) * eta1 * v
-        - 2.0 * cphi.powi(3) * sphi * phid * beta1.powi(6) * v
-        + cphi.powi(3) * sphi * phidd * alpha * beta1.powi(2)
-        - cphi.powi(3) * sphi * phidd * alpha * beta1.powi(2) * eta1
-        + cphi.powi(3) * sphi * phidd * alpha * beta1.powi(4) * kappa
-        + 3.0 * cphi.powi(3) * sphi * phidd * alpha.powi(3) * beta1.powi(2) * eta2
-            * kappa
-        - 3.0 * cphi.powi(3) * sphi * phidd * alpha.powi(3) * beta1.powi(2) * kappa
-        + 3.0 * cphi.powi(3) * sphi * phidd * alpha.powi(3) * beta1.powi(2)
-            * beta2.powi(2) * kappa
-        + cphi.powi(3) * phid.powi(2) * alpha.powi(2) * beta1.powi(2)
-        - 3.0 * cphi.powi(3) * phid.powi(2) * alpha.powi(2) * beta1.powi(2) * beta2
-            * kappa
-        - 2.0 * cphi.powi(3) * phid.powi(2) * alpha.powi(2) * beta1.powi(2) * eta1
-        + 3.0 * cphi.powi(3) * phid.powi(2) * alpha.powi(2) * beta1.powi(2) * kappa
-        + cphi.powi(3) * phid.powi(2) * alpha.powi(2) * beta1.powi(3)
-        - cphi.powi(3) * phid.powi(2) * alpha.powi(2) * beta1.powi(4)
-        + cphi.powi(3) * phid.powi(2) * alpha.powi(2) * beta1.powi(4) * kappa
-        - 2.0 * cphi.powi(3) * phid.powi(2) * alpha.powi(4) * beta1.powi(2) * eta2
-            * kappa
-        + 2.0 * cphi.powi(3) * phid.powi(2) * alpha.powi(4) * beta1.powi(2) * kappa
-        - 2.0 * cphi.powi(3) * phid.powi(2) * alpha.powi(4) * beta1.powi(2)
-            * beta2.powi(2) * kappa
-        + 4.0 * cphi.powi(4) * sphi * phid * alpha * beta1.powi(2) * eta1 * v
-        - 4.0 * cphi.powi(4) * sphi * phid * alpha * beta1.powi(2) * v
-        - cphi.powi(4) * sphi * phid * alpha * beta1.powi(4) * beta2 * kappa * v
-        + cphi.powi(4) * sphi * phid * alpha * beta1.powi(4) * kappa * v
-        + 5.0 * cphi.powi(4) * sphi * phid * alpha * beta1.powi(4) * v
-        - cphi.powi(4) * sphi * phid * alpha * beta1.powi(5) * v
-        + 4.0 * cphi.powi(4) * sphi * phid * alpha.powi(3) * beta1.powi(2) * eta2 * kappa
-            * v
-        - 4.0 * cphi.powi(4) * sphi * phid * alpha.powi(3) * beta1.powi(2) * kappa * v
-        + 4.0 * cphi.powi(4) * sphi * phid * alpha.powi(3) * beta1.powi(2)
-            * beta2.powi(2) * kappa * v
-        + cphi.powi(4) * sphi * phidd * alpha.powi(2) * beta1.powi(4) * eta2 * kappa
-        - cphi.powi(4) * sphi * phidd * alpha.powi(2) * beta1.powi(4) * kappa
-        + cphi.powi(4) * sphi * phidd * alpha.powi(2) * beta1.powi(4) * beta2.powi(2)
-            * kappa - cphi.powi(4) * phid.powi(2) * alpha * beta1.powi(2)
-        + cphi.powi(4) * phid.powi(2) * alpha * beta1.powi(2) * eta1
-        - cphi.powi(4) * phid.powi(2) * alpha * beta1.powi(4) * beta2 * kappa
-        + cphi.powi(4) * phid.powi(2) * alpha.powi(3) * beta1.powi(2) * eta2 * kappa
-        - cphi.powi(4) * phid.powi(2) * alpha.powi(3) * beta1.powi(2) * kappa
-        + cphi.powi(4) * phid.powi(2) * alpha.powi(3) * beta1.powi(2) * beta2.powi(2)
-            * kappa
-        + cphi.powi(5) * sphi * phid * alpha.powi(2) * beta1.powi(4) * eta2 * kappa * v
-        - cphi.powi(5) * sphi * phid * alpha.powi(2) * beta1.powi(4) * kappa * v
-        + cphi.powi(5) * sphi * phid * alpha.powi(2) * beta1.powi(4) * beta2.powi(2)
-            * kappa * v + cphi.powi(5) * sphi * phid * beta1.powi(4) * eta1 * v
-        - cphi.powi(5) * sphi * phid * beta1.powi(4) * v
-        + cphi.powi(5) * sphi * phid * beta1.powi(6) * v
-        - phid.powi(2) * alpha * beta2 * kappa - phid.powi(2) * alpha * eta1
-        - phid.powi(2) * alpha * beta1.powi(2)
-        - 2.0 * phid.powi(2) * alpha * beta1.powi(2) * beta2 * kappa
-        - phid.powi(2) * alpha * beta1.powi(2) * eta1
-        + phid.powi(2) * alpha * beta1.powi(2) * kappa
-        - phid.powi(2) * alpha * beta1.powi(4)
-        - phid.powi(2) * alpha * beta1.powi(4) * beta2 * kappa
-        + phid.powi(2) * alpha * beta1.powi(4) * kappa
-        - 2.0 * phid.powi(2) * alpha.powi(3) + phid.powi(2) * alpha.powi(3) * beta1
-        - phid.powi(2) * alpha.powi(3) * beta2 * kappa
-        + phid.powi(2) * alpha.powi(3) * eta1
-        - phid.powi(2) * alpha.powi(3) * eta2 * kappa
-        + 2.0 * phid.powi(2) * alpha.powi(3) * kappa
-        - phid.powi(2) * alpha.powi(3) * beta1.powi(2)
-        - phid.powi(2) * alpha.powi(3) * beta1.powi(2) * beta2 * kappa
-        - phid.powi(2) * alpha.powi(3) * beta1.powi(2) * eta2 * kappa
-        + phid.powi(2) * alpha.powi(3) * beta1.powi(2) * kappa
-        - phid.powi(2) * alpha.powi(3) * beta1.powi(2) * beta2.powi(2) * kappa
-        + phid.powi(2) * alpha.powi(3) * beta1.powi(3)
-        - phid.powi(2) * alpha.powi(3) * beta2.powi(2) * kappa
-        + phid.powi(2) * alpha.powi(5) * beta1
-        + phid.powi(2) * alpha.powi(5) * eta2 * kappa
-        + phid.powi(2) * alpha.powi(5) * beta2.powi(2) * kappa)
-        / ((2.0 * cphi * alpha + 4.0 * cphi * alpha * eta1 + 6.0 * cphi * alpha * kappa
-            + 8.0 * cphi * alpha * beta1.powi(2)
-            + 4.0 * cphi * alpha * beta1.powi(2) * eta1
-            + 8.0 * cphi * alpha * beta1.powi(2) * kappa
-            + 6.0 * cphi * alpha * beta1.powi(4)
-            + 2.0 * cphi * alpha * beta1.powi(4) * kappa + 8.0 * cphi * alpha.powi(3)
-            + 4.0 * cphi * alpha.powi(3) * eta1
-            + 4.0 * cphi * alpha.powi(3) * eta2 * kappa
-            + 8.0 * cphi * alpha.powi(3) * kappa
-            + 12.0 * cphi * alpha.powi(3) * beta1.powi(2)
-            + 4.0 * cphi * alpha.powi(3) * beta1.powi(2) * eta2 * kappa
-            + 4.0 * cphi * alpha.powi(3) * beta1.powi(2) * kappa
-            + 4.0 * cphi * alpha.powi(3) * beta1.powi(2) * beta2.powi(2) * kappa
-            + 4.0 * cphi * alpha.powi(3) * beta2.powi(2) * kappa
-            + 6.0 * cphi * alpha.powi(5) + 4.0 * cphi * alpha.powi(5) * eta2 * kappa
-            + 2.0 * cphi * alpha.powi(5) * kappa
-            + 4.0 * cphi * alpha.powi(5) * beta2.powi(2) * kappa - eta1 - kappa
-            - cphi.powi(2) + cphi.powi(2) * eta1 - 10.0 * cphi.powi(2) * alpha.powi(2)
-            - 2.0 * cphi.powi(2) * alpha.powi(2) * eta1
-            + cphi.powi(2) * alpha.powi(2) * eta2 * kappa
-            - 13.0 * cphi.powi(2) * alpha.powi(2) * kappa
-            - 10.0 * cphi.powi(2) * alpha.powi(2) * beta1.powi(2)
-            + 4.0 * cphi.powi(2) * alpha.powi(2) * beta1.powi(2) * eta1
-            + 4.0 * cphi.powi(2) * alpha.powi(2) * beta1.powi(2) * eta2 * kappa
-            - 8.0 * cphi.powi(2) * alpha.powi(2) * beta1.powi(2) * kappa
-            + 4.0 * cphi.powi(2) * alpha.powi(2) * beta1.powi(2) * beta2.powi(2) * kappa
-            + 6.0 * cphi.powi(2) * alpha.powi(2) * beta1.powi(4)
-            + 3.0 * cphi.powi(2) * alpha.powi(2) * beta1.powi(4) * eta2 * kappa
-            - cphi.powi(2) * alpha.powi(2) * beta1.powi(4) * kappa
-            + 3.0 * cphi.powi(2) * alpha.powi(2) * beta1.powi(4) * beta2.powi(2) * kappa
-            + cphi.powi(2) * alpha.powi(2) * beta2.powi(2) * kappa
-            - 13.0 * cphi.powi(2) * alpha.powi(4) + cphi.powi(2) * alpha.powi(4) * eta1
-            - 2.0 * cphi.powi(2) * alpha.powi(4) * eta2 * kappa
-            - 10.0 * cphi.powi(2) * alpha.powi(4) * kappa
-            + 3.0 * cphi.powi(2) * alpha.powi(4) * beta1.powi(2)
-            + 4.0 * cphi.powi(2) * alpha.powi(4) * beta1.powi(2) * eta2 * kappa
-            - 2.0 * cphi.powi(2) * alpha.powi(4) * beta1.powi(2) * kappa
-            + 4.0 * cphi.powi(2) * alpha.powi(4) * beta1.powi(2) * beta2.powi(2) * kappa
-            - 2.0 * cphi.powi(2) * alpha.powi(4) * beta2.powi(2) * kappa
-            + cphi.powi(2) * alpha.powi(6) * eta2 * kappa
-            - cphi.powi(2) * alpha.powi(6) * kappa
-            + cphi.powi(2) * alpha.powi(6) * beta2.powi(2) * kappa
-            - cphi.powi(2) * beta1.powi(2) + 4.0 * cphi.powi(2) * beta1.powi(2) * eta1
-            + 2.0 * cphi.powi(2) * beta1.powi(2) * kappa
-            + 3.0 * cphi.powi(2) * beta1.powi(4)
-            + 3.0 * cphi.powi(2) * beta1.powi(4) * eta1
-            + 2.0 * cphi.powi(2) * beta1.powi(4) * kappa
-            + 3.0 * cphi.powi(2) * beta1.powi(6) + 4.0 * cphi.powi(3) * alpha
-            - 4.0 * cphi.powi(3) * alpha * eta1
-            - 4.0 * cphi.powi(3) * alpha * beta1.powi(2)
-            - 8.0 * cphi.powi(3) * alpha * beta1.powi(2) * eta1
-            - 8.0 * cphi.powi(3) * alpha * beta1.powi(2) * kappa
-            - 12.0 * cphi.powi(3) * alpha * beta1.powi(4)
-            - 4.0 * cphi.powi(3) * alpha * beta1.powi(4) * kappa
-            + 12.0 * cphi.powi(3) * alpha.powi(3)
-            - 4.0 * cphi.powi(3) * alpha.powi(3) * eta1
-            - 4.0 * cphi.powi(3) * alpha.powi(3) * eta2 * kappa
-            + 12.0 * cphi.powi(3) * alpha.powi(3) * kappa
-            - 12.0 * cphi.powi(3) * alpha.powi(3) * beta1.powi(2)
-            - 8.0 * cphi.powi(3) * alpha.powi(3) * beta1.powi(2) * eta2 * kappa
-            - 8.0 * cphi.powi(3) * alpha.powi(3) * beta1.powi(2) * beta2.powi(2) * kappa
-            - 4.0 * cphi.powi(3) * alpha.powi(3) * beta2.powi(2) * kappa
-            - 4.0 * cphi.powi(3) * alpha.powi(5) * eta2 * kappa
-            + 4.0 * cphi.powi(3) * alpha.powi(5) * kappa
-            - 4.0 * cphi.powi(3) * alpha.powi(5) * beta2.powi(2) * kappa
-            - 4.0 * cphi.powi(4) * alpha.powi(2)
-            + 4.0 * cphi.powi(4) * alpha.powi(2) * eta1
-            + 14.0 * cphi.powi(4) * alpha.powi(2) * beta1.powi(2)
-            - 2.0 * cphi.powi(4) * alpha.powi(2) * beta1.powi(2) * eta1
-            - 2.0 * cphi.powi(4) * alpha.powi(2) * beta1.powi(2) * eta2 * kappa
-            + 10.0 * cphi.powi(4) * alpha.powi(2) * beta1.powi(2) * kappa
-            - 2.0 * cphi.powi(4) * alpha.powi(2) * beta1.powi(2) * beta2.powi(2) * kappa
-            - 3.0 * cphi.powi(4) * alpha.powi(2) * beta1.powi(4)
-            - 3.0 * cphi.powi(4) * alpha.powi(2) * beta1.powi(4) * eta2 * kappa
-            + 2.0 * cphi.powi(4) * alpha.powi(2) * beta1.powi(4) * kappa
-            - 3.0 * cphi.powi(4) * alpha.powi(2) * beta1.powi(4) * beta2.powi(2) * kappa
-            + 4.0 * cphi.powi(4) * alpha.powi(4) * eta2 * kappa
-            - 4.0 * cphi.powi(4) * alpha.powi(4) * kappa
-            - 2.0 * cphi.powi(4) * alpha.powi(4) * beta1.powi(2) * eta2 * kappa
-            + 2.0 * cphi.powi(4) * alpha.powi(4) * beta1.powi(2) * kappa
-            - 2.0 * cphi.powi(4) * alpha.powi(4) * beta1.powi(2) * beta2.powi(2) * kappa
-            + 4.0 * cphi.powi(4) * alpha.powi(4) * beta2.powi(2) * kappa
-            + 2.0 * cphi.powi(4) * beta1.powi(2)
-            - 2.0 * cphi.powi(4) * beta1.powi(2) * eta1
-            - 3.0 * cphi.powi(4) * beta1.powi(4) * eta1
-            - cphi.powi(4) * beta1.powi(4) * kappa - 3.0 * cphi.powi(4) * beta1.powi(6)
-            - 4.0 * cphi.powi(5) * alpha * beta1.powi(2)
-            + 4.0 * cphi.powi(5) * alpha * beta1.powi(2) * eta1
-            + 6.0 * cphi.powi(5) * alpha * beta1.powi(4)
-            + 2.0 * cphi.powi(5) * alpha * beta1.powi(4) * kappa
-            + 4.0 * cphi.powi(5) * alpha.powi(3) * beta1.powi(2) * eta2 * kappa
-            - 4.0 * cphi.powi(5) * alpha.powi(3) * beta1.powi(2) * kappa
-            + 4.0 * cphi.powi(5) * alpha.powi(3) * beta1.powi(2) * beta2.powi(2) * kappa
-            + cphi.powi(6) * alpha.powi(2) * beta1.powi(4) * eta2 * kappa
-            - cphi.powi(6) * alpha.powi(2) * beta1.powi(4) * kappa
-            + cphi.powi(6) * alpha.powi(2) * beta1.powi(4) * beta2.powi(2) * kappa
-            - cphi.powi(6) * beta1.powi(4) + cphi.powi(6) * beta1.powi(4) * eta1
-            + cphi.powi(6) * beta1.powi(6) - alpha.powi(2) - 2.0 * alpha.powi(2) * eta1
-            - alpha.powi(2) * eta2 * kappa - 2.0 * alpha.powi(2) * kappa
-            - 4.0 * alpha.powi(2) * beta1.powi(2)
-            - 2.0 * alpha.powi(2) * beta1.powi(2) * eta1
-            - 2.0 * alpha.powi(2) * beta1.powi(2) * eta2 * kappa
-            - 2.0 * alpha.powi(2) * beta1.powi(2) * kappa
-            - 2.0 * alpha.powi(2) * beta1.powi(2) * beta2.powi(2) * kappa
-            - 3.0 * alpha.powi(2) * beta1.powi(4)
-            - alpha.powi(2) * beta1.powi(4) * eta2 * kappa
-            - alpha.powi(2) * beta1.powi(4) * beta2.powi(2) * kappa
-            - alpha.powi(2) * beta2.powi(2) * kappa - 2.0 * alpha.powi(4)
-            - alpha.powi(4) * eta1 - 2.0 * alpha.powi(4) * eta2 * kappa
-            - alpha.powi(4) * kappa - 3.0 * alpha.powi(4) * beta1.powi(2)
-            - 2.0 * alpha.powi(4) * beta1.powi(2) * eta2 * kappa
-            - 2.0 * alpha.powi(4) * beta1.powi(2) * beta2.powi(2) * kappa
-            - 2.0 * alpha.powi(4) * beta2.powi(2) * kappa - alpha.powi(6)
-            - alpha.powi(6) * eta2 * kappa - alpha.powi(6) * beta2.powi(2) * kappa
-            - beta1.powi(2) - 2.0 * beta1.powi(2) * eta1 - 2.0 * beta1.powi(2) * kappa
-            - 2.0 * beta1.powi(4) - beta1.powi(4) * eta1 - beta1.powi(4) * kappa
-            - beta1.powi(6)))
+    let [f1, f2, f3] = f_coefficients(phi, p);
+    f1 * phidd + f2 * phid * phid + f3 * phid * v
 }
-/// Rear-axle forward speed v1 = p_1' . e_1 in units of l1 omega, from (phi, u, v).
+/// Rear-axle forward speed v1 = p_1' . e_1 in units of l1 omega, from (phi, u, v) of eq (13).
 #[allow(unused_variables, clippy::all)]
 pub fn forward_speed_uv(phi: f64, u: f64, v: f64, p: &Nondimensional) -> f64 {
     let Nondimensional { alpha, beta1, beta2, eta1, eta2, kappa } = *p;
     let (sphi, cphi) = phi.sin_cos();
-    cphi * v - sphi * alpha * u - sphi * alpha * beta1.powi(2) * u - alpha * v
+    let o0 = cphi * v;
+    let t1 = beta1 * beta1;
+    let t1 = 1.0 + t1;
+    let t1 = sphi * u * t1;
+    let t1 = v + t1;
+    let t1 = -(alpha * t1);
+    let o0 = o0 + t1;
+    o0
 }

@@ -77,6 +77,46 @@ fn generated_f_matches_the_numeric_constrained_dynamics() {
     }
 }
 
+/// The structure under eq (16), F = f1 phi'' + f2 phi'^2 + f3 phi' v: each generated f_k
+/// equals the coefficient read off the numeric F (which knows nothing of the split), and F is
+/// affine in phi'' and in v.
+#[test]
+fn f1_f2_f3_are_the_coefficients_of_the_numeric_f() {
+    let mut r = rng(11);
+    for _ in 0..300 {
+        let p = random_nondimensional(&mut r);
+        let phi = rand::Rng::random_range(&mut r, -3.1..3.1);
+        if printed_null_space(phi, &p).2 < 0.05 {
+            continue;
+        }
+        let f1 = numeric_f(0.0, phi, 0.0, 1.0, &p);
+        let f2 = numeric_f(0.0, phi, 1.0, 0.0, &p);
+        let f3 = numeric_f(1.0, phi, 1.0, 0.0, &p) - f2;
+        for (k, (generated, numeric)) in [
+            (reduced::f1(phi, &p), f1),
+            (reduced::f2(phi, &p), f2),
+            (reduced::f3(phi, &p), f3),
+        ]
+        .into_iter()
+        .enumerate()
+        {
+            let scale = f1.abs().max(f2.abs()).max(f3.abs());
+            assert!(
+                (generated - numeric).abs() < 1e-10 * scale,
+                "f{} = {generated}, numeric {numeric} at {p:?}, phi = {phi}",
+                k + 1
+            );
+        }
+        let (v, phid, phidd) = (0.7, -1.3, 0.4);
+        let rebuilt = f1 * phidd + f2 * phid * phid + f3 * phid * v;
+        let n = numeric_f(v, phi, phid, phidd, &p);
+        assert!(
+            rel(rebuilt, n) < 1e-10,
+            "F has no other terms: {rebuilt} vs {n}"
+        );
+    }
+}
+
 #[test]
 fn generated_null_space_matches_eq13() {
     let mut r = rng(11);

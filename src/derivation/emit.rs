@@ -310,7 +310,10 @@ pub fn straight_line(exprs: &[Atom]) -> (String, Vec<String>) {
     let exported: ExportedInstructions<_> = evaluator.export_instructions();
     let constant = |i: usize| {
         let c = &exported.constants[i];
-        assert!(c.im.is_zero(), "complex constant {c:?} in a real expression");
+        assert!(
+            c.im.is_zero(),
+            "complex constant {c:?} in a real expression"
+        );
         let text = format!("{}", c.re);
         let (neg, mag) = match text.strip_prefix('-') {
             Some(m) => (true, m.to_string()),
@@ -335,7 +338,27 @@ pub fn straight_line(exprs: &[Atom]) -> (String, Vec<String>) {
                 (o, args.iter().map(slot).collect::<Vec<_>>().join(" + "))
             }
             Instruction::Mul(o, args, _) => {
-                (o, args.iter().map(slot).collect::<Vec<_>>().join(" * "))
+                // numbers first: `2.0 * alpha`
+                let mut factors: Vec<String> = args.iter().map(slot).collect();
+                factors.sort_by_key(|f| !f.starts_with(|c: char| c.is_ascii_digit() || c == '('));
+                let minus_one = factors.iter().position(|f| f == "(-1.0)");
+                match minus_one {
+                    Some(k) if factors.len() > 1 => {
+                        let rest: Vec<&str> = factors
+                            .iter()
+                            .enumerate()
+                            .filter(|(i, _)| *i != k)
+                            .map(|(_, f)| f.as_str())
+                            .collect();
+                        let product = rest.join(" * ");
+                        if rest.len() == 1 {
+                            (o, format!("-{product}"))
+                        } else {
+                            (o, format!("-({product})"))
+                        }
+                    }
+                    _ => (o, factors.join(" * ")),
+                }
             }
             Instruction::Pow(o, b, e, _) => {
                 let b = slot(b);

@@ -58,7 +58,6 @@ pub fn run() -> Vec<(&'static str, String)> {
     ]
 }
 
-
 fn latex(a: &Atom) -> String {
     let rename = |n: &str| n.to_string();
     Printer {
@@ -76,8 +75,6 @@ fn plain(a: &Atom) -> String {
     }
     .print(a)
 }
-
-
 
 const PHYSICAL: &str = "let Physical { l1, l2, b1, b2, m1, m2, j1, j2 } = *p;";
 const H: &str = "let (h1, h2) = (l1 - b1, l2 - b2);";
@@ -105,8 +102,8 @@ fn emit_model(mech: &lagrangian::Mechanics, normals: &normal_forces::NormalForce
     f.append_raw("use crate::params::Physical;\n");
     f.append_raw(
         "/// M, B, W, W' q' and v1 at one state, evaluated together (the trig functions once).\n\
-         #[derive(Clone, Copy, Debug)]\npub struct Terms {\n    pub mass_matrix: [[f64; 4]; 4],\n    pub velocity_terms: [f64; 4],\n    \
-         pub constraint_rows: [[f64; 4]; 2],\n    pub constraint_drift: [f64; 2],\n    pub forward_speed: f64,\n}\n",
+         #[derive(Clone, Copy, Debug)]\npub struct Terms {\npub mass_matrix: [[f64; 4]; 4],\npub velocity_terms: [f64; 4],\n    \
+         pub constraint_rows: [[f64; 4]; 2],\npub constraint_drift: [f64; 2],\npub forward_speed: f64,\n}\n",
     );
     let q_args = "q: &[f64; 4], p: &Physical";
     let qqd_args = "q: &[f64; 4], qd: &[f64; 4], p: &Physical";
@@ -121,7 +118,7 @@ fn emit_model(mech: &lagrangian::Mechanics, normals: &normal_forces::NormalForce
     all.extend(hv(&mech.constraint_drift));
     all.push(h(&mech.forward_speed));
     f.append_computed(
-        "The terms of eqs (7)-(9) at one state, evaluated together (common subexpressions once):\n\n         - M(q), eqs (6)-(8): M_ij = d^2 T / dq'_i dq'_j, rows/columns (x, y, theta, phi);\n         - B(q, q'), eq (7), from Euler-Lagrange: B_i = sum_j d(dT/dq'_i)/dq_j q'_j - dT/dq_i;\n         - W(q) = [w_1 w_2]^T, eqs (3)-(4): the skid velocities sigma_i = p_i' . e_i_perp = w_i(q) . q';\n         - W'(q, q') q', eq (9): sum_j d(W q')/dq_j q'_j;\n         - the rear-axle forward speed v1 = p_1' . e_1, m/s.\n\n         SI units; h_i = l_i - b_i.",
+        "The terms of eqs (7)-(9) at one state, evaluated together (common subexpressions once):\n\n- M(q), eqs (6)-(8): M_ij = d^2 T / dq'_i dq'_j, rows/columns (x, y, theta, phi);\n- B(q, q'), eq (7), from Euler-Lagrange: B_i = sum_j d(dT/dq'_i)/dq_j q'_j - dT/dq_i;\n- W(q) = [w_1 w_2]^T, eqs (3)-(4): the skid velocities sigma_i = p_i' . e_i_perp = w_i(q) . q';\n- W'(q, q') q', eq (9): sum_j d(W q')/dq_j q'_j;\n- the rear-axle forward speed v1 = p_1' . e_1, m/s.\n\nSI units; h_i = l_i - b_i.",
         "constrained_terms", qqd_args, "Terms", &both, &all,
         |o| format!(
             "Terms {{ mass_matrix: {}, velocity_terms: {}, constraint_rows: {}, constraint_drift: {}, forward_speed: {} }}",
@@ -141,7 +138,12 @@ fn emit_model(mech: &lagrangian::Mechanics, normals: &normal_forces::NormalForce
         let qd = if args == q_args { "&[0.0; 4]" } else { "qd" };
         f.append_fn(
             &format!("{what} alone: the `{name}` of [`constrained_terms`]."),
-            name, args, ret, "", &format!("constrained_terms(q, {qd}, p).{name}"));
+            name,
+            args,
+            ret,
+            "",
+            &format!("constrained_terms(q, {qd}, p).{name}"),
+        );
     }
     let (a, r) = (hm(&normals.matrix), hv(&normals.rhs));
     f.append_computed(
@@ -201,8 +203,13 @@ fn emit_reduced(red: &reduction::Reduction, md: &mut MarkdownFile) -> String {
     let flat = |m: &Matrix| m.iter().flatten().cloned().collect::<Vec<_>>();
     f.append_computed(
         "Body-frame inertia matrix M_b(phi) = M(theta = 0) of eq (12), nondimensional (eq 10).",
-        "body_mass_matrix", phi_args, "[[f64; 4]; 4]", &pre, &flat(&red.body_mass_matrix),
-        |o| emit::matrix_of(o, 4));
+        "body_mass_matrix",
+        phi_args,
+        "[[f64; 4]; 4]",
+        &pre,
+        &flat(&red.body_mass_matrix),
+        |o| emit::matrix_of(o, 4),
+    );
     f.append_computed(
         "Body-frame velocity terms B_b(phi, v_b) = M_b R'(0) v_b + B(theta = 0, q' = v_b) of eq (12),\nv_b = (v_x, v_y, theta', phi'), nondimensional.",
         "body_velocity_terms", "phi: f64, vb: &[f64; 4], p: &Nondimensional", "[f64; 4]",
@@ -219,19 +226,33 @@ fn emit_reduced(red: &reduction::Reduction, md: &mut MarkdownFile) -> String {
         "null_space", phi_args, "[[f64; 2]; 4]", &pre, &s_matrix, |o| emit::matrix_of(o, 2));
     f.append_computed(
         &format!("g(phi) = phi'/u of eq (14): g = {}.", readable(&red.g)),
-        "g", phi_args, "f64", &pre, std::slice::from_ref(&red.g), |o| o[0].clone());
+        "g",
+        phi_args,
+        "f64",
+        &pre,
+        std::slice::from_ref(&red.g),
+        |o| o[0].clone(),
+    );
     // factored, so that the evaluator sees the shared denominators g and w_v^T M_b w_v
     f.append_computed(
-        "(f1, f2, f3)(phi) of eq (16): F = f1 phi'' + f2 phi'^2 + f3 phi' v, with v the velocity\n         coordinate of eq (13) along w_v. Nondimensional (eq 10); the closed forms are in closed_forms.md.",
+        "(f1, f2, f3)(phi) of eq (16): F = f1 phi'' + f2 phi'^2 + f3 phi' v, with v the velocity\ncoordinate of eq (13) along w_v. Nondimensional (eq 10); the closed forms are in closed_forms.md.",
         "f_coefficients", phi_args, "[f64; 3]", &pre,
         &red.f123.clone().map(|f| factor_for_display(&f)), emit::vector_of);
     for (k, what) in ["phi''", "phi'^2", "phi' v"].iter().enumerate() {
         f.append_fn(
-            &format!("f{}(phi) of eq (16): the coefficient of {what} in F.", k + 1),
-            &format!("f{}", k + 1), phi_args, "f64", "", &format!("f_coefficients(phi, p)[{k}]"));
+            &format!(
+                "f{}(phi) of eq (16): the coefficient of {what} in F.",
+                k + 1
+            ),
+            &format!("f{}", k + 1),
+            phi_args,
+            "f64",
+            "",
+            &format!("f_coefficients(phi, p)[{k}]"),
+        );
     }
     f.append_fn(
-        "F(v, phi, phi', phi'') of eq (16): v' = F, with v the velocity coordinate of eq (13) along w_v.\n         All quantities nondimensional (eq 10), time in units of 1/omega.",
+        "F(v, phi, phi', phi'') of eq (16): v' = F, with v the velocity coordinate of eq (13) along w_v.\nAll quantities nondimensional (eq 10), time in units of 1/omega.",
         "reduced_f", "v: f64, phi: f64, phid: f64, phidd: f64, p: &Nondimensional", "f64", "",
         "let [f1, f2, f3] = f_coefficients(phi, p);\nf1 * phidd + f2 * phid * phid + f3 * phid * v");
     f.append_computed(
@@ -253,7 +274,10 @@ fn emit_reduced(red: &reduction::Reduction, md: &mut MarkdownFile) -> String {
     md.equation("g(\\phi)", &latex(&red.g));
     md.paragraph("$F = f_1(\\phi)\\,\\ddot\\phi + f_2(\\phi)\\,\\dot\\phi^2 + f_3(\\phi)\\,\\dot\\phi\\, v$ (eq 16), with");
     for (k, fk) in red.f123.iter().enumerate() {
-        md.equation(&format!("f_{}(\\phi)", k + 1), &latex(&factor_for_display(fk)));
+        md.equation(
+            &format!("f_{}(\\phi)", k + 1),
+            &latex(&factor_for_display(fk)),
+        );
     }
     f.finish()
 }
@@ -346,7 +370,11 @@ fn emit_expansion(expansions: &[Expansion], md: &mut MarkdownFile) -> String {
             md.equation(tex, &latex(&shown));
         }
         for (name, fp) in [("v2", &e.v2), ("v4", &e.v4)] {
-            let coefficients: Vec<Atom> = fp.terms.iter().map(|(_, c)| factor_for_display(c)).collect();
+            let coefficients: Vec<Atom> = fp
+                .terms
+                .iter()
+                .map(|(_, c)| factor_for_display(c))
+                .collect();
             let terms = |o: &[String]| {
                 let terms: Vec<String> = fp
                     .terms

@@ -40,10 +40,6 @@ pub struct Reduction {
     pub f: Atom,
     /// F = f1(phi) phi'' + f2(phi) phi'^2 + f3(phi) phi' v, the structure stated under eq (16).
     pub f123: [Atom; 3],
-    /// The same over F's common denominator: f_i = numerators[i] / denominator (one division
-    /// when evaluated).
-    pub f_numerators: [Atom; 3],
-    pub f_denominator: Atom,
     /// Rear-axle forward speed v1 = p1' . e1 as a function of (phi, u, v).
     pub forward_speed_uv: Atom,
     /// The constraint-free velocity symbols (u, v).
@@ -101,9 +97,13 @@ fn split_f(
         };
         parts[k] = &parts[k] + coefficient;
     }
-    let rebuilt = (&parts[0] * phidd + &parts[1] * phid.pow(int(2)) + &parts[2] * phid * v)
-        / &denominator;
-    assert_eq!(simplify(&(rebuilt - f)), int(0), "F = f1 phi'' + f2 phi'^2 + f3 phi' v");
+    let rebuilt =
+        (&parts[0] * phidd + &parts[1] * phid.pow(int(2)) + &parts[2] * phid * v) / &denominator;
+    assert_eq!(
+        simplify(&(rebuilt - f)),
+        int(0),
+        "F = f1 phi'' + f2 phi'^2 + f3 phi' v"
+    );
     (parts, denominator)
 }
 
@@ -224,8 +224,6 @@ pub fn derive(s: &Symbols, mech: &Mechanics) -> Reduction {
         g,
         f,
         f123,
-        f_numerators,
-        f_denominator,
         forward_speed_uv,
         u,
         v,

@@ -155,11 +155,13 @@ fn mul2(a: &[[f64; 2]; 2], x: [f64; 2]) -> [f64; 2] {
 fn solve3(m: &Matrix3<f64>, r: &Vector3<f64>) -> Option<Vector3<f64>> {
     let (c0, c1, c2) = (m.column(0), m.column(1), m.column(2));
     let det = nonzero(c0.dot(&c1.cross(&c2)))?;
-    Some(Vector3::new(
-        r.dot(&c1.cross(&c2)),
-        c0.dot(&r.cross(&c2)),
-        c0.dot(&c1.cross(r)),
-    ) / det)
+    Some(
+        Vector3::new(
+            r.dot(&c1.cross(&c2)),
+            c0.dot(&r.cross(&c2)),
+            c0.dot(&c1.cross(r)),
+        ) / det,
+    )
 }
 
 /// W v for the two constraint rows: the skid velocities sigma = W q' (eq 2) for v = q'.

@@ -234,13 +234,19 @@ pub fn integrate<const N: usize, S: System<N>, O: Observer<N>>(
         evaluations: 0,
     };
     let mut f0 = [0.0; N];
-    let mut restart = true;
+    system.rhs(t0, &y0, &mut f0);
+    // After a reset the solution has a kink, and another event may follow soon: each restart
+    // begins with the (cautious) starting step of t0, as the crate's solver did.
+    let h_start = initial_step(system, t0, &y0, &f0, tf - t0, tol);
+    step.h = h_start;
+    step.evaluations += 2;
+    let mut restart = false;
     let mut steps = 0;
     while step.t < tf {
         if restart {
             system.rhs(step.t, &step.y, &mut f0);
-            step.h = initial_step(system, step.t, &step.y, &f0, tf - step.t, tol);
-            step.evaluations += 2;
+            step.h = h_start;
+            step.evaluations += 1;
             restart = false;
         }
         steps += 1;
