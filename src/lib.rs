@@ -9,7 +9,7 @@
 //! From a vehicle's parameters to its closed-form coefficients, checked against simulation:
 //!
 //! ```
-//! use twistcar::coefficients::Coefficients;
+//! use twistcar::asymptotics::coefficients::Coefficients;
 //! use twistcar::crosscheck::mean_acceleration::fitted_a2_a4;
 //! use twistcar::crosscheck::verify::{DEFAULT_EPS, verify};
 //! use twistcar::params::{Phi0, Preset};
@@ -29,16 +29,13 @@
 //! assert!(report.v.slopes_ok(0.3));
 //! ```
 
-pub mod bench;
-pub mod cli;
-mod cli_text;
-pub mod coefficients;
-pub mod crosscheck;
-pub mod figures;
-pub mod model;
-pub mod output;
 pub mod params;
-pub mod reversal;
-pub mod scenarios;
-pub mod series;
+pub mod model;
+pub mod asymptotics;
 pub mod simulation;
+pub mod scenarios;
+pub mod crosscheck;
+pub mod io;
+pub mod report;
+pub mod figures;
+pub mod cli;

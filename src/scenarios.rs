@@ -1,17 +1,40 @@
 //! The paper's scenarios, each built once from its preset and used by the figures, the errata,
 //! the tests and the bench.
 //!
+//! Section 2: the robot of [`Preset::Robot`] and its variants, steered by
+//! phi = phi0 + 0.6 sin(t) without skidding ([`section2_vehicle`], [`section2_robot`]).
+//!
 //! Section 5: the robot of [`Preset::RobotHybrid`], steered by phi = 0.6 cos(omega t) about
 //! phi0 = 0, with the preset's Coulomb friction and contact geometry, swept over
 //! omega = 0.3, 0.35, ..., 8.5 rad/s.
 
 use crate::params::Preset;
 use crate::simulation::hybrid::{Friction, HybridError, HybridModel};
-use crate::simulation::input::{Phase, Steering};
+use crate::params::Physical;
+use crate::simulation::input::Steering;
 use crate::simulation::normal_forces::Variant;
 use crate::simulation::noskid::Vehicle;
 use crate::simulation::periodic::{self, PeriodicReport, TOLERANCES};
 use crate::simulation::sweep::{self, SweepRow, SweepSummary};
+
+/// Section 2's no-skid runs: the vehicle `p` steered as the robot preset is
+/// (phi = phi0 + eps sin(omega t), eps = 0.6, omega = 1 rad/s), about `phi0` (rad).
+pub fn section2_vehicle(p: Physical, phi0: f64) -> Vehicle {
+    let input = Preset::Robot.input();
+    Vehicle {
+        p,
+        steering: Steering {
+            phi0,
+            ..Steering::from_input(&input, input.omega)
+        },
+    }
+}
+
+/// Section 2's robot as the paper runs it: the preset's vehicle and input (phi0 = pi).
+pub fn section2_robot() -> Vehicle {
+    let p = Preset::Robot.physical().expect("the robot is dimensional");
+    section2_vehicle(p, Preset::Robot.input().phi0.radians())
+}
 
 /// Section 5.2's frequency grid (rad/s): minimum, maximum, step.
 pub const SECTION5_SWEEP: (f64, f64, f64) = (0.3, 8.5, 0.05);
@@ -25,17 +48,12 @@ pub fn section5_model(omega: f64, normal_forces: Variant) -> HybridModel {
     HybridModel::new(
         Vehicle {
             p,
-            steering: Steering {
-                phi0: input.phi0.radians(),
-                eps: input.eps,
-                omega,
-                phase: if input.cosine { Phase::Cos } else { Phase::Sin },
-            },
+            steering: Steering::from_input(&input, omega),
         },
         Friction {
             mu: c.mu,
             d: c.d,
-            g: c.g,
+            g: c.gravity,
             normal_forces,
         },
     )

@@ -1,7 +1,7 @@
 //! The closed-form coefficients against simulations of the reduced ODE that use no series.
 mod common;
 use common::*;
-use twistcar::coefficients::{Coefficients, v2_v4_terms};
+use twistcar::asymptotics::coefficients::{Coefficients, v2_v4_terms};
 use twistcar::crosscheck::errata::series_error_ratio;
 use twistcar::crosscheck::mean_acceleration::{
     FIT_A2_TOLERANCE, FIT_A4_TOLERANCE, FIT_B2_TOLERANCE, STEPS_PER_PERIOD, fitted_a2_a4,

@@ -1,7 +1,7 @@
 //! Generated determinants against nalgebra's determinant of A (eq 31) assembled from eqs (3), (8).
 mod common;
 use common::*;
-use twistcar::coefficients::{DETERMINANT_NAMES, determinants};
+use twistcar::asymptotics::coefficients::{DETERMINANT_NAMES, determinants};
 
 #[test]
 fn generated_determinants_match_nalgebra() {

@@ -1,7 +1,7 @@
 //! Each errata entry's evidence, reproduced.
 mod common;
 use common::*;
-use twistcar::coefficients::{Coefficients, determinants, v2_v4_terms};
+use twistcar::asymptotics::coefficients::{Coefficients, determinants, v2_v4_terms};
 use twistcar::crosscheck::errata::{
     self, Status, matching_minor, numeric_minor, sample_points, series_error_ratio,
 };
@@ -9,7 +9,7 @@ use twistcar::crosscheck::mean_acceleration::fitted_a2_a4;
 use twistcar::crosscheck::paper;
 use twistcar::crosscheck::table3_errata::table3_residuals;
 use twistcar::params::{Nondimensional, Phi0, Preset};
-use twistcar::series::Wave;
+use twistcar::model::series::Wave;
 use twistcar::simulation::normal_forces::{Variant, normal_forces};
 
 const IDS: [&str; 31] = [
@@ -233,9 +233,9 @@ fn eq29_printed_forces_violate_the_moment_balance() {
     let p = Preset::RobotHybrid.physical().unwrap();
     let c = Preset::RobotHybrid.contact().unwrap();
     for phi in [0.2, 0.5, -0.4] {
-        let n = |v| normal_forces(v, phi, &p, c.d, c.g).unwrap();
-        assert!(errata::static_balance_residual(n(Variant::Vector), phi, &p, c.d, c.g) < 1e-14);
-        assert!(errata::static_balance_residual(n(Variant::Printed), phi, &p, c.d, c.g) > 1e-3);
+        let n = |v| normal_forces(v, phi, &p, c.d, c.gravity).unwrap();
+        assert!(errata::static_balance_residual(n(Variant::Vector), phi, &p, c.d, c.gravity) < 1e-14);
+        assert!(errata::static_balance_residual(n(Variant::Printed), phi, &p, c.d, c.gravity) > 1e-3);
     }
 }
 

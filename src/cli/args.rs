@@ -71,7 +71,7 @@ pub enum Command {
         #[arg(long)]
         peer_python: Option<std::path::PathBuf>,
         /// Folder of the peer scripts.
-        #[arg(long, default_value_os_t = crate::bench::default_peer_dir())]
+        #[arg(long, default_value_os_t = crate::cli::bench::default_peer_dir())]
         peers: std::path::PathBuf,
     },
     /// Write every figure and report this version can make into a folder.

@@ -2,11 +2,12 @@ use super::args::{
     Cli, Command, FrictionArgs, InputArgs, MapArgs, NormalForcesArg, PeriodicArgs, PhaseArg,
     SimulateArgs, SweepArgs, VelocityArg,
 };
-use crate::coefficients::{Coefficients, DETERMINANT_NAMES, determinants};
+use crate::asymptotics::coefficients::{Coefficients, DETERMINANT_NAMES, determinants};
 use crate::crosscheck::{errata, verify};
-use crate::output::{self, write_atomic};
+use crate::io::write_atomic;
+use crate::report;
 use crate::params::{ParameterSpec, Phi0};
-use crate::reversal::{self, Axis, MapSpec, Velocity};
+use crate::asymptotics::reversal::{self, Axis, MapSpec, Velocity};
 use crate::simulation::hybrid::{self, Friction, HybridModel, MODE_NAMES, mode_index};
 use crate::simulation::input::{Phase, Steering};
 use crate::simulation::integrator::Tolerances;
@@ -74,11 +75,11 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
                     "phi0": phi0.to_string(),
                     "parameters": p,
                     "velocity": "a2..d4: v, the constraint-free velocity of eq (13); v1_*: rear-axle forward speed v1 = p1'.e1; units of l1 omega (time 1/omega)",
-                    "mean_acceleration": crate::cli_text::MEAN_ACCELERATION,
+                    "mean_acceleration": crate::asymptotics::MEAN_ACCELERATION,
                 });
                 println!("{}", serde_json::to_string_pretty(&value)?);
             } else {
-                print!("{}", output::coefficient_table(&p, phi0, &c));
+                print!("{}", report::coefficient_table(&p, phi0, &c));
             }
         }
         Command::Dets { params, phi, json } => {
@@ -106,7 +107,7 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
             if json {
                 println!("{}", serde_json::to_string_pretty(&report)?);
             } else {
-                println!("{}", output::errata_text(&report));
+                println!("{}", report::errata_text(&report));
             }
         }
         Command::Simulate(args) => simulate(args)?,
@@ -134,7 +135,7 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
             if json {
                 println!("{}", serde_json::to_string_pretty(&report)?);
             } else {
-                print!("{}", output::verify_text(&report));
+                print!("{}", report::verify_text(&report));
             }
             let ok = report.v.slopes_ok(0.3) && report.v1.slopes_ok(0.3);
             ensure!(
@@ -153,9 +154,9 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
             json,
             peer_python,
             peers,
-        } => crate::bench::run(
+        } => crate::cli::bench::run(
             json,
-            peer_python.map(|python| crate::bench::Peers { python, dir: peers }),
+            peer_python.map(|python| crate::cli::bench::Peers { python, dir: peers }),
         )?,
         Command::Figures { out } => {
             ensure!(
@@ -266,7 +267,10 @@ fn friction_of(params: &super::args::ParamArgs, f: &FrictionArgs) -> anyhow::Res
     let d =
         f.d.or(contact.map(|c| c.d))
             .context("missing parameter `--d` (or `--preset robot-hybrid`)")?;
-    let g = f.g.or(contact.map(|c| c.g)).unwrap_or(9.81);
+    let g = f
+        .g
+        .or(contact.map(|c| c.gravity))
+        .unwrap_or(crate::params::STANDARD_GRAVITY);
     ensure!(
         mu.is_finite() && mu > 0.0,
         "`--mu` must lie in (0, inf), got {mu}"
@@ -410,7 +414,7 @@ fn simulate(a: SimulateArgs) -> anyhow::Result<()> {
             );
             println!(
                 "mean acceleration of v1: {abar:.6e} m/s^2 ({})",
-                crate::cli_text::MEAN_ACCELERATION
+                crate::asymptotics::MEAN_ACCELERATION
             );
         }
     }
@@ -426,7 +430,7 @@ fn periodic_cmd(a: PeriodicArgs) -> anyhow::Result<()> {
     if a.json {
         println!("{}", serde_json::to_string_pretty(&report)?);
     } else {
-        print!("{}", output::periodic_text(&report));
+        print!("{}", report::periodic_text(&report));
     }
     ensure!(
         report.converged,

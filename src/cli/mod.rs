@@ -1,6 +1,7 @@
 //! The `twistcar` command line: clap arguments -> typed options (once) -> run -> output.
 
 mod args;
+pub mod bench;
 mod commands;
 
 pub use args::Cli;

@@ -13,11 +13,11 @@ use super::mean_acceleration::{
     fitted_b2, fitted_coefficients, simulate_reduced,
 };
 use super::paper;
-use crate::coefficients::{Coefficients, DETERMINANT_NAMES, determinants, v2_v4_terms};
+use crate::asymptotics::coefficients::{Coefficients, DETERMINANT_NAMES, determinants, v2_v4_terms};
 use crate::model::{dynamics, expansion as ex};
 use crate::params::{Nondimensional, Phi0, Preset};
 use crate::scenarios::{FIG6_OMEGA, FIG7_OMEGA, Section5};
-use crate::series::{self, FourierTerm, Wave};
+use crate::model::series::{self, FourierTerm, Wave};
 use crate::simulation::normal_forces::{Variant, normal_forces};
 use std::f64::consts::TAU;
 
@@ -556,7 +556,7 @@ fn eq29_entry(s5: &Section5) -> Entry {
     let contact = Preset::RobotHybrid
         .contact()
         .expect("robot-hybrid has contact values");
-    let (d, g) = (contact.d, contact.g);
+    let (d, g) = (contact.d, contact.gravity);
     let mut text = String::new();
     let (mut max_gap, mut vector_residual, mut printed_residual): (f64, f64, f64) = (0.0, 0.0, 0.0);
     for phi in EQ29_ANGLES {
@@ -650,7 +650,7 @@ pub fn report_with(s5: &Section5) -> Vec<Entry> {
 /// Eq (24) names its formula the a2 of v; it is compared with the derived a2 of v and with the
 /// derived mean acceleration of the forward speed v1, both checked against simulation fits.
 fn eq24_entry() -> Entry {
-    use crate::reversal::Velocity;
+    use crate::asymptotics::reversal::Velocity;
     let points: Vec<Nondimensional> = sample_points()
         .into_iter()
         .map(|p| Nondimensional { beta2: 0.5, ..p })

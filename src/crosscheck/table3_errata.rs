@@ -24,7 +24,7 @@ use super::errata::{
     Entry, VANISHING, assembled_minor, generated_determinant, numeric_minor, removed_indices,
     sample_points, verdict,
 };
-use crate::coefficients::{DETERMINANT_NAMES, determinants};
+use crate::asymptotics::coefficients::{DETERMINANT_NAMES, determinants};
 use crate::params::Nondimensional;
 
 /// Seeded random starts of the zero search, per determinant.
@@ -64,7 +64,7 @@ impl Condition {
     pub fn impose(&self, p: &mut Nondimensional, phi: &mut f64, skip: Option<usize>) {
         for (i, part) in self.parts.iter().enumerate() {
             if let (Part::Param(k, v), false) = (part, skip == Some(i)) {
-                crate::reversal::Axis(*k).set(p, *v);
+                crate::asymptotics::reversal::Axis(*k).set(p, *v);
             }
         }
         for (i, part) in self.parts.iter().enumerate() {

@@ -2,9 +2,9 @@
 //! with the errors' log-log slopes, which must approach 4 and 6 as eps -> 0.
 
 use super::mean_acceleration::numeric_mean_acceleration;
-use crate::coefficients::Coefficients;
+use crate::asymptotics::coefficients::Coefficients;
 use crate::params::{Nondimensional, Phi0};
-use crate::reversal::Velocity;
+use crate::asymptotics::reversal::Velocity;
 
 pub const DEFAULT_EPS: [f64; 5] = [0.4, 0.2, 0.1, 0.05, 0.025];
 /// Periods over which the mean acceleration is fitted.
@@ -90,6 +90,6 @@ pub fn verify(
         v1: convergence(eps, abar1, c.v1_a2, c.v1_a4),
         phi0: phi0.to_string(),
         parameters: *p,
-        definition: crate::cli_text::MEAN_ACCELERATION,
+        definition: crate::asymptotics::MEAN_ACCELERATION,
     }
 }

@@ -1,7 +1,7 @@
 //! Figures 6-9: the hybrid (friction) dynamics of Section 5's robot.
 
 use super::plot::{PALETTE, Panel, Series, Stroke, draw, render_atomic};
-use crate::output::write_atomic;
+use crate::io::write_atomic;
 use crate::scenarios::section5_model;
 use crate::simulation::hybrid::{MODE_NAMES, Record, mode_index};
 use crate::simulation::normal_forces::Variant;

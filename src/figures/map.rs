@@ -1,7 +1,7 @@
 //! The reversal-region map as a picture.
 
 use super::plot::register_font;
-use crate::reversal::ReversalMap;
+use crate::asymptotics::reversal::ReversalMap;
 use plotters::prelude::*;
 use std::path::Path;
 

@@ -6,9 +6,9 @@ pub mod paper_figures;
 pub mod plot;
 pub mod summary;
 
-use crate::coefficients::Coefficients;
+use crate::asymptotics::coefficients::Coefficients;
 use crate::crosscheck::errata;
-use crate::output::write_atomic;
+use crate::io::write_atomic;
 use crate::params::{Phi0, Preset};
 use crate::scenarios::Section5;
 use std::path::{Path, PathBuf};
@@ -23,7 +23,7 @@ pub fn write_all(out: &Path, progress: &mut dyn FnMut(&str)) -> anyhow::Result<V
     write_atomic(&path, serde_json::to_string_pretty(&report)?.as_bytes())?;
     written.push(path);
     let path = out.join("errata.txt");
-    write_atomic(&path, crate::output::errata_text(&report).as_bytes())?;
+    write_atomic(&path, crate::report::errata_text(&report).as_bytes())?;
     written.push(path);
     written.push(write_preset_coefficients(out)?);
     progress("errata and coefficients");

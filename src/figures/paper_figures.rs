@@ -1,26 +1,17 @@
 //! Figures 2, 4 and 5 of the paper, each written as PNG with its data as CSV under the same stem.
 
 use super::plot::{PALETTE, Panel, Series, Stroke, draw, render_atomic};
-use crate::coefficients::Coefficients;
+use crate::asymptotics::coefficients::Coefficients;
 use crate::crosscheck::mean_acceleration::numeric_mean_acceleration;
-use crate::output::write_atomic;
+use crate::io::write_atomic;
 use crate::params::{Nondimensional, Phi0, Physical, Preset};
-use crate::reversal::{self, Axis, MapSpec, Velocity};
-use crate::simulation::input::{Phase, Steering};
+use crate::asymptotics::reversal::{self, Axis, MapSpec, Velocity};
 use crate::simulation::integrator::Tolerances;
-use crate::simulation::noskid::{self, Run, Vehicle};
+use crate::simulation::noskid::{self, Run};
 use std::path::{Path, PathBuf};
 
 fn no_skid(p: Physical, phi0: f64, t_end: f64) -> anyhow::Result<Run> {
-    let vehicle = Vehicle {
-        p,
-        steering: Steering {
-            phi0,
-            eps: 0.6,
-            omega: 1.0,
-            phase: Phase::Sin,
-        },
-    };
+    let vehicle = crate::scenarios::section2_vehicle(p, phi0);
     Ok(noskid::simulate(
         &vehicle,
         t_end,

@@ -249,5 +249,5 @@ pub fn render_atomic(
     path: &Path,
     render: impl FnOnce(&Path) -> anyhow::Result<()>,
 ) -> anyhow::Result<()> {
-    crate::output::with_temporary(path, render)
+    crate::io::with_temporary(path, render)
 }

@@ -47,7 +47,7 @@ fn variant(v: &Section5Variant) -> Value {
 /// reverses (v1_a2 > 0, scanned in steps of 1e-4), and the largest v1_a2 over beta1 for the
 /// ratios the text quotes (alpha = 0.5, eta1 = 1/22, kappa = 0.1; eta2 = 1/12, beta2 = 1/2).
 fn fig5a() -> Value {
-    use crate::coefficients::Coefficients;
+    use crate::asymptotics::coefficients::Coefficients;
     use crate::params::{Nondimensional, Phi0, Preset};
     let disc = Preset::Disc
         .physical()

@@ -1,6 +1,8 @@
 //! The emitted model. With the `derive` feature the files come fresh from `build.rs`
 //! (`$OUT_DIR/generated/`); without it, from the committed `generated/`.
 
+pub mod series;
+
 macro_rules! generated {
     ($file:literal) => {
         #[cfg(feature = "derive")]

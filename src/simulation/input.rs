@@ -19,6 +19,16 @@ pub struct Steering {
 }
 
 impl Steering {
+    /// A preset's input (Section 2 or 5) at the steering frequency `omega` (rad/s).
+    pub fn from_input(input: &crate::params::Input, omega: f64) -> Steering {
+        Steering {
+            phi0: input.phi0.radians(),
+            eps: input.eps,
+            omega,
+            phase: if input.cosine { Phase::Cos } else { Phase::Sin },
+        }
+    }
+
     /// (phi, phi', phi'') at time t.
     pub fn at(&self, t: f64) -> (f64, f64, f64) {
         let (s, c) = (self.omega * t).sin_cos();

@@ -7,11 +7,10 @@
 use crate::crosscheck::verify::{DEFAULT_EPS, verify};
 use crate::model::reduced;
 use crate::params::{Phi0, Preset};
-use crate::reversal::{self, Axis, MapSpec, Velocity};
+use crate::asymptotics::reversal::{self, Axis, MapSpec, Velocity};
 use crate::simulation::dynamics::{AxleRow, solve_mode};
-use crate::simulation::input::{Phase, Steering};
 use crate::simulation::integrator::Tolerances;
-use crate::simulation::noskid::{self, Vehicle};
+use crate::simulation::noskid;
 use std::hint::black_box;
 use std::time::Instant;
 
@@ -135,15 +134,7 @@ pub fn run(json: bool, peers: Option<Peers>) -> anyhow::Result<()> {
         },
         3,
     ) / F_CALLS as f64;
-    let vehicle = Vehicle {
-        p: robot,
-        steering: Steering {
-            phi0: std::f64::consts::PI,
-            eps: 0.6,
-            omega: 1.0,
-            phase: Phase::Sin,
-        },
-    };
+    let vehicle = crate::scenarios::section2_robot();
     let t_end = 200.0 * vehicle.steering.period();
     let mut dae_final = [0.0; 3];
     let dae_time = time(

@@ -1,44 +1,10 @@
-//! Text tables and files. Every file is written whole or not at all: to a temporary file beside
-//! the target, then renamed.
+//! Text reports of computed results, as `twistcar` prints them and `figures/` stores them:
+//! the coefficient table (asymptotics), the verify and errata reports (cross-checks) and the
+//! periodic-motion report (simulation). Takes the result structs; gives plain text.
 
-use crate::coefficients::Coefficients;
+use crate::asymptotics::coefficients::Coefficients;
 use crate::crosscheck::errata::{Entry, Status};
 use crate::params::{Nondimensional, Phi0};
-use anyhow::Context;
-use std::path::Path;
-
-pub fn write_atomic(path: &Path, contents: &[u8]) -> anyhow::Result<()> {
-    with_temporary(path, |tmp| Ok(std::fs::write(tmp, contents)?))
-}
-
-/// Lets `make` write a temporary file beside `path` (same extension), then renames it to
-/// `path`; on failure the temporary file is removed and `path` is untouched.
-pub fn with_temporary(
-    path: &Path,
-    make: impl FnOnce(&Path) -> anyhow::Result<()>,
-) -> anyhow::Result<()> {
-    let dir = path
-        .parent()
-        .filter(|d| !d.as_os_str().is_empty())
-        .unwrap_or(Path::new("."));
-    let name = path
-        .file_name()
-        .with_context(|| format!("`{}` is not a file path", path.display()))?;
-    let ext = path
-        .extension()
-        .map(|e| format!(".{}", e.to_string_lossy()))
-        .unwrap_or_default();
-    let tmp = dir.join(format!(
-        ".{}.{}.tmp{ext}",
-        name.to_string_lossy(),
-        std::process::id()
-    ));
-    let result = make(&tmp).and_then(|()| Ok(std::fs::rename(&tmp, path)?));
-    if result.is_err() {
-        let _ = std::fs::remove_file(&tmp);
-    }
-    result.with_context(|| format!("cannot write `{}`", path.display()))
-}
 
 pub fn coefficient_table(p: &Nondimensional, phi0: Phi0, c: &Coefficients) -> String {
     let mut s = format!(
@@ -80,7 +46,7 @@ pub fn coefficient_table(p: &Nondimensional, phi0: Phi0, c: &Coefficients) -> St
         None => s += "\na2 a4 >= 0: no amplitude-dependent reversal of v\n",
     }
     s += "\nv: constraint-free velocity of eq (13); units of l1 omega, time in 1/omega.\n";
-    s += crate::cli_text::MEAN_ACCELERATION;
+    s += crate::asymptotics::MEAN_ACCELERATION;
     s += "\n";
     s
 }

@@ -1,0 +1,13 @@
+//! Stage 1, parameters: the vehicle (dimensional and nondimensional, eq 10), the steering input,
+//! the friction contact and the paper's presets. Takes numbers or a preset name; gives validated
+//! parameter structs, or an error that names the parameter and the bound it breaks.
+
+mod contact;
+mod input;
+mod presets;
+mod vehicle;
+
+pub use contact::{Contact, STANDARD_GRAVITY};
+pub use input::{Input, Phi0};
+pub use presets::{NONDIM_NAMES, PHYSICAL_NAMES, ParameterSpec, Preset};
+pub use vehicle::{Nondimensional, ParamError, Physical};
