@@ -3,7 +3,7 @@
 // Perturbation expansion of Section 3.2: phi = phi0 + eps sin t from rest, v = eps^2 v2 + eps^4 v4.
 
 use crate::params::Nondimensional;
-use crate::series::{FourierTerm, Wave};
+use crate::model::series::{FourierTerm, Wave};
 /// a2 about phi0 = 0 (Section 3.2): secular (t) coefficient of v2: mean acceleration of v at order eps^2.
 /// Nondimensional (eq 10); the closed form is in closed_forms.md.
 #[allow(unused_variables, clippy::all)]

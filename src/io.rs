@@ -37,4 +37,3 @@ pub fn with_temporary(
     }
     result.with_context(|| format!("cannot write `{}`", path.display()))
 }
-

@@ -2,9 +2,22 @@
 //! asymptotic analysis and hybrid dynamics of frictional skidding", derived symbolically at build
 //! time and simulated numerically at run time.
 //!
-//! Pipeline: `src/derivation` (build time, Symbolica: Lagrangian -> reduction -> expansion ->
-//! determinants -> emitted code) -> [`model`] (the emitted code) -> [`coefficients`] ->
-//! [`crosscheck`] (independent numerical checks, errata) -> [`figures`] -> [`cli`].
+//! The pipeline, one module per stage, each importing only the stages before it:
+//!
+//! 0. `src/derivation` (build time only, Symbolica, run by `build.rs`): Lagrangian -> body-frame
+//!    reduction -> perturbation expansion -> determinants -> emitted Rust in `generated/`.
+//! 1. [`params`]: the vehicle (dimensional and nondimensional, eq 10), the steering input, the
+//!    friction contact, the paper's presets.
+//! 2. [`model`]: what `generated/` provides (M, B, W of eqs 6-9; M_b, S, g, f1, f2, f3 of eqs
+//!    12-16; the series coefficients; the determinants of eq 31).
+//! 3. [`asymptotics`]: the closed-form coefficients and series for a vehicle, reversal maps.
+//! 4. [`simulation`]: the no-skid DAE, the reduced ODE, the hybrid friction model, steady
+//!    periodic motion and frequency sweeps, on an integrator with event location.
+//! 5. [`scenarios`]: the paper's worked examples (Sections 2 and 5), built once from presets.
+//! 6. [`crosscheck`]: independent numerical checks of every coefficient and the errata report.
+//! 7. [`io`] and [`report`]: whole-file writing, and the text reports of results.
+//! 8. [`figures`]: the paper's figures with their CSV/JSON data and `figures/summary.json`.
+//! 9. [`cli`]: the `twistcar` command line and the `bench` subcommand.
 //!
 //! From a vehicle's parameters to its closed-form coefficients, checked against simulation:
 //!
@@ -29,13 +42,13 @@
 //! assert!(report.v.slopes_ok(0.3));
 //! ```
 
-pub mod params;
-pub mod model;
 pub mod asymptotics;
-pub mod simulation;
-pub mod scenarios;
-pub mod crosscheck;
-pub mod io;
-pub mod report;
-pub mod figures;
 pub mod cli;
+pub mod crosscheck;
+pub mod figures;
+pub mod io;
+pub mod model;
+pub mod params;
+pub mod report;
+pub mod scenarios;
+pub mod simulation;

@@ -8,9 +8,9 @@
 //! phi0 = 0, with the preset's Coulomb friction and contact geometry, swept over
 //! omega = 0.3, 0.35, ..., 8.5 rad/s.
 
+use crate::params::Physical;
 use crate::params::Preset;
 use crate::simulation::hybrid::{Friction, HybridError, HybridModel};
-use crate::params::Physical;
 use crate::simulation::input::Steering;
 use crate::simulation::normal_forces::Variant;
 use crate::simulation::noskid::Vehicle;

@@ -2,14 +2,14 @@
 mod common;
 use common::*;
 use twistcar::asymptotics::coefficients::{Coefficients, determinants, v2_v4_terms};
+use twistcar::crosscheck::errata::table3::table3_residuals;
 use twistcar::crosscheck::errata::{
     self, Status, matching_minor, numeric_minor, sample_points, series_error_ratio,
 };
 use twistcar::crosscheck::mean_acceleration::fitted_a2_a4;
 use twistcar::crosscheck::paper;
-use twistcar::crosscheck::table3_errata::table3_residuals;
-use twistcar::params::{Nondimensional, Phi0, Preset};
 use twistcar::model::series::Wave;
+use twistcar::params::{Nondimensional, Phi0, Preset};
 use twistcar::simulation::normal_forces::{Variant, normal_forces};
 
 const IDS: [&str; 31] = [
@@ -234,8 +234,12 @@ fn eq29_printed_forces_violate_the_moment_balance() {
     let c = Preset::RobotHybrid.contact().unwrap();
     for phi in [0.2, 0.5, -0.4] {
         let n = |v| normal_forces(v, phi, &p, c.d, c.gravity).unwrap();
-        assert!(errata::static_balance_residual(n(Variant::Vector), phi, &p, c.d, c.gravity) < 1e-14);
-        assert!(errata::static_balance_residual(n(Variant::Printed), phi, &p, c.d, c.gravity) > 1e-3);
+        assert!(
+            errata::static_balance_residual(n(Variant::Vector), phi, &p, c.d, c.gravity) < 1e-14
+        );
+        assert!(
+            errata::static_balance_residual(n(Variant::Printed), phi, &p, c.d, c.gravity) > 1e-3
+        );
     }
 }
 
@@ -296,7 +300,7 @@ fn a_verdict_without_backing_evidence_is_unresolved() {
 /// checked with eq (8)'s B typed by hand and the printed column corrected here.
 #[test]
 fn eq12_bb_column_lacks_alpha_on_delta2() {
-    use twistcar::crosscheck::body_frame_errata::printed_body_velocity_terms;
+    use twistcar::crosscheck::errata::body_frame::printed_body_velocity_terms;
     use twistcar::model::reduced;
     assert_eq!(status("eq12"), Status::Disagrees);
     let mut r = rng(12);

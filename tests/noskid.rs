@@ -1,11 +1,11 @@
 //! The full constrained simulation: constraints, energy, constraint forces, the reduced ODE.
 mod common;
 use common::rel;
+use twistcar::asymptotics::reversal::Velocity;
 use twistcar::crosscheck::mean_acceleration::numeric_mean_acceleration;
 use twistcar::crosscheck::verify::{DEFAULT_EPS, verify};
 use twistcar::model::dynamics;
 use twistcar::params::{Nondimensional, Phi0, Preset};
-use twistcar::asymptotics::reversal::Velocity;
 use twistcar::simulation::input::{Phase, Steering};
 use twistcar::simulation::integrator::Tolerances;
 use twistcar::simulation::noskid::{self, Vehicle};

@@ -4,7 +4,7 @@
 mod common;
 use common::*;
 use nalgebra::{Matrix5, Vector5};
-use twistcar::crosscheck::body_frame_errata::printed_null_space;
+use twistcar::crosscheck::errata::body_frame::printed_null_space;
 use twistcar::model::reduced;
 use twistcar::params::Nondimensional;
 

@@ -1,8 +1,8 @@
 //! The emitted closed forms behind one interface: expansion coefficients and determinants.
 
+use crate::model::series::FourierTerm;
 use crate::model::{determinants as det, expansion as ex};
 use crate::params::{Nondimensional, Phi0};
-use crate::model::series::FourierTerm;
 
 /// Coefficients of the expansion about phi0 (eqs 20-23), from rest. a2 ... d4 refer to v, the
 /// constraint-free velocity of eq (13); v1_a2, v1_a4 to the rear-axle forward speed v1. The mean

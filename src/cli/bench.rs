@@ -4,10 +4,10 @@
 //! times are printed. These machines are noisy: compare ratios measured together, not absolute
 //! times across runs.
 
+use crate::asymptotics::reversal::{self, Axis, MapSpec, Velocity};
 use crate::crosscheck::verify::{DEFAULT_EPS, verify};
 use crate::model::reduced;
 use crate::params::{Phi0, Preset};
-use crate::asymptotics::reversal::{self, Axis, MapSpec, Velocity};
 use crate::simulation::dynamics::{AxleRow, solve_mode};
 use crate::simulation::integrator::Tolerances;
 use crate::simulation::noskid;

@@ -3,11 +3,11 @@ use super::args::{
     SimulateArgs, SweepArgs, VelocityArg,
 };
 use crate::asymptotics::coefficients::{Coefficients, DETERMINANT_NAMES, determinants};
+use crate::asymptotics::reversal::{self, Axis, MapSpec, Velocity};
 use crate::crosscheck::{errata, verify};
 use crate::io::write_atomic;
-use crate::report;
 use crate::params::{ParameterSpec, Phi0};
-use crate::asymptotics::reversal::{self, Axis, MapSpec, Velocity};
+use crate::report;
 use crate::simulation::hybrid::{self, Friction, HybridModel, MODE_NAMES, mode_index};
 use crate::simulation::input::{Phase, Steering};
 use crate::simulation::integrator::Tolerances;
@@ -267,10 +267,9 @@ fn friction_of(params: &super::args::ParamArgs, f: &FrictionArgs) -> anyhow::Res
     let d =
         f.d.or(contact.map(|c| c.d))
             .context("missing parameter `--d` (or `--preset robot-hybrid`)")?;
-    let g = f
-        .g
-        .or(contact.map(|c| c.gravity))
-        .unwrap_or(crate::params::STANDARD_GRAVITY);
+    let g =
+        f.g.or(contact.map(|c| c.gravity))
+            .unwrap_or(crate::params::STANDARD_GRAVITY);
     ensure!(
         mu.is_finite() && mu > 0.0,
         "`--mu` must lie in (0, inf), got {mu}"

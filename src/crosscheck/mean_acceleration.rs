@@ -7,8 +7,8 @@
 //! windows t^p cos(nt), t^p sin(nt) (n >= 1, p <= 1) average to zero, so for the expansion
 //! v = eps^2 v2 + eps^4 v4 + ... the slope is exactly a2 eps^2 + a4 eps^4 + O(eps^6).
 
-use crate::params::{Nondimensional, Phi0};
 use crate::asymptotics::reversal::Velocity;
+use crate::params::{Nondimensional, Phi0};
 use crate::simulation::input::{Phase, Steering};
 use crate::simulation::integrator::Tolerances;
 use crate::simulation::reduced::{self, ReducedRun};

@@ -3,8 +3,8 @@
 
 use super::mean_acceleration::numeric_mean_acceleration;
 use crate::asymptotics::coefficients::Coefficients;
-use crate::params::{Nondimensional, Phi0};
 use crate::asymptotics::reversal::Velocity;
+use crate::params::{Nondimensional, Phi0};
 
 pub const DEFAULT_EPS: [f64; 5] = [0.4, 0.2, 0.1, 0.05, 0.025];
 /// Periods over which the mean acceleration is fitted.

@@ -317,7 +317,9 @@ fn emit_expansion(expansions: &[Expansion], md: &mut MarkdownFile) -> String {
     let mut f = RustFile::new(
         "Perturbation expansion of Section 3.2: phi = phi0 + eps sin t from rest, v = eps^2 v2 + eps^4 v4.",
     );
-    f.append_raw("use crate::params::Nondimensional;\nuse crate::model::series::{FourierTerm, Wave};\n");
+    f.append_raw(
+        "use crate::params::Nondimensional;\nuse crate::model::series::{FourierTerm, Wave};\n",
+    );
     let args = "p: &Nondimensional";
     md.heading(2, "Perturbation expansion (Section 3.2)");
     for e in expansions {

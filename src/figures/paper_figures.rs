@@ -2,10 +2,10 @@
 
 use super::plot::{PALETTE, Panel, Series, Stroke, draw, render_atomic};
 use crate::asymptotics::coefficients::Coefficients;
+use crate::asymptotics::reversal::{self, Axis, MapSpec, Velocity};
 use crate::crosscheck::mean_acceleration::numeric_mean_acceleration;
 use crate::io::write_atomic;
 use crate::params::{Nondimensional, Phi0, Physical, Preset};
-use crate::asymptotics::reversal::{self, Axis, MapSpec, Velocity};
 use crate::simulation::integrator::Tolerances;
 use crate::simulation::noskid::{self, Run};
 use std::path::{Path, PathBuf};

@@ -11,4 +11,3 @@ pub struct Contact {
     /// Gravitational acceleration, m/s^2 (not eq (14)'s g(phi)).
     pub gravity: f64,
 }
-

@@ -54,4 +54,3 @@ pub struct Input {
     pub omega: f64,
     pub cosine: bool,
 }
-

@@ -22,7 +22,8 @@ use super::integrator::{
     IntegrationError, Observer, StepOutcome, System, Tolerances, integrate, locate_root,
 };
 use super::normal_forces::{Variant, normal_forces};
-use super::noskid::{N, Vehicle};
+use super::noskid::Vehicle;
+use super::state::N;
 use crate::model::dynamics;
 use std::cell::Cell;
 

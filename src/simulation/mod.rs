@@ -8,4 +8,5 @@ pub mod normal_forces;
 pub mod noskid;
 pub mod periodic;
 pub mod reduced;
+pub mod state;
 pub mod sweep;

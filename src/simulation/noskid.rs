@@ -6,14 +6,12 @@
 
 use super::dynamics::{Accelerations, AxleRow, apply_rows, solve_with};
 use super::input::Steering;
-use super::integrator::{Observer, StepOutcome, System, Tolerances, integrate};
+use super::integrator::{System, Tolerances, integrate};
+use super::state::GridRecorder;
 use crate::model::dynamics;
 use crate::params::Physical;
 
-pub const N: usize = 9;
-pub const WORK: usize = 6;
-pub const DISSIPATION: usize = 7;
-pub const INT_V1: usize = 8;
+pub use super::state::{DISSIPATION, INT_V1, N, WORK};
 
 #[derive(Clone, Copy, Debug)]
 pub struct Vehicle {
@@ -149,52 +147,6 @@ impl System<N> for NoSkid<'_> {
         {
             dydt.fill(f64::NAN);
         }
-    }
-}
-
-/// Records the state on a uniform output grid and at multiples of the period.
-pub struct GridRecorder<const M: usize> {
-    pub dt: f64,
-    pub period: f64,
-    pub samples: Vec<(f64, [f64; M])>,
-    pub period_states: Vec<[f64; M]>,
-}
-
-impl<const M: usize> GridRecorder<M> {
-    pub fn new(dt: f64, period: f64, y0: [f64; M]) -> Self {
-        GridRecorder {
-            dt,
-            period,
-            samples: vec![(0.0, y0)],
-            period_states: vec![y0],
-        }
-    }
-}
-
-impl<const M: usize> Observer<M> for GridRecorder<M> {
-    fn step(
-        &mut self,
-        _t_prev: f64,
-        t_curr: f64,
-        _y: &[f64; M],
-        dense: &mut dyn FnMut(f64) -> [f64; M],
-    ) -> StepOutcome<M> {
-        let slack = 1e-12 * (1.0 + t_curr.abs());
-        loop {
-            let t = self.samples.len() as f64 * self.dt;
-            if t > t_curr + slack {
-                break;
-            }
-            self.samples.push((t, dense(t)));
-        }
-        loop {
-            let t = self.period_states.len() as f64 * self.period;
-            if t > t_curr + slack {
-                break;
-            }
-            self.period_states.push(dense(t));
-        }
-        StepOutcome::Continue
     }
 }
 

@@ -10,7 +10,7 @@
 
 use super::hybrid::{HybridError, HybridModel, HybridRun, Record, simulate};
 use super::integrator::Tolerances;
-use super::noskid::{DISSIPATION, WORK};
+use super::state::{DISSIPATION, WORK};
 use crate::model::dynamics;
 
 pub const PERIODIC_TOLERANCE: f64 = 1e-7;

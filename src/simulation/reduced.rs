@@ -6,7 +6,7 @@
 
 use super::input::Steering;
 use super::integrator::{IntegrationError, System, Tolerances, integrate};
-use super::noskid::GridRecorder;
+use super::state::GridRecorder;
 use crate::model::reduced as emitted;
 use crate::params::Nondimensional;
 

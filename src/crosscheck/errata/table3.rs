@@ -19,12 +19,12 @@
 //! unconstrained minimiser in 7 variables (the box is mapped smoothly onto R^7), and that does
 //! not justify a general optimisation framework's dependencies.
 
-use super::Sequence;
-use super::errata::{
-    Entry, VANISHING, assembled_minor, generated_determinant, numeric_minor, removed_indices,
-    sample_points, verdict,
+use super::determinants::{
+    VANISHING, assembled_minor, generated_determinant, numeric_minor, removed_indices,
 };
+use super::verdict::{Entry, sample_points, verdict};
 use crate::asymptotics::coefficients::{DETERMINANT_NAMES, determinants};
+use crate::crosscheck::Sequence;
 use crate::params::Nondimensional;
 
 /// Seeded random starts of the zero search, per determinant.

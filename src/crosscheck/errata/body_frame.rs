@@ -7,8 +7,8 @@
 //! use the symbolic reduction. The other entries evaluate the printed claims on the generated
 //! functions at seeded pseudo-random states.
 
-use super::Sequence;
-use super::errata::{Entry, RELATIVE_TOLERANCE, relative_difference, sample_points, verdict};
+use super::verdict::{Entry, RELATIVE_TOLERANCE, relative_difference, sample_points, verdict};
+use crate::crosscheck::Sequence;
 use crate::model::{dynamics, reduced};
 use crate::params::Nondimensional;
 

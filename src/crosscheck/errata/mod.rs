@@ -1,0 +1,46 @@
+//! The errata report: every printed formula the derivation covers, whether it agrees with the
+//! derivation, and the numerical evidence from a path independent of the symbolic algebra
+//! (reduced-ODE simulation, nalgebra determinants, the vector force balance). One module per
+//! group of equations, each keeping the printed formulas next to their check:
+//! [`expansion`] (Section 3), [`body_frame`] (eqs 12-17), [`determinants`] and [`table3`]
+//! (eq 31, Tables 2-3), [`normal_forces`] (eqs 28-29); the rule is in [`verdict`].
+//!
+//! The verdict takes both into account ([`verdict::verdict`]): `agrees` when printed and derived
+//! formulas agree and the numerical evidence backs them; `disagrees` when they differ, the
+//! evidence matches the derived value and rejects the printed one; `unresolved` otherwise (the
+//! evidence backs neither, or cannot tell them apart). Every sentence of evidence is built from
+//! the values just computed.
+
+pub mod body_frame;
+pub mod determinants;
+pub mod expansion;
+pub mod normal_forces;
+pub mod table3;
+pub mod verdict;
+
+pub use determinants::{
+    VANISHING, assembled_minor, generated_determinant, matching_minor, numeric_minor,
+    removed_indices,
+};
+pub use expansion::{SERIES_ORDER_SLACK, series_error_ratio};
+pub use normal_forces::{section5_comparison, static_balance_residual};
+pub use verdict::*;
+
+use crate::scenarios::Section5;
+
+/// The whole report; runs Section 5's sweeps for eq (29).
+pub fn report() -> anyhow::Result<Vec<Entry>> {
+    Ok(report_with(&Section5::compute()?))
+}
+
+/// The whole report, with Section 5's results computed once by the caller.
+pub fn report_with(s5: &Section5) -> Vec<Entry> {
+    expansion::entries()
+        .into_iter()
+        .chain(body_frame::entries())
+        .chain(expansion::eq26_entries())
+        .chain(determinants::entries())
+        .chain(table3::entries())
+        .chain([normal_forces::eq29_entry(s5)])
+        .collect()
+}
