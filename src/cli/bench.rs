@@ -103,34 +103,30 @@ pub fn run(json: bool, peers: Option<Peers>) -> anyhow::Result<()> {
     let (q, qd) = ([0.1, 0.2, 0.3, 3.0], [0.2, -0.1, 0.3, 0.5]);
     let terms_time = time(
         || {
-            (0..F_CALLS)
-                .map(|i| {
-                    crate::model::dynamics::constrained_terms(
-                        black_box(&q),
-                        black_box(&[qd[0] + i as f64 * 1e-9, qd[1], qd[2], qd[3]]),
-                        &robot,
-                    )
-                    .forward_speed
-                })
-                .sum::<f64>()
+            // every output kept (black_box), and the angles varied so that no trig is hoisted
+            for i in 0..F_CALLS {
+                let x = i as f64 * 1e-6;
+                black_box(crate::model::dynamics::constrained_terms(
+                    black_box(&[q[0], q[1], q[2] + x, q[3] + x]),
+                    black_box(&qd),
+                    &robot,
+                ));
+            }
         },
         3,
     ) / F_CALLS as f64;
     let solve_time = time(
         || {
-            (0..F_CALLS)
-                .map(|i| {
-                    solve_mode(
-                        black_box(&q),
-                        black_box(&[qd[0] + i as f64 * 1e-9, qd[1], qd[2], qd[3]]),
-                        0.1,
-                        [AxleRow::Sticking; 2],
-                        &robot,
-                    )
-                    .unwrap()
-                    .tau
-                })
-                .sum::<f64>()
+            for i in 0..F_CALLS {
+                let x = i as f64 * 1e-6;
+                black_box(solve_mode(
+                    black_box(&[q[0], q[1], q[2] + x, q[3] + x]),
+                    black_box(&qd),
+                    0.1,
+                    [AxleRow::Sticking; 2],
+                    &robot,
+                ));
+            }
         },
         3,
     ) / F_CALLS as f64;

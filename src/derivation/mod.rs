@@ -372,11 +372,7 @@ fn emit_expansion(expansions: &[Expansion], md: &mut MarkdownFile) -> String {
             md.equation(tex, &latex(&shown));
         }
         for (name, fp) in [("v2", &e.v2), ("v4", &e.v4)] {
-            let coefficients: Vec<Atom> = fp
-                .terms
-                .iter()
-                .map(|(_, c)| factor_for_display(c))
-                .collect();
+            let coefficients: Vec<Atom> = fp.terms.values().map(factor_for_display).collect();
             let terms = |o: &[String]| {
                 let terms: Vec<String> = fp
                     .terms

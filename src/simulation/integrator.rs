@@ -127,8 +127,8 @@ impl<const N: usize, S: System<N>> Step<'_, N, S> {
         let mut y = self.y;
         for &(j, a) in &self.method.rows[i] {
             let ah = a * self.h;
-            for n in 0..N {
-                y[n] += ah * self.k[j][n];
+            for (yn, kn) in y.iter_mut().zip(&self.k[j]) {
+                *yn += ah * kn;
             }
         }
         y
@@ -155,8 +155,8 @@ impl<const N: usize, S: System<N>> Step<'_, N, S> {
         for (i, bi) in self.method.bi.iter().enumerate() {
             let w = s * bi[..ORDER].iter().rev().fold(0.0, |acc, b| acc * s + b) * self.h;
             if w != 0.0 {
-                for n in 0..N {
-                    y[n] += w * self.k[i][n];
+                for (yn, kn) in y.iter_mut().zip(&self.k[i]) {
+                    *yn += w * kn;
                 }
             }
         }
