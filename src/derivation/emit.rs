@@ -1,6 +1,7 @@
-//! Stage 5: emitted code. One expression walker renders an atom either as Rust (f64 arithmetic)
-//! or as LaTeX; [`RustFile`] and [`MarkdownFile`] collect items, each with a doc comment that
-//! says what it is and where it comes from.
+//! Stage 5: emitted code. Rust comes from Symbolica's evaluator ([`straight_line`]); one
+//! expression walker ([`Printer`]) renders an atom as LaTeX or plain text for the documents;
+//! [`RustFile`] and [`MarkdownFile`] collect items, each with a doc comment that says what it
+//! is and where it comes from.
 
 use super::algebra::natural_number;
 use symbolica::evaluate::{ExportedInstructions, Instruction, Slot};
@@ -8,7 +9,6 @@ use symbolica::prelude::*;
 
 #[derive(Clone, Copy, PartialEq)]
 pub enum Dialect {
-    Rust,
     Latex,
     /// Plain text for reports: `alpha^2`, `3/2`.
     Plain,
@@ -41,9 +41,7 @@ fn number(a: AtomView, d: Dialect) -> (bool, String) {
         None => (false, text),
     };
     let out = match (mag.split_once('/'), d) {
-        (Some((n, q)), Dialect::Rust) => format!("({n}.0 / {q}.0)"),
         (Some((n, q)), Dialect::Latex) => format!("\\frac{{{n}}}{{{q}}}"),
-        (None, Dialect::Rust) => format!("{mag}.0"),
         (None, Dialect::Latex | Dialect::Plain) => mag,
         (Some((n, q)), Dialect::Plain) => format!("{n}/{q}"),
     };
@@ -63,7 +61,7 @@ impl Printer<'_> {
             .get_stripped_name()
             .to_string();
         match self.dialect {
-            Dialect::Rust | Dialect::Plain => (self.rename)(&name),
+            Dialect::Plain => (self.rename)(&name),
             Dialect::Latex => latex_name(&name),
         }
     }
@@ -81,7 +79,7 @@ impl Printer<'_> {
                     if let AtomView::Num(_) = factor {
                         let (n, text) = number(factor, self.dialect);
                         neg ^= n;
-                        if text != "1.0" && text != "1" {
+                        if text != "1" {
                             num.insert(0, text);
                         }
                         continue;
@@ -110,9 +108,7 @@ impl Printer<'_> {
                     return (neg, numerator);
                 }
                 let text = match self.dialect {
-                    Dialect::Rust | Dialect::Plain => {
-                        format!("{numerator} / ({})", den.join(" * "))
-                    }
+                    Dialect::Plain => format!("{numerator} / ({})", den.join(" * ")),
                     Dialect::Latex => format!("\\frac{{{numerator}}}{{{}}}", den.join(" ")),
                 };
                 (neg, text)
@@ -123,7 +119,6 @@ impl Printer<'_> {
                 if e < 0 {
                     let den = self.power(b, -e);
                     let text = match self.dialect {
-                        Dialect::Rust => format!("(1.0 / {den})"),
                         Dialect::Plain => format!("(1 / {den})"),
                         Dialect::Latex => format!("\\frac{{1}}{{{den}}}"),
                     };
@@ -156,11 +151,7 @@ impl Printer<'_> {
     }
 
     fn one(&self) -> String {
-        if self.dialect == Dialect::Rust {
-            "1.0".into()
-        } else {
-            "1".into()
-        }
+        "1".into()
     }
 
     fn power(&self, base: AtomView, e: i64) -> String {
@@ -168,7 +159,6 @@ impl Printer<'_> {
         let b = if neg { format!("(-{b})") } else { b };
         match (e, self.dialect) {
             (1, _) => b,
-            (_, Dialect::Rust) => format!("{b}.powi({e})"),
             (_, Dialect::Plain) => format!("{b}^{e}"),
             (_, Dialect::Latex) => {
                 let b = if b.starts_with('(') {
