@@ -122,9 +122,9 @@ pub fn periodic_text(r: &crate::simulation::periodic::PeriodicReport) -> String 
         f.front_skid,
         f.both_skid,
         r.delta_theta_deg,
-        r.s,
-        r.v,
-        r.w,
+        r.distance_per_cycle,
+        r.mean_speed,
+        r.work_per_cycle,
         r.dissipation,
         r.cot,
         r.periods_to_converge

@@ -53,7 +53,7 @@ pub fn section5_model(omega: f64, normal_forces: Variant) -> HybridModel {
         Friction {
             mu: c.mu,
             d: c.d,
-            g: c.gravity,
+            gravity: c.gravity,
             normal_forces,
         },
     )

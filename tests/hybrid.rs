@@ -97,10 +97,10 @@ fn halving_rtol_changes_s_by_less_than_1e6() {
         )
         .unwrap();
         assert!(
-            rel(a.s, b.s) < 1e-6,
+            rel(a.distance_per_cycle, b.distance_per_cycle) < 1e-6,
             "omega = {omega}: S = {} vs {}",
-            a.s,
-            b.s
+            a.distance_per_cycle,
+            b.distance_per_cycle
         );
     }
 }
@@ -116,7 +116,13 @@ fn chattering_prone_runs_end_with_a_result_or_a_report() {
             let model = HybridModel::new(m.vehicle, Friction { mu, ..m.friction });
             match periodic::periodic(&model, TOLERANCES) {
                 Ok((r, _)) => {
-                    for x in [r.delta_theta_deg, r.s, r.v, r.w, r.energy_residual] {
+                    for x in [
+                        r.delta_theta_deg,
+                        r.distance_per_cycle,
+                        r.mean_speed,
+                        r.work_per_cycle,
+                        r.energy_residual,
+                    ] {
                         assert!(x.is_finite(), "mu = {mu}, omega = {omega}: {r:?}");
                     }
                     assert!(
@@ -215,5 +221,10 @@ fn printed_normal_forces_are_selectable_and_differ() {
     );
     let (a, _) = periodic::periodic(&m, TOLERANCES).unwrap();
     let (b, _) = periodic::periodic(&printed, TOLERANCES).unwrap();
-    assert!(rel(a.s, b.s) > 1e-6, "{} {}", a.s, b.s);
+    assert!(
+        rel(a.distance_per_cycle, b.distance_per_cycle) > 1e-6,
+        "{} {}",
+        a.distance_per_cycle,
+        b.distance_per_cycle
+    );
 }

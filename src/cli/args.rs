@@ -71,7 +71,7 @@ pub enum Command {
         #[arg(long)]
         peer_python: Option<std::path::PathBuf>,
         /// Folder of the peer scripts.
-        #[arg(long, default_value_os_t = crate::cli::bench::default_peer_dir())]
+        #[arg(long, default_value_os_t = crate::cli::commands::bench::default_peer_dir())]
         peers: std::path::PathBuf,
     },
     /// Write every figure and report this version can make into a folder.
@@ -115,6 +115,12 @@ pub struct FrictionArgs {
 }
 
 #[derive(clap::ValueEnum, Clone, Copy, Debug)]
+pub enum ModelArg {
+    Noskid,
+    Hybrid,
+}
+
+#[derive(clap::ValueEnum, Clone, Copy, Debug)]
 pub enum NormalForcesArg {
     Vector,
     Printed,
@@ -125,8 +131,8 @@ pub struct SimulateArgs {
     #[command(flatten)]
     pub params: ParamArgs,
     /// noskid: the constrained dynamics of Section 2; hybrid: Coulomb friction (Section 4).
-    #[arg(long, default_value = "noskid")]
-    pub model: String,
+    #[arg(long, value_enum, default_value = "noskid")]
+    pub model: ModelArg,
     #[command(flatten)]
     pub input: InputArgs,
     #[command(flatten)]

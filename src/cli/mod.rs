@@ -1,8 +1,8 @@
 //! The `twistcar` command line: clap arguments -> typed options (once) -> run -> output.
 
 mod args;
-pub mod bench;
 mod commands;
+mod options;
 
 pub use args::Cli;
 use clap::Parser;

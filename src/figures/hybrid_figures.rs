@@ -260,13 +260,13 @@ pub fn fig8_fig9(
     );
     c.series.push(Series::new(
         "S (m)",
-        pts(&|r| r.s),
+        pts(&|r| r.distance_per_cycle),
         PALETTE[0],
         Stroke::Solid,
     ));
     c.series.push(Series::new(
         "v = S / t_p (m/s)",
-        pts(&|r| r.v),
+        pts(&|r| r.mean_speed),
         PALETTE[1],
         Stroke::Dashed,
     ));

@@ -37,7 +37,7 @@ fn variant(v: &Section5Variant) -> Value {
         "rear_skid_first_appears": find("rear_skid", Change::Appears, false),
         "rear_skid_last_disappears": find("rear_skid", Change::Disappears, true),
         "max_omega_with_full_turn": max_omega(&|r| r.delta_theta_deg >= 360.0),
-        "max_omega_with_negative_S": max_omega(&|r| r.s < 0.0),
+        "max_omega_with_negative_S": max_omega(&|r| r.distance_per_cycle < 0.0),
         "failed": s.failed,
         "summary": s.to_json(),
     })

@@ -56,8 +56,8 @@ pub struct Friction {
     pub mu: f64,
     /// Half the rear axle's track (p1a,b = p1 +- d e1_perp), m.
     pub d: f64,
-    /// m/s^2
-    pub g: f64,
+    /// Gravitational acceleration, m/s^2 (not eq (14)'s g(phi)).
+    pub gravity: f64,
     pub normal_forces: Variant,
 }
 
@@ -158,7 +158,7 @@ impl HybridModel {
     /// [N1a, N1b, N2] at steering angle phi.
     pub fn wheel_forces(&self, phi: f64) -> Option<[f64; 3]> {
         let f = &self.friction;
-        normal_forces(f.normal_forces, phi, &self.vehicle.p, f.d, f.g)
+        normal_forces(f.normal_forces, phi, &self.vehicle.p, f.d, f.gravity)
     }
 
     /// Checks the axle totals over one period of the input (they depend on phi only) and

@@ -38,12 +38,13 @@ pub struct PeriodicReport {
     pub delta_theta_deg: f64,
     /// m
     #[serde(rename = "S")]
-    pub s: f64,
+    pub distance_per_cycle: f64,
     /// m/s
-    pub v: f64,
+    #[serde(rename = "v")]
+    pub mean_speed: f64,
     /// J per cycle
     #[serde(rename = "W")]
-    pub w: f64,
+    pub work_per_cycle: f64,
     /// J/m
     pub cot: f64,
     /// Periods from rest until the motion repeated; `None` when it did not within
@@ -100,7 +101,7 @@ pub fn analyze(model: &HybridModel, run: &HybridRun) -> PeriodicReport {
     let fr = &model.friction;
     PeriodicReport {
         omega: model.vehicle.steering.omega,
-        psi: model.vehicle.p.l1 * model.vehicle.steering.omega.powi(2) / (fr.mu * fr.g),
+        psi: model.vehicle.p.l1 * model.vehicle.steering.omega.powi(2) / (fr.mu * fr.gravity),
         fraction: Fractions {
             no_skid: f(0),
             rear_skid: f(1),
@@ -108,9 +109,9 @@ pub fn analyze(model: &HybridModel, run: &HybridRun) -> PeriodicReport {
             both_skid: f(3),
         },
         delta_theta_deg: (tmax - tmin).to_degrees(),
-        s,
-        v: s / tp,
-        w,
+        distance_per_cycle: s,
+        mean_speed: s / tp,
+        work_per_cycle: w,
         cot: w / s.abs(),
         periods_to_converge: run.converged_at,
         converged: run.converged_at.is_some(),

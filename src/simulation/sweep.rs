@@ -61,9 +61,9 @@ impl SweepRow {
                 r.fraction.front_skid,
                 r.fraction.both_skid,
                 r.delta_theta_deg,
-                r.s,
-                r.v,
-                r.w,
+                r.distance_per_cycle,
+                r.mean_speed,
+                r.work_per_cycle,
                 r.cot,
                 r.periods_to_converge
                     .map_or(String::new(), |k| k.to_string()),
@@ -278,8 +278,9 @@ pub struct Optima {
 
 /// Whether a row lies in the practical range: converged, S > 0, Delta theta < 360 deg.
 pub fn practical(row: &SweepRow) -> bool {
-    row.steady()
-        .is_some_and(|r| r.s > 0.0 && r.delta_theta_deg < PRACTICAL_MAX_DELTA_THETA_DEG)
+    row.steady().is_some_and(|r| {
+        r.distance_per_cycle > 0.0 && r.delta_theta_deg < PRACTICAL_MAX_DELTA_THETA_DEG
+    })
 }
 
 pub fn optima(rows: &[SweepRow]) -> Optima {
@@ -307,8 +308,8 @@ pub fn optima(rows: &[SweepRow]) -> Optima {
     };
     Optima {
         range,
-        max_s: best(&|r| r.s, |r| r.s),
-        max_v: best(&|r| r.v, |r| r.v),
+        max_s: best(&|r| r.distance_per_cycle, |r| r.distance_per_cycle),
+        max_v: best(&|r| r.mean_speed, |r| r.mean_speed),
         min_cot: best(&|r| -r.cot, |r| r.cot),
     }
 }
@@ -417,9 +418,9 @@ mod tests {
                     both_skid: 0.0,
                 },
                 delta_theta_deg,
-                s,
-                v: s / omega,
-                w: cot * s.abs(),
+                distance_per_cycle: s,
+                mean_speed: s / omega,
+                work_per_cycle: cot * s.abs(),
                 cot,
                 periods_to_converge: converged.then_some(10),
                 converged,

@@ -207,15 +207,18 @@ pub fn run(json: bool, peers: Option<Peers>) -> anyhow::Result<()> {
             let differ = sweep_rows
                 .iter()
                 .zip(&peer_rows)
-                .filter(
-                    |(ours, theirs)| match (ours.steady().map(|r| r.s), theirs["S"].as_f64()) {
+                .filter(|(ours, theirs)| {
+                    match (
+                        ours.steady().map(|r| r.distance_per_cycle),
+                        theirs["S"].as_f64(),
+                    ) {
                         (Some(a), Some(b)) => {
                             (a - b).abs() > PEER_S_TOLERANCE * a.abs().max(b.abs())
                         }
                         (None, None) => false,
                         _ => true,
-                    },
-                )
+                    }
+                })
                 .count();
             sweep_mismatches = Some(differ);
             anyhow::ensure!(

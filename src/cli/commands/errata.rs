@@ -1,0 +1,11 @@
+//! `twistcar errata`: each printed formula the derivation covers, checked.
+
+pub fn run(json: bool) -> anyhow::Result<()> {
+    let report = crate::crosscheck::errata::report()?;
+    if json {
+        println!("{}", serde_json::to_string_pretty(&report)?);
+    } else {
+        println!("{}", crate::report::errata_text(&report));
+    }
+    Ok(())
+}

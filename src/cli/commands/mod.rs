@@ -1,0 +1,71 @@
+//! One file per subcommand. Each takes its typed options from [`super::options`] and does the
+//! work, writing its files only after everything it reports was computed.
+
+pub mod bench;
+mod coeffs;
+mod dets;
+mod errata;
+mod figures;
+mod map;
+mod periodic;
+mod simulate;
+mod sweep;
+mod verify;
+
+use super::args::{Cli, Command};
+use super::options;
+use std::io::IsTerminal;
+
+pub fn run(cli: Cli) -> anyhow::Result<()> {
+    match cli.command {
+        Command::Coeffs { params, phi0, json } => {
+            coeffs::run(options::CoeffsOptions::new(&params, phi0, json)?)
+        }
+        Command::Dets { params, phi, json } => {
+            dets::run(options::DetsOptions::new(&params, phi, json)?)
+        }
+        Command::Errata { json } => errata::run(json),
+        Command::Simulate(args) => simulate::run((&args).try_into()?),
+        Command::Verify {
+            params,
+            phi0,
+            eps,
+            json,
+        } => verify::run(options::VerifyOptions::new(&params, phi0, &eps, json)?),
+        Command::Map(args) => map::run((&args).try_into()?),
+        Command::Periodic(args) => periodic::run((&args).try_into()?),
+        Command::Sweep(args) => sweep::run((&args).try_into()?),
+        Command::Bench {
+            json,
+            peer_python,
+            peers,
+        } => bench::run(
+            json,
+            peer_python.map(|python| bench::Peers { python, dir: peers }),
+        ),
+        Command::Figures { out } => figures::run(&options::figures_folder(&out)?),
+    }
+}
+
+/// Prints the note on converted parameters: on stdout as the header of text output, on stderr
+/// beside JSON (so stdout stays one JSON document).
+fn print_conversion_note(note: &Option<String>, json: bool) {
+    match note {
+        Some(note) if json => eprintln!("{note}"),
+        Some(note) => println!("{note}"),
+        None => {}
+    }
+}
+
+/// A progress line on a terminal (stderr), nothing otherwise.
+fn progress(message: &str) {
+    if std::io::stderr().is_terminal() {
+        eprint!("\r\x1b[2K{message}");
+    }
+}
+
+fn progress_done() {
+    if std::io::stderr().is_terminal() {
+        eprint!("\r\x1b[2K");
+    }
+}

@@ -1,0 +1,95 @@
+//! `twistcar simulate`: one run from rest, no-skid (Section 2) or hybrid (Section 4), as CSV,
+//! a time plot and a final-state line.
+
+use super::super::options::SimulateOptions;
+use super::print_conversion_note;
+use crate::io::write_atomic;
+use crate::simulation::hybrid::{self, Friction, HybridModel, MODE_NAMES, mode_index};
+use crate::simulation::noskid::{self, CSV_HEADER, Vehicle};
+use crate::simulation::state::INT_V1;
+use anyhow::Context;
+
+pub fn run(o: SimulateOptions) -> anyhow::Result<()> {
+    print_conversion_note(&o.conversion_note, o.json);
+    let (run, csv) = match o.friction {
+        None => noskid_run(&o)?,
+        Some(friction) => hybrid_run(&o, friction)?,
+    };
+    if let Some(path) = &o.csv {
+        write_atomic(path, csv.as_bytes())?;
+    }
+    if let Some(path) = &o.plot {
+        crate::figures::plot_run(path, &run)?;
+    }
+    let last = run.samples.last().context("no samples")?;
+    if o.json {
+        println!("{}", serde_json::to_string_pretty(last)?);
+        return Ok(());
+    }
+    println!(
+        "simulated {} samples to t = {} s",
+        run.samples.len(),
+        last.t
+    );
+    println!(
+        "final: x = {:.6} m, y = {:.6} m, theta = {:.6} rad, v1 = {:.6} m/s, residual = {:.2e} m/s",
+        last.x, last.y, last.theta, last.v1, last.residual
+    );
+    if run.v1_integral_at_periods.len() >= 3 {
+        let abar = crate::simulation::reduced::mean_acceleration(
+            &run.v1_integral_at_periods,
+            o.vehicle.steering.period(),
+        );
+        println!(
+            "mean acceleration of v1: {abar:.6e} m/s^2 ({})",
+            crate::asymptotics::MEAN_ACCELERATION
+        );
+    }
+    Ok(())
+}
+
+fn noskid_run(o: &SimulateOptions) -> anyhow::Result<(noskid::Run, String)> {
+    let run = noskid::simulate(&o.vehicle, o.t_end, o.dt, o.tolerances)?;
+    let mut csv = format!("{CSV_HEADER}\n");
+    for s in &run.samples {
+        csv += &s.csv_row();
+        csv += "\n";
+    }
+    Ok((run, csv))
+}
+
+/// The hybrid run, with the skid state, normal forces and steering torque beside each sample.
+fn hybrid_run(o: &SimulateOptions, friction: Friction) -> anyhow::Result<(noskid::Run, String)> {
+    let vehicle: Vehicle = o.vehicle;
+    let model = HybridModel::new(vehicle, friction);
+    let h = hybrid::simulate(&model, o.t_end, o.dt, o.tolerances, None)?;
+    let mut csv = format!("{CSV_HEADER},mode,N1,N2,tau\n");
+    let mut samples = vec![];
+    for r in h.samples.iter().filter(|r| r.t <= o.t_end * (1.0 + 1e-12)) {
+        let rows = model.rows(r.t, r.mode).context("singular normal forces")?;
+        let s = vehicle.sample(r.t, &r.y, rows);
+        let e = model
+            .evaluate(r.t, &r.y, r.mode)
+            .context("singular state")?;
+        csv += &format!(
+            "{},{},{},{},{}\n",
+            s.csv_row(),
+            MODE_NAMES[mode_index(r.mode)],
+            e.normals[0],
+            e.normals[1],
+            e.acc.tau
+        );
+        samples.push(s);
+    }
+    eprintln!(
+        "{} skid-state switches; a rear wheel is lifted (flat model) for {:.1}% of the period",
+        h.events,
+        100.0 * h.lifted_fraction
+    );
+    let run = noskid::Run {
+        samples,
+        v1_integral_at_periods: h.period_states.iter().map(|r| r.y[INT_V1]).collect(),
+        evaluations: 0,
+    };
+    Ok((run, csv))
+}

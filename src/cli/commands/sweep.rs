@@ -1,0 +1,65 @@
+//! `twistcar sweep`: the steady periodic motion at each frequency, in parallel, as CSV, with
+//! an optional JSON summary of the skid-state transitions and optimal frequencies.
+
+use super::super::options::SweepOptions;
+use super::{print_conversion_note, progress, progress_done};
+use crate::io::write_atomic;
+use crate::simulation::hybrid::HybridModel;
+use crate::simulation::periodic;
+use crate::simulation::sweep::{self, SweepSummary};
+
+pub fn run(o: SweepOptions) -> anyhow::Result<()> {
+    print_conversion_note(&o.conversion_note, false);
+    let omegas = o.shard.of(&o.frequencies);
+    let make = |omega: f64| {
+        let mut vehicle = o.vehicle;
+        vehicle.steering.omega = omega;
+        HybridModel::new(vehicle, o.friction)
+    };
+    let start = std::time::Instant::now();
+    let rows = sweep::sweep(make, omegas, periodic::TOLERANCES, |done, total| {
+        progress(&format!("sweep: {done}/{total} frequencies"))
+    });
+    progress_done();
+    // shards after the first omit the header so that the CSVs concatenate
+    let mut csv = if o.shard.k == 1 {
+        format!("{}\n", sweep::CSV_HEADER)
+    } else {
+        String::new()
+    };
+    for row in &rows {
+        csv += &row.csv();
+        csv += "\n";
+    }
+    let summary = match &o.summary {
+        Some(_) => {
+            progress("sweep: locating the skid-state transitions");
+            let s = SweepSummary::new(make, &rows, periodic::TOLERANCES, o.friction.normal_forces);
+            progress_done();
+            Some(s)
+        }
+        None => None,
+    };
+    write_atomic(&o.csv, csv.as_bytes())?;
+    if let (Some(path), Some(s)) = (&o.summary, &summary) {
+        write_atomic(path, serde_json::to_string_pretty(&s.to_json())?.as_bytes())?;
+    }
+    let failed = rows.iter().filter(|r| r.outcome.is_err()).count();
+    let unconverged = rows
+        .iter()
+        .filter(|r| r.outcome.as_ref().is_ok_and(|r| !r.converged))
+        .count();
+    println!(
+        "{} frequencies (shard {}/{}) in {:.2} s: {} steady, {failed} failed, {unconverged} not converged; wrote {}{}",
+        omegas.len(),
+        o.shard.k,
+        o.shard.n,
+        start.elapsed().as_secs_f64(),
+        omegas.len() - failed - unconverged,
+        o.csv.display(),
+        o.summary
+            .as_ref()
+            .map_or(String::new(), |p| format!(" and {}", p.display()))
+    );
+    Ok(())
+}
