@@ -4,12 +4,16 @@
 //! Section 2: the robot of [`Preset::Robot`] and its variants, steered by
 //! phi = phi0 + 0.6 sin(t) without skidding ([`section2_vehicle`], [`section2_robot`]).
 //!
+//! Section 3.3 (Figs 5b, 5c): the Landshark of [`Preset::Landshark`] (eta_i = 1, beta_i = 0)
+//! about phi0 = pi, mapped over (kappa, alpha) and simulated at kappa = 1.8 for
+//! alpha = 0.5, 0.57 (the vehicle that reverses) and 0.75 ([`landshark`], [`landshark_map`]).
+//!
 //! Section 5: the robot of [`Preset::RobotHybrid`], steered by phi = 0.6 cos(omega t) about
 //! phi0 = 0, with the preset's Coulomb friction and contact geometry, swept over
 //! omega = 0.3, 0.35, ..., 8.5 rad/s.
 
-use crate::params::Physical;
-use crate::params::Preset;
+use crate::asymptotics::reversal::{Axis, MapSpec, Velocity};
+use crate::params::{Nondimensional, Phi0, Physical, Preset};
 use crate::simulation::hybrid::{Friction, HybridError, HybridModel};
 use crate::simulation::input::Steering;
 use crate::simulation::normal_forces::Variant;
@@ -34,6 +38,119 @@ pub fn section2_vehicle(p: Physical, phi0: f64) -> Vehicle {
 pub fn section2_robot() -> Vehicle {
     let p = Preset::Robot.physical().expect("the robot is dimensional");
     section2_vehicle(p, Preset::Robot.input().phi0.radians())
+}
+
+/// Figure 4's three no-skid vehicles: Section 2's robot, the robot with b1 = 0.1 m, and the
+/// robot with the added disc.
+pub fn section2_figure4_vehicles() -> [(String, Physical); 3] {
+    let robot = Preset::Robot.physical().expect("the robot is dimensional");
+    let disc = Preset::Disc
+        .physical()
+        .expect("the disc vehicle is dimensional");
+    [
+        (format!("robot, b1 = {} m", robot.b1), robot),
+        (
+            format!("robot, b1 = {} m", disc.b1),
+            Physical {
+                b1: disc.b1,
+                ..robot
+            },
+        ),
+        (
+            format!(
+                "with disc: m1 = {} kg, J1 = {} kg m^2, b1 = {} m",
+                disc.m1, disc.j1, disc.b1
+            ),
+            disc,
+        ),
+    ]
+}
+
+/// The three vehicles of Section 3.3 (beta2 = 1/2, phi0 = pi). Cases (i), (ii) as the text
+/// gives them (alpha = 0.5). Case (iii) is the disc vehicle of Section 2 with its own ratios
+/// (its ratios from the preset): the text's alpha = 0.5, eta1 = 1/22, kappa = 0.1 make eq (24)
+/// negative for every beta1 (`figures/summary.json`, `fig5a.text_case_max_v1_a2`), so they cannot
+/// show the narrow reversal range it describes.
+pub fn section3_vehicles() -> [(String, Nondimensional); 3] {
+    let base = Nondimensional {
+        alpha: 0.5,
+        beta1: 0.0,
+        beta2: 0.5,
+        eta1: 0.0,
+        eta2: 0.0,
+        kappa: 0.0,
+    };
+    let disc = Preset::Disc.physical().unwrap().nondimensional();
+    [
+        ("(i) point mass, alpha = 0.5: eta1 = kappa = 0".into(), base),
+        (
+            "(ii) alpha = 0.5, eta1 = eta2 = 1/12, kappa = 0.22".into(),
+            Nondimensional {
+                eta1: 1.0 / 12.0,
+                eta2: 1.0 / 12.0,
+                kappa: 0.22,
+                ..base
+            },
+        ),
+        (
+            format!(
+                "(iii) disc vehicle: alpha = {:.3}, eta1 = {:.3}, kappa = {:.3}",
+                disc.alpha, disc.eta1, disc.kappa
+            ),
+            disc,
+        ),
+    ]
+}
+
+/// The ratios Section 3.3's text quotes for its reversal example (alpha = 0.5, eta1 = 1/22,
+/// kappa = 0.1; eta2 = 1/12, beta2 = 1/2); beta1 is the swept parameter.
+pub fn section3_text_vehicle() -> Nondimensional {
+    Nondimensional {
+        alpha: 0.5,
+        beta1: 0.0,
+        beta2: 0.5,
+        eta1: 1.0 / 22.0,
+        eta2: 1.0 / 12.0,
+        kappa: 0.1,
+    }
+}
+
+/// Section 3.3's Landshark: [`Preset::Landshark`]'s fixed ratios with the given alpha, kappa.
+pub fn landshark(alpha: f64, kappa: f64) -> Nondimensional {
+    let fixed = Preset::Landshark.nondimensional();
+    let value = |i: usize| fixed[i].expect("the Landshark preset fixes beta_i and eta_i");
+    Nondimensional {
+        alpha,
+        beta1: value(1),
+        beta2: value(2),
+        eta1: value(3),
+        eta2: value(4),
+        kappa,
+    }
+}
+
+/// The Landshark's steering centre in Section 3.3.
+pub const LANDSHARK_PHI0: Phi0 = Phi0::Pi;
+/// Figure 5c's mass ratio.
+pub const LANDSHARK_KAPPA: f64 = 1.8;
+/// Figure 5c's three vehicles (Fig 5b's markers); the second reverses its direction.
+pub const LANDSHARK_ALPHAS: [f64; 3] = [0.5, 0.57, 0.75];
+/// The vehicle of [`LANDSHARK_ALPHAS`] whose direction of motion reverses with the amplitude.
+pub const LANDSHARK_REVERSING: usize = 1;
+
+/// Figure 5b: signs of a2, a4 of v over kappa in (0, 3) and alpha in (0, 1), 400 x 400 cells.
+pub fn landshark_map() -> MapSpec {
+    MapSpec {
+        base: landshark(0.5, 1.0),
+        phi0: LANDSHARK_PHI0,
+        velocity: Velocity::V,
+        x: Axis::KAPPA,
+        y: Axis::ALPHA,
+        x_range: (0.0, 3.0),
+        y_range: (0.0, 1.0),
+        nx: 400,
+        ny: 400,
+    }
 }
 
 /// Section 5.2's frequency grid (rad/s): minimum, maximum, step.

@@ -10,6 +10,9 @@ use twistcar::crosscheck::mean_acceleration::fitted_a2_a4;
 use twistcar::crosscheck::paper;
 use twistcar::model::series::Wave;
 use twistcar::params::{Nondimensional, Phi0, Preset};
+use twistcar::scenarios::{
+    LANDSHARK_ALPHAS, LANDSHARK_KAPPA, LANDSHARK_PHI0, LANDSHARK_REVERSING, landshark,
+};
 use twistcar::simulation::normal_forces::{Variant, normal_forces};
 
 const IDS: [&str; 31] = [
@@ -175,8 +178,10 @@ fn eq24_belongs_to_v1() {
 fn eq26_a2_agrees_and_a4_has_a_sign_slip() {
     assert_eq!(status("eq26.a2"), Status::Agrees);
     assert_eq!(status("eq26.a4"), Status::Disagrees);
-    for (a, k) in [(0.5, 1.8), (0.57, 1.8), (0.75, 1.8), (0.3, 0.4)] {
-        let c = Coefficients::new(&Nondimensional::landshark(a, k), Phi0::Pi);
+    let mut points: Vec<(f64, f64)> = LANDSHARK_ALPHAS.map(|a| (a, LANDSHARK_KAPPA)).to_vec();
+    points.push((0.3, 0.4));
+    for (a, k) in points {
+        let c = Coefficients::new(&landshark(a, k), LANDSHARK_PHI0);
         assert!(rel(paper::eq26_a2(a, k), c.a2) < 1e-13);
         // the sign of the lone alpha in the bracket is flipped in print
         let corrected =
@@ -184,13 +189,9 @@ fn eq26_a2_agrees_and_a4_has_a_sign_slip() {
         assert!(rel(corrected, c.a4) < 1e-13);
         assert!(rel(paper::eq26_a4(a, k), c.a4) > 1e-3);
     }
-    let fit = fitted_a2_a4(&Nondimensional::landshark(0.57, 1.8), Phi0::Pi);
-    assert!(
-        rel(
-            fit.1,
-            Coefficients::new(&Nondimensional::landshark(0.57, 1.8), Phi0::Pi).a4
-        ) < 1e-4
-    );
+    let reversing = landshark(LANDSHARK_ALPHAS[LANDSHARK_REVERSING], LANDSHARK_KAPPA);
+    let fit = fitted_a2_a4(&reversing, LANDSHARK_PHI0);
+    assert!(rel(fit.1, Coefficients::new(&reversing, LANDSHARK_PHI0).a4) < 1e-4);
 }
 
 #[test]

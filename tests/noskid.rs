@@ -6,6 +6,9 @@ use twistcar::crosscheck::mean_acceleration::numeric_mean_acceleration;
 use twistcar::crosscheck::verify::{DEFAULT_EPS, verify};
 use twistcar::model::dynamics;
 use twistcar::params::{Nondimensional, Phi0, Preset};
+use twistcar::scenarios::{
+    LANDSHARK_ALPHAS, LANDSHARK_KAPPA, LANDSHARK_PHI0, LANDSHARK_REVERSING, landshark,
+};
 use twistcar::simulation::input::{Phase, Steering};
 use twistcar::simulation::integrator::Tolerances;
 use twistcar::simulation::noskid::{self, Vehicle};
@@ -196,22 +199,18 @@ fn verify_slopes_approach_4_and_6() {
 
 #[test]
 fn landshark_alpha_057_reverses_between_07_and_1() {
-    let p = Nondimensional {
-        alpha: 0.57,
-        beta1: 0.0,
-        beta2: 0.0,
-        eta1: 1.0,
-        eta2: 1.0,
-        kappa: 1.8,
-    };
-    let at = |e: f64| numeric_mean_acceleration(&p, Phi0::Pi, e, 10, Velocity::V);
+    let p = landshark(LANDSHARK_ALPHAS[LANDSHARK_REVERSING], LANDSHARK_KAPPA);
+    let at = |e: f64| numeric_mean_acceleration(&p, LANDSHARK_PHI0, e, 10, Velocity::V);
     assert!(at(0.7) < 0.0 && at(1.0) > 0.0, "{} {}", at(0.7), at(1.0));
     // and the other two markers do not reverse there
-    for alpha in [0.5, 0.75] {
+    for (k, &alpha) in LANDSHARK_ALPHAS.iter().enumerate() {
+        if k == LANDSHARK_REVERSING {
+            continue;
+        }
         let q = Nondimensional { alpha, ..p };
         let s: Vec<f64> = [0.3, 0.7, 1.0]
             .iter()
-            .map(|&e| numeric_mean_acceleration(&q, Phi0::Pi, e, 10, Velocity::V).signum())
+            .map(|&e| numeric_mean_acceleration(&q, LANDSHARK_PHI0, e, 10, Velocity::V).signum())
             .collect();
         assert!(s.iter().all(|x| *x == s[0]), "alpha = {alpha}: {s:?}");
     }

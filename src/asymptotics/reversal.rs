@@ -20,6 +20,9 @@ pub enum Velocity {
 pub struct Axis(pub usize);
 
 impl Axis {
+    pub const ALPHA: Axis = Axis(0);
+    pub const KAPPA: Axis = Axis(5);
+
     pub fn parse(name: &str) -> Result<Self, String> {
         NONDIM_NAMES
             .iter()

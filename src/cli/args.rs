@@ -177,11 +177,14 @@ pub struct SweepArgs {
     pub input: InputArgs,
     #[command(flatten)]
     pub friction: FrictionArgs,
-    #[arg(long, default_value_t = 0.3, allow_negative_numbers = true)]
+    /// Lowest frequency, rad/s (default: Section 5.2's grid).
+    #[arg(long, default_value_t = crate::scenarios::SECTION5_SWEEP.0, allow_negative_numbers = true)]
     pub omega_min: f64,
-    #[arg(long, default_value_t = 8.5, allow_negative_numbers = true)]
+    /// Highest frequency, rad/s.
+    #[arg(long, default_value_t = crate::scenarios::SECTION5_SWEEP.1, allow_negative_numbers = true)]
     pub omega_max: f64,
-    #[arg(long, default_value_t = 0.05, allow_negative_numbers = true)]
+    /// Frequency step, rad/s.
+    #[arg(long, default_value_t = crate::scenarios::SECTION5_SWEEP.2, allow_negative_numbers = true)]
     pub step: f64,
     /// Run only shard K of N (K/N, 1-based): contiguous blocks whose CSVs concatenate, in
     /// order, to the whole (only shard 1 writes the header).

@@ -2,10 +2,14 @@
 
 use super::plot::{PALETTE, Panel, Series, Stroke, draw, render_atomic};
 use crate::asymptotics::coefficients::Coefficients;
-use crate::asymptotics::reversal::{self, Axis, MapSpec, Velocity};
+use crate::asymptotics::reversal::{self, Velocity};
 use crate::crosscheck::mean_acceleration::numeric_mean_acceleration;
 use crate::io::write_atomic;
 use crate::params::{Nondimensional, Phi0, Physical, Preset};
+use crate::scenarios::{
+    LANDSHARK_ALPHAS, LANDSHARK_KAPPA, LANDSHARK_PHI0, LANDSHARK_REVERSING, landshark,
+    landshark_map, section2_figure4_vehicles, section3_vehicles,
+};
 use crate::simulation::integrator::Tolerances;
 use crate::simulation::noskid::{self, Run};
 use std::path::{Path, PathBuf};
@@ -111,15 +115,7 @@ pub fn fig2(out: &Path) -> anyhow::Result<Vec<PathBuf>> {
 /// Figure 4: Section 2's robot (phi0 = pi, eps = 0.6, omega = 1), three vehicles, and the
 /// constraint forces of the first.
 pub fn fig4(out: &Path) -> anyhow::Result<Vec<PathBuf>> {
-    let robot = Preset::Robot.physical().unwrap();
-    let cases = [
-        ("robot, b1 = 0.206 m", robot),
-        ("robot, b1 = 0.1 m", Physical { b1: 0.1, ..robot }),
-        (
-            "with disc: m1 = 4.3 kg, J1 = 0.025 kg m^2, b1 = 0.1 m",
-            Preset::Disc.physical().unwrap(),
-        ),
-    ];
+    let cases = section2_figure4_vehicles();
     let runs: Vec<Run> = cases
         .iter()
         .map(|(_, p)| no_skid(*p, std::f64::consts::PI, 80.0))
@@ -132,7 +128,7 @@ pub fn fig4(out: &Path) -> anyhow::Result<Vec<PathBuf>> {
     );
     for (k, ((label, _), run)) in cases.iter().zip(&runs).enumerate() {
         a.series.push(Series::new(
-            *label,
+            label.clone(),
             run.samples.iter().map(|s| (s.t, s.v1)).collect(),
             PALETTE[k],
             strokes[k],
@@ -166,44 +162,8 @@ pub fn fig4(out: &Path) -> anyhow::Result<Vec<PathBuf>> {
     )
 }
 
-/// The three vehicles of Section 3.3 (beta2 = 1/2, phi0 = pi). Cases (i), (ii) as the text
-/// gives them (alpha = 0.5). Case (iii) is the disc vehicle of Section 2 with its own ratios
-/// (its ratios from the preset): the text's alpha = 0.5, eta1 = 1/22, kappa = 0.1 make eq (24)
-/// negative for every beta1 (`figures/summary.json`, `fig5a.text_case_max_v1_a2`), so they cannot
-/// show the narrow reversal range it describes.
-pub fn fig5a_cases() -> [(String, Nondimensional); 3] {
-    let base = Nondimensional {
-        alpha: 0.5,
-        beta1: 0.0,
-        beta2: 0.5,
-        eta1: 0.0,
-        eta2: 0.0,
-        kappa: 0.0,
-    };
-    let disc = Preset::Disc.physical().unwrap().nondimensional();
-    [
-        ("(i) point mass, alpha = 0.5: eta1 = kappa = 0".into(), base),
-        (
-            "(ii) alpha = 0.5, eta1 = eta2 = 1/12, kappa = 0.22".into(),
-            Nondimensional {
-                eta1: 1.0 / 12.0,
-                eta2: 1.0 / 12.0,
-                kappa: 0.22,
-                ..base
-            },
-        ),
-        (
-            format!(
-                "(iii) disc vehicle: alpha = {:.3}, eta1 = {:.3}, kappa = {:.3}",
-                disc.alpha, disc.eta1, disc.kappa
-            ),
-            disc,
-        ),
-    ]
-}
-
 /// Figure 5a: the forward speed's leading mean-acceleration coefficient (eq 24's quantity,
-/// v1_a2) against beta1, with the simulated a_bar/eps^2 of v1 at eps = 0.6.
+/// v1_a2) against beta1, with the simulated a_bar/eps^2 of v1 at Section 2's eps.
 pub fn fig5a(out: &Path, progress: &mut dyn FnMut(&str)) -> anyhow::Result<Vec<PathBuf>> {
     let mut panel = Panel::new(
         "(a) forward-speed mean acceleration / eps^2 vs beta1 (beta2 = 1/2, phi0 = pi)",
@@ -213,8 +173,10 @@ pub fn fig5a(out: &Path, progress: &mut dyn FnMut(&str)) -> anyhow::Result<Vec<P
     let betas: Vec<f64> = (0..=100).map(|i| 0.01 * i as f64).collect();
     let numeric_betas: Vec<f64> = (0..=20).map(|i| 0.05 * i as f64).collect();
     let (mut header, mut cols) = (vec!["beta1".to_string()], vec![betas.clone()]);
-    let mut numeric_csv = String::from("case,beta1,abar_v1_over_eps2_eps0.6\n");
-    for (k, (label, p)) in fig5a_cases().iter().enumerate() {
+    // the amplitude of Section 2's runs
+    let eps = Preset::Robot.input().eps;
+    let mut numeric_csv = format!("case,beta1,abar_v1_over_eps2_eps{eps}\n");
+    for (k, (label, p)) in section3_vehicles().iter().enumerate() {
         let series: Vec<(f64, f64)> = betas
             .iter()
             .map(|&b| {
@@ -240,10 +202,10 @@ pub fn fig5a(out: &Path, progress: &mut dyn FnMut(&str)) -> anyhow::Result<Vec<P
                     numeric_mean_acceleration(
                         &Nondimensional { beta1: b, ..*p },
                         Phi0::Pi,
-                        0.6,
+                        eps,
                         10,
                         Velocity::V1,
-                    ) / 0.36,
+                    ) / (eps * eps),
                 )
             })
             .collect();
@@ -251,7 +213,7 @@ pub fn fig5a(out: &Path, progress: &mut dyn FnMut(&str)) -> anyhow::Result<Vec<P
             numeric_csv += &format!("{},{b},{a}\n", k + 1);
         }
         panel.series.push(Series::new(
-            "simulated, eps = 0.6",
+            format!("simulated, eps = {eps}"),
             numeric,
             PALETTE[k],
             Stroke::Dashed,
@@ -273,30 +235,19 @@ pub fn fig5a(out: &Path, progress: &mut dyn FnMut(&str)) -> anyhow::Result<Vec<P
     Ok(written)
 }
 
-pub const LANDSHARK_MARKERS: [(f64, f64, &str); 3] = [
-    (1.8, 0.5, "x: alpha = 0.5"),
-    (1.8, 0.57, "+: alpha = 0.57"),
-    (1.8, 0.75, "*: alpha = 0.75"),
-];
+/// Figure 5b's markers (kappa, alpha, label): Figure 5c's vehicles.
+fn landshark_markers() -> Vec<(f64, f64, String)> {
+    LANDSHARK_ALPHAS
+        .iter()
+        .zip(["x", "+", "*"])
+        .map(|(&alpha, glyph)| (LANDSHARK_KAPPA, alpha, format!("{glyph}: alpha = {alpha}")))
+        .collect()
+}
 
 /// Figure 5b: the Landshark's (kappa, alpha) map about phi0 = pi.
 pub fn fig5b(out: &Path) -> anyhow::Result<Vec<PathBuf>> {
-    let spec = MapSpec {
-        base: Nondimensional::landshark(0.5, 1.0),
-        phi0: Phi0::Pi,
-        velocity: Velocity::V,
-        x: Axis::parse("kappa").unwrap(),
-        y: Axis::parse("alpha").unwrap(),
-        x_range: (0.0, 3.0),
-        y_range: (0.0, 1.0),
-        nx: 400,
-        ny: 400,
-    };
-    let map = reversal::compute(&spec);
-    let markers: Vec<(f64, f64, String)> = LANDSHARK_MARKERS
-        .iter()
-        .map(|(k, a, l)| (*k, *a, l.to_string()))
-        .collect();
+    let map = reversal::compute(&landshark_map());
+    let markers = landshark_markers();
     let png = out.join("fig5b.png");
     let data = out.join("fig5b.csv");
     write_atomic(&data, map.csv().as_bytes())?;
@@ -309,7 +260,7 @@ pub fn fig5b(out: &Path) -> anyhow::Result<Vec<PathBuf>> {
     Ok(vec![png, data])
 }
 
-/// What Figure 5c shows about the reversing Landshark (alpha = 0.57, kappa = 1.8, phi0 = pi).
+/// What Figure 5c shows about the reversing Landshark ([`LANDSHARK_REVERSING`]).
 #[derive(Clone, Debug, serde::Serialize)]
 pub struct Fig5cSummary {
     pub alpha: f64,
@@ -335,7 +286,7 @@ fn simulated_sign_change(p: &Nondimensional, grid: &[(f64, f64)]) -> Option<f64>
     let (mut lo, mut hi, sign_lo) = (pair[0].0, pair[1].0, pair[0].1.signum());
     while hi - lo > SIGN_CHANGE_TOLERANCE {
         let mid = 0.5 * (lo + hi);
-        let a = numeric_mean_acceleration(p, Phi0::Pi, mid, FIG5C_PERIODS, Velocity::V);
+        let a = numeric_mean_acceleration(p, LANDSHARK_PHI0, mid, FIG5C_PERIODS, Velocity::V);
         if a.signum() == sign_lo {
             lo = mid
         } else {
@@ -346,14 +297,16 @@ fn simulated_sign_change(p: &Nondimensional, grid: &[(f64, f64)]) -> Option<f64>
 }
 
 /// Figure 5c: mean acceleration of v against eps for the three Landshark vehicles of Fig 5b
-/// (kappa = 1.8; series and simulation, eps0 of each marked), and the reversing one
-/// (alpha = 0.57) alone with the series' eps0 and the simulated sign change marked.
+/// (series and simulation, eps0 of each marked), and the reversing one alone with the series'
+/// eps0 and the simulated sign change marked.
 pub fn fig5c(
     out: &Path,
     progress: &mut dyn FnMut(&str),
 ) -> anyhow::Result<(Vec<PathBuf>, Fig5cSummary)> {
     let mut panel = Panel::new(
-        "(c) Landshark mean acceleration vs amplitude (kappa = 1.8, phi0 = pi)",
+        format!(
+            "(c) Landshark mean acceleration vs amplitude (kappa = {LANDSHARK_KAPPA}, phi0 = {LANDSHARK_PHI0})"
+        ),
         "eps (rad)",
         "a_bar of v (nondimensional)",
     );
@@ -361,9 +314,9 @@ pub fn fig5c(
     let eps_numeric: Vec<f64> = (1..=24).map(|i| 0.05 * i as f64).collect();
     let mut csv = String::from("alpha,eps,asymptotic,numeric\n");
     let mut numerics = vec![];
-    for (k, (kappa, alpha, label)) in LANDSHARK_MARKERS.iter().enumerate() {
-        let p = Nondimensional::landshark(*alpha, *kappa);
-        let c = Coefficients::new(&p, Phi0::Pi);
+    for (k, (kappa, alpha, label)) in landshark_markers().iter().enumerate() {
+        let p = landshark(*alpha, *kappa);
+        let c = Coefficients::new(&p, LANDSHARK_PHI0);
         panel.series.push(Series::new(
             format!("{label}: a2 eps^2 + a4 eps^4"),
             eps_fine
@@ -378,7 +331,7 @@ pub fn fig5c(
             .map(|&e| {
                 (
                     e,
-                    numeric_mean_acceleration(&p, Phi0::Pi, e, FIG5C_PERIODS, Velocity::V),
+                    numeric_mean_acceleration(&p, LANDSHARK_PHI0, e, FIG5C_PERIODS, Velocity::V),
                 )
             })
             .collect();
@@ -410,13 +363,13 @@ pub fn fig5c(
     };
     panel.series.push(zero_line());
     // the reversing vehicle alone, where its sign change is visible
-    let (kappa, alpha, label) = LANDSHARK_MARKERS[1];
-    let p = Nondimensional::landshark(alpha, kappa);
+    let (kappa, alpha, label) = landshark_markers().swap_remove(LANDSHARK_REVERSING);
+    let p = landshark(alpha, kappa);
     let summary = Fig5cSummary {
         alpha,
         kappa,
-        simulated_sign_change_eps: simulated_sign_change(&p, &numerics[1]),
-        series_eps0: Coefficients::new(&p, Phi0::Pi).critical_amplitude(),
+        simulated_sign_change_eps: simulated_sign_change(&p, &numerics[LANDSHARK_REVERSING]),
+        series_eps0: Coefficients::new(&p, LANDSHARK_PHI0).critical_amplitude(),
         printed_eq26_eps0: (super::super::crosscheck::paper::eq26_a2(alpha, kappa)
             / super::super::crosscheck::paper::eq26_a4(alpha, kappa))
         .abs()
@@ -430,14 +383,14 @@ pub fn fig5c(
     zoom.series = vec![
         Series::new(
             format!("{label}: a2 eps^2 + a4 eps^4"),
-            panel.series[2].points.clone(),
-            PALETTE[1],
+            panel.series[2 * LANDSHARK_REVERSING].points.clone(),
+            PALETTE[LANDSHARK_REVERSING],
             Stroke::Solid,
         ),
         Series::new(
             format!("{label}: simulated"),
-            panel.series[3].points.clone(),
-            PALETTE[1],
+            panel.series[2 * LANDSHARK_REVERSING + 1].points.clone(),
+            PALETTE[LANDSHARK_REVERSING],
             Stroke::Dashed,
         ),
         zero_line(),

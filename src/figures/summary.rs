@@ -62,14 +62,7 @@ fn fig5a() -> Value {
         .copied()
         .filter(|&b| v1_a2(&disc, b) > 0.0)
         .collect();
-    let text = Nondimensional {
-        alpha: 0.5,
-        beta1: 0.0,
-        beta2: 0.5,
-        eta1: 1.0 / 22.0,
-        eta2: 1.0 / 12.0,
-        kappa: 0.1,
-    };
+    let text = crate::scenarios::section3_text_vehicle();
     let text_max = betas
         .iter()
         .map(|&b| v1_a2(&text, b))

@@ -84,18 +84,6 @@ impl Nondimensional {
         Ok(())
     }
 
-    /// Bazzi et al.'s Landshark: eta1 = eta2 = 1, beta1 = beta2 = 0.
-    pub fn landshark(alpha: f64, kappa: f64) -> Self {
-        Nondimensional {
-            alpha,
-            beta1: 0.0,
-            beta2: 0.0,
-            eta1: 1.0,
-            eta2: 1.0,
-            kappa,
-        }
-    }
-
     /// The dimensional vehicle with l1 = 1 m, m1 = 1 kg that has these ratios.
     pub fn to_physical_unit(&self) -> Physical {
         self.to_physical(1.0, 1.0)

@@ -11,6 +11,7 @@ use crate::crosscheck::paper;
 use crate::model::expansion as ex;
 use crate::model::series::{self, FourierTerm, Wave};
 use crate::params::{Nondimensional, Phi0};
+use crate::scenarios::{LANDSHARK_ALPHAS, LANDSHARK_KAPPA, landshark};
 use std::f64::consts::TAU;
 
 /// A coefficient printed for both phi0 (through zeta) compared with the derivation.
@@ -229,9 +230,11 @@ pub(super) fn eq24_entry() -> Entry {
 
 /// Eq (26): the Landshark's a2 and a4 about phi0 = pi.
 pub(super) fn eq26_entries() -> Vec<Entry> {
-    let points: Vec<Nondimensional> = [(0.5, 1.8), (0.57, 1.8), (0.75, 1.8), (0.3, 0.4)]
+    // Figure 5c's three vehicles and one far from them
+    let points: Vec<Nondimensional> = LANDSHARK_ALPHAS
         .iter()
-        .map(|&(a, k)| Nondimensional::landshark(a, k))
+        .map(|&alpha| landshark(alpha, LANDSHARK_KAPPA))
+        .chain([landshark(0.3, 0.4)])
         .collect();
     [
         (
