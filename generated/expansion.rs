@@ -26,7 +26,7 @@ pub fn a2_phi0_0(p: &Nondimensional) -> f64 {
     o0
 }
 /// `a2_phi0_0` as plain text.
-pub const A2_PHI0_0_TEXT: &str = "-1/2 * alpha * (alpha * beta1 + alpha * eta2 * kappa + alpha * beta2^2 * kappa + beta2 * kappa + eta1 + beta1^2) / ((-1 + alpha)^3 * (1 + kappa))";
+pub const A2_PHI0_0_TEXT: &str = "alpha * (eta1 + beta1^2 + beta2 * kappa + alpha * (beta1 + eta2 * kappa + beta2^2 * kappa)) / (2 * (1 - alpha)^3 * (1 + kappa))";
 /// b2 about phi0 = 0 (Section 3.2): coefficient of sin(2t) in v2.
 /// Nondimensional (eq 10); the closed form is in closed_forms.md.
 #[allow(unused_variables, clippy::all)]
@@ -53,7 +53,7 @@ pub fn b2_phi0_0(p: &Nondimensional) -> f64 {
     o0
 }
 /// `b2_phi0_0` as plain text.
-pub const B2_PHI0_0_TEXT: &str = "1/4 * alpha * (-2 - alpha * beta1 + alpha * eta2 * kappa - 2 * alpha * kappa + alpha * beta2^2 * kappa - beta2 * kappa + eta1 - beta1^2 - 2 * beta1^2 * kappa) / ((-1 + alpha)^3 * (1 + kappa))";
+pub const B2_PHI0_0_TEXT: &str = "alpha * (2 - eta1 + beta1^2 + beta2 * kappa + 2 * beta1^2 * kappa + alpha * (beta1 + 2 * kappa - eta2 * kappa - beta2^2 * kappa)) / (4 * (1 - alpha)^3 * (1 + kappa))";
 /// a4 about phi0 = 0 (Section 3.2): secular (t) coefficient of v4: mean acceleration of v at order eps^4.
 /// Nondimensional (eq 10); the closed form is in closed_forms.md.
 #[allow(unused_variables, clippy::all)]
@@ -812,7 +812,7 @@ pub fn a2_phi0_pi(p: &Nondimensional) -> f64 {
     o0
 }
 /// `a2_phi0_pi` as plain text.
-pub const A2_PHI0_PI_TEXT: &str = "-1/2 * alpha * (alpha * beta1 + alpha * eta2 * kappa + alpha * beta2^2 * kappa - beta2 * kappa - eta1 - beta1^2) / ((1 + alpha)^3 * (1 + kappa))";
+pub const A2_PHI0_PI_TEXT: &str = "alpha * (eta1 + beta1^2 + beta2 * kappa - alpha * (beta1 + eta2 * kappa + beta2^2 * kappa)) / (2 * (1 + alpha)^3 * (1 + kappa))";
 /// b2 about phi0 = pi (Section 3.2): coefficient of sin(2t) in v2.
 /// Nondimensional (eq 10); the closed form is in closed_forms.md.
 #[allow(unused_variables, clippy::all)]
@@ -838,7 +838,7 @@ pub fn b2_phi0_pi(p: &Nondimensional) -> f64 {
     o0
 }
 /// `b2_phi0_pi` as plain text.
-pub const B2_PHI0_PI_TEXT: &str = "1/4 * alpha * (2 - alpha * beta1 + alpha * eta2 * kappa - 2 * alpha * kappa + alpha * beta2^2 * kappa + beta2 * kappa - eta1 + beta1^2 + 2 * beta1^2 * kappa) / ((1 + alpha)^3 * (1 + kappa))";
+pub const B2_PHI0_PI_TEXT: &str = "alpha * (2 - eta1 + beta1^2 + beta2 * kappa + 2 * beta1^2 * kappa - alpha * (beta1 + 2 * kappa - eta2 * kappa - beta2^2 * kappa)) / (4 * (1 + alpha)^3 * (1 + kappa))";
 /// a4 about phi0 = pi (Section 3.2): secular (t) coefficient of v4: mean acceleration of v at order eps^4.
 /// Nondimensional (eq 10); the closed form is in closed_forms.md.
 #[allow(unused_variables, clippy::all)]
@@ -1575,7 +1575,7 @@ pub fn a2_beta2_half_phi0_pi(p: &Nondimensional) -> f64 {
     o0
 }
 /// `a2_beta2_half_phi0_pi` as plain text.
-pub const A2_BETA2_HALF_PHI0_PI_TEXT: &str = "-1/8 * alpha * (4 * alpha * beta1 + 4 * alpha * eta2 * kappa + alpha * kappa - 4 * eta1 - 2 * kappa - 4 * beta1^2) / ((1 + alpha)^3 * (1 + kappa))";
+pub const A2_BETA2_HALF_PHI0_PI_TEXT: &str = "alpha * (4 * eta1 + 2 * kappa + 4 * beta1^2 - alpha * (4 * beta1 + kappa + 4 * eta2 * kappa)) / (8 * (1 + alpha)^3 * (1 + kappa))";
 /// v1_a2 about phi0 = pi with beta2 = 1/2 (the case of eq 24); nondimensional (eq 10).
 #[allow(unused_variables, clippy::all)]
 pub fn v1_a2_beta2_half_phi0_pi(p: &Nondimensional) -> f64 {
@@ -1600,7 +1600,7 @@ pub fn v1_a2_beta2_half_phi0_pi(p: &Nondimensional) -> f64 {
     o0
 }
 /// `v1_a2_beta2_half_phi0_pi` as plain text.
-pub const V1_A2_BETA2_HALF_PHI0_PI_TEXT: &str = "1/8 * alpha * (4 * alpha * beta1 + 4 * alpha * eta2 * kappa + alpha * kappa - 4 * eta1 - 2 * kappa - 4 * beta1^2) / ((1 + alpha)^2 * (1 + kappa))";
+pub const V1_A2_BETA2_HALF_PHI0_PI_TEXT: &str = "-alpha * (4 * eta1 + 2 * kappa + 4 * beta1^2 - alpha * (4 * beta1 + kappa + 4 * eta2 * kappa)) / (8 * (1 + alpha)^2 * (1 + kappa))";
 /// Landshark a2 about phi0 = pi: eta1 = eta2 = 1, beta1 = beta2 = 0 (eq 26); nondimensional (eq 10).
 #[allow(unused_variables, clippy::all)]
 pub fn landshark_a2_phi0_pi(p: &Nondimensional) -> f64 {
@@ -1616,7 +1616,7 @@ pub fn landshark_a2_phi0_pi(p: &Nondimensional) -> f64 {
     o0
 }
 /// `landshark_a2_phi0_pi` as plain text.
-pub const LANDSHARK_A2_PHI0_PI_TEXT: &str = "-1/2 * alpha * (-1 + alpha * kappa) / ((1 + alpha)^3 * (1 + kappa))";
+pub const LANDSHARK_A2_PHI0_PI_TEXT: &str = "alpha * (1 - alpha * kappa) / (2 * (1 + alpha)^3 * (1 + kappa))";
 /// Landshark a4 about phi0 = pi: eta1 = eta2 = 1, beta1 = beta2 = 0 (eq 26); nondimensional (eq 10).
 #[allow(unused_variables, clippy::all)]
 pub fn landshark_a4_phi0_pi(p: &Nondimensional) -> f64 {
@@ -1636,4 +1636,4 @@ pub fn landshark_a4_phi0_pi(p: &Nondimensional) -> f64 {
     o0
 }
 /// `landshark_a4_phi0_pi` as plain text.
-pub const LANDSHARK_A4_PHI0_PI_TEXT: &str = "-1/16 * alpha^2 * (-4 + alpha + 4 * alpha * kappa - kappa) / ((1 + alpha)^5 * (1 + kappa))";
+pub const LANDSHARK_A4_PHI0_PI_TEXT: &str = "alpha^2 * (4 + kappa - alpha * (1 + 4 * kappa)) / (16 * (1 + alpha)^5 * (1 + kappa))";

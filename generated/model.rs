@@ -279,6 +279,6 @@ pub fn normal_force_system(
     ([[o0, o1, o2], [o3, o4, o5], [o6, o7, o8]], [o9, o10, o11])
 }
 /// `normal_force_system` as plain text: the matrix A, rows separated by `;`.
-pub const NORMAL_FORCE_MATRIX_TEXT: &str = "[1, 1, 1]; [d, -d, -sin(phi) * l2]; [0, 0, -(cos(phi) * l2 - l1)]";
+pub const NORMAL_FORCE_MATRIX_TEXT: &str = "[1, 1, 1]; [d, -d, -sin(phi) * l2]; [0, 0, l1 - cos(phi) * l2]";
 /// `normal_force_system` as plain text: the right-hand side.
-pub const NORMAL_FORCE_RHS_TEXT: &str = "[g * (m1 + m2); -sin(phi) * m2 * g * (l2 - b2); -g * (cos(phi) * l2 * m2 - cos(phi) * b2 * m2 - l1 * m2 - b1 * m1)]";
+pub const NORMAL_FORCE_RHS_TEXT: &str = "[g * (m1 + m2); sin(phi) * g * m2 * (b2 - l2); g * (b1 * m1 + l1 * m2 + cos(phi) * b2 * m2 - cos(phi) * l2 * m2)]";

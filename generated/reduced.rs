@@ -159,7 +159,7 @@ pub fn null_space(phi: f64, p: &Nondimensional) -> [[f64; 2]; 4] {
     let o7 = 0.0;
     [[o0, o1], [o2, o3], [o4, o5], [o6, o7]]
 }
-/// g(phi) = phi'/u of eq (14): g = 1 - 2 * cos(phi) * alpha - cos(phi)^2 * beta1^2 + alpha^2 + beta1^2.
+/// g(phi) = phi'/u of eq (14): g = 1 + beta1^2 - beta1^2 * cos(phi)^2 - 2 * alpha * cos(phi) + alpha^2.
 #[allow(unused_variables, clippy::all)]
 pub fn g(phi: f64, p: &Nondimensional) -> f64 {
     let Nondimensional { alpha, beta1, beta2, eta1, eta2, kappa } = *p;

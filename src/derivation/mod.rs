@@ -10,6 +10,7 @@
 
 pub mod algebra;
 pub mod determinants;
+pub mod display;
 pub mod emit;
 pub mod expansion;
 pub mod fourier;
@@ -19,7 +20,8 @@ pub mod reduction;
 pub mod symbols;
 
 use algebra::{Matrix, factor_for_display};
-use emit::{Dialect, MarkdownFile, Printer, RustFile};
+use display::{Dialect, Display, checked_plain as plain, latex};
+use emit::{MarkdownFile, RustFile};
 use expansion::{Expansion, Phi0};
 use fourier::{FourierPoly, Wave};
 use symbolica::prelude::*;
@@ -56,24 +58,6 @@ pub fn run() -> Vec<(&'static str, String)> {
         ("determinants.rs", determinants),
         ("closed_forms.md", md.buf),
     ]
-}
-
-fn latex(a: &Atom) -> String {
-    let rename = |n: &str| n.to_string();
-    Printer {
-        dialect: Dialect::Latex,
-        rename: &rename,
-    }
-    .print(a)
-}
-
-fn plain(a: &Atom) -> String {
-    let rename = |n: &str| n.to_string();
-    Printer {
-        dialect: Dialect::Plain,
-        rename: &rename,
-    }
-    .print(a)
 }
 
 const PHYSICAL: &str = "let Physical { l1, l2, b1, b2, m1, m2, j1, j2 } = *p;";
@@ -186,11 +170,11 @@ fn readable(a: &Atom) -> String {
         "stheta" => "sin(theta)".to_string(),
         other => other.to_string(),
     };
-    Printer {
+    Display {
         dialect: Dialect::Plain,
         rename: &rename,
     }
-    .print(a)
+    .render(a)
 }
 
 fn emit_reduced(red: &reduction::Reduction, md: &mut MarkdownFile) -> String {
@@ -262,7 +246,7 @@ fn emit_reduced(red: &reduction::Reduction, md: &mut MarkdownFile) -> String {
 
     md.heading(2, "Reduction (eqs 13-16)");
     for (name, w) in [("w_u", &red.w_u), ("w_v", &red.w_v)] {
-        let entries: Vec<String> = w.iter().map(latex).collect();
+        let entries: Vec<String> = w.iter().map(|e| latex(&factor_for_display(e))).collect();
         md.equation(
             &format!("\\mathbf{{{name}}}"),
             &format!(
