@@ -5,9 +5,10 @@
 use crate::params::Nondimensional;
 /// Delta = det A; A of eq (31), nondimensional, theta = 0 (Table 2).
 #[allow(unused_variables, clippy::all)]
+#[inline]
 pub fn det_a(phi: f64, p: &Nondimensional) -> f64 {
     let Nondimensional { alpha, beta1, beta2, eta1, eta2, kappa } = *p;
-    let (sphi, cphi) = phi.sin_cos();
+    let (sphi, cphi) = crate::model::sin_cos(phi);
     let t0 = alpha * alpha;
     let t1 = beta2 * beta2;
     let t1 = eta2 + t1;
@@ -34,9 +35,10 @@ pub fn det_a(phi: f64, p: &Nondimensional) -> f64 {
 }
 /// Delta_4 = det of A without rows/columns 4; A of eq (31), nondimensional, theta = 0 (Table 2).
 #[allow(unused_variables, clippy::all)]
+#[inline]
 pub fn det_a_4(phi: f64, p: &Nondimensional) -> f64 {
     let Nondimensional { alpha, beta1, beta2, eta1, eta2, kappa } = *p;
-    let (sphi, cphi) = phi.sin_cos();
+    let (sphi, cphi) = crate::model::sin_cos(phi);
     let o0 = beta2 * beta2;
     let o0 = eta2 + o0;
     let t1 = -o0;
@@ -64,9 +66,10 @@ pub fn det_a_4(phi: f64, p: &Nondimensional) -> f64 {
 }
 /// Delta_5 = det of A without rows/columns 5; A of eq (31), nondimensional, theta = 0 (Table 2).
 #[allow(unused_variables, clippy::all)]
+#[inline]
 pub fn det_a_5(phi: f64, p: &Nondimensional) -> f64 {
     let Nondimensional { alpha, beta1, beta2, eta1, eta2, kappa } = *p;
-    let (sphi, cphi) = phi.sin_cos();
+    let (sphi, cphi) = crate::model::sin_cos(phi);
     let t0 = alpha * alpha;
     let t1 = beta1 + (-2.0);
     let t1 = beta1 * t1;
@@ -93,9 +96,10 @@ pub fn det_a_5(phi: f64, p: &Nondimensional) -> f64 {
 }
 /// Delta_6 = det of A without rows/columns 6; A of eq (31), nondimensional, theta = 0 (Table 2).
 #[allow(unused_variables, clippy::all)]
+#[inline]
 pub fn det_a_6(phi: f64, p: &Nondimensional) -> f64 {
     let Nondimensional { alpha, beta1, beta2, eta1, eta2, kappa } = *p;
-    let (sphi, cphi) = phi.sin_cos();
+    let (sphi, cphi) = crate::model::sin_cos(phi);
     let t0 = alpha * alpha;
     let t1 = cphi * cphi;
     let t2 = beta1 * beta1;
@@ -123,9 +127,10 @@ pub fn det_a_6(phi: f64, p: &Nondimensional) -> f64 {
 }
 /// Delta_45 = det of A without rows/columns 4, 5; A of eq (31), nondimensional, theta = 0 (Table 2).
 #[allow(unused_variables, clippy::all)]
+#[inline]
 pub fn det_a_45(phi: f64, p: &Nondimensional) -> f64 {
     let Nondimensional { alpha, beta1, beta2, eta1, eta2, kappa } = *p;
-    let (sphi, cphi) = phi.sin_cos();
+    let (sphi, cphi) = crate::model::sin_cos(phi);
     let t0 = 2.0 * beta1;
     let t0 = (-2.0) + t0;
     let t1 = kappa * t0;
@@ -152,9 +157,10 @@ pub fn det_a_45(phi: f64, p: &Nondimensional) -> f64 {
 }
 /// Delta_46 = det of A without rows/columns 4, 6; A of eq (31), nondimensional, theta = 0 (Table 2).
 #[allow(unused_variables, clippy::all)]
+#[inline]
 pub fn det_a_46(phi: f64, p: &Nondimensional) -> f64 {
     let Nondimensional { alpha, beta1, beta2, eta1, eta2, kappa } = *p;
-    let (sphi, cphi) = phi.sin_cos();
+    let (sphi, cphi) = crate::model::sin_cos(phi);
     let t0 = 2.0 * beta2;
     let t0 = (-2.0) + t0;
     let t0 = cphi * t0;
@@ -182,9 +188,10 @@ pub fn det_a_46(phi: f64, p: &Nondimensional) -> f64 {
 }
 /// Delta_56 = det of A without rows/columns 5, 6; A of eq (31), nondimensional, theta = 0 (Table 2).
 #[allow(unused_variables, clippy::all)]
+#[inline]
 pub fn det_a_56(phi: f64, p: &Nondimensional) -> f64 {
     let Nondimensional { alpha, beta1, beta2, eta1, eta2, kappa } = *p;
-    let (sphi, cphi) = phi.sin_cos();
+    let (sphi, cphi) = crate::model::sin_cos(phi);
     let t0 = alpha * alpha;
     let t1 = -beta2;
     let t1 = 2.0 + t1;
@@ -227,9 +234,10 @@ pub fn det_a_56(phi: f64, p: &Nondimensional) -> f64 {
 }
 /// Delta_456 = det of A without rows/columns 4, 5, 6; A of eq (31), nondimensional, theta = 0 (Table 2).
 #[allow(unused_variables, clippy::all)]
+#[inline]
 pub fn det_a_456(phi: f64, p: &Nondimensional) -> f64 {
     let Nondimensional { alpha, beta1, beta2, eta1, eta2, kappa } = *p;
-    let (sphi, cphi) = phi.sin_cos();
+    let (sphi, cphi) = crate::model::sin_cos(phi);
     let t0 = kappa + 1.0;
     let t1 = -eta1;
     let o0 = 2.0 * beta2;

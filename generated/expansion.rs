@@ -7,6 +7,7 @@ use crate::model::series::{FourierTerm, Wave};
 /// a2 about phi0 = 0 (Section 3.2): secular (t) coefficient of v2: mean acceleration of v at order eps^2.
 /// Nondimensional (eq 10); the closed form is in closed_forms.md.
 #[allow(unused_variables, clippy::all)]
+#[inline]
 pub fn a2_phi0_0(p: &Nondimensional) -> f64 {
     let Nondimensional { alpha, beta1, beta2, eta1, eta2, kappa } = *p;
     let t0 = alpha + (-1.0);
@@ -30,6 +31,7 @@ pub const A2_PHI0_0_TEXT: &str = "alpha * (eta1 + beta1^2 + beta2 * kappa + alph
 /// b2 about phi0 = 0 (Section 3.2): coefficient of sin(2t) in v2.
 /// Nondimensional (eq 10); the closed form is in closed_forms.md.
 #[allow(unused_variables, clippy::all)]
+#[inline]
 pub fn b2_phi0_0(p: &Nondimensional) -> f64 {
     let Nondimensional { alpha, beta1, beta2, eta1, eta2, kappa } = *p;
     let t0 = alpha + (-1.0);
@@ -57,6 +59,7 @@ pub const B2_PHI0_0_TEXT: &str = "alpha * (2 - eta1 + beta1^2 + beta2 * kappa + 
 /// a4 about phi0 = 0 (Section 3.2): secular (t) coefficient of v4: mean acceleration of v at order eps^4.
 /// Nondimensional (eq 10); the closed form is in closed_forms.md.
 #[allow(unused_variables, clippy::all)]
+#[inline]
 pub fn a4_phi0_0(p: &Nondimensional) -> f64 {
     let Nondimensional { alpha, beta1, beta2, eta1, eta2, kappa } = *p;
     let t0 = alpha + (-1.0);
@@ -156,6 +159,7 @@ pub fn a4_phi0_0(p: &Nondimensional) -> f64 {
 /// b4 about phi0 = 0 (Section 3.2): coefficient of sin(2t) in v4.
 /// Nondimensional (eq 10); the closed form is in closed_forms.md.
 #[allow(unused_variables, clippy::all)]
+#[inline]
 pub fn b4_phi0_0(p: &Nondimensional) -> f64 {
     let Nondimensional { alpha, beta1, beta2, eta1, eta2, kappa } = *p;
     let t0 = alpha + (-1.0);
@@ -269,6 +273,7 @@ pub fn b4_phi0_0(p: &Nondimensional) -> f64 {
 /// d4 about phi0 = 0 (Section 3.2): coefficient of t cos(2t) in v4.
 /// Nondimensional (eq 10); the closed form is in closed_forms.md.
 #[allow(unused_variables, clippy::all)]
+#[inline]
 pub fn d4_phi0_0(p: &Nondimensional) -> f64 {
     let Nondimensional { alpha, beta1, beta2, eta1, eta2, kappa } = *p;
     let t0 = alpha + (-1.0);
@@ -301,6 +306,7 @@ pub fn d4_phi0_0(p: &Nondimensional) -> f64 {
 /// v1_a2 about phi0 = 0 (Section 3.2): mean acceleration of the forward speed v1 at order eps^2 (slope of its per-period average).
 /// Nondimensional (eq 10); the closed form is in closed_forms.md.
 #[allow(unused_variables, clippy::all)]
+#[inline]
 pub fn v1_a2_phi0_0(p: &Nondimensional) -> f64 {
     let Nondimensional { alpha, beta1, beta2, eta1, eta2, kappa } = *p;
     let t0 = alpha + (-1.0);
@@ -322,6 +328,7 @@ pub fn v1_a2_phi0_0(p: &Nondimensional) -> f64 {
 /// v1_a4 about phi0 = 0 (Section 3.2): mean acceleration of the forward speed v1 at order eps^4 (slope of its per-period average).
 /// Nondimensional (eq 10); the closed form is in closed_forms.md.
 #[allow(unused_variables, clippy::all)]
+#[inline]
 pub fn v1_a4_phi0_0(p: &Nondimensional) -> f64 {
     let Nondimensional { alpha, beta1, beta2, eta1, eta2, kappa } = *p;
     let t0 = alpha + (-1.0);
@@ -418,6 +425,7 @@ pub fn v1_a4_phi0_0(p: &Nondimensional) -> f64 {
 }
 /// Every term of v2(t) about phi0 = 0 (Section 3.2): sum of coeff t^t_power cos|sin(harmonic t).
 #[allow(unused_variables, clippy::all)]
+#[inline]
 pub fn v2_terms_phi0_0(p: &Nondimensional) -> [FourierTerm; 2] {
     let Nondimensional { alpha, beta1, beta2, eta1, eta2, kappa } = *p;
     let t0 = alpha + (-1.0);
@@ -464,6 +472,7 @@ pub fn v2_terms_phi0_0(p: &Nondimensional) -> [FourierTerm; 2] {
 }
 /// Every term of v4(t) about phi0 = 0 (Section 3.2): sum of coeff t^t_power cos|sin(harmonic t).
 #[allow(unused_variables, clippy::all)]
+#[inline]
 pub fn v4_terms_phi0_0(p: &Nondimensional) -> [FourierTerm; 4] {
     let Nondimensional { alpha, beta1, beta2, eta1, eta2, kappa } = *p;
     let t0 = alpha + (-1.0);
@@ -791,6 +800,7 @@ pub fn v4_terms_phi0_0(p: &Nondimensional) -> [FourierTerm; 4] {
 /// a2 about phi0 = pi (Section 3.2): secular (t) coefficient of v2: mean acceleration of v at order eps^2.
 /// Nondimensional (eq 10); the closed form is in closed_forms.md.
 #[allow(unused_variables, clippy::all)]
+#[inline]
 pub fn a2_phi0_pi(p: &Nondimensional) -> f64 {
     let Nondimensional { alpha, beta1, beta2, eta1, eta2, kappa } = *p;
     let t0 = alpha + 1.0;
@@ -816,6 +826,7 @@ pub const A2_PHI0_PI_TEXT: &str = "alpha * (eta1 + beta1^2 + beta2 * kappa - alp
 /// b2 about phi0 = pi (Section 3.2): coefficient of sin(2t) in v2.
 /// Nondimensional (eq 10); the closed form is in closed_forms.md.
 #[allow(unused_variables, clippy::all)]
+#[inline]
 pub fn b2_phi0_pi(p: &Nondimensional) -> f64 {
     let Nondimensional { alpha, beta1, beta2, eta1, eta2, kappa } = *p;
     let t0 = alpha + 1.0;
@@ -842,6 +853,7 @@ pub const B2_PHI0_PI_TEXT: &str = "alpha * (2 - eta1 + beta1^2 + beta2 * kappa +
 /// a4 about phi0 = pi (Section 3.2): secular (t) coefficient of v4: mean acceleration of v at order eps^4.
 /// Nondimensional (eq 10); the closed form is in closed_forms.md.
 #[allow(unused_variables, clippy::all)]
+#[inline]
 pub fn a4_phi0_pi(p: &Nondimensional) -> f64 {
     let Nondimensional { alpha, beta1, beta2, eta1, eta2, kappa } = *p;
     let t0 = alpha + 1.0;
@@ -943,6 +955,7 @@ pub fn a4_phi0_pi(p: &Nondimensional) -> f64 {
 /// b4 about phi0 = pi (Section 3.2): coefficient of sin(2t) in v4.
 /// Nondimensional (eq 10); the closed form is in closed_forms.md.
 #[allow(unused_variables, clippy::all)]
+#[inline]
 pub fn b4_phi0_pi(p: &Nondimensional) -> f64 {
     let Nondimensional { alpha, beta1, beta2, eta1, eta2, kappa } = *p;
     let t0 = alpha + 1.0;
@@ -1051,6 +1064,7 @@ pub fn b4_phi0_pi(p: &Nondimensional) -> f64 {
 /// d4 about phi0 = pi (Section 3.2): coefficient of t cos(2t) in v4.
 /// Nondimensional (eq 10); the closed form is in closed_forms.md.
 #[allow(unused_variables, clippy::all)]
+#[inline]
 pub fn d4_phi0_pi(p: &Nondimensional) -> f64 {
     let Nondimensional { alpha, beta1, beta2, eta1, eta2, kappa } = *p;
     let t0 = alpha + 1.0;
@@ -1084,6 +1098,7 @@ pub fn d4_phi0_pi(p: &Nondimensional) -> f64 {
 /// v1_a2 about phi0 = pi (Section 3.2): mean acceleration of the forward speed v1 at order eps^2 (slope of its per-period average).
 /// Nondimensional (eq 10); the closed form is in closed_forms.md.
 #[allow(unused_variables, clippy::all)]
+#[inline]
 pub fn v1_a2_phi0_pi(p: &Nondimensional) -> f64 {
     let Nondimensional { alpha, beta1, beta2, eta1, eta2, kappa } = *p;
     let t0 = alpha + 1.0;
@@ -1107,6 +1122,7 @@ pub fn v1_a2_phi0_pi(p: &Nondimensional) -> f64 {
 /// v1_a4 about phi0 = pi (Section 3.2): mean acceleration of the forward speed v1 at order eps^4 (slope of its per-period average).
 /// Nondimensional (eq 10); the closed form is in closed_forms.md.
 #[allow(unused_variables, clippy::all)]
+#[inline]
 pub fn v1_a4_phi0_pi(p: &Nondimensional) -> f64 {
     let Nondimensional { alpha, beta1, beta2, eta1, eta2, kappa } = *p;
     let t0 = alpha + 1.0;
@@ -1203,6 +1219,7 @@ pub fn v1_a4_phi0_pi(p: &Nondimensional) -> f64 {
 }
 /// Every term of v2(t) about phi0 = pi (Section 3.2): sum of coeff t^t_power cos|sin(harmonic t).
 #[allow(unused_variables, clippy::all)]
+#[inline]
 pub fn v2_terms_phi0_pi(p: &Nondimensional) -> [FourierTerm; 2] {
     let Nondimensional { alpha, beta1, beta2, eta1, eta2, kappa } = *p;
     let t0 = alpha + 1.0;
@@ -1250,6 +1267,7 @@ pub fn v2_terms_phi0_pi(p: &Nondimensional) -> [FourierTerm; 2] {
 }
 /// Every term of v4(t) about phi0 = pi (Section 3.2): sum of coeff t^t_power cos|sin(harmonic t).
 #[allow(unused_variables, clippy::all)]
+#[inline]
 pub fn v4_terms_phi0_pi(p: &Nondimensional) -> [FourierTerm; 4] {
     let Nondimensional { alpha, beta1, beta2, eta1, eta2, kappa } = *p;
     let o1 = alpha + 1.0;
@@ -1553,6 +1571,7 @@ pub fn v4_terms_phi0_pi(p: &Nondimensional) -> [FourierTerm; 4] {
 }
 /// a2 about phi0 = pi with beta2 = 1/2 (the case of eq 24); nondimensional (eq 10).
 #[allow(unused_variables, clippy::all)]
+#[inline]
 pub fn a2_beta2_half_phi0_pi(p: &Nondimensional) -> f64 {
     let Nondimensional { alpha, beta1, beta2, eta1, eta2, kappa } = *p;
     let t0 = alpha + 1.0;
@@ -1578,6 +1597,7 @@ pub fn a2_beta2_half_phi0_pi(p: &Nondimensional) -> f64 {
 pub const A2_BETA2_HALF_PHI0_PI_TEXT: &str = "alpha * (4 * eta1 + 2 * kappa + 4 * beta1^2 - alpha * (4 * beta1 + kappa + 4 * eta2 * kappa)) / (8 * (1 + alpha)^3 * (1 + kappa))";
 /// v1_a2 about phi0 = pi with beta2 = 1/2 (the case of eq 24); nondimensional (eq 10).
 #[allow(unused_variables, clippy::all)]
+#[inline]
 pub fn v1_a2_beta2_half_phi0_pi(p: &Nondimensional) -> f64 {
     let Nondimensional { alpha, beta1, beta2, eta1, eta2, kappa } = *p;
     let t0 = alpha + 1.0;
@@ -1603,6 +1623,7 @@ pub fn v1_a2_beta2_half_phi0_pi(p: &Nondimensional) -> f64 {
 pub const V1_A2_BETA2_HALF_PHI0_PI_TEXT: &str = "-alpha * (4 * eta1 + 2 * kappa + 4 * beta1^2 - alpha * (4 * beta1 + kappa + 4 * eta2 * kappa)) / (8 * (1 + alpha)^2 * (1 + kappa))";
 /// Landshark a2 about phi0 = pi: eta1 = eta2 = 1, beta1 = beta2 = 0 (eq 26); nondimensional (eq 10).
 #[allow(unused_variables, clippy::all)]
+#[inline]
 pub fn landshark_a2_phi0_pi(p: &Nondimensional) -> f64 {
     let Nondimensional { alpha, beta1, beta2, eta1, eta2, kappa } = *p;
     let o0 = alpha * kappa;
@@ -1619,6 +1640,7 @@ pub fn landshark_a2_phi0_pi(p: &Nondimensional) -> f64 {
 pub const LANDSHARK_A2_PHI0_PI_TEXT: &str = "alpha * (1 - alpha * kappa) / (2 * (1 + alpha)^3 * (1 + kappa))";
 /// Landshark a4 about phi0 = pi: eta1 = eta2 = 1, beta1 = beta2 = 0 (eq 26); nondimensional (eq 10).
 #[allow(unused_variables, clippy::all)]
+#[inline]
 pub fn landshark_a4_phi0_pi(p: &Nondimensional) -> f64 {
     let Nondimensional { alpha, beta1, beta2, eta1, eta2, kappa } = *p;
     let o0 = alpha * alpha;

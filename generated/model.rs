@@ -12,16 +12,39 @@ pub struct Terms {
     pub constraint_drift: [f64; 2],
     pub forward_speed: f64,
 }
+/// cos and sin of the state's angles theta and phi: computed once per state and shared by
+/// the functions that take them (they are the only way the angles enter the model).
+#[derive(Clone, Copy, Debug)]
+pub struct Angles {
+    pub ctheta: f64,
+    pub stheta: f64,
+    pub cphi: f64,
+    pub sphi: f64,
+}
+impl Angles {
+    /// The angles of q = (x, y, theta, phi).
+    pub fn of(q: &[f64; 4]) -> Self {
+        let (stheta, ctheta) = crate::model::sin_cos(q[2]);
+        let (sphi, cphi) = crate::model::sin_cos(q[3]);
+        Angles {
+            ctheta,
+            stheta,
+            cphi,
+            sphi,
+        }
+    }
+}
 /// Kinetic energy T(q, q') of eq (6), J.
 ///
 /// T = 1/2 sum_i (m_i |c_i'|^2 + J_i omega_i^2), omega_1 = theta', omega_2 = theta' + phi'; h_i = l_i - b_i.
 #[allow(unused_variables, clippy::all)]
+#[inline]
 pub fn kinetic_energy(q: &[f64; 4], qd: &[f64; 4], p: &Physical) -> f64 {
     let Physical { l1, l2, b1, b2, m1, m2, j1, j2 } = *p;
     let (h1, h2) = (l1 - b1, l2 - b2);
     let [x, y, theta, phi] = *q;
-    let (stheta, ctheta) = theta.sin_cos();
-    let (sphi, cphi) = phi.sin_cos();
+    let (stheta, ctheta) = crate::model::sin_cos(theta);
+    let (sphi, cphi) = crate::model::sin_cos(phi);
     let [xd, yd, thetad, phid] = *qd;
     let t0 = cphi * h2;
     let t1 = -h1;
@@ -76,7 +99,7 @@ pub fn kinetic_energy(q: &[f64; 4], qd: &[f64; 4], p: &Physical) -> f64 {
     let o0 = t7 + t3 + t1;
     o0
 }
-/// The terms of eqs (7)-(9) at one state, evaluated together (common subexpressions once):
+/// The terms of eqs (7)-(9) at one state (its angles given by their cos and sin), evaluated together (common subexpressions once):
 ///
 /// - M(q), eqs (6)-(8): M_ij = d^2 T / dq'_i dq'_j, rows/columns (x, y, theta, phi);
 /// - B(q, q'), eq (7), from Euler-Lagrange: B_i = sum_j d(dT/dq'_i)/dq_j q'_j - dT/dq_i;
@@ -86,12 +109,11 @@ pub fn kinetic_energy(q: &[f64; 4], qd: &[f64; 4], p: &Physical) -> f64 {
 ///
 /// SI units; h_i = l_i - b_i.
 #[allow(unused_variables, clippy::all)]
-pub fn constrained_terms(q: &[f64; 4], qd: &[f64; 4], p: &Physical) -> Terms {
+#[inline]
+pub fn constrained_terms_at(angles: &Angles, qd: &[f64; 4], p: &Physical) -> Terms {
     let Physical { l1, l2, b1, b2, m1, m2, j1, j2 } = *p;
     let (h1, h2) = (l1 - b1, l2 - b2);
-    let [x, y, theta, phi] = *q;
-    let (stheta, ctheta) = theta.sin_cos();
-    let (sphi, cphi) = phi.sin_cos();
+    let Angles { ctheta, stheta, cphi, sphi } = *angles;
     let [xd, yd, thetad, phid] = *qd;
     let o0 = m1 + m2;
     let o25 = -h1;
@@ -216,28 +238,39 @@ pub fn constrained_terms(q: &[f64; 4], qd: &[f64; 4], p: &Physical) -> Terms {
         forward_speed: o30,
     }
 }
+/// As [`constrained_terms_at`], with the angles' cos and sin computed from q.
+#[allow(unused_variables, clippy::all)]
+#[inline]
+pub fn constrained_terms(q: &[f64; 4], qd: &[f64; 4], p: &Physical) -> Terms {
+    constrained_terms_at(&Angles::of(q), qd, p)
+}
 /// M(q) alone: the `mass_matrix` of [`constrained_terms`].
 #[allow(unused_variables, clippy::all)]
+#[inline]
 pub fn mass_matrix(q: &[f64; 4], p: &Physical) -> [[f64; 4]; 4] {
     constrained_terms(q, &[0.0; 4], p).mass_matrix
 }
 /// B(q, q') alone: the `velocity_terms` of [`constrained_terms`].
 #[allow(unused_variables, clippy::all)]
+#[inline]
 pub fn velocity_terms(q: &[f64; 4], qd: &[f64; 4], p: &Physical) -> [f64; 4] {
     constrained_terms(q, qd, p).velocity_terms
 }
 /// W(q) alone: the `constraint_rows` of [`constrained_terms`].
 #[allow(unused_variables, clippy::all)]
+#[inline]
 pub fn constraint_rows(q: &[f64; 4], p: &Physical) -> [[f64; 4]; 2] {
     constrained_terms(q, &[0.0; 4], p).constraint_rows
 }
 /// W'(q, q') q' alone: the `constraint_drift` of [`constrained_terms`].
 #[allow(unused_variables, clippy::all)]
+#[inline]
 pub fn constraint_drift(q: &[f64; 4], qd: &[f64; 4], p: &Physical) -> [f64; 2] {
     constrained_terms(q, qd, p).constraint_drift
 }
 /// v1 = p_1' . e_1 alone: the `forward_speed` of [`constrained_terms`].
 #[allow(unused_variables, clippy::all)]
+#[inline]
 pub fn forward_speed(q: &[f64; 4], qd: &[f64; 4], p: &Physical) -> f64 {
     constrained_terms(q, qd, p).forward_speed
 }
@@ -245,15 +278,16 @@ pub fn forward_speed(q: &[f64; 4], qd: &[f64; 4], p: &Physical) -> f64 {
 ///
 /// Rows: vertical forces; moments about p1 across link 1 (y) and along it (x), with the rear wheels at p1 +- d e1_perp, the front axle at p2 and the masses at c1, c2; d = half the rear track (m), g gravity (m/s^2).
 #[allow(unused_variables, clippy::all)]
+#[inline]
 pub fn normal_force_system(
-    phi: f64,
+    cphi: f64,
+    sphi: f64,
     p: &Physical,
     d: f64,
     g: f64,
 ) -> ([[f64; 3]; 3], [f64; 3]) {
     let Physical { l1, l2, b1, b2, m1, m2, j1, j2 } = *p;
     let (h1, h2) = (l1 - b1, l2 - b2);
-    let (sphi, cphi) = phi.sin_cos();
     let o4 = -d;
     let o8 = b2 + h2;
     let o8 = -o8;

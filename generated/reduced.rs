@@ -5,9 +5,10 @@
 use crate::params::Nondimensional;
 /// Body-frame inertia matrix M_b(phi) = M(theta = 0) of eq (12), nondimensional (eq 10).
 #[allow(unused_variables, clippy::all)]
+#[inline]
 pub fn body_mass_matrix(phi: f64, p: &Nondimensional) -> [[f64; 4]; 4] {
     let Nondimensional { alpha, beta1, beta2, eta1, eta2, kappa } = *p;
-    let (sphi, cphi) = phi.sin_cos();
+    let (sphi, cphi) = crate::model::sin_cos(phi);
     let o0 = kappa + 1.0;
     let o2 = -beta2;
     let o2 = 1.0 + o2;
@@ -54,9 +55,10 @@ pub fn body_mass_matrix(phi: f64, p: &Nondimensional) -> [[f64; 4]; 4] {
 /// Body-frame velocity terms B_b(phi, v_b) = M_b R'(0) v_b + B(theta = 0, q' = v_b) of eq (12),
 /// v_b = (v_x, v_y, theta', phi'), nondimensional.
 #[allow(unused_variables, clippy::all)]
+#[inline]
 pub fn body_velocity_terms(phi: f64, vb: &[f64; 4], p: &Nondimensional) -> [f64; 4] {
     let Nondimensional { alpha, beta1, beta2, eta1, eta2, kappa } = *p;
-    let (sphi, cphi) = phi.sin_cos();
+    let (sphi, cphi) = crate::model::sin_cos(phi);
     let [vx, vy, thetad, phid] = *vb;
     let o2 = thetad * vy;
     let o3 = -o2;
@@ -117,9 +119,10 @@ pub fn body_velocity_terms(phi: f64, vb: &[f64; 4], p: &Nondimensional) -> [f64;
 }
 /// Body-frame constraint rows W_b(phi) = W(theta = 0) of eq (12); the skid velocities are sigma = W_b v_b.
 #[allow(unused_variables, clippy::all)]
+#[inline]
 pub fn body_constraint_rows(phi: f64, p: &Nondimensional) -> [[f64; 4]; 2] {
     let Nondimensional { alpha, beta1, beta2, eta1, eta2, kappa } = *p;
-    let (sphi, cphi) = phi.sin_cos();
+    let (sphi, cphi) = crate::model::sin_cos(phi);
     let o2 = -beta1;
     let o4 = -sphi;
     let o6 = 1.0 + o2;
@@ -135,9 +138,10 @@ pub fn body_constraint_rows(phi: f64, p: &Nondimensional) -> [[f64; 4]; 2] {
 /// S(phi) = [w_u w_v] of eq (13): v_b = S (u, v)^T spans the body velocities that satisfy the constraints.
 /// w_v: null vector of W_b with phi' = 0; w_u: orthogonal to W_b's rows and to w_v, phi' component g = |w_v|^2.
 #[allow(unused_variables, clippy::all)]
+#[inline]
 pub fn null_space(phi: f64, p: &Nondimensional) -> [[f64; 2]; 4] {
     let Nondimensional { alpha, beta1, beta2, eta1, eta2, kappa } = *p;
-    let (sphi, cphi) = phi.sin_cos();
+    let (sphi, cphi) = crate::model::sin_cos(phi);
     let t0 = beta1 * beta1;
     let o0 = alpha * t0;
     let o0 = alpha + o0;
@@ -161,9 +165,10 @@ pub fn null_space(phi: f64, p: &Nondimensional) -> [[f64; 2]; 4] {
 }
 /// g(phi) = phi'/u of eq (14): g = 1 + beta1^2 - beta1^2 * cos(phi)^2 - 2 * alpha * cos(phi) + alpha^2.
 #[allow(unused_variables, clippy::all)]
+#[inline]
 pub fn g(phi: f64, p: &Nondimensional) -> f64 {
     let Nondimensional { alpha, beta1, beta2, eta1, eta2, kappa } = *p;
-    let (sphi, cphi) = phi.sin_cos();
+    let (sphi, cphi) = crate::model::sin_cos(phi);
     let t0 = (-2.0) * cphi;
     let t0 = alpha + t0;
     let t0 = alpha * t0;
@@ -178,9 +183,10 @@ pub fn g(phi: f64, p: &Nondimensional) -> f64 {
 /// (f1, f2, f3)(phi) of eq (16): F = f1 phi'' + f2 phi'^2 + f3 phi' v, with v the velocity
 /// coordinate of eq (13) along w_v. Nondimensional (eq 10); the closed forms are in closed_forms.md.
 #[allow(unused_variables, clippy::all)]
+#[inline]
 pub fn f_coefficients(phi: f64, p: &Nondimensional) -> [f64; 3] {
     let Nondimensional { alpha, beta1, beta2, eta1, eta2, kappa } = *p;
-    let (sphi, cphi) = phi.sin_cos();
+    let (sphi, cphi) = crate::model::sin_cos(phi);
     let t0 = beta1 * beta1;
     let t1 = cphi * t0;
     let t2 = 2.0 * alpha;
@@ -334,31 +340,36 @@ pub fn f_coefficients(phi: f64, p: &Nondimensional) -> [f64; 3] {
 }
 /// f1(phi) of eq (16): the coefficient of phi'' in F.
 #[allow(unused_variables, clippy::all)]
+#[inline]
 pub fn f1(phi: f64, p: &Nondimensional) -> f64 {
     f_coefficients(phi, p)[0]
 }
 /// f2(phi) of eq (16): the coefficient of phi'^2 in F.
 #[allow(unused_variables, clippy::all)]
+#[inline]
 pub fn f2(phi: f64, p: &Nondimensional) -> f64 {
     f_coefficients(phi, p)[1]
 }
 /// f3(phi) of eq (16): the coefficient of phi' v in F.
 #[allow(unused_variables, clippy::all)]
+#[inline]
 pub fn f3(phi: f64, p: &Nondimensional) -> f64 {
     f_coefficients(phi, p)[2]
 }
 /// F(v, phi, phi', phi'') of eq (16): v' = F, with v the velocity coordinate of eq (13) along w_v.
 /// All quantities nondimensional (eq 10), time in units of 1/omega.
 #[allow(unused_variables, clippy::all)]
+#[inline]
 pub fn reduced_f(v: f64, phi: f64, phid: f64, phidd: f64, p: &Nondimensional) -> f64 {
     let [f1, f2, f3] = f_coefficients(phi, p);
     f1 * phidd + f2 * phid * phid + f3 * phid * v
 }
 /// Rear-axle forward speed v1 = p_1' . e_1 in units of l1 omega, from (phi, u, v) of eq (13).
 #[allow(unused_variables, clippy::all)]
+#[inline]
 pub fn forward_speed_uv(phi: f64, u: f64, v: f64, p: &Nondimensional) -> f64 {
     let Nondimensional { alpha, beta1, beta2, eta1, eta2, kappa } = *p;
-    let (sphi, cphi) = phi.sin_cos();
+    let (sphi, cphi) = crate::model::sin_cos(phi);
     let o0 = cphi * v;
     let t1 = beta1 * beta1;
     let t1 = 1.0 + t1;

@@ -233,8 +233,8 @@ fn eq29_printed_forces_violate_the_moment_balance() {
     assert_eq!(status("eq29"), Status::Disagrees);
     let p = Preset::RobotHybrid.physical().unwrap();
     let c = Preset::RobotHybrid.contact().unwrap();
-    for phi in [0.2, 0.5, -0.4] {
-        let n = |v| normal_forces(v, phi, &p, c.d, c.gravity).unwrap();
+    for phi in [0.2f64, 0.5, -0.4] {
+        let n = |v| normal_forces(v, phi.cos(), phi.sin(), &p, c.d, c.gravity).unwrap();
         assert!(
             errata::static_balance_residual(n(Variant::Vector), phi, &p, c.d, c.gravity) < 1e-14
         );

@@ -24,7 +24,7 @@ fn with_ample_friction_the_hybrid_model_is_the_no_skid_model() {
         rtol: 1e-11,
         atol: 1e-13,
     };
-    let h = hybrid::simulate(&model, t_end, dt, tol, None).unwrap();
+    let h = hybrid::simulate(&model, t_end, dt, tol, None, hybrid::Recording::Everything).unwrap();
     let n = noskid::simulate(&model.vehicle, t_end, dt, tol).unwrap();
     assert_eq!(h.events, 0);
     let scale = n
@@ -227,4 +227,45 @@ fn printed_normal_forces_are_selectable_and_differ() {
         a.distance_per_cycle,
         b.distance_per_cycle
     );
+}
+
+#[test]
+fn keeping_only_the_measured_period_changes_no_number_of_the_report() {
+    for omega in [2.5, 3.2, 6.0] {
+        let m = scenarios::section5_model(omega, Variant::Vector);
+        let (steady, steady_run) = periodic::periodic(&m, TOLERANCES).unwrap();
+        let (all, all_run) =
+            periodic::periodic_recorded(&m, TOLERANCES, hybrid::Recording::Everything).unwrap();
+        assert!(steady.converged, "omega = {omega}");
+        assert_eq!(
+            serde_json::to_string(&steady).unwrap(),
+            serde_json::to_string(&all).unwrap(),
+            "omega = {omega}"
+        );
+        // the steady run kept the measured period's samples (and those of the rest of its last
+        // step), the full one every period's
+        let k = steady_run.converged_at.unwrap();
+        let (start, end) = (
+            &steady_run.period_states[k],
+            &steady_run.period_states[k + 1],
+        );
+        let tp = m.vehicle.steering.period();
+        assert!(
+            steady_run
+                .samples
+                .iter()
+                .all(|r| r.t >= start.t - 1e-9 * tp)
+        );
+        let measured = steady_run
+            .samples
+            .iter()
+            .filter(|r| r.t <= end.t + 1e-9 * tp)
+            .count();
+        assert_eq!(
+            measured,
+            periodic::SAMPLES_PER_PERIOD + 1,
+            "omega = {omega}"
+        );
+        assert!(all_run.samples.len() > (k + 1) * periodic::SAMPLES_PER_PERIOD);
+    }
 }

@@ -389,7 +389,7 @@ impl Shard {
     }
 
     /// This shard's block of `all`.
-    pub fn of<'a, T>(self, all: &'a [T]) -> &'a [T] {
+    pub fn of<T>(self, all: &[T]) -> &[T] {
         &all[(self.k - 1) * all.len() / self.n..self.k * all.len() / self.n]
     }
 }

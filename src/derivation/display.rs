@@ -37,6 +37,9 @@ fn rational(a: AtomView) -> (bool, String, String) {
     }
 }
 
+/// Sort key of a term: degree, then (symbol rank, minus its power) in rank order.
+type OrderKey = (i64, Vec<((usize, String), i64)>);
+
 /// One term of an expanded polynomial: sign, rational coefficient, symbols with exponents.
 #[derive(Clone)]
 struct Term {
@@ -93,7 +96,7 @@ impl Term {
     }
 
     /// Lower degree first; then the term with the earlier-ranked symbol, higher power first.
-    fn order_key(&self) -> (i64, Vec<((usize, String), i64)>) {
+    fn order_key(&self) -> OrderKey {
         let degree = self.vars.iter().map(|v| v.1).sum();
         (
             degree,

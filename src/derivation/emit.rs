@@ -42,7 +42,7 @@ impl RustFile {
                 .replace("/// \n", "///\n");
         }
         self.buf += &format!(
-            "#[allow(unused_variables, clippy::all)]\npub fn {name}({args}) -> {ret} {{\n{prelude}\n{body}\n}}\n\n"
+            "#[allow(unused_variables, clippy::all)]\n#[inline]\npub fn {name}({args}) -> {ret} {{\n{prelude}\n{body}\n}}\n\n"
         );
     }
 

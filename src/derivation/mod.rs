@@ -63,9 +63,10 @@ pub fn run() -> Vec<(&'static str, String)> {
 const PHYSICAL: &str = "let Physical { l1, l2, b1, b2, m1, m2, j1, j2 } = *p;";
 const H: &str = "let (h1, h2) = (l1 - b1, l2 - b2);";
 const NONDIM: &str = "let Nondimensional { alpha, beta1, beta2, eta1, eta2, kappa } = *p;";
-const Q: &str = "let [x, y, theta, phi] = *q;\nlet (stheta, ctheta) = theta.sin_cos();\nlet (sphi, cphi) = phi.sin_cos();";
+const Q: &str = "let [x, y, theta, phi] = *q;\nlet (stheta, ctheta) = crate::model::sin_cos(theta);\nlet (sphi, cphi) = crate::model::sin_cos(phi);";
 const QD: &str = "let [xd, yd, thetad, phid] = *qd;";
-const PHI: &str = "let (sphi, cphi) = phi.sin_cos();";
+const ANGLES: &str = "let Angles { ctheta, stheta, cphi, sphi } = *angles;";
+const PHI: &str = "let (sphi, cphi) = crate::model::sin_cos(phi);";
 
 /// The inertial model in h_i = l_i - b_i (the paper's form of eq 8: fewer terms to evaluate).
 fn in_h(a: &Atom, s: &symbols::Symbols) -> Atom {
@@ -89,6 +90,14 @@ fn emit_model(mech: &lagrangian::Mechanics, normals: &normal_forces::NormalForce
          #[derive(Clone, Copy, Debug)]\npub struct Terms {\npub mass_matrix: [[f64; 4]; 4],\npub velocity_terms: [f64; 4],\n    \
          pub constraint_rows: [[f64; 4]; 2],\npub constraint_drift: [f64; 2],\npub forward_speed: f64,\n}\n",
     );
+    f.append_raw(
+        "/// cos and sin of the state's angles theta and phi: computed once per state and shared by\n\
+         /// the functions that take them (they are the only way the angles enter the model).\n\
+         #[derive(Clone, Copy, Debug)]\npub struct Angles {\npub ctheta: f64,\npub stheta: f64,\npub cphi: f64,\npub sphi: f64,\n}\n\
+         impl Angles {\n/// The angles of q = (x, y, theta, phi).\npub fn of(q: &[f64; 4]) -> Self {\n\
+         let (stheta, ctheta) = crate::model::sin_cos(q[2]);\nlet (sphi, cphi) = crate::model::sin_cos(q[3]);\n\
+         Angles { ctheta, stheta, cphi, sphi }\n}\n}\n",
+    );
     let q_args = "q: &[f64; 4], p: &Physical";
     let qqd_args = "q: &[f64; 4], qd: &[f64; 4], p: &Physical";
     let both = format!("{PHYSICAL}\n{H}\n{Q}\n{QD}");
@@ -102,8 +111,9 @@ fn emit_model(mech: &lagrangian::Mechanics, normals: &normal_forces::NormalForce
     all.extend(hv(&mech.constraint_drift));
     all.push(h(&mech.forward_speed));
     f.append_computed(
-        "The terms of eqs (7)-(9) at one state, evaluated together (common subexpressions once):\n\n- M(q), eqs (6)-(8): M_ij = d^2 T / dq'_i dq'_j, rows/columns (x, y, theta, phi);\n- B(q, q'), eq (7), from Euler-Lagrange: B_i = sum_j d(dT/dq'_i)/dq_j q'_j - dT/dq_i;\n- W(q) = [w_1 w_2]^T, eqs (3)-(4): the skid velocities sigma_i = p_i' . e_i_perp = w_i(q) . q';\n- W'(q, q') q', eq (9): sum_j d(W q')/dq_j q'_j;\n- the rear-axle forward speed v1 = p_1' . e_1, m/s.\n\nSI units; h_i = l_i - b_i.",
-        "constrained_terms", qqd_args, "Terms", &both, &all,
+        "The terms of eqs (7)-(9) at one state (its angles given by their cos and sin), evaluated together (common subexpressions once):\n\n- M(q), eqs (6)-(8): M_ij = d^2 T / dq'_i dq'_j, rows/columns (x, y, theta, phi);\n- B(q, q'), eq (7), from Euler-Lagrange: B_i = sum_j d(dT/dq'_i)/dq_j q'_j - dT/dq_i;\n- W(q) = [w_1 w_2]^T, eqs (3)-(4): the skid velocities sigma_i = p_i' . e_i_perp = w_i(q) . q';\n- W'(q, q') q', eq (9): sum_j d(W q')/dq_j q'_j;\n- the rear-axle forward speed v1 = p_1' . e_1, m/s.\n\nSI units; h_i = l_i - b_i.",
+        "constrained_terms_at", "angles: &Angles, qd: &[f64; 4], p: &Physical", "Terms",
+        &format!("{PHYSICAL}\n{H}\n{ANGLES}\n{QD}"), &all,
         |o| format!(
             "Terms {{ mass_matrix: {}, velocity_terms: {}, constraint_rows: {}, constraint_drift: {}, forward_speed: {} }}",
             emit::matrix_of(&o[..16], 4),
@@ -112,6 +122,14 @@ fn emit_model(mech: &lagrangian::Mechanics, normals: &normal_forces::NormalForce
             emit::vector_of(&o[28..30]),
             o[30]
         ));
+    f.append_fn(
+        "As [`constrained_terms_at`], with the angles' cos and sin computed from q.",
+        "constrained_terms",
+        qqd_args,
+        "Terms",
+        "",
+        "constrained_terms_at(&Angles::of(q), qd, p)",
+    );
     for (name, what, args, ret) in [
         ("mass_matrix", "M(q)", q_args, "[[f64; 4]; 4]"),
         ("velocity_terms", "B(q, q')", qqd_args, "[f64; 4]"),
@@ -136,9 +154,9 @@ fn emit_model(mech: &lagrangian::Mechanics, normals: &normal_forces::NormalForce
          wheels at p1 +- d e1_perp, the front axle at p2 and the masses at c1, c2; d = half the rear \
          track (m), g gravity (m/s^2).",
         "normal_force_system",
-        "phi: f64, p: &Physical, d: f64, g: f64",
+        "cphi: f64, sphi: f64, p: &Physical, d: f64, g: f64",
         "([[f64; 3]; 3], [f64; 3])",
-        &format!("{PHYSICAL}\n{H}\n{PHI}"),
+        &format!("{PHYSICAL}\n{H}"),
         &a.iter().flatten().chain(&r).cloned().collect::<Vec<_>>(),
         |o| format!("({}, {})", emit::matrix_of(&o[..9], 3), emit::vector_of(&o[9..])),
     );

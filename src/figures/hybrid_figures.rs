@@ -63,7 +63,11 @@ fn time_plot(
     steady_only: bool,
 ) -> anyhow::Result<Vec<PathBuf>> {
     let model = section5_model(omega, Variant::Vector);
-    let (report, run) = periodic::periodic(&model, periodic::TOLERANCES)?;
+    let (report, run) = periodic::periodic_recorded(
+        &model,
+        periodic::TOLERANCES,
+        crate::simulation::hybrid::Recording::Everything,
+    )?;
     let tp = model.vehicle.steering.period();
     let t_last = run.period_states.last().unwrap().t;
     let t_from = if steady_only { t_last - 2.0 * tp } else { 0.0 };

@@ -3,6 +3,16 @@
 
 pub mod series;
 
+/// (sin x, cos x), as every model function and the steering input compute them: the `libm`
+/// crate's pure-Rust port of the fdlibm kernels (error below 1 ulp). It is inlined into the
+/// right-hand sides (about 14 ns latency here against 18 ns for the platform's `sin_cos`, three
+/// calls per right-hand side) and gives the same bits on every platform, so the committed
+/// figures do not depend on the system's maths library.
+#[inline]
+pub fn sin_cos(x: f64) -> (f64, f64) {
+    libm::sincos(x)
+}
+
 macro_rules! generated {
     ($file:literal) => {
         #[cfg(feature = "derive")]

@@ -32,12 +32,15 @@ pub struct Accelerations {
     pub tau: f64,
 }
 
-/// Solves the system by the null-space method: with a = (x'', y'', theta''), the sticking rows
-/// w_k . a = s_k fix a = a_p + N z (a_p a particular solution, N a basis of their null space),
-/// and projecting M a - W_S^T Lambda_S = r on N eliminates the unknown forces:
-/// (N^T M N) z = N^T (r - M a_p). The sticking forces then follow from
-/// (W_S W_S^T) Lambda_S = W_S (M a - r). The systems are 1x1 to 3x3 instead of 5x5; None if
-/// one is singular. (The tests check it against one dense 5x5 system.)
+/// Solves the system in the cheapest way for each skid state, with a = (x'', y'', theta''):
+/// - both axles stick: the null-space method. The rows w_k . a = s_k fix a = a_p + n z (a_p a
+///   particular solution, n = w_1 x w_2), projecting M a - W^T Lambda = r on n gives
+///   z = n . (r - M a_p) / (n . M n), and (W W^T) Lambda = W (M a - r) the forces;
+/// - one axle sticks: the range-space method, a = M^-1 (r + w lambda) with lambda from its row;
+/// - both skid: M a = r.
+///
+/// All by explicit 2x2 and 3x3 formulas instead of one 5x5 LU; None if a system is singular.
+/// (The tests check every state against the dense 5x5 system.)
 pub fn solve_mode(
     q: &[f64; 4],
     qd: &[f64; 4],
@@ -48,7 +51,9 @@ pub fn solve_mode(
     solve_with(&dynamics::constrained_terms(q, qd, p), phidd, rows)
 }
 
-/// As [`solve_mode`], from terms already evaluated.
+/// As [`solve_mode`], from terms already evaluated. Inlined, so that a caller with a fixed
+/// skid state (the no-skid DAE) compiles only its branch.
+#[inline]
 pub fn solve_with(
     terms: &dynamics::Terms,
     phidd: f64,
@@ -80,36 +85,37 @@ pub fn solve_with(
     let s = |k: usize| -terms.constraint_drift[k] - w[k][3] * phidd;
     let accel = match rows {
         [AxleRow::Sticking, AxleRow::Sticking] => {
-            // one inverse of the Gram matrix serves the particular solution and the forces
-            let g = gram2_inverse(&w3[0], &w3[1])?;
-            let c = mul2(&g, [s(0), s(1)]);
-            let a_p = w3[0] * c[0] + w3[1] * c[1];
-            let n = w3[0].cross(&w3[1]);
-            let z = n.dot(&(r - m3 * a_p)) / nonzero(n.dot(&(m3 * n)))?;
-            let accel = a_p + n * z;
-            let residual = m3 * accel - r;
-            lambda = mul2(&g, [w3[0].dot(&residual), w3[1].dot(&residual)]);
-            accel
+            // a_p = W_S^T G^-1 s with the Gram matrix G = W_S W_S^T; n = w_1 x w_2 spans the
+            // null space
+            let (w0, w1) = (&w3[0], &w3[1]);
+            let (g00, g01, g11) = (w0.dot(w0), w0.dot(w1), w1.dot(w1));
+            let n = w0.cross(w1);
+            let mn = m3 * n;
+            let inv_det = 1.0 / nonzero(g00 * g11 - g01 * g01)?;
+            let inv_n_m_n = 1.0 / nonzero(n.dot(&mn))?;
+            let g_inv = [
+                [g11 * inv_det, -g01 * inv_det],
+                [-g01 * inv_det, g00 * inv_det],
+            ];
+            let c = mul2(&g_inv, [s(0), s(1)]);
+            let a_p = w0 * c[0] + w1 * c[1];
+            let rest = r - m3 * a_p;
+            let z = n.dot(&rest) * inv_n_m_n;
+            // M a - r = M a_p + z M n - r
+            let residual = mn * z - rest;
+            lambda = mul2(&g_inv, [w0.dot(&residual), w1.dot(&residual)]);
+            a_p + n * z
         }
         [AxleRow::Sticking, AxleRow::Force(_)] | [AxleRow::Force(_), AxleRow::Sticking] => {
+            // one sticking row w . a = s: a = M^-1 (r + w lambda) with lambda from the row,
+            // lambda = (s - w . M^-1 r) / (w . M^-1 w) (the range-space method; M is the
+            // positive definite inertia of x, y, theta)
             let k = if rows[0] == AxleRow::Sticking { 0 } else { 1 };
             let wk = w3[k];
-            let wk2 = nonzero(wk.norm_squared())?;
-            let a_p = wk * (s(k) / wk2);
-            let helper = if wk.x.abs() < 0.9 * wk.norm() {
-                Vector3::x()
-            } else {
-                Vector3::y()
-            };
-            let n1 = wk.cross(&helper).normalize();
-            let n2 = wk.cross(&n1).normalize();
-            let (mn1, mn2) = (m3 * n1, m3 * n2);
-            let projected = [[n1.dot(&mn1), n1.dot(&mn2)], [n2.dot(&mn1), n2.dot(&mn2)]];
-            let rest = r - m3 * a_p;
-            let z = mul2(&inverse2(&projected)?, [n1.dot(&rest), n2.dot(&rest)]);
-            let accel = a_p + n1 * z[0] + n2 * z[1];
-            lambda[k] = wk.dot(&(m3 * accel - r)) / wk2;
-            accel
+            let m_inv = inverse3(&m3)?;
+            let (x, y) = (m_inv * r, m_inv * wk);
+            lambda[k] = (s(k) - wk.dot(&x)) / nonzero(wk.dot(&y))?;
+            x + y * lambda[k]
         }
         _ => solve3(&m3, &r)?,
     };
@@ -127,22 +133,8 @@ fn nonzero(x: f64) -> Option<f64> {
     (x.abs() > f64::MIN_POSITIVE && x.is_finite()).then_some(x)
 }
 
-// The systems here are 2x2 and 3x3 and well scaled (Gram matrices, projected inertias), so
-// explicit inverses are accurate enough and several times faster than a general LU.
-
-/// The inverse of the Gram matrix of two rows; None if they are parallel.
-fn gram2_inverse(a: &Vector3<f64>, b: &Vector3<f64>) -> Option<[[f64; 2]; 2]> {
-    let ab = a.dot(b);
-    inverse2(&[[a.dot(a), ab], [ab, b.dot(b)]])
-}
-
-fn inverse2(a: &[[f64; 2]; 2]) -> Option<[[f64; 2]; 2]> {
-    let inv_det = 1.0 / nonzero(a[0][0] * a[1][1] - a[0][1] * a[1][0])?;
-    Some([
-        [a[1][1] * inv_det, -a[0][1] * inv_det],
-        [-a[1][0] * inv_det, a[0][0] * inv_det],
-    ])
-}
+// The systems here are 2x2 and 3x3 and well scaled (Gram matrices, the inertia), so explicit
+// inverses are accurate enough and several times faster than a general LU.
 
 fn mul2(a: &[[f64; 2]; 2], x: [f64; 2]) -> [f64; 2] {
     [
@@ -151,8 +143,17 @@ fn mul2(a: &[[f64; 2]; 2], x: [f64; 2]) -> [f64; 2] {
     ]
 }
 
+/// The inverse of M by its adjugate; None if M is singular.
+fn inverse3(m: &Matrix3<f64>) -> Option<Matrix3<f64>> {
+    let (c0, c1, c2) = (m.column(0), m.column(1), m.column(2));
+    let (r0, r1, r2) = (c1.cross(&c2), c2.cross(&c0), c0.cross(&c1));
+    let inv_det = 1.0 / nonzero(c0.dot(&r0))?;
+    // the rows of the inverse are the cross products of M's columns
+    Some(Matrix3::from_rows(&[r0.transpose(), r1.transpose(), r2.transpose()]) * inv_det)
+}
+
 /// M x = r by the adjugate; None if M is singular.
-fn solve3(m: &Matrix3<f64>, r: &Vector3<f64>) -> Option<Vector3<f64>> {
+pub fn solve3(m: &Matrix3<f64>, r: &Vector3<f64>) -> Option<Vector3<f64>> {
     let (c0, c1, c2) = (m.column(0), m.column(1), m.column(2));
     let det = nonzero(c0.dot(&c1.cross(&c2)))?;
     Some(

@@ -31,7 +31,7 @@ impl Steering {
 
     /// (phi, phi', phi'') at time t.
     pub fn at(&self, t: f64) -> (f64, f64, f64) {
-        let (s, c) = (self.omega * t).sin_cos();
+        let (s, c) = crate::model::sin_cos(self.omega * t);
         let w = self.omega;
         match self.phase {
             Phase::Sin => (

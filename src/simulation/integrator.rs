@@ -118,6 +118,9 @@ struct Step<'a, const N: usize, S> {
     k: [[f64; N]; ALL_STAGES],
     /// Whether the interpolant's extra stages of this step have been evaluated.
     extended: bool,
+    /// The interpolant as a polynomial, y(t + s h) = y + s sum_j s^j poly_j, once `extended`:
+    /// a step that holds many output times or an event search evaluates it many times.
+    poly: [[f64; N]; ORDER],
     evaluations: usize,
 }
 
@@ -136,10 +139,8 @@ impl<const N: usize, S: System<N>> Step<'_, N, S> {
 
     fn stage(&mut self, i: usize) {
         let y = self.stage_state(i);
-        let mut k = [0.0; N];
-        self.system
-            .rhs(self.t + self.method.c[i] * self.h, &y, &mut k);
-        self.k[i] = k;
+        let t = self.t + self.method.c[i] * self.h;
+        self.system.rhs(t, &y, &mut self.k[i]);
         self.evaluations += 1;
     }
 
@@ -148,32 +149,42 @@ impl<const N: usize, S: System<N>> Step<'_, N, S> {
             for i in STAGES..ALL_STAGES {
                 self.stage(i);
             }
+            self.poly = [[0.0; N]; ORDER];
+            for (i, bi) in self.method.bi.iter().enumerate() {
+                for (j, &b) in bi[..ORDER].iter().enumerate() {
+                    if b != 0.0 {
+                        let bh = b * self.h;
+                        for (pn, kn) in self.poly[j].iter_mut().zip(&self.k[i]) {
+                            *pn += bh * kn;
+                        }
+                    }
+                }
+            }
             self.extended = true;
         }
         let s = ((t - self.t) / self.h).clamp(0.0, 1.0);
-        let mut y = self.y;
-        for (i, bi) in self.method.bi.iter().enumerate() {
-            let w = s * bi[..ORDER].iter().rev().fold(0.0, |acc, b| acc * s + b) * self.h;
-            if w != 0.0 {
-                for (yn, kn) in y.iter_mut().zip(&self.k[i]) {
-                    *yn += w * kn;
-                }
+        let mut acc = [0.0; N];
+        for pj in self.poly.iter().rev() {
+            for (a, p) in acc.iter_mut().zip(pj) {
+                *a = *a * s + p;
             }
         }
-        y
+        std::array::from_fn(|n| self.y[n] + s * acc[n])
     }
 }
 
-/// The error norm max_n |err_n| / (atol + rtol max(|y_n|, |y_new_n|)).
+/// The error norm of Hairer, Norsett and Wanner (Solving ODEs I, II.4), as DOP853 and SciPy
+/// use it: the root mean square of err_n / (atol + rtol max(|y_n|, |y_new_n|)).
 fn error_norm<const N: usize>(
     y: &[f64; N],
     y_new: &[f64; N],
     err: &[f64; N],
     tol: Tolerances,
 ) -> f64 {
-    (0..N)
-        .map(|n| (err[n] / (tol.atol + tol.rtol * y[n].abs().max(y_new[n].abs()))).abs())
-        .fold(0.0, f64::max)
+    let sum: f64 = (0..N)
+        .map(|n| (err[n] / (tol.atol + tol.rtol * y[n].abs().max(y_new[n].abs()))).powi(2))
+        .sum();
+    (sum / N as f64).sqrt()
 }
 
 /// Hairer's starting step (Solving ODEs I, II.4): an Euler step estimates the second
@@ -231,6 +242,7 @@ pub fn integrate<const N: usize, S: System<N>, O: Observer<N>>(
         y: y0,
         k: [[0.0; N]; ALL_STAGES],
         extended: false,
+        poly: [[0.0; N]; ORDER],
         evaluations: 0,
     };
     let mut f0 = [0.0; N];

@@ -33,13 +33,21 @@ impl Variant {
     }
 }
 
-/// [N1a, N1b, N2] in N, or None if the system is singular.
-pub fn normal_forces(variant: Variant, phi: f64, p: &Physical, d: f64, g: f64) -> Option<[f64; 3]> {
-    let (s, c) = phi.sin_cos();
+/// [N1a, N1b, N2] in N at the steering angle with cos `c` and sin `s`, or None if the system
+/// is singular.
+#[inline]
+pub fn normal_forces(
+    variant: Variant,
+    c: f64,
+    s: f64,
+    p: &Physical,
+    d: f64,
+    g: f64,
+) -> Option<[f64; 3]> {
     let h2 = p.l2 - p.b2;
     let (a, rhs) = match variant {
         Variant::Vector => {
-            let (a, r) = crate::model::dynamics::normal_force_system(phi, p, d, g);
+            let (a, r) = crate::model::dynamics::normal_force_system(c, s, p, d, g);
             (Matrix3::from_fn(|i, j| a[i][j]), Vector3::from(r))
         }
         Variant::Printed => (
@@ -51,6 +59,6 @@ pub fn normal_forces(variant: Variant, phi: f64, p: &Physical, d: f64, g: f64) -
             ) * g,
         ),
     };
-    let n = a.lu().solve(&rhs)?;
+    let n = super::dynamics::solve3(&a, &rhs)?;
     n.iter().all(|x| x.is_finite()).then(|| [n[0], n[1], n[2]])
 }

@@ -8,7 +8,7 @@ use super::dynamics::{Accelerations, AxleRow, apply_rows, solve_with};
 use super::input::Steering;
 use super::integrator::{System, Tolerances, integrate};
 use super::state::GridRecorder;
-use crate::model::dynamics;
+use crate::model::dynamics::{self, Angles};
 use crate::params::Physical;
 
 pub use super::state::{DISSIPATION, INT_V1, N, WORK};
@@ -19,10 +19,30 @@ pub struct Vehicle {
     pub steering: Steering,
 }
 
+/// A state as the model functions take it: q, q' (phi and phi' from the input), phi'', and the
+/// cos and sin of theta and phi, each computed once.
+#[derive(Clone, Copy, Debug)]
+pub struct Configuration {
+    pub q: [f64; 4],
+    pub qd: [f64; 4],
+    pub phidd: f64,
+    pub angles: Angles,
+}
+
 impl Vehicle {
     pub fn q_qd(&self, t: f64, y: &[f64; N]) -> ([f64; 4], [f64; 4], f64) {
         let (phi, phid, phidd) = self.steering.at(t);
         ([y[0], y[1], y[2], phi], [y[3], y[4], y[5], phid], phidd)
+    }
+
+    pub fn configuration(&self, t: f64, y: &[f64; N]) -> Configuration {
+        let (q, qd, phidd) = self.q_qd(t, y);
+        Configuration {
+            q,
+            qd,
+            phidd,
+            angles: Angles::of(&q),
+        }
     }
 
     /// Rest as the paper starts: x = y = theta = 0, x' = 0, (y', theta') from W q' = 0 (eq 4).
@@ -49,8 +69,19 @@ impl Vehicle {
         rows: [AxleRow; 2],
         dydt: &mut [f64; N],
     ) -> Option<(Accelerations, [f64; 2])> {
-        let (q, qd, phidd) = self.q_qd(t, y);
-        let terms = dynamics::constrained_terms(&q, &qd, &self.p);
+        self.derivative_at(&self.configuration(t, y), rows, dydt)
+    }
+
+    /// As [`Self::derivative`], at a configuration already evaluated.
+    #[inline]
+    pub fn derivative_at(
+        &self,
+        c: &Configuration,
+        rows: [AxleRow; 2],
+        dydt: &mut [f64; N],
+    ) -> Option<(Accelerations, [f64; 2])> {
+        let (qd, phidd) = (c.qd, c.phidd);
+        let terms = dynamics::constrained_terms_at(&c.angles, &qd, &self.p);
         let acc = solve_with(&terms, phidd, rows)?;
         let sigma = apply_rows(&terms.constraint_rows, &qd);
         dydt[..3].copy_from_slice(&qd[..3]);

@@ -8,7 +8,7 @@
 //! W / |S|, psi = l1 omega^2 / (mu g), and the half-period antisymmetry f(t + t_p/2) = -f(t) of
 //! theta', lambda_i, sigma_i.
 
-use super::hybrid::{HybridError, HybridModel, HybridRun, Record, simulate};
+use super::hybrid::{HybridError, HybridModel, HybridRun, Record, Recording, simulate};
 use super::integrator::Tolerances;
 use super::state::{DISSIPATION, WORK};
 use crate::model::dynamics;
@@ -162,10 +162,20 @@ fn antisymmetry(model: &HybridModel, last: &[&Record]) -> f64 {
         .fold(0.0, f64::max)
 }
 
-/// From rest to the steady periodic motion (or MAX_PERIODS periods).
+/// From rest to the steady periodic motion (or MAX_PERIODS periods), measured over the period
+/// after the motion was found periodic; the run keeps the samples of that period only.
 pub fn periodic(
     model: &HybridModel,
     tol: Tolerances,
+) -> Result<(PeriodicReport, HybridRun), HybridError> {
+    periodic_recorded(model, tol, Recording::SteadyPeriod)
+}
+
+/// As [`periodic`], with the samples `recording` asks for (every one for time plots).
+pub fn periodic_recorded(
+    model: &HybridModel,
+    tol: Tolerances,
+    recording: Recording,
 ) -> Result<(PeriodicReport, HybridRun), HybridError> {
     let tp = model.vehicle.steering.period();
     let run = simulate(
@@ -174,6 +184,7 @@ pub fn periodic(
         tp / SAMPLES_PER_PERIOD as f64,
         tol,
         Some(PERIODIC_TOLERANCE),
+        recording,
     )?;
     Ok((analyze(model, &run), run))
 }

@@ -62,7 +62,14 @@ fn noskid_run(o: &SimulateOptions) -> anyhow::Result<(noskid::Run, String)> {
 fn hybrid_run(o: &SimulateOptions, friction: Friction) -> anyhow::Result<(noskid::Run, String)> {
     let vehicle: Vehicle = o.vehicle;
     let model = HybridModel::new(vehicle, friction);
-    let h = hybrid::simulate(&model, o.t_end, o.dt, o.tolerances, None)?;
+    let h = hybrid::simulate(
+        &model,
+        o.t_end,
+        o.dt,
+        o.tolerances,
+        None,
+        hybrid::Recording::Everything,
+    )?;
     let mut csv = format!("{CSV_HEADER},mode,N1,N2,tau\n");
     let mut samples = vec![];
     for r in h.samples.iter().filter(|r| r.t <= o.t_end * (1.0 + 1e-12)) {

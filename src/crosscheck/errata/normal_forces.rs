@@ -89,8 +89,10 @@ pub(super) fn eq29_entry(s5: &Section5) -> Entry {
     let mut text = String::new();
     let (mut max_gap, mut vector_residual, mut printed_residual): (f64, f64, f64) = (0.0, 0.0, 0.0);
     for phi in EQ29_ANGLES {
-        let v = normal_forces(Variant::Vector, phi, &p, d, g).expect("regular at the robot");
-        let pr = normal_forces(Variant::Printed, phi, &p, d, g).expect("regular at the robot");
+        let v = normal_forces(Variant::Vector, phi.cos(), phi.sin(), &p, d, g)
+            .expect("regular at the robot");
+        let pr = normal_forces(Variant::Printed, phi.cos(), phi.sin(), &p, d, g)
+            .expect("regular at the robot");
         let gap = (0..3).map(|i| (v[i] - pr[i]).abs()).fold(0.0, f64::max);
         max_gap = max_gap.max(gap / ((p.m1 + p.m2) * g));
         vector_residual = vector_residual.max(static_balance_residual(v, phi, &p, d, g));

@@ -23,7 +23,7 @@ mod tracker;
 
 pub use model::{Evaluation, Friction, HybridModel, MAX_EVENTS_PER_PERIOD};
 pub use modes::{Axle, MODE_NAMES, Mode, SLIP_SIGN_TOLERANCE, check_dissipation, mode_index};
-pub use tracker::{Record, body_velocity, periodic_gap};
+pub use tracker::{Record, Recording, body_velocity, periodic_gap};
 
 use crate::simulation::integrator::{IntegrationError, Tolerances, integrate};
 use tracker::Tracker;
@@ -66,19 +66,22 @@ pub struct HybridRun {
     pub period_states: Vec<Record>,
     pub mode_time: Vec<[f64; 4]>,
     pub events: usize,
-    /// The period index at which the motion was found periodic (None: not converged).
+    /// The period index at which the motion was found periodic (None: not converged); the run
+    /// goes on for one more period, the one a periodic report measures.
     pub converged_at: Option<usize>,
     pub lifted_fraction: f64,
 }
 
 /// Simulates from rest (the no-skid initial state of the paper, all axles sticking) to `t_end`
-/// or, with `periodic_tolerance`, until two successive period states agree.
+/// or, with `periodic_tolerance`, until one period after two successive period states agree.
+/// Grid samples every `dt` as `recording` says.
 pub fn simulate(
     model: &HybridModel,
     t_end: f64,
     dt: f64,
     tol: Tolerances,
     periodic_tolerance: Option<f64>,
+    recording: Recording,
 ) -> Result<HybridRun, HybridError> {
     let lifted_fraction = model.check_normal_forces()?;
     let y0 = model.vehicle.initial_state();
@@ -99,6 +102,12 @@ pub fn simulate(
         error: None,
         periodic_tolerance,
         converged_at: None,
+        recording,
+        sample_from: match recording {
+            Recording::Everything => 0.0,
+            Recording::SteadyPeriod => t_end - model.vehicle.steering.period(),
+        },
+        next_sample: 0,
     };
     tracker.record(0.0, mode0, &mut |_| y0);
     integrate(model, 0.0, t_end, y0, tol, &mut tracker)?;

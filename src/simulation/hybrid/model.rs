@@ -8,7 +8,7 @@ use crate::model::dynamics;
 use crate::simulation::dynamics::{Accelerations, AxleRow, apply_rows, solve_with};
 use crate::simulation::integrator::System;
 use crate::simulation::normal_forces::{Variant, normal_forces};
-use crate::simulation::noskid::Vehicle;
+use crate::simulation::noskid::{Configuration, Vehicle};
 use crate::simulation::state::N;
 use std::cell::Cell;
 
@@ -56,10 +56,10 @@ impl HybridModel {
         }
     }
 
-    /// [N1a, N1b, N2] at steering angle phi.
-    pub fn wheel_forces(&self, phi: f64) -> Option<[f64; 3]> {
+    /// [N1a, N1b, N2] at the steering angle with cos `cphi` and sin `sphi`.
+    pub fn wheel_forces(&self, cphi: f64, sphi: f64) -> Option<[f64; 3]> {
         let f = &self.friction;
-        normal_forces(f.normal_forces, phi, &self.vehicle.p, f.d, f.gravity)
+        normal_forces(f.normal_forces, cphi, sphi, &self.vehicle.p, f.d, f.gravity)
     }
 
     /// Checks the axle totals over one period of the input (they depend on phi only) and
@@ -70,8 +70,9 @@ impl HybridModel {
         for i in 0..SAMPLES {
             let t = self.vehicle.steering.period() * i as f64 / SAMPLES as f64;
             let phi = self.vehicle.steering.at(t).0;
+            let (sphi, cphi) = crate::model::sin_cos(phi);
             let n = self
-                .wheel_forces(phi)
+                .wheel_forces(cphi, sphi)
                 .ok_or(HybridError::SingularNormalForces { phi })?;
             for (axle, total) in [("rear", n[0] + n[1]), ("front", n[2])] {
                 if total.is_nan() || total <= 0.0 {
@@ -89,26 +90,33 @@ impl HybridModel {
         Ok(lifted as f64 / SAMPLES as f64)
     }
 
-    /// Axle totals (N1a + N1b, N2) at time t.
-    fn axle_normals(&self, t: f64) -> Option<[f64; 2]> {
-        let n = self.wheel_forces(self.vehicle.steering.at(t).0)?;
+    /// Axle totals (N1a + N1b, N2) at a configuration.
+    fn axle_normals(&self, c: &Configuration) -> Option<[f64; 2]> {
+        let n = self.wheel_forces(c.angles.cphi, c.angles.sphi)?;
         Some([n[0] + n[1], n[2]])
     }
 
     /// The rows of the constrained system in `mode`: a skidding axle carries -mu N_k s.
-    pub fn rows(&self, t: f64, mode: Mode) -> Option<[AxleRow; 2]> {
-        let normals = self.axle_normals(t)?;
-        Some([0, 1].map(|k| match mode[k] {
+    fn rows_with(&self, normals: [f64; 2], mode: Mode) -> [AxleRow; 2] {
+        [0, 1].map(|k| match mode[k] {
             Axle::Stick => AxleRow::Sticking,
             Axle::Skid(s) => AxleRow::Force(-self.friction.mu * normals[k] * s as f64),
-        }))
+        })
+    }
+
+    /// As [`Self::rows_with`], at time t (the normal forces depend on phi(t) only).
+    pub fn rows(&self, t: f64, mode: Mode) -> Option<[AxleRow; 2]> {
+        let (sphi, cphi) = crate::model::sin_cos(self.vehicle.steering.at(t).0);
+        let n = self.wheel_forces(cphi, sphi)?;
+        Some(self.rows_with([n[0] + n[1], n[2]], mode))
     }
 
     pub fn evaluate(&self, t: f64, y: &[f64; N], mode: Mode) -> Option<Evaluation> {
-        let (q, qd, phidd) = self.vehicle.q_qd(t, y);
-        let normals = self.axle_normals(t)?;
-        let rows = self.rows(t, mode)?;
-        let terms = dynamics::constrained_terms(&q, &qd, &self.vehicle.p);
+        let c = self.vehicle.configuration(t, y);
+        let (qd, phidd) = (c.qd, c.phidd);
+        let normals = self.axle_normals(&c)?;
+        let rows = self.rows_with(normals, mode);
+        let terms = dynamics::constrained_terms_at(&c.angles, &qd, &self.vehicle.p);
         let acc = solve_with(&terms, phidd, rows)?;
         let w = &terms.constraint_rows;
         let sigma = apply_rows(w, &qd);
@@ -164,11 +172,12 @@ impl HybridModel {
 
 impl System<N> for HybridModel {
     fn rhs(&self, t: f64, y: &[f64; N], dydt: &mut [f64; N]) {
-        let rows = self.rows(t, self.mode.get());
-        if rows
-            .and_then(|rows| self.vehicle.derivative(t, y, rows, dydt))
-            .is_none()
-        {
+        let c = self.vehicle.configuration(t, y);
+        let derivative = self.axle_normals(&c).and_then(|normals| {
+            let rows = self.rows_with(normals, self.mode.get());
+            self.vehicle.derivative_at(&c, rows, dydt)
+        });
+        if derivative.is_none() {
             dydt.fill(f64::NAN);
         }
     }

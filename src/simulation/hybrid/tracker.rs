@@ -33,9 +33,25 @@ pub(super) struct Tracker<'a> {
     pub(super) events_this_period: usize,
     pub(super) h_prev: Option<[f64; 2]>,
     pub(super) error: Option<HybridError>,
-    /// Stop when two successive period states agree to this (relative), if set.
+    /// Stop one period after two successive period states agree to this (relative), if set.
     pub(super) periodic_tolerance: Option<f64>,
     pub(super) converged_at: Option<usize>,
+    pub(super) recording: Recording,
+    /// Grid samples are kept from this time on (see [`Recording`]).
+    pub(super) sample_from: f64,
+    /// Index of the next grid sample, at `next_sample * dt`.
+    pub(super) next_sample: usize,
+}
+
+/// Which grid samples a run keeps.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Recording {
+    /// Every sample from t = 0 (time plots).
+    Everything,
+    /// Only the samples of the period a periodic report measures: the one after the motion was
+    /// found periodic, or the last one. The run's steps and states are those of `Everything`;
+    /// it skips the interpolant in the periods before (a sweep needs nothing from them).
+    SteadyPeriod,
 }
 
 impl Tracker<'_> {
@@ -52,8 +68,9 @@ impl Tracker<'_> {
         }
     }
 
-    /// Records grid samples and period states in (a, b]; true when periodicity is reached or a
-    /// sample fails the dissipation check (then `error` is set).
+    /// Records grid samples and period states in (a, b]; true when the run is to stop (one
+    /// period after periodicity was reached) or a sample fails the dissipation check (then
+    /// `error` is set).
     pub(super) fn record(
         &mut self,
         b: f64,
@@ -61,11 +78,64 @@ impl Tracker<'_> {
         dense: &mut dyn FnMut(f64) -> [f64; N],
     ) -> bool {
         let slack = 1e-12 * (1.0 + b.abs());
+        if self.record_samples(b, slack, mode, dense) {
+            return true;
+        }
         loop {
-            let t = self.samples.len() as f64 * self.dt;
+            let k = self.period_states.len();
+            let t = k as f64 * self.period;
             if t > b + slack {
                 break;
             }
+            self.period_states.push(Record {
+                t,
+                y: dense(t.min(b)),
+                mode,
+            });
+            self.events_this_period = 0;
+            if let Some(converged) = self.converged_at {
+                // the period after convergence has been recorded
+                if k > converged {
+                    return true;
+                }
+            } else if let Some(tol) = self.periodic_tolerance
+                && k >= 2
+                && periodic_gap(&self.period_states[k - 1], &self.period_states[k]) < tol
+            {
+                self.converged_at = Some(k);
+                if self.recording == Recording::SteadyPeriod {
+                    // the measured period starts here, with its sample at t
+                    self.sample_from = t;
+                    self.next_sample = self.first_kept_sample(slack);
+                    if self.record_samples(b, slack, mode, dense) {
+                        return true;
+                    }
+                }
+            }
+        }
+        false
+    }
+
+    fn first_kept_sample(&self, slack: f64) -> usize {
+        ((self.sample_from - slack) / self.dt).ceil().max(0.0) as usize
+    }
+
+    /// Records the grid samples in (a, b] from `sample_from` on; true if one fails the
+    /// dissipation check.
+    fn record_samples(
+        &mut self,
+        b: f64,
+        slack: f64,
+        mode: Mode,
+        dense: &mut dyn FnMut(f64) -> [f64; N],
+    ) -> bool {
+        self.next_sample = self.next_sample.max(self.first_kept_sample(slack));
+        loop {
+            let t = self.next_sample as f64 * self.dt;
+            if t > b + slack {
+                return false;
+            }
+            self.next_sample += 1;
             let y = dense(t.min(b));
             if mode.iter().any(|a| matches!(a, Axle::Skid(_))) {
                 let (q, qd, _) = self.model.vehicle.q_qd(t, &y);
@@ -92,33 +162,12 @@ impl Tracker<'_> {
             }
             self.samples.push(Record { t, y, mode });
         }
-        loop {
-            let k = self.period_states.len();
-            let t = k as f64 * self.period;
-            if t > b + slack {
-                break;
-            }
-            self.period_states.push(Record {
-                t,
-                y: dense(t.min(b)),
-                mode,
-            });
-            self.events_this_period = 0;
-            if let Some(tol) = self.periodic_tolerance
-                && k >= 2
-                && periodic_gap(&self.period_states[k - 1], &self.period_states[k]) < tol
-            {
-                self.converged_at = Some(k);
-                return true;
-            }
-        }
-        false
     }
 }
 
 /// Body-frame velocities (v_x, v_y, theta') of a state.
 pub fn body_velocity(y: &[f64; N]) -> [f64; 3] {
-    let (s, c) = y[2].sin_cos();
+    let (s, c) = crate::model::sin_cos(y[2]);
     [c * y[3] + s * y[4], -s * y[3] + c * y[4], y[5]]
 }
 
@@ -175,6 +224,17 @@ impl Observer<N> for Tracker<'_> {
             return StepOutcome::Stop;
         }
         let Some((t_event, k)) = first else {
+            // every step end in a skid state passes the dissipation check, recorded or not
+            if mode.iter().any(|a| matches!(a, Axle::Skid(_))) {
+                let (_, qd, _) = model.vehicle.q_qd(t_curr, y_curr);
+                let scale = qd.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+                if let Err(e) =
+                    check_dissipation(t_curr, mode, e_curr.sigma, e_curr.acc.lambda, scale)
+                {
+                    self.error = Some(e);
+                    return StepOutcome::Stop;
+                }
+            }
             self.h_prev = Some(h_curr);
             return StepOutcome::Continue;
         };
