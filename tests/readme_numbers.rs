@@ -136,16 +136,20 @@ fn figure_sentences(s: &Value) -> Vec<String> {
 fn bench_sentences(b: &Value) -> Vec<String> {
     let m = &b["machine"];
     let mut out = vec![format!(
-        "`twistcar bench --peer-python PATH` on a {}, {} cores (one run; the two sweeps and the verify run once, everything else best of 3; `benches/last_run.json`):",
+        "`twistcar bench --peer-python PATH` on a {}, {} cores (one run; each time is the best of the runs shown, a peer runs as often as its Rust counterpart; `benches/last_run.json`):",
         m["cpu"].as_str().unwrap(),
         m["cores"]
     )];
     for row in b["benchmarks"].as_array().unwrap() {
         let t = row["seconds"].as_f64().unwrap();
+        let runs = match row["repeats"].as_u64().unwrap() {
+            1 => "one run".to_string(),
+            n => format!("best of {n}"),
+        };
         let time = if t < 1e-3 {
-            format!("{:.0} ns", t * 1e9)
+            format!("{:.0} ns ({runs})", t * 1e9)
         } else {
-            format!("{:.1} ms", t * 1e3)
+            format!("{:.1} ms ({runs})", t * 1e3)
         };
         let peer = match (
             row["scipy_seconds_same_run"].as_f64(),

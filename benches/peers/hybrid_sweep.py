@@ -166,7 +166,7 @@ def steady_displacement(omega):
             converged = mode_next == previous[1] and np.max(np.abs(v - previous[0])) / scale < PERIODIC_TOLERANCE
             t, y, mode, previous = t + tp, y_next, mode_next, (v, mode_next)
             if converged:
-                # the next period, sampled, as the Rust runtime measures the last one
+                # the next period, sampled: the one the Rust runtime measures too
                 y_end, _, thetas = run_period(model, t, y, mode, True)
                 mean_theta = float(np.mean(thetas))
                 return (y_end[0] - y[0]) * math.cos(mean_theta) + (y_end[1] - y[1]) * math.sin(mean_theta)

@@ -53,6 +53,14 @@ const PEER_S_TOLERANCE: f64 = 1e-5;
 /// transitions nearby frequencies reach different motions from rest) before no ratio is shown.
 const PEER_MAX_MISMATCH: f64 = 0.1;
 
+/// Runs per benchmark, each reported as the best of them. A peer runs as often as its Rust
+/// counterpart, so both sides of a ratio are the best of the same number of runs.
+const MICRO_REPEATS: usize = 3;
+const DAE_REPEATS: usize = 5;
+const VERIFY_REPEATS: usize = 1;
+const MAP_REPEATS: usize = 3;
+const SWEEP_REPEATS: usize = 1;
+
 /// The best wall time of `repeats` calls of `f`, s.
 fn time<T>(mut f: impl FnMut() -> T, repeats: usize) -> f64 {
     let mut best = f64::INFINITY;
@@ -94,11 +102,19 @@ pub fn run(json: bool, peers: Option<Peers>) -> anyhow::Result<()> {
             let mut acc = 0.0;
             for i in 0..F_CALLS {
                 let x = i as f64 * 1e-6;
-                acc += reduced::reduced_f(black_box(0.1 + x), black_box(3.0 + x), 0.4, -0.2, &p);
+                // every input through black_box: nothing (not even the parameters' part) is
+                // hoisted out of the loop now that the generated functions inline
+                acc += reduced::reduced_f(
+                    black_box(0.1 + x),
+                    black_box(3.0 + x),
+                    black_box(0.4),
+                    black_box(-0.2),
+                    black_box(&p),
+                );
             }
             acc
         },
-        3,
+        MICRO_REPEATS,
     ) / F_CALLS as f64;
     let (q, qd) = ([0.1, 0.2, 0.3, 3.0], [0.2, -0.1, 0.3, 0.5]);
     let terms_time = time(
@@ -109,11 +125,11 @@ pub fn run(json: bool, peers: Option<Peers>) -> anyhow::Result<()> {
                 black_box(crate::model::dynamics::constrained_terms(
                     black_box(&[q[0], q[1], q[2] + x, q[3] + x]),
                     black_box(&qd),
-                    &robot,
+                    black_box(&robot),
                 ));
             }
         },
-        3,
+        MICRO_REPEATS,
     ) / F_CALLS as f64;
     let solve_time = time(
         || {
@@ -122,13 +138,13 @@ pub fn run(json: bool, peers: Option<Peers>) -> anyhow::Result<()> {
                 black_box(solve_mode(
                     black_box(&[q[0], q[1], q[2] + x, q[3] + x]),
                     black_box(&qd),
-                    0.1,
+                    black_box(0.1),
                     [AxleRow::Sticking; 2],
-                    &robot,
+                    black_box(&robot),
                 ));
             }
         },
-        3,
+        MICRO_REPEATS,
     ) / F_CALLS as f64;
     let vehicle = crate::scenarios::section2_robot();
     let t_end = 200.0 * vehicle.steering.period();
@@ -148,11 +164,11 @@ pub fn run(json: bool, peers: Option<Peers>) -> anyhow::Result<()> {
             let last = run.samples.last().expect("samples");
             dae_final = [last.x, last.y, last.theta];
         },
-        3,
+        DAE_REPEATS,
     );
     let dae_peer = match &peers {
         Some(p) => {
-            let r = run_peer(&p.python, &p.dir.join("noskid_dae.py"), 3)?;
+            let r = run_peer(&p.python, &p.dir.join("noskid_dae.py"), DAE_REPEATS)?;
             let f = &r["final"];
             let fin = ["x", "y", "theta"].map(|k| f[k].as_f64().unwrap_or(f64::NAN));
             let gap = (0..3)
@@ -167,7 +183,10 @@ pub fn run(json: bool, peers: Option<Peers>) -> anyhow::Result<()> {
         }
         None => None,
     };
-    let verify_time = time(|| verify(&p, Phi0::Pi, &DEFAULT_EPS, |_, _| {}), 1);
+    let verify_time = time(
+        || verify(&p, Phi0::Pi, &DEFAULT_EPS, |_, _| {}),
+        VERIFY_REPEATS,
+    );
     let spec = MapSpec {
         base: p,
         phi0: Phi0::Pi,
@@ -179,7 +198,7 @@ pub fn run(json: bool, peers: Option<Peers>) -> anyhow::Result<()> {
         nx: 1000,
         ny: 1000,
     };
-    let map_time = time(|| reversal::compute(&spec).cells.len(), 3);
+    let map_time = time(|| reversal::compute(&spec).cells.len(), MAP_REPEATS);
     let omegas = crate::scenarios::section5_frequencies();
     let mut sweep_problems = 0;
     let mut sweep_rows = vec![];
@@ -191,12 +210,12 @@ pub fn run(json: bool, peers: Option<Peers>) -> anyhow::Result<()> {
             );
             sweep_problems = sweep_rows.iter().filter(|r| r.problem().is_some()).count();
         },
-        1,
+        SWEEP_REPEATS,
     );
     let mut sweep_mismatches = None;
     let sweep_peer = match &peers {
         Some(p) => {
-            let r = run_peer(&p.python, &p.dir.join("hybrid_sweep.py"), 1)?;
+            let r = run_peer(&p.python, &p.dir.join("hybrid_sweep.py"), SWEEP_REPEATS)?;
             let peer_rows = r["rows"].as_array().cloned().unwrap_or_default();
             anyhow::ensure!(
                 peer_rows.len() == sweep_rows.len(),
@@ -231,30 +250,48 @@ pub fn run(json: bool, peers: Option<Peers>) -> anyhow::Result<()> {
         None => None,
     };
     let rows = [
-        ("F evaluation (one call)", f_time, None),
-        ("generated M, B, W, W'q' (one state)", terms_time, None),
+        ("F evaluation (one call)", f_time, MICRO_REPEATS, None),
+        (
+            "generated M, B, W, W'q' (one state)",
+            terms_time,
+            MICRO_REPEATS,
+            None,
+        ),
         (
             "constrained solve incl. terms (one state)",
             solve_time,
+            MICRO_REPEATS,
             None,
         ),
-        ("no-skid DAE, 200 periods, rtol 1e-10", dae_time, dae_peer),
+        (
+            "no-skid DAE, 200 periods, rtol 1e-10",
+            dae_time,
+            DAE_REPEATS,
+            dae_peer,
+        ),
         (
             "verify at the defaults (5 amplitudes, v and v1)",
             verify_time,
+            VERIFY_REPEATS,
             None,
         ),
-        ("reversal map 1000 x 1000 (compute)", map_time, None),
+        (
+            "reversal map 1000 x 1000 (compute)",
+            map_time,
+            MAP_REPEATS,
+            None,
+        ),
         (
             "hybrid sweep, 165 frequencies to steady state (all cores)",
             sweep_time,
+            SWEEP_REPEATS,
             sweep_peer,
         ),
     ];
     if json {
         let v: Vec<_> = rows
             .iter()
-            .map(|(name, t, reference)| serde_json::json!({"name": name, "seconds": t, "scipy_seconds_same_run": reference, "speedup_vs_scipy": reference.map(|r| r / t)}))
+            .map(|(name, t, repeats, reference)| serde_json::json!({"name": name, "seconds": t, "repeats": repeats, "scipy_seconds_same_run": reference, "speedup_vs_scipy": reference.map(|r| r / t)}))
             .collect();
         println!(
             "{}",
@@ -277,7 +314,7 @@ pub fn run(json: bool, peers: Option<Peers>) -> anyhow::Result<()> {
             "{:<52} {:>14} {:>12}",
             "benchmark (best of repeats)", "time", "vs SciPy"
         );
-        for (name, t, reference) in rows {
+        for (name, t, _, reference) in rows {
             let shown = if t < 1e-3 {
                 format!("{:.1} ns", t * 1e9)
             } else {
