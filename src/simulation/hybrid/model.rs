@@ -12,6 +12,11 @@ use crate::simulation::noskid::{Configuration, Vehicle};
 use crate::simulation::state::N;
 use std::cell::Cell;
 
+/// Relative slack of the friction bound |lambda| <= mu N when a sticking state is tested at an
+/// event: there the force sits on the bound up to rounding.
+pub const FRICTION_BOUND_SLACK: f64 = 1e-9;
+
+/// Skid-state switches allowed in one period before a run stops as chattering.
 pub const MAX_EVENTS_PER_PERIOD: usize = 1000;
 
 #[derive(Clone, Copy, Debug, serde::Serialize)]
@@ -157,7 +162,9 @@ impl HybridModel {
             .find_map(|m| {
                 let e = self.evaluate(t, y, m)?;
                 let consistent = (0..2).all(|k| match m[k] {
-                    Axle::Stick => e.acc.lambda[k].abs() <= mu * e.normals[k] * (1.0 + 1e-9),
+                    Axle::Stick => {
+                        e.acc.lambda[k].abs() <= mu * e.normals[k] * (1.0 + FRICTION_BOUND_SLACK)
+                    }
                     // the axle whose bound was just reached skids by the direction of its force
                     Axle::Skid(_) if old[k] == Axle::Stick && fired[k] => true,
                     Axle::Skid(s) if old[k] == Axle::Stick || fired[k] => {

@@ -171,13 +171,19 @@ pub fn body_velocity(y: &[f64; N]) -> [f64; 3] {
     [c * y[3] + s * y[4], -s * y[3] + c * y[4], y[5]]
 }
 
+/// The smallest velocity scale of [`periodic_gap`] (m/s, rad/s): a vehicle at rest is not
+/// measured relative to zero.
+pub const PERIODIC_GAP_SPEED_FLOOR: f64 = 1e-3;
+
 /// Relative difference of the body-frame states (and mode) of two records.
 pub fn periodic_gap(a: &Record, b: &Record) -> f64 {
     if a.mode != b.mode {
         return f64::INFINITY;
     }
     let (u, v) = (body_velocity(&a.y), body_velocity(&b.y));
-    let scale = v.iter().fold(1e-3f64, |m, x| m.max(x.abs()));
+    let scale = v
+        .iter()
+        .fold(PERIODIC_GAP_SPEED_FLOOR, |m, x| m.max(x.abs()));
     (0..3).map(|i| (u[i] - v[i]).abs()).fold(0.0, f64::max) / scale
 }
 
