@@ -13,11 +13,12 @@
 //! 3. [`asymptotics`]: the closed-form coefficients and series for a vehicle, reversal maps.
 //! 4. [`simulation`]: the no-skid DAE, the reduced ODE, the hybrid friction model, steady
 //!    periodic motion and frequency sweeps, on an integrator with event location.
-//! 5. [`scenarios`]: the paper's worked examples (Sections 2 and 5), built once from presets.
+//! 5. [`scenarios`]: the paper's worked examples (Sections 2, 3.3 and 5), built once from presets.
 //! 6. [`crosscheck`]: independent numerical checks of every coefficient and the errata report.
 //! 7. [`io`] and [`report`]: whole-file writing, and the text reports of results.
 //! 8. [`figures`]: the paper's figures with their CSV/JSON data and `figures/summary.json`.
-//! 9. [`cli`]: the `twistcar` command line and the `bench` subcommand.
+//! 9. [`cli`]: the `twistcar` command line (clap arguments -> typed options -> one module per
+//!    subcommand, `bench` among them).
 //!
 //! From a vehicle's parameters to its closed-form coefficients, checked against simulation:
 //!
