@@ -716,3 +716,68 @@ fn bench_without_a_peer_prints_no_ratio() {
         assert!(b["seconds"].as_f64().unwrap() > 0.0);
     }
 }
+
+#[test]
+fn meanacc_and_reversal_json_have_the_contract_keys() {
+    let landshark = [
+        "--preset",
+        "landshark",
+        "--alpha",
+        "0.57",
+        "--kappa",
+        "1.8",
+        "--phi0",
+        "pi",
+    ];
+    let m = json(
+        &[
+            &["meanacc"][..],
+            &landshark,
+            &["--eps", "0.5,1.2", "--order", "6", "--simulate", "--json"],
+        ]
+        .concat(),
+    );
+    assert_eq!(m["velocity"], "v");
+    assert_eq!(m["phi0"], "pi");
+    let rows = m["rows"].as_array().unwrap();
+    assert_eq!(rows.len(), 2);
+    for row in rows {
+        let exact = row["exact"].as_f64().unwrap();
+        let simulated = row["simulated"].as_f64().unwrap();
+        assert!((exact - simulated).abs() < 1e-8 * exact.abs(), "{row}");
+        for order in ["2", "4", "6"] {
+            assert!(row["series"][order].as_f64().is_some(), "{row}");
+        }
+    }
+    let r = json(&[&["reversal"][..], &landshark, &["--order", "8", "--json"]].concat());
+    let roots = r["roots"].as_array().unwrap();
+    assert_eq!(roots.len(), 1, "{r}");
+    for order in ["4", "6", "8"] {
+        assert!(r["estimates"][order].as_f64().is_some(), "{r}");
+    }
+    assert!(r["radius"].as_f64().unwrap() > roots[0].as_f64().unwrap());
+    // the robot does not reverse: its truncated series have no positive root
+    let robot = json(&["reversal", "--preset", "robot", "--json"]);
+    assert!(robot["roots"].as_array().unwrap().is_empty());
+    assert!(robot["estimates"]["4"].is_null());
+    for (args, flag) in [
+        (
+            &["meanacc", "--preset", "robot", "--eps", "-1"][..],
+            "--eps",
+        ),
+        (
+            &["meanacc", "--preset", "robot", "--eps", "1", "--order", "5"][..],
+            "--order",
+        ),
+        (
+            &["reversal", "--preset", "robot", "--eps-max", "0"][..],
+            "--eps-max",
+        ),
+        (
+            &["coeffs", "--preset", "robot", "--order", "60"][..],
+            "--order",
+        ),
+    ] {
+        assert_refused(args, flag);
+    }
+}

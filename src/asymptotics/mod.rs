@@ -4,6 +4,7 @@
 //! over two parameters ([`reversal`]).
 
 pub mod coefficients;
+pub mod exact;
 pub mod reversal;
 
 /// The definition printed beside every mean acceleration.

@@ -20,7 +20,57 @@ pub enum Command {
         /// Centre of the steering oscillation: 0 or pi.
         #[arg(long)]
         phi0: Option<Phi0>,
+        /// Also the mean acceleration's Taylor coefficients a2 .. aN of v and v1, computed
+        /// from the exact formula (even N, 2..40).
+        #[arg(long)]
+        order: Option<usize>,
         /// Print one JSON object.
+        #[arg(long)]
+        json: bool,
+    },
+    /// The exact mean acceleration at each amplitude (one quadrature per period, any eps),
+    /// beside its series truncated at each even order and, with --simulate, the simulation.
+    Meanacc {
+        #[command(flatten)]
+        params: ParamArgs,
+        #[arg(long)]
+        phi0: Option<Phi0>,
+        /// Amplitudes, rad, comma-separated.
+        #[arg(
+            long,
+            value_delimiter = ',',
+            required = true,
+            allow_negative_numbers = true
+        )]
+        eps: Vec<f64>,
+        /// v (eq 13) or the forward speed v1.
+        #[arg(long, value_enum, default_value = "v")]
+        velocity: VelocityArg,
+        /// Highest series order shown (even, 2..40).
+        #[arg(long, default_value_t = 10)]
+        order: usize,
+        /// Also simulate the reduced ODE from rest (10 periods) at each amplitude.
+        #[arg(long)]
+        simulate: bool,
+        #[arg(long)]
+        json: bool,
+    },
+    /// Where the direction of motion reverses: every sign change of the exact mean
+    /// acceleration in (0, eps-max], the truncated series' estimates and the series' radius of
+    /// convergence.
+    Reversal {
+        #[command(flatten)]
+        params: ParamArgs,
+        #[arg(long)]
+        phi0: Option<Phi0>,
+        #[arg(long, value_enum, default_value = "v")]
+        velocity: VelocityArg,
+        /// Largest amplitude searched, rad.
+        #[arg(long, default_value_t = std::f64::consts::PI, allow_negative_numbers = true)]
+        eps_max: f64,
+        /// Highest series order of the estimates (even, 4..40).
+        #[arg(long, default_value_t = 10)]
+        order: usize,
         #[arg(long)]
         json: bool,
     },

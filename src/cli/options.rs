@@ -193,19 +193,123 @@ pub fn friction(params: &ParamArgs, f: &FrictionArgs) -> Result<Friction> {
     })
 }
 
+/// The highest series order the runtime computes.
+pub const MAX_SERIES_ORDER: usize = 40;
+
+/// An even series order in [lowest, MAX_SERIES_ORDER].
+fn series_order(order: usize, lowest: usize) -> Result<usize> {
+    if order % 2 == 0 && (lowest..=MAX_SERIES_ORDER).contains(&order) {
+        Ok(order)
+    } else {
+        Err(invalid(
+            "order",
+            format!("must be even and lie in [{lowest}, {MAX_SERIES_ORDER}], got {order}"),
+        ))
+    }
+}
+
+fn velocity_of(v: VelocityArg) -> Velocity {
+    match v {
+        VelocityArg::V => Velocity::V,
+        VelocityArg::V1 => Velocity::V1,
+    }
+}
+
 /// `twistcar coeffs`.
 pub struct CoeffsOptions {
     pub parameters: Nondimensional,
     pub phi0: Phi0,
+    /// The numeric series to this order, if asked.
+    pub order: Option<usize>,
     pub json: bool,
 }
 
 impl CoeffsOptions {
-    pub fn new(params: &ParamArgs, phi0_flag: Option<Phi0>, json: bool) -> Result<Self> {
+    pub fn new(
+        params: &ParamArgs,
+        phi0_flag: Option<Phi0>,
+        order: Option<usize>,
+        json: bool,
+    ) -> Result<Self> {
         let spec = params.spec();
         Ok(Self {
             parameters: spec.nondimensional()?,
             phi0: phi0(phi0_flag, &spec)?,
+            order: order.map(|n| series_order(n, 2)).transpose()?,
+            json,
+        })
+    }
+}
+
+/// `twistcar meanacc`.
+pub struct MeanaccOptions {
+    pub parameters: Nondimensional,
+    pub phi0: Phi0,
+    pub amplitudes: Vec<f64>,
+    pub velocity: Velocity,
+    pub order: usize,
+    pub simulate: bool,
+    pub json: bool,
+}
+
+impl MeanaccOptions {
+    #[allow(clippy::too_many_arguments)]
+    pub fn new(
+        params: &ParamArgs,
+        phi0_flag: Option<Phi0>,
+        eps: &[f64],
+        velocity: VelocityArg,
+        order: usize,
+        simulate: bool,
+        json: bool,
+    ) -> Result<Self> {
+        let spec = params.spec();
+        for &e in eps {
+            bounded("eps", e, "[0, inf) rad", e >= 0.0)?;
+        }
+        Ok(Self {
+            parameters: spec.nondimensional()?,
+            phi0: phi0(phi0_flag, &spec)?,
+            amplitudes: eps.to_vec(),
+            velocity: velocity_of(velocity),
+            order: series_order(order, 2)?,
+            simulate,
+            json,
+        })
+    }
+}
+
+/// `twistcar reversal`.
+pub struct ReversalOptions {
+    pub parameters: Nondimensional,
+    pub phi0: Phi0,
+    pub velocity: Velocity,
+    pub eps_max: f64,
+    pub order: usize,
+    pub json: bool,
+}
+
+impl ReversalOptions {
+    pub fn new(
+        params: &ParamArgs,
+        phi0_flag: Option<Phi0>,
+        velocity: VelocityArg,
+        eps_max: f64,
+        order: usize,
+        json: bool,
+    ) -> Result<Self> {
+        let spec = params.spec();
+        Ok(Self {
+            parameters: spec.nondimensional()?,
+            phi0: phi0(phi0_flag, &spec)?,
+            velocity: velocity_of(velocity),
+            eps_max: bounded(
+                "eps-max",
+                eps_max,
+                "(0, 100] rad",
+                eps_max > 0.0 && eps_max <= 100.0,
+            )?,
+            order: series_order(order, 4)?,
             json,
         })
     }
@@ -536,10 +640,7 @@ impl TryFrom<&MapArgs> for MapOptions {
             spec: MapSpec {
                 base,
                 phi0,
-                velocity: match a.velocity {
-                    VelocityArg::V => Velocity::V,
-                    VelocityArg::V1 => Velocity::V1,
-                },
+                velocity: velocity_of(a.velocity),
                 x,
                 y,
                 x_range,

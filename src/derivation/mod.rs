@@ -19,7 +19,7 @@ pub mod normal_forces;
 pub mod reduction;
 pub mod symbols;
 
-use algebra::{Matrix, factor_for_display};
+use algebra::{Matrix, factor_for_display, simplify};
 use display::{Dialect, Display, checked_plain as plain, latex};
 use emit::{MarkdownFile, RustFile};
 use expansion::{Expansion, Phi0};
@@ -199,7 +199,7 @@ fn emit_reduced(red: &reduction::Reduction, md: &mut MarkdownFile) -> String {
     let mut f = RustFile::new(
         "Nondimensional body-frame model (theta = 0) and the reduced ODE v' = F(v, phi, phi', phi'').",
     );
-    f.append_raw("use crate::params::Nondimensional;\n");
+    f.append_raw("use crate::params::Nondimensional;\nuse num_complex::Complex64;\n");
     let phi_args = "phi: f64, p: &Nondimensional";
     let pre = format!("{NONDIM}\n{PHI}");
     let flat = |m: &Matrix| m.iter().flatten().cloned().collect::<Vec<_>>();
@@ -261,6 +261,37 @@ fn emit_reduced(red: &reduction::Reduction, md: &mut MarkdownFile) -> String {
         "Rear-axle forward speed v1 = p_1' . e_1 in units of l1 omega, from (phi, u, v) of eq (13).",
         "forward_speed_uv", "phi: f64, u: f64, v: f64, p: &Nondimensional", "f64", &pre,
         std::slice::from_ref(&red.forward_speed_uv), |o| o[0].clone());
+    // v1 = c_u u + c_v v: the exact averaged dynamics need c_v (asymptotics::exact)
+    let per_v = simplify(&red.forward_speed_uv.derivative(red.v));
+    assert!(
+        simplify(&(per_v.derivative(red.v))).is_zero()
+            && simplify(&per_v.derivative(red.u)).is_zero(),
+        "v1 is not linear in (u, v)"
+    );
+    f.append_computed(
+        "c_v(phi) = dv1/dv: v1 = c_u(phi) u + c_v(phi) v is linear in (u, v) (eq 13).",
+        "forward_speed_per_v",
+        phi_args,
+        "f64",
+        &pre,
+        std::slice::from_ref(&per_v),
+        |o| o[0].clone(),
+    );
+    // the same expressions at a complex angle, for the mean acceleration at complex amplitude
+    let complex_args = "cphi: Complex64, sphi: Complex64, p: &Nondimensional";
+    f.append_computed(
+        "(f1, f2, f3) of eq (16) at a complex angle given by its cos and sin: the expressions of [`f_coefficients`],\nfor the analytic continuation of the mean acceleration (`asymptotics::exact`).",
+        "f_coefficients_complex", complex_args, "[Complex64; 3]", NONDIM,
+        &red.f123.clone().map(|f| factor_for_display(&f)), emit::vector_of);
+    f.append_computed(
+        "[`forward_speed_per_v`] at a complex angle given by its cos and sin.",
+        "forward_speed_per_v_complex",
+        complex_args,
+        "Complex64",
+        NONDIM,
+        std::slice::from_ref(&per_v),
+        |o| o[0].clone(),
+    );
 
     md.heading(2, "Reduction (eqs 13-16)");
     for (name, w) in [("w_u", &red.w_u), ("w_v", &red.w_v)] {

@@ -7,7 +7,9 @@ mod dets;
 mod errata;
 mod figures;
 mod map;
+mod meanacc;
 mod periodic;
+mod reversal;
 mod simulate;
 mod sweep;
 mod verify;
@@ -18,9 +20,33 @@ use std::io::IsTerminal;
 
 pub fn run(cli: Cli) -> anyhow::Result<()> {
     match cli.command {
-        Command::Coeffs { params, phi0, json } => {
-            coeffs::run(options::CoeffsOptions::new(&params, phi0, json)?)
-        }
+        Command::Coeffs {
+            params,
+            phi0,
+            order,
+            json,
+        } => coeffs::run(options::CoeffsOptions::new(&params, phi0, order, json)?),
+        Command::Meanacc {
+            params,
+            phi0,
+            eps,
+            velocity,
+            order,
+            simulate,
+            json,
+        } => meanacc::run(options::MeanaccOptions::new(
+            &params, phi0, &eps, velocity, order, simulate, json,
+        )?),
+        Command::Reversal {
+            params,
+            phi0,
+            velocity,
+            eps_max,
+            order,
+            json,
+        } => reversal::run(options::ReversalOptions::new(
+            &params, phi0, velocity, eps_max, order, json,
+        )?),
         Command::Dets { params, phi, json } => {
             dets::run(options::DetsOptions::new(&params, phi, json)?)
         }

@@ -1,0 +1,493 @@
+//! The exact averaged dynamics: the mean acceleration at every amplitude, as one quadrature over
+//! a period, and the roots where the direction of motion reverses.
+//!
+//! **Derivation.** With the input phi(t) = phi0 + eps sin t prescribed (nondimensional time, period
+//! T = 2 pi), eq (16) is a linear ODE in v,
+//!
+//! ```text
+//!   v' = f3(phi) phi' v + q(t),      q = f1(phi) phi'' + f2(phi) phi'^2.
+//! ```
+//!
+//! Let G(t) = int_0^t f3(phi(s)) phi'(s) ds = H(phi(t)) - H(phi0) with H' = f3: G is T-periodic
+//! (it depends on t through phi only). The integrating factor e^-G gives (e^-G v)' = e^-G q, so
+//! from v(0) = v0
+//!
+//! ```text
+//!   v(t) = e^G(t) [ v0 + Q(t) ],     Q(t) = int_0^t e^-G q ds = c t / T + P(t),
+//! ```
+//!
+//! with c = Q(T) = int_0^T e^-G q ds and P periodic. The per-period averages
+//! <v>_k = (1/T) int_{kT}^{(k+1)T} v dt then grow by exactly (c/T) int_0^T e^G ds per period,
+//! so their slope, our mean acceleration (`crosscheck::mean_acceleration`), is for every eps
+//!
+//! ```text
+//!   a_bar(eps) = <e^-G q> <e^G>,        <h> = (1/T) int_0^T h dt,
+//! ```
+//!
+//! independent of v0. The forward speed is linear in (u, v) (eq 13), v1 = c_u(phi) u + c_v(phi) v
+//! with u = phi'/g(phi) periodic, so likewise a_bar_v1(eps) = <e^-G q> <c_v(phi) e^G>.
+//!
+//! **Quadrature.** Both averages are of smooth periodic functions, so the trapezoidal rule on n
+//! equally spaced nodes converges geometrically. G at the nodes comes from the spectral
+//! integral of g = f3 phi' (its Fourier coefficients divided by i k; g has zero mean, and the
+//! constant of G cancels in the product). n doubles from [`START_NODES`] until two successive
+//! values agree to [`RELATIVE_TOLERANCE`] of the scale <|e^-G q|> <|c_v e^G|> (which stays
+//! positive where a_bar changes sign); the last difference is the error estimate.
+//!
+//! The same formula holds for complex eps (phi complex, the generated f1, f2, f3 evaluated at
+//! complex angles): [`series_coefficients`] reads the Taylor coefficients a_2k of the even function
+//! a_bar(eps) off a Cauchy integral over a circle |eps| = r.
+
+use super::reversal::Velocity;
+use crate::model::reduced;
+use crate::params::{Nondimensional, Phi0};
+use num_complex::Complex64;
+use rustfft::FftPlanner;
+use std::f64::consts::TAU;
+
+/// The first quadrature size.
+pub const START_NODES: usize = 32;
+/// The largest quadrature size before [`ExactError::NotConverged`].
+pub const MAX_NODES: usize = 1 << 16;
+/// Agreement of two successive quadratures that stops the doubling, relative to the scale.
+pub const RELATIVE_TOLERANCE: f64 = 1e-14;
+
+#[derive(Debug, thiserror::Error, PartialEq)]
+pub enum ExactError {
+    #[error(
+        "the quadrature of the mean acceleration did not converge with {nodes} nodes at eps = {eps} (last change {change:.1e} of its scale): the input passes close to a singular angle"
+    )]
+    NotConverged { eps: f64, nodes: usize, change: f64 },
+    #[error("f1, f2, f3 are not finite at eps = {eps}: the input reaches a singular angle")]
+    Singular { eps: f64 },
+}
+
+/// The mean acceleration at one amplitude with its quadrature error estimate.
+#[derive(Clone, Copy, Debug, serde::Serialize)]
+pub struct ExactMean {
+    pub value: f64,
+    /// |value(n) - value(n/2)|, an upper estimate of the quadrature error.
+    pub error: f64,
+    pub nodes: usize,
+}
+
+/// A number the quadrature can run on: f64 for real amplitudes, Complex64 for complex ones.
+trait Field: Copy + std::ops::Mul<Output = Self> + std::ops::Add<Output = Self> {
+    fn real(x: f64) -> Self;
+    fn to_complex(self) -> Complex64;
+    fn from_complex(z: Complex64) -> Self;
+    fn magnitude(self) -> f64;
+    /// (sin, cos) of the angle phi0 + eps sin t, and f1, f2, f3 and c_v there.
+    fn model(phi0: f64, eps: Self, sin_t: f64, p: &Nondimensional) -> ([Self; 3], Self);
+}
+
+impl Field for f64 {
+    fn real(x: f64) -> Self {
+        x
+    }
+    fn to_complex(self) -> Complex64 {
+        Complex64::new(self, 0.0)
+    }
+    fn from_complex(z: Complex64) -> Self {
+        z.re
+    }
+    fn magnitude(self) -> f64 {
+        self.abs()
+    }
+    fn model(phi0: f64, eps: f64, sin_t: f64, p: &Nondimensional) -> ([f64; 3], f64) {
+        let phi = phi0 + eps * sin_t;
+        (
+            reduced::f_coefficients(phi, p),
+            reduced::forward_speed_per_v(phi, p),
+        )
+    }
+}
+
+impl Field for Complex64 {
+    fn real(x: f64) -> Self {
+        Complex64::new(x, 0.0)
+    }
+    fn to_complex(self) -> Complex64 {
+        self
+    }
+    fn from_complex(z: Complex64) -> Self {
+        z
+    }
+    fn magnitude(self) -> f64 {
+        self.norm()
+    }
+    fn model(
+        phi0: f64,
+        eps: Complex64,
+        sin_t: f64,
+        p: &Nondimensional,
+    ) -> ([Complex64; 3], Complex64) {
+        let phi = eps * sin_t + phi0;
+        let (s, c) = (phi.sin(), phi.cos());
+        (
+            reduced::f_coefficients_complex(c, s, p),
+            reduced::forward_speed_per_v_complex(c, s, p),
+        )
+    }
+}
+
+/// The samples of one quadrature: q, g = f3 phi', c_v at t_j = 2 pi j / n.
+struct Samples<T> {
+    q: Vec<T>,
+    g: Vec<Complex64>,
+    per_v: Vec<T>,
+}
+
+fn samples<T: Field>(p: &Nondimensional, phi0: f64, eps: T, n: usize) -> Samples<T> {
+    let mut s = Samples {
+        q: Vec::with_capacity(n),
+        g: Vec::with_capacity(n),
+        per_v: Vec::with_capacity(n),
+    };
+    for j in 0..n {
+        let (sin_t, cos_t) = crate::model::sin_cos(TAU * j as f64 / n as f64);
+        let ([f1, f2, f3], per_v) = T::model(phi0, eps, sin_t, p);
+        let (phid, phidd) = (eps * T::real(cos_t), eps * T::real(-sin_t));
+        s.q.push(f1 * phidd + f2 * phid * phid);
+        s.g.push((f3 * phid).to_complex());
+        s.per_v.push(per_v);
+    }
+    s
+}
+
+/// G at the nodes, up to a constant, by the spectral integral of g.
+fn integral(g: &[Complex64], planner: &mut FftPlanner<f64>) -> Vec<Complex64> {
+    let n = g.len();
+    let mut spectrum = g.to_vec();
+    planner.plan_fft_forward(n).process(&mut spectrum);
+    for (k, c) in spectrum.iter_mut().enumerate() {
+        // wavenumber in -n/2 < k < n/2; the mean and the Nyquist term carry no integral
+        let wave = if k <= n / 2 {
+            k as f64
+        } else {
+            k as f64 - n as f64
+        };
+        *c = if k == 0 || 2 * k == n {
+            Complex64::new(0.0, 0.0)
+        } else {
+            *c / Complex64::new(0.0, wave * n as f64)
+        };
+    }
+    planner.plan_fft_inverse(n).process(&mut spectrum);
+    spectrum
+}
+
+/// <e^-G q> <c e^G> (c = 1 for v, c_v for v1) on every `stride`-th sample, and its scale.
+fn average<T: Field>(
+    s: &Samples<T>,
+    stride: usize,
+    velocity: Velocity,
+    planner: &mut FftPlanner<f64>,
+) -> (Complex64, f64) {
+    let g: Vec<Complex64> = s.g.iter().step_by(stride).copied().collect();
+    let big_g = integral(&g, planner);
+    let m = g.len() as f64;
+    let (mut a, mut b, mut scale_a, mut scale_b) =
+        (Complex64::default(), Complex64::default(), 0.0, 0.0);
+    for (i, gi) in big_g.iter().enumerate() {
+        let j = i * stride;
+        let (down, up) = ((-gi).exp(), gi.exp());
+        let x = down * s.q[j].to_complex();
+        let y = match velocity {
+            Velocity::V => up,
+            Velocity::V1 => up * s.per_v[j].to_complex(),
+        };
+        a += x;
+        b += y;
+        scale_a += x.norm();
+        scale_b += y.norm();
+    }
+    (a * b / (m * m), scale_a * scale_b / (m * m))
+}
+
+fn mean_at<T: Field>(
+    p: &Nondimensional,
+    phi0: Phi0,
+    eps: T,
+    velocity: Velocity,
+) -> Result<(T, f64, usize), ExactError> {
+    let mut planner = FftPlanner::new();
+    let eps_size = eps.magnitude();
+    let mut n = START_NODES;
+    let mut previous: Option<Complex64> = None;
+    loop {
+        let s = samples(p, phi0.radians(), eps, n);
+        if !s.g.iter().all(|g| g.is_finite()) || !s.q.iter().all(|q| q.to_complex().is_finite()) {
+            return Err(ExactError::Singular { eps: eps_size });
+        }
+        let (value, scale) = average(&s, 1, velocity, &mut planner);
+        let coarse = match previous {
+            Some(v) => v,
+            None => average(&s, 2, velocity, &mut planner).0,
+        };
+        let change = (value - coarse).norm();
+        if change <= RELATIVE_TOLERANCE * scale || scale == 0.0 {
+            return Ok((T::from_complex(value), change, n));
+        }
+        if n >= MAX_NODES {
+            return Err(ExactError::NotConverged {
+                eps: eps_size,
+                nodes: n,
+                change: change / scale,
+            });
+        }
+        previous = Some(value);
+        n *= 2;
+    }
+}
+
+/// The exact mean acceleration of `velocity` at amplitude `eps` about `phi0` (nondimensional,
+/// units of l1 omega^2).
+pub fn mean_acceleration(
+    p: &Nondimensional,
+    phi0: Phi0,
+    eps: f64,
+    velocity: Velocity,
+) -> Result<ExactMean, ExactError> {
+    let (value, error, nodes) = mean_at(p, phi0, eps, velocity)?;
+    Ok(ExactMean {
+        value,
+        error,
+        nodes,
+    })
+}
+
+/// The mean acceleration at a complex amplitude (the analytic continuation of a_bar).
+pub fn mean_acceleration_complex(
+    p: &Nondimensional,
+    phi0: Phi0,
+    eps: Complex64,
+    velocity: Velocity,
+) -> Result<Complex64, ExactError> {
+    mean_at(p, phi0, eps, velocity).map(|(v, _, _)| v)
+}
+
+/// Points on the Cauchy circle.
+pub const CAUCHY_POINTS: usize = 128;
+/// The Cauchy circle's radius as a fraction of the distance to the nearest singular angle.
+pub const CAUCHY_RADIUS_FRACTION: f64 = 0.5;
+
+/// The Taylor coefficients a_2, a_4, ... of a_bar(eps) = sum_k a_2k eps^2k.
+#[derive(Clone, Debug, serde::Serialize)]
+pub struct SeriesCoefficients {
+    /// (order 2k, a_2k, error estimate: the change from a circle of 0.8 the radius).
+    pub terms: Vec<(usize, f64, f64)>,
+    /// The Cauchy circle's radius.
+    pub circle: f64,
+}
+
+/// a_m = (1/M) sum_l a_bar(r w_l) (r w_l)^-m over the M-th roots of unity w_l, for even m.
+fn cauchy(
+    p: &Nondimensional,
+    phi0: Phi0,
+    velocity: Velocity,
+    max_order: usize,
+    r: f64,
+) -> Result<Vec<f64>, ExactError> {
+    let values: Vec<Complex64> = (0..CAUCHY_POINTS)
+        .map(|l| {
+            let eps = Complex64::from_polar(r, TAU * l as f64 / CAUCHY_POINTS as f64);
+            mean_acceleration_complex(p, phi0, eps, velocity)
+        })
+        .collect::<Result<_, _>>()?;
+    Ok((1..=max_order / 2)
+        .map(|k| {
+            let m = 2 * k;
+            let sum: Complex64 = values
+                .iter()
+                .enumerate()
+                .map(|(l, v)| {
+                    v * Complex64::from_polar(1.0, -TAU * (m * l) as f64 / CAUCHY_POINTS as f64)
+                })
+                .sum();
+            sum.re / CAUCHY_POINTS as f64 / r.powi(m as i32)
+        })
+        .collect())
+}
+
+/// a_2 .. a_max_order of the exact mean acceleration by Cauchy integrals on two circles inside
+/// the disc of convergence ([`singular_distance`]); each error estimate is their difference.
+pub fn series_coefficients(
+    p: &Nondimensional,
+    phi0: Phi0,
+    velocity: Velocity,
+    max_order: usize,
+) -> Result<SeriesCoefficients, ExactError> {
+    let r = CAUCHY_RADIUS_FRACTION * singular_distance(p, phi0).min(std::f64::consts::PI);
+    let (a, b) = (
+        cauchy(p, phi0, velocity, max_order, r)?,
+        cauchy(p, phi0, velocity, max_order, 0.8 * r)?,
+    );
+    Ok(SeriesCoefficients {
+        terms: a
+            .iter()
+            .zip(&b)
+            .enumerate()
+            .map(|(k, (x, y))| (2 * k + 2, *x, (x - y).abs()))
+            .collect(),
+        circle: r,
+    })
+}
+
+/// The quadratic a c^2 + b c + d in c = cos(phi) that `f` is, from its values at c = 1, 0, -1;
+/// None unless it also matches at two other angles (to 1e-12 of its size).
+fn quadratic_in_cos(f: impl Fn(f64) -> f64) -> Option<[f64; 3]> {
+    use std::f64::consts::{FRAC_PI_2, PI};
+    let (at1, at0, at_minus1) = (f(0.0), f(FRAC_PI_2), f(PI));
+    let d = at0;
+    let (a, b) = (0.5 * (at1 + at_minus1) - d, 0.5 * (at1 - at_minus1));
+    let size = a.abs() + b.abs() + d.abs();
+    [0.7, 2.3]
+        .iter()
+        .all(|&phi: &f64| {
+            let c = phi.cos();
+            (a * c * c + b * c + d - f(phi)).abs() <= 1e-12 * size
+        })
+        .then_some([a, b, d])
+}
+
+/// The complex angles where f1, f2, f3 are singular: the zeros of their denominators g(phi)
+/// (eq 14) and w_v^T M_b w_v, both quadratics in cos(phi), nearest to phi0 first.
+pub fn singular_angles(p: &Nondimensional, phi0: Phi0) -> Vec<Complex64> {
+    let inertia = |phi: f64| {
+        let (m, s) = (
+            reduced::body_mass_matrix(phi, p),
+            reduced::null_space(phi, p),
+        );
+        let w: Vec<f64> = (0..4).map(|i| s[i][1]).collect();
+        (0..4)
+            .map(|i| (0..4).map(|j| w[i] * m[i][j] * w[j]).sum::<f64>())
+            .sum::<f64>()
+    };
+    let mut angles = vec![];
+    for quadratic in [
+        quadratic_in_cos(|phi| reduced::g(phi, p)),
+        quadratic_in_cos(inertia),
+    ]
+    .into_iter()
+    .flatten()
+    {
+        let [a, b, d] = quadratic.map(|x| Complex64::new(x, 0.0));
+        let roots = if a.norm() > 1e-14 * (b.norm() + d.norm()) {
+            let disc = (b * b - a * d * 4.0).sqrt();
+            vec![(-b + disc) / (a * 2.0), (-b - disc) / (a * 2.0)]
+        } else if b.norm() > 0.0 {
+            vec![-d / b]
+        } else {
+            vec![]
+        };
+        for c in roots {
+            // phi = +-acos(c) + 2 pi n: the one nearest phi0
+            let principal = c.acos();
+            let candidates = [principal, -principal, TAU - principal, principal - TAU];
+            let nearest = candidates
+                .into_iter()
+                .min_by(|x, y| {
+                    (x - phi0.radians())
+                        .norm()
+                        .total_cmp(&(y - phi0.radians()).norm())
+                })
+                .unwrap();
+            angles.push(nearest);
+        }
+    }
+    angles.sort_by(|x, y| {
+        (x - phi0.radians())
+            .norm()
+            .total_cmp(&(y - phi0.radians()).norm())
+    });
+    angles
+}
+
+/// |phi* - phi0| for the nearest singular angle phi*: a_bar(eps) is analytic for |eps| below it
+/// (the input phi0 + eps sin t reaches phi* first at |eps| = |phi* - phi0|).
+pub fn singular_distance(p: &Nondimensional, phi0: Phi0) -> f64 {
+    singular_angles(p, phi0)
+        .first()
+        .map_or(f64::INFINITY, |a| (a - phi0.radians()).norm())
+}
+
+/// The radius of convergence from the coefficients (Domb-Sykes): |a_2k / a_2k+2|^(1/2) for the
+/// last pair whose error estimates are below a tenth of their values; None if there is none.
+pub fn ratio_radius(series: &SeriesCoefficients) -> Option<f64> {
+    series
+        .terms
+        .windows(2)
+        .filter(|w| w[0].2 < 0.1 * w[0].1.abs() && w[1].2 < 0.1 * w[1].1.abs() && w[1].1 != 0.0)
+        .map(|w| (w[0].1 / w[1].1).abs().sqrt())
+        .last()
+}
+
+/// Amplitudes scanned for sign changes of the exact mean acceleration per unit of eps.
+pub const ROOT_SCAN_PER_RAD: usize = 200;
+/// The sign changes are located to this in eps.
+pub const ROOT_TOLERANCE: f64 = 1e-12;
+
+/// Every sign change of the exact mean acceleration in (0, eps_max], located to
+/// [`ROOT_TOLERANCE`]; sign changes closer than the scan step (1/[`ROOT_SCAN_PER_RAD`] rad) can
+/// be missed in pairs.
+pub fn reversal_amplitudes(
+    p: &Nondimensional,
+    phi0: Phi0,
+    velocity: Velocity,
+    eps_max: f64,
+) -> Result<Vec<f64>, ExactError> {
+    let n = ((eps_max * ROOT_SCAN_PER_RAD as f64).ceil() as usize).max(8);
+    let at = |eps: f64| mean_acceleration(p, phi0, eps, velocity).map(|m| m.value);
+    let grid: Vec<f64> = (1..=n).map(|i| eps_max * i as f64 / n as f64).collect();
+    let values: Vec<f64> = grid.iter().map(|&e| at(e)).collect::<Result<_, _>>()?;
+    let mut roots = vec![];
+    for i in 1..n {
+        let (a, b) = (values[i - 1], values[i]);
+        if a == 0.0 {
+            roots.push(grid[i - 1]);
+        } else if a * b < 0.0 {
+            let (mut lo, mut hi) = (grid[i - 1], grid[i]);
+            while hi - lo > ROOT_TOLERANCE * (1.0 + hi) {
+                let mid = 0.5 * (lo + hi);
+                if at(mid)?.signum() == a.signum() {
+                    lo = mid
+                } else {
+                    hi = mid
+                }
+            }
+            roots.push(0.5 * (lo + hi));
+        }
+    }
+    Ok(roots)
+}
+
+/// The smallest positive root eps of the series truncated after a_order: sum_k a_2k eps^2k = 0
+/// with eps > 0 (None if it has none).
+pub fn truncated_root(coefficients: &[f64]) -> Option<f64> {
+    // sum_{k>=1} a_2k x^k = x P(x), P(x) = a_2 + a_4 x + ..., x = eps^2
+    let mut c: Vec<f64> = coefficients.to_vec();
+    while c.last().is_some_and(|x| *x == 0.0) {
+        c.pop();
+    }
+    let degree = c.len().checked_sub(1)?;
+    if degree == 0 {
+        return None;
+    }
+    let lead = c[degree];
+    let companion = nalgebra::DMatrix::from_fn(degree, degree, |i, j| {
+        if j == degree - 1 {
+            -c[i] / lead
+        } else if i == j + 1 {
+            1.0
+        } else {
+            0.0
+        }
+    });
+    companion
+        .complex_eigenvalues()
+        .iter()
+        .filter(|z| z.re > 0.0 && z.im.abs() <= 1e-9 * z.re)
+        .map(|z| z.re.sqrt())
+        .min_by(f64::total_cmp)
+}

@@ -1,0 +1,107 @@
+//! `twistcar meanacc`: the exact mean acceleration at each amplitude, its truncated series and
+//! (with `--simulate`) the simulated value.
+
+use super::super::options::MeanaccOptions;
+use super::{progress, progress_done};
+use crate::asymptotics::exact;
+use crate::asymptotics::reversal::Velocity;
+use crate::crosscheck::mean_acceleration::numeric_mean_acceleration;
+
+/// Periods of each `--simulate` run (the per-period averages grow exactly linearly, so a few
+/// suffice).
+pub const SIMULATED_PERIODS: usize = 10;
+
+pub fn run(o: MeanaccOptions) -> anyhow::Result<()> {
+    let p = &o.parameters;
+    let series = exact::series_coefficients(p, o.phi0, o.velocity, o.order)?;
+    let mut rows = vec![];
+    for (i, &eps) in o.amplitudes.iter().enumerate() {
+        progress(&format!(
+            "meanacc: amplitude {} of {}",
+            i + 1,
+            o.amplitudes.len()
+        ));
+        let exact = exact::mean_acceleration(p, o.phi0, eps, o.velocity)?;
+        let mut partial = 0.0;
+        let truncated: serde_json::Map<String, serde_json::Value> = series
+            .terms
+            .iter()
+            .map(|&(order, a, _)| {
+                partial += a * eps.powi(order as i32);
+                (order.to_string(), partial.into())
+            })
+            .collect();
+        let simulated = o
+            .simulate
+            .then(|| numeric_mean_acceleration(p, o.phi0, eps, SIMULATED_PERIODS, o.velocity));
+        rows.push(serde_json::json!({
+            "eps": eps,
+            "exact": exact.value,
+            "exact_error": exact.error,
+            "series": truncated,
+            "simulated": simulated,
+        }));
+    }
+    progress_done();
+    let velocity = match o.velocity {
+        Velocity::V => "v",
+        Velocity::V1 => "v1",
+    };
+    if o.json {
+        let value = serde_json::json!({
+            "velocity": velocity,
+            "phi0": o.phi0.to_string(),
+            "parameters": p,
+            "series_circle": series.circle,
+            "rows": rows,
+            "mean_acceleration": crate::asymptotics::MEAN_ACCELERATION,
+        });
+        println!("{}", serde_json::to_string_pretty(&value)?);
+        return Ok(());
+    }
+    println!(
+        "exact mean acceleration of {velocity} about phi0 = {} (nondimensional; {})",
+        o.phi0,
+        crate::asymptotics::MEAN_ACCELERATION
+    );
+    let orders: Vec<String> = series
+        .terms
+        .iter()
+        .map(|t| format!("order {}", t.0))
+        .collect();
+    println!(
+        "{:>10} {:>22} {:>9}  {}{}",
+        "eps",
+        "exact",
+        "error",
+        orders
+            .iter()
+            .map(|s| format!("{s:>14}"))
+            .collect::<Vec<_>>()
+            .join(" "),
+        if o.simulate { "      simulated" } else { "" }
+    );
+    for row in &rows {
+        let series: Vec<String> = series
+            .terms
+            .iter()
+            .map(|t| {
+                format!(
+                    "{:>14.6e}",
+                    row["series"][t.0.to_string()].as_f64().unwrap_or(f64::NAN)
+                )
+            })
+            .collect();
+        println!(
+            "{:>10} {:>22.15e} {:>9.1e}  {}{}",
+            row["eps"],
+            row["exact"].as_f64().unwrap_or(f64::NAN),
+            row["exact_error"].as_f64().unwrap_or(f64::NAN),
+            series.join(" "),
+            row["simulated"]
+                .as_f64()
+                .map_or(String::new(), |s| format!(" {s:>14.6e}"))
+        );
+    }
+    Ok(())
+}
