@@ -130,6 +130,26 @@ fn figure_sentences(s: &Value) -> Vec<String> {
             f(&fig5c["series_eps0"]),
             f(&fig5c["printed_eq26_eps0"])
         ),
+        {
+            let estimate = |order: u64| {
+                fig5c["series_estimates"]
+                    .as_array()
+                    .unwrap()
+                    .iter()
+                    .find(|e| e[0].as_u64() == Some(order))
+                    .map(|e| f(&e[1]))
+                    .unwrap()
+            };
+            format!(
+                "The exact mean acceleration (`twistcar reversal`) changes sign at eps = {:.6}; the series truncated at orders 4, 6, 8, 10 put the reversal at {:.4}, {:.4}, {:.4}, {:.4}, and its radius of convergence is {:.3}.",
+                f(&fig5c["exact_reversal_eps"]),
+                estimate(4),
+                estimate(6),
+                estimate(8),
+                estimate(10),
+                f(&fig5c["radius_of_convergence"])
+            )
+        },
     ]
 }
 

@@ -420,7 +420,7 @@ pub fn ratio_radius(series: &SeriesCoefficients) -> Option<f64> {
         .windows(2)
         .filter(|w| w[0].2 < 0.1 * w[0].1.abs() && w[1].2 < 0.1 * w[1].1.abs() && w[1].1 != 0.0)
         .map(|w| (w[0].1 / w[1].1).abs().sqrt())
-        .last()
+        .next_back()
 }
 
 /// Amplitudes scanned for sign changes of the exact mean acceleration per unit of eps.

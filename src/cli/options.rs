@@ -198,7 +198,7 @@ pub const MAX_SERIES_ORDER: usize = 40;
 
 /// An even series order in [lowest, MAX_SERIES_ORDER].
 fn series_order(order: usize, lowest: usize) -> Result<usize> {
-    if order % 2 == 0 && (lowest..=MAX_SERIES_ORDER).contains(&order) {
+    if order.is_multiple_of(2) && (lowest..=MAX_SERIES_ORDER).contains(&order) {
         Ok(order)
     } else {
         Err(invalid(

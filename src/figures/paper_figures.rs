@@ -2,6 +2,7 @@
 
 use super::plot::{PALETTE, Panel, Series, Stroke, draw, render_atomic};
 use crate::asymptotics::coefficients::Coefficients;
+use crate::asymptotics::exact;
 use crate::asymptotics::reversal::{self, Velocity};
 use crate::crosscheck::mean_acceleration::numeric_mean_acceleration;
 use crate::io::write_atomic;
@@ -268,11 +269,20 @@ pub struct Fig5cSummary {
     /// Amplitude at which the simulated mean acceleration changes sign (bisection to
     /// [`SIGN_CHANGE_TOLERANCE`]), if it does below the plotted maximum.
     pub simulated_sign_change_eps: Option<f64>,
+    /// The first sign change of the exact mean acceleration (`asymptotics::exact`), to 1e-12.
+    pub exact_reversal_eps: Option<f64>,
     /// eps0 = sqrt(|a2/a4|) with the derived a2, a4 (`None` if a2 a4 >= 0).
     pub series_eps0: Option<f64>,
+    /// The smallest positive root of the series truncated at orders 4, 6, .., [`FIG5C_ORDER`].
+    pub series_estimates: Vec<(usize, Option<f64>)>,
     /// eps0 with eq (26)'s a2 and a4 as printed.
     pub printed_eq26_eps0: f64,
+    /// The series' radius of convergence: the distance from phi0 to the nearest singular angle.
+    pub radius_of_convergence: f64,
 }
+
+/// The highest series order of Figure 5c's estimates.
+pub const FIG5C_ORDER: usize = 10;
 
 /// Tolerance in eps of the simulated sign change of Figure 5c.
 pub const SIGN_CHANGE_TOLERANCE: f64 = 1e-4;
@@ -297,8 +307,8 @@ fn simulated_sign_change(p: &Nondimensional, grid: &[(f64, f64)]) -> Option<f64>
 }
 
 /// Figure 5c: mean acceleration of v against eps for the three Landshark vehicles of Fig 5b
-/// (series and simulation, eps0 of each marked), and the reversing one alone with the series'
-/// eps0 and the simulated sign change marked.
+/// (exact, 4th-order series and simulation, eps0 of each marked), and the reversing one alone
+/// with the 6th-order series too, the series' eps0 and the exact sign change marked.
 pub fn fig5c(
     out: &Path,
     progress: &mut dyn FnMut(&str),
@@ -312,19 +322,42 @@ pub fn fig5c(
     );
     let eps_fine: Vec<f64> = (1..=120).map(|i| 0.01 * i as f64).collect();
     let eps_numeric: Vec<f64> = (1..=24).map(|i| 0.05 * i as f64).collect();
-    let mut csv = String::from("alpha,eps,asymptotic,numeric\n");
+    let mut csv = String::from("alpha,eps,exact,series4,series6,numeric\n");
     let mut numerics = vec![];
+    // per vehicle: exact, 4th- and 6th-order series on the fine grid
+    let mut curves = vec![];
     for (k, (kappa, alpha, label)) in landshark_markers().iter().enumerate() {
         let p = landshark(*alpha, *kappa);
         let c = Coefficients::new(&p, LANDSHARK_PHI0);
-        panel.series.push(Series::new(
-            format!("{label}: a2 eps^2 + a4 eps^4"),
-            eps_fine
+        let series = exact::series_coefficients(&p, LANDSHARK_PHI0, Velocity::V, 6)?;
+        let truncated = |e: f64, order: usize| -> f64 {
+            series
+                .terms
                 .iter()
-                .map(|&e| (e, c.mean_acceleration(e)))
-                .collect(),
+                .take_while(|t| t.0 <= order)
+                .map(|t| t.1 * e.powi(t.0 as i32))
+                .sum()
+        };
+        let exact_at = |e: f64| -> anyhow::Result<f64> {
+            Ok(exact::mean_acceleration(&p, LANDSHARK_PHI0, e, Velocity::V)?.value)
+        };
+        let exact_curve: Vec<(f64, f64)> = eps_fine
+            .iter()
+            .map(|&e| Ok((e, exact_at(e)?)))
+            .collect::<anyhow::Result<_>>()?;
+        let series4: Vec<(f64, f64)> = eps_fine.iter().map(|&e| (e, truncated(e, 4))).collect();
+        let series6: Vec<(f64, f64)> = eps_fine.iter().map(|&e| (e, truncated(e, 6))).collect();
+        panel.series.push(Series::new(
+            format!("{label}: exact"),
+            exact_curve.clone(),
             PALETTE[k],
             Stroke::Solid,
+        ));
+        panel.series.push(Series::new(
+            format!("{label}: a2 eps^2 + a4 eps^4"),
+            series4.clone(),
+            PALETTE[k],
+            Stroke::LongDash,
         ));
         let numeric: Vec<(f64, f64)> = eps_numeric
             .iter()
@@ -336,15 +369,21 @@ pub fn fig5c(
             })
             .collect();
         for (e, a) in &numeric {
-            csv += &format!("{alpha},{e},{},{a}\n", c.mean_acceleration(*e));
+            csv += &format!(
+                "{alpha},{e},{},{},{},{a}\n",
+                exact_at(*e)?,
+                c.mean_acceleration(*e),
+                truncated(*e, 6)
+            );
         }
         panel.series.push(Series::new(
             format!("{label}: simulated"),
             numeric.clone(),
             PALETTE[k],
-            Stroke::Dashed,
+            Stroke::Dotted,
         ));
         numerics.push(numeric);
+        curves.push((exact_curve, series4, series6));
         if let Some(e0) = c.critical_amplitude() {
             panel.vlines.push((
                 e0,
@@ -365,11 +404,20 @@ pub fn fig5c(
     // the reversing vehicle alone, where its sign change is visible
     let (kappa, alpha, label) = landshark_markers().swap_remove(LANDSHARK_REVERSING);
     let p = landshark(alpha, kappa);
+    let series = exact::series_coefficients(&p, LANDSHARK_PHI0, Velocity::V, FIG5C_ORDER)?;
+    let coefficients: Vec<f64> = series.terms.iter().map(|t| t.1).collect();
     let summary = Fig5cSummary {
         alpha,
         kappa,
         simulated_sign_change_eps: simulated_sign_change(&p, &numerics[LANDSHARK_REVERSING]),
+        exact_reversal_eps: exact::reversal_amplitudes(&p, LANDSHARK_PHI0, Velocity::V, 1.2)?
+            .first()
+            .copied(),
         series_eps0: Coefficients::new(&p, LANDSHARK_PHI0).critical_amplitude(),
+        series_estimates: (2..=FIG5C_ORDER / 2)
+            .map(|k| (2 * k, exact::truncated_root(&coefficients[..k])))
+            .collect(),
+        radius_of_convergence: exact::singular_distance(&p, LANDSHARK_PHI0),
         printed_eq26_eps0: (super::super::crosscheck::paper::eq26_a2(alpha, kappa)
             / super::super::crosscheck::paper::eq26_a4(alpha, kappa))
         .abs()
@@ -380,28 +428,37 @@ pub fn fig5c(
         "eps (rad)",
         "a_bar of v (nondimensional)",
     );
+    let (exact_curve, series4, series6) = &curves[LANDSHARK_REVERSING];
+    let colour = PALETTE[LANDSHARK_REVERSING];
     zoom.series = vec![
+        Series::new(format!("{label}: exact"), exact_curve.clone(), colour, Stroke::Solid),
         Series::new(
-            format!("{label}: a2 eps^2 + a4 eps^4"),
-            panel.series[2 * LANDSHARK_REVERSING].points.clone(),
-            PALETTE[LANDSHARK_REVERSING],
-            Stroke::Solid,
+            format!("{label}: series to eps^4"),
+            series4.clone(),
+            colour,
+            Stroke::LongDash,
+        ),
+        Series::new(
+            format!("{label}: series to eps^6"),
+            series6.clone(),
+            colour,
+            Stroke::Dashed,
         ),
         Series::new(
             format!("{label}: simulated"),
-            panel.series[2 * LANDSHARK_REVERSING + 1].points.clone(),
-            PALETTE[LANDSHARK_REVERSING],
-            Stroke::Dashed,
+            numerics[LANDSHARK_REVERSING].clone(),
+            colour,
+            Stroke::Dotted,
         ),
         zero_line(),
     ];
     if let Some(e0) = summary.series_eps0 {
         zoom.vlines
-            .push((e0, format!("series: eps0 = sqrt(|a2/a4|) = {e0:.3}")));
+            .push((e0, format!("series to eps^4: eps0 = {e0:.3}")));
     }
-    if let Some(e) = summary.simulated_sign_change_eps {
+    if let Some(e) = summary.exact_reversal_eps {
         zoom.vlines
-            .push((e, format!("simulation: sign change at eps = {e:.3}")));
+            .push((e, format!("exact: sign change at eps = {e:.4}")));
     }
     let files = write_pair(out, "fig5c", &csv, &[panel, zoom], 2, 1, (1000, 1100))?;
     Ok((files, summary))
