@@ -192,10 +192,12 @@ fn errata_json_lists_the_required_ids() {
         "table3.D56",
         "table3.D456",
         "eq29",
+        "sec3.3.fig5c",
+        "sec3.3.condition",
     ] {
         assert!(ids.contains(&id), "{id} missing from {ids:?}");
     }
-    assert_eq!(ids.len(), 31);
+    assert_eq!(ids.len(), 33);
 }
 
 #[test]

@@ -15,7 +15,7 @@ use twistcar::scenarios::{
 };
 use twistcar::simulation::normal_forces::{Variant, normal_forces};
 
-const IDS: [&str; 31] = [
+const IDS: [&str; 33] = [
     "table1.a2",
     "table1.b2",
     "table1.a4",
@@ -30,6 +30,8 @@ const IDS: [&str; 31] = [
     "eq17",
     "eq26.a2",
     "eq26.a4",
+    "sec3.3.fig5c",
+    "sec3.3.condition",
     "table2.D",
     "table2.D4",
     "table2.D5",
@@ -398,4 +400,29 @@ fn table3_rows_that_are_incomplete_or_over_constrained() {
         };
         assert!(vanishes(6, 0.9, &d56, &[5, 6]), "{d56:?}");
     }
+}
+
+/// Section 3.3: Figure 5c's reading holds; a2 a4 < 0 is not necessary for a reversal by eps = pi.
+#[test]
+fn reversal_statements_by_the_exact_mean_acceleration() {
+    use twistcar::asymptotics::exact;
+    use twistcar::asymptotics::reversal::Velocity;
+    use twistcar::crosscheck::mean_acceleration::numeric_mean_acceleration;
+    assert_eq!(status("sec3.3.fig5c"), Status::Agrees);
+    assert_eq!(status("sec3.3.condition"), Status::Disagrees);
+    // a vehicle of Fig 5b's plane with a2 a4 >= 0 whose motion reverses below pi, by simulation
+    let found = (1..10)
+        .flat_map(|i| (1..10).map(move |j| (0.3 * i as f64, 0.1 * j as f64)))
+        .find_map(|(kappa, alpha)| {
+            let p = landshark(alpha, kappa);
+            let c = Coefficients::new(&p, LANDSHARK_PHI0);
+            if c.a2 * c.a4 < 0.0 {
+                return None;
+            }
+            let roots = exact::reversal_amplitudes(&p, LANDSHARK_PHI0, Velocity::V, 3.0).ok()?;
+            roots.first().map(|&r| (p, r))
+        });
+    let (p, root) = found.expect("a reversal without a2 a4 < 0");
+    let sim = |eps: f64| numeric_mean_acceleration(&p, LANDSHARK_PHI0, eps, 10, Velocity::V);
+    assert!(sim(root - 1e-4) * sim(root + 1e-4) < 0.0, "{p:?} at {root}");
 }

@@ -67,7 +67,7 @@ fn figure_sentences(s: &Value) -> Vec<String> {
     let e = &s["errata"];
     vec![
         format!(
-            "`twistcar errata` checks {} printed formulas: {} disagree, {} unresolved, {} agree.",
+            "`twistcar errata` checks {} printed formulas and statements: {} disagree, {} unresolved, {} agree.",
             e["entries"], e["disagrees"], e["unresolved"], e["agrees"]
         ),
         format!(

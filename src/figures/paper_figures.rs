@@ -431,7 +431,12 @@ pub fn fig5c(
     let (exact_curve, series4, series6) = &curves[LANDSHARK_REVERSING];
     let colour = PALETTE[LANDSHARK_REVERSING];
     zoom.series = vec![
-        Series::new(format!("{label}: exact"), exact_curve.clone(), colour, Stroke::Solid),
+        Series::new(
+            format!("{label}: exact"),
+            exact_curve.clone(),
+            colour,
+            Stroke::Solid,
+        ),
         Series::new(
             format!("{label}: series to eps^4"),
             series4.clone(),

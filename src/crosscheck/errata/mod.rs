@@ -3,7 +3,8 @@
 //! (reduced-ODE simulation, nalgebra determinants, the vector force balance). One module per
 //! group of equations, each keeping the printed formulas next to their check:
 //! [`expansion`] (Section 3), [`body_frame`] (eqs 12-17), [`determinants`] and [`table3`]
-//! (eq 31, Tables 2-3), [`normal_forces`] (eqs 28-29); the rule is in [`verdict`].
+//! (eq 31, Tables 2-3), [`normal_forces`] (eqs 28-29), [`reversal`] (Section 3.3's reversal
+//! statements, by the exact mean acceleration); the rule is in [`verdict`].
 //!
 //! The verdict takes both into account ([`verdict::verdict`]): `agrees` when printed and derived
 //! formulas agree and the numerical evidence backs them; `disagrees` when they differ, the
@@ -15,6 +16,7 @@ pub mod body_frame;
 pub mod determinants;
 pub mod expansion;
 pub mod normal_forces;
+pub mod reversal;
 pub mod table3;
 pub mod verdict;
 
@@ -39,6 +41,7 @@ pub fn report_with(s5: &Section5) -> Vec<Entry> {
         .into_iter()
         .chain(body_frame::entries())
         .chain(expansion::eq26_entries())
+        .chain(reversal::entries())
         .chain(determinants::entries())
         .chain(table3::entries())
         .chain([normal_forces::eq29_entry(s5)])
