@@ -49,6 +49,7 @@ pub mod crosscheck;
 pub mod figures;
 pub mod io;
 pub mod model;
+pub mod parallel;
 pub mod params;
 pub mod report;
 pub mod scenarios;

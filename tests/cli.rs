@@ -783,3 +783,110 @@ fn meanacc_and_reversal_json_have_the_contract_keys() {
         assert_refused(args, flag);
     }
 }
+
+#[test]
+fn exact_maps_write_png_and_csv_beside_the_series_map() {
+    let dir = std::env::temp_dir().join(format!("twistcar-exact-map-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let base = [
+        "map",
+        "--preset",
+        "landshark",
+        "--phi0",
+        "pi",
+        "--x",
+        "kappa",
+        "--y",
+        "alpha",
+        "--x-range",
+        "0:3",
+        "--y-range",
+        "0.01:0.99",
+        "--nx",
+        "12",
+        "--ny",
+        "10",
+        "--exact",
+    ];
+    for (extra, column) in [
+        (&["--eps", "1"][..], "exact_mean_acceleration"),
+        (&["--reversal", "--scan", "16"][..], "exact_reversal_eps"),
+    ] {
+        let png = dir.join(format!("{column}.png"));
+        let args: Vec<&str> = base
+            .iter()
+            .copied()
+            .chain(extra.iter().copied())
+            .chain(["--out", png.to_str().unwrap()])
+            .collect();
+        let r = twistcar(&args);
+        assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
+        let csv = std::fs::read_to_string(png.with_extension("csv")).unwrap();
+        let header = csv.lines().next().unwrap();
+        assert_eq!(
+            header,
+            format!("kappa,alpha,a2,a4,series_reverses,{column},status")
+        );
+        assert_eq!(csv.lines().count(), 1 + 12 * 10);
+        assert!(std::fs::metadata(&png).unwrap().len() > 1000);
+    }
+    for (args, flag) in [
+        (
+            &[
+                "map",
+                "--preset",
+                "landshark",
+                "--x",
+                "kappa",
+                "--y",
+                "alpha",
+                "--x-range",
+                "0:3",
+                "--y-range",
+                "0.1:0.9",
+                "--exact",
+            ][..],
+            "--exact",
+        ),
+        (
+            &[
+                "map",
+                "--preset",
+                "landshark",
+                "--x",
+                "kappa",
+                "--y",
+                "alpha",
+                "--x-range",
+                "0:3",
+                "--y-range",
+                "0.1:0.9",
+                "--eps",
+                "1",
+            ][..],
+            "--exact",
+        ),
+        (
+            &[
+                "map",
+                "--preset",
+                "landshark",
+                "--x",
+                "kappa",
+                "--y",
+                "alpha",
+                "--x-range",
+                "0:3",
+                "--y-range",
+                "0.1:0.9",
+                "--exact",
+                "--eps",
+                "-1",
+            ][..],
+            "--eps",
+        ),
+    ] {
+        assert_refused(args, flag);
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}

@@ -77,6 +77,8 @@ trait Field: Copy + std::ops::Mul<Output = Self> + std::ops::Add<Output = Self> 
     fn to_complex(self) -> Complex64;
     fn from_complex(z: Complex64) -> Self;
     fn magnitude(self) -> f64;
+    /// (e^-G, e^G).
+    fn exp_pair(g: Complex64) -> (Self, Self);
     /// (sin, cos) of the angle phi0 + eps sin t, and f1, f2, f3 and c_v there.
     fn model(phi0: f64, eps: Self, sin_t: f64, p: &Nondimensional) -> ([Self; 3], Self);
 }
@@ -93,6 +95,11 @@ impl Field for f64 {
     }
     fn magnitude(self) -> f64 {
         self.abs()
+    }
+    fn exp_pair(g: Complex64) -> (f64, f64) {
+        // G is real for a real amplitude (its imaginary part is rounding)
+        let e = g.re.exp();
+        (1.0 / e, e)
     }
     fn model(phi0: f64, eps: f64, sin_t: f64, p: &Nondimensional) -> ([f64; 3], f64) {
         let phi = phi0 + eps * sin_t;
@@ -116,6 +123,10 @@ impl Field for Complex64 {
     fn magnitude(self) -> f64 {
         self.norm()
     }
+    fn exp_pair(g: Complex64) -> (Complex64, Complex64) {
+        let e = g.exp();
+        (1.0 / e, e)
+    }
     fn model(
         phi0: f64,
         eps: Complex64,
@@ -131,27 +142,77 @@ impl Field for Complex64 {
     }
 }
 
-/// The samples of one quadrature: q, g = f3 phi', c_v at t_j = 2 pi j / n.
+/// The samples of one quadrature: q, g = f3 phi', c_v at t_j = 2 pi j / n, and the model
+/// values (f1, f2, f3, c_v) they came from, for the next, twice finer quadrature.
 struct Samples<T> {
     q: Vec<T>,
     g: Vec<Complex64>,
     per_v: Vec<T>,
+    model: Vec<Option<([T; 3], T)>>,
 }
 
-fn samples<T: Field>(p: &Nondimensional, phi0: f64, eps: T, n: usize) -> Samples<T> {
+/// (sin t_j, cos t_j) on n nodes, computed once per size and thread.
+fn nodes(n: usize) -> std::rc::Rc<Vec<(f64, f64)>> {
+    use std::cell::RefCell;
+    use std::collections::HashMap;
+    thread_local! {
+        static NODES: RefCell<HashMap<usize, std::rc::Rc<Vec<(f64, f64)>>>> = RefCell::new(HashMap::new());
+    }
+    NODES.with(|cache| {
+        cache
+            .borrow_mut()
+            .entry(n)
+            .or_insert_with(|| {
+                std::rc::Rc::new(
+                    (0..n)
+                        .map(|j| crate::model::sin_cos(TAU * j as f64 / n as f64))
+                        .collect(),
+                )
+            })
+            .clone()
+    })
+}
+
+fn samples<T: Field>(
+    p: &Nondimensional,
+    phi0: f64,
+    eps: T,
+    n: usize,
+    coarser: Option<&Samples<T>>,
+) -> Samples<T> {
+    let trig = nodes(n);
+    // the coarser quadrature's nodes are the even ones here; t_j and pi - t_j (node
+    // (n/2 - j) mod n) share phi, phi'' and phi'^2: f1, f2, f3 and c_v are evaluated once for
+    // each (n is a multiple of 4)
+    let mut model: Vec<Option<([T; 3], T)>> = vec![None; n];
+    if let Some(c) = coarser {
+        for (i, m) in c.model.iter().enumerate() {
+            model[2 * i] = *m;
+        }
+    }
     let mut s = Samples {
         q: Vec::with_capacity(n),
         g: Vec::with_capacity(n),
         per_v: Vec::with_capacity(n),
+        model: vec![],
     };
     for j in 0..n {
-        let (sin_t, cos_t) = crate::model::sin_cos(TAU * j as f64 / n as f64);
-        let ([f1, f2, f3], per_v) = T::model(phi0, eps, sin_t, p);
+        let (sin_t, cos_t) = trig[j];
+        let mirror = (n + n / 2 - j) % n;
+        let ([f1, f2, f3], per_v) = match (model[j], model[mirror]) {
+            (Some(m), _) | (None, Some(m)) => m,
+            (None, None) => {
+                let m = T::model(phi0, eps, sin_t, p);
+                model[j] = Some(m);
+                m
+            }
+        };
         let (phid, phidd) = (eps * T::real(cos_t), eps * T::real(-sin_t));
         s.q.push(f1 * phidd + f2 * phid * phid);
         s.g.push((f3 * phid).to_complex());
         s.per_v.push(per_v);
     }
+    s.model = model;
     s
 }
 
@@ -187,22 +248,21 @@ fn average<T: Field>(
     let g: Vec<Complex64> = s.g.iter().step_by(stride).copied().collect();
     let big_g = integral(&g, planner);
     let m = g.len() as f64;
-    let (mut a, mut b, mut scale_a, mut scale_b) =
-        (Complex64::default(), Complex64::default(), 0.0, 0.0);
+    let (mut a, mut b, mut scale_a, mut scale_b) = (T::real(0.0), T::real(0.0), 0.0, 0.0);
     for (i, gi) in big_g.iter().enumerate() {
         let j = i * stride;
-        let (down, up) = ((-gi).exp(), gi.exp());
-        let x = down * s.q[j].to_complex();
+        let (down, up) = T::exp_pair(*gi);
+        let x = down * s.q[j];
         let y = match velocity {
             Velocity::V => up,
-            Velocity::V1 => up * s.per_v[j].to_complex(),
+            Velocity::V1 => up * s.per_v[j],
         };
-        a += x;
-        b += y;
-        scale_a += x.norm();
-        scale_b += y.norm();
+        a = a + x;
+        b = b + y;
+        scale_a += x.magnitude();
+        scale_b += y.magnitude();
     }
-    (a * b / (m * m), scale_a * scale_b / (m * m))
+    ((a * b).to_complex() / (m * m), scale_a * scale_b / (m * m))
 }
 
 fn mean_at<T: Field>(
@@ -211,19 +271,31 @@ fn mean_at<T: Field>(
     eps: T,
     velocity: Velocity,
 ) -> Result<(T, f64, usize), ExactError> {
-    let mut planner = FftPlanner::new();
+    thread_local! {
+        static PLANNER: std::cell::RefCell<FftPlanner<f64>> = std::cell::RefCell::new(FftPlanner::new());
+    }
+    PLANNER.with(|planner| mean_with(p, phi0, eps, velocity, &mut planner.borrow_mut()))
+}
+
+fn mean_with<T: Field>(
+    p: &Nondimensional,
+    phi0: Phi0,
+    eps: T,
+    velocity: Velocity,
+    planner: &mut FftPlanner<f64>,
+) -> Result<(T, f64, usize), ExactError> {
     let eps_size = eps.magnitude();
     let mut n = START_NODES;
-    let mut previous: Option<Complex64> = None;
+    let mut previous: Option<(Complex64, Samples<T>)> = None;
     loop {
-        let s = samples(p, phi0.radians(), eps, n);
+        let s = samples(p, phi0.radians(), eps, n, previous.as_ref().map(|x| &x.1));
         if !s.g.iter().all(|g| g.is_finite()) || !s.q.iter().all(|q| q.to_complex().is_finite()) {
             return Err(ExactError::Singular { eps: eps_size });
         }
-        let (value, scale) = average(&s, 1, velocity, &mut planner);
-        let coarse = match previous {
-            Some(v) => v,
-            None => average(&s, 2, velocity, &mut planner).0,
+        let (value, scale) = average(&s, 1, velocity, planner);
+        let coarse = match &previous {
+            Some((v, _)) => *v,
+            None => average(&s, 2, velocity, planner).0,
         };
         let change = (value - coarse).norm();
         if change <= RELATIVE_TOLERANCE * scale || scale == 0.0 {
@@ -236,7 +308,7 @@ fn mean_at<T: Field>(
                 change: change / scale,
             });
         }
-        previous = Some(value);
+        previous = Some((value, s));
         n *= 2;
     }
 }
@@ -490,4 +562,152 @@ pub fn truncated_root(coefficients: &[f64]) -> Option<f64> {
         .filter(|z| z.re > 0.0 && z.im.abs() <= 1e-9 * z.re)
         .map(|z| z.re.sqrt())
         .min_by(f64::total_cmp)
+}
+
+/// What an exact map shows in each cell.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum ExactMapKind {
+    /// The sign of the exact mean acceleration at this amplitude.
+    SignAt(f64),
+    /// The first amplitude in (0, eps_max] where it changes sign, found on `scan` amplitudes
+    /// and refined to [`MAP_ROOT_TOLERANCE`] (sign changes closer than eps_max/scan can be
+    /// missed in pairs).
+    Reversal { eps_max: f64, scan: usize },
+}
+
+/// The reversal amplitudes of a map are located to this (a map needs no more).
+pub const MAP_ROOT_TOLERANCE: f64 = 1e-9;
+
+/// One cell: the 4th-order picture (a2, a4) and the exact one.
+#[derive(Clone, Copy, Debug)]
+pub struct ExactCell {
+    pub x: f64,
+    pub y: f64,
+    pub a2: f64,
+    pub a4: f64,
+    /// `SignAt`: Some(a_bar); `Reversal`: Some(first sign change) or None in range. Err: the
+    /// quadrature failed (the input passes near a singular angle).
+    pub exact: Result<Option<f64>, ()>,
+}
+
+pub struct ExactMap {
+    pub spec: super::reversal::MapSpec,
+    pub kind: ExactMapKind,
+    /// Row-major, y outer.
+    pub cells: Vec<ExactCell>,
+}
+
+fn first_sign_change(
+    p: &Nondimensional,
+    phi0: Phi0,
+    velocity: Velocity,
+    eps_max: f64,
+    scan: usize,
+) -> Result<Option<f64>, ExactError> {
+    let at = |eps: f64| mean_acceleration(p, phi0, eps, velocity).map(|m| m.value);
+    let mut previous = (eps_max / scan as f64, at(eps_max / scan as f64)?);
+    for i in 2..=scan {
+        let eps = eps_max * i as f64 / scan as f64;
+        let a = at(eps)?;
+        if a * previous.1 < 0.0 {
+            let (mut lo, mut hi, sign) = (previous.0, eps, previous.1.signum());
+            while hi - lo > MAP_ROOT_TOLERANCE {
+                let mid = 0.5 * (lo + hi);
+                if at(mid)?.signum() == sign {
+                    lo = mid
+                } else {
+                    hi = mid
+                }
+            }
+            return Ok(Some(0.5 * (lo + hi)));
+        }
+        previous = (eps, a);
+    }
+    Ok(None)
+}
+
+/// The exact map over `spec`'s grid, rows in parallel; `progress(rows done, rows)`.
+pub fn compute_map(
+    spec: &super::reversal::MapSpec,
+    kind: ExactMapKind,
+    progress: impl Fn(usize, usize) + Sync,
+) -> ExactMap {
+    use super::reversal::{a2_a4, centre};
+    let rows: Vec<usize> = (0..spec.ny).collect();
+    let cells = crate::parallel::parallel_map(
+        &rows,
+        |&j| {
+            let mut p = spec.base;
+            let y = centre(spec.y_range, spec.ny, j);
+            spec.y.set(&mut p, y);
+            (0..spec.nx)
+                .map(|i| {
+                    let x = centre(spec.x_range, spec.nx, i);
+                    spec.x.set(&mut p, x);
+                    let (a2, a4) = a2_a4(&p, spec.phi0, spec.velocity);
+                    let exact = match kind {
+                        ExactMapKind::SignAt(eps) => {
+                            mean_acceleration(&p, spec.phi0, eps, spec.velocity)
+                                .map(|m| Some(m.value))
+                        }
+                        ExactMapKind::Reversal { eps_max, scan } => {
+                            first_sign_change(&p, spec.phi0, spec.velocity, eps_max, scan)
+                        }
+                    }
+                    .map_err(|_| ());
+                    ExactCell {
+                        x,
+                        y,
+                        a2,
+                        a4,
+                        exact,
+                    }
+                })
+                .collect::<Vec<_>>()
+        },
+        progress,
+    )
+    .into_iter()
+    .flatten()
+    .collect();
+    ExactMap {
+        spec: spec.clone(),
+        kind,
+        cells,
+    }
+}
+
+impl ExactMap {
+    pub fn csv(&self) -> String {
+        let column = match self.kind {
+            ExactMapKind::SignAt(_) => "exact_mean_acceleration",
+            ExactMapKind::Reversal { .. } => "exact_reversal_eps",
+        };
+        let mut s = format!(
+            "{},{},a2,a4,series_reverses,{column},status\n",
+            self.spec.x.name(),
+            self.spec.y.name()
+        );
+        for c in &self.cells {
+            let (value, status) = match c.exact {
+                Ok(Some(v)) => (v.to_string(), "ok"),
+                Ok(None) => (String::new(), "no_reversal"),
+                Err(()) => (String::new(), "failed"),
+            };
+            s += &format!(
+                "{},{},{},{},{},{value},{status}\n",
+                c.x,
+                c.y,
+                c.a2,
+                c.a4,
+                u8::from(c.a2 * c.a4 < 0.0)
+            );
+        }
+        s
+    }
+
+    /// Cells where the quadrature failed.
+    pub fn failed(&self) -> usize {
+        self.cells.iter().filter(|c| c.exact.is_err()).count()
+    }
 }

@@ -283,6 +283,23 @@ pub struct MapArgs {
     /// Marker at X,Y (repeatable).
     #[arg(long, allow_negative_numbers = true)]
     pub marker: Vec<String>,
+    /// Beside the 4th-order map, the exact one: with --eps the sign of the exact mean
+    /// acceleration at that amplitude, with --reversal the first amplitude where it changes sign.
+    #[arg(long)]
+    pub exact: bool,
+    /// With --exact: the amplitude, rad.
+    #[arg(long, allow_negative_numbers = true)]
+    pub eps: Option<f64>,
+    /// With --exact: shade by the first reversal amplitude in (0, --eps-max].
+    #[arg(long)]
+    pub reversal: bool,
+    /// With --exact --reversal: the largest amplitude searched, rad.
+    #[arg(long, default_value_t = std::f64::consts::PI, allow_negative_numbers = true)]
+    pub eps_max: f64,
+    /// With --exact --reversal: amplitudes scanned per cell for a sign change (sign changes
+    /// closer than eps-max/scan can be missed in pairs).
+    #[arg(long, default_value_t = 64)]
+    pub scan: usize,
     /// PNG output.
     #[arg(long, default_value = "map.png")]
     pub out: std::path::PathBuf,

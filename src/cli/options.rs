@@ -10,6 +10,7 @@ use super::args::{
     FrictionArgs, InputArgs, MapArgs, ModelArg, NormalForcesArg, ParamArgs, PeriodicArgs, PhaseArg,
     SimulateArgs, SweepArgs, VelocityArg,
 };
+use crate::asymptotics::exact::ExactMapKind;
 use crate::asymptotics::reversal::{self, Axis, MapSpec, Velocity};
 use crate::params::{Nondimensional, ParamError, ParameterSpec, Phi0, STANDARD_GRAVITY};
 use crate::simulation::hybrid::Friction;
@@ -545,6 +546,8 @@ impl TryFrom<&SweepArgs> for SweepOptions {
 /// `twistcar map`.
 pub struct MapOptions {
     pub spec: MapSpec,
+    /// The exact map beside the 4th-order one, if asked.
+    pub exact: Option<ExactMapKind>,
     pub markers: Vec<(f64, f64, String)>,
     pub png: PathBuf,
     pub csv: PathBuf,
@@ -631,6 +634,37 @@ impl TryFrom<&MapArgs> for MapOptions {
         }
         let phi0 = phi0(a.phi0, &spec)?;
         let markers = a.marker.iter().map(|m| marker(m)).collect::<Result<_>>()?;
+        let exact = match (a.exact, a.eps, a.reversal) {
+            (false, None, false) => None,
+            (false, _, _) => return Err(invalid("eps", "and `--reversal` need `--exact`")),
+            (true, Some(_), true) | (true, None, false) => {
+                return Err(invalid("exact", "needs one of `--eps E` and `--reversal`"));
+            }
+            (true, Some(eps), false) => Some(ExactMapKind::SignAt(bounded(
+                "eps",
+                eps,
+                "(0, 100] rad",
+                eps > 0.0 && eps <= 100.0,
+            )?)),
+            (true, None, true) => {
+                let eps_max = bounded(
+                    "eps-max",
+                    a.eps_max,
+                    "(0, 100] rad",
+                    a.eps_max > 0.0 && a.eps_max <= 100.0,
+                )?;
+                if !(4..=10_000).contains(&a.scan) {
+                    return Err(invalid(
+                        "scan",
+                        format!("must lie in [4, 10000], got {}", a.scan),
+                    ));
+                }
+                Some(ExactMapKind::Reversal {
+                    eps_max,
+                    scan: a.scan,
+                })
+            }
+        };
         let png = output_file(&a.out, "out")?;
         let csv = output_file(
             &a.csv.clone().unwrap_or_else(|| a.out.with_extension("csv")),
@@ -648,6 +682,7 @@ impl TryFrom<&MapArgs> for MapOptions {
                 nx: a.nx,
                 ny: a.ny,
             },
+            exact,
             markers,
             png,
             csv,

@@ -11,6 +11,7 @@ use super::hybrid::{HybridModel, MODE_NAMES};
 use super::integrator::Tolerances;
 use super::normal_forces::Variant;
 use super::periodic::{self, MAX_PERIODS, PERIODIC_TOLERANCE, PeriodicReport};
+use crate::parallel::parallel_map;
 
 /// Width of the omega bracket (rad/s) to which a skid-state transition is located.
 pub const TRANSITION_TOLERANCE: f64 = 1e-4;
@@ -83,43 +84,6 @@ fn not_converged_text() -> String {
 }
 
 pub const CSV_HEADER: &str = "omega,psi,no_skid,rear_skid,front_skid,both_skid,delta_theta_deg,S,v,W,cot,periods_to_converge,converged,lifted_fraction,energy_residual,error";
-
-/// `f` over `items` on all cores, in order; `progress(done, total)` after each.
-pub fn parallel_map<T: Sync, R: Send>(
-    items: &[T],
-    f: impl Fn(&T) -> R + Sync,
-    progress: impl Fn(usize, usize) + Sync,
-) -> Vec<R> {
-    use std::sync::Mutex;
-    use std::sync::atomic::{AtomicUsize, Ordering};
-    let next = AtomicUsize::new(0);
-    let done = AtomicUsize::new(0);
-    let results: Mutex<Vec<Option<R>>> = Mutex::new((0..items.len()).map(|_| None).collect());
-    let workers = std::thread::available_parallelism()
-        .map_or(1, |n| n.get())
-        .min(items.len().max(1));
-    std::thread::scope(|scope| {
-        for _ in 0..workers {
-            scope.spawn(|| {
-                loop {
-                    let i = next.fetch_add(1, Ordering::Relaxed);
-                    if i >= items.len() {
-                        break;
-                    }
-                    let r = f(&items[i]);
-                    results.lock().unwrap()[i] = Some(r);
-                    progress(done.fetch_add(1, Ordering::Relaxed) + 1, items.len());
-                }
-            });
-        }
-    });
-    results
-        .into_inner()
-        .unwrap()
-        .into_iter()
-        .map(|r| r.expect("every item ran"))
-        .collect()
-}
 
 /// The periodic run at one frequency, as a row.
 pub fn run_one(

@@ -59,6 +59,7 @@ const MICRO_REPEATS: usize = 3;
 const DAE_REPEATS: usize = 5;
 const VERIFY_REPEATS: usize = 1;
 const MAP_REPEATS: usize = 3;
+const EXACT_MAP_REPEATS: usize = 1;
 const SWEEP_REPEATS: usize = 1;
 
 /// The best wall time of `repeats` calls of `f`, s.
@@ -199,6 +200,17 @@ pub fn run(json: bool, peers: Option<Peers>) -> anyhow::Result<()> {
         ny: 1000,
     };
     let map_time = time(|| reversal::compute(&spec).cells.len(), MAP_REPEATS);
+    let exact_map_time = time(
+        || {
+            crate::asymptotics::exact::compute_map(
+                &spec,
+                crate::asymptotics::exact::ExactMapKind::SignAt(1.0),
+                |_, _| {},
+            )
+            .failed()
+        },
+        EXACT_MAP_REPEATS,
+    );
     let omegas = crate::scenarios::section5_frequencies();
     let mut sweep_problems = 0;
     let mut sweep_rows = vec![];
@@ -279,6 +291,12 @@ pub fn run(json: bool, peers: Option<Peers>) -> anyhow::Result<()> {
             "reversal map 1000 x 1000 (compute)",
             map_time,
             MAP_REPEATS,
+            None,
+        ),
+        (
+            "exact map 1000 x 1000 at eps = 1 (compute, all cores)",
+            exact_map_time,
+            EXACT_MAP_REPEATS,
             None,
         ),
         (
