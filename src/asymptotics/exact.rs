@@ -151,12 +151,15 @@ struct Samples<T> {
     model: Vec<Option<([T; 3], T)>>,
 }
 
-/// (sin t_j, cos t_j) on n nodes, computed once per size and thread.
-fn nodes(n: usize) -> std::rc::Rc<Vec<(f64, f64)>> {
+/// (sin t_j, cos t_j) for j < n.
+type NodeTable = std::rc::Rc<Vec<(f64, f64)>>;
+
+/// The node table of size n, computed once per size and thread.
+fn nodes(n: usize) -> NodeTable {
     use std::cell::RefCell;
     use std::collections::HashMap;
     thread_local! {
-        static NODES: RefCell<HashMap<usize, std::rc::Rc<Vec<(f64, f64)>>>> = RefCell::new(HashMap::new());
+        static NODES: RefCell<HashMap<usize, NodeTable>> = RefCell::new(HashMap::new());
     }
     NODES.with(|cache| {
         cache

@@ -57,6 +57,9 @@ fn series_legend() -> Vec<(String, RGBColor)> {
     ]
 }
 
+/// A cell's centre and colour.
+type Shade = (f64, f64, RGBColor);
+
 const FAILED: RGBColor = RGBColor(0, 0, 0);
 const NO_REVERSAL: RGBColor = RGBColor(235, 235, 235);
 /// The reversal amplitude's colour ramp, low to high (viridis at five stops).
@@ -103,8 +106,7 @@ pub fn draw_exact(
             markers,
             "4th-order series: signs of a2, a4",
         )?;
-        let (shades, legend): (Vec<(f64, f64, RGBColor)>, Vec<(String, RGBColor)>) = match map.kind
-        {
+        let (shades, legend): (Vec<Shade>, Vec<(String, RGBColor)>) = match map.kind {
             ExactMapKind::SignAt(eps) => (
                 map.cells
                     .iter()
