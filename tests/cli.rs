@@ -830,63 +830,25 @@ fn exact_maps_write_png_and_csv_beside_the_series_map() {
         assert_eq!(csv.lines().count(), 1 + 12 * 10);
         assert!(std::fs::metadata(&png).unwrap().len() > 1000);
     }
-    for (args, flag) in [
-        (
-            &[
-                "map",
-                "--preset",
-                "landshark",
-                "--x",
-                "kappa",
-                "--y",
-                "alpha",
-                "--x-range",
-                "0:3",
-                "--y-range",
-                "0.1:0.9",
-                "--exact",
-            ][..],
-            "--exact",
-        ),
-        (
-            &[
-                "map",
-                "--preset",
-                "landshark",
-                "--x",
-                "kappa",
-                "--y",
-                "alpha",
-                "--x-range",
-                "0:3",
-                "--y-range",
-                "0.1:0.9",
-                "--eps",
-                "1",
-            ][..],
-            "--exact",
-        ),
-        (
-            &[
-                "map",
-                "--preset",
-                "landshark",
-                "--x",
-                "kappa",
-                "--y",
-                "alpha",
-                "--x-range",
-                "0:3",
-                "--y-range",
-                "0.1:0.9",
-                "--exact",
-                "--eps",
-                "-1",
-            ][..],
-            "--eps",
-        ),
+    let plane = [
+        "map",
+        "--preset",
+        "landshark",
+        "--x",
+        "kappa",
+        "--y",
+        "alpha",
+        "--x-range",
+        "0:3",
+        "--y-range",
+        "0.1:0.9",
+    ];
+    for (extra, flag) in [
+        (&["--exact"][..], "--exact"),
+        (&["--eps", "1"][..], "--exact"),
+        (&["--exact", "--eps", "-1"][..], "--eps"),
     ] {
-        assert_refused(args, flag);
+        assert_refused(&[&plane[..], extra].concat(), flag);
     }
     std::fs::remove_dir_all(&dir).unwrap();
 }
