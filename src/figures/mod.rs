@@ -36,6 +36,8 @@ pub fn write_all(out: &Path, progress: &mut dyn FnMut(&str)) -> anyhow::Result<V
     progress("fig5b");
     let (files, fig5c) = paper_figures::fig5c(out, progress)?;
     written.extend(files);
+    written.extend(paper_figures::fig5e(out)?);
+    progress("fig5e");
     written.extend(hybrid_figures::fig6(out)?);
     progress("fig6");
     written.extend(hybrid_figures::fig7(out)?);

@@ -468,3 +468,71 @@ pub fn fig5c(
     let files = write_pair(out, "fig5c", &csv, &[panel, zoom], 2, 1, (1000, 1100))?;
     Ok((files, summary))
 }
+
+/// The highest order of Figure 5e's coefficients.
+pub const FIG5E_ORDER: usize = 30;
+
+/// Figure 5e: log10 |a_2k| of the exact mean acceleration against the order 2k for Figure 5c's
+/// three vehicles, beside the slope -2k log10 R of the radius R from the nearest singular angle
+/// (through the first coefficient). Coefficients whose error estimate exceeds a tenth of their
+/// size are drawn apart, as unreliable.
+pub fn fig5e(out: &Path) -> anyhow::Result<Vec<PathBuf>> {
+    let mut panel = Panel::new(
+        format!(
+            "(e) Landshark series coefficients and the radius of convergence (kappa = {LANDSHARK_KAPPA}, phi0 = {LANDSHARK_PHI0})"
+        ),
+        "order 2k",
+        "log10 |a_2k| (nondimensional)",
+    );
+    let mut csv = String::from("alpha,order,a,error,reliable,radius\n");
+    for (k, (kappa, alpha, label)) in landshark_markers().iter().enumerate() {
+        let p = landshark(*alpha, *kappa);
+        let series = exact::series_coefficients(&p, LANDSHARK_PHI0, Velocity::V, FIG5E_ORDER)?;
+        let radius = exact::singular_distance(&p, LANDSHARK_PHI0);
+        let reliable = |t: &(usize, f64, f64)| t.2 <= 0.1 * t.1.abs();
+        for t in &series.terms {
+            csv += &format!("{alpha},{},{},{},{},{radius}\n", t.0, t.1, t.2, reliable(t));
+        }
+        let points = |keep: bool| -> Vec<(f64, f64)> {
+            series
+                .terms
+                .iter()
+                .filter(|t| reliable(t) == keep && t.1 != 0.0)
+                .map(|t| (t.0 as f64, t.1.abs().log10()))
+                .collect()
+        };
+        panel.series.push(Series::new(
+            format!("{label}: |a_2k|"),
+            points(true),
+            PALETTE[k],
+            Stroke::Solid,
+        ));
+        let unreliable = points(false);
+        if !unreliable.is_empty() {
+            panel.series.push(Series::new(
+                format!("{label}: |a_2k| with error > |a_2k|/10"),
+                unreliable,
+                PALETTE[k],
+                Stroke::Dotted,
+            ));
+        }
+        let first = series.terms[0];
+        panel.series.push(Series::new(
+            format!("{label}: slope of R = {radius:.3} (nearest singular angle)"),
+            series
+                .terms
+                .iter()
+                .map(|t| {
+                    let order = t.0 as f64;
+                    (
+                        order,
+                        first.1.abs().log10() - (order - 2.0) * radius.log10(),
+                    )
+                })
+                .collect(),
+            PALETTE[k],
+            Stroke::Dashed,
+        ));
+    }
+    write_pair(out, "fig5e", &csv, &[panel], 1, 1, (1000, 700))
+}
