@@ -512,20 +512,38 @@ pub fn reversal_amplitudes(
     velocity: Velocity,
     eps_max: f64,
 ) -> Result<Vec<f64>, ExactError> {
-    let n = ((eps_max * ROOT_SCAN_PER_RAD as f64).ceil() as usize).max(8);
+    let scan = ((eps_max * ROOT_SCAN_PER_RAD as f64).ceil() as usize).max(8);
+    sign_changes(p, phi0, velocity, eps_max, scan, ROOT_TOLERANCE, usize::MAX)
+}
+
+/// The first `limit` sign changes of the exact mean acceleration on `scan` equal steps of
+/// (0, eps_max], each refined by bisection to `tolerance` (1 + eps); sign changes closer than
+/// one step can be missed in pairs.
+pub fn sign_changes(
+    p: &Nondimensional,
+    phi0: Phi0,
+    velocity: Velocity,
+    eps_max: f64,
+    scan: usize,
+    tolerance: f64,
+    limit: usize,
+) -> Result<Vec<f64>, ExactError> {
     let at = |eps: f64| mean_acceleration(p, phi0, eps, velocity).map(|m| m.value);
-    let grid: Vec<f64> = (1..=n).map(|i| eps_max * i as f64 / n as f64).collect();
-    let values: Vec<f64> = grid.iter().map(|&e| at(e)).collect::<Result<_, _>>()?;
+    let step = |i: usize| eps_max * i as f64 / scan as f64;
     let mut roots = vec![];
-    for i in 1..n {
-        let (a, b) = (values[i - 1], values[i]);
-        if a == 0.0 {
-            roots.push(grid[i - 1]);
-        } else if a * b < 0.0 {
-            let (mut lo, mut hi) = (grid[i - 1], grid[i]);
-            while hi - lo > ROOT_TOLERANCE * (1.0 + hi) {
+    let mut previous = (step(1), at(step(1))?);
+    for i in 2..=scan {
+        if roots.len() >= limit {
+            break;
+        }
+        let (e, a) = (step(i), at(step(i))?);
+        if previous.1 == 0.0 {
+            roots.push(previous.0);
+        } else if previous.1 * a < 0.0 {
+            let (mut lo, mut hi, sign) = (previous.0, e, previous.1.signum());
+            while hi - lo > tolerance * (1.0 + hi) {
                 let mid = 0.5 * (lo + hi);
-                if at(mid)?.signum() == a.signum() {
+                if at(mid)?.signum() == sign {
                     lo = mid
                 } else {
                     hi = mid
@@ -533,6 +551,7 @@ pub fn reversal_amplitudes(
             }
             roots.push(0.5 * (lo + hi));
         }
+        previous = (e, a);
     }
     Ok(roots)
 }
@@ -578,7 +597,7 @@ pub enum ExactMapKind {
     Reversal { eps_max: f64, scan: usize },
 }
 
-/// The reversal amplitudes of a map are located to this (a map needs no more).
+/// The reversal amplitudes of a map are located to this, times 1 + eps (a map needs no more).
 pub const MAP_ROOT_TOLERANCE: f64 = 1e-9;
 
 /// One cell: the 4th-order picture (a2, a4) and the exact one.
@@ -598,35 +617,6 @@ pub struct ExactMap {
     pub kind: ExactMapKind,
     /// Row-major, y outer.
     pub cells: Vec<ExactCell>,
-}
-
-fn first_sign_change(
-    p: &Nondimensional,
-    phi0: Phi0,
-    velocity: Velocity,
-    eps_max: f64,
-    scan: usize,
-) -> Result<Option<f64>, ExactError> {
-    let at = |eps: f64| mean_acceleration(p, phi0, eps, velocity).map(|m| m.value);
-    let mut previous = (eps_max / scan as f64, at(eps_max / scan as f64)?);
-    for i in 2..=scan {
-        let eps = eps_max * i as f64 / scan as f64;
-        let a = at(eps)?;
-        if a * previous.1 < 0.0 {
-            let (mut lo, mut hi, sign) = (previous.0, eps, previous.1.signum());
-            while hi - lo > MAP_ROOT_TOLERANCE {
-                let mid = 0.5 * (lo + hi);
-                if at(mid)?.signum() == sign {
-                    lo = mid
-                } else {
-                    hi = mid
-                }
-            }
-            return Ok(Some(0.5 * (lo + hi)));
-        }
-        previous = (eps, a);
-    }
-    Ok(None)
 }
 
 /// The exact map over `spec`'s grid, rows in parallel; `progress(rows done, rows)`.
@@ -653,9 +643,16 @@ pub fn compute_map(
                             mean_acceleration(&p, spec.phi0, eps, spec.velocity)
                                 .map(|m| Some(m.value))
                         }
-                        ExactMapKind::Reversal { eps_max, scan } => {
-                            first_sign_change(&p, spec.phi0, spec.velocity, eps_max, scan)
-                        }
+                        ExactMapKind::Reversal { eps_max, scan } => sign_changes(
+                            &p,
+                            spec.phi0,
+                            spec.velocity,
+                            eps_max,
+                            scan,
+                            MAP_ROOT_TOLERANCE,
+                            1,
+                        )
+                        .map(|r| r.first().copied()),
                     }
                     .map_err(|_| ());
                     ExactCell {

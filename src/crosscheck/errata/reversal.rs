@@ -81,21 +81,20 @@ fn fig5c_entry() -> Entry {
     }
 }
 
-/// Whether the exact mean acceleration changes sign in (0, pi] on a scan of amplitudes.
+/// Whether the exact mean acceleration changes sign on [`CONDITION_SCAN`] amplitudes in
+/// (0, pi]; None if the quadrature failed.
 fn reverses_below_pi(p: &crate::params::Nondimensional) -> Option<bool> {
-    let mut first = None;
-    for i in 1..=CONDITION_SCAN {
-        let eps = std::f64::consts::PI * i as f64 / CONDITION_SCAN as f64;
-        let a = exact::mean_acceleration(p, LANDSHARK_PHI0, eps, Velocity::V)
-            .ok()?
-            .value;
-        match first {
-            None => first = Some(a.signum()),
-            Some(s) if a.signum() != s => return Some(true),
-            _ => {}
-        }
-    }
-    Some(false)
+    exact::sign_changes(
+        p,
+        LANDSHARK_PHI0,
+        Velocity::V,
+        std::f64::consts::PI,
+        CONDITION_SCAN,
+        exact::MAP_ROOT_TOLERANCE,
+        1,
+    )
+    .ok()
+    .map(|r| !r.is_empty())
 }
 
 /// a2 a4 < 0 against the exact answer over Figure 5b's plane.
@@ -163,7 +162,7 @@ fn condition_entry() -> Entry {
         id: "sec3.3.condition",
         status: verdict(agree, simulation_backs_exact, !agree),
         printed: "Section 3.3, Fig 5b: a2 a4 < 0 is the necessary and sufficient condition for amplitude-dependent direction reversal".into(),
-        derived: "a sign change of the exact mean acceleration for some eps in (0, pi] (twistcar reversal, map over Fig 5b's plane)".into(),
+        derived: format!("a sign change of the exact mean acceleration among {CONDITION_SCAN} amplitudes in (0, pi] (the scan of `map --exact --reversal`), at each cell of Fig 5b's plane"),
         evidence: format!(
             "Landshark about phi0 = pi on {cells} cell centres of Fig 5b's (kappa, alpha) plane, the exact mean acceleration scanned at {CONDITION_SCAN} amplitudes in (0, pi]: a2 a4 < 0 but no reversal at {} cells, reversal with a2 a4 >= 0 at {} cells{}{}.",
             not_sufficient.len(),
