@@ -51,9 +51,10 @@ pub fn solve_mode(
     solve_with(&dynamics::constrained_terms(q, qd, p), phidd, rows)
 }
 
-/// As [`solve_mode`], from terms already evaluated. Inlined, so that a caller with a fixed
-/// skid state (the no-skid DAE) compiles only its branch.
-#[inline]
+/// As [`solve_mode`], from terms already evaluated. Always inlined, with the callers down to the
+/// no-skid right-hand side: only then does the compiler see its fixed skid state and drop the
+/// other branches (`#[inline]` alone left a call, and the no-skid DAE ran 15% slower).
+#[inline(always)]
 pub fn solve_with(
     terms: &dynamics::Terms,
     phidd: f64,

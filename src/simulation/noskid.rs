@@ -62,6 +62,7 @@ impl Vehicle {
     }
 
     /// Derivative of the state in the given skid state, with the accelerations and sigma.
+    #[inline(always)]
     pub fn derivative(
         &self,
         t: f64,
@@ -73,7 +74,7 @@ impl Vehicle {
     }
 
     /// As [`Self::derivative`], at a configuration already evaluated.
-    #[inline]
+    #[inline(always)]
     pub fn derivative_at(
         &self,
         c: &Configuration,
