@@ -42,11 +42,12 @@ use super::reversal::Velocity;
 use crate::model::reduced;
 use crate::params::{Nondimensional, Phi0};
 use num_complex::Complex64;
-use rustfft::FftPlanner;
+use rustfft::{Fft, FftPlanner};
+use std::sync::Arc;
 use std::f64::consts::TAU;
 
 /// The first quadrature size.
-pub const START_NODES: usize = 32;
+pub const START_NODES: usize = 64;
 /// The largest quadrature size before [`ExactError::NotConverged`].
 pub const MAX_NODES: usize = 1 << 16;
 /// Agreement of two successive quadratures that stops the doubling, relative to the scale.
@@ -219,11 +220,40 @@ fn samples<T: Field>(
     s
 }
 
+/// The forward and inverse FFTs of each size used so far, kept per thread: a map cell needs
+/// six transforms of two or three sizes, and the planner's own lookup cost a tenth of a cell.
+struct Plans {
+    planner: FftPlanner<f64>,
+    by_size: Vec<(usize, Arc<dyn Fft<f64>>, Arc<dyn Fft<f64>>)>,
+}
+
+impl Plans {
+    fn new() -> Self {
+        Plans {
+            planner: FftPlanner::new(),
+            by_size: vec![],
+        }
+    }
+
+    fn get(&mut self, n: usize) -> (Arc<dyn Fft<f64>>, Arc<dyn Fft<f64>>) {
+        if let Some((_, f, i)) = self.by_size.iter().find(|(m, _, _)| *m == n) {
+            return (f.clone(), i.clone());
+        }
+        let (f, i) = (
+            self.planner.plan_fft_forward(n),
+            self.planner.plan_fft_inverse(n),
+        );
+        self.by_size.push((n, f.clone(), i.clone()));
+        (f, i)
+    }
+}
+
 /// G at the nodes, up to a constant, by the spectral integral of g.
-fn integral(g: &[Complex64], planner: &mut FftPlanner<f64>) -> Vec<Complex64> {
+fn integral(g: &[Complex64], plans: &mut Plans) -> Vec<Complex64> {
     let n = g.len();
+    let (forward, inverse) = plans.get(n);
     let mut spectrum = g.to_vec();
-    planner.plan_fft_forward(n).process(&mut spectrum);
+    forward.process(&mut spectrum);
     for (k, c) in spectrum.iter_mut().enumerate() {
         // wavenumber in -n/2 < k < n/2; the mean and the Nyquist term carry no integral
         let wave = if k <= n / 2 {
@@ -231,13 +261,15 @@ fn integral(g: &[Complex64], planner: &mut FftPlanner<f64>) -> Vec<Complex64> {
         } else {
             k as f64 - n as f64
         };
+        // c / (i k n), the 1/n of the inverse transform included
         *c = if k == 0 || 2 * k == n {
             Complex64::new(0.0, 0.0)
         } else {
-            *c / Complex64::new(0.0, wave * n as f64)
+            let w = wave * n as f64;
+            Complex64::new(c.im / w, -c.re / w)
         };
     }
-    planner.plan_fft_inverse(n).process(&mut spectrum);
+    inverse.process(&mut spectrum);
     spectrum
 }
 
@@ -246,10 +278,10 @@ fn average<T: Field>(
     s: &Samples<T>,
     stride: usize,
     velocity: Velocity,
-    planner: &mut FftPlanner<f64>,
+    plans: &mut Plans,
 ) -> (Complex64, f64) {
     let g: Vec<Complex64> = s.g.iter().step_by(stride).copied().collect();
-    let big_g = integral(&g, planner);
+    let big_g = integral(&g, plans);
     let m = g.len() as f64;
     let (mut a, mut b, mut scale_a, mut scale_b) = (T::real(0.0), T::real(0.0), 0.0, 0.0);
     for (i, gi) in big_g.iter().enumerate() {
@@ -275,9 +307,9 @@ fn mean_at<T: Field>(
     velocity: Velocity,
 ) -> Result<(T, f64, usize), ExactError> {
     thread_local! {
-        static PLANNER: std::cell::RefCell<FftPlanner<f64>> = std::cell::RefCell::new(FftPlanner::new());
+        static PLANS: std::cell::RefCell<Plans> = std::cell::RefCell::new(Plans::new());
     }
-    PLANNER.with(|planner| mean_with(p, phi0, eps, velocity, &mut planner.borrow_mut()))
+    PLANS.with(|plans| mean_with(p, phi0, eps, velocity, &mut plans.borrow_mut()))
 }
 
 fn mean_with<T: Field>(
@@ -285,7 +317,7 @@ fn mean_with<T: Field>(
     phi0: Phi0,
     eps: T,
     velocity: Velocity,
-    planner: &mut FftPlanner<f64>,
+    plans: &mut Plans,
 ) -> Result<(T, f64, usize), ExactError> {
     let eps_size = eps.magnitude();
     let mut n = START_NODES;
@@ -295,10 +327,10 @@ fn mean_with<T: Field>(
         if !s.g.iter().all(|g| g.is_finite()) || !s.q.iter().all(|q| q.to_complex().is_finite()) {
             return Err(ExactError::Singular { eps: eps_size });
         }
-        let (value, scale) = average(&s, 1, velocity, planner);
+        let (value, scale) = average(&s, 1, velocity, plans);
         let coarse = match &previous {
             Some((v, _)) => *v,
-            None => average(&s, 2, velocity, planner).0,
+            None => average(&s, 2, velocity, plans).0,
         };
         let change = (value - coarse).norm();
         if change <= RELATIVE_TOLERANCE * scale || scale == 0.0 {
