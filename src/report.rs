@@ -33,6 +33,12 @@ pub fn coefficient_table(p: &Nondimensional, phi0: Phi0, c: &Coefficients) -> St
             c.v1_a4,
             "mean acceleration of the forward speed v1 at eps^4",
         ),
+        ("a6", c.a6, "mean acceleration of v at eps^6"),
+        (
+            "v1_a6",
+            c.v1_a6,
+            "mean acceleration of the forward speed v1 at eps^6",
+        ),
     ];
     for (name, value, meaning) in rows {
         s += &format!("{name:<8} {value:>22.15e}  {meaning}\n");

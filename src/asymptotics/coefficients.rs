@@ -4,9 +4,11 @@ use crate::model::series::FourierTerm;
 use crate::model::{determinants as det, expansion as ex};
 use crate::params::{Nondimensional, Phi0};
 
-/// Coefficients of the expansion about phi0 (eqs 20-23), from rest. a2 ... d4 refer to v, the
-/// constraint-free velocity of eq (13); v1_a2, v1_a4 to the rear-axle forward speed v1. The mean
-/// acceleration is the slope of the per-period average: a_bar = a2 eps^2 + a4 eps^4 + O(eps^6).
+/// Coefficients of the expansion about phi0 (eqs 20-23), from rest. a2 ... d4 and a6 refer to v,
+/// the constraint-free velocity of eq (13); v1_a2, v1_a4, v1_a6 to the rear-axle forward speed
+/// v1. The mean acceleration is the slope of the per-period average:
+/// a_bar = a2 eps^2 + a4 eps^4 + a6 eps^6 + O(eps^8). a6 comes from the averaged formula
+/// (src/derivation/averaged.rs), the rest from the time-domain expansion.
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
 pub struct Coefficients {
     pub a2: f64,
@@ -16,6 +18,8 @@ pub struct Coefficients {
     pub d4: f64,
     pub v1_a2: f64,
     pub v1_a4: f64,
+    pub a6: f64,
+    pub v1_a6: f64,
 }
 
 impl Coefficients {
@@ -29,6 +33,8 @@ impl Coefficients {
                 d4: ex::d4_phi0_0(p),
                 v1_a2: ex::v1_a2_phi0_0(p),
                 v1_a4: ex::v1_a4_phi0_0(p),
+                a6: ex::a6_phi0_0(p),
+                v1_a6: ex::v1_a6_phi0_0(p),
             },
             Phi0::Pi => Coefficients {
                 a2: ex::a2_phi0_pi(p),
@@ -38,6 +44,8 @@ impl Coefficients {
                 d4: ex::d4_phi0_pi(p),
                 v1_a2: ex::v1_a2_phi0_pi(p),
                 v1_a4: ex::v1_a4_phi0_pi(p),
+                a6: ex::a6_phi0_pi(p),
+                v1_a6: ex::v1_a6_phi0_pi(p),
             },
         }
     }

@@ -14,13 +14,15 @@ use super::symbols::Symbols;
 use std::collections::HashMap;
 use symbolica::prelude::*;
 
+/// The order in eps of the time-domain expansion (v2, v4).
 pub const ORDER: usize = 4;
 
-/// Coefficients of eps^0 .. eps^ORDER.
-type Series = Vec<Atom>;
+/// Coefficients of eps^0 .. eps^order (the length fixes the order).
+pub type Series = Vec<Atom>;
 
-fn series_mul(a: &Series, b: &Series) -> Series {
-    (0..=ORDER)
+/// The product of two series of one order, truncated there.
+pub fn series_mul(a: &Series, b: &Series) -> Series {
+    (0..a.len())
         .map(|k| {
             (0..=k)
                 .fold(int(0), |acc, j| acc + &a[j] * &b[k - j])
@@ -34,7 +36,7 @@ fn series_pow(base: &Series, k: u32, cache: &mut HashMap<u32, Series>) -> Series
         return s.clone();
     }
     let s = if k == 0 {
-        let mut one = vec![int(0); ORDER + 1];
+        let mut one = vec![int(0); base.len()];
         one[0] = int(1);
         one
     } else {
@@ -101,57 +103,74 @@ impl Expansion {
     }
 }
 
-struct Expander<'a> {
+/// Series in eps of the model's expressions along the input phi = phi0 + eps sin t.
+pub struct Expander<'a> {
     s: &'a Symbols,
     red: &'a Reduction,
+    /// The series are kept through eps^order.
+    order: usize,
     zeta: Atom,
-    eps: Symbol,
-    st: Symbol,
-    ct: Symbol,
+    /// sin t and cos t.
+    pub st: Symbol,
+    pub ct: Symbol,
     v2: Symbol,
     v4: Symbol,
 }
 
-impl Expander<'_> {
-    /// The eps-series (through ORDER) of the input substitutions.
+impl<'a> Expander<'a> {
+    pub fn new(s: &'a Symbols, red: &'a Reduction, phi0: Phi0, order: usize) -> Self {
+        Expander {
+            s,
+            red,
+            order,
+            zeta: int(phi0.zeta()),
+            st: symbol!("sint"),
+            ct: symbol!("cost"),
+            v2: symbol!("V2"),
+            v4: symbol!("V4"),
+        }
+    }
+
+    /// The eps-series of the input substitutions: cos(phi0 + d) = zeta cos d and
+    /// sin(phi0 + d) = zeta sin d with d = eps sin t, phi' = eps cos t, phi'' = -eps sin t, and
+    /// v = eps^2 V2 + eps^4 V4.
     fn input_series(&self) -> [(Symbol, Series); 5] {
         let ph = self.s.phi();
         let (st, ct) = (Atom::var(self.st), Atom::var(self.ct));
         let z = &self.zeta;
-        let series = |c: [Atom; 5]| c.to_vec();
+        let mut cos = vec![int(0); self.order + 1];
+        let mut sin = vec![int(0); self.order + 1];
+        let mut factorial = 1i64;
+        for k in 0..=self.order {
+            if k > 0 {
+                factorial *= k as i64;
+            }
+            // (-1)^floor(k/2) (eps sin t)^k / k!
+            let sign = if (k / 2) % 2 == 0 { 1 } else { -1 };
+            let term = z * st.pow(int(k as i64)) * rational(sign, factorial);
+            if k % 2 == 0 {
+                cos[k] = term;
+            } else {
+                sin[k] = term;
+            }
+        }
+        let at = |k: usize, a: Atom| {
+            let mut series = vec![int(0); self.order + 1];
+            if k <= self.order {
+                series[k] = a;
+            }
+            series
+        };
+        let mut v = at(2, Atom::var(self.v2));
+        if self.order >= 4 {
+            v[4] = Atom::var(self.v4);
+        }
         [
-            (
-                ph.trig.unwrap().0,
-                series([
-                    z.clone(),
-                    int(0),
-                    -z * st.pow(int(2)) * rational(1, 2),
-                    int(0),
-                    z * st.pow(int(4)) * rational(1, 24),
-                ]),
-            ),
-            (
-                ph.trig.unwrap().1,
-                series([
-                    int(0),
-                    z * &st,
-                    int(0),
-                    -z * st.pow(int(3)) * rational(1, 6),
-                    int(0),
-                ]),
-            ),
-            (ph.qd, series([int(0), ct.clone(), int(0), int(0), int(0)])),
-            (ph.qdd, series([int(0), -&st, int(0), int(0), int(0)])),
-            (
-                self.red.v,
-                series([
-                    int(0),
-                    int(0),
-                    Atom::var(self.v2),
-                    int(0),
-                    Atom::var(self.v4),
-                ]),
-            ),
+            (ph.trig.unwrap().0, cos),
+            (ph.trig.unwrap().1, sin),
+            (ph.qd, at(1, ct.clone())),
+            (ph.qdd, at(1, -&st)),
+            (self.red.v, v),
         ]
     }
 
@@ -161,13 +180,13 @@ impl Expander<'_> {
         let vars: Vec<Symbol> = inputs.iter().map(|(s, _)| *s).collect();
         let min_order = [0u32, 1, 1, 1, 2];
         let mut caches: Vec<HashMap<u32, Series>> = vec![HashMap::new(); inputs.len()];
-        let mut total = vec![int(0); ORDER + 1];
+        let mut total = vec![int(0); self.order + 1];
         for (exps, coeff) in coefficients(p, &vars) {
             let order: u32 = exps.iter().zip(min_order).map(|(e, m)| e * m).sum();
-            if order as usize > ORDER {
+            if order as usize > self.order {
                 continue;
             }
-            let mut term = vec![int(0); ORDER + 1];
+            let mut term = vec![int(0); self.order + 1];
             term[0] = coeff;
             for (i, e) in exps.iter().enumerate() {
                 if *e > 0 {
@@ -180,15 +199,15 @@ impl Expander<'_> {
     }
 
     /// Series of a rational function N/D by f_k = (N_k - sum_{j>=1} D_j f_{k-j}) / D_0.
-    fn rational_series(&self, f: &Atom) -> Series {
+    pub fn rational_series(&self, f: &Atom) -> Series {
         let (n, d) = numerator_denominator(f);
         let (ns, ds) = (self.polynomial_series(&n), self.polynomial_series(&d));
         assert!(
             !simplify(&ds[0]).is_zero(),
             "F's denominator vanishes at phi0"
         );
-        let mut out: Series = Vec::with_capacity(ORDER + 1);
-        for k in 0..=ORDER {
+        let mut out: Series = Vec::with_capacity(self.order + 1);
+        for k in 0..=self.order {
             let known = (1..=k).fold(int(0), |acc, j| acc + &ds[j] * &out[k - j]);
             out.push(simplify(&((&ns[k] - known) / &ds[0])));
         }
@@ -211,17 +230,7 @@ impl Expander<'_> {
 }
 
 pub fn derive(s: &Symbols, red: &Reduction, phi0: Phi0) -> Expansion {
-    let ex = Expander {
-        s,
-        red,
-        zeta: int(phi0.zeta()),
-        eps: symbol!("eps"),
-        st: symbol!("sint"),
-        ct: symbol!("cost"),
-        v2: symbol!("V2"),
-        v4: symbol!("V4"),
-    };
-    let _ = ex.eps;
+    let ex = Expander::new(s, red, phi0, ORDER);
     let f = ex.rational_series(&red.f);
     for k in [0, 1, 3] {
         assert!(

@@ -9,6 +9,7 @@
 //! This module is not part of the library: the runtime only sees the emitted code.
 
 pub mod algebra;
+pub mod averaged;
 pub mod determinants;
 pub mod display;
 pub mod emit;
@@ -35,6 +36,7 @@ pub fn run() -> Vec<(&'static str, String)> {
         expansion::derive(&s, &red, Phi0::Zero),
         expansion::derive(&s, &red, Phi0::Pi),
     ];
+    let averaged = expansions.each_ref().map(|e| averaged::derive(&s, &red, e));
     let (_a, dets) = determinants::derive(&s, &red);
 
     let mut md = MarkdownFile::default();
@@ -49,7 +51,7 @@ pub fn run() -> Vec<(&'static str, String)> {
     let normals = normal_forces::derive(&s, &mech);
     let model = emit_model(&mech, &normals);
     let reduced = emit_reduced(&red, &mut md);
-    let coefficients = emit_expansion(&expansions, &mut md);
+    let coefficients = emit_expansion(&expansions, &averaged, &mut md);
     let determinants = emit_determinants(&dets, &mut md);
     vec![
         ("model.rs", model),
@@ -346,7 +348,11 @@ fn fourier_latex(fp: &FourierPoly) -> String {
     parts.join("\n + ")
 }
 
-fn emit_expansion(expansions: &[Expansion], md: &mut MarkdownFile) -> String {
+fn emit_expansion(
+    expansions: &[Expansion],
+    averaged: &[averaged::Averaged],
+    md: &mut MarkdownFile,
+) -> String {
     let mut f = RustFile::new(
         "Perturbation expansion of Section 3.2: phi = phi0 + eps sin t from rest, v = eps^2 v2 + eps^4 v4.",
     );
@@ -355,7 +361,7 @@ fn emit_expansion(expansions: &[Expansion], md: &mut MarkdownFile) -> String {
     );
     let args = "p: &Nondimensional";
     md.heading(2, "Perturbation expansion (Section 3.2)");
-    for e in expansions {
+    for (e, avg) in expansions.iter().zip(averaged) {
         let at = e.phi0.name();
         let label = if at == "pi" { "\\pi" } else { "0" };
         md.heading(3, &format!("About $\\phi_0 = {label}$"));
@@ -404,6 +410,25 @@ fn emit_expansion(expansions: &[Expansion], md: &mut MarkdownFile) -> String {
             }
             md.equation(tex, &latex(&shown));
         }
+        let mut sixth = vec![];
+        for (name, value, what) in [
+            ("a6", &avg.v[2], "v"),
+            ("v1_a6", &avg.v1[2], "the forward speed v1"),
+        ] {
+            let shown = factor_for_display(value);
+            f.append_computed(
+                &format!("{name} about phi0 = {at}: the mean acceleration of {what} at order eps^6, from the averaged formula <e^-G q> <e^G> expanded in eps (src/derivation/averaged.rs; its a2, a4 equal the time-domain ones).\nNondimensional (eq 10); too long for closed_forms.md, whose family forms are shorter."),
+                &format!("{name}_phi0_{at}"), args, "f64", NONDIM, std::slice::from_ref(&shown), |o| o[0].clone());
+            sixth.push(format!(
+                "`{name}_phi0_{at}` ({} characters)",
+                plain(&shown).len()
+            ));
+        }
+        md.paragraph(&format!(
+            "$a_6$ and $a_6^{{(v_1)}}$ are in `generated/expansion.rs`: {} of plain text, too long \
+             to read; the Landshark and point-mass families below are short.",
+            sixth.join(" and ")
+        ));
         for (name, fp) in [("v2", &e.v2), ("v4", &e.v4)] {
             let coefficients: Vec<Atom> = fp.terms.values().map(factor_for_display).collect();
             let terms = |o: &[String]| {
@@ -434,7 +459,59 @@ fn emit_expansion(expansions: &[Expansion], md: &mut MarkdownFile) -> String {
         }
     }
     emit_specialisations(&expansions[1], &mut f, md);
+    emit_families(averaged, md);
     f.finish()
+}
+
+/// The mean acceleration to eps^6 for the Landshark (eta_i = 1, beta_i = 0, eq 26) and the
+/// point mass (eta1 = kappa = 0, Section 1.2.1), about both expansion points: the extension of
+/// eq (26) and of Table 1.
+fn emit_families(averaged: &[averaged::Averaged], md: &mut MarkdownFile) {
+    let n = symbols::Symbols::new().nondim;
+    let var = |s: Symbol| Atom::var(s);
+    let families = [
+        (
+            "Landshark",
+            "\\eta_1 = \\eta_2 = 1$, $\\beta_1 = \\beta_2 = 0",
+            vec![
+                (var(n.eta1), algebra::int(1)),
+                (var(n.eta2), algebra::int(1)),
+                (var(n.beta1), algebra::int(0)),
+                (var(n.beta2), algebra::int(0)),
+            ],
+        ),
+        (
+            "point mass",
+            "\\eta_1 = \\kappa = 0",
+            vec![
+                (var(n.eta1), algebra::int(0)),
+                (var(n.kappa), algebra::int(0)),
+            ],
+        ),
+    ];
+    md.heading(
+        3,
+        "Mean acceleration to $\\varepsilon^6$ for two families (extends eq 26 and Table 1)",
+    );
+    md.paragraph(
+        "From the averaged formula $\\bar a = \\langle e^{-G} q\\rangle \\langle e^{G}\\rangle$ \
+         expanded in $\\varepsilon$ (src/derivation/averaged.rs); $\\bar a = a_2 \\varepsilon^2 + \
+         a_4 \\varepsilon^4 + a_6 \\varepsilon^6 + O(\\varepsilon^8)$.",
+    );
+    for (family, condition, rules) in &families {
+        for a in averaged {
+            let at = if a.phi0.name() == "pi" { "\\pi" } else { "0" };
+            md.paragraph(&format!(
+                "{family} (${condition}$), about $\\phi_0 = {at}$:"
+            ));
+            for (series, sup) in [(&a.v, ""), (&a.v1, "^{(v_1)}")] {
+                for (k, value) in series.iter().enumerate() {
+                    let shown = factor_for_display(&algebra::substitute(value, rules));
+                    md.equation(&format!("a_{}{sup}", 2 * k + 2), &latex(&shown));
+                }
+            }
+        }
+    }
 }
 
 /// The special cases the paper prints separately, about phi0 = pi: eq (24) (beta2 = 1/2) and

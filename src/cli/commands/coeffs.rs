@@ -24,11 +24,11 @@ pub fn run(o: CoeffsOptions) -> anyhow::Result<()> {
     if o.json {
         let value = serde_json::json!({
             "a2": c.a2, "b2": c.b2, "a4": c.a4, "b4": c.b4, "d4": c.d4,
-            "v1_a2": c.v1_a2, "v1_a4": c.v1_a4,
+            "v1_a2": c.v1_a2, "v1_a4": c.v1_a4, "a6": c.a6, "v1_a6": c.v1_a6,
             "eps0": c.critical_amplitude(),
             "phi0": o.phi0.to_string(),
             "parameters": p,
-            "velocity": "a2..d4: v, the constraint-free velocity of eq (13); v1_*: rear-axle forward speed v1 = p1'.e1; units of l1 omega (time 1/omega)",
+            "velocity": "a2..d4, a6: v, the constraint-free velocity of eq (13); v1_*: rear-axle forward speed v1 = p1'.e1; units of l1 omega (time 1/omega)",
             "mean_acceleration": crate::asymptotics::MEAN_ACCELERATION,
             "series": numeric.as_ref().map(|(v, v1)| serde_json::json!({
                 "v": listed(v),
