@@ -84,7 +84,7 @@ fn the_exact_mean_acceleration_of_v1_is_that_of_the_full_dae() {
 }
 
 #[test]
-fn the_numeric_series_has_the_closed_form_a2_and_a4() {
+fn the_numeric_series_has_the_closed_form_a2_a4_and_a6() {
     for p in vehicles() {
         for phi0 in [Phi0::Zero, Phi0::Pi] {
             let c = Coefficients::new(&p, phi0);
@@ -95,14 +95,16 @@ fn the_numeric_series_has_the_closed_form_a2_and_a4() {
                 (v.terms[1].1, c.a4),
                 (v1.terms[0].1, c.v1_a2),
                 (v1.terms[1].1, c.v1_a4),
+                (v.terms[2].1, c.a6),
+                (v1.terms[2].1, c.v1_a6),
             ] {
                 assert!(
                     rel(numeric, closed) < 1e-12,
                     "{p:?} phi0 = {phi0}: numeric {numeric}, closed form {closed}"
                 );
             }
-            // the error estimates (two Cauchy circles) bound the actual error of a2 and a4
-            for (t, closed) in v.terms.iter().zip([c.a2, c.a4]) {
+            // the error estimates (two Cauchy circles) bound the actual error of a2, a4, a6
+            for (t, closed) in v.terms.iter().zip([c.a2, c.a4, c.a6]) {
                 assert!(
                     (t.1 - closed).abs() <= 10.0 * t.2 + 1e-13 * closed.abs(),
                     "order {}: {t:?} against {closed}",
@@ -145,6 +147,35 @@ fn truncated_series_errors_shrink_at_the_next_order() {
     }
 }
 
+/// The closed-form series to eps^6 against the simulated mean acceleration (the reduced ODE over
+/// ten periods): what is left is O(eps^8). Between eps = 0.2 and 0.1 it falls 256-fold, to about
+/// 1e-7 of a_bar at 0.1, still far above the simulation's own error (below 1e-9 of a_bar, checked
+/// against the exact formula above). At 0.4 the robot about phi0 = 0 (alpha = 0.53, radius
+/// about 0.9) is not yet in the asymptotic range.
+#[test]
+fn the_closed_form_a6_leaves_an_error_of_order_eight_against_simulation() {
+    let amplitudes = [0.2, 0.1];
+    for p in vehicles().into_iter().take(2) {
+        for phi0 in [Phi0::Zero, Phi0::Pi] {
+            let c = Coefficients::new(&p, phi0);
+            for (velocity, [a2, a4, a6]) in [
+                (Velocity::V, [c.a2, c.a4, c.a6]),
+                (Velocity::V1, [c.v1_a2, c.v1_a4, c.v1_a6]),
+            ] {
+                let errors = amplitudes.map(|eps: f64| {
+                    let simulated = numeric_mean_acceleration(&p, phi0, eps, 10, velocity);
+                    (simulated - (a2 * eps.powi(2) + a4 * eps.powi(4) + a6 * eps.powi(6))).abs()
+                });
+                let slope = (errors[0] / errors[1]).ln() / (amplitudes[0] / amplitudes[1]).ln();
+                assert!(
+                    (slope - 8.0).abs() < 0.3,
+                    "{p:?} phi0 = {phi0} {velocity:?}: slope {slope}, expected 8 ({errors:?})"
+                );
+            }
+        }
+    }
+}
+
 #[test]
 fn the_landshark_reverses_where_the_simulation_changes_sign() {
     let p = landshark(LANDSHARK_ALPHAS[LANDSHARK_REVERSING], LANDSHARK_KAPPA);
@@ -176,7 +207,10 @@ fn the_fourth_order_estimate_is_eps0_of_a2_and_a4() {
 fn the_singular_angles_are_poles_of_f1_f2_f3() {
     use num_complex::Complex64;
     for p in vehicles() {
-        for z in exact::singular_angles(&p, Phi0::Zero) {
+        for z in exact::singular_angles(&p, Phi0::Zero)
+            .iter()
+            .map(|a| a.angle)
+        {
             let near = |d: f64| {
                 let phi = z + Complex64::new(d, 0.0);
                 let f = twistcar::model::reduced::f_coefficients_complex(phi.cos(), phi.sin(), &p);
@@ -186,4 +220,35 @@ fn the_singular_angles_are_poles_of_f1_f2_f3() {
             assert!(near(1e-6) > 5.0 * near(1e-5), "{p:?} at {z}");
         }
     }
+}
+
+/// The robot about phi0 = 0 has a zero of g at eps = 0.499i (a pole of f1 and f2 on the input's
+/// path for eps on the imaginary axis beyond it) and its nearest zero of w_v^T M_b w_v at 1.12.
+/// A Cauchy integral on |eps| = 0.8, around the zero of g (nodes turned off the imaginary axis),
+/// gives the coefficients of the one on the standard circle inside it: a_bar is analytic across
+/// the zero of g, so only the zeros of w_v^T M_b w_v limit the radius. A circle around that
+/// zero (|eps| = 1.3) does not reproduce them, which shows the comparison can fail.
+#[test]
+fn the_zeros_of_g_are_removable_for_the_mean_acceleration() {
+    use exact::SingularSource;
+    let p = Preset::Robot.physical().unwrap().nondimensional();
+    let angles = exact::singular_angles(&p, Phi0::Zero);
+    assert_eq!(angles[0].source, SingularSource::G);
+    let g_distance = angles[0].angle.norm();
+    let radius = exact::convergence_radius(&p, Phi0::Zero);
+    assert!(g_distance < 0.6 && radius > 1.0, "{angles:?}");
+    let circle = 0.8;
+    assert!(g_distance < circle && circle < radius);
+    let inside = exact::series_coefficients(&p, Phi0::Zero, Velocity::V, 8).unwrap();
+    let around = exact::cauchy_on_circle(&p, Phi0::Zero, Velocity::V, 8, circle, 0.5).unwrap();
+    for (t, a) in inside.terms.iter().zip(&around) {
+        assert!(
+            (t.1 - a).abs() <= 1e-9 * t.1.abs() + 10.0 * t.2,
+            "order {}: inside {} around {a}",
+            t.0,
+            t.1
+        );
+    }
+    let beyond = exact::cauchy_on_circle(&p, Phi0::Zero, Velocity::V, 2, 1.3, 0.5).unwrap();
+    assert!((beyond[0] - inside.terms[0].1).abs() > 0.01 * inside.terms[0].1.abs());
 }

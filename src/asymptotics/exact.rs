@@ -43,8 +43,8 @@ use crate::model::reduced;
 use crate::params::{Nondimensional, Phi0};
 use num_complex::Complex64;
 use rustfft::{Fft, FftPlanner};
-use std::sync::Arc;
 use std::f64::consts::TAU;
+use std::sync::Arc;
 
 /// The first quadrature size.
 pub const START_NODES: usize = 64;
@@ -389,18 +389,20 @@ pub struct SeriesCoefficients {
 }
 
 /// a_m = (1/M) sum_l a_bar(r w_l) (r w_l)^-m over the M-th roots of unity w_l, for even m.
-fn cauchy(
+///
+/// The nodes are turned by `offset` steps (0 <= offset < 1): a test puts them off the rays
+/// through the zeros of g, where the input's path meets a pole of f1 and f2.
+pub fn cauchy_on_circle(
     p: &Nondimensional,
     phi0: Phi0,
     velocity: Velocity,
     max_order: usize,
     r: f64,
+    offset: f64,
 ) -> Result<Vec<f64>, ExactError> {
+    let angle = |l: usize| TAU * (l as f64 + offset) / CAUCHY_POINTS as f64;
     let values: Vec<Complex64> = (0..CAUCHY_POINTS)
-        .map(|l| {
-            let eps = Complex64::from_polar(r, TAU * l as f64 / CAUCHY_POINTS as f64);
-            mean_acceleration_complex(p, phi0, eps, velocity)
-        })
+        .map(|l| mean_acceleration_complex(p, phi0, Complex64::from_polar(r, angle(l)), velocity))
         .collect::<Result<_, _>>()?;
     Ok((1..=max_order / 2)
         .map(|k| {
@@ -408,9 +410,7 @@ fn cauchy(
             let sum: Complex64 = values
                 .iter()
                 .enumerate()
-                .map(|(l, v)| {
-                    v * Complex64::from_polar(1.0, -TAU * (m * l) as f64 / CAUCHY_POINTS as f64)
-                })
+                .map(|(l, v)| v * Complex64::from_polar(1.0, -(m as f64) * angle(l)))
                 .sum();
             sum.re / CAUCHY_POINTS as f64 / r.powi(m as i32)
         })
@@ -427,8 +427,8 @@ pub fn series_coefficients(
 ) -> Result<SeriesCoefficients, ExactError> {
     let r = CAUCHY_RADIUS_FRACTION * singular_distance(p, phi0).min(std::f64::consts::PI);
     let (a, b) = (
-        cauchy(p, phi0, velocity, max_order, r)?,
-        cauchy(p, phi0, velocity, max_order, 0.8 * r)?,
+        cauchy_on_circle(p, phi0, velocity, max_order, r, 0.0)?,
+        cauchy_on_circle(p, phi0, velocity, max_order, 0.8 * r, 0.0)?,
     );
     Ok(SeriesCoefficients {
         terms: a
@@ -458,9 +458,25 @@ fn quadratic_in_cos(f: impl Fn(f64) -> f64) -> Option<[f64; 3]> {
         .then_some([a, b, d])
 }
 
+/// Which denominator of f1, f2, f3 vanishes at a singular angle.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum SingularSource {
+    /// g(phi) of eq (14), in the denominators of f1 and f2.
+    G,
+    /// w_v^T M_b w_v, the denominator of F (eq 16) and so of f1, f2 and f3.
+    Inertia,
+}
+
+#[derive(Clone, Copy, Debug)]
+pub struct SingularAngle {
+    pub angle: Complex64,
+    pub source: SingularSource,
+}
+
 /// The complex angles where f1, f2, f3 are singular: the zeros of their denominators g(phi)
 /// (eq 14) and w_v^T M_b w_v, both quadratics in cos(phi), nearest to phi0 first.
-pub fn singular_angles(p: &Nondimensional, phi0: Phi0) -> Vec<Complex64> {
+pub fn singular_angles(p: &Nondimensional, phi0: Phi0) -> Vec<SingularAngle> {
     let inertia = |phi: f64| {
         let (m, s) = (
             reduced::body_mass_matrix(phi, p),
@@ -471,14 +487,16 @@ pub fn singular_angles(p: &Nondimensional, phi0: Phi0) -> Vec<Complex64> {
             .map(|i| (0..4).map(|j| w[i] * m[i][j] * w[j]).sum::<f64>())
             .sum::<f64>()
     };
+    let distance = |z: &Complex64| (z - phi0.radians()).norm();
     let mut angles = vec![];
-    for quadratic in [
-        quadratic_in_cos(|phi| reduced::g(phi, p)),
-        quadratic_in_cos(inertia),
-    ]
-    .into_iter()
-    .flatten()
-    {
+    for (quadratic, source) in [
+        (
+            quadratic_in_cos(|phi| reduced::g(phi, p)),
+            SingularSource::G,
+        ),
+        (quadratic_in_cos(inertia), SingularSource::Inertia),
+    ] {
+        let Some(quadratic) = quadratic else { continue };
         let [a, b, d] = quadratic.map(|x| Complex64::new(x, 0.0));
         let roots = if a.norm() > 1e-14 * (b.norm() + d.norm()) {
             let disc = (b * b - a * d * 4.0).sqrt();
@@ -492,22 +510,14 @@ pub fn singular_angles(p: &Nondimensional, phi0: Phi0) -> Vec<Complex64> {
             // phi = +-acos(c) + 2 pi n: the one nearest phi0
             let principal = c.acos();
             let candidates = [principal, -principal, TAU - principal, principal - TAU];
-            let nearest = candidates
+            let angle = candidates
                 .into_iter()
-                .min_by(|x, y| {
-                    (x - phi0.radians())
-                        .norm()
-                        .total_cmp(&(y - phi0.radians()).norm())
-                })
+                .min_by(|x, y| distance(x).total_cmp(&distance(y)))
                 .unwrap();
-            angles.push(nearest);
+            angles.push(SingularAngle { angle, source });
         }
     }
-    angles.sort_by(|x, y| {
-        (x - phi0.radians())
-            .norm()
-            .total_cmp(&(y - phi0.radians()).norm())
-    });
+    angles.sort_by(|x, y| distance(&x.angle).total_cmp(&distance(&y.angle)));
     angles
 }
 
@@ -516,7 +526,19 @@ pub fn singular_angles(p: &Nondimensional, phi0: Phi0) -> Vec<Complex64> {
 pub fn singular_distance(p: &Nondimensional, phi0: Phi0) -> f64 {
     singular_angles(p, phi0)
         .first()
-        .map_or(f64::INFINITY, |a| (a - phi0.radians()).norm())
+        .map_or(f64::INFINITY, |a| (a.angle - phi0.radians()).norm())
+}
+
+/// The radius of convergence of a_bar's series: the distance to the nearest zero of
+/// w_v^T M_b w_v. The zeros of g, although poles of f1 and f2, are removable for a_bar: the
+/// Cauchy integral on a circle around them gives the same coefficients as one inside them
+/// (tests/exact.rs), and the ratio test agrees with this radius, not with [`singular_distance`]
+/// (the robot about phi0 = 0: 1.10 against 1.12 here and 0.50 to the zero of g).
+pub fn convergence_radius(p: &Nondimensional, phi0: Phi0) -> f64 {
+    singular_angles(p, phi0)
+        .iter()
+        .find(|a| a.source == SingularSource::Inertia)
+        .map_or(f64::INFINITY, |a| (a.angle - phi0.radians()).norm())
 }
 
 /// The radius of convergence from the coefficients (Domb-Sykes): |a_2k / a_2k+2|^(1/2) for the

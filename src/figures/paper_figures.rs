@@ -329,13 +329,13 @@ pub fn fig5c(
     for (k, (kappa, alpha, label)) in landshark_markers().iter().enumerate() {
         let p = landshark(*alpha, *kappa);
         let c = Coefficients::new(&p, LANDSHARK_PHI0);
-        let series = exact::series_coefficients(&p, LANDSHARK_PHI0, Velocity::V, 6)?;
+        // the closed forms (tests/exact.rs checks them against the Cauchy coefficients)
         let truncated = |e: f64, order: usize| -> f64 {
-            series
-                .terms
+            [c.a2, c.a4, c.a6]
                 .iter()
-                .take_while(|t| t.0 <= order)
-                .map(|t| t.1 * e.powi(t.0 as i32))
+                .zip([2i32, 4, 6])
+                .take_while(|(_, k)| *k as usize <= order)
+                .map(|(a, k)| a * e.powi(k))
                 .sum()
         };
         let exact_at = |e: f64| -> anyhow::Result<f64> {
@@ -417,7 +417,7 @@ pub fn fig5c(
         series_estimates: (2..=FIG5C_ORDER / 2)
             .map(|k| (2 * k, exact::truncated_root(&coefficients[..k])))
             .collect(),
-        radius_of_convergence: exact::singular_distance(&p, LANDSHARK_PHI0),
+        radius_of_convergence: exact::convergence_radius(&p, LANDSHARK_PHI0),
         printed_eq26_eps0: (super::super::crosscheck::paper::eq26_a2(alpha, kappa)
             / super::super::crosscheck::paper::eq26_a4(alpha, kappa))
         .abs()
@@ -488,7 +488,7 @@ pub fn fig5e(out: &Path) -> anyhow::Result<Vec<PathBuf>> {
     for (k, (kappa, alpha, label)) in landshark_markers().iter().enumerate() {
         let p = landshark(*alpha, *kappa);
         let series = exact::series_coefficients(&p, LANDSHARK_PHI0, Velocity::V, FIG5E_ORDER)?;
-        let radius = exact::singular_distance(&p, LANDSHARK_PHI0);
+        let radius = exact::convergence_radius(&p, LANDSHARK_PHI0);
         let reliable = |t: &(usize, f64, f64)| t.2 <= 0.1 * t.1.abs();
         for t in &series.terms {
             csv += &format!("{alpha},{},{},{},{},{radius}\n", t.0, t.1, t.2, reliable(t));

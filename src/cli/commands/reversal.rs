@@ -13,7 +13,8 @@ pub fn run(o: ReversalOptions) -> anyhow::Result<()> {
     let estimates: Vec<(usize, Option<f64>)> = (2..=o.order / 2)
         .map(|k| (2 * k, exact::truncated_root(&coefficients[..k])))
         .collect();
-    let singular = exact::singular_distance(p, o.phi0);
+    let analytic_within = exact::singular_distance(p, o.phi0);
+    let radius = exact::convergence_radius(p, o.phi0);
     let ratio = exact::ratio_radius(&series);
     if o.json {
         let value = serde_json::json!({
@@ -26,11 +27,13 @@ pub fn run(o: ReversalOptions) -> anyhow::Result<()> {
                 .iter()
                 .map(|(order, e)| (order.to_string(), serde_json::json!(e)))
                 .collect::<serde_json::Map<_, _>>(),
-            "radius": singular,
+            "radius": radius,
+            "radius_source": "the nearest zero of w_v^T M_b w_v (the zeros of g are removable for the mean acceleration)",
+            "analytic_within": analytic_within,
             "radius_ratio_test": ratio,
             "singular_angles": exact::singular_angles(p, o.phi0)
                 .iter()
-                .map(|z| [z.re, z.im])
+                .map(|a| serde_json::json!({"re": a.angle.re, "im": a.angle.im, "source": a.source}))
                 .collect::<Vec<_>>(),
             "coefficients": series.terms.iter().map(|t| serde_json::json!({"order": t.0, "a": t.1, "error": t.2})).collect::<Vec<_>>(),
         });
@@ -57,8 +60,13 @@ pub fn run(o: ReversalOptions) -> anyhow::Result<()> {
         }
     }
     println!(
-        "series radius of convergence: {singular:.6} (nearest singular angle of f1, f2, f3){}",
+        "series radius of convergence: {radius:.6} (nearest zero of w_v^T M_b w_v){}",
         ratio.map_or(String::new(), |r| format!("; ratio test {r:.6}"))
     );
+    if analytic_within < radius {
+        println!(
+            "  (a zero of g, a pole of f1 and f2, lies at distance {analytic_within:.6}; it is removable for the mean acceleration)"
+        );
+    }
     Ok(())
 }
