@@ -38,8 +38,8 @@
 //! let (a2, a4) = fitted_a2_a4(&robot, Phi0::Pi);
 //! assert!((a2 - c.a2).abs() < 1e-7 * c.a2.abs() && (a4 - c.a4).abs() < 1e-4 * c.a4.abs());
 //!
-//! // the series' errors against simulation shrink as eps^4 and eps^6
-//! let report = verify(&robot, Phi0::Pi, &DEFAULT_EPS, |_, _| {});
+//! // the series' errors against simulation and the exact formula shrink as eps^(2k+2)
+//! let report = verify(&robot, Phi0::Pi, &DEFAULT_EPS, |_, _| {}).unwrap();
 //! assert!(report.v.slopes_ok(0.3));
 //! ```
 

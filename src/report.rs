@@ -106,7 +106,39 @@ pub fn verify_text(r: &crate::crosscheck::verify::VerifyReport) -> String {
             "log-log slopes at the smallest amplitudes: err2 {:.3} (expected 4), err4 {:.3} (expected 6)\n",
             c.slope2, c.slope4
         );
+        s += &format!(
+            "\nthe series truncated at order 2k against the exact formula (exact - series):\n{:>8} {:>16}",
+            "eps", "a_bar (exact)"
+        );
+        for o in &c.orders {
+            s += &format!(" {:>12}", format!("order {}", o.order));
+        }
+        s += "\n";
+        for i in 0..c.eps.len() {
+            s += &format!("{:>8} {:>16.9e}", c.eps[i], c.exact[i]);
+            for o in &c.orders {
+                s += &format!(" {:>12.3e}", o.error_vs_exact[i]);
+            }
+            s += "\n";
+        }
+        let shown =
+            |slope: Option<f64>| slope.map_or("not resolved".to_string(), |x| format!("{x:.3}"));
+        for o in &c.orders {
+            s += &format!(
+                "order {}: slope against exact {}, against simulation {} (expected {}; a{} by {})\n",
+                o.order,
+                shown(o.slope_vs_exact),
+                shown(o.slope_vs_simulation),
+                o.expected_slope,
+                o.order,
+                o.coefficient_source
+            );
+        }
     }
+    s += &format!(
+        "(a slope uses the two smallest amplitudes whose error is {} times the reference's own error)\n",
+        crate::crosscheck::verify::RESOLUTION
+    );
     s
 }
 

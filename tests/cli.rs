@@ -283,6 +283,23 @@ fn verify_json_has_the_contract_keys_and_good_slopes() {
         (v["slope2"].as_f64().unwrap() - 4.0).abs() < 0.3
             && (v["slope4"].as_f64().unwrap() - 6.0).abs() < 0.3
     );
+    // orders 2, 4, 6, 8 against the exact formula and the simulation
+    for c in [&v, &v["v1"]] {
+        let orders = c["orders"].as_array().unwrap();
+        assert_eq!(orders.len(), 4);
+        for (o, order) in orders.iter().zip([2, 4, 6, 8]) {
+            assert_eq!(o["order"], order);
+            for key in ["slope_vs_exact", "slope_vs_simulation"] {
+                let slope = o[key]
+                    .as_f64()
+                    .unwrap_or_else(|| panic!("order {order}: {key} null"));
+                assert!(
+                    (slope - (order + 2) as f64).abs() < 0.3,
+                    "order {order}: {key} {slope}"
+                );
+            }
+        }
+    }
 }
 
 #[test]

@@ -184,7 +184,7 @@ fn verify_slopes_approach_4_and_6() {
     });
     for p in points {
         for phi0 in [Phi0::Zero, Phi0::Pi] {
-            let r = verify(&p, phi0, &DEFAULT_EPS, |_, _| {});
+            let r = verify(&p, phi0, &DEFAULT_EPS, |_, _| {}).unwrap();
             for c in [&r.v, &r.v1] {
                 assert!(
                     (c.slope2 - 4.0).abs() < 0.3 && (c.slope4 - 6.0).abs() < 0.3,
@@ -192,6 +192,15 @@ fn verify_slopes_approach_4_and_6() {
                     c.slope2,
                     c.slope4
                 );
+                // every order resolved against the exact formula at these amplitudes
+                for o in &c.orders {
+                    let slope = o.slope_vs_exact.expect("resolved");
+                    assert!(
+                        (slope - o.expected_slope).abs() < 0.3,
+                        "{p:?} phi0 = {phi0} order {}: slope {slope}",
+                        o.order
+                    );
+                }
             }
         }
     }

@@ -4,26 +4,53 @@ use super::super::options::VerifyOptions;
 use super::{progress, progress_done};
 use anyhow::ensure;
 
-/// How far a measured log-log error slope may lie from the predicted 4 or 6.
+/// How far a measured log-log error slope may lie from the predicted one (4, 6, 8, 10).
 pub const SLOPE_TOLERANCE: f64 = 0.3;
 
 pub fn run(o: VerifyOptions) -> anyhow::Result<()> {
-    let report = crate::crosscheck::verify::verify(&o.parameters, o.phi0, &o.amplitudes, |k, n| {
-        progress(&format!("verify: amplitude {k} of {n}"))
-    });
+    let report =
+        crate::crosscheck::verify::verify(&o.parameters, o.phi0, &o.amplitudes, |k, n| {
+            progress(&format!("verify: amplitude {k} of {n}"))
+        })?;
     progress_done();
     if o.json {
         println!("{}", serde_json::to_string_pretty(&report)?);
     } else {
         print!("{}", crate::report::verify_text(&report));
     }
+    let off: Vec<String> = [("v", &report.v), ("v1", &report.v1)]
+        .iter()
+        .flat_map(|(name, c)| {
+            let mut off = vec![];
+            for (order, slope) in [(2, c.slope2), (4, c.slope4)] {
+                if (slope - (order + 2) as f64).abs() > SLOPE_TOLERANCE {
+                    off.push(format!(
+                        "{name} order {order} against simulation (table): {slope:.3}"
+                    ));
+                }
+            }
+            for o in &c.orders {
+                for (against, slope) in [
+                    ("exact", o.slope_vs_exact),
+                    ("simulation", o.slope_vs_simulation),
+                ] {
+                    if let Some(s) =
+                        slope.filter(|s| (s - o.expected_slope).abs() > SLOPE_TOLERANCE)
+                    {
+                        off.push(format!(
+                            "{name} order {} against {against}: {s:.3}",
+                            o.order
+                        ));
+                    }
+                }
+            }
+            off
+        })
+        .collect();
     ensure!(
-        report.v.slopes_ok(SLOPE_TOLERANCE) && report.v1.slopes_ok(SLOPE_TOLERANCE),
-        "error slopes are off by more than {SLOPE_TOLERANCE} from 4 and 6 (v: {:.3}, {:.3}; v1: {:.3}, {:.3})",
-        report.v.slope2,
-        report.v.slope4,
-        report.v1.slope2,
-        report.v1.slope4
+        off.is_empty(),
+        "error slopes are off by more than {SLOPE_TOLERANCE} from the expected order + 2: {}",
+        off.join("; ")
     );
     Ok(())
 }
