@@ -224,8 +224,11 @@ fn samples<T: Field>(
 /// six transforms of two or three sizes, and the planner's own lookup cost a tenth of a cell.
 struct Plans {
     planner: FftPlanner<f64>,
-    by_size: Vec<(usize, Arc<dyn Fft<f64>>, Arc<dyn Fft<f64>>)>,
+    /// (size, forward, inverse)
+    by_size: Vec<(usize, Plan, Plan)>,
 }
+
+type Plan = Arc<dyn Fft<f64>>;
 
 impl Plans {
     fn new() -> Self {
@@ -235,7 +238,7 @@ impl Plans {
         }
     }
 
-    fn get(&mut self, n: usize) -> (Arc<dyn Fft<f64>>, Arc<dyn Fft<f64>>) {
+    fn get(&mut self, n: usize) -> (Plan, Plan) {
         if let Some((_, f, i)) = self.by_size.iter().find(|(m, _, _)| *m == n) {
             return (f.clone(), i.clone());
         }
