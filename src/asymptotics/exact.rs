@@ -37,6 +37,16 @@
 //! The same formula holds for complex eps (phi complex, the generated f1, f2, f3 evaluated at
 //! complex angles): [`series_coefficients`] reads the Taylor coefficients a_2k of the even function
 //! a_bar(eps) off a Cauchy integral over a circle |eps| = r.
+//!
+//! **Radius of convergence.** f1, f2, f3 are singular where their denominators vanish: g(phi)
+//! (eq 14, in f1 and f2) and w_v^T M_b w_v (F's denominator), both quadratics in cos phi
+//! ([`singular_angles`]). The input reaches an angle phi* first at |eps| = |phi* - phi0|, so
+//! a_bar is analytic at least within the nearest ([`singular_distance`], which sizes the Cauchy
+//! circle). The zeros of g turn out removable for a_bar (a circle around one gives the same
+//! coefficients as one inside it, tests/exact.rs), so the radius is the distance to the nearest
+//! zero of w_v^T M_b w_v ([`convergence_radius`]), which the ratio test on the coefficients
+//! confirms. The same averaged formula expanded in eps by the build step gives a2, a4, a6 in
+//! closed form (src/derivation/averaged.rs).
 
 use super::reversal::Velocity;
 use crate::model::reduced;
@@ -536,7 +546,7 @@ pub fn singular_distance(p: &Nondimensional, phi0: Phi0) -> f64 {
 /// w_v^T M_b w_v. The zeros of g, although poles of f1 and f2, are removable for a_bar: the
 /// Cauchy integral on a circle around them gives the same coefficients as one inside them
 /// (tests/exact.rs), and the ratio test agrees with this radius, not with [`singular_distance`]
-/// (the robot about phi0 = 0: 1.10 against 1.12 here and 0.50 to the zero of g).
+/// (`twistcar reversal --preset robot --phi0 0` shows both).
 pub fn convergence_radius(p: &Nondimensional, phi0: Phi0) -> f64 {
     singular_angles(p, phi0)
         .iter()

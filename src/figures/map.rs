@@ -34,7 +34,15 @@ fn draw_into(
         .iter()
         .map(|&(x, y, a2, a4)| (x, y, series_colour(a2, a4)))
         .collect();
-    draw_panel(&root, &map.spec, &shades, &series_legend(), markers, title)?;
+    draw_panel(
+        &root,
+        &map.spec,
+        &shades,
+        &series_legend(),
+        markers,
+        title,
+        SeriesLabelPosition::UpperRight,
+    )?;
     root.present()?;
     Ok(())
 }
@@ -105,6 +113,7 @@ pub fn draw_exact(
             &series_legend(),
             markers,
             "4th-order series: signs of a2, a4",
+            SeriesLabelPosition::UpperRight,
         )?;
         let (shades, legend): (Vec<Shade>, Vec<(String, RGBColor)>) = match map.kind {
             ExactMapKind::SignAt(eps) => (
@@ -153,7 +162,15 @@ pub fn draw_exact(
                 )
             }
         };
-        draw_panel(&right, &map.spec, &shades, &legend, markers, title)?;
+        draw_panel(
+            &right,
+            &map.spec,
+            &shades,
+            &legend,
+            markers,
+            title,
+            SeriesLabelPosition::UpperRight,
+        )?;
         root.present()?;
         Ok(())
     })
@@ -167,6 +184,7 @@ fn draw_panel<DB: DrawingBackend>(
     legend: &[(String, RGBColor)],
     markers: &[(f64, f64, String)],
     title: &str,
+    legend_at: SeriesLabelPosition,
 ) -> anyhow::Result<()>
 where
     DB::ErrorType: 'static,
@@ -225,7 +243,7 @@ where
         .label_font(("sans-serif", 14))
         .background_style(WHITE.mix(0.9))
         .border_style(BLACK.mix(0.4))
-        .position(SeriesLabelPosition::UpperRight)
+        .position(legend_at)
         .draw()?;
     Ok(())
 }
@@ -236,3 +254,147 @@ const PALETTE_MARK: [RGBColor; 4] = [
     RGBColor(0, 0, 0),
     RGBColor(44, 160, 44),
 ];
+
+/// How one cell of Figure 5d compares a truncated series' reversal estimate with the exact one.
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum EstimateCell {
+    /// Both reverse: |estimate - exact| / exact.
+    RelativeError(f64),
+    /// The series predicts a reversal the exact mean acceleration does not make in range.
+    EstimateOnly,
+    /// The exact mean acceleration reverses; the truncated series has no positive root in range.
+    ExactOnly,
+    /// Neither reverses.
+    Neither,
+    /// The exact quadrature failed.
+    Failed,
+}
+
+impl EstimateCell {
+    /// A series root beyond `eps_max`, the end of the exact search, counts as none in range.
+    pub fn new(exact: Result<Option<f64>, ()>, estimate: Option<f64>, eps_max: f64) -> Self {
+        match (exact, estimate.filter(|e| *e <= eps_max)) {
+            (Err(()), _) => EstimateCell::Failed,
+            (Ok(Some(e)), Some(s)) => EstimateCell::RelativeError((s - e).abs() / e),
+            (Ok(None), Some(_)) => EstimateCell::EstimateOnly,
+            (Ok(Some(_)), None) => EstimateCell::ExactOnly,
+            (Ok(None), None) => EstimateCell::Neither,
+        }
+    }
+}
+
+/// The relative errors shaded on a log scale between these decades.
+const ERROR_DECADES: (f64, f64) = (-4.0, 0.0);
+const ESTIMATE_ONLY: RGBColor = RGBColor(230, 97, 1);
+const EXACT_ONLY: RGBColor = RGBColor(178, 24, 43);
+
+fn estimate_colour(c: EstimateCell) -> RGBColor {
+    match c {
+        EstimateCell::RelativeError(r) => {
+            let (lo, hi) = ERROR_DECADES;
+            ramp((r.max(1e-300).log10() - lo) / (hi - lo))
+        }
+        EstimateCell::EstimateOnly => ESTIMATE_ONLY,
+        EstimateCell::ExactOnly => EXACT_ONLY,
+        EstimateCell::Neither => NO_REVERSAL,
+        EstimateCell::Failed => FAILED,
+    }
+}
+
+fn estimate_legend() -> Vec<(String, RGBColor)> {
+    let (lo, hi) = ERROR_DECADES;
+    let mut legend: Vec<(String, RGBColor)> = (0..RAMP.len())
+        .map(|k| {
+            let t = k as f64 / (RAMP.len() - 1) as f64;
+            (
+                format!("relative error 1e{:.0}", lo + t * (hi - lo)),
+                ramp(t),
+            )
+        })
+        .collect();
+    legend.extend([
+        ("series reverses, exact does not".into(), ESTIMATE_ONLY),
+        (
+            "exact reverses, series has no root in range".into(),
+            EXACT_ONLY,
+        ),
+        ("neither reverses in range".into(), NO_REVERSAL),
+        ("quadrature failed".into(), FAILED),
+    ]);
+    legend
+}
+
+/// Figure 5d: the exact first reversal amplitude beside the relative errors of the series'
+/// estimates at each order in `estimates` (order, one cell per map cell).
+pub fn draw_reversal_estimates(
+    path: &Path,
+    map: &ExactMap,
+    estimates: &[(usize, Vec<EstimateCell>)],
+    markers: &[(f64, f64, String)],
+    title: &str,
+) -> anyhow::Result<()> {
+    let ExactMapKind::Reversal { eps_max, .. } = map.kind else {
+        anyhow::bail!("Figure 5d needs a reversal map");
+    };
+    super::plot::render_atomic(path, |tmp| {
+        register_font();
+        let panels = 1 + estimates.len();
+        let root = BitMapBackend::new(tmp, (850 * panels as u32, 760)).into_drawing_area();
+        root.fill(&WHITE)?;
+        let areas = root.split_evenly((1, panels));
+        let mut legend: Vec<(String, RGBColor)> = (0..RAMP.len())
+            .map(|k| {
+                let t = k as f64 / (RAMP.len() - 1) as f64;
+                (
+                    format!("first reversal at eps = {:.2}", t * eps_max),
+                    ramp(t),
+                )
+            })
+            .collect();
+        legend.push((format!("no reversal in (0, {eps_max:.2}]"), NO_REVERSAL));
+        legend.push(("quadrature failed".into(), FAILED));
+        let exact: Vec<Shade> = map
+            .cells
+            .iter()
+            .map(|c| {
+                let colour = match c.exact {
+                    Ok(Some(e)) => ramp(e / eps_max),
+                    Ok(None) => NO_REVERSAL,
+                    Err(()) => FAILED,
+                };
+                (c.x, c.y, colour)
+            })
+            .collect();
+        // the lower left of the Landshark's plane does not reverse: the legends go there
+        let legend_at = || SeriesLabelPosition::LowerLeft;
+        draw_panel(
+            &areas[0],
+            &map.spec,
+            &exact,
+            &legend,
+            markers,
+            title,
+            legend_at(),
+        )?;
+        for ((order, cells), area) in estimates.iter().zip(&areas[1..]) {
+            let shades: Vec<Shade> = map
+                .cells
+                .iter()
+                .zip(cells)
+                .map(|(c, e)| (c.x, c.y, estimate_colour(*e)))
+                .collect();
+            draw_panel(
+                area,
+                &map.spec,
+                &shades,
+                &estimate_legend(),
+                markers,
+                &format!("series to order {order}: error of its first root"),
+                legend_at(),
+            )?;
+        }
+        root.present()?;
+        Ok(())
+    })
+}

@@ -36,6 +36,9 @@ pub fn write_all(out: &Path, progress: &mut dyn FnMut(&str)) -> anyhow::Result<V
     progress("fig5b");
     let (files, fig5c) = paper_figures::fig5c(out, progress)?;
     written.extend(files);
+    let (files, fig5d) = paper_figures::fig5d(out)?;
+    written.extend(files);
+    progress("fig5d");
     written.extend(paper_figures::fig5e(out)?);
     progress("fig5e");
     written.extend(hybrid_figures::fig6(out)?);
@@ -57,7 +60,7 @@ pub fn write_all(out: &Path, progress: &mut dyn FnMut(&str)) -> anyhow::Result<V
     }
     progress("fig8, fig9");
     let path = out.join("summary.json");
-    let summary = summary::summary(&s5, &fig5c, &report);
+    let summary = summary::summary(&s5, &fig5c, &fig5d, &report);
     write_atomic(&path, serde_json::to_string_pretty(&summary)?.as_bytes())?;
     written.push(path);
     Ok(written)

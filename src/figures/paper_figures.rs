@@ -261,6 +261,125 @@ pub fn fig5b(out: &Path) -> anyhow::Result<Vec<PathBuf>> {
     Ok(vec![png, data])
 }
 
+/// Figure 5d's grid over the Landshark's (kappa, alpha) plane (Figure 5b's ranges).
+pub const FIG5D_CELLS: usize = 120;
+/// Amplitudes scanned per cell for the exact sign change (as `map --exact --reversal`).
+pub const FIG5D_SCAN: usize = 64;
+
+/// What Figure 5d shows, counted over its cells.
+#[derive(Clone, Debug, serde::Serialize)]
+pub struct Fig5dSummary {
+    pub cells: usize,
+    pub failed: usize,
+    pub exact_reversing: usize,
+    /// Per order (4, 6): cells where both reverse, the median relative error there, and the
+    /// cells where only the series or only the exact mean acceleration reverses.
+    pub orders: Vec<Fig5dOrder>,
+}
+
+#[derive(Clone, Debug, serde::Serialize)]
+pub struct Fig5dOrder {
+    pub order: usize,
+    pub both_reverse: usize,
+    pub median_relative_error: Option<f64>,
+    pub estimate_only: usize,
+    pub exact_only: usize,
+}
+
+/// Figure 5d: the Landshark's true first reversal amplitude over (kappa, alpha) beside the
+/// errors of the 4th- and 6th-order estimates (the first positive root of the truncated series
+/// with the closed-form a2, a4, a6).
+pub fn fig5d(out: &Path) -> anyhow::Result<(Vec<PathBuf>, Fig5dSummary)> {
+    use super::map::EstimateCell;
+    let spec = crate::asymptotics::reversal::MapSpec {
+        nx: FIG5D_CELLS,
+        ny: FIG5D_CELLS,
+        ..landshark_map()
+    };
+    let eps_max = std::f64::consts::PI;
+    let map = exact::compute_map(
+        &spec,
+        exact::ExactMapKind::Reversal {
+            eps_max,
+            scan: FIG5D_SCAN,
+        },
+        |_, _| {},
+    );
+    let mut csv =
+        String::from("kappa,alpha,a2,a4,a6,exact_reversal_eps,eps0_order4,eps0_order6,status\n");
+    let mut estimates: Vec<(usize, Vec<EstimateCell>)> = vec![(4, vec![]), (6, vec![])];
+    for c in &map.cells {
+        let mut p = spec.base;
+        spec.x.set(&mut p, c.x);
+        spec.y.set(&mut p, c.y);
+        let k = Coefficients::new(&p, spec.phi0);
+        let roots = [
+            exact::truncated_root(&[k.a2, k.a4]),
+            exact::truncated_root(&[k.a2, k.a4, k.a6]),
+        ];
+        for ((_, cells), root) in estimates.iter_mut().zip(roots) {
+            cells.push(EstimateCell::new(c.exact, root, eps_max));
+        }
+        let shown = |x: Option<f64>| x.map_or(String::new(), |v| v.to_string());
+        let (exact_eps, status) = match c.exact {
+            Ok(Some(e)) => (e.to_string(), "reverses"),
+            Ok(None) => (String::new(), "no_reversal"),
+            Err(()) => (String::new(), "failed"),
+        };
+        csv += &format!(
+            "{},{},{},{},{},{exact_eps},{},{},{status}\n",
+            c.x,
+            c.y,
+            k.a2,
+            k.a4,
+            k.a6,
+            shown(roots[0]),
+            shown(roots[1])
+        );
+    }
+    let summary = Fig5dSummary {
+        cells: map.cells.len(),
+        failed: map.cells.iter().filter(|c| c.exact.is_err()).count(),
+        exact_reversing: map
+            .cells
+            .iter()
+            .filter(|c| matches!(c.exact, Ok(Some(_))))
+            .count(),
+        orders: estimates
+            .iter()
+            .map(|(order, cells)| {
+                let mut errors: Vec<f64> = cells
+                    .iter()
+                    .filter_map(|c| match c {
+                        EstimateCell::RelativeError(r) => Some(*r),
+                        _ => None,
+                    })
+                    .collect();
+                errors.sort_by(f64::total_cmp);
+                let count = |kind: EstimateCell| cells.iter().filter(|c| **c == kind).count();
+                Fig5dOrder {
+                    order: *order,
+                    both_reverse: errors.len(),
+                    median_relative_error: errors.get(errors.len() / 2).copied(),
+                    estimate_only: count(EstimateCell::EstimateOnly),
+                    exact_only: count(EstimateCell::ExactOnly),
+                }
+            })
+            .collect(),
+    };
+    let png = out.join("fig5d.png");
+    let data = out.join("fig5d.csv");
+    write_atomic(&data, csv.as_bytes())?;
+    super::map::draw_reversal_estimates(
+        &png,
+        &map,
+        &estimates,
+        &landshark_markers(),
+        "(d) Landshark about phi0 = pi: exact first reversal amplitude",
+    )?;
+    Ok((vec![png, data], summary))
+}
+
 /// What Figure 5c shows about the reversing Landshark ([`LANDSHARK_REVERSING`]).
 #[derive(Clone, Debug, serde::Serialize)]
 pub struct Fig5cSummary {
@@ -277,7 +396,8 @@ pub struct Fig5cSummary {
     pub series_estimates: Vec<(usize, Option<f64>)>,
     /// eps0 with eq (26)'s a2 and a4 as printed.
     pub printed_eq26_eps0: f64,
-    /// The series' radius of convergence: the distance from phi0 to the nearest singular angle.
+    /// The series' radius of convergence: the distance from phi0 to the nearest zero of
+    /// w_v^T M_b w_v (`exact::convergence_radius`).
     pub radius_of_convergence: f64,
 }
 
@@ -473,7 +593,7 @@ pub fn fig5c(
 pub const FIG5E_ORDER: usize = 30;
 
 /// Figure 5e: log10 |a_2k| of the exact mean acceleration against the order 2k for Figure 5c's
-/// three vehicles, beside the slope -2k log10 R of the radius R from the nearest singular angle
+/// three vehicles, beside the slope -2k log10 R of the radius of convergence R
 /// (through the first coefficient). Coefficients whose error estimate exceeds a tenth of their
 /// size are drawn apart, as unreliable.
 pub fn fig5e(out: &Path) -> anyhow::Result<Vec<PathBuf>> {
@@ -518,7 +638,7 @@ pub fn fig5e(out: &Path) -> anyhow::Result<Vec<PathBuf>> {
         }
         let first = series.terms[0];
         panel.series.push(Series::new(
-            format!("{label}: slope of R = {radius:.3} (nearest singular angle)"),
+            format!("{label}: slope of R = {radius:.3} (radius of convergence)"),
             series
                 .terms
                 .iter()

@@ -1,7 +1,7 @@
 //! `figures/summary.json`: every number the README quotes about the figures, taken from the runs
 //! that drew them (`tests/readme_numbers.rs` checks the README against this file).
 
-use super::paper_figures::Fig5cSummary;
+use super::paper_figures::{Fig5cSummary, Fig5dSummary};
 use crate::crosscheck::paper;
 use crate::scenarios::{FIG6_OMEGA, FIG7_OMEGA, Section5, Section5Variant};
 use crate::simulation::sweep::Change;
@@ -77,6 +77,7 @@ fn fig5a() -> Value {
 pub fn summary(
     s5: &Section5,
     fig5c: &Fig5cSummary,
+    fig5d: &Fig5dSummary,
     errata: &[crate::crosscheck::errata::Entry],
 ) -> Value {
     use crate::crosscheck::errata::Status;
@@ -102,5 +103,6 @@ pub fn summary(
             },
         },
         "fig5c": fig5c,
+        "fig5d": fig5d,
     })
 }
