@@ -757,18 +757,20 @@ impl ExactMap {
         );
         for c in &self.cells {
             let (value, status) = match c.exact {
-                Ok(Some(v)) => (v.to_string(), "ok"),
-                Ok(None) => (String::new(), "no_reversal"),
-                Err(()) => (String::new(), "failed"),
+                Ok(Some(v)) => (Some(v), "ok"),
+                Ok(None) => (None, "no_reversal"),
+                Err(()) => (None, "failed"),
             };
-            s += &format!(
-                "{},{},{},{},{},{value},{status}\n",
+            s += &crate::csv_row!(
                 c.x,
                 c.y,
                 c.a2,
                 c.a4,
-                u8::from(c.a2 * c.a4 < 0.0)
+                u8::from(c.a2 * c.a4 < 0.0),
+                value,
+                status
             );
+            s += "\n";
         }
         s
     }

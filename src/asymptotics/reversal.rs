@@ -113,7 +113,8 @@ impl ReversalMap {
             self.spec.y.name()
         );
         for &(x, y, a2, a4) in &self.cells {
-            s += &format!("{x},{y},{a2},{a4},{}\n", u8::from(a2 * a4 < 0.0));
+            s += &crate::csv_row!(x, y, a2, a4, u8::from(a2 * a4 < 0.0));
+            s += "\n";
         }
         s
     }

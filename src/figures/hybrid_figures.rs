@@ -86,15 +86,17 @@ fn time_plot(
         String::from("t,mode,v1,theta,lambda1_over_muN1,lambda2_over_muN2,sigma1,sigma2\n");
     for (r, e) in recs.iter().zip(&evals) {
         csv += &format!(
-            "{},{},{},{},{},{},{},{}\n",
-            r.t,
-            MODE_NAMES[mode_index(r.mode)],
-            e.terms_forward_speed,
-            r.y[2],
-            e.acc.lambda[0] / (mu * e.normals[0]),
-            e.acc.lambda[1] / (mu * e.normals[1]),
-            e.sigma[0],
-            e.sigma[1]
+            "{}\n",
+            crate::csv_row!(
+                r.t,
+                MODE_NAMES[mode_index(r.mode)],
+                e.terms_forward_speed,
+                r.y[2],
+                e.acc.lambda[0] / (mu * e.normals[0]),
+                e.acc.lambda[1] / (mu * e.normals[1]),
+                e.sigma[0],
+                e.sigma[1]
+            )
         );
     }
     let lookup = |r: &Record| {

@@ -110,21 +110,24 @@ fn write_preset_coefficients(out: &Path) -> anyhow::Result<PathBuf> {
         for phi0 in [Phi0::Zero, Phi0::Pi] {
             let c = Coefficients::new(&p, phi0);
             csv += &format!(
-                "{},{phi0},{},{},{},{},{},{},{},{},{},{},{},{},{}\n",
-                preset.name(),
-                p.alpha,
-                p.beta1,
-                p.beta2,
-                p.eta1,
-                p.eta2,
-                p.kappa,
-                c.a2,
-                c.b2,
-                c.a4,
-                c.b4,
-                c.d4,
-                c.v1_a2,
-                c.v1_a4
+                "{}\n",
+                crate::csv_row!(
+                    preset.name(),
+                    phi0,
+                    p.alpha,
+                    p.beta1,
+                    p.beta2,
+                    p.eta1,
+                    p.eta2,
+                    p.kappa,
+                    c.a2,
+                    c.b2,
+                    c.a4,
+                    c.b4,
+                    c.d4,
+                    c.v1_a2,
+                    c.v1_a4
+                )
             );
         }
     }

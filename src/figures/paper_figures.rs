@@ -33,7 +33,7 @@ fn columns_csv(header: &[String], columns: &[Vec<f64>]) -> String {
     for i in 0..columns[0].len() {
         s += &columns
             .iter()
-            .map(|c| c[i].to_string())
+            .map(|c| crate::io::CsvField::csv_field(&c[i]))
             .collect::<Vec<_>>()
             .join(",");
         s += "\n";
@@ -211,7 +211,8 @@ pub fn fig5a(out: &Path, progress: &mut dyn FnMut(&str)) -> anyhow::Result<Vec<P
             })
             .collect();
         for (b, a) in &numeric {
-            numeric_csv += &format!("{},{b},{a}\n", k + 1);
+            numeric_csv += &crate::csv_row!(k + 1, *b, *a);
+            numeric_csv += "\n";
         }
         panel.series.push(Series::new(
             format!("simulated, eps = {eps}"),
@@ -320,22 +321,15 @@ pub fn fig5d(out: &Path) -> anyhow::Result<(Vec<PathBuf>, Fig5dSummary)> {
         for ((_, cells), root) in estimates.iter_mut().zip(roots) {
             cells.push(EstimateCell::new(c.exact, root, eps_max));
         }
-        let shown = |x: Option<f64>| x.map_or(String::new(), |v| v.to_string());
         let (exact_eps, status) = match c.exact {
-            Ok(Some(e)) => (e.to_string(), "reverses"),
-            Ok(None) => (String::new(), "no_reversal"),
-            Err(()) => (String::new(), "failed"),
+            Ok(Some(e)) => (Some(e), "reverses"),
+            Ok(None) => (None, "no_reversal"),
+            Err(()) => (None, "failed"),
         };
-        csv += &format!(
-            "{},{},{},{},{},{exact_eps},{},{},{status}\n",
-            c.x,
-            c.y,
-            k.a2,
-            k.a4,
-            k.a6,
-            shown(roots[0]),
-            shown(roots[1])
+        csv += &crate::csv_row!(
+            c.x, c.y, k.a2, k.a4, k.a6, exact_eps, roots[0], roots[1], status
         );
+        csv += "\n";
     }
     let summary = Fig5dSummary {
         cells: map.cells.len(),
@@ -490,10 +484,15 @@ pub fn fig5c(
             .collect();
         for (e, a) in &numeric {
             csv += &format!(
-                "{alpha},{e},{},{},{},{a}\n",
-                exact_at(*e)?,
-                c.mean_acceleration(*e),
-                truncated(*e, 6)
+                "{}\n",
+                crate::csv_row!(
+                    *alpha,
+                    *e,
+                    exact_at(*e)?,
+                    c.mean_acceleration(*e),
+                    truncated(*e, 6),
+                    *a
+                )
             );
         }
         panel.series.push(Series::new(
@@ -611,7 +610,8 @@ pub fn fig5e(out: &Path) -> anyhow::Result<Vec<PathBuf>> {
         let radius = exact::convergence_radius(&p, LANDSHARK_PHI0);
         let reliable = |t: &(usize, f64, f64)| t.2 <= 0.1 * t.1.abs();
         for t in &series.terms {
-            csv += &format!("{alpha},{},{},{},{},{radius}\n", t.0, t.1, t.2, reliable(t));
+            csv += &crate::csv_row!(*alpha, t.0, t.1, t.2, reliable(t), radius);
+            csv += "\n";
         }
         let points = |keep: bool| -> Vec<(f64, f64)> {
             series

@@ -151,8 +151,7 @@ pub const CSV_HEADER: &str = "t,x,y,theta,phi,v1,sigma1,sigma2,lambda1,lambda2,r
 
 impl Sample {
     pub fn csv_row(&self) -> String {
-        format!(
-            "{},{},{},{},{},{},{},{},{},{},{}",
+        crate::csv_row!(
             self.t,
             self.x,
             self.y,

@@ -16,6 +16,18 @@ pub const DISSIPATION: usize = 7;
 /// Index of the integral of the forward speed v1.
 pub const INT_V1: usize = 8;
 
+/// The k-th time of a grid of spacing `dt`: k / (1/dt) when 1/dt is a whole number (so that
+/// 3 x 0.05 prints as 0.15, the nearest f64 to 3/20, not 0.15000000000000002), else k dt.
+pub fn grid_time(k: usize, dt: f64) -> f64 {
+    let per_unit = 1.0 / dt;
+    let whole = per_unit.round();
+    if whole >= 1.0 && (per_unit - whole).abs() <= 1e-9 * whole {
+        k as f64 / whole
+    } else {
+        k as f64 * dt
+    }
+}
+
 /// Records the state on a uniform output grid and at multiples of the period.
 pub struct GridRecorder<const M: usize> {
     pub dt: f64,
@@ -45,7 +57,7 @@ impl<const M: usize> Observer<M> for GridRecorder<M> {
     ) -> StepOutcome<M> {
         let slack = 1e-12 * (1.0 + t_curr.abs());
         loop {
-            let t = self.samples.len() as f64 * self.dt;
+            let t = grid_time(self.samples.len(), self.dt);
             if t > t_curr + slack {
                 break;
             }

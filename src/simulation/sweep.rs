@@ -53,8 +53,7 @@ impl SweepRow {
             .map(|e| format!("\"{}\"", e.replace('"', "'")))
             .unwrap_or_default();
         match &self.outcome {
-            Ok(r) => format!(
-                "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{error}",
+            Ok(r) => crate::csv_row!(
                 r.omega,
                 r.psi,
                 r.fraction.no_skid,
@@ -66,13 +65,13 @@ impl SweepRow {
                 r.mean_speed,
                 r.work_per_cycle,
                 r.cot,
-                r.periods_to_converge
-                    .map_or(String::new(), |k| k.to_string()),
+                r.periods_to_converge,
                 r.converged,
                 r.lifted_fraction,
-                r.energy_residual
+                r.energy_residual,
+                error
             ),
-            Err(_) => format!("{},,,,,,,,,,,,false,,,{error}", self.omega),
+            Err(_) => format!("{},,,,,,,,,,,,false,,,{error}", crate::csv_row!(self.omega)),
         }
     }
 }
@@ -423,7 +422,7 @@ mod tests {
             .collect();
         assert_eq!(problems, vec![2.5, 3.0]);
         // every row stays in the CSV, failures with their reason and no numbers
-        assert!(rows[5].csv().starts_with("3,,,,") && rows[5].csv().ends_with("\"failed\""));
+        assert!(rows[5].csv().starts_with("3.0,,,,") && rows[5].csv().ends_with("\"failed\""));
         assert!(rows[4].csv().contains(",,false,") && rows[4].csv().contains("not periodic"));
     }
 }

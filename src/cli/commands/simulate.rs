@@ -79,17 +79,19 @@ fn hybrid_run(o: &SimulateOptions, friction: Friction) -> anyhow::Result<(noskid
             .evaluate(r.t, &r.y, r.mode)
             .context("singular state")?;
         csv += &format!(
-            "{},{},{},{},{}\n",
-            s.csv_row(),
-            MODE_NAMES[mode_index(r.mode)],
-            e.normals[0],
-            e.normals[1],
-            e.acc.tau
+            "{}\n",
+            crate::csv_row!(
+                s.csv_row(),
+                MODE_NAMES[mode_index(r.mode)],
+                e.normals[0],
+                e.normals[1],
+                e.acc.tau
+            )
         );
         samples.push(s);
     }
     eprintln!(
-        "{} skid-state switches; a rear wheel is lifted (flat model) for {:.1}% of the period",
+        "{} skid-state switches; a rear wheel is lifted (flat model: a negative normal force, which depends on phi only) for {:.1}% of the period",
         h.events,
         100.0 * h.lifted_fraction
     );

@@ -131,7 +131,7 @@ impl Tracker<'_> {
     ) -> bool {
         self.next_sample = self.next_sample.max(self.first_kept_sample(slack));
         loop {
-            let t = self.next_sample as f64 * self.dt;
+            let t = super::super::state::grid_time(self.next_sample, self.dt);
             if t > b + slack {
                 return false;
             }
