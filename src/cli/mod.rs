@@ -22,14 +22,42 @@ pub fn run(args: impl IntoIterator<Item = std::ffi::OsString>) -> anyhow::Result
             return Ok(());
         }
         Err(e) => {
+            // one line: clap's message, its tips (a mistyped flag's nearest match) and the
+            // pointer to --help
             let text = e.to_string();
             let first = text
                 .lines()
                 .next()
                 .unwrap_or("invalid arguments")
                 .trim_start_matches("error: ");
-            anyhow::bail!("{first}");
+            let tips: Vec<&str> = text
+                .lines()
+                .filter_map(|l| l.trim().strip_prefix("tip: "))
+                .collect();
+            let tips = if tips.is_empty() {
+                String::new()
+            } else {
+                format!(" (tip: {})", tips.join("; "))
+            };
+            anyhow::bail!("{first}{tips}; try '--help'");
         }
     };
     commands::run(cli)
+}
+
+/// Every flag of every subcommand that has no help line, as `subcommand --flag` (empty when all
+/// are documented; a test keeps it so).
+pub fn undocumented_flags() -> Vec<String> {
+    use clap::CommandFactory;
+    let cli = Cli::command();
+    let mut missing = vec![];
+    for sub in cli.get_subcommands() {
+        for arg in sub.get_arguments() {
+            let builtin = matches!(arg.get_id().as_str(), "help" | "version");
+            if !builtin && arg.get_help().is_none() && arg.get_long_help().is_none() {
+                missing.push(format!("{} --{}", sub.get_name(), arg.get_id()));
+            }
+        }
+    }
+    missing
 }

@@ -191,6 +191,7 @@ impl ParameterSpec {
         }
         let b = base.map(|p| [p.l1, p.l2, p.b1, p.b2, p.m1, p.m2, p.j1, p.j2]);
         let mut v = [0.0; 8];
+        let mut missing = vec![];
         for i in 0..8 {
             v[i] = match (self.physical[i], b) {
                 (Some(x), _) => x,
@@ -203,12 +204,14 @@ impl ParameterSpec {
                         });
                     }
                     None => {
-                        return Err(ParamError::Missing {
-                            name: PHYSICAL_NAMES[i],
-                        });
+                        missing.push(PHYSICAL_NAMES[i]);
+                        continue;
                     }
                 },
             };
+        }
+        if !missing.is_empty() {
+            return Err(ParamError::Missing { names: missing });
         }
         let p = Physical {
             l1: v[0],
@@ -231,13 +234,18 @@ impl ParameterSpec {
         });
         let from_preset = self.preset()?.map(Preset::nondimensional);
         let mut v = [0.0; 6];
+        let mut missing = vec![];
         for i in 0..6 {
-            v[i] = self.nondimensional[i]
+            match self.nondimensional[i]
                 .or(from_physical.map(|p| p[i]))
                 .or(from_preset.and_then(|p| p[i]))
-                .ok_or(ParamError::Missing {
-                    name: NONDIM_NAMES[i],
-                })?;
+            {
+                Some(x) => v[i] = x,
+                None => missing.push(NONDIM_NAMES[i]),
+            }
+        }
+        if !missing.is_empty() {
+            return Err(ParamError::Missing { names: missing });
         }
         let n = Nondimensional {
             alpha: v[0],

@@ -39,8 +39,12 @@ pub enum ParamError {
         bound: &'static str,
         value: f64,
     },
-    #[error("missing parameter `--{name}` (give it, or a `--preset` that sets it)")]
-    Missing { name: &'static str },
+    #[error(
+        "missing {}: {} (give them, or a `--preset` that sets them)",
+        if names.len() == 1 { "parameter" } else { "parameters" },
+        names.iter().map(|n| format!("`--{n}`")).collect::<Vec<_>>().join(", ")
+    )]
+    Missing { names: Vec<&'static str> },
     #[error("unknown preset `{0}`; known presets: {known}", known = Preset::NAMES.join(", "))]
     UnknownPreset(String),
     #[error(
