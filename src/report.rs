@@ -150,7 +150,7 @@ pub fn periodic_text(r: &crate::simulation::periodic::PeriodicReport) -> String 
          Delta theta = {:.3} deg\n\
          displacement per cycle S = {:.6} m, mean speed v = S/t_p = {:.6} m/s\n\
          input work per cycle W = {:.6} J, dissipation {:.6} J, cost of transport W/|S| = {:.6} J/m\n\
-         periods to converge {}, skid-state switches {}, rear wheel lifted (flat model) {:.1}% of the period\n\
+         periods to converge {}, skid-state switches {}, rear wheel lifted {:.1}% of the period (flat model: a negative normal force, which depends on phi only, so the same at every omega)\n\
          checks: energy residual {:.2e}, half-period antisymmetry residual {:.2e}\n",
         r.omega,
         r.psi,

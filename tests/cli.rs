@@ -869,3 +869,81 @@ fn exact_maps_write_png_and_csv_beside_the_series_map() {
     }
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn every_flag_of_every_command_has_a_help_line() {
+    assert_eq!(twistcar::cli::undocumented_flags(), Vec::<String>::new());
+}
+
+#[test]
+fn a_mistyped_flag_gets_the_nearest_one_and_a_pointer_to_help() {
+    let r = twistcar(&["coeffs", "--preset", "robot", "--alpah", "0.3"]);
+    let err = String::from_utf8_lossy(&r.stderr);
+    assert!(!r.status.success());
+    assert_eq!(err.trim().lines().count(), 1, "{err}");
+    assert!(err.contains("--alpah") && err.contains("--alpha"), "{err}");
+    assert!(err.contains("--help"), "{err}");
+}
+
+#[test]
+fn every_missing_vehicle_parameter_is_named_in_one_error() {
+    let r = twistcar(&["coeffs", "--alpha", "0.5", "--phi0", "pi"]);
+    let err = String::from_utf8_lossy(&r.stderr);
+    assert!(!r.status.success());
+    assert_eq!(err.trim().lines().count(), 1, "{err}");
+    for flag in ["--beta1", "--beta2", "--eta1", "--eta2", "--kappa"] {
+        assert!(err.contains(flag), "{flag} not named: {err}");
+    }
+    assert!(!err.contains("--alpha`"), "{err}");
+}
+
+#[test]
+fn csv_numbers_are_shortest_round_trip_and_grid_times_exact() {
+    let dir = std::env::temp_dir().join(format!("twistcar-csvnum-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let csv = dir.join("run.csv");
+    let r = twistcar(&[
+        "simulate",
+        "--preset",
+        "robot",
+        "--t-end",
+        "1",
+        "--dt",
+        "0.05",
+        "--out",
+        csv.to_str().unwrap(),
+    ]);
+    assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
+    let text = std::fs::read_to_string(&csv).unwrap();
+    let times: Vec<&str> = text
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').next().unwrap())
+        .collect();
+    assert_eq!(times[3], "0.15", "{times:?}");
+    for line in text.lines().skip(1) {
+        for field in line.split(',') {
+            let x: f64 = field.parse().unwrap();
+            // no field longer than the shortest form that reads back to the same number
+            assert_eq!(field, format!("{x:?}"), "{line}");
+        }
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn a_simulation_takes_any_steering_centre() {
+    let r = twistcar(&[
+        "simulate", "--preset", "robot", "--phi0", "pi/2", "--t-end", "0.1", "--json",
+    ]);
+    assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&r.stdout).unwrap();
+    // 0.1 s into phi = pi/2 + 0.6 sin(t)
+    let phi = v["phi"].as_f64().unwrap();
+    assert!(
+        (phi - (std::f64::consts::FRAC_PI_2 + 0.6 * 0.1f64.sin())).abs() < 1e-12,
+        "{v}"
+    );
+    // the series commands keep their two expansion points
+    assert_refused(&["coeffs", "--preset", "robot", "--phi0", "pi/2"], "--phi0");
+}

@@ -8,4 +8,4 @@ pub mod exact;
 pub mod reversal;
 
 /// The definition printed beside every mean acceleration.
-pub const MEAN_ACCELERATION: &str = "mean acceleration: slope of the per-period average of the velocity, a_bar = a2 eps^2 + a4 eps^4 + O(eps^6)";
+pub const MEAN_ACCELERATION: &str = "mean acceleration: slope of the per-period average of the velocity, a_bar = a2 eps^2 + a4 eps^4 + a6 eps^6 + O(eps^8)";

@@ -12,19 +12,20 @@ pub struct Cli {
 
 #[derive(Subcommand, Debug)]
 pub enum Command {
-    /// Expansion coefficients a2, b2, a4, b4, d4 (of v, eq 13) and v1_a2, v1_a4 (of the forward
-    /// speed v1) about phi0 = 0 or pi.
+    /// Expansion coefficients a2, b2, a4, b4, d4, a6 (of v, eq 13) and v1_a2, v1_a4, v1_a6 (of
+    /// the forward speed v1) about phi0 = 0 or pi, all closed forms.
     Coeffs {
         #[command(flatten)]
         params: ParamArgs,
-        /// Centre of the steering oscillation: 0 or pi.
+        /// Expansion point of the series, rad: 0 or pi (the expansion and the exact formula are
+        /// about these); default: the preset's, required without a preset.
         #[arg(long)]
         phi0: Option<Phi0>,
         /// Also the mean acceleration's Taylor coefficients a2 .. aN of v and v1, computed
         /// from the exact formula (even N, 2..40).
         #[arg(long)]
         order: Option<usize>,
-        /// Print one JSON object.
+        /// Print one JSON object instead of text.
         #[arg(long)]
         json: bool,
     },
@@ -33,6 +34,8 @@ pub enum Command {
     Meanacc {
         #[command(flatten)]
         params: ParamArgs,
+        /// Expansion point of the series, rad: 0 or pi (the expansion and the exact formula are
+        /// about these); default: the preset's, required without a preset.
         #[arg(long)]
         phi0: Option<Phi0>,
         /// Amplitudes, rad, comma-separated.
@@ -52,6 +55,7 @@ pub enum Command {
         /// Also simulate the reduced ODE from rest (10 periods) at each amplitude.
         #[arg(long)]
         simulate: bool,
+        /// Print one JSON object instead of text.
         #[arg(long)]
         json: bool,
     },
@@ -61,8 +65,11 @@ pub enum Command {
     Reversal {
         #[command(flatten)]
         params: ParamArgs,
+        /// Expansion point of the series, rad: 0 or pi (the expansion and the exact formula are
+        /// about these); default: the preset's, required without a preset.
         #[arg(long)]
         phi0: Option<Phi0>,
+        /// v (eq 13) or the forward speed v1.
         #[arg(long, value_enum, default_value = "v")]
         velocity: VelocityArg,
         /// Largest amplitude searched, rad.
@@ -71,6 +78,7 @@ pub enum Command {
         /// Highest series order of the estimates (even, 4..40).
         #[arg(long, default_value_t = 10)]
         order: usize,
+        /// Print one JSON object instead of text.
         #[arg(long)]
         json: bool,
     },
@@ -81,27 +89,33 @@ pub enum Command {
         /// Steering angle phi, rad.
         #[arg(long, allow_negative_numbers = true)]
         phi: f64,
+        /// Print one JSON object instead of text.
         #[arg(long)]
         json: bool,
     },
     /// The errata report: each printed formula the derivation covers, checked.
     Errata {
+        /// Print one JSON object instead of text.
         #[arg(long)]
         json: bool,
     },
     /// Simulate the vehicle from rest (dimensional; a nondimensional-only vehicle gets l1 = 1 m,
     /// m1 = 1 kg).
     Simulate(SimulateArgs),
-    /// Series against simulation: the mean acceleration at several amplitudes, the errors of
-    /// a2 eps^2 and a2 eps^2 + a4 eps^4, and their log-log slopes (expected 4 and 6).
+    /// Series against simulation and the exact formula: the mean acceleration at several
+    /// amplitudes, the errors of the series truncated at orders 2, 4, 6, 8 and their log-log
+    /// slopes (expected 4, 6, 8, 10).
     Verify {
         #[command(flatten)]
         params: ParamArgs,
+        /// Expansion point of the series, rad: 0 or pi (the expansion and the exact formula are
+        /// about these); default: the preset's, required without a preset.
         #[arg(long)]
         phi0: Option<Phi0>,
         /// Amplitudes, comma-separated (at least two, all > 0).
         #[arg(long, value_delimiter = ',', default_values_t = crate::crosscheck::verify::DEFAULT_EPS, allow_negative_numbers = true)]
         eps: Vec<f64>,
+        /// Print one JSON object instead of text.
         #[arg(long)]
         json: bool,
     },
@@ -115,6 +129,7 @@ pub enum Command {
     Sweep(SweepArgs),
     /// Time the hot paths in one run; with --peer-python, also the SciPy peers, as ratios.
     Bench {
+        /// Print one JSON object instead of text.
         #[arg(long)]
         json: bool,
         /// Python with SciPy: run the peer scripts beside the Rust code and print speed-ups.
@@ -132,14 +147,39 @@ pub enum Command {
     },
 }
 
+/// An angle in rad: a number, or pi, pi/N, N*pi, each with an optional minus sign.
+fn parse_angle(s: &str) -> Result<f64, String> {
+    let t = s.trim().to_ascii_lowercase();
+    let (sign, body) = match t.strip_prefix('-') {
+        Some(rest) => (-1.0, rest),
+        None => (1.0, t.as_str()),
+    };
+    let pi = std::f64::consts::PI;
+    let number = |x: &str| x.trim().parse::<f64>().ok().filter(|v| v.is_finite());
+    let value = if body == "pi" {
+        Some(pi)
+    } else if let Some(n) = body.strip_prefix("pi/") {
+        number(n).filter(|n| *n != 0.0).map(|n| pi / n)
+    } else if let Some(n) = body.strip_suffix("*pi") {
+        number(n).map(|n| n * pi)
+    } else {
+        number(body)
+    };
+    value
+        .map(|v| sign * v)
+        .ok_or_else(|| format!("`{s}` is not an angle (a number in rad, pi, pi/N or N*pi)"))
+}
+
 #[derive(Args, Debug, Clone)]
 pub struct InputArgs {
-    #[arg(long)]
-    pub phi0: Option<Phi0>,
-    /// Steering amplitude, rad.
+    /// Centre of the steering oscillation, rad: any angle (a number, pi, -pi, pi/N or N*pi; a
+    /// simulation needs no expansion point); default: the preset's, required without a preset.
+    #[arg(long, value_parser = parse_angle, allow_negative_numbers = true)]
+    pub phi0: Option<f64>,
+    /// Steering amplitude, rad; default: the preset's, required without a preset.
     #[arg(long, allow_negative_numbers = true)]
     pub eps: Option<f64>,
-    /// Steering frequency, rad/s.
+    /// Steering frequency, rad/s; default: the preset's, required without a preset.
     #[arg(long, allow_negative_numbers = true)]
     pub omega: Option<f64>,
     /// phi = phi0 + eps sin(omega t) (sin) or eps cos(omega t) (cos; robot-hybrid's default).
@@ -215,6 +255,7 @@ pub struct PeriodicArgs {
     pub input: InputArgs,
     #[command(flatten)]
     pub friction: FrictionArgs,
+    /// Print one JSON object instead of text.
     #[arg(long)]
     pub json: bool,
 }
@@ -240,6 +281,7 @@ pub struct SweepArgs {
     /// order, to the whole (only shard 1 writes the header).
     #[arg(long)]
     pub shard: Option<String>,
+    /// CSV output, one row per frequency.
     #[arg(long, default_value = "sweep.csv")]
     pub out: std::path::PathBuf,
     /// JSON summary: the skid-state transitions located by bisection on omega (to 1e-4 rad/s),
@@ -259,6 +301,8 @@ pub struct MapArgs {
     /// The fixed parameters (the two mapped ones are overridden).
     #[command(flatten)]
     pub params: ParamArgs,
+    /// Expansion point of the series, rad: 0 or pi; default: the preset's, required without
+    /// a preset.
     #[arg(long)]
     pub phi0: Option<Phi0>,
     /// Parameter on the horizontal axis (alpha, beta1, beta2, eta1, eta2, kappa).
@@ -273,8 +317,10 @@ pub struct MapArgs {
     /// Range of y as MIN:MAX.
     #[arg(long)]
     pub y_range: String,
+    /// Cells along x.
     #[arg(long, default_value_t = 400)]
     pub nx: usize,
+    /// Cells along y.
     #[arg(long, default_value_t = 400)]
     pub ny: usize,
     /// Coefficients of v (eq 13) or of the forward speed v1.

@@ -134,7 +134,13 @@ pub fn vehicle(params: &ParamArgs, input: &InputArgs, omega: Option<f64>) -> Res
         None => spec.nondimensional()?.to_physical_unit(),
     };
     let preset_input = spec.preset()?.map(|pr| pr.input());
-    let phi0 = phi0(input.phi0, &spec)?;
+    let phi0 = input
+        .phi0
+        .or(preset_input.map(|i| i.phi0.radians()))
+        .ok_or(OptionError::Missing {
+            flag: "phi0",
+            hint: " (any angle, rad)",
+        })?;
     let eps = input
         .eps
         .or(preset_input.map(|i| i.eps))
@@ -160,7 +166,7 @@ pub fn vehicle(params: &ParamArgs, input: &InputArgs, omega: Option<f64>) -> Res
     Ok(Vehicle {
         p,
         steering: Steering {
-            phi0: phi0.radians(),
+            phi0,
             eps,
             omega,
             phase,
