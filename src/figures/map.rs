@@ -134,33 +134,7 @@ pub fn draw_exact(
                     ("quadrature failed".into(), FAILED),
                 ],
             ),
-            ExactMapKind::Reversal { eps_max, .. } => {
-                let mut legend: Vec<(String, RGBColor)> = (0..RAMP.len())
-                    .map(|k| {
-                        let t = k as f64 / (RAMP.len() - 1) as f64;
-                        (
-                            format!("first reversal at eps = {:.2}", t * eps_max),
-                            ramp(t),
-                        )
-                    })
-                    .collect();
-                legend.push((format!("no reversal in (0, {eps_max:.2}]"), NO_REVERSAL));
-                legend.push(("quadrature failed".into(), FAILED));
-                (
-                    map.cells
-                        .iter()
-                        .map(|c| {
-                            let colour = match c.exact {
-                                Ok(Some(e)) => ramp(e / eps_max),
-                                Ok(None) => NO_REVERSAL,
-                                Err(()) => FAILED,
-                            };
-                            (c.x, c.y, colour)
-                        })
-                        .collect(),
-                    legend,
-                )
-            }
+            ExactMapKind::Reversal { eps_max, .. } => reversal_shades(map, eps_max),
         };
         draw_panel(
             &right,
@@ -174,6 +148,35 @@ pub fn draw_exact(
         root.present()?;
         Ok(())
     })
+}
+
+/// The cells of a reversal map shaded by their first reversal amplitude in (0, eps_max], with
+/// the legend of the shades.
+fn reversal_shades(map: &ExactMap, eps_max: f64) -> (Vec<Shade>, Vec<(String, RGBColor)>) {
+    let mut legend: Vec<(String, RGBColor)> = (0..RAMP.len())
+        .map(|k| {
+            let t = k as f64 / (RAMP.len() - 1) as f64;
+            (
+                format!("first reversal at eps = {:.2}", t * eps_max),
+                ramp(t),
+            )
+        })
+        .collect();
+    legend.push((format!("no reversal in (0, {eps_max:.2}]"), NO_REVERSAL));
+    legend.push(("quadrature failed".into(), FAILED));
+    let shades = map
+        .cells
+        .iter()
+        .map(|c| {
+            let colour = match c.exact {
+                Ok(Some(e)) => ramp(e / eps_max),
+                Ok(None) => NO_REVERSAL,
+                Err(()) => FAILED,
+            };
+            (c.x, c.y, colour)
+        })
+        .collect();
+    (shades, legend)
 }
 
 /// One map panel: cells shaded, a legend of the shades, markers.
@@ -343,29 +346,7 @@ pub fn draw_reversal_estimates(
         let root = BitMapBackend::new(tmp, (850 * panels as u32, 760)).into_drawing_area();
         root.fill(&WHITE)?;
         let areas = root.split_evenly((1, panels));
-        let mut legend: Vec<(String, RGBColor)> = (0..RAMP.len())
-            .map(|k| {
-                let t = k as f64 / (RAMP.len() - 1) as f64;
-                (
-                    format!("first reversal at eps = {:.2}", t * eps_max),
-                    ramp(t),
-                )
-            })
-            .collect();
-        legend.push((format!("no reversal in (0, {eps_max:.2}]"), NO_REVERSAL));
-        legend.push(("quadrature failed".into(), FAILED));
-        let exact: Vec<Shade> = map
-            .cells
-            .iter()
-            .map(|c| {
-                let colour = match c.exact {
-                    Ok(Some(e)) => ramp(e / eps_max),
-                    Ok(None) => NO_REVERSAL,
-                    Err(()) => FAILED,
-                };
-                (c.x, c.y, colour)
-            })
-            .collect();
+        let (exact, legend) = reversal_shades(map, eps_max);
         // the lower left of the Landshark's plane does not reverse: the legends go there
         let legend_at = || SeriesLabelPosition::LowerLeft;
         draw_panel(
