@@ -229,7 +229,7 @@ fn the_singular_angles_are_poles_of_f1_f2_f3() {
 /// the zero of g, so only the zeros of w_v^T M_b w_v limit the radius. A circle around that
 /// zero (|eps| = 1.3) does not reproduce them, which shows the comparison can fail.
 #[test]
-fn the_zeros_of_g_are_removable_for_the_mean_acceleration() {
+fn the_robots_zeros_of_g_are_removable_for_the_mean_acceleration() {
     use exact::SingularSource;
     let p = Preset::Robot.physical().unwrap().nondimensional();
     let angles = exact::singular_angles(&p, Phi0::Zero);
@@ -251,4 +251,19 @@ fn the_zeros_of_g_are_removable_for_the_mean_acceleration() {
     }
     let beyond = exact::cauchy_on_circle(&p, Phi0::Zero, Velocity::V, 2, 1.3, 0.5).unwrap();
     assert!((beyond[0] - inside.terms[0].1).abs() > 0.01 * inside.terms[0].1.abs());
+    // about both expansion points the ratio test finds the zero of w_v^T M_b w_v, not the
+    // nearer zero of g
+    for phi0 in [Phi0::Zero, Phi0::Pi] {
+        let series = exact::series_coefficients(&p, phi0, Velocity::V, 10).unwrap();
+        let ratio = exact::ratio_radius(&series).unwrap();
+        let (radius, nearest) = (
+            exact::convergence_radius(&p, phi0),
+            exact::singular_distance(&p, phi0),
+        );
+        assert!(nearest < radius, "phi0 = {phi0}: {nearest} {radius}");
+        assert!(
+            (ratio - radius).abs() < 0.05 * radius && (ratio - nearest).abs() > 0.1 * nearest,
+            "phi0 = {phi0}: ratio {ratio}, inertia zero {radius}, zero of g {nearest}"
+        );
+    }
 }

@@ -42,10 +42,10 @@
 //! (eq 14, in f1 and f2) and w_v^T M_b w_v (F's denominator), both quadratics in cos phi
 //! ([`singular_angles`]). The input reaches an angle phi* first at |eps| = |phi* - phi0|, so
 //! a_bar is analytic at least within the nearest ([`singular_distance`], which sizes the Cauchy
-//! circle). The zeros of g turn out removable for a_bar (a circle around one gives the same
-//! coefficients as one inside it, tests/exact.rs), so the radius is the distance to the nearest
-//! zero of w_v^T M_b w_v ([`convergence_radius`]), which the ratio test on the coefficients
-//! confirms. The same averaged formula expanded in eps by the build step gives a2, a4, a6 in
+//! circle). The zeros of g turn out removable for a_bar where checked (for the robot a circle
+//! around one gives the same coefficients as one inside it, tests/exact.rs; a numerical finding,
+//! not a proof), so the radius is taken as the distance to the nearest zero of w_v^T M_b w_v
+//! ([`convergence_radius`]), which the ratio test on the coefficients confirms there. The same averaged formula expanded in eps by the build step gives a2, a4, a6 in
 //! closed form (src/derivation/averaged.rs).
 
 use super::reversal::Velocity;
@@ -543,7 +543,8 @@ pub fn singular_distance(p: &Nondimensional, phi0: Phi0) -> f64 {
 }
 
 /// The radius of convergence of a_bar's series: the distance to the nearest zero of
-/// w_v^T M_b w_v. The zeros of g, although poles of f1 and f2, are removable for a_bar: the
+/// w_v^T M_b w_v. The zeros of g, although poles of f1 and f2, were removable for a_bar where
+/// checked (numerically, not proved; compare [`ratio_radius`] for a new vehicle): the
 /// Cauchy integral on a circle around them gives the same coefficients as one inside them
 /// (tests/exact.rs), and the ratio test agrees with this radius, not with [`singular_distance`]
 /// (`twistcar reversal --preset robot --phi0 0` shows both).

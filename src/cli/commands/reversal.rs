@@ -28,7 +28,7 @@ pub fn run(o: ReversalOptions) -> anyhow::Result<()> {
                 .map(|(order, e)| (order.to_string(), serde_json::json!(e)))
                 .collect::<serde_json::Map<_, _>>(),
             "radius": radius,
-            "radius_source": "the nearest zero of w_v^T M_b w_v (the zeros of g are removable for the mean acceleration)",
+            "radius_source": "the nearest zero of w_v^T M_b w_v; the zeros of g were removable for the mean acceleration where checked (numerically): compare radius_ratio_test",
             "analytic_within": analytic_within,
             "radius_ratio_test": ratio,
             "singular_angles": exact::singular_angles(p, o.phi0)
@@ -65,7 +65,7 @@ pub fn run(o: ReversalOptions) -> anyhow::Result<()> {
     );
     if analytic_within < radius {
         println!(
-            "  (a zero of g, a pole of f1 and f2, lies at distance {analytic_within:.6}; it is removable for the mean acceleration)"
+            "  (a zero of g, a pole of f1 and f2, lies nearer, at {analytic_within:.6}; such zeros were removable for the mean acceleration where checked: compare the ratio test)"
         );
     }
     Ok(())
