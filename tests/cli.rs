@@ -947,3 +947,39 @@ fn a_simulation_takes_any_steering_centre() {
     // the series commands keep their two expansion points
     assert_refused(&["coeffs", "--preset", "robot", "--phi0", "pi/2"], "--phi0");
 }
+
+#[test]
+fn simulate_prints_the_exact_and_series_predictions_beside_the_simulated_value() {
+    // ten periods of the robot (omega = 1 rad/s) from rest
+    let r = twistcar(&["simulate", "--preset", "robot", "--t-end", "62.84"]);
+    assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
+    let out = String::from_utf8_lossy(&r.stdout);
+    let number_after = |key: &str| -> f64 {
+        let rest = &out[out
+            .find(key)
+            .unwrap_or_else(|| panic!("no `{key}` in {out}"))
+            + key.len()..];
+        rest.split_whitespace().next().unwrap().parse().unwrap()
+    };
+    let simulated = number_after("mean acceleration of v1:");
+    let exact = number_after("predicted: exact");
+    let series = number_after("series to eps^6");
+    assert!((simulated - exact).abs() < 1e-5 * exact.abs(), "{out}");
+    // eps = 0.6 about pi: the series to eps^6 is close but not exact
+    assert!(
+        (series - exact).abs() < 1e-2 * exact.abs() && series != exact,
+        "{out}"
+    );
+}
+
+#[test]
+fn a_simulation_names_every_missing_vehicle_and_input_flag_at_once() {
+    let r = twistcar(&["simulate", "--alpha", "0.5", "--eps", "0.3"]);
+    let err = String::from_utf8_lossy(&r.stderr);
+    assert!(!r.status.success());
+    assert_eq!(err.trim().lines().count(), 1, "{err}");
+    for flag in ["--beta1", "--kappa", "--phi0", "--omega"] {
+        assert!(err.contains(flag), "{flag} not named: {err}");
+    }
+    assert!(!err.contains("--eps`"), "{err}");
+}

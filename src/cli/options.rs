@@ -34,9 +34,13 @@ pub const ATOL_PER_RTOL: f64 = 1e-2;
 pub enum OptionError {
     #[error(transparent)]
     Parameter(#[from] ParamError),
-    #[error("missing parameter `--{flag}`{hint}")]
+    #[error(
+        "missing {}: {}{hint}",
+        if flags.len() == 1 { "parameter" } else { "parameters" },
+        flags.iter().map(|f| format!("`--{f}`")).collect::<Vec<_>>().join(", ")
+    )]
     Missing {
-        flag: &'static str,
+        flags: Vec<&'static str>,
         hint: &'static str,
     },
     #[error("`--{flag}` must lie in {bound}, got {value}")]
@@ -119,7 +123,7 @@ pub fn phi0(phi0: Option<Phi0>, spec: &ParameterSpec) -> Result<Phi0> {
         (Some(phi0), _) => Ok(phi0),
         (None, Some(preset)) => Ok(preset.input().phi0),
         (None, None) => Err(OptionError::Missing {
-            flag: "phi0",
+            flags: vec!["phi0"],
             hint: " (0 or pi)",
         }),
     }
@@ -129,32 +133,41 @@ pub fn phi0(phi0: Option<Phi0>, spec: &ParameterSpec) -> Result<Phi0> {
 /// `omega` overrides `--omega` (a sweep sets it per frequency).
 pub fn vehicle(params: &ParamArgs, input: &InputArgs, omega: Option<f64>) -> Result<Vehicle> {
     let spec = params.spec();
-    let p = match spec.physical()? {
-        Some(p) => p,
-        None => spec.nondimensional()?.to_physical_unit(),
-    };
     let preset_input = spec.preset()?.map(|pr| pr.input());
-    let phi0 = input
-        .phi0
-        .or(preset_input.map(|i| i.phi0.radians()))
-        .ok_or(OptionError::Missing {
-            flag: "phi0",
-            hint: " (any angle, rad)",
-        })?;
-    let eps = input
-        .eps
-        .or(preset_input.map(|i| i.eps))
-        .ok_or(OptionError::Missing {
-            flag: "eps",
-            hint: "",
-        })?;
-    let omega = omega
-        .or(input.omega)
-        .or(preset_input.map(|i| i.omega))
-        .ok_or(OptionError::Missing {
-            flag: "omega",
-            hint: "",
-        })?;
+    // every missing vehicle and input flag in one error
+    let mut missing = vec![];
+    let p = match spec
+        .physical()
+        .and_then(|p| p.map_or_else(|| Ok(spec.nondimensional()?.to_physical_unit()), Ok))
+    {
+        Ok(p) => Some(p),
+        Err(ParamError::Missing { names }) => {
+            missing.extend(names);
+            None
+        }
+        Err(e) => return Err(e.into()),
+    };
+    let mut given = |flag: &'static str, value: Option<f64>| {
+        if value.is_none() {
+            missing.push(flag);
+        }
+        value.unwrap_or(f64::NAN)
+    };
+    let phi0 = given(
+        "phi0",
+        input.phi0.or(preset_input.map(|i| i.phi0.radians())),
+    );
+    let eps = given("eps", input.eps.or(preset_input.map(|i| i.eps)));
+    let omega = given(
+        "omega",
+        omega.or(input.omega).or(preset_input.map(|i| i.omega)),
+    );
+    let Some(p) = p.filter(|_| missing.is_empty()) else {
+        return Err(OptionError::Missing {
+            flags: missing,
+            hint: " (give them, or a `--preset` that sets them)",
+        });
+    };
     let eps = bounded("eps", eps, "[0, inf) rad", eps >= 0.0)?;
     let omega = bounded("omega", omega, "(0, inf) rad/s", omega > 0.0)?;
     let phase = match (input.phase, preset_input) {
@@ -178,14 +191,19 @@ pub fn vehicle(params: &ParamArgs, input: &InputArgs, omega: Option<f64>) -> Res
 pub fn friction(params: &ParamArgs, f: &FrictionArgs) -> Result<Friction> {
     let contact = params.spec().preset()?.and_then(|p| p.contact());
     const HINT: &str = " (or `--preset robot-hybrid`)";
-    let mu = f.mu.or(contact.map(|c| c.mu)).ok_or(OptionError::Missing {
-        flag: "mu",
-        hint: HINT,
-    })?;
-    let d = f.d.or(contact.map(|c| c.d)).ok_or(OptionError::Missing {
-        flag: "d",
-        hint: HINT,
-    })?;
+    let (mu, d) = match (f.mu.or(contact.map(|c| c.mu)), f.d.or(contact.map(|c| c.d))) {
+        (Some(mu), Some(d)) => (mu, d),
+        (mu, d) => {
+            return Err(OptionError::Missing {
+                flags: [("mu", mu), ("d", d)]
+                    .iter()
+                    .filter(|(_, v)| v.is_none())
+                    .map(|(f, _)| *f)
+                    .collect(),
+                hint: HINT,
+            });
+        }
+    };
     let gravity =
         f.g.or(contact.map(|c| c.gravity))
             .unwrap_or(STANDARD_GRAVITY);

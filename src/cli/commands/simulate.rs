@@ -44,8 +44,52 @@ pub fn run(o: SimulateOptions) -> anyhow::Result<()> {
             "mean acceleration of v1: {abar:.6e} m/s^2 ({})",
             crate::asymptotics::MEAN_ACCELERATION
         );
+        print_predictions(&o);
     }
     Ok(())
+}
+
+/// The exact mean acceleration of v1 and its series to eps^6 for this vehicle and input, in
+/// m/s^2 (l1 omega^2 times the nondimensional ones): what the run's value is to be compared with.
+fn print_predictions(o: &SimulateOptions) {
+    use crate::asymptotics::coefficients::Coefficients;
+    use crate::asymptotics::exact;
+    use crate::asymptotics::reversal::Velocity;
+    use crate::params::Phi0;
+    if o.friction.is_some() {
+        println!("  (no prediction: the exact formula and the series are for the no-skid model)");
+        return;
+    }
+    let s = &o.vehicle.steering;
+    let phi0 = [Phi0::Zero, Phi0::Pi]
+        .into_iter()
+        .find(|p| (p.radians() - s.phi0).abs() < 1e-12);
+    let Some(phi0) = phi0 else {
+        println!(
+            "  (no prediction: the series and the exact formula are about phi0 = 0 or pi, this run's is {})",
+            s.phi0
+        );
+        return;
+    };
+    let p = o.vehicle.p.nondimensional();
+    let scale = o.vehicle.p.l1 * s.omega * s.omega;
+    let c = Coefficients::new(&p, phi0);
+    let series =
+        scale * (c.v1_a2 * s.eps.powi(2) + c.v1_a4 * s.eps.powi(4) + c.v1_a6 * s.eps.powi(6));
+    match exact::mean_acceleration(&p, phi0, s.eps, Velocity::V1) {
+        Ok(e) => println!(
+            "  predicted: exact {:.6e} m/s^2 (asymptotics::exact), series to eps^6 {series:.6e} m/s^2",
+            scale * e.value
+        ),
+        Err(e) => println!(
+            "  predicted: series to eps^6 {series:.6e} m/s^2; the exact formula failed: {e}"
+        ),
+    }
+    if s.eps >= exact::convergence_radius(&p, phi0) {
+        println!(
+            "  (eps lies beyond the series' radius of convergence: the series value is meaningless)"
+        );
+    }
 }
 
 fn noskid_run(o: &SimulateOptions) -> anyhow::Result<(noskid::Run, String)> {
