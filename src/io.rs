@@ -75,3 +75,45 @@ macro_rules! csv_row {
         [$($crate::io::CsvField::csv_field(&$field)),*].join(",")
     };
 }
+
+/// The sidecar of a CSV: `<stem>.json` beside it.
+pub fn sidecar_path(csv: &Path) -> std::path::PathBuf {
+    csv.with_extension("json")
+}
+
+/// Writes `csv` and its sidecar: the inputs that produced it (`parameters`) and each column's
+/// unit, so the CSV header can stay plain for pandas. `columns` are (name, unit) in the CSV's
+/// order; a CSV that starts with a header must start with exactly these names.
+pub fn write_csv_with_sidecar(
+    path: &Path,
+    csv: &str,
+    parameters: serde_json::Value,
+    columns: &[(&str, &str)],
+) -> anyhow::Result<()> {
+    let names: Vec<&str> = columns.iter().map(|c| c.0).collect();
+    let first = csv.lines().next().unwrap_or_default();
+    if first.starts_with(names[0]) {
+        anyhow::ensure!(
+            first == names.join(","),
+            "the sidecar's columns {names:?} are not the CSV's header `{first}`"
+        );
+    }
+    let sidecar = serde_json::json!({
+        "csv": path.file_name().map(|f| f.to_string_lossy().into_owned()),
+        "parameters": parameters,
+        "columns": columns
+            .iter()
+            .map(|(name, unit)| serde_json::json!({"name": name, "unit": unit}))
+            .collect::<Vec<_>>(),
+    });
+    write_atomic(path, csv.as_bytes())?;
+    let written = write_atomic(
+        &sidecar_path(path),
+        serde_json::to_string_pretty(&sidecar)?.as_bytes(),
+    );
+    if written.is_err() {
+        // not a CSV without its sidecar
+        let _ = std::fs::remove_file(path);
+    }
+    written
+}

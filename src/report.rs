@@ -11,7 +11,14 @@ pub fn coefficient_table(p: &Nondimensional, phi0: Phi0, c: &Coefficients) -> St
         "Twistcar expansion about phi0 = {phi0}, phi = phi0 + eps sin t from rest\n\
          alpha = {}, beta1 = {}, beta2 = {}, eta1 = {}, eta2 = {}, kappa = {}\n\n\
          {:<8} {:>22}  meaning\n",
-        p.alpha, p.beta1, p.beta2, p.eta1, p.eta2, p.kappa, "name", "value"
+        human(p.alpha),
+        human(p.beta1),
+        human(p.beta2),
+        human(p.eta1),
+        human(p.eta2),
+        human(p.kappa),
+        "name",
+        "value"
     );
     let rows = [
         (
@@ -196,4 +203,103 @@ mod tests {
         assert!(text.contains("[a] UNRESOLVED"));
         assert!(text.contains("[b] DISAGREES") && text.contains("[c] agrees"));
     }
+}
+
+/// What a run used, for JSON outputs and CSV sidecars: the vehicle in SI units and in the
+/// nondimensional parameters of eq (10), the steering input, the contact model (hybrid runs) and
+/// the tolerances. Numbers are exact; `phi0_label` names the angle for people.
+pub fn run_inputs(
+    vehicle: &crate::simulation::noskid::Vehicle,
+    friction: Option<&crate::simulation::hybrid::Friction>,
+    tolerances: Option<crate::simulation::integrator::Tolerances>,
+) -> serde_json::Value {
+    let s = &vehicle.steering;
+    let phi0_label = if s.phi0 == 0.0 {
+        "0".to_string()
+    } else if s.phi0 == std::f64::consts::PI {
+        "pi".to_string()
+    } else {
+        format!("{:.6} rad", s.phi0)
+    };
+    serde_json::json!({
+        "vehicle_si": vehicle.p,
+        "nondimensional": vehicle.p.nondimensional(),
+        "steering": {
+            "phi0": s.phi0,
+            "phi0_label": phi0_label,
+            "eps": s.eps,
+            "omega": s.omega,
+            "phase": s.phase,
+            "input": match s.phase {
+                crate::simulation::input::Phase::Sin => "phi = phi0 + eps sin(omega t)",
+                crate::simulation::input::Phase::Cos => "phi = phi0 + eps cos(omega t)",
+            },
+        },
+        "contact": friction,
+        "tolerances": tolerances.map(|t| serde_json::json!({"rtol": t.rtol, "atol": t.atol})),
+        "units": "SI: m, kg, kg m^2, rad, rad/s, s; contact: mu (1), d (m), gravity (m/s^2)",
+    })
+}
+
+/// A number for people: rounded to 10 significant digits, then in its shortest form
+/// (`0.375`, not `0.37499999999999994`). JSON keeps the exact value.
+pub fn human(x: f64) -> String {
+    format!("{x:.9e}")
+        .parse::<f64>()
+        .map_or_else(|_| x.to_string(), |r| r.to_string())
+}
+
+/// The short text header of a run: the vehicle (SI and eq 10), the input, the contact model and
+/// the tolerances, rounded for people.
+pub fn run_header(
+    vehicle: &crate::simulation::noskid::Vehicle,
+    friction: Option<&crate::simulation::hybrid::Friction>,
+    tolerances: Option<crate::simulation::integrator::Tolerances>,
+) -> String {
+    let (p, n, s) = (&vehicle.p, vehicle.p.nondimensional(), &vehicle.steering);
+    let h = human;
+    let mut text = format!(
+        "vehicle: l1 = {} m, l2 = {} m, b1 = {} m, b2 = {} m, m1 = {} kg, m2 = {} kg, J1 = {} kg m^2, J2 = {} kg m^2\n\
+         eq (10): alpha = {}, beta1 = {}, beta2 = {}, eta1 = {}, eta2 = {}, kappa = {}\n\
+         input: phi = {} + {} {}({} t) rad, omega = {} rad/s\n",
+        h(p.l1),
+        h(p.l2),
+        h(p.b1),
+        h(p.b2),
+        h(p.m1),
+        h(p.m2),
+        h(p.j1),
+        h(p.j2),
+        h(n.alpha),
+        h(n.beta1),
+        h(n.beta2),
+        h(n.eta1),
+        h(n.eta2),
+        h(n.kappa),
+        if s.phi0 == std::f64::consts::PI {
+            "pi".to_string()
+        } else {
+            h(s.phi0)
+        },
+        h(s.eps),
+        match s.phase {
+            crate::simulation::input::Phase::Sin => "sin",
+            crate::simulation::input::Phase::Cos => "cos",
+        },
+        h(s.omega),
+        h(s.omega),
+    );
+    if let Some(f) = friction {
+        text += &format!(
+            "contact: mu = {}, d = {} m, g = {} m/s^2, normal forces: {}\n",
+            h(f.mu),
+            h(f.d),
+            h(f.gravity),
+            f.normal_forces.name()
+        );
+    }
+    if let Some(t) = tolerances {
+        text += &format!("tolerances: rtol = {:e}, atol = {:e}\n", t.rtol, t.atol);
+    }
+    text
 }

@@ -658,7 +658,25 @@ fn more_bad_input_is_refused_naming_the_flag_and_leaves_no_file() {
 fn sweep_summary_has_transitions_optima_and_failures() {
     let dir = std::env::temp_dir().join(format!("twistcar-sum-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
+    // s.json is the CSV's sidecar: a summary there is refused
     let (csv, summary) = (dir.join("s.csv"), dir.join("s.json"));
+    assert_refused(
+        &[
+            "sweep",
+            "--preset",
+            "robot-hybrid",
+            "--omega-min",
+            "2",
+            "--omega-max",
+            "2.1",
+            "--out",
+            csv.to_str().unwrap(),
+            "--summary",
+            summary.to_str().unwrap(),
+        ],
+        "--summary",
+    );
+    let summary = dir.join("s-summary.json");
     for variant in ["vector", "printed"] {
         let out = twistcar(&[
             "sweep",
@@ -940,6 +958,10 @@ fn a_simulation_takes_any_steering_centre() {
     let v: serde_json::Value = serde_json::from_slice(&r.stdout).unwrap();
     // 0.1 s into phi = pi/2 + 0.6 sin(t)
     let phi = v["phi"].as_f64().unwrap();
+    assert_eq!(
+        v["parameters"]["steering"]["phi0"].as_f64(),
+        Some(std::f64::consts::FRAC_PI_2)
+    );
     assert!(
         (phi - (std::f64::consts::FRAC_PI_2 + 0.6 * 0.1f64.sin())).abs() < 1e-12,
         "{v}"
@@ -982,4 +1004,123 @@ fn a_simulation_names_every_missing_vehicle_and_input_flag_at_once() {
         assert!(err.contains(flag), "{flag} not named: {err}");
     }
     assert!(!err.contains("--eps`"), "{err}");
+}
+
+#[test]
+fn a_simulation_csv_has_a_sidecar_with_its_inputs_and_column_units() {
+    let dir = std::env::temp_dir().join(format!("twistcar-sidecar-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let csv = dir.join("run.csv");
+    let r = twistcar(&[
+        "simulate",
+        "--preset",
+        "robot",
+        "--t-end",
+        "0.5",
+        "--out",
+        csv.to_str().unwrap(),
+    ]);
+    assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
+    let header = std::fs::read_to_string(&csv)
+        .unwrap()
+        .lines()
+        .next()
+        .unwrap()
+        .to_string();
+    let sidecar: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("run.json")).unwrap()).unwrap();
+    let names: Vec<&str> = sidecar["columns"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|c| c["name"].as_str().unwrap())
+        .collect();
+    assert_eq!(names.join(","), header);
+    assert!(
+        sidecar["columns"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .all(|c| !c["unit"].as_str().unwrap().is_empty())
+    );
+    let p = &sidecar["parameters"];
+    assert_eq!(p["steering"]["phi0"].as_f64(), Some(std::f64::consts::PI));
+    assert_eq!(p["steering"]["phi0_label"], "pi");
+    assert_eq!(p["steering"]["eps"].as_f64(), Some(0.6));
+    assert_eq!(p["vehicle_si"]["l1"].as_f64(), Some(0.36));
+    assert!(p["nondimensional"]["alpha"].as_f64().is_some());
+    assert_eq!(p["tolerances"]["rtol"].as_f64(), Some(1e-10));
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn map_and_exact_map_csvs_have_sidecars_matching_their_headers() {
+    let dir = std::env::temp_dir().join(format!("twistcar-mapsidecar-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    for extra in [&[][..], &["--exact", "--eps", "1"][..]] {
+        let png = dir.join("m.png");
+        let mut args = vec![
+            "map",
+            "--preset",
+            "landshark",
+            "--alpha",
+            "0.5",
+            "--kappa",
+            "1",
+            "--x",
+            "kappa",
+            "--y",
+            "alpha",
+            "--x-range",
+            "0:3",
+            "--y-range",
+            "0.1:0.9",
+            "--nx",
+            "8",
+            "--ny",
+            "6",
+            "--out",
+            png.to_str().unwrap(),
+        ];
+        args.extend_from_slice(extra);
+        let r = twistcar(&args);
+        assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
+        let header = std::fs::read_to_string(dir.join("m.csv")).unwrap();
+        let header = header.lines().next().unwrap();
+        let sidecar: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(dir.join("m.json")).unwrap()).unwrap();
+        let names: Vec<&str> = sidecar["columns"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|c| c["name"].as_str().unwrap())
+            .collect();
+        assert_eq!(names.join(","), header, "{extra:?}");
+        assert_eq!(sidecar["parameters"]["x"]["cells"], 8);
+        assert_eq!(sidecar["parameters"]["phi0_label"], "pi");
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn text_outputs_echo_their_inputs_rounded_for_people() {
+    let r = twistcar(&["simulate", "--preset", "robot", "--t-end", "0.2"]);
+    let out = String::from_utf8_lossy(&r.stdout);
+    assert!(r.status.success());
+    // the robot's b2 = l2/2 = 0.095 m, eta1 = 1/12 rounded to ten digits
+    for shown in [
+        "l1 = 0.36 m",
+        "b2 = 0.095 m",
+        "eta1 = 0.08333333333,",
+        "phi = pi + 0.6 sin(1 t)",
+        "rtol = 1e-10",
+    ] {
+        assert!(out.contains(shown), "`{shown}` missing in:\n{out}");
+    }
+    let r = twistcar(&["coeffs", "--preset", "robot"]);
+    let out = String::from_utf8_lossy(&r.stdout);
+    assert!(
+        out.contains("beta2 = 0.5,") && !out.contains("0.08333333333333334"),
+        "{out}"
+    );
 }

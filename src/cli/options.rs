@@ -551,18 +551,29 @@ impl TryFrom<&SweepArgs> for SweepOptions {
                 format!("gives {count:.0} frequencies; at most {MAX_FREQUENCIES}"),
             ));
         }
+        let csv = output_file(&a.out, "out")?;
+        let summary = a
+            .summary
+            .as_deref()
+            .map(|p| output_file(p, "summary"))
+            .transpose()?;
+        if summary.as_deref() == Some(crate::io::sidecar_path(&csv).as_path()) {
+            return Err(invalid(
+                "summary",
+                format!(
+                    "would overwrite the CSV's sidecar `{}` (the inputs and column units of --out); choose another name",
+                    crate::io::sidecar_path(&csv).display()
+                ),
+            ));
+        }
         Ok(Self {
             vehicle: vehicle(&a.params, &a.input, Some(omega_min))?,
             friction: friction(&a.params, &a.friction)?,
             conversion_note: conversion_note(&a.params.spec())?,
             frequencies: crate::simulation::sweep::frequencies(omega_min, omega_max, step),
             shard,
-            csv: output_file(&a.out, "out")?,
-            summary: a
-                .summary
-                .as_deref()
-                .map(|p| output_file(p, "summary"))
-                .transpose()?,
+            csv,
+            summary,
         })
     }
 }

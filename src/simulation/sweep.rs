@@ -82,6 +82,32 @@ fn not_converged_text() -> String {
     )
 }
 
+/// The columns of [`CSV_HEADER`] with their units.
+pub const CSV_COLUMNS: [(&str, &str); 16] = [
+    ("omega", "rad/s"),
+    ("psi", "1 (l1 omega^2 / (mu g))"),
+    ("no_skid", "1 (fraction of the period)"),
+    ("rear_skid", "1 (fraction of the period)"),
+    ("front_skid", "1 (fraction of the period)"),
+    ("both_skid", "1 (fraction of the period)"),
+    ("delta_theta_deg", "deg (Delta theta of Section 5)"),
+    ("S", "m (displacement per cycle)"),
+    ("v", "m/s (S / period)"),
+    ("W", "J (input work per cycle)"),
+    ("cot", "J/m (W / |S|)"),
+    ("periods_to_converge", "periods (empty if not converged)"),
+    ("converged", "true/false"),
+    (
+        "lifted_fraction",
+        "1 (fraction of the period with a negative rear normal force, flat model; depends on phi only)",
+    ),
+    (
+        "energy_residual",
+        "1 (|W - dT - D| relative to the largest of |W|, |dT|, D)",
+    ),
+    ("error", "text (why the row has no numbers, or empty)"),
+];
+
 pub const CSV_HEADER: &str = "omega,psi,no_skid,rear_skid,front_skid,both_skid,delta_theta_deg,S,v,W,cot,periods_to_converge,converged,lifted_fraction,energy_residual,error";
 
 /// The periodic run at one frequency, as a row.

@@ -11,8 +11,15 @@ pub fn run(o: PeriodicOptions) -> anyhow::Result<()> {
     let model = HybridModel::new(o.vehicle, o.friction);
     let (report, _) = periodic::periodic(&model, periodic::TOLERANCES)?;
     if o.json {
-        println!("{}", serde_json::to_string_pretty(&report)?);
+        let mut value = serde_json::to_value(&report)?;
+        value["parameters"] =
+            crate::report::run_inputs(&o.vehicle, Some(&o.friction), Some(periodic::TOLERANCES));
+        println!("{}", serde_json::to_string_pretty(&value)?);
     } else {
+        print!(
+            "{}",
+            crate::report::run_header(&o.vehicle, Some(&o.friction), Some(periodic::TOLERANCES))
+        );
         print!("{}", crate::report::periodic_text(&report));
     }
     ensure!(

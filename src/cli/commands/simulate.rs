@@ -3,7 +3,6 @@
 
 use super::super::options::SimulateOptions;
 use super::print_conversion_note;
-use crate::io::write_atomic;
 use crate::simulation::hybrid::{self, Friction, HybridModel, MODE_NAMES, mode_index};
 use crate::simulation::noskid::{self, CSV_HEADER, Vehicle};
 use crate::simulation::state::INT_V1;
@@ -16,16 +15,33 @@ pub fn run(o: SimulateOptions) -> anyhow::Result<()> {
         Some(friction) => hybrid_run(&o, friction)?,
     };
     if let Some(path) = &o.csv {
-        write_atomic(path, csv.as_bytes())?;
+        let mut columns = noskid::CSV_COLUMNS.to_vec();
+        if o.friction.is_some() {
+            columns.extend([
+                ("mode", "skid state"),
+                ("N1", "N (rear normal force)"),
+                ("N2", "N (front normal force)"),
+                ("tau", "N m (steering torque)"),
+            ]);
+        }
+        let inputs = crate::report::run_inputs(&o.vehicle, o.friction.as_ref(), Some(o.tolerances));
+        crate::io::write_csv_with_sidecar(path, &csv, inputs, &columns)?;
     }
     if let Some(path) = &o.plot {
         crate::figures::plot_run(path, &run)?;
     }
     let last = run.samples.last().context("no samples")?;
     if o.json {
-        println!("{}", serde_json::to_string_pretty(last)?);
+        let mut value = serde_json::to_value(last)?;
+        value["parameters"] =
+            crate::report::run_inputs(&o.vehicle, o.friction.as_ref(), Some(o.tolerances));
+        println!("{}", serde_json::to_string_pretty(&value)?);
         return Ok(());
     }
+    print!(
+        "{}",
+        crate::report::run_header(&o.vehicle, o.friction.as_ref(), Some(o.tolerances))
+    );
     println!(
         "simulated {} samples to t = {} s",
         run.samples.len(),

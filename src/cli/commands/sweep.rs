@@ -40,7 +40,17 @@ pub fn run(o: SweepOptions) -> anyhow::Result<()> {
         }
         None => None,
     };
-    write_atomic(&o.csv, csv.as_bytes())?;
+    let mut inputs = crate::report::run_inputs(&o.vehicle, Some(&o.friction), None);
+    inputs["steering"]["omega"] = serde_json::json!({
+        "swept": o.frequencies,
+        "this_shard": omegas,
+        "shard": format!("{}/{}", o.shard.k, o.shard.n),
+    });
+    inputs["tolerances"] = serde_json::json!({
+        "rtol": periodic::TOLERANCES.rtol,
+        "atol": periodic::TOLERANCES.atol,
+    });
+    crate::io::write_csv_with_sidecar(&o.csv, &csv, inputs, &sweep::CSV_COLUMNS)?;
     if let (Some(path), Some(s)) = (&o.summary, &summary) {
         write_atomic(path, serde_json::to_string_pretty(&s.to_json())?.as_bytes())?;
     }
