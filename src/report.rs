@@ -181,30 +181,6 @@ pub fn periodic_text(r: &crate::simulation::periodic::PeriodicReport) -> String 
     )
 }
 
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn an_unresolved_entry_is_printed_as_unresolved() {
-        let entry = |id, status| Entry {
-            id,
-            status,
-            printed: String::new(),
-            derived: String::new(),
-            evidence: String::new(),
-        };
-        let text = errata_text(&[
-            entry("a", Status::Unresolved),
-            entry("b", Status::Disagrees),
-            entry("c", Status::Agrees),
-        ]);
-        assert!(text.contains("3 formulas checked: 1 disagree, 1 unresolved, 1 agree"));
-        assert!(text.contains("[a] UNRESOLVED"));
-        assert!(text.contains("[b] DISAGREES") && text.contains("[c] agrees"));
-    }
-}
-
 /// What a run used, for JSON outputs and CSV sidecars: the vehicle in SI units and in the
 /// nondimensional parameters of eq (10), the steering input, the contact model (hybrid runs) and
 /// the tolerances. Numbers are exact; `phi0_label` names the angle for people.
@@ -302,4 +278,28 @@ pub fn run_header(
         text += &format!("tolerances: rtol = {:e}, atol = {:e}\n", t.rtol, t.atol);
     }
     text
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn an_unresolved_entry_is_printed_as_unresolved() {
+        let entry = |id, status| Entry {
+            id,
+            status,
+            printed: String::new(),
+            derived: String::new(),
+            evidence: String::new(),
+        };
+        let text = errata_text(&[
+            entry("a", Status::Unresolved),
+            entry("b", Status::Disagrees),
+            entry("c", Status::Agrees),
+        ]);
+        assert!(text.contains("3 formulas checked: 1 disagree, 1 unresolved, 1 agree"));
+        assert!(text.contains("[a] UNRESOLVED"));
+        assert!(text.contains("[b] DISAGREES") && text.contains("[c] agrees"));
+    }
 }
