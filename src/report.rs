@@ -181,6 +181,15 @@ pub fn periodic_text(r: &crate::simulation::periodic::PeriodicReport) -> String 
     )
 }
 
+/// The steering centre for people: `0`, `pi`, or the angle rounded (rad).
+pub fn phi0_label(phi0: f64) -> String {
+    if phi0 == std::f64::consts::PI {
+        "pi".into()
+    } else {
+        human(phi0)
+    }
+}
+
 /// What a run used, for JSON outputs and CSV sidecars: the vehicle in SI units and in the
 /// nondimensional parameters of eq (10), the steering input, the contact model (hybrid runs) and
 /// the tolerances. Numbers are exact; `phi0_label` names the angle for people.
@@ -190,19 +199,12 @@ pub fn run_inputs(
     tolerances: Option<crate::simulation::integrator::Tolerances>,
 ) -> serde_json::Value {
     let s = &vehicle.steering;
-    let phi0_label = if s.phi0 == 0.0 {
-        "0".to_string()
-    } else if s.phi0 == std::f64::consts::PI {
-        "pi".to_string()
-    } else {
-        format!("{:.6} rad", s.phi0)
-    };
     serde_json::json!({
         "vehicle_si": vehicle.p,
         "nondimensional": vehicle.p.nondimensional(),
         "steering": {
             "phi0": s.phi0,
-            "phi0_label": phi0_label,
+            "phi0_label": phi0_label(s.phi0),
             "eps": s.eps,
             "omega": s.omega,
             "phase": s.phase,
@@ -252,11 +254,7 @@ pub fn run_header(
         h(n.eta1),
         h(n.eta2),
         h(n.kappa),
-        if s.phi0 == std::f64::consts::PI {
-            "pi".to_string()
-        } else {
-            h(s.phi0)
-        },
+        phi0_label(s.phi0),
         h(s.eps),
         match s.phase {
             crate::simulation::input::Phase::Sin => "sin",

@@ -1027,15 +1027,8 @@ fn a_simulation_csv_has_a_sidecar_with_its_inputs_and_column_units() {
         .next()
         .unwrap()
         .to_string();
-    let sidecar: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(dir.join("run.json")).unwrap()).unwrap();
-    let names: Vec<&str> = sidecar["columns"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .map(|c| c["name"].as_str().unwrap())
-        .collect();
-    assert_eq!(names.join(","), header);
+    let (sidecar, names) = read_sidecar(&dir.join("run.json"));
+    assert_eq!(names, header);
     assert!(
         sidecar["columns"]
             .as_array()
@@ -1087,15 +1080,8 @@ fn map_and_exact_map_csvs_have_sidecars_matching_their_headers() {
         assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
         let header = std::fs::read_to_string(dir.join("m.csv")).unwrap();
         let header = header.lines().next().unwrap();
-        let sidecar: serde_json::Value =
-            serde_json::from_str(&std::fs::read_to_string(dir.join("m.json")).unwrap()).unwrap();
-        let names: Vec<&str> = sidecar["columns"]
-            .as_array()
-            .unwrap()
-            .iter()
-            .map(|c| c["name"].as_str().unwrap())
-            .collect();
-        assert_eq!(names.join(","), header, "{extra:?}");
+        let (sidecar, names) = read_sidecar(&dir.join("m.json"));
+        assert_eq!(names, header, "{extra:?}");
         assert_eq!(sidecar["parameters"]["x"]["cells"], 8);
         assert_eq!(sidecar["parameters"]["phi0_label"], "pi");
     }
@@ -1123,4 +1109,17 @@ fn text_outputs_echo_their_inputs_rounded_for_people() {
         out.contains("beta2 = 0.5,") && !out.contains("0.08333333333333334"),
         "{out}"
     );
+}
+
+/// A CSV sidecar and its column names joined as a CSV header.
+fn read_sidecar(path: &std::path::Path) -> (serde_json::Value, String) {
+    let sidecar: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap();
+    let names: Vec<String> = sidecar["columns"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|c| c["name"].as_str().unwrap().to_string())
+        .collect();
+    (sidecar, names.join(","))
 }

@@ -88,6 +88,16 @@ fn ramp(t: f64) -> RGBColor {
     RGBColor(mix(a.0, b.0), mix(a.1, b.1), mix(a.2, b.2))
 }
 
+/// One legend entry per stop of the ramp, labelled at its position t in [0, 1].
+fn ramp_legend(label: impl Fn(f64) -> String) -> Vec<(String, RGBColor)> {
+    (0..RAMP.len())
+        .map(|k| {
+            let t = k as f64 / (RAMP.len() - 1) as f64;
+            (label(t), ramp(t))
+        })
+        .collect()
+}
+
 /// The exact map beside the 4th-order one: signs of a_bar at one amplitude, or the first
 /// reversal amplitude; failed cells black.
 pub fn draw_exact(
@@ -153,15 +163,7 @@ pub fn draw_exact(
 /// The cells of a reversal map shaded by their first reversal amplitude in (0, eps_max], with
 /// the legend of the shades.
 fn reversal_shades(map: &ExactMap, eps_max: f64) -> (Vec<Shade>, Vec<(String, RGBColor)>) {
-    let mut legend: Vec<(String, RGBColor)> = (0..RAMP.len())
-        .map(|k| {
-            let t = k as f64 / (RAMP.len() - 1) as f64;
-            (
-                format!("first reversal at eps = {:.2}", t * eps_max),
-                ramp(t),
-            )
-        })
-        .collect();
+    let mut legend = ramp_legend(|t| format!("first reversal at eps = {:.2}", t * eps_max));
     legend.push((format!("no reversal in (0, {eps_max:.2}]"), NO_REVERSAL));
     legend.push(("quadrature failed".into(), FAILED));
     let shades = map
@@ -307,15 +309,7 @@ fn estimate_colour(c: EstimateCell) -> RGBColor {
 
 fn estimate_legend() -> Vec<(String, RGBColor)> {
     let (lo, hi) = ERROR_DECADES;
-    let mut legend: Vec<(String, RGBColor)> = (0..RAMP.len())
-        .map(|k| {
-            let t = k as f64 / (RAMP.len() - 1) as f64;
-            (
-                format!("relative error 1e{:.0}", lo + t * (hi - lo)),
-                ramp(t),
-            )
-        })
-        .collect();
+    let mut legend = ramp_legend(|t| format!("relative error 1e{:.0}", lo + t * (hi - lo)));
     legend.extend([
         ("series reverses, exact does not".into(), ESTIMATE_ONLY),
         (
