@@ -231,6 +231,29 @@ fn simulate_writes_csv_and_json() {
     );
     assert_eq!(lines.count(), 26);
     assert!(std::fs::metadata(&png).unwrap().len() > 1000);
+    // the plot as SVG by its extension, the run's inputs as its subtitle
+    let svg = dir.join("run.svg");
+    let r = twistcar(&[
+        "simulate",
+        "--preset",
+        "robot",
+        "--t-end",
+        "2",
+        "--plot",
+        svg.to_str().unwrap(),
+    ]);
+    assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
+    let text = std::fs::read_to_string(&svg).unwrap();
+    assert!(text.starts_with("<svg"), "{}", &text[..80]);
+    for echoed in ["l₁ = 0.36 m", "φ = π + 0.6 sin(1 t) rad", "rtol = 1e-10"] {
+        assert!(text.contains(echoed), "no `{echoed}` in the subtitle");
+    }
+    let r = twistcar(&["simulate", "--preset", "robot", "--plot", "run.pdf"]);
+    let err = String::from_utf8_lossy(&r.stderr);
+    assert!(
+        !r.status.success() && err.contains("--plot") && err.contains(".svg or .png"),
+        "{err}"
+    );
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
@@ -327,10 +350,19 @@ fn map_writes_png_and_csv() {
         "40",
         "--marker",
         "1.8,0.57",
+        "--marker",
+        "4,0.5",
         "--out",
         png.to_str().unwrap(),
     ]);
     assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
+    // a marker beyond the plotted range is reported, not drawn at the edge
+    let err = String::from_utf8_lossy(&r.stderr);
+    assert!(
+        err.contains("warning: marker at (4, 0.5) lies outside the plotted range"),
+        "{err}"
+    );
+    assert!(!err.contains("(1.8, 0.57)"), "{err}");
     let csv = std::fs::read_to_string(dir.join("m.csv")).unwrap();
     assert_eq!(csv.lines().count(), 1 + 60 * 40);
     assert!(

@@ -144,7 +144,17 @@ pub enum Command {
         /// Output folder.
         #[arg(long, default_value = "figures")]
         out: std::path::PathBuf,
+        /// Picture formats, comma-separated: svg (vector, drawn first), png (rasterised from the
+        /// SVG at twice its pixels).
+        #[arg(long, value_delimiter = ',', default_value = "svg,png")]
+        format: Vec<FormatArg>,
     },
+}
+
+#[derive(clap::ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+pub enum FormatArg {
+    Svg,
+    Png,
 }
 
 /// An angle in rad: a number, or pi, pi/N, N*pi, each with an optional minus sign.
@@ -239,7 +249,8 @@ pub struct SimulateArgs {
     /// CSV of every sample.
     #[arg(long)]
     pub out: Option<std::path::PathBuf>,
-    /// PNG time plot.
+    /// Time plot of v1, theta and the constraint forces; SVG or PNG by the extension
+    /// (.svg, .png).
     #[arg(long)]
     pub plot: Option<std::path::PathBuf>,
     /// Print the final sample as JSON.
@@ -346,7 +357,7 @@ pub struct MapArgs {
     /// closer than eps-max/scan can be missed in pairs).
     #[arg(long, default_value_t = 64)]
     pub scan: usize,
-    /// PNG output.
+    /// The map's picture; SVG or PNG by the extension (.svg, .png).
     #[arg(long, default_value = "map.png")]
     pub out: std::path::PathBuf,
     /// CSV output (default: the PNG's stem with .csv).

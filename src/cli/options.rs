@@ -96,6 +96,12 @@ fn output_file(path: &Path, flag: &'static str) -> Result<PathBuf> {
     Ok(path.to_path_buf())
 }
 
+/// A picture's path: a writable file ending in .svg or .png (its format).
+fn picture_file(path: &Path, flag: &'static str) -> Result<PathBuf> {
+    crate::figures::render::Formats::from_extension(path).map_err(|e| invalid(flag, e))?;
+    output_file(path, flag)
+}
+
 /// A header line saying which nondimensional flags were converted onto a dimensional vehicle.
 fn conversion_note(spec: &ParameterSpec) -> Result<Option<String>> {
     let flags = spec.converted_flags()?;
@@ -450,7 +456,7 @@ impl TryFrom<&SimulateArgs> for SimulateOptions {
             plot: a
                 .plot
                 .as_deref()
-                .map(|p| output_file(p, "plot"))
+                .map(|p| picture_file(p, "plot"))
                 .transpose()?,
             json: a.json,
         })
@@ -584,7 +590,8 @@ pub struct MapOptions {
     /// The exact map beside the 4th-order one, if asked.
     pub exact: Option<ExactMapKind>,
     pub markers: Vec<(f64, f64, String)>,
-    pub png: PathBuf,
+    /// The picture, SVG or PNG by its extension.
+    pub picture: PathBuf,
     pub csv: PathBuf,
 }
 
@@ -700,7 +707,7 @@ impl TryFrom<&MapArgs> for MapOptions {
                 })
             }
         };
-        let png = output_file(&a.out, "out")?;
+        let picture = picture_file(&a.out, "out")?;
         let csv = output_file(
             &a.csv.clone().unwrap_or_else(|| a.out.with_extension("csv")),
             "csv",
@@ -719,7 +726,7 @@ impl TryFrom<&MapArgs> for MapOptions {
             },
             exact,
             markers,
-            png,
+            picture,
             csv,
         })
     }

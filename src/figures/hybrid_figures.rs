@@ -1,13 +1,13 @@
 //! Figures 6-9: the hybrid (friction) dynamics of Section 5's robot.
 
-use super::plot::{PALETTE, Panel, Series, Stroke, draw, render_atomic};
-use crate::io::write_atomic;
+use super::plot::{PALETTE, Panel, Series, draw};
+use super::render::Output;
+use super::style::{Stroke, significant};
 use crate::scenarios::section5_model;
 use crate::simulation::hybrid::{MODE_NAMES, Record, mode_index};
 use crate::simulation::normal_forces::Variant;
 use crate::simulation::periodic::{self, PeriodicReport};
 use crate::simulation::sweep::{self, SweepRow, SweepSummary};
-use std::path::{Path, PathBuf};
 
 /// Line style of each skid state (no skid, rear, front, both): four distinct dash patterns.
 pub const STROKES: [Stroke; 4] = [
@@ -56,12 +56,7 @@ fn by_state(
     out
 }
 
-fn time_plot(
-    out: &Path,
-    stem: &str,
-    omega: f64,
-    steady_only: bool,
-) -> anyhow::Result<Vec<PathBuf>> {
+fn time_plot(out: &mut Output, stem: &str, omega: f64, steady_only: bool) -> anyhow::Result<()> {
     let model = section5_model(omega, Variant::Vector);
     let (report, run) = periodic::periodic_recorded(
         &model,
@@ -112,7 +107,7 @@ fn time_plot(
         )
     };
     let mut labelled = [false; 4];
-    let mut a = Panel::new(title("(a) forward speed v1"), "t (s)", "v1 (m/s)");
+    let mut a = Panel::new(title("(a) forward speed v1"), "t [s]", "v1 [m/s]");
     a.series = by_state(
         &recs,
         |r| lookup(r).terms_forward_speed,
@@ -120,11 +115,11 @@ fn time_plot(
         "v1",
         &mut labelled,
     );
-    let mut b = Panel::new(title("(b) orientation theta"), "t (s)", "theta (rad)");
+    let mut b = Panel::new(title("(b) orientation theta"), "t [s]", "theta [rad]");
     b.series = by_state(&recs, |r| r.y[2], PALETTE[1], "theta", &mut [true; 4]);
     let mut c = Panel::new(
-        title("(c) lambda_i / (mu N_i)"),
-        "t (s)",
+        title("(c) friction use lambda_i / (mu N_i)"),
+        "t [s]",
         "lambda_i / (mu N_i)",
     );
     let mut l = [false; 4];
@@ -151,8 +146,8 @@ fn time_plot(
     ));
     let mut d = Panel::new(
         title("(d) skid velocities sigma_i"),
-        "t (s)",
-        "sigma_i (m/s)",
+        "t [s]",
+        "sigma_i [m/s]",
     );
     let mut l = [false; 4];
     d.series = by_state(
@@ -170,30 +165,47 @@ fn time_plot(
         "sigma2 (front)",
         &mut l,
     ));
-    let png = out.join(format!("{stem}.png"));
-    let data = out.join(format!("{stem}.csv"));
-    write_atomic(&data, csv.as_bytes())?;
-    render_atomic(&png, |tmp| draw(tmp, (1000, 1400), 4, 1, &[a, b, c, d]))?;
-    let json = out.join(format!("{stem}_periodic.json"));
-    write_atomic(&json, serde_json::to_string_pretty(&report)?.as_bytes())?;
-    Ok(vec![png, data, json])
+    out.text(&format!("{stem}.csv"), &csv)?;
+    let f = &model.friction;
+    let subtitle = format!(
+        "Section 5's robot: {}; {}; mu = {}, d = {} m, g = {} m/s^2, normal forces: {}",
+        super::vehicle_line(&model.vehicle.p, &[]),
+        super::input_line(
+            &crate::report::phi0_label(model.vehicle.steering.phi0),
+            &crate::params::Input {
+                omega,
+                ..crate::params::Preset::RobotHybrid.input()
+            }
+        ),
+        significant(f.mu, 4),
+        significant(f.d, 4),
+        significant(f.gravity, 4),
+        f.normal_forces.name()
+    );
+    out.figure(stem, (1000, 1450), &subtitle, |area| {
+        draw(area, 4, 1, &[a, b, c, d])
+    })?;
+    out.text(
+        &format!("{stem}_periodic.json"),
+        &serde_json::to_string_pretty(&report)?,
+    )
 }
 
 /// Figure 6: omega = 2.5 rad/s from rest to the periodic motion.
-pub fn fig6(out: &Path) -> anyhow::Result<Vec<PathBuf>> {
+pub fn fig6(out: &mut Output) -> anyhow::Result<()> {
     time_plot(out, "fig6", 2.5, false)
 }
 
 /// Figure 7: omega = 6 rad/s, two steady periods.
-pub fn fig7(out: &Path) -> anyhow::Result<Vec<PathBuf>> {
+pub fn fig7(out: &mut Output) -> anyhow::Result<()> {
     time_plot(out, "fig7", 6.0, true)
 }
 
 pub fn fig8_fig9(
-    out: &Path,
+    out: &mut Output,
     rows: &[SweepRow],
     summary: &SweepSummary,
-) -> anyhow::Result<Vec<PathBuf>> {
+) -> anyhow::Result<()> {
     let mut csv = format!("{}\n", sweep::CSV_HEADER);
     for row in rows {
         csv += &row.csv();
@@ -201,8 +213,15 @@ pub fn fig8_fig9(
     }
     let failures: Vec<f64> = summary.failed.clone();
     let marks = |p: &mut Panel| {
-        p.vlines.push((2.5, "omega = 2.5 (Fig. 6)".into()));
-        p.vlines.push((6.0, "omega = 6 (Fig. 7)".into()));
+        p.mark(
+            crate::scenarios::FIG6_OMEGA,
+            format!("omega = {} (Fig. 6)", crate::scenarios::FIG6_OMEGA),
+        );
+        p.mark_coloured(
+            crate::scenarios::FIG7_OMEGA,
+            format!("omega = {} (Fig. 7)", crate::scenarios::FIG7_OMEGA),
+            PALETTE[6],
+        );
         p.failures = failures.clone();
     };
     // a row without a steady state is a gap in every curve (and a cross on the axis)
@@ -213,8 +232,8 @@ pub fn fig8_fig9(
     };
     let mut a = Panel::new(
         "Fig. 8 (a) time in each skid state",
-        "omega (rad/s)",
-        "percentage of the period",
+        "omega [rad/s]",
+        "time in the state [% of the period]",
     );
     let fraction = |k: usize| {
         move |r: &PeriodicReport| {
@@ -242,9 +261,9 @@ pub fn fig8_fig9(
     }
     marks(&mut a);
     let mut b = Panel::new(
-        "Fig. 8 (b) Delta theta = theta_max - theta_min",
-        "omega (rad/s)",
-        "Delta theta (deg)",
+        "Fig. 8 (b) Delta theta = max theta − min theta over a steady period",
+        "omega [rad/s]",
+        "Delta theta [deg]",
     );
     b.series.push(Series::new(
         "Delta theta",
@@ -253,33 +272,41 @@ pub fn fig8_fig9(
         Stroke::Solid,
     ));
     marks(&mut b);
-    let mut files = vec![];
-    let (png, data) = (out.join("fig8.png"), out.join("fig8.csv"));
-    write_atomic(&data, csv.as_bytes())?;
-    render_atomic(&png, |tmp| draw(tmp, (1000, 1000), 2, 1, &[a, b]))?;
-    files.extend([png, data]);
+    let subtitle = format!(
+        "Section 5's robot, phi = {} cos(omega t); {} frequencies from {} to {} rad/s; normal forces: {}; {} without a steady state (crosses)",
+        significant(crate::params::Preset::RobotHybrid.input().eps, 4),
+        rows.len(),
+        significant(rows.first().map_or(f64::NAN, |r| r.omega), 4),
+        significant(rows.last().map_or(f64::NAN, |r| r.omega), 4),
+        summary.normal_forces.name(),
+        summary.failed.len()
+    );
+    out.text("fig8.csv", &csv)?;
+    out.figure("fig8", (1000, 1050), &subtitle, |area| {
+        draw(area, 2, 1, &[a, b])
+    })?;
 
     let mut c = Panel::new(
         "Fig. 9 (a) displacement per cycle S and mean speed v",
-        "omega (rad/s)",
-        "S (m), v (m/s)",
+        "omega [rad/s]",
+        "S [m], v [m/s]",
     );
     c.series.push(Series::new(
-        "S (m)",
+        "S [m]",
         pts(&|r| r.distance_per_cycle),
         PALETTE[0],
         Stroke::Solid,
     ));
     c.series.push(Series::new(
-        "v = S / t_p (m/s)",
+        "v = S / t_p [m/s]",
         pts(&|r| r.mean_speed),
         PALETTE[1],
         Stroke::Dashed,
     ));
     let mut d = Panel::new(
         "Fig. 9 (b) cost of transport W / |S|",
-        "omega (rad/s)",
-        "W / |S| (J/m)",
+        "omega [rad/s]",
+        "W / |S| [J/m]",
     );
     d.series.push(Series::new(
         "W / |S|",
@@ -291,28 +318,28 @@ pub fn fig8_fig9(
     d.failures = failures;
     let o = &summary.optima;
     if let Some(m) = o.max_s {
-        c.vlines.push((
+        c.mark(
             m.omega,
             format!("max S at omega = {:.2} (practical range)", m.omega),
-        ));
+        );
     }
     if let Some(m) = o.max_v {
-        c.vlines.push((
+        c.mark_coloured(
             m.omega,
             format!("max v at omega = {:.2} (practical range)", m.omega),
-        ));
+            PALETTE[6],
+        );
     }
     if let Some(m) = o.min_cot {
-        d.vlines.push((
+        d.mark(
             m.omega,
             format!("min W/|S| at omega = {:.2} (practical range)", m.omega),
-        ));
+        );
     }
-    let (png, data) = (out.join("fig9.png"), out.join("fig9.csv"));
-    write_atomic(&data, csv.as_bytes())?;
-    render_atomic(&png, |tmp| draw(tmp, (1000, 1000), 2, 1, &[c, d]))?;
-    files.extend([png, data]);
-    Ok(files)
+    out.text("fig9.csv", &csv)?;
+    out.figure("fig9", (1000, 1050), &subtitle, |area| {
+        draw(area, 2, 1, &[c, d])
+    })
 }
 
 #[cfg(test)]

@@ -1,67 +1,75 @@
-//! The reversal-region map as a picture.
+//! The reversal-region maps: cells shaded by the signs of a2, a4 (with the two reversing sign
+//! pairs apart), by the exact mean acceleration, or by a reversal amplitude; legends below the
+//! map, where they cover no cell; markers outside the plotted range listed, not drawn.
 
-use super::plot::register_font;
+use super::plot::{Legend, Swatch, axes, plot_rect};
+use super::render::{Area, PanelLayout};
+use super::style::{PALETTE, parameter_symbol, px};
 use crate::asymptotics::exact::{ExactMap, ExactMapKind};
 use crate::asymptotics::reversal::{MapSpec, ReversalMap};
 use plotters::prelude::*;
-use std::path::Path;
 
-const BOTH_POSITIVE: RGBColor = RGBColor(198, 219, 239);
-const BOTH_NEGATIVE: RGBColor = RGBColor(253, 208, 162);
-const REVERSAL: RGBColor = RGBColor(120, 120, 120);
+/// One map panel's SVG size, px.
+pub const PANEL_SIZE: (u32, u32) = (850, 860);
 
-/// Markers: (x, y, label).
-pub fn draw(
-    path: &Path,
-    map: &ReversalMap,
-    markers: &[(f64, f64, String)],
-    title: &str,
-) -> anyhow::Result<()> {
-    super::plot::render_atomic(path, |tmp| draw_into(tmp, map, markers, title))
+/// The SVG size of a figure of `panels` map panels side by side.
+pub fn size(panels: usize) -> (u32, u32) {
+    (PANEL_SIZE.0 * panels as u32, PANEL_SIZE.1)
 }
 
-fn draw_into(
-    path: &Path,
+const BOTH_POSITIVE: RGBColor = RGBColor(181, 221, 244);
+const BOTH_NEGATIVE: RGBColor = RGBColor(245, 216, 153);
+/// a2 < 0 < a4: the mean acceleration is negative for small eps and turns positive at eps0.
+const NEGATIVE_THEN_POSITIVE: RGBColor = RGBColor(0, 158, 115);
+/// a4 < 0 < a2: positive for small eps, negative beyond eps0.
+const POSITIVE_THEN_NEGATIVE: RGBColor = RGBColor(204, 121, 167);
+
+/// Markers: (x, y, label).
+pub type Marker = (f64, f64, String);
+
+/// The 4th-order map: one panel.
+pub fn draw(
+    area: &Area,
     map: &ReversalMap,
-    markers: &[(f64, f64, String)],
+    markers: &[Marker],
     title: &str,
-) -> anyhow::Result<()> {
-    register_font();
-    let root = BitMapBackend::new(path, (900, 760)).into_drawing_area();
-    root.fill(&WHITE)?;
-    let shades: Vec<(f64, f64, RGBColor)> = map
+) -> anyhow::Result<Vec<PanelLayout>> {
+    let shades: Vec<Shade> = map
         .cells
         .iter()
         .map(|&(x, y, a2, a4)| (x, y, series_colour(a2, a4)))
         .collect();
-    draw_panel(
-        &root,
+    Ok(vec![draw_panel(
+        area,
         &map.spec,
         &shades,
-        &series_legend(),
+        series_legend(),
         markers,
         title,
-        SeriesLabelPosition::UpperRight,
-    )?;
-    root.present()?;
-    Ok(())
+    )?])
 }
 
 fn series_colour(a2: f64, a4: f64) -> RGBColor {
-    if a2 * a4 < 0.0 {
-        REVERSAL
-    } else if a2 > 0.0 {
-        BOTH_POSITIVE
-    } else {
-        BOTH_NEGATIVE
+    match (a2 > 0.0, a4 > 0.0) {
+        (true, true) => BOTH_POSITIVE,
+        (false, false) => BOTH_NEGATIVE,
+        (false, true) => NEGATIVE_THEN_POSITIVE,
+        (true, false) => POSITIVE_THEN_NEGATIVE,
     }
 }
 
-fn series_legend() -> Vec<(String, RGBColor)> {
+fn series_legend() -> Vec<(Swatch, String)> {
     vec![
-        ("a2 > 0, a4 > 0".into(), BOTH_POSITIVE),
-        ("a2 < 0, a4 < 0".into(), BOTH_NEGATIVE),
-        ("a2 a4 < 0: reversal with amplitude".into(), REVERSAL),
+        (Swatch::Fill(BOTH_POSITIVE), "a₂ > 0, a₄ > 0".into()),
+        (Swatch::Fill(BOTH_NEGATIVE), "a₂ < 0, a₄ < 0".into()),
+        (
+            Swatch::Fill(NEGATIVE_THEN_POSITIVE),
+            "a₂ < 0 < a₄: ā turns positive at ε₀".into(),
+        ),
+        (
+            Swatch::Fill(POSITIVE_THEN_NEGATIVE),
+            "a₄ < 0 < a₂: ā turns negative at ε₀".into(),
+        ),
     ]
 }
 
@@ -89,11 +97,11 @@ fn ramp(t: f64) -> RGBColor {
 }
 
 /// One legend entry per stop of the ramp, labelled at its position t in [0, 1].
-fn ramp_legend(label: impl Fn(f64) -> String) -> Vec<(String, RGBColor)> {
+fn ramp_legend(label: impl Fn(f64) -> String) -> Vec<(Swatch, String)> {
     (0..RAMP.len())
         .map(|k| {
             let t = k as f64 / (RAMP.len() - 1) as f64;
-            (label(t), ramp(t))
+            (Swatch::Fill(ramp(t)), label(t))
         })
         .collect()
 }
@@ -101,71 +109,65 @@ fn ramp_legend(label: impl Fn(f64) -> String) -> Vec<(String, RGBColor)> {
 /// The exact map beside the 4th-order one: signs of a_bar at one amplitude, or the first
 /// reversal amplitude; failed cells black.
 pub fn draw_exact(
-    path: &Path,
+    area: &Area,
     map: &ExactMap,
-    markers: &[(f64, f64, String)],
+    markers: &[Marker],
     title: &str,
-) -> anyhow::Result<()> {
-    super::plot::render_atomic(path, |tmp| {
-        register_font();
-        let root = BitMapBackend::new(tmp, (1700, 760)).into_drawing_area();
-        root.fill(&WHITE)?;
-        let (left, right) = root.split_horizontally(850);
-        let series: Vec<(f64, f64, RGBColor)> = map
-            .cells
-            .iter()
-            .map(|c| (c.x, c.y, series_colour(c.a2, c.a4)))
-            .collect();
-        draw_panel(
-            &left,
-            &map.spec,
-            &series,
-            &series_legend(),
-            markers,
-            "4th-order series: signs of a2, a4",
-            SeriesLabelPosition::UpperRight,
-        )?;
-        let (shades, legend): (Vec<Shade>, Vec<(String, RGBColor)>) = match map.kind {
-            ExactMapKind::SignAt(eps) => (
-                map.cells
-                    .iter()
-                    .map(|c| {
-                        let colour = match c.exact {
-                            Ok(Some(a)) if a > 0.0 => BOTH_POSITIVE,
-                            Ok(_) => BOTH_NEGATIVE,
-                            Err(()) => FAILED,
-                        };
-                        (c.x, c.y, colour)
-                    })
-                    .collect(),
-                vec![
-                    (format!("exact a_bar > 0 at eps = {eps}"), BOTH_POSITIVE),
-                    (format!("exact a_bar <= 0 at eps = {eps}"), BOTH_NEGATIVE),
-                    ("quadrature failed".into(), FAILED),
-                ],
-            ),
-            ExactMapKind::Reversal { eps_max, .. } => reversal_shades(map, eps_max),
-        };
-        draw_panel(
-            &right,
-            &map.spec,
-            &shades,
-            &legend,
-            markers,
-            title,
-            SeriesLabelPosition::UpperRight,
-        )?;
-        root.present()?;
-        Ok(())
-    })
+) -> anyhow::Result<Vec<PanelLayout>> {
+    let areas = area.split_evenly((1, 2));
+    let series: Vec<Shade> = map
+        .cells
+        .iter()
+        .map(|c| (c.x, c.y, series_colour(c.a2, c.a4)))
+        .collect();
+    let left = draw_panel(
+        &areas[0],
+        &map.spec,
+        &series,
+        series_legend(),
+        markers,
+        "4th-order series: signs of a₂, a₄",
+    )?;
+    let (shades, legend): (Vec<Shade>, Vec<(Swatch, String)>) = match map.kind {
+        ExactMapKind::SignAt(eps) => (
+            map.cells
+                .iter()
+                .map(|c| {
+                    let colour = match c.exact {
+                        Ok(Some(a)) if a > 0.0 => BOTH_POSITIVE,
+                        Ok(_) => BOTH_NEGATIVE,
+                        Err(()) => FAILED,
+                    };
+                    (c.x, c.y, colour)
+                })
+                .collect(),
+            vec![
+                (
+                    Swatch::Fill(BOTH_POSITIVE),
+                    format!("exact ā > 0 at ε = {eps}"),
+                ),
+                (
+                    Swatch::Fill(BOTH_NEGATIVE),
+                    format!("exact ā ≤ 0 at ε = {eps}"),
+                ),
+                (Swatch::Fill(FAILED), "quadrature failed".into()),
+            ],
+        ),
+        ExactMapKind::Reversal { eps_max, .. } => reversal_shades(map, eps_max),
+    };
+    let right = draw_panel(&areas[1], &map.spec, &shades, legend, markers, title)?;
+    Ok(vec![left, right])
 }
 
 /// The cells of a reversal map shaded by their first reversal amplitude in (0, eps_max], with
 /// the legend of the shades.
-fn reversal_shades(map: &ExactMap, eps_max: f64) -> (Vec<Shade>, Vec<(String, RGBColor)>) {
-    let mut legend = ramp_legend(|t| format!("first reversal at eps = {:.2}", t * eps_max));
-    legend.push((format!("no reversal in (0, {eps_max:.2}]"), NO_REVERSAL));
-    legend.push(("quadrature failed".into(), FAILED));
+fn reversal_shades(map: &ExactMap, eps_max: f64) -> (Vec<Shade>, Vec<(Swatch, String)>) {
+    let mut legend = ramp_legend(|t| format!("first reversal at ε = {:.2}", t * eps_max));
+    legend.push((
+        Swatch::Fill(NO_REVERSAL),
+        format!("no reversal in (0, {eps_max:.2}]"),
+    ));
+    legend.push((Swatch::Fill(FAILED), "quadrature failed".into()));
     let shades = map
         .cells
         .iter()
@@ -181,32 +183,56 @@ fn reversal_shades(map: &ExactMap, eps_max: f64) -> (Vec<Shade>, Vec<(String, RG
     (shades, legend)
 }
 
-/// One map panel: cells shaded, a legend of the shades, markers.
-fn draw_panel<DB: DrawingBackend>(
-    area: &DrawingArea<DB, plotters::coord::Shift>,
+/// The shapes and colours of markers, in turn.
+fn marker_swatch(k: usize) -> Swatch {
+    let colours = [PALETTE[6], PALETTE[1], PALETTE[0], PALETTE[3]];
+    let c = colours[k % colours.len()];
+    match (k / colours.len() + k) % 3 {
+        0 => Swatch::Cross(c),
+        1 => Swatch::Circle(c),
+        _ => Swatch::Triangle(c),
+    }
+}
+
+/// One map panel: cells shaded (runs of equal colour in a row as one rectangle), markers, and
+/// the legend in a band below the map.
+fn draw_panel(
+    area: &Area,
     s: &MapSpec,
-    shades: &[(f64, f64, RGBColor)],
-    legend: &[(String, RGBColor)],
-    markers: &[(f64, f64, String)],
+    shades: &[Shade],
+    mut entries: Vec<(Swatch, String)>,
+    markers: &[Marker],
     title: &str,
-    legend_at: SeriesLabelPosition,
-) -> anyhow::Result<()>
-where
-    DB::ErrorType: 'static,
-{
-    let mut chart = ChartBuilder::on(area)
-        .caption(title, ("sans-serif", 20))
-        .margin(14)
-        .x_label_area_size(46)
-        .y_label_area_size(60)
-        .build_cartesian_2d(s.x_range.0..s.x_range.1, s.y_range.0..s.y_range.1)?;
-    chart
-        .configure_mesh()
-        .x_desc(s.x.name())
-        .y_desc(s.y.name())
-        .label_style(("sans-serif", 14))
-        .axis_desc_style(("sans-serif", 16))
-        .draw()?;
+) -> anyhow::Result<PanelLayout> {
+    let in_range = |x: f64, y: f64| {
+        (s.x_range.0..=s.x_range.1).contains(&x) && (s.y_range.0..=s.y_range.1).contains(&y)
+    };
+    let mut outside = vec![];
+    for (k, (x, y, label)) in markers.iter().enumerate() {
+        if in_range(*x, *y) {
+            entries.push((marker_swatch(k), label.clone()));
+        } else {
+            entries.push((
+                marker_swatch(k),
+                format!("{label}: outside the plotted range, not drawn"),
+            ));
+            outside.push(format!("({x}, {y})"));
+        }
+    }
+    let legend = Legend::new(entries);
+    let (w, h) = area.dim_in_pixel();
+    let columns = legend.columns_within(area, w as i32 - px(24)).min(2);
+    let (lw, lh) = legend.size(area, columns);
+    let (top, _) = area.split_vertically(h as i32 - lh - px(18));
+    let mut chart = axes(
+        &top,
+        title,
+        parameter_symbol(s.x.name()),
+        parameter_symbol(s.y.name()),
+        s.x_range,
+        s.y_range,
+        0,
+    )?;
     let (dx, dy) = (
         (s.x_range.1 - s.x_range.0) / s.nx as f64,
         (s.y_range.1 - s.y_range.0) / s.ny as f64,
@@ -214,51 +240,54 @@ where
     // draw at most ~400 x 400 cells: the CSV keeps the full resolution
     let (sx, sy) = (s.nx.div_ceil(400), s.ny.div_ceil(400));
     let mut rects = vec![];
+    let mut data = vec![];
     for j in (0..s.ny).step_by(sy) {
-        for i in (0..s.nx).step_by(sx) {
-            let (x, y, colour) = shades[j * s.nx + i];
-            let (x0, y0) = (x - 0.5 * dx, y - 0.5 * dy);
-            rects.push(Rectangle::new(
-                [(x0, y0), (x0 + dx * sx as f64, y0 + dy * sy as f64)],
-                colour.filled(),
-            ));
+        let row: Vec<&Shade> = (0..s.nx)
+            .step_by(sx)
+            .map(|i| &shades[j * s.nx + i])
+            .collect();
+        let mut start = 0;
+        for k in 1..=row.len() {
+            if k == row.len() || row[k].2 != row[start].2 {
+                let (x0, y0) = (row[start].0 - 0.5 * dx, row[start].1 - 0.5 * dy);
+                let x1 = (row[k - 1].0 - 0.5 * dx + dx * sx as f64).min(s.x_range.1);
+                let y1 = (y0 + dy * sy as f64).min(s.y_range.1);
+                rects.push(Rectangle::new([(x0, y0), (x1, y1)], row[start].2.filled()));
+                start = k;
+            }
         }
+        data.extend(row.iter().map(|c| chart.backend_coord(&(c.0, c.1))));
     }
     chart.draw_series(rects)?;
-    for (label, colour) in legend {
-        let colour = *colour;
-        chart
-            .draw_series(std::iter::empty::<Rectangle<(f64, f64)>>())?
-            .label(label.as_str())
-            .legend(move |(x, y)| Rectangle::new([(x, y - 6), (x + 16, y + 6)], colour.filled()));
+    for (k, (x, y, _)) in markers.iter().enumerate() {
+        if !in_range(*x, *y) {
+            continue;
+        }
+        let at = (*x, *y);
+        match marker_swatch(k) {
+            Swatch::Cross(c) => {
+                chart.draw_series([Cross::new(at, px(8), c.stroke_width(px(3) as u32))])?
+            }
+            Swatch::Circle(c) => {
+                chart.draw_series([Circle::new(at, px(8), c.stroke_width(px(3) as u32))])?
+            }
+            Swatch::Triangle(c) | Swatch::Fill(c) | Swatch::Line(c, _) => {
+                chart.draw_series([TriangleMarker::new(at, px(9), c.filled())])?
+            }
+        };
+        data.push(chart.backend_coord(&at));
     }
-    for (k, (x, y, label)) in markers.iter().enumerate() {
-        let c = PALETTE_MARK[k % PALETTE_MARK.len()];
-        chart
-            .draw_series(std::iter::once(Cross::new(
-                (*x, *y),
-                7,
-                ShapeStyle::from(&c).stroke_width(3),
-            )))?
-            .label(label.as_str())
-            .legend(move |(x, y)| Cross::new((x + 8, y), 5, ShapeStyle::from(&c).stroke_width(2)));
-    }
-    chart
-        .configure_series_labels()
-        .label_font(("sans-serif", 14))
-        .background_style(WHITE.mix(0.9))
-        .border_style(BLACK.mix(0.4))
-        .position(legend_at)
-        .draw()?;
-    Ok(())
+    let plot = plot_rect(&chart);
+    let base = area.get_base_pixel();
+    let at = (
+        base.0 + (w as i32 - lw) / 2,
+        base.1 + h as i32 - lh - px(10),
+    );
+    let rect = legend.draw(area, at, columns)?;
+    let mut layout = PanelLayout::new(title, plot, Some(rect), "below the map", data);
+    layout.markers_outside = outside;
+    Ok(layout)
 }
-
-const PALETTE_MARK: [RGBColor; 4] = [
-    RGBColor(214, 39, 40),
-    RGBColor(31, 119, 180),
-    RGBColor(0, 0, 0),
-    RGBColor(44, 160, 44),
-];
 
 /// How one cell of Figure 5d compares a truncated series' reversal estimate with the exact one.
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
@@ -307,17 +336,28 @@ fn estimate_colour(c: EstimateCell) -> RGBColor {
     }
 }
 
-fn estimate_legend() -> Vec<(String, RGBColor)> {
+fn estimate_legend() -> Vec<(Swatch, String)> {
     let (lo, hi) = ERROR_DECADES;
-    let mut legend = ramp_legend(|t| format!("relative error 1e{:.0}", lo + t * (hi - lo)));
+    let mut legend = ramp_legend(|t| {
+        format!(
+            "relative error 10{}",
+            super::style::superscript((lo + t * (hi - lo)).round() as i32)
+        )
+    });
     legend.extend([
-        ("series reverses, exact does not".into(), ESTIMATE_ONLY),
         (
-            "exact reverses, series has no root in range".into(),
-            EXACT_ONLY,
+            Swatch::Fill(ESTIMATE_ONLY),
+            "series reverses, exact does not".into(),
         ),
-        ("neither reverses in range".into(), NO_REVERSAL),
-        ("quadrature failed".into(), FAILED),
+        (
+            Swatch::Fill(EXACT_ONLY),
+            "exact reverses, series has no root in range".into(),
+        ),
+        (
+            Swatch::Fill(NO_REVERSAL),
+            "neither reverses in range".into(),
+        ),
+        (Swatch::Fill(FAILED), "quadrature failed".into()),
     ]);
     legend
 }
@@ -325,51 +365,54 @@ fn estimate_legend() -> Vec<(String, RGBColor)> {
 /// Figure 5d: the exact first reversal amplitude beside the relative errors of the series'
 /// estimates at each order in `estimates` (order, one cell per map cell).
 pub fn draw_reversal_estimates(
-    path: &Path,
+    area: &Area,
     map: &ExactMap,
     estimates: &[(usize, Vec<EstimateCell>)],
-    markers: &[(f64, f64, String)],
+    markers: &[Marker],
     title: &str,
-) -> anyhow::Result<()> {
+) -> anyhow::Result<Vec<PanelLayout>> {
     let ExactMapKind::Reversal { eps_max, .. } = map.kind else {
         anyhow::bail!("Figure 5d needs a reversal map");
     };
-    super::plot::render_atomic(path, |tmp| {
-        register_font();
-        let panels = 1 + estimates.len();
-        let root = BitMapBackend::new(tmp, (850 * panels as u32, 760)).into_drawing_area();
-        root.fill(&WHITE)?;
-        let areas = root.split_evenly((1, panels));
-        let (exact, legend) = reversal_shades(map, eps_max);
-        // the lower left of the Landshark's plane does not reverse: the legends go there
-        let legend_at = || SeriesLabelPosition::LowerLeft;
-        draw_panel(
-            &areas[0],
+    let areas = area.split_evenly((1, 1 + estimates.len()));
+    let (exact, legend) = reversal_shades(map, eps_max);
+    let mut panels = vec![draw_panel(
+        &areas[0], &map.spec, &exact, legend, markers, title,
+    )?];
+    for ((order, cells), area) in estimates.iter().zip(&areas[1..]) {
+        let shades: Vec<Shade> = map
+            .cells
+            .iter()
+            .zip(cells)
+            .map(|(c, e)| (c.x, c.y, estimate_colour(*e)))
+            .collect();
+        panels.push(draw_panel(
+            area,
             &map.spec,
-            &exact,
-            &legend,
+            &shades,
+            estimate_legend(),
             markers,
-            title,
-            legend_at(),
-        )?;
-        for ((order, cells), area) in estimates.iter().zip(&areas[1..]) {
-            let shades: Vec<Shade> = map
-                .cells
-                .iter()
-                .zip(cells)
-                .map(|(c, e)| (c.x, c.y, estimate_colour(*e)))
-                .collect();
-            draw_panel(
-                area,
-                &map.spec,
-                &shades,
-                &estimate_legend(),
-                markers,
-                &format!("series to order {order}: error of its first root"),
-                legend_at(),
-            )?;
+            &format!("series to order {order}: error of its first root"),
+        )?);
+    }
+    Ok(panels)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The two reversing sign pairs are told apart, and apart from the non-reversing ones.
+    #[test]
+    fn each_sign_pair_has_its_own_colour() {
+        let colours: Vec<RGBColor> = [(1.0, 1.0), (-1.0, -1.0), (-1.0, 1.0), (1.0, -1.0)]
+            .iter()
+            .map(|&(a2, a4)| series_colour(a2, a4))
+            .collect();
+        for i in 0..4 {
+            for j in 0..i {
+                assert_ne!(colours[i], colours[j], "pairs {j} and {i}");
+            }
         }
-        root.present()?;
-        Ok(())
-    })
+    }
 }

@@ -4,100 +4,135 @@ pub mod hybrid_figures;
 pub mod map;
 pub mod paper_figures;
 pub mod plot;
+pub mod render;
+pub mod style;
 pub mod summary;
 
 use crate::asymptotics::coefficients::Coefficients;
 use crate::crosscheck::errata;
-use crate::io::write_atomic;
-use crate::params::{Phi0, Preset};
+use crate::params::{Input, Phi0, Physical, Preset};
 use crate::scenarios::Section5;
-use std::path::{Path, PathBuf};
+use render::{Formats, Output};
+use std::path::Path;
+use style::significant;
 
 /// Writes every figure and report; `progress` gets a line per finished item.
-pub fn write_all(out: &Path, progress: &mut dyn FnMut(&str)) -> anyhow::Result<Vec<PathBuf>> {
-    let mut written = vec![];
+pub fn write_all(
+    dir: &Path,
+    formats: Formats,
+    progress: &mut dyn FnMut(&str),
+) -> anyhow::Result<Output> {
+    let mut out = Output::new(dir, formats);
     let s5 = Section5::compute()?;
     progress("Section 5 sweeps (both normal-force variants)");
     let report = errata::report_with(&s5);
-    let path = out.join("errata.json");
-    write_atomic(&path, serde_json::to_string_pretty(&report)?.as_bytes())?;
-    written.push(path);
-    let path = out.join("errata.txt");
-    write_atomic(&path, crate::report::errata_text(&report).as_bytes())?;
-    written.push(path);
-    written.push(write_preset_coefficients(out)?);
+    out.text("errata.json", &serde_json::to_string_pretty(&report)?)?;
+    out.text("errata.txt", &crate::report::errata_text(&report))?;
+    out.text("preset_coefficients.csv", &preset_coefficients())?;
     progress("errata and coefficients");
-    written.extend(paper_figures::fig2(out)?);
+    paper_figures::fig2(&mut out)?;
     progress("fig2");
-    written.extend(paper_figures::fig4(out)?);
+    paper_figures::fig4(&mut out)?;
     progress("fig4");
-    written.extend(paper_figures::fig5a(out, progress)?);
-    written.extend(paper_figures::fig5b(out)?);
+    paper_figures::fig5a(&mut out, progress)?;
+    paper_figures::fig5b(&mut out)?;
     progress("fig5b");
-    let (files, fig5c) = paper_figures::fig5c(out, progress)?;
-    written.extend(files);
-    let (files, fig5d) = paper_figures::fig5d(out)?;
-    written.extend(files);
+    let fig5c = paper_figures::fig5c(&mut out, progress)?;
+    let fig5d = paper_figures::fig5d(&mut out)?;
     progress("fig5d");
-    written.extend(paper_figures::fig5e(out)?);
+    paper_figures::fig5e(&mut out)?;
     progress("fig5e");
-    written.extend(hybrid_figures::fig6(out)?);
+    hybrid_figures::fig6(&mut out)?;
     progress("fig6");
-    written.extend(hybrid_figures::fig7(out)?);
+    hybrid_figures::fig7(&mut out)?;
     progress("fig7");
-    written.extend(hybrid_figures::fig8_fig9(
-        out,
-        &s5.vector.rows,
-        &s5.vector.summary,
-    )?);
+    hybrid_figures::fig8_fig9(&mut out, &s5.vector.rows, &s5.vector.summary)?;
     for v in s5.variants() {
-        let path = out.join(format!("sweep_summary_{}.json", v.normal_forces.name()));
-        write_atomic(
-            &path,
-            serde_json::to_string_pretty(&v.summary.to_json())?.as_bytes(),
+        out.text(
+            &format!("sweep_summary_{}.json", v.normal_forces.name()),
+            &serde_json::to_string_pretty(&v.summary.to_json())?,
         )?;
-        written.push(path);
     }
     progress("fig8, fig9");
-    let path = out.join("summary.json");
-    let summary = summary::summary(&s5, &fig5c, &fig5d, &report);
-    write_atomic(&path, serde_json::to_string_pretty(&summary)?.as_bytes())?;
-    written.push(path);
-    Ok(written)
+    let summary = summary::summary(&s5, &fig5c, &fig5d, &report, &out.figures);
+    out.text("summary.json", &serde_json::to_string_pretty(&summary)?)?;
+    Ok(out)
 }
 
-/// The time plot of `twistcar simulate --plot`: v1, theta, and the constraint forces.
-pub fn plot_run(path: &Path, run: &crate::simulation::noskid::Run) -> anyhow::Result<()> {
-    use plot::{PALETTE, Panel, Series, Stroke};
+/// A vehicle's SI parameters for a subtitle, leaving out the `varied` ones.
+pub fn vehicle_line(p: &Physical, varied: &[&str]) -> String {
+    [
+        ("l1", p.l1, "m"),
+        ("l2", p.l2, "m"),
+        ("b1", p.b1, "m"),
+        ("b2", p.b2, "m"),
+        ("m1", p.m1, "kg"),
+        ("m2", p.m2, "kg"),
+        ("J1", p.j1, "kg m^2"),
+        ("J2", p.j2, "kg m^2"),
+    ]
+    .iter()
+    .filter(|(name, _, _)| !varied.contains(name))
+    .map(|(name, v, unit)| format!("{name} = {} {unit}", significant(*v, 4)))
+    .collect::<Vec<_>>()
+    .join(", ")
+}
+
+/// A steering input for a subtitle: phi = phi0 + eps cos(omega t) (or sin).
+pub fn input_line(phi0: &str, input: &Input) -> String {
+    format!(
+        "phi = {}{} {}(omega t), omega = {} rad/s",
+        if phi0 == "0" {
+            String::new()
+        } else {
+            format!("{phi0} + ")
+        },
+        significant(input.eps, 4),
+        if input.cosine { "cos" } else { "sin" },
+        significant(input.omega, 4)
+    )
+}
+
+/// The time plot of `twistcar simulate --plot` (SVG or PNG by the extension): v1, theta, and
+/// the constraint forces, the run's inputs as subtitle.
+pub fn plot_run(
+    path: &Path,
+    run: &crate::simulation::noskid::Run,
+    subtitle: &str,
+) -> anyhow::Result<render::FigureLayout> {
+    use plot::{PALETTE, Panel, Series};
+    use style::Stroke;
     let s = &run.samples;
-    let mut a = Panel::new("forward speed", "t (s)", "v1 (m/s)");
+    let mut a = Panel::new("forward speed", "t [s]", "v1 [m/s]");
     a.series.push(Series::new(
         "v1",
         s.iter().map(|x| (x.t, x.v1)).collect(),
         PALETTE[0],
         Stroke::Solid,
     ));
-    let mut b = Panel::new("orientation", "t (s)", "theta (rad)");
+    let mut b = Panel::new("orientation", "t [s]", "theta [rad]");
     b.series.push(Series::new(
         "theta",
         s.iter().map(|x| (x.t, x.theta)).collect(),
         PALETTE[1],
         Stroke::Solid,
     ));
-    let mut c = Panel::new("constraint forces", "t (s)", "lambda_i (N)");
-    for i in 0..2 {
+    let mut c = Panel::new("constraint forces", "t [s]", "lambda_i [N]");
+    for (i, stroke) in [Stroke::Solid, Stroke::Dashed].into_iter().enumerate() {
         c.series.push(Series::new(
             format!("lambda{}", i + 1),
             s.iter().map(|x| (x.t, x.lambda[i])).collect(),
             PALETTE[2 + i],
-            Stroke::Solid,
+            stroke,
         ));
     }
-    plot::render_atomic(path, |tmp| plot::draw(tmp, (1000, 1100), 3, 1, &[a, b, c]))
+    render::write_picture(path, (1000, 1150), subtitle, |area| {
+        plot::draw(area, 3, 1, &[a, b, c])
+    })
 }
 
-/// a2 ... v1_a4 of every preset with dimensional values, about both phi0.
-fn write_preset_coefficients(out: &Path) -> anyhow::Result<PathBuf> {
+/// a2 ... v1_a4 of every preset with dimensional values, about both phi0, as CSV.
+fn preset_coefficients() -> String {
     let mut csv =
         String::from("preset,phi0,alpha,beta1,beta2,eta1,eta2,kappa,a2,b2,a4,b4,d4,v1_a2,v1_a4\n");
     for preset in [
@@ -131,7 +166,5 @@ fn write_preset_coefficients(out: &Path) -> anyhow::Result<PathBuf> {
             );
         }
     }
-    let path = out.join("preset_coefficients.csv");
-    write_atomic(&path, csv.as_bytes())?;
-    Ok(path)
+    csv
 }

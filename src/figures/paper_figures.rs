@@ -1,11 +1,14 @@
-//! Figures 2, 4 and 5 of the paper, each written as PNG with its data as CSV under the same stem.
+//! Figures 2, 4 and 5 of the paper, each written as SVG and PNG with its data as CSV under the
+//! same stem.
 
-use super::plot::{PALETTE, Panel, Series, Stroke, draw, render_atomic};
+use super::plot::{PALETTE, Panel, Series, draw};
+use super::render::Output;
+use super::style::Stroke;
+use super::{input_line, vehicle_line};
 use crate::asymptotics::coefficients::Coefficients;
 use crate::asymptotics::exact;
 use crate::asymptotics::reversal::{self, Velocity};
 use crate::crosscheck::mean_acceleration::numeric_mean_acceleration;
-use crate::io::write_atomic;
 use crate::params::{Nondimensional, Phi0, Physical, Preset};
 use crate::scenarios::{
     LANDSHARK_ALPHAS, LANDSHARK_KAPPA, LANDSHARK_PHI0, LANDSHARK_REVERSING, landshark,
@@ -13,7 +16,6 @@ use crate::scenarios::{
 };
 use crate::simulation::integrator::Tolerances;
 use crate::simulation::noskid::{self, Run};
-use std::path::{Path, PathBuf};
 
 fn no_skid(p: Physical, phi0: f64, t_end: f64) -> anyhow::Result<Run> {
     let vehicle = crate::scenarios::section2_vehicle(p, phi0);
@@ -41,24 +43,24 @@ fn columns_csv(header: &[String], columns: &[Vec<f64>]) -> String {
     s
 }
 
+/// A figure of line panels in a grid and its data under the same stem.
+#[allow(clippy::too_many_arguments)]
 fn write_pair(
-    out: &Path,
+    out: &mut Output,
     stem: &str,
     csv: &str,
     panels: &[Panel],
     rows: usize,
     cols: usize,
     size: (u32, u32),
-) -> anyhow::Result<Vec<PathBuf>> {
-    let png = out.join(format!("{stem}.png"));
-    let data = out.join(format!("{stem}.csv"));
-    write_atomic(&data, csv.as_bytes())?;
-    render_atomic(&png, |tmp| draw(tmp, size, rows, cols, panels))?;
-    Ok(vec![png, data])
+    subtitle: &str,
+) -> anyhow::Result<()> {
+    out.text(&format!("{stem}.csv"), csv)?;
+    out.figure(stem, size, subtitle, |area| draw(area, rows, cols, panels))
 }
 
 /// Figure 2: the point-mass vehicle of Section 1.2.1 (phi0 = pi, eps = 0.6, omega = 1).
-pub fn fig2(out: &Path) -> anyhow::Result<Vec<PathBuf>> {
+pub fn fig2(out: &mut Output) -> anyhow::Result<()> {
     let base = Preset::PointMass.physical().unwrap();
     let runs: Vec<(f64, Run)> = [0.3, 0.05]
         .iter()
@@ -71,10 +73,10 @@ pub fn fig2(out: &Path) -> anyhow::Result<Vec<PathBuf>> {
         .collect::<anyhow::Result<_>>()?;
     let mut a = Panel::new(
         "(a) forward speed v1(t), point-mass model",
-        "t (s)",
-        "v1 (m/s)",
+        "t [s]",
+        "v1 [m/s]",
     );
-    let mut b = Panel::new("(b) orientation theta(t)", "t (s)", "theta (rad)");
+    let mut b = Panel::new("(b) orientation theta(t)", "t [s]", "theta [rad]");
     let (mut header, mut cols) = (
         vec!["t".to_string()],
         vec![runs[0].1.samples.iter().map(|s| s.t).collect::<Vec<_>>()],
@@ -102,6 +104,7 @@ pub fn fig2(out: &Path) -> anyhow::Result<Vec<PathBuf>> {
         cols.push(run.samples.iter().map(|s| s.v1).collect());
         cols.push(run.samples.iter().map(|s| s.theta).collect());
     }
+    let input = Preset::Robot.input();
     write_pair(
         out,
         "fig2",
@@ -110,19 +113,24 @@ pub fn fig2(out: &Path) -> anyhow::Result<Vec<PathBuf>> {
         2,
         1,
         (1000, 900),
+        &format!(
+            "point mass (Section 1.2.1): {}; {}",
+            vehicle_line(&base, &["b1"]),
+            input_line("pi", &input)
+        ),
     )
 }
 
 /// Figure 4: Section 2's robot (phi0 = pi, eps = 0.6, omega = 1), three vehicles, and the
 /// constraint forces of the first.
-pub fn fig4(out: &Path) -> anyhow::Result<Vec<PathBuf>> {
+pub fn fig4(out: &mut Output) -> anyhow::Result<()> {
     let cases = section2_figure4_vehicles();
     let runs: Vec<Run> = cases
         .iter()
         .map(|(_, p)| no_skid(*p, std::f64::consts::PI, 80.0))
         .collect::<anyhow::Result<_>>()?;
     let strokes = [Stroke::Solid, Stroke::Dashed, Stroke::Dotted];
-    let mut a = Panel::new("(a) forward speed v1(t)", "t (s)", "v1 (m/s)");
+    let mut a = Panel::new("(a) forward speed v1(t)", "t [s]", "v1 [m/s]");
     let (mut header, mut cols) = (
         vec!["t".to_string()],
         vec![runs[0].samples.iter().map(|s| s.t).collect::<Vec<_>>()],
@@ -138,20 +146,24 @@ pub fn fig4(out: &Path) -> anyhow::Result<Vec<PathBuf>> {
         cols.push(run.samples.iter().map(|s| s.v1).collect());
     }
     let mut b = Panel::new(
-        "(b) constraint forces, robot with b1 = 0.206 m",
-        "t (s)",
-        "lambda_i (N)",
+        format!(
+            "(b) constraint forces, robot with b1 = {} m",
+            crate::report::human(cases[0].1.b1)
+        ),
+        "t [s]",
+        "lambda_i [N]",
     );
     for i in 0..2 {
         b.series.push(Series::new(
             format!("lambda{}", i + 1),
             runs[0].samples.iter().map(|s| (s.t, s.lambda[i])).collect(),
             PALETTE[3 + i],
-            Stroke::Solid,
+            [Stroke::Solid, Stroke::Dashed][i],
         ));
         header.push(format!("lambda{}_case1", i + 1));
         cols.push(runs[0].samples.iter().map(|s| s.lambda[i]).collect());
     }
+    let input = Preset::Robot.input();
     write_pair(
         out,
         "fig4",
@@ -160,16 +172,21 @@ pub fn fig4(out: &Path) -> anyhow::Result<Vec<PathBuf>> {
         2,
         1,
         (1000, 900),
+        &format!(
+            "Section 2's robot: {}; {}",
+            vehicle_line(&cases[0].1, &[]),
+            input_line("pi", &input)
+        ),
     )
 }
 
 /// Figure 5a: the forward speed's leading mean-acceleration coefficient (eq 24's quantity,
 /// v1_a2) against beta1, with the simulated a_bar/eps^2 of v1 at Section 2's eps.
-pub fn fig5a(out: &Path, progress: &mut dyn FnMut(&str)) -> anyhow::Result<Vec<PathBuf>> {
+pub fn fig5a(out: &mut Output, progress: &mut dyn FnMut(&str)) -> anyhow::Result<()> {
     let mut panel = Panel::new(
-        "(a) forward-speed mean acceleration / eps^2 vs beta1 (beta2 = 1/2, phi0 = pi)",
+        "(a) forward-speed mean acceleration / eps^2 against beta1",
         "beta1 = b1/l1",
-        "a_bar(v1) / eps^2 (nondimensional)",
+        "a_bar(v1) / eps^2 [l1 omega^2]",
     );
     let betas: Vec<f64> = (0..=100).map(|i| 0.01 * i as f64).collect();
     let numeric_betas: Vec<f64> = (0..=20).map(|i| 0.05 * i as f64).collect();
@@ -190,7 +207,7 @@ pub fn fig5a(out: &Path, progress: &mut dyn FnMut(&str)) -> anyhow::Result<Vec<P
         cols.push(series.iter().map(|s| s.1).collect());
         header.push(format!("v1_a2_case{}", k + 1));
         panel.series.push(Series::new(
-            format!("{label}: v1_a2"),
+            format!("{label}: a2 of v1"),
             series,
             PALETTE[k],
             Stroke::Solid,
@@ -215,51 +232,65 @@ pub fn fig5a(out: &Path, progress: &mut dyn FnMut(&str)) -> anyhow::Result<Vec<P
             numeric_csv += "\n";
         }
         panel.series.push(Series::new(
-            format!("simulated, eps = {eps}"),
+            format!(
+                "{}: simulated, eps = {eps}",
+                label.split(' ').next().unwrap_or("")
+            ),
             numeric,
             PALETTE[k],
             Stroke::Dashed,
         ));
         progress(&format!("fig5a: case {} of 3", k + 1));
     }
-    let mut written = write_pair(
+    write_pair(
         out,
         "fig5a",
         &columns_csv(&header, &cols),
         &[panel],
         1,
         1,
-        (1000, 700),
+        (1000, 760),
+        &format!(
+            "alpha = 0.5, beta2 = 1/2 (the cases' other parameters in the legend); phi0 = pi; simulated: reduced ODE over 10 periods at eps = {eps}"
+        ),
     )?;
-    let path = out.join("fig5a_numeric.csv");
-    write_atomic(&path, numeric_csv.as_bytes())?;
-    written.push(path);
-    Ok(written)
+    out.text("fig5a_numeric.csv", &numeric_csv)
 }
 
 /// Figure 5b's markers (kappa, alpha, label): Figure 5c's vehicles.
 fn landshark_markers() -> Vec<(f64, f64, String)> {
     LANDSHARK_ALPHAS
         .iter()
-        .zip(["x", "+", "*"])
-        .map(|(&alpha, glyph)| (LANDSHARK_KAPPA, alpha, format!("{glyph}: alpha = {alpha}")))
+        .map(|&alpha| (LANDSHARK_KAPPA, alpha, format!("alpha = {alpha}")))
         .collect()
 }
 
+/// The fixed parameters of a Landshark map.
+fn landshark_subtitle(spec: &crate::asymptotics::reversal::MapSpec) -> String {
+    format!(
+        "Landshark (eta1 = eta2 = 1, beta1 = beta2 = 0) about phi0 = {}; {} x {} cells",
+        spec.phi0, spec.nx, spec.ny
+    )
+}
+
 /// Figure 5b: the Landshark's (kappa, alpha) map about phi0 = pi.
-pub fn fig5b(out: &Path) -> anyhow::Result<Vec<PathBuf>> {
+pub fn fig5b(out: &mut Output) -> anyhow::Result<()> {
     let map = reversal::compute(&landshark_map());
     let markers = landshark_markers();
-    let png = out.join("fig5b.png");
-    let data = out.join("fig5b.csv");
-    write_atomic(&data, map.csv().as_bytes())?;
-    super::map::draw(
-        &png,
-        &map,
-        &markers,
-        "(b) Landshark about phi0 = pi: signs of a2, a4 of v",
-    )?;
-    Ok(vec![png, data])
+    out.text("fig5b.csv", &map.csv())?;
+    out.figure(
+        "fig5b",
+        super::map::size(1),
+        &landshark_subtitle(&map.spec),
+        |area| {
+            super::map::draw(
+                area,
+                &map,
+                &markers,
+                "(b) Landshark about phi0 = pi: signs of a2, a4 of v",
+            )
+        },
+    )
 }
 
 /// Figure 5d's grid over the Landshark's (kappa, alpha) plane (Figure 5b's ranges).
@@ -290,7 +321,7 @@ pub struct Fig5dOrder {
 /// Figure 5d: the Landshark's true first reversal amplitude over (kappa, alpha) beside the
 /// errors of the 4th- and 6th-order estimates (the first positive root of the truncated series
 /// with the closed-form a2, a4, a6).
-pub fn fig5d(out: &Path) -> anyhow::Result<(Vec<PathBuf>, Fig5dSummary)> {
+pub fn fig5d(out: &mut Output) -> anyhow::Result<Fig5dSummary> {
     use super::map::EstimateCell;
     let spec = crate::asymptotics::reversal::MapSpec {
         nx: FIG5D_CELLS,
@@ -361,17 +392,25 @@ pub fn fig5d(out: &Path) -> anyhow::Result<(Vec<PathBuf>, Fig5dSummary)> {
             })
             .collect(),
     };
-    let png = out.join("fig5d.png");
-    let data = out.join("fig5d.csv");
-    write_atomic(&data, csv.as_bytes())?;
-    super::map::draw_reversal_estimates(
-        &png,
-        &map,
-        &estimates,
-        &landshark_markers(),
-        "(d) Landshark about phi0 = pi: exact first reversal amplitude",
+    out.text("fig5d.csv", &csv)?;
+    out.figure(
+        "fig5d",
+        super::map::size(1 + estimates.len()),
+        &format!(
+            "{}; exact: first sign change in (0, pi], {FIG5D_SCAN} amplitudes scanned per cell",
+            landshark_subtitle(&spec)
+        ),
+        |area| {
+            super::map::draw_reversal_estimates(
+                area,
+                &map,
+                &estimates,
+                &landshark_markers(),
+                "(d) exact first reversal amplitude of v",
+            )
+        },
     )?;
-    Ok((vec![png, data], summary))
+    Ok(summary)
 }
 
 /// What Figure 5c shows about the reversing Landshark ([`LANDSHARK_REVERSING`]).
@@ -423,16 +462,13 @@ fn simulated_sign_change(p: &Nondimensional, grid: &[(f64, f64)]) -> Option<f64>
 /// Figure 5c: mean acceleration of v against eps for the three Landshark vehicles of Fig 5b
 /// (exact, 4th-order series and simulation, eps0 of each marked), and the reversing one alone
 /// with the 6th-order series too, the series' eps0 and the exact sign change marked.
-pub fn fig5c(
-    out: &Path,
-    progress: &mut dyn FnMut(&str),
-) -> anyhow::Result<(Vec<PathBuf>, Fig5cSummary)> {
+pub fn fig5c(out: &mut Output, progress: &mut dyn FnMut(&str)) -> anyhow::Result<Fig5cSummary> {
     let mut panel = Panel::new(
         format!(
-            "(c) Landshark mean acceleration vs amplitude (kappa = {LANDSHARK_KAPPA}, phi0 = {LANDSHARK_PHI0})"
+            "(c) Landshark mean acceleration of v against the amplitude (kappa = {LANDSHARK_KAPPA})"
         ),
-        "eps (rad)",
-        "a_bar of v (nondimensional)",
+        "eps [rad]",
+        "a_bar(v) [l1 omega^2]",
     );
     let eps_fine: Vec<f64> = (1..=120).map(|i| 0.01 * i as f64).collect();
     let eps_numeric: Vec<f64> = (1..=24).map(|i| 0.05 * i as f64).collect();
@@ -504,10 +540,11 @@ pub fn fig5c(
         numerics.push(numeric);
         curves.push((exact_curve, series4, series6));
         if let Some(e0) = c.critical_amplitude() {
-            panel.vlines.push((
+            panel.mark_coloured(
                 e0,
                 format!("eps0 = sqrt(|a2/a4|) = {e0:.3} (alpha = {alpha})"),
-            ));
+                PALETTE[k],
+            );
         }
         progress(&format!("fig5c: vehicle {} of 3", k + 1));
     }
@@ -544,8 +581,8 @@ pub fn fig5c(
     };
     let mut zoom = Panel::new(
         format!("(c') alpha = {alpha} alone: where the direction of motion reverses"),
-        "eps (rad)",
-        "a_bar of v (nondimensional)",
+        "eps [rad]",
+        "a_bar(v) [l1 omega^2]",
     );
     let (exact_curve, series4, series6) = &curves[LANDSHARK_REVERSING];
     let colour = PALETTE[LANDSHARK_REVERSING];
@@ -577,15 +614,24 @@ pub fn fig5c(
         zero_line(),
     ];
     if let Some(e0) = summary.series_eps0 {
-        zoom.vlines
-            .push((e0, format!("series to eps^4: eps0 = {e0:.3}")));
+        zoom.mark(e0, format!("series to eps^4: eps0 = {e0:.3}"));
     }
     if let Some(e) = summary.exact_reversal_eps {
-        zoom.vlines
-            .push((e, format!("exact: sign change at eps = {e:.4}")));
+        zoom.mark_coloured(e, format!("exact: sign change at eps = {e:.4}"), PALETTE[6]);
     }
-    let files = write_pair(out, "fig5c", &csv, &[panel, zoom], 2, 1, (1000, 1100))?;
-    Ok((files, summary))
+    write_pair(
+        out,
+        "fig5c",
+        &csv,
+        &[panel, zoom],
+        2,
+        1,
+        (1000, 1150),
+        &format!(
+            "Landshark (eta = 1, beta = 0), kappa = {LANDSHARK_KAPPA}, phi0 = {LANDSHARK_PHI0}; exact: asymptotics::exact; simulated: reduced ODE over {FIG5C_PERIODS} periods"
+        ),
+    )?;
+    Ok(summary)
 }
 
 /// The highest order of Figure 5e's coefficients.
@@ -595,13 +641,11 @@ pub const FIG5E_ORDER: usize = 30;
 /// three vehicles, beside the slope -2k log10 R of the radius of convergence R
 /// (through the first coefficient). Coefficients whose error estimate exceeds a tenth of their
 /// size are drawn apart, as unreliable.
-pub fn fig5e(out: &Path) -> anyhow::Result<Vec<PathBuf>> {
+pub fn fig5e(out: &mut Output) -> anyhow::Result<()> {
     let mut panel = Panel::new(
-        format!(
-            "(e) Landshark series coefficients and the radius of convergence (kappa = {LANDSHARK_KAPPA}, phi0 = {LANDSHARK_PHI0})"
-        ),
+        "(e) Landshark series coefficients and the radius of convergence",
         "order 2k",
-        "log10 |a_2k| (nondimensional)",
+        "log10 |a_2k|",
     );
     let mut csv = String::from("alpha,order,a,error,reliable,radius\n");
     for (k, (kappa, alpha, label)) in landshark_markers().iter().enumerate() {
@@ -654,5 +698,16 @@ pub fn fig5e(out: &Path) -> anyhow::Result<Vec<PathBuf>> {
             Stroke::Dashed,
         ));
     }
-    write_pair(out, "fig5e", &csv, &[panel], 1, 1, (1000, 700))
+    write_pair(
+        out,
+        "fig5e",
+        &csv,
+        &[panel],
+        1,
+        1,
+        (1000, 760),
+        &format!(
+            "Landshark (eta = 1, beta = 0), kappa = {LANDSHARK_KAPPA}, phi0 = {LANDSHARK_PHI0}; a_2k: Taylor coefficients of the exact mean acceleration of v (Cauchy integral)"
+        ),
+    )
 }

@@ -1,29 +1,17 @@
-//! Line charts with plotters: panels of labelled series, PNG output with the bundled DejaVu Sans
-//! (no system fonts needed).
+//! Line charts: panels of labelled series in a grid, each legend placed where it covers no
+//! plotted pixel (the emptiest inside spot, else beside the plot), ticks from [`Ticks`].
 
+use super::render::{Area, PanelLayout, Rect};
+use super::style::{
+    AXIS_SIZE, BLACK, FONT, GREY, LEGEND_SIZE, LINE_WIDTH, Stroke, TICK_SIZE, TITLE_SIZE, Ticks,
+    UNIT, math, px,
+};
+use plotters::coord::ranged1d::{DefaultFormatting, KeyPointHint, Ranged};
+use plotters::coord::types::RangedCoordf64;
 use plotters::element::DashedPathElement;
 use plotters::prelude::*;
-use std::path::Path;
 
-#[derive(Clone, Copy, PartialEq, Eq)]
-pub enum Stroke {
-    Solid,
-    Dashed,
-    Dotted,
-    LongDash,
-}
-
-impl Stroke {
-    /// (dash, gap) in pixels; `None` for a solid line.
-    fn pattern(self) -> Option<(u32, u32)> {
-        match self {
-            Stroke::Solid => None,
-            Stroke::Dashed => Some((8, 5)),
-            Stroke::Dotted => Some((2, 4)),
-            Stroke::LongDash => Some((16, 5)),
-        }
-    }
-}
+pub use super::style::PALETTE;
 
 pub struct Series {
     pub label: String,
@@ -48,13 +36,19 @@ impl Series {
     }
 }
 
+/// A vertical marker line (an optimum, eps0, a figure's frequency).
+pub struct Mark {
+    pub x: f64,
+    pub label: String,
+    pub color: RGBColor,
+}
+
 pub struct Panel {
     pub title: String,
     pub x_label: String,
     pub y_label: String,
     pub series: Vec<Series>,
-    /// Vertical marker lines (x, label).
-    pub vlines: Vec<(f64, String)>,
+    pub marks: Vec<Mark>,
     /// Abscissae with no value (a failed or unconverged run), marked by crosses on the x axis.
     pub failures: Vec<f64>,
 }
@@ -70,50 +64,171 @@ impl Panel {
             x_label: x_label.into(),
             y_label: y_label.into(),
             series: vec![],
-            vlines: vec![],
+            marks: vec![],
             failures: vec![],
         }
     }
+
+    /// A grey dashed marker line.
+    pub fn mark(&mut self, x: f64, label: impl Into<String>) {
+        self.mark_coloured(x, label, GREY);
+    }
+
+    pub fn mark_coloured(&mut self, x: f64, label: impl Into<String>, color: RGBColor) {
+        self.marks.push(Mark {
+            x,
+            label: label.into(),
+            color,
+        });
+    }
 }
 
-/// Length of a legend's line swatch, px: long enough to show two periods of the longest dash.
-const LEGEND_SWATCH: i32 = 40;
+/// What a legend entry shows beside its label.
+#[derive(Clone, Copy, Debug)]
+pub enum Swatch {
+    Line(RGBColor, Stroke),
+    Fill(RGBColor),
+    Cross(RGBColor),
+    Circle(RGBColor),
+    Triangle(RGBColor),
+}
 
-pub const PALETTE: [RGBColor; 6] = [
-    RGBColor(31, 119, 180),
-    RGBColor(214, 39, 40),
-    RGBColor(44, 160, 44),
-    RGBColor(148, 103, 189),
-    RGBColor(255, 127, 14),
-    RGBColor(23, 190, 207),
-];
+/// Legend entries in one or more columns, drawn in SVG pixels.
+pub struct Legend {
+    pub entries: Vec<(Swatch, String)>,
+}
 
-pub fn register_font() {
-    static ONCE: std::sync::Once = std::sync::Once::new();
-    ONCE.call_once(|| {
-        plotters::style::register_font(
-            "sans-serif",
-            FontStyle::Normal,
-            include_bytes!("DejaVuSans.ttf"),
+const LEGEND_PAD: i32 = px(8);
+/// Long enough to show two periods of the longest dash.
+const SWATCH_WIDTH: i32 = px(40);
+const COLUMN_GAP: i32 = px(18);
+
+impl Legend {
+    /// The labels are set with [`math`].
+    pub fn new(entries: Vec<(Swatch, String)>) -> Self {
+        Legend {
+            entries: entries.into_iter().map(|(s, l)| (s, math(&l))).collect(),
+        }
+    }
+
+    fn row_height() -> i32 {
+        (LEGEND_SIZE * 1.45).round() as i32
+    }
+
+    fn label_widths(&self, area: &Area) -> Vec<i32> {
+        let font = TextStyle::from((FONT, LEGEND_SIZE).into_font());
+        self.entries
+            .iter()
+            .map(|(_, l)| area.estimate_text_size(l, &font).map_or(0, |s| s.0 as i32))
+            .collect()
+    }
+
+    /// Width and height of the box with `columns` columns.
+    pub fn size(&self, area: &Area, columns: usize) -> (i32, i32) {
+        let widths = self.label_widths(area);
+        let rows = self.entries.len().div_ceil(columns.max(1));
+        let column_width = widths.iter().copied().max().unwrap_or(0) + SWATCH_WIDTH + px(8);
+        (
+            2 * LEGEND_PAD + columns as i32 * column_width + (columns as i32 - 1) * COLUMN_GAP,
+            2 * LEGEND_PAD + rows as i32 * Self::row_height() - px(4),
         )
-        .unwrap_or_else(|_| panic!("bundled font is valid"));
-    });
+    }
+
+    /// The most columns (up to one per entry) whose box fits `width`.
+    pub fn columns_within(&self, area: &Area, width: i32) -> usize {
+        (1..=self.entries.len().max(1))
+            .rev()
+            .find(|&c| self.size(area, c).0 <= width)
+            .unwrap_or(1)
+    }
+
+    /// Draws the box with its top left at `at` (absolute SVG pixels); returns the box.
+    pub fn draw(&self, area: &Area, at: (i32, i32), columns: usize) -> anyhow::Result<Rect> {
+        let (w, h) = self.size(area, columns);
+        let rect = Rect {
+            x0: at.0,
+            y0: at.1,
+            x1: at.0 + w,
+            y1: at.1 + h,
+        };
+        let base = area.get_base_pixel();
+        let local = |(x, y): (i32, i32)| (x - base.0, y - base.1);
+        area.draw(&Rectangle::new(
+            [local((rect.x0, rect.y0)), local((rect.x1, rect.y1))],
+            WHITE.filled(),
+        ))?;
+        area.draw(&Rectangle::new(
+            [local((rect.x0, rect.y0)), local((rect.x1, rect.y1))],
+            BLACK.mix(0.35).stroke_width(UNIT as u32),
+        ))?;
+        let rows = self.entries.len().div_ceil(columns.max(1));
+        let column_width =
+            (w - 2 * LEGEND_PAD - (columns as i32 - 1) * COLUMN_GAP) / columns as i32;
+        let font = TextStyle::from((FONT, LEGEND_SIZE).into_font());
+        for (k, (swatch, label)) in self.entries.iter().enumerate() {
+            let (col, row) = ((k / rows) as i32, (k % rows) as i32);
+            let x = rect.x0 + LEGEND_PAD + col * (column_width + COLUMN_GAP);
+            let y =
+                rect.y0 + LEGEND_PAD + row * Self::row_height() + Self::row_height() / 2 - px(2);
+            let (sx, sy) = local((x, y));
+            match *swatch {
+                Swatch::Line(color, stroke) => {
+                    let style = color.stroke_width(LINE_WIDTH);
+                    let (dash, gap) = stroke.pattern().unwrap_or((SWATCH_WIDTH as u32, 1));
+                    area.draw(&DashedPathElement::new(
+                        vec![(sx, sy), (sx + SWATCH_WIDTH, sy)],
+                        dash,
+                        gap,
+                        style,
+                    ))?;
+                }
+                Swatch::Fill(color) => area.draw(&Rectangle::new(
+                    [
+                        (sx + px(8), sy - px(7)),
+                        (sx + SWATCH_WIDTH - px(8), sy + px(7)),
+                    ],
+                    color.filled(),
+                ))?,
+                Swatch::Cross(color) => area.draw(&Cross::new(
+                    (sx + SWATCH_WIDTH / 2, sy),
+                    px(6),
+                    color.stroke_width(px(2) as u32),
+                ))?,
+                Swatch::Circle(color) => area.draw(&Circle::new(
+                    (sx + SWATCH_WIDTH / 2, sy),
+                    px(6),
+                    color.stroke_width(px(2) as u32),
+                ))?,
+                Swatch::Triangle(color) => area.draw(&TriangleMarker::new(
+                    (sx + SWATCH_WIDTH / 2, sy),
+                    px(6),
+                    color.filled(),
+                ))?,
+            }
+            area.draw(&Text::new(
+                label.as_str(),
+                (sx + SWATCH_WIDTH + px(8), sy),
+                font.clone().pos(plotters::style::text_anchor::Pos::new(
+                    plotters::style::text_anchor::HPos::Left,
+                    plotters::style::text_anchor::VPos::Center,
+                )),
+            ))?;
+        }
+        Ok(rect)
+    }
 }
 
 fn bounds(panel: &Panel) -> ((f64, f64), (f64, f64)) {
-    let pts = panel
-        .series
-        .iter()
-        .flat_map(|s| s.points.iter())
-        .filter(|p| p.0.is_finite() && p.1.is_finite());
     let (mut x0, mut x1, mut y0, mut y1) = (
         f64::INFINITY,
         f64::NEG_INFINITY,
         f64::INFINITY,
         f64::NEG_INFINITY,
     );
-    for &(x, y) in pts {
-        (x0, x1, y0, y1) = (x0.min(x), x1.max(x), y0.min(y), y1.max(y));
+    for &(x, y) in panel.series.iter().flat_map(|s| s.points.iter()) {
+        if x.is_finite() && y.is_finite() {
+            (x0, x1, y0, y1) = (x0.min(x), x1.max(x), y0.min(y), y1.max(y));
+        }
     }
     if !x0.is_finite() {
         return ((0.0, 1.0), (0.0, 1.0));
@@ -125,129 +240,394 @@ fn bounds(panel: &Panel) -> ((f64, f64), (f64, f64)) {
     )
 }
 
-/// Draws the panels in a grid of `rows` x `cols` into a PNG of `size` pixels.
-pub fn draw(
-    path: &Path,
-    size: (u32, u32),
-    rows: usize,
-    cols: usize,
-    panels: &[Panel],
-) -> anyhow::Result<()> {
-    register_font();
-    let root = BitMapBackend::new(path, size).into_drawing_area();
-    root.fill(&WHITE)?;
-    for (area, panel) in root.split_evenly((rows, cols)).iter().zip(panels) {
-        let ((x0, x1), (y0, y1)) = bounds(panel);
-        let mut chart = ChartBuilder::on(area)
-            .caption(&panel.title, ("sans-serif", 20))
-            .margin(12)
-            .x_label_area_size(42)
-            .y_label_area_size(72)
-            .build_cartesian_2d(x0..x1, y0..y1)?;
-        chart
-            .configure_mesh()
-            .x_desc(&panel.x_label)
-            .y_desc(&panel.y_label)
-            .label_style(("sans-serif", 14))
-            .axis_desc_style(("sans-serif", 16))
-            .light_line_style(WHITE.mix(0.0))
-            .draw()?;
-        for (x, label) in &panel.vlines {
-            let style = ShapeStyle::from(&BLACK.mix(0.6)).stroke_width(1);
-            chart
-                .draw_series(DashedLineSeries::new(vec![(*x, y0), (*x, y1)], 6, 4, style))?
-                .label(label.as_str())
-                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], style));
-        }
-        let (top, bottom) = (y1 - 0.03 * (y1 - y0), y0 + 0.03 * (y1 - y0));
-        for s in &panel.series {
-            let style = ShapeStyle::from(&s.color).stroke_width(2);
-            // a non-finite value breaks the line and is marked at the top edge, never joined over
-            let mut segments: Vec<Vec<(f64, f64)>> = vec![vec![]];
-            let mut non_finite = vec![];
-            for &(x, y) in &s.points {
-                if x.is_finite() && y.is_finite() {
-                    segments.last_mut().unwrap().push((x, y));
-                } else {
-                    if x.is_finite() {
-                        non_finite.push(x);
-                    }
-                    segments.push(vec![]);
-                }
-            }
-            let mut labelled = s.label.is_empty();
-            for segment in segments.into_iter().filter(|p| !p.is_empty()) {
-                let drawn = match s.stroke.pattern() {
-                    None => chart.draw_series(LineSeries::new(segment, style))?,
-                    Some((dash, gap)) => {
-                        chart.draw_series(DashedLineSeries::new(segment, dash, gap, style))?
-                    }
-                };
-                if !labelled {
-                    labelled = true;
-                    let stroke = s.stroke;
-                    // the swatch shows the line's own dash pattern (a solid line: one long dash)
-                    let (dash, gap) = stroke.pattern().unwrap_or((100, 1));
-                    drawn.label(s.label.as_str()).legend(move |(x, y)| {
-                        DashedPathElement::new(
-                            vec![(x, y), (x + LEGEND_SWATCH, y)],
-                            dash,
-                            gap,
-                            style,
-                        )
-                    });
-                }
-            }
-            if !non_finite.is_empty() {
-                let label = format!("{}: non-finite value ({})", s.label, non_finite.len());
-                chart
-                    .draw_series(
-                        non_finite
-                            .iter()
-                            .map(|&x| TriangleMarker::new((x, top), 6, style.filled())),
-                    )?
-                    .label(label)
-                    .legend(move |(x, y)| TriangleMarker::new((x + 8, y), 6, style.filled()));
-            }
-        }
-        if !panel.failures.is_empty() {
-            let style = ShapeStyle::from(&BLACK).stroke_width(2);
-            chart
-                .draw_series(
-                    panel
-                        .failures
-                        .iter()
-                        .map(|&x| Cross::new((x, bottom), 5, style)),
-                )?
-                .label(format!(
-                    "failed or not converged ({})",
-                    panel.failures.len()
-                ))
-                .legend(move |(x, y)| Cross::new((x + 8, y), 5, style));
-        }
-        if panel.vlines.is_empty()
-            && panel.failures.is_empty()
-            && panel.series.iter().all(|s| s.label.is_empty())
-        {
-            continue;
-        }
-        chart
-            .configure_series_labels()
-            .label_font(("sans-serif", 14))
-            .background_style(WHITE.mix(0.85))
-            .border_style(BLACK.mix(0.4))
-            .legend_area_size(LEGEND_SWATCH + 8)
-            .position(SeriesLabelPosition::UpperLeft)
-            .draw()?;
+/// The legend entries of a panel, in drawing order.
+fn legend_of(panel: &Panel) -> Legend {
+    let mut entries = vec![];
+    for s in panel.series.iter().filter(|s| !s.label.is_empty()) {
+        entries.push((Swatch::Line(s.color, s.stroke), s.label.clone()));
     }
-    root.present()?;
+    for s in &panel.series {
+        let n = s.points.iter().filter(|p| !p.1.is_finite()).count();
+        if n > 0 && !s.label.is_empty() {
+            entries.push((
+                Swatch::Triangle(s.color),
+                format!("{}: non-finite value ({n})", s.label),
+            ));
+        }
+    }
+    for m in &panel.marks {
+        entries.push((Swatch::Line(m.color, Stroke::Dashed), m.label.clone()));
+    }
+    if !panel.failures.is_empty() {
+        entries.push((
+            Swatch::Cross(BLACK),
+            format!("failed or not converged ({})", panel.failures.len()),
+        ));
+    }
+    Legend::new(entries)
+}
+
+/// A linear axis whose ticks are given ([`Ticks`]), not chosen by plotters.
+pub struct TickedAxis {
+    linear: RangedCoordf64,
+    ticks: Vec<f64>,
+}
+
+impl Ranged for TickedAxis {
+    type FormatOption = DefaultFormatting;
+    type ValueType = f64;
+    fn map(&self, value: &f64, limit: (i32, i32)) -> i32 {
+        self.linear.map(value, limit)
+    }
+    fn key_points<Hint: KeyPointHint>(&self, hint: Hint) -> Vec<f64> {
+        // no light mesh lines: only the labelled ticks
+        if hint.weight().allow_light_points() {
+            vec![]
+        } else {
+            self.ticks.clone()
+        }
+    }
+    fn range(&self) -> std::ops::Range<f64> {
+        self.linear.range()
+    }
+}
+
+pub type Chart<'a, 'b> = ChartContext<'a, SVGBackend<'b>, Cartesian2d<TickedAxis, TickedAxis>>;
+
+/// The axes of a panel on `area`, with the mesh drawn; the y tick labels get at least
+/// `y_ticks_width` (so that stacked panels align).
+fn panel_axes<'a, 'b>(
+    area: &'a Area<'b>,
+    panel: &Panel,
+    y_ticks_width: u32,
+) -> anyhow::Result<Chart<'a, 'b>> {
+    let (x, y) = bounds(panel);
+    axes(
+        area,
+        &panel.title,
+        &panel.x_label,
+        &panel.y_label,
+        x,
+        y,
+        y_ticks_width,
+    )
+}
+
+fn y_ticks(area: &Area, (y0, y1): (f64, f64)) -> Ticks {
+    let h = area.dim_in_pixel().1;
+    Ticks::new(y0, y1, (h / px(70) as u32).clamp(3, 8) as usize)
+}
+
+/// The width of the widest y tick label.
+fn y_ticks_width(area: &Area, ticks: &Ticks) -> u32 {
+    let font = TextStyle::from((FONT, TICK_SIZE).into_font());
+    ticks
+        .values
+        .iter()
+        .map(|&v| {
+            area.estimate_text_size(&ticks.label(v), &font)
+                .map_or(0, |s| s.0)
+        })
+        .max()
+        .unwrap_or(0)
+}
+
+/// Titled axes over [x0, x1] x [y0, y1] with [`Ticks`] on both, the mesh drawn.
+pub fn axes<'a, 'b>(
+    area: &'a Area<'b>,
+    title: &str,
+    x_label: &str,
+    y_label: &str,
+    (x0, x1): (f64, f64),
+    (y0, y1): (f64, f64),
+    min_y_ticks_width: u32,
+) -> anyhow::Result<Chart<'a, 'b>> {
+    let w = area.dim_in_pixel().0;
+    let xt = Ticks::new(x0, x1, (w / px(100) as u32).clamp(3, 10) as usize);
+    let yt = y_ticks(area, (y0, y1));
+    let tick_font = TextStyle::from((FONT, TICK_SIZE).into_font());
+    let widest = y_ticks_width(area, &yt).max(min_y_ticks_width);
+    let mut chart = ChartBuilder::on(area)
+        .caption(math(title), (FONT, TITLE_SIZE))
+        .margin(px(12))
+        .margin_right(px(28))
+        .x_label_area_size(px(48))
+        .y_label_area_size(widest + px(36) as u32)
+        .build_cartesian_2d(
+            TickedAxis {
+                linear: (x0..x1).into(),
+                ticks: xt.values.clone(),
+            },
+            TickedAxis {
+                linear: (y0..y1).into(),
+                ticks: yt.values.clone(),
+            },
+        )?;
+    chart
+        .configure_mesh()
+        .x_desc(math(x_label))
+        .y_desc(math(y_label))
+        .x_label_formatter(&|v| xt.label(*v))
+        .y_label_formatter(&|v| yt.label(*v))
+        .label_style(tick_font.clone())
+        .axis_desc_style((FONT, AXIS_SIZE))
+        .bold_line_style(BLACK.mix(0.08).stroke_width(UNIT as u32))
+        .light_line_style(WHITE.mix(0.0))
+        .axis_style(BLACK.mix(0.8).stroke_width(UNIT as u32))
+        .draw()?;
+    Ok(chart)
+}
+
+/// Every point (SVG units) the panel's lines, marks and markers occupy, lines sampled at
+/// 2 px or finer.
+fn data_pixels(chart: &Chart, panel: &Panel) -> Vec<(i32, i32)> {
+    let plot = chart.plotting_area();
+    let ((px0, px1), (py0, py1)) = {
+        let (x, y) = plot.get_pixel_range();
+        ((x.start, x.end), (y.start, y.end))
+    };
+    let inside = |p: &(i32, i32)| (px0..=px1).contains(&p.0) && (py0..=py1).contains(&p.1);
+    let mut out = vec![];
+    let mut line = |a: (i32, i32), b: (i32, i32)| {
+        let n = ((b.0 - a.0).abs().max((b.1 - a.1).abs()) / px(2)).clamp(1, 4000);
+        for k in 0..=n {
+            let t = k as f64 / n as f64;
+            let p = (
+                (a.0 as f64 + t * (b.0 - a.0) as f64).round() as i32,
+                (a.1 as f64 + t * (b.1 - a.1) as f64).round() as i32,
+            );
+            if inside(&p) {
+                out.push(p);
+            }
+        }
+    };
+    for s in &panel.series {
+        let pixels: Vec<Option<(i32, i32)>> = s
+            .points
+            .iter()
+            .map(|&(x, y)| (x.is_finite() && y.is_finite()).then(|| chart.backend_coord(&(x, y))))
+            .collect();
+        for w in pixels.windows(2) {
+            if let (Some(a), Some(b)) = (w[0], w[1]) {
+                line(a, b);
+            }
+        }
+        if let [Some(only)] = pixels[..] {
+            line(only, only);
+        }
+    }
+    let (x_range, y_range) = (chart.x_range(), chart.y_range());
+    for m in &panel.marks {
+        line(
+            chart.backend_coord(&(m.x, y_range.start)),
+            chart.backend_coord(&(m.x, y_range.end)),
+        );
+    }
+    // markers on the top (non-finite values) and bottom (failures) edges, with their size
+    let top = y_range.end - 0.03 * (y_range.end - y_range.start);
+    let bottom = y_range.start + 0.03 * (y_range.end - y_range.start);
+    let mut marker = |x: f64, y: f64| {
+        let (cx, cy) = chart.backend_coord(&(x, y));
+        let r = px(6);
+        line((cx - r, cy - r), (cx + r, cy + r));
+        line((cx - r, cy + r), (cx + r, cy - r));
+    };
+    for s in &panel.series {
+        for &(x, y) in &s.points {
+            if x.is_finite() && !y.is_finite() {
+                marker(x, top);
+            }
+        }
+    }
+    for &x in &panel.failures {
+        marker(x, bottom);
+    }
+    let _ = x_range;
+    out
+}
+
+fn draw_data(chart: &mut Chart, panel: &Panel) -> anyhow::Result<()> {
+    let y_range = chart.y_range();
+    for m in &panel.marks {
+        let style = m.color.mix(0.85).stroke_width(LINE_WIDTH / 2 + 1);
+        let (dash, gap) = Stroke::Dashed.pattern().expect("dashed");
+        chart.draw_series(DashedLineSeries::new(
+            vec![(m.x, y_range.start), (m.x, y_range.end)],
+            dash,
+            gap,
+            style,
+        ))?;
+    }
+    let span = y_range.end - y_range.start;
+    let (top, bottom) = (y_range.end - 0.03 * span, y_range.start + 0.03 * span);
+    for s in &panel.series {
+        let style = s.color.stroke_width(LINE_WIDTH);
+        // a non-finite value breaks the line and is marked at the top edge, never joined over
+        let mut segments: Vec<Vec<(f64, f64)>> = vec![vec![]];
+        let mut non_finite = vec![];
+        for &(x, y) in &s.points {
+            if x.is_finite() && y.is_finite() {
+                segments.last_mut().unwrap().push((x, y));
+            } else {
+                if x.is_finite() {
+                    non_finite.push(x);
+                }
+                segments.push(vec![]);
+            }
+        }
+        for segment in segments.into_iter().filter(|p| !p.is_empty()) {
+            match s.stroke.pattern() {
+                None => chart.draw_series(LineSeries::new(segment, style))?,
+                Some((dash, gap)) => {
+                    chart.draw_series(DashedLineSeries::new(segment, dash, gap, style))?
+                }
+            };
+        }
+        chart.draw_series(
+            non_finite
+                .iter()
+                .map(|&x| TriangleMarker::new((x, top), px(6), style.filled())),
+        )?;
+    }
+    chart.draw_series(
+        panel
+            .failures
+            .iter()
+            .map(|&x| Cross::new((x, bottom), px(6), BLACK.stroke_width(px(2) as u32))),
+    )?;
     Ok(())
 }
 
-/// Renders into a temporary file beside `path` and renames it: no partial picture on failure.
-pub fn render_atomic(
-    path: &Path,
-    render: impl FnOnce(&Path) -> anyhow::Result<()>,
-) -> anyhow::Result<()> {
-    crate::io::with_temporary(path, render)
+/// Inside spots tried for a legend, in order of preference.
+const INSIDE: [(&str, f64, f64); 8] = [
+    ("upper right", 1.0, 0.0),
+    ("upper left", 0.0, 0.0),
+    ("lower right", 1.0, 1.0),
+    ("lower left", 0.0, 1.0),
+    ("upper centre", 0.5, 0.0),
+    ("lower centre", 0.5, 1.0),
+    ("middle right", 1.0, 0.5),
+    ("middle left", 0.0, 0.5),
+];
+
+/// The first inside spot whose box covers no plotted pixel: (name, top left).
+fn free_spot(
+    plot: Rect,
+    (w, h): (i32, i32),
+    data: &[(i32, i32)],
+) -> Option<(&'static str, (i32, i32))> {
+    const INSET: i32 = px(8);
+    let (free_w, free_h) = (
+        plot.x1 - plot.x0 - 2 * INSET - w,
+        plot.y1 - plot.y0 - 2 * INSET - h,
+    );
+    if free_w < 0 || free_h < 0 {
+        return None;
+    }
+    INSIDE.iter().find_map(|&(name, fx, fy)| {
+        let at = (
+            plot.x0 + INSET + (fx * free_w as f64) as i32,
+            plot.y0 + INSET + (fy * free_h as f64) as i32,
+        );
+        let rect = Rect {
+            x0: at.0 - px(2),
+            y0: at.1 - px(2),
+            x1: at.0 + w + px(2),
+            y1: at.1 + h + px(2),
+        };
+        (super::render::covered(&rect, data) == 0).then_some((name, at))
+    })
+}
+
+pub fn plot_rect(chart: &Chart) -> Rect {
+    let (x, y) = chart.plotting_area().get_pixel_range();
+    Rect {
+        x0: x.start,
+        y0: y.start,
+        x1: x.end,
+        y1: y.end,
+    }
+}
+
+/// One panel on `area`: the legend inside where it covers nothing, else in a band below the
+/// plot (so that stacked panels keep their x axes aligned).
+fn draw_panel(area: &Area, panel: &Panel, y_width: u32) -> anyhow::Result<PanelLayout> {
+    let legend = legend_of(panel);
+    if legend.entries.is_empty() {
+        let mut chart = panel_axes(area, panel, y_width)?;
+        draw_data(&mut chart, panel)?;
+        let data = data_pixels(&chart, panel);
+        return Ok(PanelLayout::new(
+            &panel.title,
+            plot_rect(&chart),
+            None,
+            "none",
+            data,
+        ));
+    }
+    let (w, h) = area.dim_in_pixel();
+    // where the legend fits, from a dry run of the same axes at the same size
+    let spot = {
+        let mut scratch = String::new();
+        let dry = SVGBackend::with_string(&mut scratch, (w, h)).into_drawing_area();
+        let chart = panel_axes(&dry, panel, y_width)?;
+        free_spot(
+            plot_rect(&chart),
+            legend.size(area, 1),
+            &data_pixels(&chart, panel),
+        )
+    };
+    let base = area.get_base_pixel();
+    let (chart_area, columns) = match spot {
+        Some(_) => (area.clone(), 1),
+        None => {
+            let columns = legend.columns_within(area, w as i32 - px(24));
+            let band = legend.size(area, columns).1 + px(8);
+            (area.split_vertically(h as i32 - band).0, columns)
+        }
+    };
+    let mut chart = panel_axes(&chart_area, panel, y_width)?;
+    draw_data(&mut chart, panel)?;
+    let plot = plot_rect(&chart);
+    let data = data_pixels(&chart, panel);
+    let (at, place) = match spot {
+        Some((name, at)) => ((at.0 + base.0, at.1 + base.1), format!("inside {name}")),
+        None => {
+            let (lw, lh) = legend.size(area, columns);
+            (
+                (base.0 + (w as i32 - lw) / 2, base.1 + h as i32 - lh - px(4)),
+                "below the plot".to_string(),
+            )
+        }
+    };
+    let rect = legend.draw(area, at, columns)?;
+    Ok(PanelLayout::new(
+        &panel.title,
+        plot,
+        Some(rect),
+        &place,
+        data,
+    ))
+}
+
+/// Draws the panels in a grid of `rows` x `cols` on `area`.
+pub fn draw(
+    area: &Area,
+    rows: usize,
+    cols: usize,
+    panels: &[Panel],
+) -> anyhow::Result<Vec<PanelLayout>> {
+    let areas = area.split_evenly((rows, cols));
+    // one width for every panel's y tick labels, so that the plots line up
+    let y_width = areas
+        .iter()
+        .zip(panels)
+        .map(|(a, p)| y_ticks_width(a, &y_ticks(a, bounds(p).1)))
+        .max()
+        .unwrap_or(0);
+    areas
+        .iter()
+        .zip(panels)
+        .map(|(a, p)| draw_panel(a, p, y_width))
+        .collect()
 }

@@ -79,10 +79,12 @@ pub fn summary(
     fig5c: &Fig5cSummary,
     fig5d: &Fig5dSummary,
     errata: &[crate::crosscheck::errata::Entry],
+    figures: &[super::render::FigureLayout],
 ) -> Value {
     use crate::crosscheck::errata::Status;
     let count = |s: Status| errata.iter().filter(|e| e.status == s).count();
     json!({
+        "figures": figures,
         "errata": {
             "entries": errata.len(),
             "agrees": count(Status::Agrees),

@@ -62,6 +62,13 @@ fn check(name: &'static str, value: f64, ok: bool, bound: &'static str) -> Resul
 }
 
 impl Nondimensional {
+    /// The values in the order of [`super::NONDIM_NAMES`].
+    pub fn values(&self) -> [f64; 6] {
+        [
+            self.alpha, self.beta1, self.beta2, self.eta1, self.eta2, self.kappa,
+        ]
+    }
+
     /// The bounds of the paper's analysis: alpha in (0, 1), beta_i in [0, 1], eta_i, kappa >= 0.
     pub fn validate(&self) -> Result<(), ParamError> {
         check(

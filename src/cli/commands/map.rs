@@ -56,6 +56,42 @@ fn map_columns(o: &MapOptions, exact: Option<ExactMapKind>) -> Vec<(&'static str
     columns
 }
 
+/// The fixed parameters and the grid, for the picture's subtitle.
+fn map_subtitle(o: &MapOptions, exact: Option<ExactMapKind>) -> String {
+    let s = &o.spec;
+    let h = crate::report::human;
+    let fixed: Vec<String> = crate::params::NONDIM_NAMES
+        .iter()
+        .zip(s.base.values())
+        .enumerate()
+        .filter(|(k, _)| *k != s.x.0 && *k != s.y.0)
+        .map(|(_, (name, v))| format!("{name} = {}", h(v)))
+        .collect();
+    let mut text = format!(
+        "{}; phi0 = {}; {} x {} cells",
+        fixed.join(", "),
+        s.phi0,
+        s.nx,
+        s.ny
+    );
+    if let Some(ExactMapKind::Reversal { scan, .. }) = exact {
+        text += &format!("; {scan} amplitudes scanned per cell");
+    }
+    text
+}
+
+/// A marker outside the plotted range is said on stderr (the picture lists it, undrawn).
+fn warn_markers_outside(layout: &crate::figures::render::FigureLayout) {
+    let outside: std::collections::BTreeSet<&String> = layout
+        .panels
+        .iter()
+        .flat_map(|p| &p.markers_outside)
+        .collect();
+    for m in outside {
+        eprintln!("warning: marker at {m} lies outside the plotted range; it is not drawn");
+    }
+}
+
 pub fn run(o: MapOptions) -> anyhow::Result<()> {
     if let Some(kind) = o.exact {
         return exact(&o, kind);
@@ -78,14 +114,20 @@ pub fn run(o: MapOptions) -> anyhow::Result<()> {
         },
         o.spec.phi0
     );
-    crate::figures::map::draw(&o.png, &m, &o.markers, &title)?;
+    let layout = crate::figures::render::write_picture(
+        &o.picture,
+        crate::figures::map::size(1),
+        &map_subtitle(&o, None),
+        |area| crate::figures::map::draw(area, &m, &o.markers, &title),
+    )?;
+    warn_markers_outside(&layout);
     println!(
         "{} x {} cells in {:.3} s: a2 a4 < 0 on {:.2}% of the map; wrote {} and {}",
         o.spec.nx,
         o.spec.ny,
         compute_time.as_secs_f64(),
         100.0 * m.reversal_fraction(),
-        o.png.display(),
+        o.picture.display(),
         o.csv.display()
     );
     Ok(())
@@ -120,7 +162,13 @@ fn exact(o: &MapOptions, kind: ExactMapKind) -> anyhow::Result<()> {
             o.spec.phi0
         ),
     };
-    crate::figures::map::draw_exact(&o.png, &m, &o.markers, &title)?;
+    let layout = crate::figures::render::write_picture(
+        &o.picture,
+        crate::figures::map::size(2),
+        &map_subtitle(o, Some(kind)),
+        |area| crate::figures::map::draw_exact(area, &m, &o.markers, &title),
+    )?;
+    warn_markers_outside(&layout);
     let summary = match kind {
         ExactMapKind::SignAt(_) => {
             let positive = m
@@ -151,7 +199,7 @@ fn exact(o: &MapOptions, kind: ExactMapKind) -> anyhow::Result<()> {
         o.spec.ny,
         compute_time.as_secs_f64(),
         m.failed(),
-        o.png.display(),
+        o.picture.display(),
         o.csv.display()
     );
     Ok(())

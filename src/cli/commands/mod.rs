@@ -69,7 +69,13 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
             json,
             peer_python.map(|python| bench::Peers { python, dir: peers }),
         ),
-        Command::Figures { out } => figures::run(&options::figures_folder(&out)?),
+        Command::Figures { out, format } => figures::run(
+            &options::figures_folder(&out)?,
+            crate::figures::render::Formats {
+                svg: format.contains(&super::args::FormatArg::Svg),
+                png: format.contains(&super::args::FormatArg::Png),
+            },
+        ),
     }
 }
 

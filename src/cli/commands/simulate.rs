@@ -28,7 +28,12 @@ pub fn run(o: SimulateOptions) -> anyhow::Result<()> {
         crate::io::write_csv_with_sidecar(path, &csv, inputs, &columns)?;
     }
     if let Some(path) = &o.plot {
-        crate::figures::plot_run(path, &run)?;
+        let subtitle =
+            crate::report::run_header(&o.vehicle, o.friction.as_ref(), Some(o.tolerances))
+                .lines()
+                .collect::<Vec<_>>()
+                .join("; ");
+        crate::figures::plot_run(path, &run, &subtitle)?;
     }
     let last = run.samples.last().context("no samples")?;
     if o.json {

@@ -1,0 +1,140 @@
+//! Every figure `twistcar figures` writes: valid SVG with Unicode math labels set in glyphs the
+//! bundled font has, a PNG of the stated size, legends that cover no plotted point, the same
+//! bytes on a second run, and a place in the README's gallery.
+
+use serde_json::Value;
+use std::path::{Path, PathBuf};
+
+fn figures_into(dir: &Path) -> Value {
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_twistcar"))
+        .args(["figures", "--out", dir.to_str().unwrap()])
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    serde_json::from_str(&std::fs::read_to_string(dir.join("summary.json")).unwrap()).unwrap()
+}
+
+fn temp(name: &str) -> PathBuf {
+    std::env::temp_dir().join(format!("twistcar-figures-{name}-{}", std::process::id()))
+}
+
+/// The text of every `<text>` element.
+fn texts(svg: &str) -> Vec<String> {
+    svg.split("<text")
+        .skip(1)
+        .filter_map(|t| {
+            let body = &t[t.find('>')? + 1..];
+            Some(body[..body.find("</text>")?].trim().to_string())
+        })
+        .collect()
+}
+
+/// (width, height) from a PNG's IHDR chunk.
+fn png_size(bytes: &[u8]) -> (u32, u32) {
+    assert_eq!(&bytes[..8], b"\x89PNG\r\n\x1a\n", "not a PNG");
+    assert_eq!(&bytes[12..16], b"IHDR");
+    let be = |i: usize| u32::from_be_bytes(bytes[i..i + 4].try_into().unwrap());
+    (be(16), be(20))
+}
+
+/// ASCII names that must appear as symbols in a figure (`style::math` sets them).
+const ASCII_MATH: [&str; 14] = [
+    "eps", "eps0", "alpha", "beta1", "beta2", "eta1", "kappa", "theta", "omega", "lambda_i",
+    "sigma_i", "phi0", "mu", "Delta",
+];
+
+#[test]
+fn every_figure_is_valid_svg_and_png_with_unicode_labels_and_clear_legends() {
+    let (a, b) = (temp("a"), temp("b"));
+    let summary = figures_into(&a);
+    let second = figures_into(&b);
+    assert_eq!(summary["figures"], second["figures"]);
+    let font = ttf_parser::Face::parse(include_bytes!("../src/figures/DejaVuSans.ttf"), 0).unwrap();
+    let figures = summary["figures"].as_array().unwrap();
+    assert!(figures.len() >= 11, "{} figures", figures.len());
+    let mut all_text = String::new();
+    for f in figures {
+        let stem = f["stem"].as_str().unwrap();
+        let svg = std::fs::read_to_string(a.join(format!("{stem}.svg"))).unwrap();
+        // deterministic: a second run writes the same bytes
+        assert!(
+            svg == std::fs::read_to_string(b.join(format!("{stem}.svg"))).unwrap(),
+            "{stem}.svg differs between two runs"
+        );
+        let tree = twistcar::figures::render::parse_svg(&svg).unwrap();
+        let size = (
+            f["svg_size"][0].as_f64().unwrap(),
+            f["svg_size"][1].as_f64().unwrap(),
+        );
+        assert_eq!(
+            (tree.size().width() as f64, tree.size().height() as f64),
+            size,
+            "{stem}.svg"
+        );
+        let png = std::fs::read(a.join(format!("{stem}.png"))).unwrap();
+        let expected = (
+            f["png_size"][0].as_u64().unwrap() as u32,
+            f["png_size"][1].as_u64().unwrap() as u32,
+        );
+        assert_eq!(png_size(&png), expected, "{stem}.png");
+        assert_eq!(expected.0, 2 * size.0 as u32, "{stem}: print resolution");
+        for text in texts(&svg) {
+            for c in text.chars() {
+                assert!(
+                    c.is_whitespace() || font.glyph_index(c).is_some(),
+                    "{stem}: no glyph for {c:?} in `{text}`"
+                );
+            }
+            for word in text.split(|c: char| !(c.is_ascii_alphanumeric() || c == '_')) {
+                assert!(
+                    !ASCII_MATH.contains(&word),
+                    "{stem}: `{word}` left in ASCII in `{text}`"
+                );
+            }
+            all_text += &text;
+            all_text.push('\n');
+        }
+        for p in f["panels"].as_array().unwrap() {
+            assert_eq!(p["covered"], 0, "{stem}: legend over data in {p}");
+            assert!(p["data_pixels"].as_u64().unwrap() > 0, "{stem}: {p}");
+            assert!(
+                p["markers_outside"].as_array().unwrap().is_empty(),
+                "{stem}"
+            );
+        }
+    }
+    for symbol in [
+        "φ₀", "ε", "κ", "α", "θ", "λᵢ", "σᵢ", "ω", "Δθ", "v₁", "ā", "kg m²",
+    ] {
+        assert!(all_text.contains(symbol), "no figure shows {symbol}");
+    }
+    for dir in [a, b] {
+        std::fs::remove_dir_all(dir).unwrap();
+    }
+}
+
+/// The committed `figures/` holds every figure as SVG and PNG, and the README shows each PNG
+/// linked to its SVG.
+#[test]
+fn the_readme_gallery_shows_every_committed_figure() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let readme = std::fs::read_to_string(root.join("README.md")).unwrap();
+    let summary: Value =
+        serde_json::from_str(&std::fs::read_to_string(root.join("figures/summary.json")).unwrap())
+            .unwrap();
+    for f in summary["figures"].as_array().unwrap() {
+        let stem = f["stem"].as_str().unwrap();
+        for ext in ["svg", "png"] {
+            assert!(
+                root.join(format!("figures/{stem}.{ext}")).is_file(),
+                "{stem}.{ext}"
+            );
+        }
+        let entry = format!("[![{stem}](figures/{stem}.png)](figures/{stem}.svg)");
+        assert!(readme.contains(&entry), "README lacks `{entry}`");
+    }
+}
