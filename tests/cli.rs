@@ -1155,3 +1155,38 @@ fn read_sidecar(path: &std::path::Path) -> (serde_json::Value, String) {
         .collect();
     (sidecar, names.join(","))
 }
+
+#[test]
+fn sweep_plot_draws_the_sweep_with_its_inputs() {
+    let dir = std::env::temp_dir().join(format!("twistcar-sweep-plot-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let (csv, svg) = (dir.join("s.csv"), dir.join("s.svg"));
+    let r = twistcar(&[
+        "sweep",
+        "--preset",
+        "robot-hybrid",
+        "--omega-min",
+        "2",
+        "--omega-max",
+        "3",
+        "--step",
+        "0.5",
+        "--out",
+        csv.to_str().unwrap(),
+        "--plot",
+        svg.to_str().unwrap(),
+    ]);
+    assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
+    let text = std::fs::read_to_string(&svg).unwrap();
+    for shown in [
+        "3 frequencies from 2 to 3 rad/s",
+        "μ = 0.3",
+        "normal forces: vector",
+        "(a) time in each skid state",
+        "Δθ",
+        "(d) cost of transport W / |S|",
+    ] {
+        assert!(text.contains(shown), "no `{shown}` in the sweep plot");
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}

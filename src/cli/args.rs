@@ -295,6 +295,10 @@ pub struct SweepArgs {
     /// CSV output, one row per frequency.
     #[arg(long, default_value = "sweep.csv")]
     pub out: std::path::PathBuf,
+    /// Plot of the sweep (time in each skid state, Delta theta, S and v, W/|S| against omega);
+    /// SVG or PNG by the extension (.svg, .png).
+    #[arg(long)]
+    pub plot: Option<std::path::PathBuf>,
     /// JSON summary: the skid-state transitions located by bisection on omega (to 1e-4 rad/s),
     /// the optimal frequencies in the practical range, and the failed frequencies.
     #[arg(long)]

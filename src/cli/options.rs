@@ -494,6 +494,8 @@ pub struct SweepOptions {
     pub shard: Shard,
     pub csv: PathBuf,
     pub summary: Option<PathBuf>,
+    /// The sweep's picture, SVG or PNG by its extension.
+    pub plot: Option<PathBuf>,
 }
 
 /// Shard K of N (1-based): a contiguous block of the frequencies.
@@ -580,6 +582,11 @@ impl TryFrom<&SweepArgs> for SweepOptions {
             shard,
             csv,
             summary,
+            plot: a
+                .plot
+                .as_deref()
+                .map(|p| picture_file(p, "plot"))
+                .transpose()?,
         })
     }
 }

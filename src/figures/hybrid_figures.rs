@@ -201,37 +201,22 @@ pub fn fig7(out: &mut Output) -> anyhow::Result<()> {
     time_plot(out, "fig7", 6.0, true)
 }
 
-pub fn fig8_fig9(
-    out: &mut Output,
-    rows: &[SweepRow],
-    summary: &SweepSummary,
-) -> anyhow::Result<()> {
-    let mut csv = format!("{}\n", sweep::CSV_HEADER);
-    for row in rows {
-        csv += &row.csv();
-        csv += "\n";
-    }
-    let failures: Vec<f64> = summary.failed.clone();
-    let marks = |p: &mut Panel| {
-        p.mark(
-            crate::scenarios::FIG6_OMEGA,
-            format!("omega = {} (Fig. 6)", crate::scenarios::FIG6_OMEGA),
-        );
-        p.mark_coloured(
-            crate::scenarios::FIG7_OMEGA,
-            format!("omega = {} (Fig. 7)", crate::scenarios::FIG7_OMEGA),
-            PALETTE[6],
-        );
-        p.failures = failures.clone();
-    };
-    // a row without a steady state is a gap in every curve (and a cross on the axis)
+/// The four sweep panels: (a) the time in each skid state, (b) Delta theta, (c) S and v,
+/// (d) W/|S|, against omega; a frequency without a steady state is a gap in every curve and a
+/// cross on the axis; the optima of the practical range ([`sweep::optima`]) marked.
+pub fn sweep_panels(rows: &[SweepRow]) -> [Panel; 4] {
+    let failures: Vec<f64> = rows
+        .iter()
+        .filter(|r| r.problem().is_some())
+        .map(|r| r.omega)
+        .collect();
     let pts = |f: &dyn Fn(&PeriodicReport) -> f64| {
         rows.iter()
             .map(|row| (row.omega, row.steady().map_or(f64::NAN, f)))
             .collect::<Vec<_>>()
     };
     let mut a = Panel::new(
-        "Fig. 8 (a) time in each skid state",
+        "(a) time in each skid state",
         "omega [rad/s]",
         "time in the state [% of the period]",
     );
@@ -259,9 +244,8 @@ pub fn fig8_fig9(
             STROKES[k],
         ));
     }
-    marks(&mut a);
     let mut b = Panel::new(
-        "Fig. 8 (b) Delta theta = max theta − min theta over a steady period",
+        "(b) Delta theta = max theta − min theta over a steady period",
         "omega [rad/s]",
         "Delta theta [deg]",
     );
@@ -271,23 +255,8 @@ pub fn fig8_fig9(
         PALETTE[0],
         Stroke::Solid,
     ));
-    marks(&mut b);
-    let subtitle = format!(
-        "Section 5's robot, phi = {} cos(omega t); {} frequencies from {} to {} rad/s; normal forces: {}; {} without a steady state (crosses)",
-        significant(crate::params::Preset::RobotHybrid.input().eps, 4),
-        rows.len(),
-        significant(rows.first().map_or(f64::NAN, |r| r.omega), 4),
-        significant(rows.last().map_or(f64::NAN, |r| r.omega), 4),
-        summary.normal_forces.name(),
-        summary.failed.len()
-    );
-    out.text("fig8.csv", &csv)?;
-    out.figure("fig8", (1000, 1050), &subtitle, |area| {
-        draw(area, 2, 1, &[a, b])
-    })?;
-
     let mut c = Panel::new(
-        "Fig. 9 (a) displacement per cycle S and mean speed v",
+        "(c) displacement per cycle S and mean speed v",
         "omega [rad/s]",
         "S [m], v [m/s]",
     );
@@ -304,7 +273,7 @@ pub fn fig8_fig9(
         Stroke::Dashed,
     ));
     let mut d = Panel::new(
-        "Fig. 9 (b) cost of transport W / |S|",
+        "(d) cost of transport W / |S|",
         "omega [rad/s]",
         "W / |S| [J/m]",
     );
@@ -314,9 +283,7 @@ pub fn fig8_fig9(
         PALETTE[0],
         Stroke::Solid,
     ));
-    c.failures = failures.clone();
-    d.failures = failures;
-    let o = &summary.optima;
+    let o = sweep::optima(rows);
     if let Some(m) = o.max_s {
         c.mark(
             m.omega,
@@ -336,6 +303,63 @@ pub fn fig8_fig9(
             format!("min W/|S| at omega = {:.2} (practical range)", m.omega),
         );
     }
+    let mut panels = [a, b, c, d];
+    for p in &mut panels {
+        p.failures = failures.clone();
+    }
+    panels
+}
+
+/// A sweep's subtitle: what was swept after `fixed` (the vehicle, input and contact).
+pub fn sweep_subtitle(fixed: &str, rows: &[SweepRow]) -> String {
+    format!(
+        "{fixed}; {} frequencies from {} to {} rad/s; {} without a steady state (crosses)",
+        rows.len(),
+        significant(rows.first().map_or(f64::NAN, |r| r.omega), 4),
+        significant(rows.last().map_or(f64::NAN, |r| r.omega), 4),
+        rows.iter().filter(|r| r.problem().is_some()).count()
+    )
+}
+
+/// Figures 8 and 9: Section 5's sweep, two panels each, the frequencies of Figs 6 and 7 marked.
+pub fn fig8_fig9(out: &mut Output, rows: &[SweepRow], summary: &SweepSummary) -> anyhow::Result<()> {
+    let mut csv = format!("{}\n", sweep::CSV_HEADER);
+    for row in rows {
+        csv += &row.csv();
+        csv += "\n";
+    }
+    let [mut a, mut b, mut c, mut d] = sweep_panels(rows);
+    for p in [&mut a, &mut b] {
+        p.mark(
+            crate::scenarios::FIG6_OMEGA,
+            format!("omega = {} (Fig. 6)", crate::scenarios::FIG6_OMEGA),
+        );
+        p.mark_coloured(
+            crate::scenarios::FIG7_OMEGA,
+            format!("omega = {} (Fig. 7)", crate::scenarios::FIG7_OMEGA),
+            PALETTE[6],
+        );
+    }
+    for (p, title) in [
+        (&mut a, "Fig. 8 (a)"),
+        (&mut b, "Fig. 8 (b)"),
+        (&mut c, "Fig. 9 (a)"),
+        (&mut d, "Fig. 9 (b)"),
+    ] {
+        p.title = format!("{title}{}", &p.title[3..]);
+    }
+    let subtitle = sweep_subtitle(
+        &format!(
+            "Section 5's robot, phi = {} cos(omega t); normal forces: {}",
+            significant(crate::params::Preset::RobotHybrid.input().eps, 4),
+            summary.normal_forces.name()
+        ),
+        rows,
+    );
+    out.text("fig8.csv", &csv)?;
+    out.figure("fig8", (1000, 1050), &subtitle, |area| {
+        draw(area, 2, 1, &[a, b])
+    })?;
     out.text("fig9.csv", &csv)?;
     out.figure("fig9", (1000, 1050), &subtitle, |area| {
         draw(area, 2, 1, &[c, d])

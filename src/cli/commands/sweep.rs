@@ -54,13 +54,38 @@ pub fn run(o: SweepOptions) -> anyhow::Result<()> {
     if let (Some(path), Some(s)) = (&o.summary, &summary) {
         write_atomic(path, serde_json::to_string_pretty(&s.to_json())?.as_bytes())?;
     }
+    if let Some(path) = &o.plot {
+        use crate::figures::hybrid_figures::{sweep_panels, sweep_subtitle};
+        let header = crate::report::run_header(&o.vehicle, Some(&o.friction), None);
+        // the header's input line names one omega; the subtitle gives the swept ones
+        let s = &o.vehicle.steering;
+        let input = format!(
+            "input: phi = {} + {} {}(omega t) rad",
+            crate::report::phi0_label(s.phi0),
+            crate::report::human(s.eps),
+            match s.phase {
+                crate::simulation::input::Phase::Sin => "sin",
+                crate::simulation::input::Phase::Cos => "cos",
+            }
+        );
+        let fixed: Vec<&str> = header
+            .lines()
+            .filter(|l| !l.starts_with("input"))
+            .chain([input.as_str()])
+            .collect();
+        let subtitle = sweep_subtitle(&fixed.join("; "), &rows);
+        let panels = sweep_panels(&rows);
+        crate::figures::render::write_picture(path, (1000, 1900), &subtitle, |area| {
+            crate::figures::plot::draw(area, 4, 1, &panels)
+        })?;
+    }
     let failed = rows.iter().filter(|r| r.outcome.is_err()).count();
     let unconverged = rows
         .iter()
         .filter(|r| r.outcome.as_ref().is_ok_and(|r| !r.converged))
         .count();
     println!(
-        "{} frequencies (shard {}/{}) in {:.2} s: {} steady, {failed} failed, {unconverged} not converged; wrote {}{}",
+        "{} frequencies (shard {}/{}) in {:.2} s: {} steady, {failed} failed, {unconverged} not converged; wrote {}{}{}",
         omegas.len(),
         o.shard.k,
         o.shard.n,
@@ -68,6 +93,9 @@ pub fn run(o: SweepOptions) -> anyhow::Result<()> {
         omegas.len() - failed - unconverged,
         o.csv.display(),
         o.summary
+            .as_ref()
+            .map_or(String::new(), |p| format!(" and {}", p.display())),
+        o.plot
             .as_ref()
             .map_or(String::new(), |p| format!(" and {}", p.display()))
     );
