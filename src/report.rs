@@ -229,6 +229,22 @@ pub fn human(x: f64) -> String {
 
 /// The short text header of a run: the vehicle (SI and eq 10), the input, the contact model and
 /// the tolerances, rounded for people.
+/// A dimensional vehicle in one line, rounded for people ([`human`]).
+pub fn vehicle_si(p: &crate::params::Physical) -> String {
+    let h = human;
+    format!(
+        "l1 = {} m, l2 = {} m, b1 = {} m, b2 = {} m, m1 = {} kg, m2 = {} kg, J1 = {} kg m^2, J2 = {} kg m^2",
+        h(p.l1),
+        h(p.l2),
+        h(p.b1),
+        h(p.b2),
+        h(p.m1),
+        h(p.m2),
+        h(p.j1),
+        h(p.j2)
+    )
+}
+
 pub fn run_header(
     vehicle: &crate::simulation::noskid::Vehicle,
     friction: Option<&crate::simulation::hybrid::Friction>,
@@ -237,17 +253,10 @@ pub fn run_header(
     let (p, n, s) = (&vehicle.p, vehicle.p.nondimensional(), &vehicle.steering);
     let h = human;
     let mut text = format!(
-        "vehicle: l1 = {} m, l2 = {} m, b1 = {} m, b2 = {} m, m1 = {} kg, m2 = {} kg, J1 = {} kg m^2, J2 = {} kg m^2\n\
+        "vehicle: {}\n\
          eq (10): alpha = {}, beta1 = {}, beta2 = {}, eta1 = {}, eta2 = {}, kappa = {}\n\
          input: phi = {} + {} {}({} t) rad, omega = {} rad/s\n",
-        h(p.l1),
-        h(p.l2),
-        h(p.b1),
-        h(p.b2),
-        h(p.m1),
-        h(p.m2),
-        h(p.j1),
-        h(p.j2),
+        vehicle_si(p),
         h(n.alpha),
         h(n.beta1),
         h(n.beta2),

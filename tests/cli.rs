@@ -1024,6 +1024,33 @@ fn simulate_prints_the_exact_and_series_predictions_beside_the_simulated_value()
         (series - exact).abs() < 1e-2 * exact.abs() && series != exact,
         "{out}"
     );
+    // `coeffs`' SI coefficients give the DAE's mean acceleration in m/s^2 at eps = 0.6, omega = 1
+    let c = json(&["coeffs", "--preset", "robot", "--json"]);
+    assert_eq!(c["parameters_si"]["l1"], 0.36, "{c}");
+    let si = |k: &str| {
+        c["si"][k]
+            .as_f64()
+            .unwrap_or_else(|| panic!("no si.{k}: {c}"))
+    };
+    let eps: f64 = 0.6;
+    let from_si =
+        si("v1_a2_l1") * eps.powi(2) + si("v1_a4_l1") * eps.powi(4) + si("v1_a6_l1") * eps.powi(6);
+    assert!(
+        (from_si - simulated).abs() < 1e-3 * simulated.abs(),
+        "{from_si} vs {simulated}"
+    );
+    // a nondimensional vehicle has no SI form
+    let n = json(&[
+        "coeffs",
+        "--preset",
+        "landshark",
+        "--alpha",
+        "0.5",
+        "--kappa",
+        "1",
+        "--json",
+    ]);
+    assert!(n["si"].is_null() && n["parameters_si"].is_null(), "{n}");
 }
 
 #[test]

@@ -249,6 +249,8 @@ fn velocity_of(v: VelocityArg) -> Velocity {
 /// `twistcar coeffs`.
 pub struct CoeffsOptions {
     pub parameters: Nondimensional,
+    /// The dimensional vehicle, where the flags give one: the coefficients also in SI.
+    pub physical: Option<crate::params::Physical>,
     pub phi0: Phi0,
     /// The numeric series to this order, if asked.
     pub order: Option<usize>,
@@ -265,6 +267,7 @@ impl CoeffsOptions {
         let spec = params.spec();
         Ok(Self {
             parameters: spec.nondimensional()?,
+            physical: spec.physical()?,
             phi0: phi0(phi0_flag, &spec)?,
             order: order.map(|n| series_order(n, 2)).transpose()?,
             json,

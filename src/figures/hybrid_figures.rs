@@ -322,7 +322,11 @@ pub fn sweep_subtitle(fixed: &str, rows: &[SweepRow]) -> String {
 }
 
 /// Figures 8 and 9: Section 5's sweep, two panels each, the frequencies of Figs 6 and 7 marked.
-pub fn fig8_fig9(out: &mut Output, rows: &[SweepRow], summary: &SweepSummary) -> anyhow::Result<()> {
+pub fn fig8_fig9(
+    out: &mut Output,
+    rows: &[SweepRow],
+    summary: &SweepSummary,
+) -> anyhow::Result<()> {
     let mut csv = format!("{}\n", sweep::CSV_HEADER);
     for row in rows {
         csv += &row.csv();

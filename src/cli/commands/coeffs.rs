@@ -5,9 +5,28 @@ use crate::asymptotics::coefficients::Coefficients;
 use crate::asymptotics::exact;
 use crate::asymptotics::reversal::Velocity;
 
+/// The mean-acceleration coefficients in SI for a vehicle of rear length `l1`: a_k l1, in m,
+/// so that a_bar = (a2 l1 eps^2 + a4 l1 eps^4 + ...) omega^2 is in m/s^2 at the input's omega.
+fn si_coefficients(c: &Coefficients, l1: f64) -> Vec<(&'static str, f64)> {
+    [
+        ("a2_l1", c.a2),
+        ("a4_l1", c.a4),
+        ("a6_l1", c.a6),
+        ("v1_a2_l1", c.v1_a2),
+        ("v1_a4_l1", c.v1_a4),
+        ("v1_a6_l1", c.v1_a6),
+    ]
+    .into_iter()
+    .map(|(name, a)| (name, a * l1))
+    .collect()
+}
+
+const SI_MEANING: &str = "a_k l1 in m: the mean acceleration in m/s^2 is (a2 l1 eps^2 + a4 l1 eps^4 + a6 l1 eps^6) omega^2 with omega in rad/s (v1_*: of the forward speed v1)";
+
 pub fn run(o: CoeffsOptions) -> anyhow::Result<()> {
     let p = o.parameters;
     let c = Coefficients::new(&p, o.phi0);
+    let si = o.physical.map(|v| (v, si_coefficients(&c, v.l1)));
     let numeric = match o.order {
         Some(n) => Some((
             exact::series_coefficients(&p, o.phi0, Velocity::V, n)?,
@@ -32,6 +51,15 @@ pub fn run(o: CoeffsOptions) -> anyhow::Result<()> {
             "reverses_meaning": "a2 a4 < 0: by the 4th-order series the direction of motion reverses as the amplitude grows (Fig 5b)",
             "phi0": o.phi0.to_string(),
             "parameters": p,
+            "parameters_si": o.physical,
+            "si": si.as_ref().map(|(_, list)| {
+                let mut m: serde_json::Map<String, serde_json::Value> = list
+                    .iter()
+                    .map(|(k, v)| (k.to_string(), serde_json::json!(v)))
+                    .collect();
+                m.insert("meaning".into(), SI_MEANING.into());
+                m
+            }),
             "velocity": "a2..d4, a6: v, the constraint-free velocity of eq (13); v1_*: rear-axle forward speed v1 = p1'.e1; units of l1 omega (time 1/omega)",
             "mean_acceleration": crate::asymptotics::MEAN_ACCELERATION,
             "series": numeric.as_ref().map(|(v, v1)| serde_json::json!({
@@ -43,7 +71,19 @@ pub fn run(o: CoeffsOptions) -> anyhow::Result<()> {
         });
         println!("{}", serde_json::to_string_pretty(&value)?);
     } else {
+        if let Some((v, _)) = &si {
+            println!("vehicle: {}", crate::report::vehicle_si(v));
+        }
         print!("{}", crate::report::coefficient_table(&p, o.phi0, &c));
+        if let Some((v, list)) = &si {
+            println!(
+                "\nin SI for l1 = {} m ({SI_MEANING}):",
+                crate::report::human(v.l1)
+            );
+            for (name, value) in list {
+                println!("{name:<10} {value:>21.15e} m");
+            }
+        }
         if let Some((v, v1)) = &numeric {
             println!(
                 "series of the exact mean acceleration (Cauchy integral over |eps| = {:.4}):",
