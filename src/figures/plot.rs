@@ -371,6 +371,7 @@ pub fn axes<'a, 'b>(
         .y_label_formatter(&|v| yt.label(*v))
         .label_style(tick_font.clone())
         .axis_desc_style((FONT, AXIS_SIZE))
+        .set_all_tick_mark_size(px(5))
         .bold_line_style(BLACK.mix(0.08).stroke_width(UNIT as u32))
         .light_line_style(WHITE.mix(0.0))
         .axis_style(BLACK.mix(0.8).stroke_width(UNIT as u32))

@@ -80,7 +80,7 @@ pub fn register_font() {
 }
 
 /// Tick positions and their labels: a 1-2-2.5-5 step, the fewest decimals that tell the labels
-/// apart, no "-0", and a power of ten (`1.5×10⁻⁴`) where the values are small or large.
+/// apart, no "-0", and a power of ten (`1.5×10⁻⁴`) where the largest tick is below 0.01 or from 1e5.
 #[derive(Clone, Debug)]
 pub struct Ticks {
     pub values: Vec<f64>,
@@ -104,7 +104,7 @@ impl Ticks {
         // k step, not accumulated: 0.3 is 3 * 0.1, never 0.30000000000000004
         let values: Vec<f64> = (first..=last).map(|k| k as f64 * step).collect();
         let largest = values.iter().fold(0f64, |m, v| m.max(v.abs()));
-        let exponent = if largest > 0.0 && !(1e-3..1e5).contains(&largest) {
+        let exponent = if largest > 0.0 && !(1e-2..1e5).contains(&largest) {
             largest.log10().floor() as i32
         } else {
             0
@@ -361,6 +361,10 @@ mod tests {
             labels(-3e-4, 1e-4, 4),
             ["−3×10⁻⁴", "−2×10⁻⁴", "−1×10⁻⁴", "0", "1×10⁻⁴"]
         );
+        // fig 5c's zoom: ticks up to 1.25e-3 read 1.25×10⁻³, not 0.00125
+        for l in labels(-2e-4, 1.4e-3, 6) {
+            assert!(l == "0" || l.contains("×10⁻"), "{l}");
+        }
         assert_eq!(superscript(-12), "⁻¹²");
         assert_eq!(significant(0.0006919166667, 4), "6.919×10⁻⁴");
         assert_eq!(significant(0.02500756333, 4), "0.02501");
