@@ -6,17 +6,22 @@ use crate::asymptotics::coefficients::Coefficients;
 use crate::crosscheck::errata::{Entry, Status};
 use crate::params::{Nondimensional, Phi0};
 
+/// The nondimensional parameters of eq (10) in one line, rounded for people ([`human`]).
+pub fn parameters_line(p: &Nondimensional) -> String {
+    crate::params::NONDIM_NAMES
+        .iter()
+        .zip(p.values())
+        .map(|(name, v)| format!("{name} = {}", human(v)))
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
 pub fn coefficient_table(p: &Nondimensional, phi0: Phi0, c: &Coefficients) -> String {
     let mut s = format!(
         "Twistcar expansion about phi0 = {phi0}, phi = phi0 + eps sin t from rest\n\
-         alpha = {}, beta1 = {}, beta2 = {}, eta1 = {}, eta2 = {}, kappa = {}\n\n\
+         {}\n\n\
          {:<8} {:>22}  meaning\n",
-        human(p.alpha),
-        human(p.beta1),
-        human(p.beta2),
-        human(p.eta1),
-        human(p.eta2),
-        human(p.kappa),
+        parameters_line(p),
         "name",
         "value"
     );

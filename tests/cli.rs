@@ -1066,6 +1066,20 @@ fn a_simulation_names_every_missing_vehicle_and_input_flag_at_once() {
 }
 
 #[test]
+fn a_hybrid_run_names_the_missing_friction_flags_with_the_vehicle_ones() {
+    for command in ["periodic", "sweep"] {
+        let r = twistcar(&[command, "--alpha", "0.5", "--eps", "0.3", "--mu", "0.3"]);
+        let err = String::from_utf8_lossy(&r.stderr);
+        assert!(!r.status.success());
+        assert_eq!(err.trim().lines().count(), 1, "{err}");
+        for flag in ["--beta1", "--kappa", "--phi0", "--d"] {
+            assert!(err.contains(flag), "{command}: {flag} not named: {err}");
+        }
+        assert!(!err.contains("--mu`"), "{err}");
+    }
+}
+
+#[test]
 fn a_simulation_csv_has_a_sidecar_with_its_inputs_and_column_units() {
     let dir = std::env::temp_dir().join(format!("twistcar-sidecar-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
@@ -1216,4 +1230,67 @@ fn sweep_plot_draws_the_sweep_with_its_inputs() {
         assert!(text.contains(shown), "no `{shown}` in the sweep plot");
     }
     std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn the_series_commands_echo_their_parameters_and_mark_amplitudes_past_the_radius() {
+    let landshark = [
+        "--preset",
+        "landshark",
+        "--alpha",
+        "0.57",
+        "--kappa",
+        "1.8",
+        "--phi0",
+        "pi",
+    ];
+    let text = |command: &[&str]| {
+        let r = twistcar(command);
+        assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
+        String::from_utf8_lossy(&r.stdout).into_owned()
+    };
+    let line = "alpha = 0.57, beta1 = 0, beta2 = 0, eta1 = 1, eta2 = 1, kappa = 1.8";
+    for command in ["meanacc", "reversal", "verify"] {
+        let mut args = vec![command];
+        args.extend(landshark);
+        if command == "meanacc" {
+            args.extend(["--eps", "0.5,4"]);
+        }
+        if command == "verify" {
+            args.extend(["--eps", "0.2,0.1"]);
+        }
+        assert!(
+            text(&args).contains(line),
+            "{command} does not echo its parameters"
+        );
+    }
+    let mut args = vec!["dets", "--phi", "0.4"];
+    args.extend(&landshark[..6]);
+    assert!(text(&args).contains(&format!("eq (31) at phi = 0.4 rad; {line}")));
+    args.push("--json");
+    let d = json(&args);
+    assert_eq!(
+        (d["phi"].as_f64(), d["parameters"]["kappa"].as_f64()),
+        (Some(0.4), Some(1.8))
+    );
+    // the Landshark's series converge within 3.19 about pi: eps = 4 lies beyond, 0.5 within
+    let mut args = vec!["meanacc"];
+    args.extend(landshark);
+    args.extend(["--eps", "0.5,4"]);
+    let out = text(&args);
+    let marked: Vec<&str> = out
+        .lines()
+        .filter(|l| l.contains("beyond the radius of convergence 3.19"))
+        .collect();
+    assert_eq!(marked.len(), 1, "{out}");
+    assert!(marked[0].trim_start().starts_with("4.0"), "{out}");
+    args.push("--json");
+    let m = json(&args);
+    let beyond: Vec<bool> = m["rows"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|r| r["beyond_radius"].as_bool().unwrap())
+        .collect();
+    assert_eq!(beyond, [false, true], "{m}");
 }

@@ -193,6 +193,29 @@ pub fn vehicle(params: &ParamArgs, input: &InputArgs, omega: Option<f64>) -> Res
     })
 }
 
+/// The vehicle with its input and the friction: every missing flag of both in one error.
+pub fn vehicle_and_friction(
+    params: &ParamArgs,
+    input: &InputArgs,
+    omega: Option<f64>,
+    f: &FrictionArgs,
+) -> Result<(Vehicle, Friction)> {
+    match (vehicle(params, input, omega), friction(params, f)) {
+        (Ok(v), Ok(f)) => Ok((v, f)),
+        (
+            Err(OptionError::Missing { mut flags, .. }),
+            Err(OptionError::Missing { flags: more, .. }),
+        ) => {
+            flags.extend(more);
+            Err(OptionError::Missing {
+                flags,
+                hint: " (give them, or a `--preset` that sets them; robot-hybrid is the one that sets mu and d)",
+            })
+        }
+        (Err(e), _) | (_, Err(e)) => Err(e),
+    }
+}
+
 /// Coulomb friction and contact geometry: the flags, else the preset's contact.
 pub fn friction(params: &ParamArgs, f: &FrictionArgs) -> Result<Friction> {
     let contact = params.spec().preset()?.and_then(|p| p.contact());
@@ -419,10 +442,12 @@ pub struct SimulateOptions {
 impl TryFrom<&SimulateArgs> for SimulateOptions {
     type Error = OptionError;
     fn try_from(a: &SimulateArgs) -> Result<Self> {
-        let vehicle = vehicle(&a.params, &a.input, None)?;
-        let friction = match a.model {
-            ModelArg::Noskid => None,
-            ModelArg::Hybrid => Some(friction(&a.params, &a.friction)?),
+        let (vehicle, friction) = match a.model {
+            ModelArg::Noskid => (vehicle(&a.params, &a.input, None)?, None),
+            ModelArg::Hybrid => {
+                let (v, f) = vehicle_and_friction(&a.params, &a.input, None, &a.friction)?;
+                (v, Some(f))
+            }
         };
         let t_end = bounded("t-end", a.t_end, "(0, inf) s", a.t_end > 0.0)?;
         let dt = bounded("dt", a.dt, "(0, t-end] s", a.dt > 0.0 && a.dt <= t_end)?;
@@ -477,9 +502,10 @@ pub struct PeriodicOptions {
 impl TryFrom<&PeriodicArgs> for PeriodicOptions {
     type Error = OptionError;
     fn try_from(a: &PeriodicArgs) -> Result<Self> {
+        let (vehicle, friction) = vehicle_and_friction(&a.params, &a.input, None, &a.friction)?;
         Ok(Self {
-            vehicle: vehicle(&a.params, &a.input, None)?,
-            friction: friction(&a.params, &a.friction)?,
+            vehicle,
+            friction,
             conversion_note: conversion_note(&a.params.spec())?,
             json: a.json,
         })
@@ -577,9 +603,11 @@ impl TryFrom<&SweepArgs> for SweepOptions {
                 ),
             ));
         }
+        let (vehicle, friction) =
+            vehicle_and_friction(&a.params, &a.input, Some(omega_min), &a.friction)?;
         Ok(Self {
-            vehicle: vehicle(&a.params, &a.input, Some(omega_min))?,
-            friction: friction(&a.params, &a.friction)?,
+            vehicle,
+            friction,
             conversion_note: conversion_note(&a.params.spec())?,
             frequencies: crate::simulation::sweep::frequencies(omega_min, omega_max, step),
             shard,

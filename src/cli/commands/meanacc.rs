@@ -14,6 +14,7 @@ pub const SIMULATED_PERIODS: usize = 10;
 pub fn run(o: MeanaccOptions) -> anyhow::Result<()> {
     let p = &o.parameters;
     let series = exact::series_coefficients(p, o.phi0, o.velocity, o.order)?;
+    let radius = exact::convergence_radius(p, o.phi0);
     let mut rows = vec![];
     for (i, &eps) in o.amplitudes.iter().enumerate() {
         progress(&format!(
@@ -39,6 +40,7 @@ pub fn run(o: MeanaccOptions) -> anyhow::Result<()> {
             "exact": exact.value,
             "exact_error": exact.error,
             "series": truncated,
+            "beyond_radius": eps > radius,
             "simulated": simulated,
         }));
     }
@@ -53,6 +55,8 @@ pub fn run(o: MeanaccOptions) -> anyhow::Result<()> {
             "phi0": o.phi0.to_string(),
             "parameters": p,
             "series_circle": series.circle,
+            "radius_of_convergence": radius,
+            "beyond_radius_meaning": "eps beyond the series' radius of convergence (`twistcar reversal`): the truncated series diverge there as the order grows; the exact value holds",
             "rows": rows,
             "mean_acceleration": crate::asymptotics::MEAN_ACCELERATION,
         });
@@ -60,9 +64,10 @@ pub fn run(o: MeanaccOptions) -> anyhow::Result<()> {
         return Ok(());
     }
     println!(
-        "exact mean acceleration of {velocity} about phi0 = {} (nondimensional; {})",
+        "exact mean acceleration of {velocity} about phi0 = {} (nondimensional; {})\n{}",
         o.phi0,
-        crate::asymptotics::MEAN_ACCELERATION
+        crate::asymptotics::MEAN_ACCELERATION,
+        crate::report::parameters_line(p)
     );
     let orders: Vec<String> = series
         .terms
@@ -93,14 +98,19 @@ pub fn run(o: MeanaccOptions) -> anyhow::Result<()> {
             })
             .collect();
         println!(
-            "{:>10} {:>22.15e} {:>9.1e}  {}{}",
+            "{:>10} {:>22.15e} {:>9.1e}  {}{}{}",
             row["eps"],
             row["exact"].as_f64().unwrap_or(f64::NAN),
             row["exact_error"].as_f64().unwrap_or(f64::NAN),
             series.join(" "),
             row["simulated"]
                 .as_f64()
-                .map_or(String::new(), |s| format!(" {s:>14.6e}"))
+                .map_or(String::new(), |s| format!(" {s:>14.6e}")),
+            if row["beyond_radius"] == true {
+                format!("  <- eps beyond the radius of convergence {radius:.4}: the series diverge")
+            } else {
+                String::new()
+            }
         );
     }
     Ok(())

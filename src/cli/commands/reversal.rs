@@ -40,6 +40,15 @@ pub fn run(o: ReversalOptions) -> anyhow::Result<()> {
         println!("{}", serde_json::to_string_pretty(&value)?);
         return Ok(());
     }
+    println!(
+        "{} about phi0 = {}; {}",
+        match o.velocity {
+            crate::asymptotics::reversal::Velocity::V => "v",
+            crate::asymptotics::reversal::Velocity::V1 => "v1",
+        },
+        o.phi0,
+        crate::report::parameters_line(p)
+    );
     match roots.as_slice() {
         [] => println!(
             "the exact mean acceleration keeps its sign for eps in (0, {}]",
