@@ -224,6 +224,19 @@ pub fn run_inputs(
     })
 }
 
+/// The inputs of a sweep over `frequencies` (rad/s): the run's inputs with omega swept and the
+/// periodic-motion tolerances.
+pub fn sweep_inputs(
+    vehicle: &crate::simulation::noskid::Vehicle,
+    friction: &crate::simulation::hybrid::Friction,
+    frequencies: &[f64],
+) -> serde_json::Value {
+    let tolerances = crate::simulation::periodic::TOLERANCES;
+    let mut inputs = run_inputs(vehicle, Some(friction), Some(tolerances));
+    inputs["steering"]["omega"] = serde_json::json!({ "swept": frequencies });
+    inputs
+}
+
 /// A number for people: rounded to 10 significant digits, then in its shortest form
 /// (`0.375`, not `0.37499999999999994`). JSON keeps the exact value.
 pub fn human(x: f64) -> String {

@@ -776,6 +776,24 @@ impl ExactMap {
         s
     }
 
+    /// The columns of [`Self::csv`] with their units.
+    pub fn csv_columns(&self) -> Vec<(&'static str, &'static str)> {
+        let mut columns = self.spec.csv_columns();
+        columns.push(("series_reverses", "0/1 (a2 a4 < 0)"));
+        columns.push(match self.kind {
+            ExactMapKind::SignAt(_) => (
+                "exact_mean_acceleration",
+                "l1 omega^2 (nondimensional, asymptotics::exact)",
+            ),
+            ExactMapKind::Reversal { .. } => (
+                "exact_reversal_eps",
+                "rad (first sign change, empty if none)",
+            ),
+        });
+        columns.push(("status", "ok, no_reversal or failed"));
+        columns
+    }
+
     /// Cells where the quadrature failed.
     pub fn failed(&self) -> usize {
         self.cells.iter().filter(|c| c.exact.is_err()).count()

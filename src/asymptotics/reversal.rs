@@ -51,6 +51,11 @@ impl Axis {
     }
 }
 
+/// The unit of the nondimensional mean-acceleration coefficients in CSV sidecars.
+pub const COEFFICIENT_UNIT: &str = "l1 omega^2 (nondimensional mean-acceleration coefficient)";
+/// The unit of a nondimensional parameter in CSV sidecars.
+pub const PARAMETER_UNIT: &str = "1 (nondimensional parameter, eq 10)";
+
 #[derive(Clone, Debug)]
 pub struct MapSpec {
     pub base: Nondimensional,
@@ -62,6 +67,30 @@ pub struct MapSpec {
     pub y_range: (f64, f64),
     pub nx: usize,
     pub ny: usize,
+}
+
+impl MapSpec {
+    /// The fixed parameters, expansion point, velocity and grid, for a CSV's sidecar.
+    pub fn inputs(&self) -> serde_json::Value {
+        serde_json::json!({
+            "fixed_parameters": self.base,
+            "phi0": self.phi0.radians(),
+            "phi0_label": self.phi0.to_string(),
+            "velocity": self.velocity,
+            "x": {"parameter": self.x.name(), "range": [self.x_range.0, self.x_range.1], "cells": self.nx},
+            "y": {"parameter": self.y.name(), "range": [self.y_range.0, self.y_range.1], "cells": self.ny},
+        })
+    }
+
+    /// The first columns of every map CSV: the two axes, a2, a4.
+    pub fn csv_columns(&self) -> Vec<(&'static str, &'static str)> {
+        vec![
+            (self.x.name(), PARAMETER_UNIT),
+            (self.y.name(), PARAMETER_UNIT),
+            ("a2", COEFFICIENT_UNIT),
+            ("a4", COEFFICIENT_UNIT),
+        ]
+    }
 }
 
 pub struct ReversalMap {
@@ -117,6 +146,13 @@ impl ReversalMap {
             s += "\n";
         }
         s
+    }
+
+    /// The columns of [`Self::csv`] with their units.
+    pub fn csv_columns(&self) -> Vec<(&'static str, &'static str)> {
+        let mut columns = self.spec.csv_columns();
+        columns.push(("reverses", "0/1 (a2 a4 < 0)"));
+        columns
     }
 
     /// Fraction of cells with a2 a4 < 0.

@@ -165,7 +165,25 @@ fn time_plot(out: &mut Output, stem: &str, omega: f64, steady_only: bool) -> any
         "sigma2 (front)",
         &mut l,
     ));
-    out.text(&format!("{stem}.csv"), &csv)?;
+    out.csv(
+        &format!("{stem}.csv"),
+        &csv,
+        crate::report::run_inputs(
+            &model.vehicle,
+            Some(&model.friction),
+            Some(periodic::TOLERANCES),
+        ),
+        &[
+            ("t", "s"),
+            ("mode", "skid state"),
+            ("v1", "m/s"),
+            ("theta", "rad"),
+            ("lambda1_over_muN1", "1 (rear friction force / (mu N1))"),
+            ("lambda2_over_muN2", "1 (front friction force / (mu N2))"),
+            ("sigma1", "m/s (rear skid velocity)"),
+            ("sigma2", "m/s (front skid velocity)"),
+        ],
+    )?;
     let f = &model.friction;
     let subtitle = format!(
         "Section 5's robot: {}; {}; mu = {}, d = {} m, g = {} m/s^2, normal forces: {}",
@@ -360,11 +378,17 @@ pub fn fig8_fig9(
         ),
         rows,
     );
-    out.text("fig8.csv", &csv)?;
+    let model = section5_model(
+        rows.first().map_or(f64::NAN, |r| r.omega),
+        summary.normal_forces,
+    );
+    let omegas: Vec<f64> = rows.iter().map(|r| r.omega).collect();
+    let inputs = crate::report::sweep_inputs(&model.vehicle, &model.friction, &omegas);
+    out.csv("fig8.csv", &csv, inputs.clone(), &sweep::CSV_COLUMNS)?;
     out.figure("fig8", (1000, 1050), &subtitle, |area| {
         draw(area, 2, 1, &[a, b])
     })?;
-    out.text("fig9.csv", &csv)?;
+    out.csv("fig9.csv", &csv, inputs, &sweep::CSV_COLUMNS)?;
     out.figure("fig9", (1000, 1050), &subtitle, |area| {
         draw(area, 2, 1, &[c, d])
     })

@@ -28,7 +28,8 @@ pub fn write_all(
     let report = errata::report_with(&s5);
     out.text("errata.json", &serde_json::to_string_pretty(&report)?)?;
     out.text("errata.txt", &crate::report::errata_text(&report))?;
-    out.text("preset_coefficients.csv", &preset_coefficients())?;
+    let (csv, inputs, columns) = preset_coefficients();
+    out.csv("preset_coefficients.csv", &csv, inputs, &columns)?;
     progress("errata and coefficients");
     paper_figures::fig2(&mut out)?;
     progress("fig2");
@@ -131,8 +132,29 @@ pub fn plot_run(
     })
 }
 
-/// a2 ... v1_a4 of every preset with dimensional values, about both phi0, as CSV.
-fn preset_coefficients() -> String {
+/// a2 ... v1_a4 of every preset with dimensional values, about both phi0: the CSV, its inputs
+/// and its columns' units.
+fn preset_coefficients() -> (String, serde_json::Value, Vec<(&'static str, &'static str)>) {
+    use crate::asymptotics::reversal::{COEFFICIENT_UNIT, PARAMETER_UNIT};
+    const VELOCITY_UNIT: &str = "l1 omega (nondimensional velocity coefficient)";
+    let columns = vec![
+        ("preset", "name"),
+        ("phi0", "0 or pi (expansion point)"),
+        ("alpha", PARAMETER_UNIT),
+        ("beta1", PARAMETER_UNIT),
+        ("beta2", PARAMETER_UNIT),
+        ("eta1", PARAMETER_UNIT),
+        ("eta2", PARAMETER_UNIT),
+        ("kappa", PARAMETER_UNIT),
+        ("a2", COEFFICIENT_UNIT),
+        ("b2", VELOCITY_UNIT),
+        ("a4", COEFFICIENT_UNIT),
+        ("b4", VELOCITY_UNIT),
+        ("d4", VELOCITY_UNIT),
+        ("v1_a2", COEFFICIENT_UNIT),
+        ("v1_a4", COEFFICIENT_UNIT),
+    ];
+    let mut vehicles = serde_json::Map::new();
     let mut csv =
         String::from("preset,phi0,alpha,beta1,beta2,eta1,eta2,kappa,a2,b2,a4,b4,d4,v1_a2,v1_a4\n");
     for preset in [
@@ -141,7 +163,9 @@ fn preset_coefficients() -> String {
         Preset::PointMass,
         Preset::Disc,
     ] {
-        let p = preset.physical().unwrap().nondimensional();
+        let physical = preset.physical().unwrap();
+        vehicles.insert(preset.name().into(), serde_json::json!(physical));
+        let p = physical.nondimensional();
         for phi0 in [Phi0::Zero, Phi0::Pi] {
             let c = Coefficients::new(&p, phi0);
             csv += &format!(
@@ -166,5 +190,9 @@ fn preset_coefficients() -> String {
             );
         }
     }
-    csv
+    let inputs = serde_json::json!({
+        "vehicles_si": vehicles,
+        "input": "phi = phi0 + eps sin t, from rest (the expansion's input)",
+    });
+    (csv, inputs, columns)
 }

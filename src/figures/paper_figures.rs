@@ -17,17 +17,14 @@ use crate::scenarios::{
 use crate::simulation::integrator::Tolerances;
 use crate::simulation::noskid::{self, Run};
 
+const NO_SKID_TOLERANCES: Tolerances = Tolerances {
+    rtol: 1e-10,
+    atol: 1e-12,
+};
+
 fn no_skid(p: Physical, phi0: f64, t_end: f64) -> anyhow::Result<Run> {
     let vehicle = crate::scenarios::section2_vehicle(p, phi0);
-    Ok(noskid::simulate(
-        &vehicle,
-        t_end,
-        0.05,
-        Tolerances {
-            rtol: 1e-10,
-            atol: 1e-12,
-        },
-    )?)
+    Ok(noskid::simulate(&vehicle, t_end, 0.05, NO_SKID_TOLERANCES)?)
 }
 
 fn columns_csv(header: &[String], columns: &[Vec<f64>]) -> String {
@@ -43,20 +40,69 @@ fn columns_csv(header: &[String], columns: &[Vec<f64>]) -> String {
     s
 }
 
+/// A figure's data: the CSV, the inputs and each column's unit (its sidecar).
+struct Data {
+    csv: String,
+    inputs: serde_json::Value,
+    columns: Vec<(String, &'static str)>,
+}
+
+impl Data {
+    /// Columns named by `header`, each unit by `unit(name)`.
+    fn new(
+        csv: String,
+        inputs: serde_json::Value,
+        header: &[String],
+        unit: impl Fn(&str) -> &'static str,
+    ) -> Self {
+        let columns = header.iter().map(|h| (h.clone(), unit(h))).collect();
+        Data {
+            csv,
+            inputs,
+            columns,
+        }
+    }
+}
+
 /// A figure of line panels in a grid and its data under the same stem.
 #[allow(clippy::too_many_arguments)]
 fn write_pair(
     out: &mut Output,
     stem: &str,
-    csv: &str,
+    data: Data,
     panels: &[Panel],
     rows: usize,
     cols: usize,
     size: (u32, u32),
     subtitle: &str,
 ) -> anyhow::Result<()> {
-    out.text(&format!("{stem}.csv"), csv)?;
+    out.csv(
+        &format!("{stem}.csv"),
+        &data.csv,
+        data.inputs,
+        &data.columns,
+    )?;
     out.figure(stem, size, subtitle, |area| draw(area, rows, cols, panels))
+}
+
+/// The inputs of a no-skid run of Section 2 with vehicle `p` about `phi0`.
+fn no_skid_inputs(p: Physical, phi0: f64) -> serde_json::Value {
+    crate::report::run_inputs(
+        &crate::scenarios::section2_vehicle(p, phi0),
+        None,
+        Some(NO_SKID_TOLERANCES),
+    )
+}
+
+/// The unit of a time-series column by its name's start.
+fn time_series_unit(name: &str) -> &'static str {
+    match name.split('_').next().unwrap_or(name) {
+        "t" => "s",
+        "v1" => "m/s",
+        "theta" => "rad",
+        "lambda1" | "lambda2" => "N (constraint force)",
+        _ => "?",
+    }
 }
 
 /// Figure 2: the point-mass vehicle of Section 1.2.1 (phi0 = pi, eps = 0.6, omega = 1).
@@ -105,10 +151,18 @@ pub fn fig2(out: &mut Output) -> anyhow::Result<()> {
         cols.push(run.samples.iter().map(|s| s.theta).collect());
     }
     let input = Preset::Robot.input();
+    let mut inputs = no_skid_inputs(base, std::f64::consts::PI);
+    inputs["varied"] = serde_json::json!({"b1": [0.3, 0.05], "unit": "m"});
+    let data = Data::new(
+        columns_csv(&header, &cols),
+        inputs,
+        &header,
+        time_series_unit,
+    );
     write_pair(
         out,
         "fig2",
-        &columns_csv(&header, &cols),
+        data,
         &[a, b],
         2,
         1,
@@ -164,10 +218,21 @@ pub fn fig4(out: &mut Output) -> anyhow::Result<()> {
         cols.push(runs[0].samples.iter().map(|s| s.lambda[i]).collect());
     }
     let input = Preset::Robot.input();
+    let mut inputs = no_skid_inputs(cases[0].1, std::f64::consts::PI);
+    inputs["cases"] = cases
+        .iter()
+        .map(|(label, p)| serde_json::json!({"label": label, "vehicle_si": p}))
+        .collect();
+    let data = Data::new(
+        columns_csv(&header, &cols),
+        inputs,
+        &header,
+        time_series_unit,
+    );
     write_pair(
         out,
         "fig4",
-        &columns_csv(&header, &cols),
+        data,
         &[a, b],
         2,
         1,
@@ -242,10 +307,44 @@ pub fn fig5a(out: &mut Output, progress: &mut dyn FnMut(&str)) -> anyhow::Result
         ));
         progress(&format!("fig5a: case {} of 3", k + 1));
     }
+    use crate::asymptotics::reversal::{COEFFICIENT_UNIT, PARAMETER_UNIT};
+    let cases: Vec<serde_json::Value> = section3_vehicles()
+        .iter()
+        .enumerate()
+        .map(|(k, (label, p))| serde_json::json!({"case": k + 1, "label": label, "parameters": p}))
+        .collect();
+    let inputs = serde_json::json!({
+        "phi0": std::f64::consts::PI,
+        "phi0_label": "pi",
+        "cases": cases,
+        "beta1": "0, 0.01, ..., 1 (each case's beta1 replaced)",
+        "simulated": {"eps": eps, "periods": 10, "beta1": "0, 0.05, ..., 1", "method": "reduced ODE v' = F"},
+    });
+    let unit = |name: &str| {
+        if name == "beta1" {
+            PARAMETER_UNIT
+        } else {
+            COEFFICIENT_UNIT
+        }
+    };
+    out.csv(
+        "fig5a_numeric.csv",
+        &numeric_csv,
+        inputs.clone(),
+        &[
+            ("case", "1 (row of `cases`)"),
+            ("beta1", PARAMETER_UNIT),
+            (
+                &*format!("abar_v1_over_eps2_eps{eps}"),
+                "l1 omega^2 (simulated mean acceleration of v1 / eps^2)",
+            ),
+        ],
+    )?;
+    let data = Data::new(columns_csv(&header, &cols), inputs, &header, unit);
     write_pair(
         out,
         "fig5a",
-        &columns_csv(&header, &cols),
+        data,
         &[panel],
         1,
         1,
@@ -253,8 +352,7 @@ pub fn fig5a(out: &mut Output, progress: &mut dyn FnMut(&str)) -> anyhow::Result
         &format!(
             "alpha = 0.5, beta2 = 1/2 (the cases' other parameters in the legend); phi0 = pi; simulated: reduced ODE over 10 periods at eps = {eps}"
         ),
-    )?;
-    out.text("fig5a_numeric.csv", &numeric_csv)
+    )
 }
 
 /// Figure 5b's markers (kappa, alpha, label): Figure 5c's vehicles.
@@ -277,7 +375,12 @@ fn landshark_subtitle(spec: &crate::asymptotics::reversal::MapSpec) -> String {
 pub fn fig5b(out: &mut Output) -> anyhow::Result<()> {
     let map = reversal::compute(&landshark_map());
     let markers = landshark_markers();
-    out.text("fig5b.csv", &map.csv())?;
+    let mut inputs = map.spec.inputs();
+    inputs["markers"] = markers
+        .iter()
+        .map(|(x, y, label)| serde_json::json!({"x": x, "y": y, "label": label}))
+        .collect();
+    out.csv("fig5b.csv", &map.csv(), inputs, &map.csv_columns())?;
     out.figure(
         "fig5b",
         super::map::size(1),
@@ -392,7 +495,27 @@ pub fn fig5d(out: &mut Output) -> anyhow::Result<Fig5dSummary> {
             })
             .collect(),
     };
-    out.text("fig5d.csv", &csv)?;
+    use crate::asymptotics::reversal::COEFFICIENT_UNIT;
+    let mut inputs = spec.inputs();
+    inputs["exact"] = serde_json::json!({"reversal_eps_max": eps_max, "scan": FIG5D_SCAN});
+    let mut columns = spec.csv_columns();
+    columns.extend([
+        ("a6", COEFFICIENT_UNIT),
+        (
+            "exact_reversal_eps",
+            "rad (first sign change in (0, pi], empty if none)",
+        ),
+        (
+            "eps0_order4",
+            "rad (first positive root of a2 eps^2 + a4 eps^4, empty if none)",
+        ),
+        (
+            "eps0_order6",
+            "rad (first positive root of the series to eps^6, empty if none)",
+        ),
+        ("status", "reverses, no_reversal or failed"),
+    ]);
+    out.csv("fig5d.csv", &csv, inputs, &columns)?;
     out.figure(
         "fig5d",
         super::map::size(1 + estimates.len()),
@@ -619,10 +742,40 @@ pub fn fig5c(out: &mut Output, progress: &mut dyn FnMut(&str)) -> anyhow::Result
     if let Some(e) = summary.exact_reversal_eps {
         zoom.mark_coloured(e, format!("exact: sign change at eps = {e:.4}"), PALETTE[6]);
     }
+    let landshark_inputs = |extra: serde_json::Value| {
+        let mut v = serde_json::json!({
+            "vehicles": landshark_markers()
+                .iter()
+                .map(|(kappa, alpha, _)| serde_json::json!({"alpha": alpha, "kappa": kappa, "parameters": landshark(*alpha, *kappa)}))
+                .collect::<Vec<_>>(),
+            "phi0": LANDSHARK_PHI0.radians(),
+            "phi0_label": LANDSHARK_PHI0.to_string(),
+        });
+        v["method"] = extra;
+        v
+    };
+    let header: Vec<String> = ["alpha", "eps", "exact", "series4", "series6", "numeric"]
+        .map(String::from)
+        .to_vec();
+    let data = Data::new(
+        csv,
+        landshark_inputs(serde_json::json!({
+            "exact": "asymptotics::exact",
+            "series4": "a2 eps^2 + a4 eps^4 (closed forms)",
+            "series6": "the series to eps^6 (closed forms)",
+            "numeric": format!("reduced ODE over {FIG5C_PERIODS} periods"),
+        })),
+        &header,
+        |name| match name {
+            "alpha" => crate::asymptotics::reversal::PARAMETER_UNIT,
+            "eps" => "rad",
+            _ => "l1 omega^2 (mean acceleration of v, nondimensional)",
+        },
+    );
     write_pair(
         out,
         "fig5c",
-        &csv,
+        data,
         &[panel, zoom],
         2,
         1,
@@ -698,10 +851,28 @@ pub fn fig5e(out: &mut Output) -> anyhow::Result<()> {
             Stroke::Dashed,
         ));
     }
+    let header: Vec<String> = ["alpha", "order", "a", "error", "reliable", "radius"]
+        .map(String::from)
+        .to_vec();
+    let inputs = serde_json::json!({
+        "kappa": LANDSHARK_KAPPA,
+        "alphas": LANDSHARK_ALPHAS,
+        "phi0": LANDSHARK_PHI0.radians(),
+        "phi0_label": LANDSHARK_PHI0.to_string(),
+        "highest_order": FIG5E_ORDER,
+        "method": "Taylor coefficients of the exact mean acceleration of v by a Cauchy integral",
+    });
+    let data = Data::new(csv, inputs, &header, |name| match name {
+        "alpha" => crate::asymptotics::reversal::PARAMETER_UNIT,
+        "order" => "1 (power of eps)",
+        "a" | "error" => "l1 omega^2 (coefficient of eps^order, nondimensional)",
+        "reliable" => "true/false (error <= |a|/10)",
+        _ => "rad (radius of convergence in eps)",
+    });
     write_pair(
         out,
         "fig5e",
-        &csv,
+        data,
         &[panel],
         1,
         1,

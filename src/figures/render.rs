@@ -312,6 +312,22 @@ impl Output {
         Ok(())
     }
 
+    /// A CSV beside the figures with its sidecar `<stem>.json`: the inputs and each column's unit.
+    pub fn csv<S: AsRef<str>>(
+        &mut self,
+        name: &str,
+        csv: &str,
+        inputs: serde_json::Value,
+        columns: &[(S, &str)],
+    ) -> anyhow::Result<()> {
+        let path = self.dir.join(name);
+        let columns: Vec<(&str, &str)> = columns.iter().map(|(n, u)| (n.as_ref(), *u)).collect();
+        crate::io::write_csv_with_sidecar(&path, csv, inputs, &columns)?;
+        self.files.push(crate::io::sidecar_path(&path));
+        self.files.push(path);
+        Ok(())
+    }
+
     pub fn figure(
         &mut self,
         stem: &str,

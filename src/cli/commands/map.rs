@@ -8,52 +8,20 @@ use crate::io::write_csv_with_sidecar;
 
 /// The inputs of a map, for its CSV's sidecar.
 fn map_inputs(o: &MapOptions, exact: Option<ExactMapKind>) -> serde_json::Value {
-    let s = &o.spec;
-    serde_json::json!({
-        "fixed_parameters": s.base,
-        "phi0": s.phi0.radians(),
-        "phi0_label": s.phi0.to_string(),
-        "velocity": s.velocity,
-        "x": {"parameter": s.x.name(), "range": [s.x_range.0, s.x_range.1], "cells": s.nx},
-        "y": {"parameter": s.y.name(), "range": [s.y_range.0, s.y_range.1], "cells": s.ny},
-        "exact": match exact {
-            None => serde_json::Value::Null,
-            Some(ExactMapKind::SignAt(eps)) => serde_json::json!({"sign_at_eps": eps}),
-            Some(ExactMapKind::Reversal { eps_max, scan }) => {
-                serde_json::json!({"reversal_eps_max": eps_max, "scan": scan})
-            }
-        },
-        "markers": o.markers.iter().map(|(x, y, label)| serde_json::json!({"x": x, "y": y, "label": label})).collect::<Vec<_>>(),
-    })
-}
-
-/// The map CSV's columns with their units (`exact`: the exact map's columns).
-fn map_columns(o: &MapOptions, exact: Option<ExactMapKind>) -> Vec<(&'static str, &'static str)> {
-    const COEFFICIENT: &str = "l1 omega^2 (nondimensional mean-acceleration coefficient)";
-    let mut columns = vec![
-        (o.spec.x.name(), "1 (nondimensional parameter, eq 10)"),
-        (o.spec.y.name(), "1 (nondimensional parameter, eq 10)"),
-        ("a2", COEFFICIENT),
-        ("a4", COEFFICIENT),
-    ];
-    match exact {
-        None => columns.push(("reverses", "0/1 (a2 a4 < 0)")),
-        Some(kind) => {
-            columns.push(("series_reverses", "0/1 (a2 a4 < 0)"));
-            columns.push(match kind {
-                ExactMapKind::SignAt(_) => (
-                    "exact_mean_acceleration",
-                    "l1 omega^2 (nondimensional, asymptotics::exact)",
-                ),
-                ExactMapKind::Reversal { .. } => (
-                    "exact_reversal_eps",
-                    "rad (first sign change, empty if none)",
-                ),
-            });
-            columns.push(("status", "ok, no_reversal or failed"));
+    let mut inputs = o.spec.inputs();
+    inputs["exact"] = match exact {
+        None => serde_json::Value::Null,
+        Some(ExactMapKind::SignAt(eps)) => serde_json::json!({"sign_at_eps": eps}),
+        Some(ExactMapKind::Reversal { eps_max, scan }) => {
+            serde_json::json!({"reversal_eps_max": eps_max, "scan": scan})
         }
-    }
-    columns
+    };
+    inputs["markers"] = o
+        .markers
+        .iter()
+        .map(|(x, y, label)| serde_json::json!({"x": x, "y": y, "label": label}))
+        .collect();
+    inputs
 }
 
 /// The fixed parameters and the grid, for the picture's subtitle.
@@ -99,12 +67,7 @@ pub fn run(o: MapOptions) -> anyhow::Result<()> {
     let start = std::time::Instant::now();
     let m = reversal::compute(&o.spec);
     let compute_time = start.elapsed();
-    write_csv_with_sidecar(
-        &o.csv,
-        &m.csv(),
-        map_inputs(&o, None),
-        &map_columns(&o, None),
-    )?;
+    write_csv_with_sidecar(&o.csv, &m.csv(), map_inputs(&o, None), &m.csv_columns())?;
     let title = format!(
         "Signs of a2, a4 of {} about phi0 = {}",
         if o.spec.velocity == Velocity::V {
@@ -145,7 +108,7 @@ fn exact(o: &MapOptions, kind: ExactMapKind) -> anyhow::Result<()> {
         &o.csv,
         &m.csv(),
         map_inputs(o, Some(kind)),
-        &map_columns(o, Some(kind)),
+        &m.csv_columns(),
     )?;
     let velocity = if o.spec.velocity == Velocity::V {
         "v"

@@ -40,16 +40,9 @@ pub fn run(o: SweepOptions) -> anyhow::Result<()> {
         }
         None => None,
     };
-    let mut inputs = crate::report::run_inputs(&o.vehicle, Some(&o.friction), None);
-    inputs["steering"]["omega"] = serde_json::json!({
-        "swept": o.frequencies,
-        "this_shard": omegas,
-        "shard": format!("{}/{}", o.shard.k, o.shard.n),
-    });
-    inputs["tolerances"] = serde_json::json!({
-        "rtol": periodic::TOLERANCES.rtol,
-        "atol": periodic::TOLERANCES.atol,
-    });
+    let mut inputs = crate::report::sweep_inputs(&o.vehicle, &o.friction, &o.frequencies);
+    inputs["steering"]["omega"]["this_shard"] = serde_json::json!(omegas);
+    inputs["steering"]["omega"]["shard"] = format!("{}/{}", o.shard.k, o.shard.n).into();
     crate::io::write_csv_with_sidecar(&o.csv, &csv, inputs, &sweep::CSV_COLUMNS)?;
     if let (Some(path), Some(s)) = (&o.summary, &summary) {
         write_atomic(path, serde_json::to_string_pretty(&s.to_json())?.as_bytes())?;
