@@ -98,7 +98,7 @@ pub fn errata_text(entries: &[Entry]) -> String {
 pub fn verify_text(r: &crate::crosscheck::verify::VerifyReport) -> String {
     let mut s = format!(
         "Series against simulation about phi0 = {} ({})\n",
-        r.phi0, r.definition
+        r.phi0_label, r.definition
     );
     for (name, c) in [
         ("v (constraint-free velocity, eq 13)", &r.v),

@@ -356,6 +356,13 @@ fn map_writes_png_and_csv() {
         png.to_str().unwrap(),
     ]);
     assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
+    assert!(
+        String::from_utf8_lossy(&r.stdout).contains(
+            "coefficients of v about phi0 = pi over kappa in [0, 3] and alpha in [0.01, 0.99], 60 x 40 cells; fixed: beta1 = 0, beta2 = 0, eta1 = 1, eta2 = 1"
+        ),
+        "{}",
+        String::from_utf8_lossy(&r.stdout)
+    );
     // a marker beyond the plotted range is reported, not drawn at the edge
     let err = String::from_utf8_lossy(&r.stderr);
     assert!(
@@ -807,7 +814,8 @@ fn meanacc_and_reversal_json_have_the_contract_keys() {
         .concat(),
     );
     assert_eq!(m["velocity"], "v");
-    assert_eq!(m["phi0"], "pi");
+    assert_eq!(m["phi0_label"], "pi");
+    assert_eq!(m["phi0"].as_f64(), Some(std::f64::consts::PI));
     let rows = m["rows"].as_array().unwrap();
     assert_eq!(rows.len(), 2);
     for row in rows {
@@ -1218,6 +1226,14 @@ fn sweep_plot_draws_the_sweep_with_its_inputs() {
         svg.to_str().unwrap(),
     ]);
     assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
+    let stdout = String::from_utf8_lossy(&r.stdout);
+    for echoed in [
+        "input: phi = 0 + 0.6 cos(omega t) rad, omega swept: 3 frequencies from 2 to 3 rad/s",
+        "contact: mu = 0.3, d = 0.1 m, g = 9.81 m/s^2, normal forces: vector",
+        "tolerances: rtol = ",
+    ] {
+        assert!(stdout.contains(echoed), "no `{echoed}` in {stdout}");
+    }
     let text = std::fs::read_to_string(&svg).unwrap();
     for shown in [
         "3 frequencies from 2 to 3 rad/s",
@@ -1273,6 +1289,20 @@ fn the_series_commands_echo_their_parameters_and_mark_amplitudes_past_the_radius
         (d["phi"].as_f64(), d["parameters"]["kappa"].as_f64()),
         (Some(0.4), Some(1.8))
     );
+    // phi0 as a number beside its label in every series command's JSON
+    for command in ["coeffs", "meanacc", "reversal", "verify"] {
+        let mut args = vec![command];
+        args.extend(landshark);
+        args.extend(match command {
+            "meanacc" => &["--eps", "0.5", "--json"][..],
+            "verify" => &["--eps", "0.2,0.1", "--json"][..],
+            _ => &["--json"][..],
+        });
+        let v = json(&args);
+        assert_eq!(v["phi0"].as_f64(), Some(std::f64::consts::PI), "{command}");
+        assert_eq!(v["phi0_label"], "pi", "{command}");
+        assert_eq!(v["parameters"]["alpha"].as_f64(), Some(0.57), "{command}");
+    }
     // the Landshark's series converge within 3.19 about pi: eps = 4 lies beyond, 0.5 within
     let mut args = vec!["meanacc"];
     args.extend(landshark);

@@ -186,7 +186,9 @@ pub struct VerifyReport {
     #[serde(flatten)]
     pub v: Convergence,
     pub v1: Convergence,
-    pub phi0: String,
+    /// rad
+    pub phi0: f64,
+    pub phi0_label: String,
     pub parameters: Nondimensional,
     pub definition: &'static str,
 }
@@ -237,7 +239,8 @@ pub fn verify(
                 (a8(Velocity::V1)?, cauchy),
             ],
         ),
-        phi0: phi0.to_string(),
+        phi0: phi0.radians(),
+        phi0_label: phi0.to_string(),
         parameters: *p,
         definition: crate::asymptotics::MEAN_ACCELERATION,
     })

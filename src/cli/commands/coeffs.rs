@@ -49,7 +49,8 @@ pub fn run(o: CoeffsOptions) -> anyhow::Result<()> {
             "eps0_meaning": "eps0 = sqrt(|a2/a4|) (eq 25), where a2 eps^2 + a4 eps^4 changes sign; null where a2 a4 >= 0 (the 4th-order series keeps its sign). v1_eps0 the same with v1_a2, v1_a4. The exact sign changes: `twistcar reversal`",
             "reverses": {"v": c.a2 * c.a4 < 0.0, "v1": c.v1_a2 * c.v1_a4 < 0.0},
             "reverses_meaning": "a2 a4 < 0: by the 4th-order series the direction of motion reverses as the amplitude grows (Fig 5b)",
-            "phi0": o.phi0.to_string(),
+            "phi0": o.phi0.radians(),
+            "phi0_label": o.phi0.to_string(),
             "parameters": p,
             "parameters_si": o.physical,
             "si": si.as_ref().map(|(_, list)| {

@@ -36,11 +36,21 @@ fn map_subtitle(o: &MapOptions, exact: Option<ExactMapKind>) -> String {
         .map(|(_, (name, v))| format!("{name} = {}", h(v)))
         .collect();
     let mut text = format!(
-        "{}; phi0 = {}; {} x {} cells",
-        fixed.join(", "),
+        "coefficients of {} about phi0 = {} over {} in [{}, {}] and {} in [{}, {}], {} x {} cells; fixed: {}",
+        match s.velocity {
+            Velocity::V => "v",
+            Velocity::V1 => "v1",
+        },
         s.phi0,
+        s.x.name(),
+        h(s.x_range.0),
+        h(s.x_range.1),
+        s.y.name(),
+        h(s.y_range.0),
+        h(s.y_range.1),
         s.nx,
-        s.ny
+        s.ny,
+        fixed.join(", ")
     );
     if let Some(ExactMapKind::Reversal { scan, .. }) = exact {
         text += &format!("; {scan} amplitudes scanned per cell");
@@ -61,6 +71,7 @@ fn warn_markers_outside(layout: &crate::figures::render::FigureLayout) {
 }
 
 pub fn run(o: MapOptions) -> anyhow::Result<()> {
+    println!("{}", map_subtitle(&o, o.exact));
     if let Some(kind) = o.exact {
         return exact(&o, kind);
     }

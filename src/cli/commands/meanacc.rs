@@ -52,7 +52,8 @@ pub fn run(o: MeanaccOptions) -> anyhow::Result<()> {
     if o.json {
         let value = serde_json::json!({
             "velocity": velocity,
-            "phi0": o.phi0.to_string(),
+            "phi0": o.phi0.radians(),
+            "phi0_label": o.phi0.to_string(),
             "parameters": p,
             "series_circle": series.circle,
             "radius_of_convergence": radius,

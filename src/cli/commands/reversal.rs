@@ -18,7 +18,8 @@ pub fn run(o: ReversalOptions) -> anyhow::Result<()> {
     let ratio = exact::ratio_radius(&series);
     if o.json {
         let value = serde_json::json!({
-            "phi0": o.phi0.to_string(),
+            "phi0": o.phi0.radians(),
+            "phi0_label": o.phi0.to_string(),
             "velocity": o.velocity,
             "eps_max": o.eps_max,
             "parameters": p,

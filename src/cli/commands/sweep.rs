@@ -8,8 +8,37 @@ use crate::simulation::hybrid::HybridModel;
 use crate::simulation::periodic;
 use crate::simulation::sweep::{self, SweepSummary};
 
+/// The run header of the sweep's vehicle, contact and input, with omega swept (the header's
+/// input line names one omega).
+fn header(o: &SweepOptions) -> Vec<String> {
+    let s = &o.vehicle.steering;
+    let input = format!(
+        "input: phi = {} + {} {}(omega t) rad, omega swept: {} frequencies from {} to {} rad/s",
+        crate::report::phi0_label(s.phi0),
+        crate::report::human(s.eps),
+        match s.phase {
+            crate::simulation::input::Phase::Sin => "sin",
+            crate::simulation::input::Phase::Cos => "cos",
+        },
+        o.frequencies.len(),
+        crate::report::human(o.frequencies[0]),
+        crate::report::human(*o.frequencies.last().expect("a sweep has frequencies")),
+    );
+    crate::report::run_header(&o.vehicle, Some(&o.friction), Some(periodic::TOLERANCES))
+        .lines()
+        .map(|l| {
+            if l.starts_with("input") {
+                input.clone()
+            } else {
+                l.to_string()
+            }
+        })
+        .collect()
+}
+
 pub fn run(o: SweepOptions) -> anyhow::Result<()> {
     print_conversion_note(&o.conversion_note, false);
+    println!("{}", header(&o).join("\n"));
     let omegas = o.shard.of(&o.frequencies);
     let make = |omega: f64| {
         let mut vehicle = o.vehicle;
@@ -49,22 +78,13 @@ pub fn run(o: SweepOptions) -> anyhow::Result<()> {
     }
     if let Some(path) = &o.plot {
         use crate::figures::hybrid_figures::{sweep_panels, sweep_subtitle};
-        let header = crate::report::run_header(&o.vehicle, Some(&o.friction), None);
-        // the header's input line names one omega; the subtitle gives the swept ones
-        let s = &o.vehicle.steering;
-        let input = format!(
-            "input: phi = {} + {} {}(omega t) rad",
-            crate::report::phi0_label(s.phi0),
-            crate::report::human(s.eps),
-            match s.phase {
-                crate::simulation::input::Phase::Sin => "sin",
-                crate::simulation::input::Phase::Cos => "cos",
-            }
-        );
-        let fixed: Vec<&str> = header
-            .lines()
-            .filter(|l| !l.starts_with("input"))
-            .chain([input.as_str()])
+        // the header without its input line's count (the subtitle counts the rows drawn)
+        let fixed: Vec<String> = header(&o)
+            .into_iter()
+            .map(|l| match l.split_once(", omega swept") {
+                Some((input, _)) => input.to_string(),
+                None => l,
+            })
             .collect();
         let subtitle = sweep_subtitle(&fixed.join("; "), &rows);
         let panels = sweep_panels(&rows);
