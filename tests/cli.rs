@@ -248,10 +248,28 @@ fn simulate_writes_csv_and_json() {
     for echoed in ["l₁ = 0.36 m", "φ = π + 0.6 sin(1 t) rad", "rtol = 1e-10"] {
         assert!(text.contains(echoed), "no `{echoed}` in the subtitle");
     }
-    let r = twistcar(&["simulate", "--preset", "robot", "--plot", "run.pdf"]);
+    // and as PDF, the labels as text in the embedded font
+    let pdf = dir.join("run.pdf");
+    let r = twistcar(&[
+        "simulate",
+        "--preset",
+        "robot",
+        "--t-end",
+        "2",
+        "--plot",
+        pdf.to_str().unwrap(),
+    ]);
+    assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
+    let bytes = std::fs::read(&pdf).unwrap();
+    assert!(bytes.starts_with(b"%PDF-"), "not a PDF");
+    assert!(
+        bytes.windows(10).any(|w| w == b"DejaVuSans"),
+        "the PDF does not embed the bundled font"
+    );
+    let r = twistcar(&["simulate", "--preset", "robot", "--plot", "run.jpg"]);
     let err = String::from_utf8_lossy(&r.stderr);
     assert!(
-        !r.status.success() && err.contains("--plot") && err.contains(".svg or .png"),
+        !r.status.success() && err.contains("--plot") && err.contains(".svg, .png or .pdf"),
         "{err}"
     );
     std::fs::remove_dir_all(&dir).unwrap();

@@ -145,7 +145,7 @@ pub enum Command {
         #[arg(long, default_value = "figures")]
         out: std::path::PathBuf,
         /// Picture formats, comma-separated: svg (vector, drawn first), png (rasterised from the
-        /// SVG at twice its pixels).
+        /// SVG at twice its pixels), pdf (converted from the SVG, fonts embedded).
         #[arg(long, value_delimiter = ',', default_value = "svg,png")]
         format: Vec<FormatArg>,
     },
@@ -155,6 +155,7 @@ pub enum Command {
 pub enum FormatArg {
     Svg,
     Png,
+    Pdf,
 }
 
 /// An angle in rad: a number, or pi, pi/N, N*pi, each with an optional minus sign.
@@ -249,8 +250,8 @@ pub struct SimulateArgs {
     /// CSV of every sample.
     #[arg(long)]
     pub out: Option<std::path::PathBuf>,
-    /// Time plot of v1, theta and the constraint forces; SVG or PNG by the extension
-    /// (.svg, .png).
+    /// Time plot of v1, theta and the constraint forces; SVG, PNG or PDF by the extension
+    /// (.svg, .png, .pdf).
     #[arg(long)]
     pub plot: Option<std::path::PathBuf>,
     /// Print the final sample as JSON.
@@ -296,7 +297,7 @@ pub struct SweepArgs {
     #[arg(long, default_value = "sweep.csv")]
     pub out: std::path::PathBuf,
     /// Plot of the sweep (time in each skid state, Delta theta, S and v, W/|S| against omega);
-    /// SVG or PNG by the extension (.svg, .png).
+    /// SVG, PNG or PDF by the extension (.svg, .png, .pdf).
     #[arg(long)]
     pub plot: Option<std::path::PathBuf>,
     /// JSON summary: the skid-state transitions located by bisection on omega (to 1e-4 rad/s),
@@ -361,7 +362,7 @@ pub struct MapArgs {
     /// closer than eps-max/scan can be missed in pairs).
     #[arg(long, default_value_t = 64)]
     pub scan: usize,
-    /// The map's picture; SVG or PNG by the extension (.svg, .png).
+    /// The map's picture; SVG, PNG or PDF by the extension (.svg, .png, .pdf).
     #[arg(long, default_value = "map.png")]
     pub out: std::path::PathBuf,
     /// CSV output (default: the PNG's stem with .csv).

@@ -96,7 +96,7 @@ fn output_file(path: &Path, flag: &'static str) -> Result<PathBuf> {
     Ok(path.to_path_buf())
 }
 
-/// A picture's path: a writable file ending in .svg or .png (its format).
+/// A picture's path: a writable file ending in .svg, .png or .pdf (its format).
 fn picture_file(path: &Path, flag: &'static str) -> Result<PathBuf> {
     crate::figures::render::Formats::from_extension(path).map_err(|e| invalid(flag, e))?;
     output_file(path, flag)

@@ -250,8 +250,10 @@ fn draw_panel(
         for k in 1..=row.len() {
             if k == row.len() || row[k].2 != row[start].2 {
                 let (x0, y0) = (row[start].0 - 0.5 * dx, row[start].1 - 0.5 * dy);
-                let x1 = (row[k - 1].0 - 0.5 * dx + dx * sx as f64).min(s.x_range.1);
-                let y1 = (y0 + dy * sy as f64).min(s.y_range.1);
+                // each run reaches half a cell into the next run and row, which are drawn
+                // after it: anti-aliased edges that merely touch leave faint seams
+                let x1 = (row[k - 1].0 - 0.5 * dx + dx * sx as f64 + 0.5 * dx).min(s.x_range.1);
+                let y1 = (y0 + dy * sy as f64 + 0.5 * dy).min(s.y_range.1);
                 rects.push(Rectangle::new([(x0, y0), (x1, y1)], row[start].2.filled()));
                 start = k;
             }

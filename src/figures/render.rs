@@ -1,9 +1,11 @@
 //! The one way a figure is made: drawn once as SVG (plotters' SVG backend), then rasterised to
-//! an anti-aliased PNG at [`PNG_SCALE`] times the SVG's size, both written atomically.
+//! an anti-aliased PNG at [`PNG_SCALE`] times the SVG's size and, if asked, converted to PDF,
+//! each written atomically.
 //!
 //! The rasteriser is resvg: pure Rust (nothing to install on a fresh machine), anti-aliased
 //! (tiny-skia), deterministic, and it takes the bundled font from memory, so no system font is
-//! ever looked up. Every panel reports where its legend went and how many plotted points the
+//! ever looked up. The PDF comes from svg2pdf (the Typst project's converter, on the same usvg
+//! tree), which embeds the subset of the bundled font the labels use, so the text stays text. Every panel reports where its legend went and how many plotted points the
 //! legend box covers ([`PanelLayout`]); a figure whose legend covers data is refused.
 
 use super::style::{FONT, FONT_DATA, GREY, SUBTITLE_SIZE, UNIT, px, register_font};
@@ -22,27 +24,23 @@ pub type Area<'a> = DrawingArea<SVGBackend<'a>, Shift>;
 pub struct Formats {
     pub svg: bool,
     pub png: bool,
+    pub pdf: bool,
 }
 
 impl Formats {
-    pub const BOTH: Formats = Formats {
-        svg: true,
-        png: true,
-    };
-
-    /// The one format a path's extension names (`.svg` or `.png`).
+    /// The one format a path's extension names (`.svg`, `.png` or `.pdf`).
     pub fn from_extension(path: &Path) -> Result<Formats, String> {
+        let none = Formats {
+            svg: false,
+            png: false,
+            pdf: false,
+        };
         match path.extension().and_then(|e| e.to_str()) {
-            Some(e) if e.eq_ignore_ascii_case("svg") => Ok(Formats {
-                svg: true,
-                png: false,
-            }),
-            Some(e) if e.eq_ignore_ascii_case("png") => Ok(Formats {
-                svg: false,
-                png: true,
-            }),
+            Some(e) if e.eq_ignore_ascii_case("svg") => Ok(Formats { svg: true, ..none }),
+            Some(e) if e.eq_ignore_ascii_case("png") => Ok(Formats { png: true, ..none }),
+            Some(e) if e.eq_ignore_ascii_case("pdf") => Ok(Formats { pdf: true, ..none }),
             _ => Err(format!(
-                "`{}` must end in .svg or .png (the picture's format)",
+                "`{}` must end in .svg, .png or .pdf (the picture's format)",
                 path.display()
             )),
         }
@@ -122,7 +120,8 @@ pub fn covered(legend: &Rect, data: &[(i32, i32)]) -> usize {
 pub struct FigureLayout {
     pub stem: String,
     pub svg_size: (u32, u32),
-    pub png_size: (u32, u32),
+    /// Where a PNG was written.
+    pub png_size: Option<(u32, u32)>,
     pub panels: Vec<PanelLayout>,
 }
 
@@ -237,8 +236,19 @@ pub fn rasterise(svg: &str, scale: u32) -> anyhow::Result<Vec<u8>> {
     pixmap.encode_png().context("PNG encoding failed")
 }
 
-/// Writes the figure as `<stem>.svg` and/or `<stem>.png` (each atomically; no file is touched
-/// unless the drawing and rasterising succeeded).
+/// The SVG as PDF, its text in the embedded subset of the bundled font; a pixel is a CSS
+/// pixel (1/96 in), as in the SVG.
+pub fn to_pdf(svg: &str) -> anyhow::Result<Vec<u8>> {
+    svg2pdf::to_pdf(
+        &parse_svg(svg)?,
+        svg2pdf::ConversionOptions::default(),
+        svg2pdf::PageOptions { dpi: 96.0 },
+    )
+    .map_err(|e| anyhow::anyhow!("PDF conversion failed: {e}"))
+}
+
+/// Writes the figure as `<stem>.svg`, `.png` and/or `.pdf` (each atomically; no file is
+/// touched unless the drawing, rasterising and converting succeeded).
 pub fn write_figure(
     stem: &Path,
     formats: Formats,
@@ -252,16 +262,23 @@ pub fn write_figure(
     } else {
         None
     };
+    let pdf = if formats.pdf {
+        Some(to_pdf(&svg)?)
+    } else {
+        None
+    };
     let mut files = vec![];
     if formats.svg {
         let path = stem.with_extension("svg");
         crate::io::write_atomic(&path, svg.as_bytes())?;
         files.push(path);
     }
-    if let Some(png) = png {
-        let path = stem.with_extension("png");
-        crate::io::write_atomic(&path, &png)?;
-        files.push(path);
+    for (bytes, extension) in [(png, "png"), (pdf, "pdf")] {
+        if let Some(bytes) = bytes {
+            let path = stem.with_extension(extension);
+            crate::io::write_atomic(&path, &bytes)?;
+            files.push(path);
+        }
     }
     let layout = FigureLayout {
         stem: stem
@@ -269,7 +286,9 @@ pub fn write_figure(
             .map(|s| s.to_string_lossy().into_owned())
             .unwrap_or_default(),
         svg_size: size,
-        png_size: (size.0 * PNG_SCALE, size.1 * PNG_SCALE),
+        png_size: formats
+            .png
+            .then_some((size.0 * PNG_SCALE, size.1 * PNG_SCALE)),
         panels,
     };
     Ok((files, layout))
@@ -368,9 +387,11 @@ mod tests {
             Formats::from_extension(Path::new("a.SVG")),
             Ok(Formats {
                 svg: true,
-                png: false
+                png: false,
+                pdf: false
             })
         );
-        assert!(Formats::from_extension(Path::new("a.pdf")).is_err());
+        assert!(Formats::from_extension(Path::new("a.pdf")).unwrap().pdf);
+        assert!(Formats::from_extension(Path::new("a.jpg")).is_err());
     }
 }

@@ -74,6 +74,7 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
             crate::figures::render::Formats {
                 svg: format.contains(&super::args::FormatArg::Svg),
                 png: format.contains(&super::args::FormatArg::Png),
+                pdf: format.contains(&super::args::FormatArg::Pdf),
             },
         ),
     }
