@@ -217,6 +217,8 @@ pub fn run_inputs(
                 crate::simulation::input::Phase::Sin => "phi = phi0 + eps sin(omega t)",
                 crate::simulation::input::Phase::Cos => "phi = phi0 + eps cos(omega t)",
             },
+            "links_fold": s.links_fold(),
+            "links_fold_meaning": LINKS_FOLD,
         },
         "contact": friction,
         "tolerances": tolerances.map(|t| serde_json::json!({"rtol": t.rtol, "atol": t.atol})),
@@ -247,6 +249,8 @@ pub fn human(x: f64) -> String {
 
 /// The short text header of a run: the vehicle (SI and eq 10), the input, the contact model and
 /// the tolerances, rounded for people.
+const LINKS_FOLD: &str = "phi(t) passes 0 (mod 2 pi), where the links lie over each other (the front axle back along the rear link; phi = pi is straight); the model has no contact between the links and lets them pass";
+
 /// A dimensional vehicle in one line, rounded for people ([`human`]).
 pub fn vehicle_si(p: &crate::params::Physical) -> String {
     let h = human;
@@ -290,6 +294,9 @@ pub fn run_header(
         h(s.omega),
         h(s.omega),
     );
+    if s.links_fold() {
+        text += &format!("  note: {LINKS_FOLD}\n");
+    }
     if let Some(f) = friction {
         text += &format!(
             "contact: mu = {}, d = {} m, g = {} m/s^2, normal forces: {}\n",

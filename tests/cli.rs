@@ -1342,3 +1342,24 @@ fn the_series_commands_echo_their_parameters_and_mark_amplitudes_past_the_radius
         .collect();
     assert_eq!(beyond, [false, true], "{m}");
 }
+
+#[test]
+fn a_run_whose_steering_passes_the_folded_configuration_says_so() {
+    let out = |eps: &str| {
+        let r = twistcar(&[
+            "simulate", "--preset", "robot", "--eps", eps, "--t-end", "1",
+        ]);
+        assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
+        String::from_utf8_lossy(&r.stdout).into_owned()
+    };
+    // about phi0 = pi the links lie over each other once eps reaches pi
+    assert!(
+        out("3.5")
+            .contains("note: phi(t) passes 0 (mod 2 pi), where the links lie over each other")
+    );
+    assert!(!out("0.6").contains("links lie over each other"));
+    let v = json(&[
+        "simulate", "--preset", "robot", "--eps", "3.5", "--t-end", "1", "--json",
+    ]);
+    assert_eq!(v["parameters"]["steering"]["links_fold"], true, "{v}");
+}

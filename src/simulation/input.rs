@@ -29,6 +29,15 @@ impl Steering {
         }
     }
 
+    /// Whether phi(t) passes 0 (mod 2 pi), where the links lie over each other: the front axle
+    /// p2 = joint - l2 e2 then lies back along the rear link (phi = pi is the straightened
+    /// vehicle, Section 2). The model has no contact between the links: they pass each other.
+    pub fn links_fold(&self) -> bool {
+        let tau = std::f64::consts::TAU;
+        let k = ((self.phi0 - self.eps) / tau).ceil();
+        k * tau <= self.phi0 + self.eps
+    }
+
     /// (phi, phi', phi'') at time t.
     pub fn at(&self, t: f64) -> (f64, f64, f64) {
         let (s, c) = crate::model::sin_cos(self.omega * t);
