@@ -120,12 +120,14 @@ pub enum Command {
         json: bool,
     },
     /// Reversal-region map over two nondimensional parameters: signs of a2, a4 and the region
-    /// a2 a4 < 0 where the direction of motion reverses with the amplitude. A picture (SVG, PNG or PDF) and a CSV.
+    /// a2 a4 < 0 where the direction of motion reverses with the amplitude. A picture (SVG, PNG
+    /// or PDF) and a CSV.
     Map(MapArgs),
     /// Steady periodic motion of the hybrid (friction) model from rest: skid-state fractions,
     /// Delta theta, S, v, W, cost of transport, psi.
     Periodic(PeriodicArgs),
-    /// Frequency sweep of the steady periodic motion, in parallel; one CSV row per frequency, and with --plot a picture of it.
+    /// Frequency sweep of the steady periodic motion, in parallel; one CSV row per frequency, and
+    /// with --plot a picture of it.
     Sweep(SweepArgs),
     /// Time the hot paths in one run; with --peer-python, also the SciPy peers, as ratios.
     Bench {

@@ -1,5 +1,5 @@
-//! `twistcar map`: the reversal-region map over two nondimensional parameters, a picture (SVG, PNG or
-//! PDF) and a CSV.
+//! `twistcar map`: the reversal-region map over two nondimensional parameters, a picture
+//! (SVG, PNG or PDF) and a CSV.
 
 use super::super::options::MapOptions;
 use super::{progress, progress_done};
