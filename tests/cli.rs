@@ -963,14 +963,23 @@ fn a_mistyped_flag_gets_the_nearest_one_and_a_pointer_to_help() {
 
 #[test]
 fn every_missing_vehicle_parameter_is_named_in_one_error() {
-    let r = twistcar(&["coeffs", "--alpha", "0.5", "--phi0", "pi"]);
+    assert_names_missing(
+        &["coeffs", "--alpha", "0.5", "--phi0", "pi"],
+        &["--beta1", "--beta2", "--eta1", "--eta2", "--kappa"],
+        "--alpha",
+    );
+}
+
+/// `args` fails with one error line that names every flag of `missing`, and not `given`.
+fn assert_names_missing(args: &[&str], missing: &[&str], given: &str) {
+    let r = twistcar(args);
     let err = String::from_utf8_lossy(&r.stderr);
-    assert!(!r.status.success());
+    assert!(!r.status.success(), "{args:?}");
     assert_eq!(err.trim().lines().count(), 1, "{err}");
-    for flag in ["--beta1", "--beta2", "--eta1", "--eta2", "--kappa"] {
-        assert!(err.contains(flag), "{flag} not named: {err}");
+    for flag in missing {
+        assert!(err.contains(flag), "{args:?}: {flag} not named: {err}");
     }
-    assert!(!err.contains("--alpha`"), "{err}");
+    assert!(!err.contains(&format!("{given}`")), "{err}");
 }
 
 #[test]
@@ -1081,27 +1090,21 @@ fn simulate_prints_the_exact_and_series_predictions_beside_the_simulated_value()
 
 #[test]
 fn a_simulation_names_every_missing_vehicle_and_input_flag_at_once() {
-    let r = twistcar(&["simulate", "--alpha", "0.5", "--eps", "0.3"]);
-    let err = String::from_utf8_lossy(&r.stderr);
-    assert!(!r.status.success());
-    assert_eq!(err.trim().lines().count(), 1, "{err}");
-    for flag in ["--beta1", "--kappa", "--phi0", "--omega"] {
-        assert!(err.contains(flag), "{flag} not named: {err}");
-    }
-    assert!(!err.contains("--eps`"), "{err}");
+    assert_names_missing(
+        &["simulate", "--alpha", "0.5", "--eps", "0.3"],
+        &["--beta1", "--kappa", "--phi0", "--omega"],
+        "--eps",
+    );
 }
 
 #[test]
 fn a_hybrid_run_names_the_missing_friction_flags_with_the_vehicle_ones() {
     for command in ["periodic", "sweep"] {
-        let r = twistcar(&[command, "--alpha", "0.5", "--eps", "0.3", "--mu", "0.3"]);
-        let err = String::from_utf8_lossy(&r.stderr);
-        assert!(!r.status.success());
-        assert_eq!(err.trim().lines().count(), 1, "{err}");
-        for flag in ["--beta1", "--kappa", "--phi0", "--d"] {
-            assert!(err.contains(flag), "{command}: {flag} not named: {err}");
-        }
-        assert!(!err.contains("--mu`"), "{err}");
+        assert_names_missing(
+            &[command, "--alpha", "0.5", "--eps", "0.3", "--mu", "0.3"],
+            &["--beta1", "--kappa", "--phi0", "--d"],
+            "--mu",
+        );
     }
 }
 
@@ -1331,7 +1334,7 @@ fn the_series_commands_echo_their_parameters_and_mark_amplitudes_past_the_radius
         .filter(|l| l.contains("beyond the radius of convergence 3.19"))
         .collect();
     assert_eq!(marked.len(), 1, "{out}");
-    assert!(marked[0].trim_start().starts_with("4.0"), "{out}");
+    assert!(marked[0].trim_start().starts_with("4 "), "{out}");
     args.push("--json");
     let m = json(&args);
     let beyond: Vec<bool> = m["rows"]

@@ -97,13 +97,14 @@ pub fn run(o: MapOptions) -> anyhow::Result<()> {
     )?;
     warn_markers_outside(&layout);
     println!(
-        "{} x {} cells in {:.3} s: a2 a4 < 0 on {:.2}% of the map; wrote {} and {}",
+        "{} x {} cells in {:.3} s: a2 a4 < 0 on {:.2}% of the map; wrote {}, {} and {}",
         o.spec.nx,
         o.spec.ny,
         compute_time.as_secs_f64(),
         100.0 * m.reversal_fraction(),
         o.picture.display(),
-        o.csv.display()
+        o.csv.display(),
+        crate::io::sidecar_path(&o.csv).display()
     );
     Ok(())
 }
@@ -169,13 +170,14 @@ fn exact(o: &MapOptions, kind: ExactMapKind) -> anyhow::Result<()> {
         }
     };
     println!(
-        "{} x {} cells in {:.3} s: {summary}; {} cells failed (shown black); wrote {} and {}",
+        "{} x {} cells in {:.3} s: {summary}; {} cells failed (shown black); wrote {}, {} and {}",
         o.spec.nx,
         o.spec.ny,
         compute_time.as_secs_f64(),
         m.failed(),
         o.picture.display(),
-        o.csv.display()
+        o.csv.display(),
+        crate::io::sidecar_path(&o.csv).display()
     );
     Ok(())
 }

@@ -100,7 +100,7 @@ pub fn run(o: MeanaccOptions) -> anyhow::Result<()> {
             .collect();
         println!(
             "{:>10} {:>22.15e} {:>9.1e}  {}{}{}",
-            row["eps"],
+            crate::report::human(row["eps"].as_f64().unwrap_or(f64::NAN)),
             row["exact"].as_f64().unwrap_or(f64::NAN),
             row["exact_error"].as_f64().unwrap_or(f64::NAN),
             series.join(" "),
