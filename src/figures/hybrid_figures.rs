@@ -221,8 +221,9 @@ pub fn fig7(out: &mut Output) -> anyhow::Result<()> {
 
 /// The four sweep panels: (a) the time in each skid state, (b) Delta theta, (c) S and v,
 /// (d) W/|S|, against omega; a frequency without a steady state is a gap in every curve and a
-/// cross on the axis; the optima of the practical range ([`sweep::optima`]) marked.
-pub fn sweep_panels(rows: &[SweepRow]) -> [Panel; 4] {
+/// cross on the axis; the optima of the practical range ([`sweep::optima`]) marked. `labels`
+/// start the panels' titles.
+pub fn sweep_panels(rows: &[SweepRow], labels: [&str; 4]) -> [Panel; 4] {
     let failures: Vec<f64> = rows
         .iter()
         .filter(|r| r.problem().is_some())
@@ -234,7 +235,7 @@ pub fn sweep_panels(rows: &[SweepRow]) -> [Panel; 4] {
             .collect::<Vec<_>>()
     };
     let mut a = Panel::new(
-        "(a) time in each skid state",
+        format!("{} time in each skid state", labels[0]),
         "omega [rad/s]",
         "time in the state [% of the period]",
     );
@@ -263,7 +264,10 @@ pub fn sweep_panels(rows: &[SweepRow]) -> [Panel; 4] {
         ));
     }
     let mut b = Panel::new(
-        "(b) Delta theta = max theta − min theta over a steady period",
+        format!(
+            "{} Delta theta = max theta − min theta over a steady period",
+            labels[1]
+        ),
         "omega [rad/s]",
         "Delta theta [deg]",
     );
@@ -274,7 +278,7 @@ pub fn sweep_panels(rows: &[SweepRow]) -> [Panel; 4] {
         Stroke::Solid,
     ));
     let mut c = Panel::new(
-        "(c) displacement per cycle S and mean speed v",
+        format!("{} displacement per cycle S and mean speed v", labels[2]),
         "omega [rad/s]",
         "S [m], v [m/s]",
     );
@@ -291,7 +295,7 @@ pub fn sweep_panels(rows: &[SweepRow]) -> [Panel; 4] {
         Stroke::Dashed,
     ));
     let mut d = Panel::new(
-        "(d) cost of transport W / |S|",
+        format!("{} cost of transport W / |S|", labels[3]),
         "omega [rad/s]",
         "W / |S| [J/m]",
     );
@@ -350,7 +354,10 @@ pub fn fig8_fig9(
         csv += &row.csv();
         csv += "\n";
     }
-    let [mut a, mut b, mut c, mut d] = sweep_panels(rows);
+    let [mut a, mut b, c, d] = sweep_panels(
+        rows,
+        ["Fig. 8 (a)", "Fig. 8 (b)", "Fig. 9 (a)", "Fig. 9 (b)"],
+    );
     for p in [&mut a, &mut b] {
         p.mark(
             crate::scenarios::FIG6_OMEGA,
@@ -361,14 +368,6 @@ pub fn fig8_fig9(
             format!("omega = {} (Fig. 7)", crate::scenarios::FIG7_OMEGA),
             PALETTE[6],
         );
-    }
-    for (p, title) in [
-        (&mut a, "Fig. 8 (a)"),
-        (&mut b, "Fig. 8 (b)"),
-        (&mut c, "Fig. 9 (a)"),
-        (&mut d, "Fig. 9 (b)"),
-    ] {
-        p.title = format!("{title}{}", &p.title[3..]);
     }
     let subtitle = sweep_subtitle(
         &format!(

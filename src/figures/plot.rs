@@ -417,7 +417,7 @@ fn data_pixels(chart: &Chart, panel: &Panel) -> Vec<(i32, i32)> {
             line(only, only);
         }
     }
-    let (x_range, y_range) = (chart.x_range(), chart.y_range());
+    let y_range = chart.y_range();
     for m in &panel.marks {
         line(
             chart.backend_coord(&(m.x, y_range.start)),
@@ -443,7 +443,6 @@ fn data_pixels(chart: &Chart, panel: &Panel) -> Vec<(i32, i32)> {
     for &x in &panel.failures {
         marker(x, bottom);
     }
-    let _ = x_range;
     out
 }
 

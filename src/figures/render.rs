@@ -60,14 +60,6 @@ impl Rect {
     pub fn contains(&self, (x, y): (i32, i32)) -> bool {
         (self.x0..=self.x1).contains(&x) && (self.y0..=self.y1).contains(&y)
     }
-    pub fn translate(self, (dx, dy): (i32, i32)) -> Rect {
-        Rect {
-            x0: self.x0 + dx,
-            y0: self.y0 + dy,
-            x1: self.x1 + dx,
-            y1: self.y1 + dy,
-        }
-    }
 }
 
 /// Where a panel's legend went, checked against everything the panel plots.

@@ -156,16 +156,6 @@ pub fn superscript(n: i32) -> String {
     }
 }
 
-/// A number for a label in running text: the given decimals, a minus sign, and no "-0".
-pub fn number(v: f64, decimals: usize) -> String {
-    Ticks {
-        values: vec![],
-        decimals,
-        exponent: 0,
-    }
-    .label(v)
-}
-
 /// `v` to `digits` significant digits for a subtitle or an annotation, trailing zeros dropped,
 /// with a power of ten below 1e-3 or from 1e5: 0.0006919166 is 6.919×10⁻⁴.
 pub fn significant(v: f64, digits: usize) -> String {

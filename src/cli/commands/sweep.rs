@@ -87,7 +87,7 @@ pub fn run(o: SweepOptions) -> anyhow::Result<()> {
             })
             .collect();
         let subtitle = sweep_subtitle(&fixed.join("; "), &rows);
-        let panels = sweep_panels(&rows);
+        let panels = sweep_panels(&rows, ["(a)", "(b)", "(c)", "(d)"]);
         crate::figures::render::write_picture(path, (1000, 1900), &subtitle, |area| {
             crate::figures::plot::draw(area, 4, 1, &panels)
         })?;
