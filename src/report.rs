@@ -253,18 +253,30 @@ const LINKS_FOLD: &str = "phi(t) passes 0 (mod 2 pi), where the links lie over e
 
 /// A dimensional vehicle in one line, rounded for people ([`human`]).
 pub fn vehicle_si(p: &crate::params::Physical) -> String {
-    let h = human;
-    format!(
-        "l1 = {} m, l2 = {} m, b1 = {} m, b2 = {} m, m1 = {} kg, m2 = {} kg, J1 = {} kg m^2, J2 = {} kg m^2",
-        h(p.l1),
-        h(p.l2),
-        h(p.b1),
-        h(p.b2),
-        h(p.m1),
-        h(p.m2),
-        h(p.j1),
-        h(p.j2)
-    )
+    vehicle_with(p, human, &[])
+}
+
+/// A dimensional vehicle in one line, each value through `number`, the `omitted` ones left out.
+pub fn vehicle_with(
+    p: &crate::params::Physical,
+    number: impl Fn(f64) -> String,
+    omitted: &[&str],
+) -> String {
+    [
+        ("l1", p.l1, "m"),
+        ("l2", p.l2, "m"),
+        ("b1", p.b1, "m"),
+        ("b2", p.b2, "m"),
+        ("m1", p.m1, "kg"),
+        ("m2", p.m2, "kg"),
+        ("J1", p.j1, "kg m^2"),
+        ("J2", p.j2, "kg m^2"),
+    ]
+    .iter()
+    .filter(|(name, _, _)| !omitted.contains(name))
+    .map(|(name, v, unit)| format!("{name} = {} {unit}", number(*v)))
+    .collect::<Vec<_>>()
+    .join(", ")
 }
 
 pub fn run_header(

@@ -8,6 +8,13 @@ fn twistcar(args: &[&str]) -> Output {
         .unwrap()
 }
 
+/// The folder `twistcar-<name>-<pid>` in the temp dir, created if missing.
+fn scratch_dir(name: &str) -> std::path::PathBuf {
+    let dir = std::env::temp_dir().join(format!("twistcar-{name}-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
 fn json(args: &[&str]) -> serde_json::Value {
     let out = twistcar(args);
     assert!(
@@ -202,8 +209,7 @@ fn errata_json_lists_the_required_ids() {
 
 #[test]
 fn simulate_writes_csv_and_json() {
-    let dir = std::env::temp_dir().join(format!("twistcar-sim-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = scratch_dir("sim");
     let csv = dir.join("run.csv");
     let png = dir.join("run.png");
     let v = json(&[
@@ -277,8 +283,7 @@ fn simulate_writes_csv_and_json() {
 
 #[test]
 fn bad_simulation_input_is_refused_and_leaves_no_file() {
-    let dir = std::env::temp_dir().join(format!("twistcar-bad-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = scratch_dir("bad");
     let out = dir.join("x.csv");
     let o = out.to_str().unwrap();
     let cases: [(&[&str], &str); 6] = [
@@ -345,8 +350,7 @@ fn verify_json_has_the_contract_keys_and_good_slopes() {
 
 #[test]
 fn map_writes_png_and_csv() {
-    let dir = std::env::temp_dir().join(format!("twistcar-map-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = scratch_dir("map");
     let png = dir.join("m.png");
     let r = twistcar(&[
         "map",
@@ -444,8 +448,7 @@ fn periodic_json_has_the_contract_keys() {
 
 #[test]
 fn sweep_shards_concatenate_to_the_whole() {
-    let dir = std::env::temp_dir().join(format!("twistcar-sweep-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = scratch_dir("sweep");
     let p = |name: &str| dir.join(name).to_str().unwrap().to_string();
     let base = [
         "sweep",
@@ -613,8 +616,7 @@ fn nondimensional_flags_on_a_dimensional_preset_are_converted_and_announced() {
 
 #[test]
 fn more_bad_input_is_refused_naming_the_flag_and_leaves_no_file() {
-    let dir = std::env::temp_dir().join(format!("twistcar-bad2-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = scratch_dir("bad2");
     let (png, csv, summary) = (dir.join("m.png"), dir.join("s.csv"), dir.join("s.json"));
     let (png, csv) = (png.to_str().unwrap(), csv.to_str().unwrap());
     let file = dir.join("a-file");
@@ -713,8 +715,7 @@ fn more_bad_input_is_refused_naming_the_flag_and_leaves_no_file() {
 /// transitions, the optima inside the practical range and the failed frequencies.
 #[test]
 fn sweep_summary_has_transitions_optima_and_failures() {
-    let dir = std::env::temp_dir().join(format!("twistcar-sum-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = scratch_dir("sum");
     // s.json is the CSV's sidecar: a summary there is refused
     let (csv, summary) = (dir.join("s.csv"), dir.join("s.json"));
     assert_refused(
@@ -879,8 +880,7 @@ fn meanacc_and_reversal_json_have_the_contract_keys() {
 
 #[test]
 fn exact_maps_write_png_and_csv_beside_the_series_map() {
-    let dir = std::env::temp_dir().join(format!("twistcar-exact-map-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = scratch_dir("exact-map");
     let base = [
         "map",
         "--preset",
@@ -984,8 +984,7 @@ fn assert_names_missing(args: &[&str], missing: &[&str], given: &str) {
 
 #[test]
 fn csv_numbers_are_shortest_round_trip_and_grid_times_exact() {
-    let dir = std::env::temp_dir().join(format!("twistcar-csvnum-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = scratch_dir("csvnum");
     let csv = dir.join("run.csv");
     let r = twistcar(&[
         "simulate",
@@ -1110,8 +1109,7 @@ fn a_hybrid_run_names_the_missing_friction_flags_with_the_vehicle_ones() {
 
 #[test]
 fn a_simulation_csv_has_a_sidecar_with_its_inputs_and_column_units() {
-    let dir = std::env::temp_dir().join(format!("twistcar-sidecar-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = scratch_dir("sidecar");
     let csv = dir.join("run.csv");
     let r = twistcar(&[
         "simulate",
@@ -1150,8 +1148,7 @@ fn a_simulation_csv_has_a_sidecar_with_its_inputs_and_column_units() {
 
 #[test]
 fn map_and_exact_map_csvs_have_sidecars_matching_their_headers() {
-    let dir = std::env::temp_dir().join(format!("twistcar-mapsidecar-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = scratch_dir("mapsidecar");
     for extra in [&[][..], &["--exact", "--eps", "1"][..]] {
         let png = dir.join("m.png");
         let mut args = vec![
@@ -1228,8 +1225,7 @@ fn read_sidecar(path: &std::path::Path) -> (serde_json::Value, String) {
 
 #[test]
 fn sweep_plot_draws_the_sweep_with_its_inputs() {
-    let dir = std::env::temp_dir().join(format!("twistcar-sweep-plot-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = scratch_dir("sweep-plot");
     let (csv, svg) = (dir.join("s.csv"), dir.join("s.svg"));
     let r = twistcar(&[
         "sweep",

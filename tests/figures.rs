@@ -1,6 +1,7 @@
 //! Every figure `twistcar figures` writes: valid SVG with Unicode math labels set in glyphs the
 //! bundled font has, a PNG of the stated size, legends that cover no plotted point, the same
-//! bytes on a second run, and a place in the README's gallery.
+//! bytes on a second run, and a place in the README's gallery; and the committed
+//! `figures/summary.json` (the README's numbers) is what a fresh run computes.
 
 use serde_json::Value;
 use std::path::{Path, PathBuf};
@@ -16,6 +17,32 @@ fn figures_into(dir: &Path) -> Value {
         String::from_utf8_lossy(&out.stderr)
     );
     serde_json::from_str(&std::fs::read_to_string(dir.join("summary.json")).unwrap()).unwrap()
+}
+
+/// Equal up to rounding: numbers to 1e-9 relative, everything else exactly.
+fn same(a: &Value, b: &Value, at: &str) {
+    match (a, b) {
+        (Value::Number(x), Value::Number(y)) => {
+            let (x, y) = (x.as_f64().unwrap(), y.as_f64().unwrap());
+            assert!(
+                (x - y).abs() <= 1e-9 * x.abs().max(y.abs()),
+                "{at}: {x} vs {y}"
+            );
+        }
+        (Value::Object(x), Value::Object(y)) => {
+            assert_eq!(x.len(), y.len(), "{at}: keys differ");
+            for (k, v) in x {
+                same(v, &y[k], &format!("{at}.{k}"));
+            }
+        }
+        (Value::Array(x), Value::Array(y)) => {
+            assert_eq!(x.len(), y.len(), "{at}: lengths differ");
+            for (i, (v, w)) in x.iter().zip(y).enumerate() {
+                same(v, w, &format!("{at}[{i}]"));
+            }
+        }
+        _ => assert_eq!(a, b, "{at}"),
+    }
 }
 
 fn temp(name: &str) -> PathBuf {
@@ -47,12 +74,19 @@ const ASCII_MATH: [&str; 14] = [
     "sigma_i", "phi0", "mu", "Delta",
 ];
 
+/// Two fresh runs: each figure checked, the runs byte-identical, the first run's summary equal
+/// to the committed one (up to 1e-9 relative in numbers), every CSV with its sidecar.
 #[test]
 fn every_figure_is_valid_svg_and_png_with_unicode_labels_and_clear_legends() {
     let (a, b) = (temp("a"), temp("b"));
     let summary = figures_into(&a);
     let second = figures_into(&b);
     assert_eq!(summary["figures"], second["figures"]);
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let committed: Value =
+        serde_json::from_str(&std::fs::read_to_string(root.join("figures/summary.json")).unwrap())
+            .unwrap();
+    same(&summary, &committed, "summary");
     let font = ttf_parser::Face::parse(include_bytes!("../src/figures/DejaVuSans.ttf"), 0).unwrap();
     let figures = summary["figures"].as_array().unwrap();
     assert!(figures.len() >= 11, "{} figures", figures.len());

@@ -1,5 +1,5 @@
 //! The README quotes only computed numbers: those of `figures/summary.json` (written by
-//! `twistcar figures`, checked here to be what the current code computes) and of
+//! `twistcar figures`; `tests/figures.rs` checks it is what the current code computes) and of
 //! `benches/last_run.json` (written by `twistcar bench --json`, with the machine it ran on).
 use serde_json::Value;
 use std::path::Path;
@@ -10,32 +10,6 @@ fn read_json(path: &Path) -> Value {
 
 fn root() -> &'static Path {
     Path::new(env!("CARGO_MANIFEST_DIR"))
-}
-
-/// Equal up to rounding: numbers to 1e-9 relative, everything else exactly.
-fn same(a: &Value, b: &Value, at: &str) {
-    match (a, b) {
-        (Value::Number(x), Value::Number(y)) => {
-            let (x, y) = (x.as_f64().unwrap(), y.as_f64().unwrap());
-            assert!(
-                (x - y).abs() <= 1e-9 * x.abs().max(y.abs()),
-                "{at}: {x} vs {y}"
-            );
-        }
-        (Value::Object(x), Value::Object(y)) => {
-            assert_eq!(x.len(), y.len(), "{at}: keys differ");
-            for (k, v) in x {
-                same(v, &y[k], &format!("{at}.{k}"));
-            }
-        }
-        (Value::Array(x), Value::Array(y)) => {
-            assert_eq!(x.len(), y.len(), "{at}: lengths differ");
-            for (i, (v, w)) in x.iter().zip(y).enumerate() {
-                same(v, w, &format!("{at}[{i}]"));
-            }
-        }
-        _ => assert_eq!(a, b, "{at}"),
-    }
 }
 
 /// A located transition as the README prints it.
@@ -201,24 +175,4 @@ fn readme_numbers_are_the_computed_ones() {
         .filter(|s| !readme.contains(s.as_str()))
         .collect();
     assert!(missing.is_empty(), "README lacks:\n{}", missing.join("\n"));
-}
-
-/// The committed summary is what the current code computes: `twistcar figures` into a fresh
-/// folder gives the same numbers.
-#[test]
-fn committed_figure_summary_is_current() {
-    let dir = std::env::temp_dir().join(format!("twistcar-readme-{}", std::process::id()));
-    let out = std::process::Command::new(env!("CARGO_BIN_EXE_twistcar"))
-        .args(["figures", "--out", dir.to_str().unwrap()])
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let fresh = read_json(&dir.join("summary.json"));
-    let committed = read_json(&root().join("figures/summary.json"));
-    same(&fresh, &committed, "summary");
-    std::fs::remove_dir_all(&dir).unwrap();
 }

@@ -187,11 +187,7 @@ fn reversal_shades(map: &ExactMap, eps_max: f64) -> (Vec<Shade>, Vec<(Swatch, St
 fn marker_swatch(k: usize) -> Swatch {
     let colours = [PALETTE[6], PALETTE[1], PALETTE[0], PALETTE[3]];
     let c = colours[k % colours.len()];
-    match (k / colours.len() + k) % 3 {
-        0 => Swatch::Cross(c),
-        1 => Swatch::Circle(c),
-        _ => Swatch::Triangle(c),
-    }
+    [Swatch::Cross(c), Swatch::Circle(c), Swatch::Triangle(c)][k % 3]
 }
 
 /// One map panel: cells shaded (runs of equal colour in a row as one rectangle), markers, and

@@ -62,21 +62,7 @@ pub fn write_all(
 
 /// A vehicle's SI parameters for a subtitle, leaving out the `varied` ones.
 pub fn vehicle_line(p: &Physical, varied: &[&str]) -> String {
-    [
-        ("l1", p.l1, "m"),
-        ("l2", p.l2, "m"),
-        ("b1", p.b1, "m"),
-        ("b2", p.b2, "m"),
-        ("m1", p.m1, "kg"),
-        ("m2", p.m2, "kg"),
-        ("J1", p.j1, "kg m^2"),
-        ("J2", p.j2, "kg m^2"),
-    ]
-    .iter()
-    .filter(|(name, _, _)| !varied.contains(name))
-    .map(|(name, v, unit)| format!("{name} = {} {unit}", significant(*v, 4)))
-    .collect::<Vec<_>>()
-    .join(", ")
+    crate::report::vehicle_with(p, |v| significant(v, 4), varied)
 }
 
 /// A steering input for a subtitle: phi = phi0 + eps cos(omega t) (or sin).

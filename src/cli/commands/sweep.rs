@@ -8,27 +8,14 @@ use crate::simulation::hybrid::HybridModel;
 use crate::simulation::periodic;
 use crate::simulation::sweep::{self, SweepSummary};
 
-/// The run header of the sweep's vehicle, contact and input, with omega swept (the header's
-/// input line names one omega).
-fn header(o: &SweepOptions) -> Vec<String> {
-    let s = &o.vehicle.steering;
-    let input = format!(
-        "input: phi = {} + {} {}(omega t) rad, omega swept: {} frequencies from {} to {} rad/s",
-        crate::report::phi0_label(s.phi0),
-        crate::report::human(s.eps),
-        match s.phase {
-            crate::simulation::input::Phase::Sin => "sin",
-            crate::simulation::input::Phase::Cos => "cos",
-        },
-        o.frequencies.len(),
-        crate::report::human(o.frequencies[0]),
-        crate::report::human(*o.frequencies.last().expect("a sweep has frequencies")),
-    );
+/// The run header of the sweep's vehicle, contact and tolerances with `input` for its input
+/// line (the run header's names one omega).
+fn header(o: &SweepOptions, input: &str) -> Vec<String> {
     crate::report::run_header(&o.vehicle, Some(&o.friction), Some(periodic::TOLERANCES))
         .lines()
         .map(|l| {
             if l.starts_with("input") {
-                input.clone()
+                input.to_string()
             } else {
                 l.to_string()
             }
@@ -36,9 +23,30 @@ fn header(o: &SweepOptions) -> Vec<String> {
         .collect()
 }
 
+/// The steering input with omega left open.
+fn swept_input(o: &SweepOptions) -> String {
+    let s = &o.vehicle.steering;
+    format!(
+        "input: phi = {} + {} {}(omega t) rad",
+        crate::report::phi0_label(s.phi0),
+        crate::report::human(s.eps),
+        match s.phase {
+            crate::simulation::input::Phase::Sin => "sin",
+            crate::simulation::input::Phase::Cos => "cos",
+        }
+    )
+}
+
 pub fn run(o: SweepOptions) -> anyhow::Result<()> {
     print_conversion_note(&o.conversion_note, false);
-    println!("{}", header(&o).join("\n"));
+    let swept = format!(
+        "{}, omega swept: {} frequencies from {} to {} rad/s",
+        swept_input(&o),
+        o.frequencies.len(),
+        crate::report::human(o.frequencies[0]),
+        crate::report::human(*o.frequencies.last().expect("a sweep has frequencies")),
+    );
+    println!("{}", header(&o, &swept).join("\n"));
     let omegas = o.shard.of(&o.frequencies);
     let make = |omega: f64| {
         let mut vehicle = o.vehicle;
@@ -78,14 +86,8 @@ pub fn run(o: SweepOptions) -> anyhow::Result<()> {
     }
     if let Some(path) = &o.plot {
         use crate::figures::hybrid_figures::{sweep_panels, sweep_subtitle};
-        // the header without its input line's count (the subtitle counts the rows drawn)
-        let fixed: Vec<String> = header(&o)
-            .into_iter()
-            .map(|l| match l.split_once(", omega swept") {
-                Some((input, _)) => input.to_string(),
-                None => l,
-            })
-            .collect();
+        // the subtitle counts the frequencies drawn (this shard's)
+        let fixed = header(&o, &swept_input(&o));
         let subtitle = sweep_subtitle(&fixed.join("; "), &rows);
         let panels = sweep_panels(&rows, ["(a)", "(b)", "(c)", "(d)"]);
         crate::figures::render::write_picture(path, (1000, 1900), &subtitle, |area| {
