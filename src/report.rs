@@ -163,6 +163,7 @@ pub fn periodic_text(r: &crate::simulation::periodic::PeriodicReport) -> String 
          displacement per cycle S = {:.6} m, mean speed v = S/t_p = {:.6} m/s\n\
          input work per cycle W = {:.6} J, dissipation {:.6} J, cost of transport W/|S| = {:.6} J/m\n\
          periods to converge {}, skid-state switches {}, rear wheel lifted {:.1}% of the period (flat model: a negative normal force, which depends on phi only, so the same at every omega)\n\
+         friction bound, largest |lambda|/(mu N) while sticking in the steady period: rear {}, front {}\n\
          checks: energy residual {:.2e}, half-period antisymmetry residual {:.2e}\n",
         r.omega,
         r.psi,
@@ -181,9 +182,47 @@ pub fn periodic_text(r: &crate::simulation::periodic::PeriodicReport) -> String 
             .map_or("none (not converged)".to_string(), |k| k.to_string()),
         r.events,
         100.0 * r.lifted_fraction,
+        friction_ratio_text(r.friction_ratio[0]),
+        friction_ratio_text(r.friction_ratio[1]),
         r.energy_residual,
         r.antisymmetry_residual
     )
+}
+
+fn friction_ratio_text(ratio: Option<f64>) -> String {
+    ratio.map_or("never sticks".into(), |x| format!("{x:.9}"))
+}
+
+/// The distinct steady motions of `periodic --starts`.
+pub fn motions_text(m: &crate::simulation::starts::Motions) -> String {
+    let mut out = format!(
+        "Starts: rest and {} seeded initial velocities (seed {}): {} distinct steady motion{}\n",
+        m.starts - 1,
+        m.seed,
+        m.motions.len(),
+        if m.motions.len() == 1 { "" } else { "s" }
+    );
+    for (i, motion) in m.motions.iter().enumerate() {
+        out += &format!(
+            "  motion {}: {} of the starts{}: S = {:.9} m, skid states in order {}\n",
+            i + 1,
+            human(motion.fraction),
+            if motion.starts.contains(&0) {
+                " (rest among them)"
+            } else {
+                ""
+            },
+            motion.distance_per_cycle,
+            motion.sequence.join(" -> ")
+        );
+    }
+    if !m.not_converged.is_empty() {
+        out += &format!("  not converged: starts {:?}\n", m.not_converged);
+    }
+    for (i, e) in &m.failed {
+        out += &format!("  start {i} failed: {e}\n");
+    }
+    out
 }
 
 /// The steering centre for people: `0`, `pi`, or the angle rounded (rad).

@@ -182,6 +182,7 @@ pub fn section5_sweep(omegas: &[f64], normal_forces: Variant) -> Vec<SweepRow> {
         |w| section5_model(w, normal_forces),
         omegas,
         TOLERANCES,
+        0,
         |_, _| {},
     )
 }

@@ -131,10 +131,7 @@ fn chattering_prone_runs_end_with_a_result_or_a_report() {
                         r.energy_residual
                     );
                 }
-                Err(
-                    hybrid::HybridError::Chattering { .. }
-                    | hybrid::HybridError::NoConsistentMode { .. },
-                ) => {}
+                Err(hybrid::HybridError::Chattering { .. }) => {}
                 Err(e) => panic!("mu = {mu}, omega = {omega}: unexpected {e}"),
             }
         }
@@ -268,4 +265,67 @@ fn keeping_only_the_measured_period_changes_no_number_of_the_report() {
         );
         assert!(all_run.samples.len() > (k + 1) * periodic::SAMPLES_PER_PERIOD);
     }
+}
+
+/// The crossing that runs used to miss: at omega = 2.892 the rear axle's friction force passes
+/// its bound and comes back within one integration step, so the step's end values show nothing.
+/// With the interior search switched off, as the event location was before it, the audit of the
+/// friction bound at the output samples catches the excursion and stops the run, naming the
+/// axle; with it on, the crossing is located, the rear axle skids, and the run passes the audit.
+#[test]
+fn without_the_interior_search_the_audit_catches_the_missed_crossing() {
+    let mut m = scenarios::section5_model(2.892, Variant::Vector);
+    let t_end = 60.0;
+    m.interior_search = false;
+    match hybrid::simulate(
+        &m,
+        t_end,
+        5e-4,
+        TOLERANCES,
+        None,
+        hybrid::Recording::Everything,
+    ) {
+        Err(e @ hybrid::HybridError::FrictionBoundExceeded { axle, ratio, .. }) => {
+            assert_eq!(axle, "rear", "{e}");
+            eprintln!("{e}");
+            assert!(ratio > 1.0 + hybrid::FRICTION_BOUND_SLACK, "{e}");
+            assert!(
+                e.to_string()
+                    .starts_with("the rear axle sticks beyond its friction bound at t = "),
+                "{e}"
+            );
+        }
+        other => panic!(
+            "expected the audit to stop the run, got {:?}",
+            other.map(|r| r.events)
+        ),
+    }
+    m.interior_search = true;
+    let run = hybrid::simulate(
+        &m,
+        t_end,
+        5e-4,
+        TOLERANCES,
+        None,
+        hybrid::Recording::Everything,
+    )
+    .unwrap_or_else(|e| panic!("{e}"));
+    assert!(
+        run.samples.iter().any(|r| mode_index(r.mode) == 1),
+        "the rear axle never skids alone"
+    );
+    let worst = run
+        .friction_ratio
+        .iter()
+        .filter_map(|p| p[0])
+        .fold(0.0, f64::max);
+    assert!(
+        worst <= 1.0 + hybrid::FRICTION_BOUND_SLACK,
+        "rear friction ratio {worst}"
+    );
+    eprintln!(
+        "samples {} worst {worst} events {}",
+        run.samples.len(),
+        run.events
+    );
 }

@@ -63,7 +63,7 @@ fn located_transitions_agree_with_a_local_sweep() {
     for variant in [Variant::Vector, Variant::Printed] {
         let make = |w: f64| scenarios::section5_model(w, variant);
         let omegas = sweep::frequencies(2.8, 3.6, 0.05);
-        let rows = sweep::sweep(make, &omegas, TOLERANCES, |_, _| {});
+        let rows = sweep::sweep(make, &omegas, TOLERANCES, 0, |_, _| {});
         let summary = SweepSummary::new(make, &rows, TOLERANCES, variant);
         assert!(
             summary.failed.is_empty(),
@@ -97,7 +97,7 @@ fn located_transitions_agree_with_a_local_sweep() {
             assert!(t.bracket[1] - t.bracket[0] <= sweep::TRANSITION_TOLERANCE);
             let state = MODE_NAMES.iter().position(|m| *m == t.state).unwrap();
             let local: Vec<f64> = (-3..=3).map(|k| t.omega + 1e-4 * k as f64).collect();
-            let present: Vec<bool> = sweep::sweep(make, &local, TOLERANCES, |_, _| {})
+            let present: Vec<bool> = sweep::sweep(make, &local, TOLERANCES, 0, |_, _| {})
                 .iter()
                 .map(|r| sweep::visited(r.steady().expect("steady near a transition"))[state])
                 .collect();

@@ -269,6 +269,10 @@ pub struct PeriodicArgs {
     pub input: InputArgs,
     #[command(flatten)]
     pub friction: FrictionArgs,
+    /// Also start from N seeded initial velocities and report each distinct steady motion
+    /// (skid-state sequence and S) with the fraction of starts that reach it.
+    #[arg(long, default_value_t = 0)]
+    pub starts: usize,
     /// Print one JSON object instead of text.
     #[arg(long)]
     pub json: bool,
@@ -291,6 +295,10 @@ pub struct SweepArgs {
     /// Frequency step, rad/s.
     #[arg(long, default_value_t = crate::scenarios::SECTION5_SWEEP.2, allow_negative_numbers = true)]
     pub step: f64,
+    /// Also start each frequency from N seeded initial velocities; the CSV's `motions` column
+    /// counts the distinct steady motions reached (the other columns stay those from rest).
+    #[arg(long, default_value_t = 0)]
+    pub starts: usize,
     /// Run only shard K of N (K/N, 1-based): contiguous blocks whose CSVs concatenate, in
     /// order, to the whole (only shard 1 writes the header).
     #[arg(long)]

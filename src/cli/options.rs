@@ -496,7 +496,19 @@ pub struct PeriodicOptions {
     pub vehicle: Vehicle,
     pub friction: Friction,
     pub conversion_note: Option<String>,
+    /// Seeded starts besides rest.
+    pub starts: usize,
     pub json: bool,
+}
+
+/// At most this many seeded starts per frequency.
+pub const MAX_STARTS: usize = 10_000;
+
+fn starts(n: usize) -> Result<usize> {
+    if n > MAX_STARTS {
+        return Err(invalid("starts", format!("{n} is more than {MAX_STARTS}")));
+    }
+    Ok(n)
 }
 
 impl TryFrom<&PeriodicArgs> for PeriodicOptions {
@@ -507,6 +519,7 @@ impl TryFrom<&PeriodicArgs> for PeriodicOptions {
             vehicle,
             friction,
             conversion_note: conversion_note(&a.params.spec())?,
+            starts: starts(a.starts)?,
             json: a.json,
         })
     }
@@ -520,6 +533,8 @@ pub struct SweepOptions {
     pub conversion_note: Option<String>,
     /// The whole sweep's frequencies, and the part this shard runs.
     pub frequencies: Vec<f64>,
+    /// Seeded starts besides rest at each frequency.
+    pub starts: usize,
     pub shard: Shard,
     pub csv: PathBuf,
     pub summary: Option<PathBuf>,
@@ -610,6 +625,7 @@ impl TryFrom<&SweepArgs> for SweepOptions {
             friction,
             conversion_note: conversion_note(&a.params.spec())?,
             frequencies: crate::simulation::sweep::frequencies(omega_min, omega_max, step),
+            starts: starts(a.starts)?,
             shard,
             csv,
             summary,

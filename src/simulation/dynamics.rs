@@ -130,6 +130,29 @@ pub fn solve_with(
     Some(Accelerations { qdd, lambda, tau })
 }
 
+/// The axles' lateral accelerations as an affine function of their lateral forces,
+/// sigma' = A Lambda + c (sigma' = W q'' + W' q' with q'' from M a = r + W^T Lambda): the
+/// contact-space inverse inertia A = W M^-1 W^T (2x2, symmetric positive definite when the two
+/// rows are independent) and the free accelerations c (Lambda = 0). None if M is singular.
+pub fn contact_space(terms: &dynamics::Terms, phidd: f64) -> Option<([[f64; 2]; 2], [f64; 2])> {
+    let (m, b, w) = (
+        &terms.mass_matrix,
+        &terms.velocity_terms,
+        &terms.constraint_rows,
+    );
+    let m_inv = inverse3(&Matrix3::from_fn(|i, j| m[i][j]))?;
+    let w3 = [0, 1].map(|k| Vector3::new(w[k][0], w[k][1], w[k][2]));
+    let r = Vector3::new(
+        -b[0] - m[0][3] * phidd,
+        -b[1] - m[1][3] * phidd,
+        -b[2] - m[2][3] * phidd,
+    );
+    let (free, unit) = (m_inv * r, w3.map(|wk| m_inv * wk));
+    let a = [0, 1].map(|i| [0, 1].map(|j| w3[i].dot(&unit[j])));
+    let c = [0, 1].map(|k| w3[k].dot(&free) + terms.constraint_drift[k] + w[k][3] * phidd);
+    Some((a, c))
+}
+
 fn nonzero(x: f64) -> Option<f64> {
     (x.abs() > f64::MIN_POSITIVE && x.is_finite()).then_some(x)
 }

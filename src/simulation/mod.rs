@@ -1,6 +1,7 @@
 //! The numeric runtime: integrator, the constrained (no-skid) simulation, the reduced ODE.
 
 pub mod dynamics;
+pub mod events;
 pub mod hybrid;
 pub mod input;
 pub mod integrator;
@@ -8,5 +9,6 @@ pub mod normal_forces;
 pub mod noskid;
 pub mod periodic;
 pub mod reduced;
+pub mod starts;
 pub mod state;
 pub mod sweep;

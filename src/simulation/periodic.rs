@@ -8,7 +8,9 @@
 //! W / |S|, psi = l1 omega^2 / (mu g), and the half-period antisymmetry f(t + t_p/2) = -f(t) of
 //! theta', lambda_i, sigma_i.
 
-use super::hybrid::{HybridError, HybridModel, HybridRun, Record, Recording, simulate};
+use super::hybrid::{
+    HybridError, HybridModel, HybridRun, MODE_NAMES, Record, Recording, mode_index, simulate_from,
+};
 use super::integrator::Tolerances;
 use super::state::{DISSIPATION, WORK};
 use crate::model::dynamics;
@@ -62,6 +64,10 @@ pub struct PeriodicReport {
     pub dissipation: f64,
     /// Skid-state switches over the whole run.
     pub events: usize,
+    /// The largest |lambda_i| / (mu N_i) while axle i (rear, front) sticks in the measured
+    /// period, every step searched for its maximum (None: the axle never sticks there). The
+    /// audit stops a run where it exceeds 1 + FRICTION_BOUND_SLACK.
+    pub friction_ratio: [Option<f64>; 2],
 }
 
 fn kinetic(model: &HybridModel, r: &Record) -> f64 {
@@ -120,6 +126,7 @@ pub fn analyze(model: &HybridModel, run: &HybridRun) -> PeriodicReport {
         lifted_fraction: run.lifted_fraction,
         dissipation: b.y[DISSIPATION] - a.y[DISSIPATION],
         events: run.events,
+        friction_ratio: run.friction_ratio.get(k - 1).copied().unwrap_or([None; 2]),
     }
 }
 
@@ -177,9 +184,20 @@ pub fn periodic_recorded(
     tol: Tolerances,
     recording: Recording,
 ) -> Result<(PeriodicReport, HybridRun), HybridError> {
+    periodic_from(model, model.vehicle.initial_state(), tol, recording)
+}
+
+/// As [`periodic_recorded`], from the state y0 at t = 0.
+pub fn periodic_from(
+    model: &HybridModel,
+    y0: [f64; crate::simulation::state::N],
+    tol: Tolerances,
+    recording: Recording,
+) -> Result<(PeriodicReport, HybridRun), HybridError> {
     let tp = model.vehicle.steering.period();
-    let run = simulate(
+    let run = simulate_from(
         model,
+        y0,
         MAX_PERIODS as f64 * tp,
         tp / SAMPLES_PER_PERIOD as f64,
         tol,
@@ -187,4 +205,19 @@ pub fn periodic_recorded(
         recording,
     )?;
     Ok((analyze(model, &run), run))
+}
+
+/// The skid states of the measured period in the order visited, from its start (a state
+/// entered twice in a row with opposite slip directions counts once).
+pub fn skid_sequence(run: &HybridRun) -> Vec<&'static str> {
+    let k = run.period_states.len() - 1;
+    let (a, b) = (run.period_states[k - 1].t, run.period_states[k].t);
+    let mut sequence = vec![MODE_NAMES[mode_index(run.period_states[k - 1].mode)]];
+    for &(t, m) in &run.switches {
+        let name = MODE_NAMES[mode_index(m)];
+        if t > a && t < b && sequence.last() != Some(&name) {
+            sequence.push(name);
+        }
+    }
+    sequence
 }

@@ -29,7 +29,12 @@ pub fn frequencies(min: f64, max: f64, step: f64) -> Vec<f64> {
 #[derive(Clone, Debug)]
 pub struct SweepRow {
     pub omega: f64,
+    /// The run from rest.
     pub outcome: Result<PeriodicReport, String>,
+    /// Starts run at this frequency (1: rest only) and the distinct steady motions they reach
+    /// ([`crate::simulation::starts`]); None where no start converged.
+    pub starts: usize,
+    pub motions: Option<usize>,
 }
 
 impl SweepRow {
@@ -69,9 +74,17 @@ impl SweepRow {
                 r.converged,
                 r.lifted_fraction,
                 r.energy_residual,
+                r.friction_ratio[0],
+                r.friction_ratio[1],
+                self.starts,
+                self.motions,
                 error
             ),
-            Err(_) => format!("{},,,,,,,,,,,,false,,,{error}", crate::csv_row!(self.omega)),
+            Err(_) => format!(
+                "{},,,,,,,,,,,,false,,,,,{},{error}",
+                crate::csv_row!(self.omega),
+                crate::csv_row!(self.starts, self.motions)
+            ),
         }
     }
 }
@@ -83,7 +96,7 @@ fn not_converged_text() -> String {
 }
 
 /// The columns of [`CSV_HEADER`] with their units.
-pub const CSV_COLUMNS: [(&str, &str); 16] = [
+pub const CSV_COLUMNS: [(&str, &str); 20] = [
     ("omega", "rad/s"),
     ("psi", "1 (l1 omega^2 / (mu g))"),
     ("no_skid", "1 (fraction of the period)"),
@@ -105,33 +118,76 @@ pub const CSV_COLUMNS: [(&str, &str); 16] = [
         "energy_residual",
         "1 (|W - dT - D| relative to the largest of |W|, |dT|, D)",
     ),
+    (
+        "rear_friction_ratio",
+        "1 (largest |lambda1| / (mu N1) while the rear axle sticks in the steady period; empty if it never does)",
+    ),
+    (
+        "front_friction_ratio",
+        "1 (largest |lambda2| / (mu N2) while the front axle sticks in the steady period; empty if it never does)",
+    ),
+    (
+        "starts",
+        "runs (from rest, and from the seeded initial velocities of --starts)",
+    ),
+    (
+        "motions",
+        "distinct steady motions the starts reach (skid-state sequence and S); empty if none converged",
+    ),
     ("error", "text (why the row has no numbers, or empty)"),
 ];
 
-pub const CSV_HEADER: &str = "omega,psi,no_skid,rear_skid,front_skid,both_skid,delta_theta_deg,S,v,W,cot,periods_to_converge,converged,lifted_fraction,energy_residual,error";
+pub const CSV_HEADER: &str = "omega,psi,no_skid,rear_skid,front_skid,both_skid,delta_theta_deg,S,v,W,cot,periods_to_converge,converged,lifted_fraction,energy_residual,rear_friction_ratio,front_friction_ratio,starts,motions,error";
 
-/// The periodic run at one frequency, as a row.
+/// The periodic run from rest at one frequency, as a row.
 pub fn run_one(
     make: &(impl Fn(f64) -> HybridModel + Sync),
     omega: f64,
     tol: Tolerances,
 ) -> SweepRow {
+    run_with_starts(make, omega, tol, 0)
+}
+
+/// As [`run_one`], with `seeded` more starts from seeded initial velocities counted in the
+/// row's `motions`.
+pub fn run_with_starts(
+    make: &(impl Fn(f64) -> HybridModel + Sync),
+    omega: f64,
+    tol: Tolerances,
+    seeded: usize,
+) -> SweepRow {
+    let model = make(omega);
+    let outcome = periodic::periodic(&model, tol)
+        .map(|(report, _)| report)
+        .map_err(|e| e.to_string());
+    let motions = if seeded == 0 {
+        outcome.as_ref().ok().filter(|r| r.converged).map(|_| 1)
+    } else {
+        let m = crate::simulation::starts::steady_motions(&model, tol, seeded);
+        (!m.motions.is_empty()).then_some(m.motions.len())
+    };
     SweepRow {
         omega,
-        outcome: periodic::periodic(&make(omega), tol)
-            .map(|(report, _)| report)
-            .map_err(|e| e.to_string()),
+        outcome,
+        starts: seeded + 1,
+        motions,
     }
 }
 
-/// Runs `periodic` for each frequency on all cores; every frequency gives a row.
+/// Runs `periodic` for each frequency on all cores (from rest and `seeded` seeded starts);
+/// every frequency gives a row.
 pub fn sweep(
     make: impl Fn(f64) -> HybridModel + Sync,
     omegas: &[f64],
     tol: Tolerances,
+    seeded: usize,
     progress: impl Fn(usize, usize) + Sync,
 ) -> Vec<SweepRow> {
-    parallel_map(omegas, |&w| run_one(&make, w, tol), progress)
+    parallel_map(
+        omegas,
+        |&w| run_with_starts(&make, w, tol, seeded),
+        progress,
+    )
 }
 
 /// Which skid states (no skid, rear, front, both) the steady period visits.
@@ -418,7 +474,10 @@ mod tests {
                 lifted_fraction: 0.0,
                 dissipation: 0.0,
                 events: 0,
+                friction_ratio: [Some(0.5), None],
             }),
+            starts: 1,
+            motions: converged.then_some(1),
         }
     }
 
@@ -433,6 +492,8 @@ mod tests {
             SweepRow {
                 omega: 3.0,
                 outcome: Err("failed".into()),
+                starts: 1,
+                motions: None,
             },
             row(3.5, 0.5, 50.0, f64::INFINITY, true),
         ];
@@ -448,7 +509,8 @@ mod tests {
             .collect();
         assert_eq!(problems, vec![2.5, 3.0]);
         // every row stays in the CSV, failures with their reason and no numbers
-        assert!(rows[5].csv().starts_with("3.0,,,,") && rows[5].csv().ends_with("\"failed\""));
+        assert!(rows[5].csv().starts_with("3.0,,,,") && rows[5].csv().ends_with(",1,,\"failed\""));
         assert!(rows[4].csv().contains(",,false,") && rows[4].csv().contains("not periodic"));
+        assert!(rows[4].csv().contains(",0.5,,1,,\""), "{}", rows[4].csv());
     }
 }

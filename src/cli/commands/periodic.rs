@@ -1,19 +1,25 @@
-//! `twistcar periodic`: the steady periodic motion of the hybrid model from rest.
+//! `twistcar periodic`: the steady periodic motion of the hybrid model from rest (and with
+//! `--starts N` the distinct steady motions reached from N seeded initial velocities too).
 
 use super::super::options::PeriodicOptions;
 use super::print_conversion_note;
 use crate::simulation::hybrid::HybridModel;
 use crate::simulation::periodic;
+use crate::simulation::starts::steady_motions;
 use anyhow::ensure;
 
 pub fn run(o: PeriodicOptions) -> anyhow::Result<()> {
     print_conversion_note(&o.conversion_note, o.json);
     let model = HybridModel::new(o.vehicle, o.friction);
     let (report, _) = periodic::periodic(&model, periodic::TOLERANCES)?;
+    let motions = (o.starts > 0).then(|| steady_motions(&model, periodic::TOLERANCES, o.starts));
     if o.json {
         let mut value = serde_json::to_value(&report)?;
         value["parameters"] =
             crate::report::run_inputs(&o.vehicle, Some(&o.friction), Some(periodic::TOLERANCES));
+        if let Some(m) = &motions {
+            value["starts"] = serde_json::to_value(m)?;
+        }
         println!("{}", serde_json::to_string_pretty(&value)?);
     } else {
         print!(
@@ -21,6 +27,9 @@ pub fn run(o: PeriodicOptions) -> anyhow::Result<()> {
             crate::report::run_header(&o.vehicle, Some(&o.friction), Some(periodic::TOLERANCES))
         );
         print!("{}", crate::report::periodic_text(&report));
+        if let Some(m) = &motions {
+            print!("{}", crate::report::motions_text(m));
+        }
     }
     ensure!(
         report.converged,

@@ -54,9 +54,13 @@ pub fn run(o: SweepOptions) -> anyhow::Result<()> {
         HybridModel::new(vehicle, o.friction)
     };
     let start = std::time::Instant::now();
-    let rows = sweep::sweep(make, omegas, periodic::TOLERANCES, |done, total| {
-        progress(&format!("sweep: {done}/{total} frequencies"))
-    });
+    let rows = sweep::sweep(
+        make,
+        omegas,
+        periodic::TOLERANCES,
+        o.starts,
+        |done, total| progress(&format!("sweep: {done}/{total} frequencies")),
+    );
     progress_done();
     // shards after the first omit the header so that the CSVs concatenate
     let mut csv = if o.shard.k == 1 {

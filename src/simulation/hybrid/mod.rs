@@ -3,29 +3,40 @@
 //!
 //! Each axle either sticks (eq 9 holds, |lambda_k| <= mu N_k) or skids with sign s of its skid
 //! velocity sigma_k, carrying lambda_k = -mu N_k s (eq 30); N_k is the axle's total normal force
-//! (N1 = N1a + N1b). The events of a mode are
+//! (N1 = N1a + N1b). The events of a mode, each scaled to a natural size of 1, are
 //!
 //! ```text
-//!   sticking axle:  h_k = mu N_k - |lambda_k|   (the friction bound is reached)
-//!   skidding axle:  h_k = s sigma_k             (the skid velocity reaches zero)
+//!   sticking axle:  h_k = 1 - |lambda_k| / (mu N_k)   (the friction bound is reached)
+//!   skidding axle:  h_k = s sigma_k / V               (the skid velocity reaches zero)
 //! ```
 //!
-//! located on the integrator's interpolant where h_k falls through zero. At an event the next
-//! mode is the first consistent one among the candidates, fewest skidding axles first: a
-//! sticking axle needs |lambda_k| <= mu N_k, an axle that starts to skid with sign s needs
-//! s sigma_k' > 0 (it really moves that way); an axle whose bound was just reached cannot stick,
-//! one whose skid velocity just vanished cannot keep its sign. Switches are counted: more than
-//! [`MAX_EVENTS_PER_PERIOD`] in one period stops the run as chattering.
+//! with V = l1 eps omega. They are located on the integrator's interpolant where h_k first
+//! reaches zero, inside a step too: a dip below zero and back within one step, a tangent touch,
+//! several crossings ([`crate::simulation::events`]). At an event, and at the start, the next
+//! skid state is the solution of the Coulomb contact problem over the axles with zero skid
+//! velocity ([`contact`]): unique, and decided by the second-order rule where the force sits on
+//! its bound with zero slip acceleration. Every state the run passes through is audited
+//! ([`audit`]): at every accepted step end, at each located event (before and after the switch)
+//! and at every output sample, a sticking axle must be within its friction bound (relative slack
+//! [`FRICTION_BOUND_SLACK`]) and a skidding one must dissipate; a violation stops the run with
+//! an error naming the axle, the time and the ratio. Switches are counted: more than
+//! [`MAX_EVENTS_PER_PERIOD`] located events in one period stop the run as chattering.
 
+pub mod contact;
 mod model;
 mod modes;
 mod tracker;
 
-pub use model::{Evaluation, Friction, HybridModel, MAX_EVENTS_PER_PERIOD};
-pub use modes::{Axle, MODE_NAMES, Mode, SLIP_SIGN_TOLERANCE, check_dissipation, mode_index};
-pub use tracker::{Record, Recording, body_velocity, periodic_gap};
+pub use model::{
+    Evaluation, FRICTION_BOUND_SLACK, Friction, HybridModel, LOOK_AHEAD, MAX_EVENTS_PER_PERIOD,
+};
+pub use modes::{
+    AXLE_NAMES, Axle, MODE_NAMES, Mode, SLIP_SIGN_TOLERANCE, audit, check_dissipation, mode_index,
+};
+pub use tracker::{Record, Recording, TOUCH_TOLERANCE, body_velocity, periodic_gap};
 
 use crate::simulation::integrator::{IntegrationError, Tolerances, integrate};
+use crate::simulation::state::N;
 use tracker::Tracker;
 
 #[derive(Debug, thiserror::Error)]
@@ -42,8 +53,14 @@ pub enum HybridError {
     SingularNormalForces { phi: f64 },
     #[error("the constrained system is singular at t = {t:.6} s in skid state {mode}")]
     Singular { t: f64, mode: &'static str },
-    #[error("no consistent skid state at t = {t:.9} s (after {events} switches)")]
-    NoConsistentMode { t: f64, events: usize },
+    #[error(
+        "the {axle} axle sticks beyond its friction bound at t = {t:.9} s: |lambda| / (mu N) = {ratio:.9} (allowed 1 + {FRICTION_BOUND_SLACK:e}); a transition was missed"
+    )]
+    FrictionBoundExceeded {
+        t: f64,
+        axle: &'static str,
+        ratio: f64,
+    },
     #[error(
         "chattering: {events} skid-state switches in one period (limit {limit}) before t = {t:.6} s; stopped"
     )]
@@ -66,6 +83,14 @@ pub struct HybridRun {
     pub period_states: Vec<Record>,
     pub mode_time: Vec<[f64; 4]>,
     pub events: usize,
+    /// Located tangent touches that left the skid state as it was.
+    pub touches: usize,
+    /// Every switch of the skid state: the time and the new state.
+    pub switches: Vec<(f64, Mode)>,
+    /// Per period, the largest |lambda_k| / (mu N_k) while axle k sticks, at step ends, events,
+    /// grid samples and the event search's refined minima (in the measured period every step's
+    /// true maximum); None where the axle never sticks.
+    pub friction_ratio: Vec<[Option<f64>; 2]>,
     /// The period index at which the motion was found periodic (None: not converged); the run
     /// goes on for one more period, the one a periodic report measures.
     pub converged_at: Option<usize>,
@@ -83,11 +108,40 @@ pub fn simulate(
     periodic_tolerance: Option<f64>,
     recording: Recording,
 ) -> Result<HybridRun, HybridError> {
-    let lifted_fraction = model.check_normal_forces()?;
     let y0 = model.vehicle.initial_state();
-    let (mode0, _) = model
-        .select_mode(0.0, &y0, [Axle::Stick; 2], [false; 2])
-        .ok_or(HybridError::NoConsistentMode { t: 0.0, events: 0 })?;
+    simulate_from(model, y0, t_end, dt, tol, periodic_tolerance, recording)
+}
+
+/// As [`simulate`], from the state y0 at t = 0: its skid state is that of the contact problem,
+/// with each axle whose skid velocity is not zero skidding in its direction.
+pub fn simulate_from(
+    model: &HybridModel,
+    y0: [f64; N],
+    t_end: f64,
+    dt: f64,
+    tol: Tolerances,
+    periodic_tolerance: Option<f64>,
+    recording: Recording,
+) -> Result<HybridRun, HybridError> {
+    let lifted_fraction = model.check_normal_forces()?;
+    let e0 = model
+        .evaluate(0.0, &y0, [Axle::Stick; 2])
+        .ok_or(HybridError::Singular {
+            t: 0.0,
+            mode: MODE_NAMES[0],
+        })?;
+    // an axle that already slips skids that way; the others are in contact
+    let slipping = e0
+        .sigma
+        .map(|s| s.abs() > SLIP_SIGN_TOLERANCE * model.speed_scale());
+    let start: Mode = [0, 1].map(|k| {
+        if slipping[k] {
+            Axle::Skid(if e0.sigma[k] > 0.0 { 1 } else { -1 })
+        } else {
+            Axle::Stick
+        }
+    });
+    let (mode0, e) = model.select_mode(0.0, &y0, start, [false; 2])?;
     model.mode.set(mode0);
     let mut tracker = Tracker {
         model,
@@ -98,7 +152,10 @@ pub fn simulate(
         mode_time: vec![],
         events: 0,
         events_this_period: 0,
-        h_prev: None,
+        touches: 0,
+        switches: vec![],
+        start: None,
+        friction_ratio: vec![],
         error: None,
         periodic_tolerance,
         converged_at: None,
@@ -109,7 +166,11 @@ pub fn simulate(
         },
         next_sample: 0,
     };
+    tracker.start = Some(tracker.ends_at(0.0, &y0, &e, mode0));
     tracker.record(0.0, mode0, &mut |_| y0);
+    if let Some(e) = tracker.error {
+        return Err(e);
+    }
     integrate(model, 0.0, t_end, y0, tol, &mut tracker)?;
     if let Some(e) = tracker.error {
         return Err(e);
@@ -119,6 +180,9 @@ pub fn simulate(
         period_states: tracker.period_states,
         mode_time: tracker.mode_time,
         events: tracker.events,
+        touches: tracker.touches,
+        switches: tracker.switches,
+        friction_ratio: tracker.friction_ratio,
         converged_at: tracker.converged_at,
         lifted_fraction,
     })

@@ -3,17 +3,18 @@
 //! and the choice of the next skid state at an event.
 
 use super::HybridError;
-use super::modes::{Axle, Mode, candidates};
+use super::contact::{Contact, classify, first_order_mode};
+use super::modes::{Axle, MODE_NAMES, Mode, mode_index};
 use crate::model::dynamics;
-use crate::simulation::dynamics::{Accelerations, AxleRow, apply_rows, solve_with};
+use crate::simulation::dynamics::{Accelerations, AxleRow, apply_rows, contact_space, solve_with};
 use crate::simulation::integrator::System;
 use crate::simulation::normal_forces::{Variant, normal_forces};
 use crate::simulation::noskid::{Configuration, Vehicle};
 use crate::simulation::state::N;
 use std::cell::Cell;
 
-/// Relative slack of the friction bound |lambda| <= mu N when a sticking state is tested at an
-/// event: there the force sits on the bound up to rounding.
+/// Relative slack of the friction bound |lambda| <= mu N that the audit allows a sticking axle:
+/// at a located transition the force sits on the bound up to rounding.
 pub const FRICTION_BOUND_SLACK: f64 = 1e-9;
 
 /// Skid-state switches allowed in one period before a run stops as chattering.
@@ -36,6 +37,10 @@ pub struct HybridModel {
     /// More switches than this in one period stop the run as chattering
     /// ([`MAX_EVENTS_PER_PERIOD`] unless changed).
     pub max_events_per_period: usize,
+    /// Search each step's interior for zeros of the event functions ([`crate::simulation::events`]).
+    /// On by default; off, only sign changes at the step's ends are located, as before this
+    /// search existed (to show what it finds: the friction audit then catches the misses).
+    pub interior_search: bool,
     /// The mode the integrator's right-hand side is in; the tracker switches it at events.
     pub(super) mode: Cell<Mode>,
 }
@@ -57,6 +62,7 @@ impl HybridModel {
             vehicle,
             friction,
             max_events_per_period: MAX_EVENTS_PER_PERIOD,
+            interior_search: true,
             mode: Cell::new([Axle::Stick; 2]),
         }
     }
@@ -136,45 +142,130 @@ impl HybridModel {
         })
     }
 
-    /// The event functions of `mode` (they fall through zero at a transition).
+    /// The speed that scales a skidding axle's event function (m/s): l1 times the largest
+    /// steering rate eps omega, the speed the steering drives (never below 1 mm/s).
+    pub fn speed_scale(&self) -> f64 {
+        let s = &self.vehicle.steering;
+        (self.vehicle.p.l1 * s.eps.abs() * s.omega.abs()).max(1e-3)
+    }
+
+    /// The event functions of `mode`, positive while it holds and of natural size 1: a sticking
+    /// axle's friction margin 1 - |lambda_k| / (mu N_k), a skidding axle's s sigma_k over
+    /// [`Self::speed_scale`]. A transition is where one falls through zero.
     pub fn event_values(&self, e: &Evaluation, mode: Mode) -> [f64; 2] {
         [0, 1].map(|k| match mode[k] {
-            Axle::Stick => self.friction.mu * e.normals[k] - e.acc.lambda[k].abs(),
-            Axle::Skid(s) => s as f64 * e.sigma[k],
+            Axle::Stick => 1.0 - e.acc.lambda[k].abs() / (self.friction.mu * e.normals[k]),
+            Axle::Skid(s) => s as f64 * e.sigma[k] / self.speed_scale(),
         })
     }
 
-    /// The next mode after `old`, given which axles' events fired at (t, y): the first
-    /// consistent candidate, with its evaluation. A sticking axle needs |lambda_k| <= mu N_k; an
-    /// axle that starts to skid (other than by reaching its bound) or reverses must move in its
-    /// skid direction, s sigma_k' > 0.
+    /// The time derivatives of [`Self::event_values`] along the flow of `mode` at (t, y): a
+    /// skidding axle's from sigma_k' exactly, a sticking axle's by a forward difference over
+    /// [`RATE_STEP`] of the period (they only screen a step for interior minima).
+    pub fn event_rates(&self, t: f64, y: &[f64; N], e: &Evaluation, mode: Mode) -> [f64; 2] {
+        let h = self.event_values(e, mode);
+        let ahead = mode.contains(&Axle::Stick).then(|| {
+            let dt = RATE_STEP * self.vehicle.steering.period();
+            let ya = advance(y, &e.acc.qdd, dt);
+            self.evaluate(t + dt, &ya, mode)
+                .map(|ea| (self.event_values(&ea, mode), dt))
+        });
+        [0, 1].map(|k| match mode[k] {
+            Axle::Skid(s) => s as f64 * e.sigma_dot[k] / self.speed_scale(),
+            Axle::Stick => match ahead {
+                Some(Some((ha, dt))) => (ha[k] - h[k]) / dt,
+                _ => f64::NAN,
+            },
+        })
+    }
+
+    /// The Coulomb contact problem at (t, y) over the axles `in_contact` (sigma_k = 0), the
+    /// others skidding as in `old` ([`super::contact`]).
+    pub fn contact(
+        &self,
+        t: f64,
+        y: &[f64; N],
+        old: Mode,
+        in_contact: [bool; 2],
+    ) -> Option<[Option<Contact>; 2]> {
+        let c = self.vehicle.configuration(t, y);
+        let normals = self.axle_normals(&c)?;
+        let terms = dynamics::constrained_terms_at(&c.angles, &c.qd, &self.vehicle.p);
+        let (a, mut free) = contact_space(&terms, c.phidd)?;
+        let mu = self.friction.mu;
+        // the forces of the axles that keep skidding are part of the free accelerations
+        for j in 0..2 {
+            if let (false, Axle::Skid(s)) = (in_contact[j], old[j]) {
+                let f = -mu * normals[j] * s as f64;
+                for k in 0..2 {
+                    free[k] += a[k][j] * f;
+                }
+            }
+        }
+        Some(classify(&a, &free, &normals.map(|n| mu * n), in_contact))
+    }
+
+    /// The skid state at (t, y) after `old`, where `fired` are the axles whose event function
+    /// just reached zero: the solution of the contact problem over the sticking axles and those
+    /// whose skid velocity vanished, with the second-order rule at degenerate axles
+    /// ([`super::contact`]). Returns the mode and its evaluation.
     pub fn select_mode(
         &self,
         t: f64,
         y: &[f64; N],
         old: Mode,
         fired: [bool; 2],
-    ) -> Option<(Mode, Evaluation)> {
-        let before = self.evaluate(t, y, old)?;
-        let mu = self.friction.mu;
-        candidates(old, fired, before.acc.lambda)
-            .into_iter()
-            .find_map(|m| {
-                let e = self.evaluate(t, y, m)?;
-                let consistent = (0..2).all(|k| match m[k] {
-                    Axle::Stick => {
-                        e.acc.lambda[k].abs() <= mu * e.normals[k] * (1.0 + FRICTION_BOUND_SLACK)
+    ) -> Result<(Mode, Evaluation), HybridError> {
+        let singular = || HybridError::Singular {
+            t,
+            mode: MODE_NAMES[mode_index(old)],
+        };
+        let in_contact = [0, 1].map(|k| old[k] == Axle::Stick || fired[k]);
+        let contact = self.contact(t, y, old, in_contact).ok_or_else(singular)?;
+        let mut mode = first_order_mode(old, contact);
+        let degenerate =
+            |c: &[Option<Contact>; 2], k: usize| matches!(c[k], Some(Contact::Degenerate(_)));
+        if (0..2).any(|k| degenerate(&contact, k)) {
+            let e = self.evaluate(t, y, mode).ok_or_else(singular)?;
+            let mut open = [0, 1].map(|k| degenerate(&contact, k));
+            for fraction in LOOK_AHEAD {
+                let dt = fraction * self.vehicle.steering.period();
+                let ahead = self
+                    .contact(t + dt, &advance(y, &e.acc.qdd, dt), old, in_contact)
+                    .ok_or_else(singular)?;
+                for k in 0..2 {
+                    if open[k] {
+                        match ahead[k] {
+                            Some(Contact::Stick) => (mode[k], open[k]) = (Axle::Stick, false),
+                            Some(Contact::Skid(s)) => (mode[k], open[k]) = (Axle::Skid(s), false),
+                            _ => {}
+                        }
                     }
-                    // the axle whose bound was just reached skids by the direction of its force
-                    Axle::Skid(_) if old[k] == Axle::Stick && fired[k] => true,
-                    Axle::Skid(s) if old[k] == Axle::Stick || fired[k] => {
-                        s as f64 * e.sigma_dot[k] > 0.0
-                    }
-                    Axle::Skid(_) => true,
-                });
-                consistent.then_some((m, e))
-            })
+                }
+                if !open.contains(&true) {
+                    break;
+                }
+            }
+        }
+        let e = self.evaluate(t, y, mode).ok_or_else(singular)?;
+        Ok((mode, e))
     }
+}
+
+/// Forward-difference step of a sticking axle's event rate, as a fraction of the period.
+pub const RATE_STEP: f64 = 1e-7;
+
+/// The look-ahead times of the second-order rule, as fractions of the period.
+pub const LOOK_AHEAD: [f64; 2] = [1e-6, 1e-4];
+
+/// The state a time dt later along the flow with accelerations `qdd` (first order).
+fn advance(y: &[f64; N], qdd: &[f64; 4], dt: f64) -> [f64; N] {
+    let mut ya = *y;
+    for i in 0..3 {
+        ya[i] += dt * y[3 + i];
+        ya[3 + i] += dt * qdd[i];
+    }
+    ya
 }
 
 impl System<N> for HybridModel {

@@ -1,7 +1,8 @@
-//! The four skid states (which axle sticks, which skids and which way), the candidates for
-//! the next state at an event, and the dissipation check a skidding axle must pass.
+//! The four skid states (which axle sticks, which skids and which way) and the audit of the
+//! contact law that every state of a run must pass.
 
 use super::HybridError;
+use super::model::FRICTION_BOUND_SLACK;
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Axle {
@@ -45,7 +46,7 @@ pub fn check_dissipation(
             if s_sigma < -slack || lambda_sigma > slack * lambda[k].abs() {
                 return Err(HybridError::SlipNotOpposed {
                     t,
-                    axle: ["rear", "front"][k],
+                    axle: AXLE_NAMES[k],
                     s_sigma,
                     lambda_sigma,
                 });
@@ -55,26 +56,32 @@ pub fn check_dissipation(
     Ok(())
 }
 
-/// The candidates for the next mode after `old` when the axles in `fired` reached their event,
-/// fewest skidding axles first, then fewest changes. `lambda` are the lateral axle forces just
-/// before the event.
-pub fn candidates(old: Mode, fired: [bool; 2], lambda: [f64; 2]) -> Vec<Mode> {
-    let options = |k: usize| -> Vec<Axle> {
-        match (old[k], fired[k]) {
-            // at the bound the skid force equals the sticking force, so sigma' = 0 there: the
-            // slip starts against the force, s = -sgn(lambda)
-            (Axle::Stick, true) => vec![Axle::Skid(if lambda[k] > 0.0 { -1 } else { 1 })],
-            (Axle::Stick, false) => vec![Axle::Stick, Axle::Skid(1), Axle::Skid(-1)],
-            (Axle::Skid(s), true) => vec![Axle::Stick, Axle::Skid(-s)],
-            (Axle::Skid(s), false) => vec![Axle::Skid(s)],
+/// Audits the contact law at one state of a run: each sticking axle within its friction bound,
+/// |lambda_k| <= mu N_k (1 + [`FRICTION_BOUND_SLACK`]), and each skidding axle dissipating
+/// ([`check_dissipation`]). `normals` are the axle totals (N).
+pub fn audit(
+    t: f64,
+    mode: Mode,
+    sigma: [f64; 2],
+    lambda: [f64; 2],
+    normals: [f64; 2],
+    mu: f64,
+    speed_scale: f64,
+) -> Result<(), HybridError> {
+    for k in 0..2 {
+        if mode[k] == Axle::Stick {
+            let ratio = lambda[k].abs() / (mu * normals[k]);
+            if !(ratio <= 1.0 + FRICTION_BOUND_SLACK) {
+                return Err(HybridError::FrictionBoundExceeded {
+                    t,
+                    axle: AXLE_NAMES[k],
+                    ratio,
+                });
+            }
         }
-    };
-    let mut candidates: Vec<Mode> = options(0)
-        .into_iter()
-        .flat_map(|a| options(1).into_iter().map(move |b| [a, b]))
-        .collect();
-    let skids = |m: &Mode| m.iter().filter(|a| matches!(a, Axle::Skid(_))).count();
-    let changes = |m: &Mode| (0..2).filter(|&k| m[k] != old[k]).count();
-    candidates.sort_by_key(|m| (skids(m), changes(m)));
-    candidates
+    }
+    check_dissipation(t, mode, sigma, lambda, speed_scale)
 }
+
+/// (rear, front), as the errors name them.
+pub const AXLE_NAMES: [&str; 2] = ["rear", "front"];

@@ -1,13 +1,14 @@
 //! The event tracker: follows a hybrid run step by step, locates the events on the
-//! integrator's interpolant, switches the skid state, records a uniform grid and the states at
-//! period boundaries, checks that skidding axles dissipate, and stops once the motion repeats.
+//! integrator's interpolant (inside the step too, [`crate::simulation::events`]), switches the
+//! skid state by the contact problem, records a uniform grid and the states at period
+//! boundaries, audits the contact law at every step end, event and sample, and stops once the
+//! motion repeats.
 
 use super::HybridError;
-use super::model::HybridModel;
-use super::modes::{Axle, MODE_NAMES, Mode, check_dissipation, mode_index};
-use crate::model::dynamics;
-use crate::simulation::dynamics::{AxleRow, apply_rows};
-use crate::simulation::integrator::{Observer, StepOutcome, locate_root};
+use super::model::{Evaluation, HybridModel};
+use super::modes::{Axle, MODE_NAMES, Mode, audit, mode_index};
+use crate::simulation::events::{Ends, Found, Open, first_event};
+use crate::simulation::integrator::{Observer, StepOutcome};
 use crate::simulation::state::N;
 
 /// A recorded state.
@@ -31,7 +32,13 @@ pub(super) struct Tracker<'a> {
     pub(super) mode_time: Vec<[f64; 4]>,
     pub(super) events: usize,
     pub(super) events_this_period: usize,
-    pub(super) h_prev: Option<[f64; 2]>,
+    /// Located events that left the skid state as it was (tangent touches).
+    pub(super) touches: usize,
+    pub(super) switches: Vec<(f64, Mode)>,
+    /// The event functions at the current step's start.
+    pub(super) start: Option<EventEnds>,
+    /// Per period, the largest |lambda_k| / (mu N_k) while axle k sticks (None: it never does).
+    pub(super) friction_ratio: Vec<[Option<f64>; 2]>,
     pub(super) error: Option<HybridError>,
     /// Stop one period after two successive period states agree to this (relative), if set.
     pub(super) periodic_tolerance: Option<f64>,
@@ -69,8 +76,8 @@ impl Tracker<'_> {
     }
 
     /// Records grid samples and period states in (a, b]; true when the run is to stop (one
-    /// period after periodicity was reached) or a sample fails the dissipation check (then
-    /// `error` is set).
+    /// period after periodicity was reached) or a sample fails the audit of the contact law
+    /// (then `error` is set).
     pub(super) fn record(
         &mut self,
         b: f64,
@@ -120,8 +127,8 @@ impl Tracker<'_> {
         ((self.sample_from - slack) / self.dt).ceil().max(0.0) as usize
     }
 
-    /// Records the grid samples in (a, b] from `sample_from` on; true if one fails the
-    /// dissipation check.
+    /// Records the grid samples in (a, b] from `sample_from` on; true if one fails the audit of
+    /// the contact law.
     fn record_samples(
         &mut self,
         b: f64,
@@ -137,28 +144,15 @@ impl Tracker<'_> {
             }
             self.next_sample += 1;
             let y = dense(t.min(b));
-            if mode.iter().any(|a| matches!(a, Axle::Skid(_))) {
-                let (q, qd, _) = self.model.vehicle.q_qd(t, &y);
-                let sigma = apply_rows(&dynamics::constraint_rows(&q, &self.model.vehicle.p), &qd);
-                let forces = self.model.rows(t, mode).map(|rows| {
-                    rows.map(|r| match r {
-                        AxleRow::Force(f) => f,
-                        AxleRow::Sticking => 0.0,
-                    })
+            let Some(e) = self.model.evaluate(t, &y, mode) else {
+                self.error = Some(HybridError::Singular {
+                    t,
+                    mode: MODE_NAMES[mode_index(mode)],
                 });
-                let checked = match forces {
-                    Some(lambda) => {
-                        let scale = qd.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-                        check_dissipation(t, mode, sigma, lambda, scale)
-                    }
-                    None => Err(HybridError::SingularNormalForces {
-                        phi: self.model.vehicle.steering.at(t).0,
-                    }),
-                };
-                if let Err(e) = checked {
-                    self.error = Some(e);
-                    return true;
-                }
+                return true;
+            };
+            if self.audit_state(t, &y, mode, &e) {
+                return true;
             }
             self.samples.push(Record { t, y, mode });
         }
@@ -187,6 +181,57 @@ pub fn periodic_gap(a: &Record, b: &Record) -> f64 {
     (0..3).map(|i| (u[i] - v[i]).abs()).fold(0.0, f64::max) / scale
 }
 
+impl Tracker<'_> {
+    /// The event functions and their rates at a state of the current mode.
+    pub(super) fn ends_at(&self, t: f64, y: &[f64; N], e: &Evaluation, mode: Mode) -> EventEnds {
+        EventEnds {
+            t,
+            h: self.model.event_values(e, mode),
+            d: self.model.event_rates(t, y, e, mode),
+        }
+    }
+
+    /// Audits the contact law at a state and notes each sticking axle's friction ratio.
+    fn audit_state(&mut self, t: f64, y: &[f64; N], mode: Mode, e: &Evaluation) -> bool {
+        let (_, qd, _) = self.model.vehicle.q_qd(t, y);
+        let scale = qd.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        let mu = self.model.friction.mu;
+        for k in 0..2 {
+            if mode[k] == Axle::Stick {
+                self.note_ratio(t, k, e.acc.lambda[k].abs() / (mu * e.normals[k]));
+            }
+        }
+        match audit(t, mode, e.sigma, e.acc.lambda, e.normals, mu, scale) {
+            Ok(()) => false,
+            Err(err) => {
+                self.error = Some(err);
+                true
+            }
+        }
+    }
+
+    fn note_ratio(&mut self, t: f64, k: usize, ratio: f64) {
+        let p = (t / self.period + 1e-12).floor().max(0.0) as usize;
+        if self.friction_ratio.len() <= p {
+            self.friction_ratio.resize(p + 1, [None; 2]);
+        }
+        let r = &mut self.friction_ratio[p][k];
+        *r = Some(r.map_or(ratio, |x: f64| x.max(ratio)));
+    }
+}
+
+/// The event functions h_k and their time derivatives at one time (the start or end of a step).
+#[derive(Clone, Copy, Debug)]
+pub(super) struct EventEnds {
+    pub(super) t: f64,
+    pub(super) h: [f64; 2],
+    pub(super) d: [f64; 2],
+}
+
+/// A refined minimum below this (in the units of the event functions, natural size 1) that does
+/// not reach zero is a tangent touch: the contact problem is solved there as at a crossing.
+pub const TOUCH_TOLERANCE: f64 = 1e-12;
+
 impl Observer<N> for Tracker<'_> {
     fn step(
         &mut self,
@@ -204,57 +249,93 @@ impl Observer<N> for Tracker<'_> {
             });
             return StepOutcome::Stop;
         };
-        let h_curr = model.event_values(&e_curr, mode);
-        let Some(h_prev) = self.h_prev.filter(|_| t_curr > t_prev) else {
-            self.h_prev = Some(h_curr);
-            return StepOutcome::Continue;
+        let end = self.ends_at(t_curr, y_curr, &e_curr, mode);
+        let start = match self.start.filter(|s| s.t == t_prev && t_curr > t_prev) {
+            Some(s) => s,
+            None => {
+                self.start = Some(end);
+                return StepOutcome::Continue;
+            }
         };
-        // the earliest event function falling through zero in this step
-        let mut first: Option<(f64, usize)> = None;
+        // in the measured period every step is searched, so that its friction ratios are the
+        // true maxima; elsewhere the screen decides
+        let open = if !model.interior_search {
+            Open::Never
+        } else if self.converged_at.is_some() {
+            Open::Always
+        } else {
+            Open::Screen
+        };
+        // the earliest event of either axle in this step
+        let mut first: Option<(Found, usize)> = None;
+        let mut minima = [(f64::INFINITY, t_prev); 2];
         for k in 0..2 {
-            if h_prev[k] > 0.0 && h_curr[k] <= 0.0 {
-                let h = |t: f64| {
-                    model
-                        .evaluate(t, &dense(t), mode)
-                        .map_or(f64::NAN, |e| model.event_values(&e, mode)[k])
-                };
-                let t = locate_root(h, t_prev, t_curr, h_prev[k], h_curr[k]);
-                if first.is_none_or(|(t0, _)| t < t0) {
-                    first = Some((t, k));
-                }
+            let ends = Ends {
+                a: t_prev,
+                b: t_curr,
+                ha: start.h[k],
+                hb: end.h[k],
+                da: start.d[k],
+                db: end.d[k],
+            };
+            let h = |t: f64| {
+                model
+                    .evaluate(t, &dense(t), mode)
+                    .map_or(f64::NAN, |e| model.event_values(&e, mode)[k])
+            };
+            let search = first_event(h, &ends, TOUCH_TOLERANCE, open);
+            minima[k] = (search.min, search.argmin);
+            if let Some(found) = search.found
+                && first.is_none_or(|(f, _)| found.time() < f.time())
+            {
+                first = Some((found, k));
             }
         }
-        let t_end = first.map_or(t_curr, |(t, _)| t);
+        let t_end = first.map_or(t_curr, |(f, _)| f.time());
+        for k in 0..2 {
+            if mode[k] == Axle::Stick && minima[k].1 <= t_end {
+                self.note_ratio(minima[k].1, k, 1.0 - minima[k].0);
+            }
+        }
         self.accumulate_mode_time(t_prev, t_end, mode);
         if self.record(t_end, mode, dense) {
             return StepOutcome::Stop;
         }
-        let Some((t_event, k)) = first else {
-            // every step end in a skid state passes the dissipation check, recorded or not
-            if mode.iter().any(|a| matches!(a, Axle::Skid(_))) {
-                let (_, qd, _) = model.vehicle.q_qd(t_curr, y_curr);
-                let scale = qd.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-                if let Err(e) =
-                    check_dissipation(t_curr, mode, e_curr.sigma, e_curr.acc.lambda, scale)
-                {
-                    self.error = Some(e);
-                    return StepOutcome::Stop;
-                }
+        let Some((found, k)) = first else {
+            if self.audit_state(t_curr, y_curr, mode, &e_curr) {
+                return StepOutcome::Stop;
             }
-            self.h_prev = Some(h_curr);
+            self.start = Some(end);
             return StepOutcome::Continue;
         };
+        let t_event = found.time();
         let y = dense(t_event);
+        match model.evaluate(t_event, &y, mode) {
+            Some(e) if !self.audit_state(t_event, &y, mode, &e) => {}
+            Some(_) => return StepOutcome::Stop,
+            None => {
+                self.error = Some(HybridError::Singular {
+                    t: t_event,
+                    mode: MODE_NAMES[mode_index(mode)],
+                });
+                return StepOutcome::Stop;
+            }
+        }
         let mut fired = [false; 2];
         fired[k] = true;
-        let Some((next, e)) = model.select_mode(t_event, &y, mode, fired) else {
-            self.error = Some(HybridError::NoConsistentMode {
-                t: t_event,
-                events: self.events,
-            });
-            return StepOutcome::Stop;
+        let (next, e) = match model.select_mode(t_event, &y, mode, fired) {
+            Ok(selected) => selected,
+            Err(err) => {
+                self.error = Some(err);
+                return StepOutcome::Stop;
+            }
         };
-        self.events += 1;
+        if next == mode {
+            self.touches += 1;
+        } else {
+            self.events += 1;
+            self.switches.push((t_event, next));
+        }
         self.events_this_period += 1;
         if self.events_this_period > model.max_events_per_period {
             self.error = Some(HybridError::Chattering {
@@ -264,17 +345,11 @@ impl Observer<N> for Tracker<'_> {
             });
             return StepOutcome::Stop;
         }
-        model.mode.set(next);
-        // a freshly skidding axle starts at sigma = 0, on its event surface: taken as just
-        // positive, so that moving against its skid direction fires the event at once (and the
-        // axle then sticks or reverses) instead of passing unseen
-        let mut h = model.event_values(&e, next);
-        for j in 0..2 {
-            if next[j] != mode[j] && matches!(next[j], Axle::Skid(_)) {
-                h[j] = f64::MIN_POSITIVE;
-            }
+        if self.audit_state(t_event, &y, next, &e) {
+            return StepOutcome::Stop;
         }
-        self.h_prev = Some(h);
+        model.mode.set(next);
+        self.start = Some(self.ends_at(t_event, &y, &e, next));
         StepOutcome::Restart(t_event, y)
     }
 }
