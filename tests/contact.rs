@@ -146,7 +146,7 @@ fn the_contact_problem_agrees_with_enumeration_wherever_one_state_is_consistent(
             ambiguous += 1;
             continue;
         }
-        let (mode, _) = model
+        let (mode, _, _) = model
             .select_mode(t, &y, old, fired)
             .unwrap_or_else(|err| panic!("case {case}: {err}"));
         assert_eq!(

@@ -153,6 +153,36 @@ pub fn contact_space(terms: &dynamics::Terms, phidd: f64) -> Option<([[f64; 2]; 
     Some((a, c))
 }
 
+/// The velocities (x', y', theta') with the skid velocities of the axles `in_contact` set to
+/// zero by the lateral impulse that does it, q' -> q' + M^-1 W_Q^T p with W_Q M^-1 W_Q^T p =
+/// -sigma_Q (the correction of least kinetic energy). None if M or A_QQ is singular.
+pub fn zero_slip_velocity(
+    terms: &dynamics::Terms,
+    qd: &[f64; 4],
+    in_contact: [bool; 2],
+) -> Option<[f64; 3]> {
+    let (m, w) = (&terms.mass_matrix, &terms.constraint_rows);
+    let m_inv = inverse3(&Matrix3::from_fn(|i, j| m[i][j]))?;
+    let w3 = [0, 1].map(|k| Vector3::new(w[k][0], w[k][1], w[k][2]));
+    let unit = w3.map(|wk| m_inv * wk);
+    let a = [0, 1].map(|i| [0, 1].map(|j| w3[i].dot(&unit[j])));
+    let sigma = apply_rows(w, qd);
+    let p = match in_contact {
+        [true, true] => {
+            let det = nonzero(a[0][0] * a[1][1] - a[0][1] * a[1][0])?;
+            [
+                -(a[1][1] * sigma[0] - a[0][1] * sigma[1]) / det,
+                -(a[0][0] * sigma[1] - a[1][0] * sigma[0]) / det,
+            ]
+        }
+        [true, false] => [-sigma[0] / nonzero(a[0][0])?, 0.0],
+        [false, true] => [0.0, -sigma[1] / nonzero(a[1][1])?],
+        [false, false] => [0.0, 0.0],
+    };
+    let v = Vector3::new(qd[0], qd[1], qd[2]) + unit[0] * p[0] + unit[1] * p[1];
+    Some([v.x, v.y, v.z])
+}
+
 fn nonzero(x: f64) -> Option<f64> {
     (x.abs() > f64::MIN_POSITIVE && x.is_finite()).then_some(x)
 }

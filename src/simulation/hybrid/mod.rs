@@ -141,7 +141,7 @@ pub fn simulate_from(
             Axle::Stick
         }
     });
-    let (mode0, e) = model.select_mode(0.0, &y0, start, [false; 2])?;
+    let (mode0, e, y0) = model.select_mode(0.0, &y0, start, [false; 2])?;
     model.mode.set(mode0);
     let mut tracker = Tracker {
         model,

@@ -6,7 +6,9 @@ use super::HybridError;
 use super::contact::{Contact, classify, first_order_mode};
 use super::modes::{Axle, MODE_NAMES, Mode, mode_index};
 use crate::model::dynamics;
-use crate::simulation::dynamics::{Accelerations, AxleRow, apply_rows, contact_space, solve_with};
+use crate::simulation::dynamics::{
+    Accelerations, AxleRow, apply_rows, contact_space, solve_with, zero_slip_velocity,
+};
 use crate::simulation::integrator::System;
 use crate::simulation::normal_forces::{Variant, normal_forces};
 use crate::simulation::noskid::{Configuration, Vehicle};
@@ -208,19 +210,23 @@ impl HybridModel {
     /// The skid state at (t, y) after `old`, where `fired` are the axles whose event function
     /// just reached zero: the solution of the contact problem over the sticking axles and those
     /// whose skid velocity vanished, with the second-order rule at degenerate axles
-    /// ([`super::contact`]). Returns the mode and its evaluation.
+    /// ([`super::contact`]). The axles in contact are first put exactly on sigma = 0 by the
+    /// lateral impulse that does it ([`zero_slip_velocity`]): a located event lies a rounding
+    /// error past the zero, and a skid restarted from the wrong side of it would fire again at
+    /// once. Returns the mode, its evaluation and the state it holds from.
     pub fn select_mode(
         &self,
         t: f64,
         y: &[f64; N],
         old: Mode,
         fired: [bool; 2],
-    ) -> Result<(Mode, Evaluation), HybridError> {
+    ) -> Result<(Mode, Evaluation, [f64; N]), HybridError> {
         let singular = || HybridError::Singular {
             t,
             mode: MODE_NAMES[mode_index(old)],
         };
         let in_contact = [0, 1].map(|k| old[k] == Axle::Stick || fired[k]);
+        let y = &self.zero_slip(t, y, in_contact).ok_or_else(singular)?;
         let contact = self.contact(t, y, old, in_contact).ok_or_else(singular)?;
         let mut mode = first_order_mode(old, contact);
         let degenerate =
@@ -248,7 +254,17 @@ impl HybridModel {
             }
         }
         let e = self.evaluate(t, y, mode).ok_or_else(singular)?;
-        Ok((mode, e))
+        Ok((mode, e, *y))
+    }
+
+    /// y with the skid velocities of the axles `in_contact` set to zero ([`zero_slip_velocity`]).
+    pub fn zero_slip(&self, t: f64, y: &[f64; N], in_contact: [bool; 2]) -> Option<[f64; N]> {
+        let c = self.vehicle.configuration(t, y);
+        let terms = dynamics::constrained_terms_at(&c.angles, &c.qd, &self.vehicle.p);
+        let v = zero_slip_velocity(&terms, &c.qd, in_contact)?;
+        let mut out = *y;
+        out[3..6].copy_from_slice(&v);
+        Some(out)
     }
 }
 

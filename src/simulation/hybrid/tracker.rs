@@ -323,13 +323,22 @@ impl Observer<N> for Tracker<'_> {
         }
         let mut fired = [false; 2];
         fired[k] = true;
-        let (next, e) = match model.select_mode(t_event, &y, mode, fired) {
+        let (next, e, y) = match model.select_mode(t_event, &y, mode, fired) {
             Ok(selected) => selected,
             Err(err) => {
                 self.error = Some(err);
                 return StepOutcome::Stop;
             }
         };
+        if std::env::var("TWISTCAR_DEBUG").is_ok() && self.events_this_period > 995 {
+            eprintln!(
+                "t={t_event:.15} found={found:?} k={k} {mode:?}->{next:?} start={:?} end={:?} hnext={:?} rates={:?}",
+                start,
+                end,
+                model.event_values(&e, next),
+                model.event_rates(t_event, &y, &e, next)
+            );
+        }
         if next == mode {
             self.touches += 1;
         } else {
