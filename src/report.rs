@@ -204,9 +204,10 @@ pub fn motions_text(m: &crate::simulation::starts::Motions) -> String {
     );
     for (i, motion) in m.motions.iter().enumerate() {
         out += &format!(
-            "  motion {}: {} of the starts{}: S = {:.9} m, skid states in order {}\n",
+            "  motion {}: {} of {} starts{}: S = {:.9} m, skid states in order {}\n",
             i + 1,
-            human(motion.fraction),
+            motion.starts.len(),
+            m.starts,
             if motion.starts.contains(&0) {
                 " (rest among them)"
             } else {

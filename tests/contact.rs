@@ -108,7 +108,7 @@ fn the_contact_problem_agrees_with_enumeration_wherever_one_state_is_consistent(
             skipped += 1;
             continue;
         };
-        if e.normals.iter().any(|&n| !(n > 0.0)) {
+        if e.normals.iter().any(|&n| n.is_nan() || n <= 0.0) {
             // a tipping vehicle has no friction bound
             skipped += 1;
             continue;

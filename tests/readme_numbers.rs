@@ -73,6 +73,12 @@ fn figure_sentences(s: &Value) -> Vec<String> {
             transition(&p["rear_skid_last_disappears"]),
         ),
         format!(
+            "at both ends of every bracket, the run from rest and {} seeded starts reach at most {} and {} distinct steady motions (vector, printed)",
+            v["summary"]["transition_starts"],
+            v["max_motions_at_transitions"],
+            p["max_motions_at_transitions"]
+        ),
+        format!(
             "the front skids for {:.0}% of the period",
             f(&v["front_skid_percent_fig6"])
         ),

@@ -121,3 +121,56 @@ fn located_transitions_agree_with_a_local_sweep() {
         }
     }
 }
+
+/// Over Section 5.2's whole grid (0.3 to 8.5 rad/s in steps of 0.05) and for both normal-force
+/// variants: every run reaches a steady state without an error (the audit would stop one whose
+/// sticking axle exceeded its bound), the largest friction ratio of a sticking axle in every
+/// steady period stays within the audit's slack, and every skid-state transition is located by
+/// bisection to 1e-4 rad/s with no failed run inside its bracket and a single flip in the local
+/// scan around it.
+#[test]
+fn the_whole_grid_stays_within_the_friction_bound_and_every_transition_is_located() {
+    use twistcar::simulation::hybrid::FRICTION_BOUND_SLACK;
+    for variant in [Variant::Vector, Variant::Printed] {
+        let make = |w: f64| scenarios::section5_model(w, variant);
+        let omegas = scenarios::section5_frequencies();
+        assert_eq!(omegas.len(), 165);
+        let rows = sweep::sweep(make, &omegas, TOLERANCES, 0, |_, _| {});
+        let mut worst = [0.0f64; 2];
+        for row in &rows {
+            let r = row.steady().unwrap_or_else(|| {
+                panic!("{variant:?} omega = {}: {:?}", row.omega, row.problem())
+            });
+            for (w, ratio) in worst.iter_mut().zip(r.friction_ratio) {
+                *w = w.max(ratio.unwrap_or(0.0));
+            }
+        }
+        // both axles stick somewhere and reach their bound at a located transition
+        for (axle, w) in ["rear", "front"].iter().zip(worst) {
+            assert!(
+                w <= 1.0 + FRICTION_BOUND_SLACK && w > 1.0 - 1e-9,
+                "{variant:?}: worst friction ratio of the {axle} axle is {w}"
+            );
+        }
+        let summary = SweepSummary::new(make, &rows, TOLERANCES, variant);
+        assert!(
+            summary.failed.is_empty(),
+            "{variant:?}: {:?}",
+            summary.failed
+        );
+        assert!(
+            summary.bisection_failed.is_empty(),
+            "{variant:?}: {:?}",
+            summary.bisection_failed
+        );
+        assert!(
+            summary.transitions.len() >= 4,
+            "{variant:?}: {:?}",
+            summary.transitions
+        );
+        for t in &summary.transitions {
+            assert!(t.located && t.clean, "{variant:?}: {t:?}");
+            assert!(t.bracket[1] - t.bracket[0] <= sweep::TRANSITION_TOLERANCE);
+        }
+    }
+}

@@ -39,6 +39,13 @@ fn variant(v: &Section5Variant) -> Value {
         "max_omega_with_full_turn": max_omega(&|r| r.delta_theta_deg >= 360.0),
         "max_omega_with_negative_S": max_omega(&|r| r.distance_per_cycle < 0.0),
         "failed": s.failed,
+        // the most distinct steady motions reached at any transition's bracket ends
+        "max_motions_at_transitions": s
+            .transitions
+            .iter()
+            .flat_map(|t| t.motions_at_bracket)
+            .flatten()
+            .max(),
         "summary": s.to_json(),
     })
 }

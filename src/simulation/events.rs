@@ -147,14 +147,12 @@ pub fn first_event(mut h: impl FnMut(f64) -> f64, e: &Ends, touch: f64, open: Op
         };
     }
     let width = e.b - e.a;
-    let t: Vec<f64> = (0..=SAMPLES)
-        .map(|i| match i {
-            0 => e.a,
-            SAMPLES => e.b,
-            _ => e.a + width * i as f64 / SAMPLES as f64,
-        })
-        .collect();
-    let mut v = vec![ha; SAMPLES + 1];
+    let t: [f64; SAMPLES + 1] = std::array::from_fn(|i| match i {
+        0 => e.a,
+        SAMPLES => e.b,
+        _ => e.a + width * i as f64 / SAMPLES as f64,
+    });
+    let mut v = [ha; SAMPLES + 1];
     v[SAMPLES] = e.hb;
     for i in 1..SAMPLES {
         v[i] = h(t[i]);

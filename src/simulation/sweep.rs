@@ -223,7 +223,14 @@ pub struct Transition {
     /// The scan flips once, inside `bracket`: the transition is a single frequency to
     /// [`TRANSITION_TOLERANCE`]. False: the presence flickers at this scale.
     pub clean: bool,
+    /// The distinct steady motions reached at the bracket's two ends from rest and
+    /// [`TRANSITION_STARTS`] seeded starts ([`crate::simulation::starts`]); more than one means
+    /// coexisting motions there (None: no start converged).
+    pub motions_at_bracket: [Option<usize>; 2],
 }
+
+/// Seeded starts (besides rest) run at both ends of each located transition's bracket.
+pub const TRANSITION_STARTS: usize = 8;
 
 /// Frequencies of the local scan around each located transition.
 pub const LOCAL_SCAN_POINTS: usize = 7;
@@ -280,7 +287,12 @@ pub fn locate_transitions(
             let clean = local_flips == 1
                 && scan(flips[0]) <= hi + 1e-12
                 && lo <= scan(flips[0] + 1) + 1e-12;
+            let motions_at_bracket = [lo, hi].map(|w| {
+                let m = crate::simulation::starts::steady_motions(&make(w), tol, TRANSITION_STARTS);
+                (!m.motions.is_empty()).then_some(m.motions.len())
+            });
             let t = Transition {
+                motions_at_bracket,
                 omega,
                 state: MODE_NAMES[state],
                 change: if present_below {
@@ -427,6 +439,7 @@ impl SweepSummary {
             "normal_forces": self.normal_forces,
             "rows": self.rows,
             "transition_tolerance": TRANSITION_TOLERANCE,
+            "transition_starts": TRANSITION_STARTS,
             "transitions": self.transitions,
             "optima": {
                 "range": self.optima.range_text(),

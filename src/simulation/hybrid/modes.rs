@@ -71,7 +71,7 @@ pub fn audit(
     for k in 0..2 {
         if mode[k] == Axle::Stick {
             let ratio = lambda[k].abs() / (mu * normals[k]);
-            if !(ratio <= 1.0 + FRICTION_BOUND_SLACK) {
+            if ratio.is_nan() || ratio > 1.0 + FRICTION_BOUND_SLACK {
                 return Err(HybridError::FrictionBoundExceeded {
                     t,
                     axle: AXLE_NAMES[k],

@@ -196,8 +196,8 @@ impl Tracker<'_> {
         let (_, qd, _) = self.model.vehicle.q_qd(t, y);
         let scale = qd.iter().fold(0.0f64, |m, v| m.max(v.abs()));
         let mu = self.model.friction.mu;
-        for k in 0..2 {
-            if mode[k] == Axle::Stick {
+        for (k, axle) in mode.iter().enumerate() {
+            if *axle == Axle::Stick {
                 self.note_ratio(t, k, e.acc.lambda[k].abs() / (mu * e.normals[k]));
             }
         }
@@ -266,10 +266,7 @@ impl Observer<N> for Tracker<'_> {
         } else {
             Open::Screen
         };
-        // the earliest event of either axle in this step
-        let mut first: Option<(Found, usize)> = None;
-        let mut minima = [(f64::INFINITY, t_prev); 2];
-        for k in 0..2 {
+        let searches = [0, 1].map(|k| {
             let ends = Ends {
                 a: t_prev,
                 b: t_curr,
@@ -283,18 +280,16 @@ impl Observer<N> for Tracker<'_> {
                     .evaluate(t, &dense(t), mode)
                     .map_or(f64::NAN, |e| model.event_values(&e, mode)[k])
             };
-            let search = first_event(h, &ends, TOUCH_TOLERANCE, open);
-            minima[k] = (search.min, search.argmin);
-            if let Some(found) = search.found
-                && first.is_none_or(|(f, _)| found.time() < f.time())
-            {
-                first = Some((found, k));
-            }
-        }
+            first_event(h, &ends, TOUCH_TOLERANCE, open)
+        });
+        // the earliest event of either axle in this step
+        let first: Option<(Found, usize)> = (0..2)
+            .filter_map(|k| searches[k].found.map(|f| (f, k)))
+            .min_by(|a, b| a.0.time().total_cmp(&b.0.time()));
         let t_end = first.map_or(t_curr, |(f, _)| f.time());
-        for k in 0..2 {
-            if mode[k] == Axle::Stick && minima[k].1 <= t_end {
-                self.note_ratio(minima[k].1, k, 1.0 - minima[k].0);
+        for (k, search) in searches.iter().enumerate() {
+            if mode[k] == Axle::Stick && search.argmin <= t_end {
+                self.note_ratio(search.argmin, k, 1.0 - search.min);
             }
         }
         self.accumulate_mode_time(t_prev, t_end, mode);
@@ -330,15 +325,6 @@ impl Observer<N> for Tracker<'_> {
                 return StepOutcome::Stop;
             }
         };
-        if std::env::var("TWISTCAR_DEBUG").is_ok() && self.events_this_period > 995 {
-            eprintln!(
-                "t={t_event:.15} found={found:?} k={k} {mode:?}->{next:?} start={:?} end={:?} hnext={:?} rates={:?}",
-                start,
-                end,
-                model.event_values(&e, next),
-                model.event_rates(t_event, &y, &e, next)
-            );
-        }
         if next == mode {
             self.touches += 1;
         } else {
