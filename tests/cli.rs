@@ -446,6 +446,47 @@ fn periodic_json_has_the_contract_keys() {
     }
 }
 
+/// `periodic --starts N` runs rest and N seeded starts: the motion that rest reaches is the
+/// plain run's, the fractions count the starts, and the friction ratios are within the bound.
+#[test]
+fn periodic_starts_group_the_runs_into_motions() {
+    let base = [
+        "periodic",
+        "--preset",
+        "robot-hybrid",
+        "--omega",
+        "2.5",
+        "--json",
+    ];
+    let plain = json(&base);
+    let mut args = base.to_vec();
+    args.extend(["--starts", "3"]);
+    let v = json(&args);
+    let starts = &v["starts"];
+    assert_eq!(starts["starts"], 4);
+    let motions = starts["motions"].as_array().unwrap();
+    let counted: usize = motions
+        .iter()
+        .map(|m| m["starts"].as_array().unwrap().len())
+        .sum();
+    let failed = starts["failed"].as_array().unwrap().len()
+        + starts["not_converged"].as_array().unwrap().len();
+    assert_eq!(counted + failed, 4, "{starts}");
+    let from_rest = motions
+        .iter()
+        .find(|m| m["starts"].as_array().unwrap().contains(&0.into()))
+        .expect("rest reaches a motion");
+    assert_eq!(from_rest["S"], plain["S"]);
+    assert_eq!(from_rest["report"]["S"], plain["S"]);
+    // at 2.5 rad/s the rear axle always sticks and the front sticks part of the period
+    let ratio = |k: usize| plain["friction_ratio"][k].as_f64().unwrap();
+    assert!(
+        ratio(0) < 1.0 && ratio(1) <= 1.0 + 1e-9 && ratio(1) > 0.999,
+        "{}",
+        plain["friction_ratio"]
+    );
+}
+
 #[test]
 fn sweep_shards_concatenate_to_the_whole() {
     let dir = scratch_dir("sweep");

@@ -6,15 +6,15 @@
 //! with its time derivative there. A sign change at the ends is not enough: h can dip below zero
 //! and come back within one step, and a sticking axle would then carry a force beyond its
 //! friction bound unseen. So each step is screened first, cheaply, by the cubic Hermite model of
-//! h built from the four end values; where that model comes within [`SCREEN_MARGIN`] of zero, or
-//! h' changes sign from negative to positive (an interior minimum), h is sampled on the step's
-//! interpolant at [`SAMPLES`] equal subintervals, every local minimum of the samples is refined
-//! by golden-section search, and the earliest point where h <= 0 is then located by
+//! h built from the four end values: where that model, less an error envelope that vanishes at
+//! the step's ends (where h is known) and is [`SCREEN_MARGIN`] at its middle, reaches zero, h is
+//! sampled on the step's interpolant at [`SAMPLES`] equal subintervals, every local minimum of the samples is refined
+//! by Brent's minimisation, and the earliest point where h <= 0 is then located by
 //! [`locate_root`]. A refined minimum in (0, touch] is a tangent touch, reported as such.
 //!
-//! The screen is the only place where a crossing could still hide: it would need h to fall from
-//! above the margin to below zero and back within one step while its Hermite model, which
-//! matches h and h' at both ends, stays above the margin. The integrator's error control keeps a
+//! The screen is the only place where a crossing could still hide: it would need the Hermite
+//! model, which matches h and h' at both ends, to be wrong by more than its envelope (the
+//! envelope has the shape s^2 (1 - s)^2 of the Hermite error bound). The integrator's error control keeps a
 //! step far shorter than the time scale of the state, and h is a smooth function of the state and
 //! of the prescribed steering, so this needs h to vary on a time scale the step does not resolve.
 //! The hybrid runs check that nothing was missed independently: they audit the friction bound
@@ -25,16 +25,18 @@
 
 use crate::simulation::integrator::locate_root;
 
-/// The screen opens when the Hermite model of h comes within this margin of zero (in the units
-/// of h; the event functions are scaled so that 1 is their natural size).
-pub const SCREEN_MARGIN: f64 = 0.05;
+/// The Hermite model's error allowed at the middle of a step by the screen (in the units of h;
+/// the event functions are scaled so that 1 is their natural size). Over Section 5's sweep, in
+/// every step whose sampled h came below 0.1, the model was within 4.5e-4 of h.
+pub const SCREEN_MARGIN: f64 = 0.01;
 
 /// Equal subintervals at which an opened step samples h.
 pub const SAMPLES: usize = 8;
 
-/// Golden-section iterations for a local minimum: the bracket shrinks to 0.618^60 ~ 3e-13 of
-/// its width.
-const GOLDEN_ITERATIONS: usize = 60;
+/// A refined minimum is located to this fraction of its bracket (two samples wide): its value
+/// is then exact to far below the touch tolerance.
+const MIN_LOCATION_TOLERANCE: f64 = 1e-9;
+const MAX_MIN_ITERATIONS: usize = 100;
 
 /// What the search found first in (a, b].
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -69,8 +71,6 @@ pub struct Ends {
 pub enum Open {
     /// Where [`screen`] says it may hide a zero.
     Screen,
-    /// Always: the minimum found is then h's minimum over the step.
-    Always,
     /// Never: only a sign change at the ends is located (the search of earlier versions, kept
     /// to show what the interior search adds).
     Never,
@@ -88,43 +88,40 @@ pub struct Search {
     pub opened: bool,
 }
 
-/// The minimum over [0, 1] of the cubic Hermite interpolant with values h0, h1 and slopes m0, m1
-/// (per unit of the normalised time).
-pub fn hermite_min(h0: f64, h1: f64, m0: f64, m1: f64) -> f64 {
+/// The smallest value over [0, 1] of the cubic Hermite interpolant with values h0, h1 and slopes
+/// m0, m1 (per unit of the normalised time) less the error envelope 16 margin s^2 (1 - s)^2:
+/// the shape of the Hermite error bound, zero at the ends where h is known, `margin` at the
+/// middle. Sampled at the [`ENVELOPE_POINTS`] - 1 interior points of an even grid (arithmetic
+/// only; the end values are known).
+pub fn screened_min(h0: f64, h1: f64, m0: f64, m1: f64, margin: f64) -> f64 {
     // H(s) = h0 + m0 s + c2 s^2 + c3 s^3
     let c2 = 3.0 * (h1 - h0) - 2.0 * m0 - m1;
     let c3 = 2.0 * (h0 - h1) + m0 + m1;
-    let at = |s: f64| h0 + s * (m0 + s * (c2 + s * c3));
-    let mut min = h0.min(h1);
-    // H'(s) = m0 + 2 c2 s + 3 c3 s^2
-    let (qa, qb, qc) = (3.0 * c3, 2.0 * c2, m0);
-    let mut consider = |s: f64| {
-        if s > 0.0 && s < 1.0 {
-            min = min.min(at(s));
-        }
-    };
-    if qa.abs() < 1e-300 {
-        if qb.abs() > 1e-300 {
-            consider(-qc / qb);
-        }
-    } else {
-        let disc = qb * qb - 4.0 * qa * qc;
-        if disc >= 0.0 {
-            let r = disc.sqrt();
-            consider((-qb + r) / (2.0 * qa));
-            consider((-qb - r) / (2.0 * qa));
-        }
-    }
-    min
+    (1..ENVELOPE_POINTS)
+        .map(|i| {
+            let s = i as f64 / ENVELOPE_POINTS as f64;
+            let envelope = 16.0 * margin * (s * (1.0 - s)).powi(2);
+            h0 + s * (m0 + s * (c2 + s * c3)) - envelope
+        })
+        .fold(f64::INFINITY, f64::min)
 }
 
-/// Whether the step needs h sampled inside it: a sign change at the ends, an interior minimum
-/// (h' from negative to positive), or a Hermite model that comes within [`SCREEN_MARGIN`].
+/// Points at which [`screened_min`] evaluates the model.
+pub const ENVELOPE_POINTS: usize = 32;
+
+/// Whether the step needs h sampled inside it: a sign change at the ends, or a Hermite model
+/// that, less the error envelope of [`SCREEN_MARGIN`], reaches zero.
 pub fn screen(e: &Ends) -> bool {
     let width = e.b - e.a;
-    e.hb <= 0.0
-        || (e.da < 0.0 && e.db > 0.0)
-        || hermite_min(e.ha, e.hb, e.da * width, e.db * width) <= SCREEN_MARGIN
+    let (h0, m0, m1) = (e.ha.max(0.0), e.da * width, e.db * width);
+    if e.hb <= 0.0 || !(m0.is_finite() && m1.is_finite()) {
+        return true;
+    }
+    // H(s) = h0 (1 - 3s^2 + 2s^3) + h1 (3s^2 - 2s^3) + m0 s (1-s)^2 - m1 s^2 (1-s): the first
+    // two terms weigh h0 and h1 convexly, and s (1-s)^2, s^2 (1-s) <= 4/27, so this bounds H
+    // from below without evaluating it (most steps end here)
+    let lower = h0.min(e.hb) - 4.0 / 27.0 * ((-m0).max(0.0) + m1.max(0.0));
+    lower <= SCREEN_MARGIN && screened_min(h0, e.hb, m0, m1, SCREEN_MARGIN) < 0.0
 }
 
 /// The first zero of h in (a, b], with `touch` the largest minimum value that counts as a
@@ -134,7 +131,6 @@ pub fn first_event(mut h: impl FnMut(f64) -> f64, e: &Ends, touch: f64, open: Op
     let mut best = if ha <= e.hb { (ha, e.a) } else { (e.hb, e.b) };
     let opened = match open {
         Open::Never => false,
-        Open::Always => true,
         Open::Screen => screen(e),
     };
     if !opened {
@@ -182,11 +178,12 @@ pub fn first_event(mut h: impl FnMut(f64) -> f64, e: &Ends, touch: f64, open: Op
             continue;
         }
         let (lo, hi) = (t[i.saturating_sub(1)], t[(i + 1).min(SAMPLES)]);
-        let (tm, hm) = golden_min(&mut h, lo, hi, |x| x <= 0.0);
+        let (tm, hm) = brent_min(&mut h, lo, hi, |x| x < 0.0);
         if hm < best.0 {
             best = (hm, tm);
         }
-        if hm <= 0.0 {
+        // a minimum of exactly zero touches without crossing
+        if hm < 0.0 {
             // every sample before `last` is positive, so h(lo) > 0
             let g_lo = if i == 0 { ha } else { v[i - 1] };
             return result(
@@ -210,39 +207,83 @@ pub fn first_event(mut h: impl FnMut(f64) -> f64, e: &Ends, touch: f64, open: Op
     result(found, best)
 }
 
-/// Golden-section search for the minimum of h on [lo, hi]; stops early once `done(h)` holds.
+/// Brent's minimisation (golden section with parabolic steps; Brent 1973, ch. 5) of h on
+/// [lo, hi] to [`MIN_LOCATION_TOLERANCE`] of the bracket; stops early once `done(h)` holds.
 /// Returns the best point and its value.
-fn golden_min(
+fn brent_min(
     h: &mut impl FnMut(f64) -> f64,
     mut lo: f64,
     mut hi: f64,
     done: impl Fn(f64) -> bool,
 ) -> (f64, f64) {
-    const R: f64 = 0.618_033_988_749_894_8;
-    let mut x1 = hi - R * (hi - lo);
-    let mut x2 = lo + R * (hi - lo);
-    let (mut f1, mut f2) = (h(x1), h(x2));
-    let mut best = if f1 <= f2 { (x1, f1) } else { (x2, f2) };
-    for _ in 0..GOLDEN_ITERATIONS {
-        if done(best.1) || hi - lo <= 1e-15 * (1.0 + lo.abs().max(hi.abs())) {
+    const GOLDEN: f64 = 0.381_966_011_250_105_1;
+    let tol = MIN_LOCATION_TOLERANCE * (hi - lo);
+    let mut x = lo + GOLDEN * (hi - lo);
+    let mut fx = h(x);
+    let (mut w, mut fw, mut v, mut fv) = (x, fx, x, fx);
+    let (mut d, mut e) = (0.0f64, 0.0f64);
+    for _ in 0..MAX_MIN_ITERATIONS {
+        if done(fx) {
             break;
         }
-        if f1 <= f2 {
-            (hi, x2, f2) = (x2, x1, f1);
-            x1 = hi - R * (hi - lo);
-            f1 = h(x1);
-        } else {
-            (lo, x1, f1) = (x1, x2, f2);
-            x2 = lo + R * (hi - lo);
-            f2 = h(x2);
+        let xm = 0.5 * (lo + hi);
+        let tol1 = tol + 1e-15 * x.abs();
+        let tol2 = 2.0 * tol1;
+        if (x - xm).abs() <= tol2 - 0.5 * (hi - lo) {
+            break;
         }
-        for (x, f) in [(x1, f1), (x2, f2)] {
-            if f < best.1 {
-                best = (x, f);
+        let mut golden = true;
+        if e.abs() > tol1 {
+            // the parabola through (v, w, x)
+            let r = (x - w) * (fx - fv);
+            let mut q = (x - v) * (fx - fw);
+            let mut p = (x - v) * q - (x - w) * r;
+            q = 2.0 * (q - r);
+            if q > 0.0 {
+                p = -p;
+            }
+            q = q.abs();
+            if p.abs() < (0.5 * q * e).abs() && p > q * (lo - x) && p < q * (hi - x) {
+                e = d;
+                d = p / q;
+                let u = x + d;
+                if u - lo < tol2 || hi - u < tol2 {
+                    d = tol1.copysign(xm - x);
+                }
+                golden = false;
+            }
+        }
+        if golden {
+            e = if x >= xm { lo - x } else { hi - x };
+            d = GOLDEN * e;
+        }
+        let u = if d.abs() >= tol1 {
+            x + d
+        } else {
+            x + tol1.copysign(d)
+        };
+        let fu = h(u);
+        if fu <= fx {
+            if u >= x {
+                lo = x;
+            } else {
+                hi = x;
+            }
+            (v, fv, w, fw, x, fx) = (w, fw, x, fx, u, fu);
+        } else {
+            if u < x {
+                lo = u;
+            } else {
+                hi = u;
+            }
+            if fu <= fw || w == x {
+                (v, fv, w, fw) = (w, fw, u, fu);
+            } else if fu <= fv || v == x || v == w {
+                (v, fv) = (u, fu);
             }
         }
     }
-    best
+    (x, fx)
 }
 
 #[cfg(test)]
@@ -262,15 +303,20 @@ mod tests {
     }
 
     #[test]
-    fn hermite_min_is_exact_for_cubics() {
-        // h = (s - 0.4)^2 - 0.01 + 0.1 s^3 on [0, 1]
+    fn the_screen_opens_a_step_that_could_reach_zero_and_no_other() {
+        // h = (s - 0.4)^2 - 0.01 + 0.1 s^3 on [0, 1]: a cubic, so the model is exact; it dips
+        // to -0.0041 at s = 0.3785, where the envelope is 0.0089
         let h = |s: f64| (s - 0.4f64).powi(2) - 0.01 + 0.1 * s.powi(3);
-        let dh = |s: f64| 2.0 * (s - 0.4) + 0.3 * s * s;
-        let brute = (0..=100_000)
-            .map(|i| h(i as f64 / 100_000.0))
-            .fold(f64::INFINITY, f64::min);
-        let m = hermite_min(h(0.0), h(1.0), dh(0.0), dh(1.0));
-        assert!((m - brute).abs() < 1e-9, "{m} vs {brute}");
+        assert!(screen(&ends(&h, 0.0, 1.0)));
+        // lifted by 0.01 it stays above zero, but within the envelope at its minimum
+        let lifted = |s: f64| h(s) + 0.01;
+        assert!(screen(&ends(&lifted, 0.0, 1.0)));
+        // lifted by 0.05 it clears the envelope: not opened
+        let clear = |s: f64| h(s) + 0.05;
+        assert!(!screen(&ends(&clear, 0.0, 1.0)));
+        // a skid just started: h = 0 at the start and rising, never opened
+        let rising = |s: f64| 0.3 * s + 0.2 * s * s;
+        assert!(!screen(&ends(&rising, 0.0, 1.0)));
     }
 
     #[test]

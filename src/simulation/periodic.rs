@@ -65,8 +65,10 @@ pub struct PeriodicReport {
     /// Skid-state switches over the whole run.
     pub events: usize,
     /// The largest |lambda_i| / (mu N_i) while axle i (rear, front) sticks in the measured
-    /// period, every step searched for its maximum (None: the axle never sticks there). The
-    /// audit stops a run where it exceeds 1 + FRICTION_BOUND_SLACK.
+    /// period, at its grid samples (SAMPLES_PER_PERIOD; a local maximum refined by the parabola
+    /// through its neighbours), step ends, located events and the event search's refined minima
+    /// (None: the axle never sticks there). The audit stops a run where
+    /// it exceeds 1 + FRICTION_BOUND_SLACK.
     pub friction_ratio: [Option<f64>; 2],
 }
 

@@ -61,6 +61,11 @@ const VERIFY_REPEATS: usize = 1;
 const MAP_REPEATS: usize = 3;
 const EXACT_MAP_REPEATS: usize = 1;
 const SWEEP_REPEATS: usize = 1;
+const PERIODIC_REPEATS: usize = 3;
+
+/// The frequencies of the periodic benchmark: Figures 6 and 7's, and one where the rear axle
+/// alone skids too.
+const PERIODIC_OMEGAS: [f64; 3] = [2.5, 3.5, 6.0];
 
 /// The best wall time of `repeats` calls of `f`, s.
 fn time<T>(mut f: impl FnMut() -> T, repeats: usize) -> f64 {
@@ -211,6 +216,24 @@ pub fn run(json: bool, peers: Option<Peers>) -> anyhow::Result<()> {
         },
         EXACT_MAP_REPEATS,
     );
+    let periodic_time = time(
+        || {
+            for omega in PERIODIC_OMEGAS {
+                let model = crate::scenarios::section5_model(
+                    black_box(omega),
+                    crate::simulation::normal_forces::Variant::Vector,
+                );
+                black_box(
+                    crate::simulation::periodic::periodic(
+                        &model,
+                        crate::simulation::periodic::TOLERANCES,
+                    )
+                    .expect("Section 5's periodic runs succeed"),
+                );
+            }
+        },
+        PERIODIC_REPEATS,
+    );
     let omegas = crate::scenarios::section5_frequencies();
     let mut sweep_problems = 0;
     let mut sweep_rows = vec![];
@@ -297,6 +320,12 @@ pub fn run(json: bool, peers: Option<Peers>) -> anyhow::Result<()> {
             "exact map 1000 x 1000 at eps = 1 (compute, all cores)",
             exact_map_time,
             EXACT_MAP_REPEATS,
+            None,
+        ),
+        (
+            "periodic from rest at omega = 2.5, 3.5, 6 rad/s (one core)",
+            periodic_time,
+            PERIODIC_REPEATS,
             None,
         ),
         (

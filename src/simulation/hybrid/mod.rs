@@ -88,8 +88,8 @@ pub struct HybridRun {
     /// Every switch of the skid state: the time and the new state.
     pub switches: Vec<(f64, Mode)>,
     /// Per period, the largest |lambda_k| / (mu N_k) while axle k sticks, at step ends, events,
-    /// grid samples and the event search's refined minima (in the measured period every step's
-    /// true maximum); None where the axle never sticks.
+    /// grid samples (a local maximum of three refined by the parabola through them) and the
+    /// event search's refined minima; None where the axle never sticks.
     pub friction_ratio: Vec<[Option<f64>; 2]>,
     /// The period index at which the motion was found periodic (None: not converged); the run
     /// goes on for one more period, the one a periodic report measures.
@@ -156,6 +156,7 @@ pub fn simulate_from(
         switches: vec![],
         start: None,
         friction_ratio: vec![],
+        recent_ratios: [vec![], vec![]],
         error: None,
         periodic_tolerance,
         converged_at: None,

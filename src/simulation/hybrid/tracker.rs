@@ -39,6 +39,8 @@ pub(super) struct Tracker<'a> {
     pub(super) start: Option<EventEnds>,
     /// Per period, the largest |lambda_k| / (mu N_k) while axle k sticks (None: it never does).
     pub(super) friction_ratio: Vec<[Option<f64>; 2]>,
+    /// Each axle's friction ratio at the last grid samples since the last event.
+    pub(super) recent_ratios: [Vec<f64>; 2],
     pub(super) error: Option<HybridError>,
     /// Stop one period after two successive period states agree to this (relative), if set.
     pub(super) periodic_tolerance: Option<f64>,
@@ -154,7 +156,33 @@ impl Tracker<'_> {
             if self.audit_state(t, &y, mode, &e) {
                 return true;
             }
+            self.note_sample_ratios(t, mode, &e);
             self.samples.push(Record { t, y, mode });
+        }
+    }
+
+    /// Refines each sticking axle's largest friction ratio between grid samples: where the
+    /// middle one of three consecutive samples (no event among them) is the largest, the vertex
+    /// of the parabola through them.
+    fn note_sample_ratios(&mut self, t: f64, mode: Mode, e: &Evaluation) {
+        let mu = self.model.friction.mu;
+        for (k, axle) in mode.iter().enumerate() {
+            if *axle != Axle::Stick {
+                self.recent_ratios[k].clear();
+                continue;
+            }
+            let recent = &mut self.recent_ratios[k];
+            recent.push(e.acc.lambda[k].abs() / (mu * e.normals[k]));
+            if recent.len() > 3 {
+                recent.remove(0);
+            }
+            if let [r0, r1, r2] = recent[..] {
+                let curvature = r0 - 2.0 * r1 + r2;
+                if r1 >= r0 && r1 >= r2 && curvature < 0.0 {
+                    let vertex = r1 - (r0 - r2).powi(2) / (8.0 * curvature);
+                    self.note_ratio(t - self.dt, k, vertex);
+                }
+            }
         }
     }
 }
@@ -250,21 +278,31 @@ impl Observer<N> for Tracker<'_> {
             return StepOutcome::Stop;
         };
         let end = self.ends_at(t_curr, y_curr, &e_curr, mode);
-        let start = match self.start.filter(|s| s.t == t_prev && t_curr > t_prev) {
+        if t_curr <= t_prev {
+            return StepOutcome::Continue;
+        }
+        // the step's start is the last step's end or the restart state; anything else (never
+        // expected) is evaluated afresh rather than left unsearched
+        let start = match self.start.filter(|s| s.t == t_prev) {
             Some(s) => s,
             None => {
-                self.start = Some(end);
-                return StepOutcome::Continue;
+                let y = dense(t_prev);
+                match model.evaluate(t_prev, &y, mode) {
+                    Some(e) => self.ends_at(t_prev, &y, &e, mode),
+                    None => {
+                        self.error = Some(HybridError::Singular {
+                            t: t_prev,
+                            mode: MODE_NAMES[mode_index(mode)],
+                        });
+                        return StepOutcome::Stop;
+                    }
+                }
             }
         };
-        // in the measured period every step is searched, so that its friction ratios are the
-        // true maxima; elsewhere the screen decides
-        let open = if !model.interior_search {
-            Open::Never
-        } else if self.converged_at.is_some() {
-            Open::Always
-        } else {
+        let open = if model.interior_search {
             Open::Screen
+        } else {
+            Open::Never
         };
         let searches = [0, 1].map(|k| {
             let ends = Ends {
@@ -344,6 +382,7 @@ impl Observer<N> for Tracker<'_> {
             return StepOutcome::Stop;
         }
         model.mode.set(next);
+        self.recent_ratios = [vec![], vec![]];
         self.start = Some(self.ends_at(t_event, &y, &e, next));
         StepOutcome::Restart(t_event, y)
     }
