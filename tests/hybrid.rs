@@ -267,65 +267,78 @@ fn keeping_only_the_measured_period_changes_no_number_of_the_report() {
     }
 }
 
-/// The crossing that runs used to miss: at omega = 2.892 the rear axle's friction force passes
-/// its bound and comes back within one integration step, so the step's end values show nothing.
-/// With the interior search switched off, as the event location was before it, the audit of the
-/// friction bound at the output samples catches the excursion and stops the run, naming the
-/// axle; with it on, the crossing is located, the rear axle skids, and the run passes the audit.
+/// The crossing that runs used to miss: at omega = 2.892 and 2.9 rad/s the rear axle's friction
+/// force passes its bound and comes back within one integration step, so the step's end values
+/// show nothing. With the interior search switched off, as the event location was before it, the
+/// audit of the friction bound at the output samples catches the excursion and stops the run,
+/// naming the axle; with it on, the crossing is located, the rear axle skids, and the run passes
+/// the audit at every step end, event and sample.
 #[test]
 fn without_the_interior_search_the_audit_catches_the_missed_crossing() {
-    let mut m = scenarios::section5_model(2.892, Variant::Vector);
-    let t_end = 60.0;
-    m.interior_search = false;
-    match hybrid::simulate(
-        &m,
-        t_end,
-        5e-4,
-        TOLERANCES,
-        None,
-        hybrid::Recording::Everything,
-    ) {
-        Err(e @ hybrid::HybridError::FrictionBoundExceeded { axle, ratio, .. }) => {
-            assert_eq!(axle, "rear", "{e}");
-            eprintln!("{e}");
-            assert!(ratio > 1.0 + hybrid::FRICTION_BOUND_SLACK, "{e}");
-            assert!(
-                e.to_string()
-                    .starts_with("the rear axle sticks beyond its friction bound at t = "),
-                "{e}"
-            );
+    for omega in [2.892, 2.9] {
+        let mut m = scenarios::section5_model(omega, Variant::Vector);
+        let t_end = 60.0;
+        m.interior_search = false;
+        match hybrid::simulate(
+            &m,
+            t_end,
+            5e-4,
+            TOLERANCES,
+            None,
+            hybrid::Recording::Everything,
+        ) {
+            Err(e @ hybrid::HybridError::FrictionBoundExceeded { axle, ratio, .. }) => {
+                assert_eq!(axle, "rear", "omega = {omega}: {e}");
+                assert!(ratio > 1.0 + hybrid::FRICTION_BOUND_SLACK, "{e}");
+                assert!(
+                    e.to_string()
+                        .starts_with("the rear axle sticks beyond its friction bound at t = "),
+                    "{e}"
+                );
+            }
+            other => panic!(
+                "omega = {omega}: expected the audit to stop the run, got {:?}",
+                other.map(|r| r.events)
+            ),
         }
-        other => panic!(
-            "expected the audit to stop the run, got {:?}",
-            other.map(|r| r.events)
-        ),
+        m.interior_search = true;
+        let run = hybrid::simulate(
+            &m,
+            t_end,
+            5e-4,
+            TOLERANCES,
+            None,
+            hybrid::Recording::Everything,
+        )
+        .unwrap_or_else(|e| panic!("omega = {omega}: {e}"));
+        assert!(
+            run.samples.iter().any(|r| mode_index(r.mode) == 1),
+            "omega = {omega}: the rear axle never skids alone"
+        );
+        let worst = run
+            .friction_ratio
+            .iter()
+            .filter_map(|p| p[0])
+            .fold(0.0, f64::max);
+        assert!(
+            worst <= 1.0 + hybrid::FRICTION_BOUND_SLACK,
+            "omega = {omega}: rear friction ratio {worst}"
+        );
     }
-    m.interior_search = true;
-    let run = hybrid::simulate(
-        &m,
-        t_end,
-        5e-4,
-        TOLERANCES,
-        None,
-        hybrid::Recording::Everything,
-    )
-    .unwrap_or_else(|e| panic!("{e}"));
-    assert!(
-        run.samples.iter().any(|r| mode_index(r.mode) == 1),
-        "the rear axle never skids alone"
-    );
-    let worst = run
-        .friction_ratio
-        .iter()
-        .filter_map(|p| p[0])
-        .fold(0.0, f64::max);
-    assert!(
-        worst <= 1.0 + hybrid::FRICTION_BOUND_SLACK,
-        "rear friction ratio {worst}"
-    );
-    eprintln!(
-        "samples {} worst {worst} events {}",
-        run.samples.len(),
-        run.events
+}
+
+/// The audit itself: a sticking axle beyond its bound is reported with the axle, the time and
+/// the ratio; on the bound (within the slack) it passes.
+#[test]
+fn the_audit_reports_a_sticking_axle_beyond_its_bound() {
+    use twistcar::simulation::hybrid::{Axle, audit};
+    let stick = [Axle::Stick, Axle::Stick];
+    // mu N = 0.3 * 10 = 3 N at both axles
+    let ok = audit(2.0, stick, [0.0; 2], [3.0, -2.0], [10.0, 10.0], 0.3, 1.0);
+    assert!(ok.is_ok(), "{ok:?}");
+    let err = audit(2.5, stick, [0.0; 2], [1.0, -3.03], [10.0, 10.0], 0.3, 1.0).unwrap_err();
+    assert_eq!(
+        err.to_string(),
+        "the front axle sticks beyond its friction bound at t = 2.500000000 s: |lambda| / (mu N) = 1.010000000 (allowed 1 + 1e-9); a transition was missed"
     );
 }
