@@ -1,7 +1,8 @@
 //! Every figure `twistcar figures` writes: valid SVG with Unicode math labels set in glyphs the
 //! bundled font has, a PNG of the stated size, legends that cover no plotted point, the same
 //! bytes on a second run, and a place in the README's gallery; and the committed
-//! `figures/summary.json` (the README's numbers) is what a fresh run computes.
+//! file under `figures/` (the README's numbers in `summary.json` among them) is what a fresh
+//! run writes, byte for byte.
 
 use serde_json::Value;
 use std::path::{Path, PathBuf};
@@ -74,8 +75,33 @@ const ASCII_MATH: [&str; 14] = [
     "sigma_i", "phi0", "mu", "Delta",
 ];
 
-/// Two fresh runs: each figure checked, the runs byte-identical, the first run's summary equal
-/// to the committed one (up to 1e-9 relative in numbers), every CSV with its sidecar.
+/// The files of `fresh` and `committed` are the same set with the same bytes.
+fn same_files_as_committed(fresh: &Path, committed: &Path) {
+    let names = |dir: &Path| {
+        let mut v: Vec<String> = std::fs::read_dir(dir)
+            .unwrap()
+            .map(|e| e.unwrap().file_name().into_string().unwrap())
+            .collect();
+        v.sort();
+        v
+    };
+    let (a, b) = (names(fresh), names(committed));
+    assert_eq!(a, b, "a fresh run writes other files than figures/ holds");
+    let differ: Vec<&String> = a
+        .iter()
+        .filter(|n| {
+            std::fs::read(fresh.join(n)).unwrap() != std::fs::read(committed.join(n)).unwrap()
+        })
+        .collect();
+    assert!(
+        differ.is_empty(),
+        "committed figures/ differs from a fresh run in {differ:?}: run `cargo run --release -- figures` and commit"
+    );
+}
+
+/// Two fresh runs: each figure checked, the runs byte-identical, every committed file under
+/// figures/ byte-identical to the first run (and its summary equal up to 1e-9 relative in
+/// numbers, which names the key that moved), every CSV with its sidecar.
 #[test]
 fn every_figure_is_valid_svg_and_png_with_unicode_labels_and_clear_legends() {
     let (a, b) = (temp("a"), temp("b"));
@@ -87,6 +113,7 @@ fn every_figure_is_valid_svg_and_png_with_unicode_labels_and_clear_legends() {
         serde_json::from_str(&std::fs::read_to_string(root.join("figures/summary.json")).unwrap())
             .unwrap();
     same(&summary, &committed, "summary");
+    same_files_as_committed(&a, &root.join("figures"));
     let font = ttf_parser::Face::parse(include_bytes!("../src/figures/DejaVuSans.ttf"), 0).unwrap();
     let figures = summary["figures"].as_array().unwrap();
     assert!(figures.len() >= 11, "{} figures", figures.len());
