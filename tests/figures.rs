@@ -1,6 +1,6 @@
 //! Every figure `twistcar figures` writes: valid SVG with Unicode math labels set in glyphs the
 //! bundled font has, a PNG of the stated size, legends that cover no plotted point, the same
-//! bytes on a second run, and a place in the README's gallery; and the committed
+//! bytes on a second run, and a place in the README's gallery; and every committed
 //! file under `figures/` (the README's numbers in `summary.json` among them) is what a fresh
 //! run writes, byte for byte.
 

@@ -137,9 +137,10 @@ pub enum Command {
         /// Python with SciPy: run the peer scripts beside the Rust code and print speed-ups.
         #[arg(long)]
         peer_python: Option<std::path::PathBuf>,
-        /// Folder of the peer scripts.
-        #[arg(long, default_value_os_t = crate::cli::commands::bench::default_peer_dir())]
-        peers: std::path::PathBuf,
+        /// Folder of the peer scripts (default: benches/peers of the repository the current
+        /// folder is in).
+        #[arg(long)]
+        peers: Option<std::path::PathBuf>,
     },
     /// Write every figure and report this version can make into a folder.
     Figures {

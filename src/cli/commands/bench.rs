@@ -14,11 +14,6 @@ use crate::simulation::noskid;
 use std::hint::black_box;
 use std::time::Instant;
 
-/// Where the peer scripts live in the source tree.
-pub fn default_peer_dir() -> std::path::PathBuf {
-    std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("benches/peers")
-}
-
 /// Runs `python script --repeats N` and reads its one-line JSON report (which has `seconds`).
 fn run_peer(
     python: &std::path::Path,

@@ -1,7 +1,7 @@
 //! One file per subcommand. Each takes its typed options from [`super::options`] and does the
 //! work, writing its files only after everything it reports was computed.
 
-pub mod bench;
+mod bench;
 mod coeffs;
 mod dets;
 mod errata;
@@ -65,10 +65,16 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
             json,
             peer_python,
             peers,
-        } => bench::run(
-            json,
-            peer_python.map(|python| bench::Peers { python, dir: peers }),
-        ),
+        } => {
+            let peers = match peer_python {
+                Some(python) => Some(bench::Peers {
+                    python,
+                    dir: options::peer_folder(peers.as_deref())?,
+                }),
+                None => None,
+            };
+            bench::run(json, peers)
+        }
         Command::Figures { out, format } => figures::run(
             &options::figures_folder(&out)?,
             crate::figures::render::Formats {
