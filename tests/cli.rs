@@ -487,6 +487,46 @@ fn periodic_starts_group_the_runs_into_motions() {
     );
 }
 
+/// `sweep --starts N` runs N seeded starts besides rest at each frequency and counts the
+/// distinct steady motions; the other columns stay those of the run from rest.
+#[test]
+fn sweep_starts_count_the_motions_per_frequency() {
+    let dir = scratch_dir("sweep-starts");
+    let path = |name: &str| dir.join(name).to_str().unwrap().to_string();
+    let base = [
+        "sweep",
+        "--preset",
+        "robot-hybrid",
+        "--omega-min",
+        "2.5",
+        "--omega-max",
+        "2.6",
+        "--step",
+        "0.1",
+    ];
+    let run = |extra: &[&str], out: &str| {
+        let mut args = base.to_vec();
+        args.extend(extra);
+        args.extend(["--out", out]);
+        let r = twistcar(&args);
+        assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
+        std::fs::read_to_string(out).unwrap()
+    };
+    let (plain, seeded) = (path("plain.csv"), path("seeded.csv"));
+    let (plain, seeded) = (run(&[], &plain), run(&["--starts", "2"], &seeded));
+    let header: Vec<&str> = plain.lines().next().unwrap().split(',').collect();
+    let column = |name: &str| header.iter().position(|h| *h == name).unwrap();
+    let (starts, motions, s) = (column("starts"), column("motions"), column("S"));
+    for (a, b) in plain.lines().zip(seeded.lines()).skip(1) {
+        let (a, b): (Vec<&str>, Vec<&str>) = (a.split(',').collect(), b.split(',').collect());
+        assert_eq!((a[starts], a[motions]), ("1", "1"));
+        assert_eq!(b[starts], "3");
+        assert!(b[motions].parse::<usize>().unwrap() >= 1);
+        assert_eq!(a[s], b[s], "S from rest changed with --starts");
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
 #[test]
 fn sweep_shards_concatenate_to_the_whole() {
     let dir = scratch_dir("sweep");

@@ -105,36 +105,61 @@ fn halving_rtol_changes_s_by_less_than_1e6() {
     }
 }
 
-/// Near-frictionless axles and friction near the no-skid requirement invite chattering: every
-/// run must end, either periodic with finite measures or with a named report, never a hang or NaN.
-/// Which of the two happened is recorded per run; the cap itself is tested below.
+/// Dynamic similarity: with the normal forces proportional to g and time measured in 1/omega,
+/// the motion depends on omega and mu only through psi = l1 omega^2 / (mu g). Runs at the same
+/// psi must reach the same steady motion: the same time in each skid state, the same S and
+/// Delta theta, after the same number of periods, and W in units of omega^2. This holds in
+/// every regime tried, from near-frictionless axles (mu = 0.01: the front axle skids all the
+/// period in front, both for 38%, 47 switches to the steady state) to ample friction, and fails
+/// if the contact problem, the event location or the friction and normal forces break the
+/// scaling.
 #[test]
-fn chattering_prone_runs_end_with_a_result_or_a_report() {
-    for mu in [0.01, 0.05, 0.15, 0.6, 2.0] {
-        for omega in [1.0, 4.0, 8.0] {
-            let m = scenarios::section5_model(omega, Variant::Vector);
-            let model = HybridModel::new(m.vehicle, Friction { mu, ..m.friction });
-            match periodic::periodic(&model, TOLERANCES) {
-                Ok((r, _)) => {
-                    for x in [
-                        r.delta_theta_deg,
-                        r.distance_per_cycle,
-                        r.mean_speed,
-                        r.work_per_cycle,
-                        r.energy_residual,
-                    ] {
-                        assert!(x.is_finite(), "mu = {mu}, omega = {omega}: {r:?}");
-                    }
-                    assert!(
-                        r.energy_residual < 1e-8,
-                        "mu = {mu}, omega = {omega}: {}",
-                        r.energy_residual
-                    );
-                }
-                Err(hybrid::HybridError::Chattering { .. }) => {}
-                Err(e) => panic!("mu = {mu}, omega = {omega}: unexpected {e}"),
-            }
+fn runs_at_the_same_psi_reach_the_same_motion() {
+    let run = |mu: f64, omega: f64| {
+        let m = scenarios::section5_model(omega, Variant::Vector);
+        let model = HybridModel::new(m.vehicle, Friction { mu, ..m.friction });
+        let (r, _) = periodic::periodic(&model, TOLERANCES)
+            .unwrap_or_else(|e| panic!("mu = {mu}, omega = {omega}: {e}"));
+        assert!(r.converged, "mu = {mu}, omega = {omega}");
+        r
+    };
+    for ((mu_a, w_a), (mu_b, w_b)) in [
+        ((0.01, 1.0), (0.04, 2.0)),
+        ((0.05, 4.0), (0.2, 8.0)),
+        ((0.15, 4.0), (0.6, 8.0)),
+        ((2.0, 4.0), (0.5, 2.0)),
+    ] {
+        let (a, b) = (run(mu_a, w_a), run(mu_b, w_b));
+        let at = format!("mu, omega = {mu_a}, {w_a} and {mu_b}, {w_b}");
+        assert!((a.psi - b.psi).abs() < 1e-12 * a.psi, "{at}");
+        let fa = [
+            a.fraction.no_skid,
+            a.fraction.rear_skid,
+            a.fraction.front_skid,
+            a.fraction.both_skid,
+        ];
+        let fb = [
+            b.fraction.no_skid,
+            b.fraction.rear_skid,
+            b.fraction.front_skid,
+            b.fraction.both_skid,
+        ];
+        for k in 0..4 {
+            assert!((fa[k] - fb[k]).abs() < 1e-7, "{at}: {fa:?} vs {fb:?}");
         }
+        assert!(
+            rel(a.distance_per_cycle, b.distance_per_cycle) < 1e-7,
+            "{at}: S {} vs {}",
+            a.distance_per_cycle,
+            b.distance_per_cycle
+        );
+        assert!(rel(a.delta_theta_deg, b.delta_theta_deg) < 1e-7, "{at}");
+        let (wa, wb) = (
+            a.work_per_cycle / (w_a * w_a),
+            b.work_per_cycle / (w_b * w_b),
+        );
+        assert!(rel(wa, wb) < 1e-7, "{at}: W/omega^2 {wa} vs {wb}");
+        assert_eq!(a.periods_to_converge, b.periods_to_converge, "{at}");
     }
 }
 
@@ -206,8 +231,12 @@ fn the_dissipation_check_reports_a_wrong_slip_direction() {
     }
 }
 
+/// `--normal-forces printed` uses eq (29) as printed: its wheel forces are those of the printed
+/// matrix, typed here from the paper, rows [1 1 1; d -d -l2 sin phi; 0 0 l1 - l2 cos phi] N =
+/// [m1 + m2; m2 h2 sin phi; m1 b1 + m2 (l1 - l2 cos phi)] g with h2 = l2 - b2. Both variants
+/// carry the whole weight, and they differ (errata `eq29` says which one balances moments).
 #[test]
-fn printed_normal_forces_are_selectable_and_differ() {
+fn printed_normal_forces_are_those_of_the_printed_matrix() {
     let m = scenarios::section5_model(2.5, Variant::Vector);
     let printed = HybridModel::new(
         m.vehicle,
@@ -216,14 +245,32 @@ fn printed_normal_forces_are_selectable_and_differ() {
             ..m.friction
         },
     );
-    let (a, _) = periodic::periodic(&m, TOLERANCES).unwrap();
-    let (b, _) = periodic::periodic(&printed, TOLERANCES).unwrap();
-    assert!(
-        rel(a.distance_per_cycle, b.distance_per_cycle) > 1e-6,
-        "{} {}",
-        a.distance_per_cycle,
-        b.distance_per_cycle
-    );
+    let (p, d, g) = (&m.vehicle.p, m.friction.d, m.friction.gravity);
+    for phi in [0.0, 0.3, -0.45, 0.6] {
+        let (s, c) = (f64::sin(phi), f64::cos(phi));
+        let a = nalgebra::Matrix3::new(1.0, 1.0, 1.0, d, -d, -p.l2 * s, 0.0, 0.0, p.l1 - p.l2 * c);
+        let rhs = nalgebra::Vector3::new(
+            p.m1 + p.m2,
+            p.m2 * (p.l2 - p.b2) * s,
+            p.m1 * p.b1 + p.m2 * (p.l1 - p.l2 * c),
+        ) * g;
+        let typed = a.lu().solve(&rhs).unwrap();
+        let model = printed.wheel_forces(c, s).unwrap();
+        for k in 0..3 {
+            assert!(
+                (model[k] - typed[k]).abs() < 1e-12 * (p.m1 + p.m2) * g,
+                "phi = {phi}: {model:?} vs {typed:?}"
+            );
+        }
+        let vector = m.wheel_forces(c, s).unwrap();
+        for n in [model, vector] {
+            assert!(((n[0] + n[1] + n[2]) - (p.m1 + p.m2) * g).abs() < 1e-12 * (p.m1 + p.m2) * g);
+        }
+        assert!(
+            (vector[2] - model[2]).abs() > 1e-3 * g,
+            "phi = {phi}: the variants agree"
+        );
+    }
 }
 
 #[test]
