@@ -1,5 +1,6 @@
 //! The emitted closed forms behind one interface: expansion coefficients and determinants.
 
+use crate::asymptotics::reversal::Velocity;
 use crate::model::series::FourierTerm;
 use crate::model::{determinants as det, expansion as ex};
 use crate::params::{Nondimensional, Phi0};
@@ -50,15 +51,34 @@ impl Coefficients {
         }
     }
 
-    /// Asymptotic mean acceleration of v: a2 eps^2 + a4 eps^4.
-    pub fn mean_acceleration(&self, eps: f64) -> f64 {
-        self.a2 * eps.powi(2) + self.a4 * eps.powi(4)
+    /// [a2, a4, a6] of the mean acceleration of `velocity`.
+    pub fn of(&self, velocity: Velocity) -> [f64; 3] {
+        match velocity {
+            Velocity::V => [self.a2, self.a4, self.a6],
+            Velocity::V1 => [self.v1_a2, self.v1_a4, self.v1_a6],
+        }
+    }
+
+    /// The mean acceleration of `velocity` by its series truncated after eps^order (2, 4 or 6).
+    pub fn series(&self, velocity: Velocity, eps: f64, order: usize) -> f64 {
+        series_sum(&self.of(velocity), eps, order)
     }
 
     /// Critical amplitude of eq (25), where a2 eps^2 + a4 eps^4 changes sign (if a2 a4 < 0).
     pub fn critical_amplitude(&self) -> Option<f64> {
         (self.a2 * self.a4 < 0.0).then(|| (self.a2 / self.a4).abs().sqrt())
     }
+}
+
+/// The series a2 eps^2 + a4 eps^4 + ... truncated after eps^order, from [a2, a4, a6, ...]: the
+/// one place the truncated series is summed.
+pub fn series_sum(coefficients: &[f64], eps: f64, order: usize) -> f64 {
+    coefficients
+        .iter()
+        .take(order / 2)
+        .enumerate()
+        .map(|(j, a)| a * eps.powi(2 * j as i32 + 2))
+        .sum()
 }
 
 /// Every term of v2(t) and v4(t).

@@ -10,7 +10,7 @@
 //! it there.
 
 use super::mean_acceleration::numeric_mean_acceleration;
-use crate::asymptotics::coefficients::Coefficients;
+use crate::asymptotics::coefficients::{Coefficients, series_sum};
 use crate::asymptotics::exact::{self, ExactError, ExactMean};
 use crate::asymptotics::reversal::Velocity;
 use crate::params::{Nondimensional, Phi0};
@@ -108,16 +108,8 @@ fn order_checks(
         .iter()
         .enumerate()
         .map(|(k, &order)| {
-            let series: Vec<f64> = eps
-                .iter()
-                .map(|e| {
-                    coefficients[..=k]
-                        .iter()
-                        .enumerate()
-                        .map(|(j, (a, _))| a * e.powi(2 * j as i32 + 2))
-                        .sum()
-                })
-                .collect();
+            let a: Vec<f64> = coefficients.iter().map(|(a, _)| *a).collect();
+            let series: Vec<f64> = eps.iter().map(|&e| series_sum(&a, e, order)).collect();
             let error_vs_exact: Vec<f64> = exact
                 .iter()
                 .zip(&series)
@@ -148,9 +140,9 @@ fn convergence(
     exact: Vec<ExactMean>,
     coefficients: [(f64, &'static str); 4],
 ) -> Convergence {
-    let (a2, a4) = (coefficients[0].0, coefficients[1].0);
-    let series2: Vec<f64> = eps.iter().map(|e| a2 * e * e).collect();
-    let series4: Vec<f64> = eps.iter().map(|e| a2 * e * e + a4 * e.powi(4)).collect();
+    let a: Vec<f64> = coefficients.iter().map(|(a, _)| *a).collect();
+    let series2: Vec<f64> = eps.iter().map(|&e| series_sum(&a, e, 2)).collect();
+    let series4: Vec<f64> = eps.iter().map(|&e| series_sum(&a, e, 4)).collect();
     let err2: Vec<f64> = abar
         .iter()
         .zip(&series2)

@@ -603,14 +603,7 @@ pub fn fig5c(out: &mut Output, progress: &mut dyn FnMut(&str)) -> anyhow::Result
         let p = landshark(*alpha, *kappa);
         let c = Coefficients::new(&p, LANDSHARK_PHI0);
         // the closed forms (tests/exact.rs checks them against the Cauchy coefficients)
-        let truncated = |e: f64, order: usize| -> f64 {
-            [c.a2, c.a4, c.a6]
-                .iter()
-                .zip([2i32, 4, 6])
-                .take_while(|(_, k)| *k as usize <= order)
-                .map(|(a, k)| a * e.powi(k))
-                .sum()
-        };
+        let truncated = |e: f64, order: usize| c.series(Velocity::V, e, order);
         let exact_at = |e: f64| -> anyhow::Result<f64> {
             Ok(exact::mean_acceleration(&p, LANDSHARK_PHI0, e, Velocity::V)?.value)
         };
@@ -648,7 +641,7 @@ pub fn fig5c(out: &mut Output, progress: &mut dyn FnMut(&str)) -> anyhow::Result
                     *alpha,
                     *e,
                     exact_at(*e)?,
-                    c.mean_acceleration(*e),
+                    c.series(Velocity::V, *e, 4),
                     truncated(*e, 6),
                     *a
                 )

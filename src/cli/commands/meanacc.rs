@@ -3,6 +3,7 @@
 
 use super::super::options::MeanaccOptions;
 use super::{progress, progress_done};
+use crate::asymptotics::coefficients::series_sum;
 use crate::asymptotics::exact;
 use crate::asymptotics::reversal::Velocity;
 use crate::crosscheck::mean_acceleration::numeric_mean_acceleration;
@@ -23,13 +24,15 @@ pub fn run(o: MeanaccOptions) -> anyhow::Result<()> {
             o.amplitudes.len()
         ));
         let exact = exact::mean_acceleration(p, o.phi0, eps, o.velocity)?;
-        let mut partial = 0.0;
+        let coefficients: Vec<f64> = series.terms.iter().map(|&(_, a, _)| a).collect();
         let truncated: serde_json::Map<String, serde_json::Value> = series
             .terms
             .iter()
-            .map(|&(order, a, _)| {
-                partial += a * eps.powi(order as i32);
-                (order.to_string(), partial.into())
+            .map(|&(order, _, _)| {
+                (
+                    order.to_string(),
+                    series_sum(&coefficients, eps, order).into(),
+                )
             })
             .collect();
         let simulated = o

@@ -95,8 +95,7 @@ fn print_predictions(o: &SimulateOptions) {
     let p = o.vehicle.p.nondimensional();
     let scale = o.vehicle.p.l1 * s.omega * s.omega;
     let c = Coefficients::new(&p, phi0);
-    let series =
-        scale * (c.v1_a2 * s.eps.powi(2) + c.v1_a4 * s.eps.powi(4) + c.v1_a6 * s.eps.powi(6));
+    let series = scale * c.series(Velocity::V1, s.eps, 6);
     match exact::mean_acceleration(&p, phi0, s.eps, Velocity::V1) {
         Ok(e) => println!(
             "  predicted: exact {:.6e} m/s^2 (asymptotics::exact), series to eps^6 {series:.6e} m/s^2",
