@@ -2,6 +2,8 @@
 //! (phi' + theta')^2), as an independent reference for the generated code, plus random states.
 #![allow(dead_code)]
 
+pub mod cli;
+
 use rand::{Rng, SeedableRng, rngs::StdRng};
 use twistcar::params::{Nondimensional, Physical};
 

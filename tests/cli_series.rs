@@ -1,0 +1,285 @@
+//! `coeffs`, `dets`, `errata`, `verify`, `meanacc` and `reversal`: the series commands' output contract.
+mod common;
+use common::cli::*;
+
+#[test]
+fn coeffs_json_has_the_contract_keys() {
+    for phi0 in ["0", "pi"] {
+        let mut args = vec!["coeffs"];
+        args.extend(ROBOT);
+        args.extend(["--phi0", phi0, "--json"]);
+        let v = json(&args);
+        for key in ["a2", "b2", "a4", "b4", "d4", "v1_a2", "v1_a4"] {
+            assert!(v[key].as_f64().is_some_and(f64::is_finite), "{key} in {v}");
+        }
+    }
+}
+
+#[test]
+fn presets_and_dimensional_flags_agree() {
+    let by_preset = json(&["coeffs", "--preset", "robot", "--json"]);
+    let by_flags = json(&[
+        "coeffs",
+        "--l1",
+        "0.36",
+        "--l2",
+        "0.19",
+        "--b1",
+        "0.206",
+        "--b2",
+        "0.095",
+        "--m1",
+        "2.3",
+        "--m2",
+        "0.23",
+        "--j1",
+        "0.02484",
+        "--j2",
+        "0.000691916666666667",
+        "--phi0",
+        "pi",
+        "--json",
+    ]);
+    let (a, b) = (
+        by_preset["a2"].as_f64().unwrap(),
+        by_flags["a2"].as_f64().unwrap(),
+    );
+    assert!((a - b).abs() < 1e-9 * a.abs());
+    // explicit flags override the preset
+    let overridden = json(&["coeffs", "--preset", "robot", "--kappa", "0.3", "--json"]);
+    assert_eq!(overridden["parameters"]["kappa"].as_f64(), Some(0.3));
+    let landshark = json(&[
+        "coeffs",
+        "--preset",
+        "landshark",
+        "--alpha",
+        "0.57",
+        "--kappa",
+        "1.8",
+        "--phi0",
+        "pi",
+        "--json",
+    ]);
+    assert!(landshark["a2"].as_f64().unwrap() * landshark["a4"].as_f64().unwrap() < 0.0);
+    for preset in ["robot-hybrid", "point-mass", "disc"] {
+        json(&["coeffs", "--preset", preset, "--phi0", "0", "--json"]);
+    }
+}
+
+#[test]
+fn dets_json_has_every_minor() {
+    let mut args = vec!["dets"];
+    args.extend(ROBOT);
+    args.extend(["--phi", "0.4", "--json"]);
+    let v = json(&args);
+    for key in ["D", "D4", "D5", "D6", "D45", "D46", "D56", "D456"] {
+        assert!(v[key].as_f64().is_some_and(f64::is_finite), "{key}");
+    }
+}
+
+#[test]
+fn errata_json_lists_the_required_ids() {
+    let v = json(&["errata", "--json"]);
+    let ids: Vec<&str> = v
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|e| e["id"].as_str().unwrap())
+        .collect();
+    for id in [
+        "table1.a2",
+        "eq12",
+        "eq13",
+        "eq14",
+        "eq15",
+        "eq16",
+        "eq17",
+        "table3.D",
+        "table3.D4",
+        "table3.D5",
+        "table3.D6",
+        "table3.D45",
+        "table3.D46",
+        "table3.D56",
+        "table3.D456",
+        "eq29",
+        "sec3.3.fig5c",
+        "sec3.3.condition",
+    ] {
+        assert!(ids.contains(&id), "{id} missing from {ids:?}");
+    }
+    assert_eq!(ids.len(), 33);
+}
+
+#[test]
+fn verify_json_has_the_contract_keys_and_good_slopes() {
+    let v = json(&["verify", "--preset", "robot", "--phi0", "pi", "--json"]);
+    for key in ["eps", "abar", "series2", "series4", "err2", "err4"] {
+        assert_eq!(v[key].as_array().unwrap().len(), 5, "{key}");
+        assert_eq!(v["v1"][key].as_array().unwrap().len(), 5, "v1.{key}");
+    }
+    assert!(
+        (v["slope2"].as_f64().unwrap() - 4.0).abs() < 0.3
+            && (v["slope4"].as_f64().unwrap() - 6.0).abs() < 0.3
+    );
+    // orders 2, 4, 6, 8 against the exact formula and the simulation
+    for c in [&v, &v["v1"]] {
+        let orders = c["orders"].as_array().unwrap();
+        assert_eq!(orders.len(), 4);
+        for (o, order) in orders.iter().zip([2, 4, 6, 8]) {
+            assert_eq!(o["order"], order);
+            for key in ["slope_vs_exact", "slope_vs_simulation"] {
+                let slope = o[key]
+                    .as_f64()
+                    .unwrap_or_else(|| panic!("order {order}: {key} null"));
+                assert!(
+                    (slope - (order + 2) as f64).abs() < 0.3,
+                    "order {order}: {key} {slope}"
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn meanacc_and_reversal_json_have_the_contract_keys() {
+    let landshark = [
+        "--preset",
+        "landshark",
+        "--alpha",
+        "0.57",
+        "--kappa",
+        "1.8",
+        "--phi0",
+        "pi",
+    ];
+    let m = json(
+        &[
+            &["meanacc"][..],
+            &landshark,
+            &["--eps", "0.5,1.2", "--order", "6", "--simulate", "--json"],
+        ]
+        .concat(),
+    );
+    assert_eq!(m["velocity"], "v");
+    assert_eq!(m["phi0_label"], "pi");
+    assert_eq!(m["phi0"].as_f64(), Some(std::f64::consts::PI));
+    let rows = m["rows"].as_array().unwrap();
+    assert_eq!(rows.len(), 2);
+    for row in rows {
+        let exact = row["exact"].as_f64().unwrap();
+        let simulated = row["simulated"].as_f64().unwrap();
+        assert!((exact - simulated).abs() < 1e-8 * exact.abs(), "{row}");
+        for order in ["2", "4", "6"] {
+            assert!(row["series"][order].as_f64().is_some(), "{row}");
+        }
+    }
+    let r = json(&[&["reversal"][..], &landshark, &["--order", "8", "--json"]].concat());
+    let roots = r["roots"].as_array().unwrap();
+    assert_eq!(roots.len(), 1, "{r}");
+    for order in ["4", "6", "8"] {
+        assert!(r["estimates"][order].as_f64().is_some(), "{r}");
+    }
+    assert!(r["radius"].as_f64().unwrap() > roots[0].as_f64().unwrap());
+    // the robot does not reverse: its truncated series have no positive root
+    let robot = json(&["reversal", "--preset", "robot", "--json"]);
+    assert!(robot["roots"].as_array().unwrap().is_empty());
+    assert!(robot["estimates"]["4"].is_null());
+    for (args, flag) in [
+        (
+            &["meanacc", "--preset", "robot", "--eps", "-1"][..],
+            "--eps",
+        ),
+        (
+            &["meanacc", "--preset", "robot", "--eps", "1", "--order", "5"][..],
+            "--order",
+        ),
+        (
+            &["reversal", "--preset", "robot", "--eps-max", "0"][..],
+            "--eps-max",
+        ),
+        (
+            &["coeffs", "--preset", "robot", "--order", "60"][..],
+            "--order",
+        ),
+    ] {
+        assert_refused(args, flag);
+    }
+}
+
+#[test]
+fn the_series_commands_echo_their_parameters_and_mark_amplitudes_past_the_radius() {
+    let landshark = [
+        "--preset",
+        "landshark",
+        "--alpha",
+        "0.57",
+        "--kappa",
+        "1.8",
+        "--phi0",
+        "pi",
+    ];
+    let text = |command: &[&str]| {
+        let r = twistcar(command);
+        assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
+        String::from_utf8_lossy(&r.stdout).into_owned()
+    };
+    let line = "alpha = 0.57, beta1 = 0, beta2 = 0, eta1 = 1, eta2 = 1, kappa = 1.8";
+    for command in ["meanacc", "reversal", "verify"] {
+        let mut args = vec![command];
+        args.extend(landshark);
+        if command == "meanacc" {
+            args.extend(["--eps", "0.5,4"]);
+        }
+        if command == "verify" {
+            args.extend(["--eps", "0.2,0.1"]);
+        }
+        assert!(
+            text(&args).contains(line),
+            "{command} does not echo its parameters"
+        );
+    }
+    let mut args = vec!["dets", "--phi", "0.4"];
+    args.extend(&landshark[..6]);
+    assert!(text(&args).contains(&format!("eq (31) at phi = 0.4 rad; {line}")));
+    args.push("--json");
+    let d = json(&args);
+    assert_eq!(
+        (d["phi"].as_f64(), d["parameters"]["kappa"].as_f64()),
+        (Some(0.4), Some(1.8))
+    );
+    // phi0 as a number beside its label in every series command's JSON
+    for command in ["coeffs", "meanacc", "reversal", "verify"] {
+        let mut args = vec![command];
+        args.extend(landshark);
+        args.extend(match command {
+            "meanacc" => &["--eps", "0.5", "--json"][..],
+            "verify" => &["--eps", "0.2,0.1", "--json"][..],
+            _ => &["--json"][..],
+        });
+        let v = json(&args);
+        assert_eq!(v["phi0"].as_f64(), Some(std::f64::consts::PI), "{command}");
+        assert_eq!(v["phi0_label"], "pi", "{command}");
+        assert_eq!(v["parameters"]["alpha"].as_f64(), Some(0.57), "{command}");
+    }
+    // the Landshark's series converge within 3.19 about pi: eps = 4 lies beyond, 0.5 within
+    let mut args = vec!["meanacc"];
+    args.extend(landshark);
+    args.extend(["--eps", "0.5,4"]);
+    let out = text(&args);
+    let marked: Vec<&str> = out
+        .lines()
+        .filter(|l| l.contains("beyond the radius of convergence 3.19"))
+        .collect();
+    assert_eq!(marked.len(), 1, "{out}");
+    assert!(marked[0].trim_start().starts_with("4 "), "{out}");
+    args.push("--json");
+    let m = json(&args);
+    let beyond: Vec<bool> = m["rows"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|r| r["beyond_radius"].as_bool().unwrap())
+        .collect();
+    assert_eq!(beyond, [false, true], "{m}");
+}
