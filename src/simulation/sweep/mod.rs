@@ -1,0 +1,201 @@
+//! Frequency sweeps of the steady periodic motion (Section 5.2) and what a sweep shows.
+//!
+//! Takes a model per frequency; gives one [`SweepRow`] per requested frequency (a failed or
+//! unconverged run stays a row and says why), the frequencies at which the set of skid states
+//! visited in the steady period changes, located by bisection on omega to
+//! [`TRANSITION_TOLERANCE`] (not read off the grid), and the optimal frequencies inside the
+//! practical range (converged rows with S > 0 and Delta theta < 360 deg), all in a
+//! [`SweepSummary`].
+
+mod summary;
+mod transitions;
+
+pub use summary::{
+    Optima, Optimum, PRACTICAL_MAX_DELTA_THETA_DEG, SweepSummary, optima, practical,
+};
+pub use transitions::{
+    Change, LOCAL_SCAN_POINTS, TRANSITION_STARTS, TRANSITION_TOLERANCE, Transition,
+    locate_transitions,
+};
+
+use super::hybrid::HybridModel;
+use super::integrator::Tolerances;
+use super::periodic::{self, MAX_PERIODS, PERIODIC_TOLERANCE, PeriodicReport};
+use crate::parallel::parallel_map;
+
+/// Frequencies min, min + step, ... up to max (inclusive within half a step).
+pub fn frequencies(min: f64, max: f64, step: f64) -> Vec<f64> {
+    let n = ((max - min) / step + 0.5).floor() as usize;
+    (0..=n).map(|i| min + step * i as f64).collect()
+}
+
+/// One requested frequency and its periodic run, or the reason there is none.
+#[derive(Clone, Debug)]
+pub struct SweepRow {
+    pub omega: f64,
+    /// The run from rest.
+    pub outcome: Result<PeriodicReport, String>,
+    /// Starts run at this frequency (1: rest only) and the distinct steady motions they reach
+    /// ([`crate::simulation::starts`]); None where no start converged.
+    pub starts: usize,
+    pub motions: Option<usize>,
+}
+
+impl SweepRow {
+    /// The steady periodic motion, if the run reached one.
+    pub fn steady(&self) -> Option<&PeriodicReport> {
+        self.outcome.as_ref().ok().filter(|r| r.converged)
+    }
+
+    /// Why this row has no steady state (`None` if it has one).
+    pub fn problem(&self) -> Option<String> {
+        match &self.outcome {
+            Err(e) => Some(e.clone()),
+            Ok(r) if !r.converged => Some(not_converged_text()),
+            Ok(_) => None,
+        }
+    }
+
+    pub fn csv(&self) -> String {
+        let error = self
+            .problem()
+            .map(|e| format!("\"{}\"", e.replace('"', "'")))
+            .unwrap_or_default();
+        match &self.outcome {
+            Ok(r) => crate::csv_row!(
+                r.omega,
+                r.psi,
+                r.fraction.no_skid,
+                r.fraction.rear_skid,
+                r.fraction.front_skid,
+                r.fraction.both_skid,
+                r.delta_theta_deg,
+                r.distance_per_cycle,
+                r.mean_speed,
+                r.work_per_cycle,
+                r.cot,
+                r.periods_to_converge,
+                r.converged,
+                r.lifted_fraction,
+                r.energy_residual,
+                r.friction_ratio[0],
+                r.friction_ratio[1],
+                self.starts,
+                self.motions,
+                error
+            ),
+            Err(_) => format!(
+                "{},,,,,,,,,,,,false,,,,,{},{error}",
+                crate::csv_row!(self.omega),
+                crate::csv_row!(self.starts, self.motions)
+            ),
+        }
+    }
+}
+
+fn not_converged_text() -> String {
+    format!(
+        "not periodic after {MAX_PERIODS} periods (tolerance {PERIODIC_TOLERANCE:e}); the numbers describe the last period run"
+    )
+}
+
+/// The columns of [`CSV_HEADER`] with their units.
+pub const CSV_COLUMNS: [(&str, &str); 20] = [
+    ("omega", "rad/s"),
+    ("psi", "1 (l1 omega^2 / (mu g))"),
+    ("no_skid", "1 (fraction of the period)"),
+    ("rear_skid", "1 (fraction of the period)"),
+    ("front_skid", "1 (fraction of the period)"),
+    ("both_skid", "1 (fraction of the period)"),
+    ("delta_theta_deg", "deg (Delta theta of Section 5)"),
+    ("S", "m (displacement per cycle)"),
+    ("v", "m/s (S / period)"),
+    ("W", "J (input work per cycle)"),
+    ("cot", "J/m (W / |S|)"),
+    ("periods_to_converge", "periods (empty if not converged)"),
+    ("converged", "true/false"),
+    (
+        "lifted_fraction",
+        "1 (fraction of the period with a negative rear normal force, flat model; depends on phi only)",
+    ),
+    (
+        "energy_residual",
+        "1 (|W - dT - D| relative to the largest of |W|, |dT|, D)",
+    ),
+    (
+        "rear_friction_ratio",
+        "1 (largest |lambda1| / (mu N1) while the rear axle sticks in the steady period; empty if it never does)",
+    ),
+    (
+        "front_friction_ratio",
+        "1 (largest |lambda2| / (mu N2) while the front axle sticks in the steady period; empty if it never does)",
+    ),
+    (
+        "starts",
+        "runs (from rest, and from the seeded initial velocities of --starts)",
+    ),
+    (
+        "motions",
+        "distinct steady motions the starts reach (skid-state sequence and S); empty if none converged",
+    ),
+    ("error", "text (why the row has no numbers, or empty)"),
+];
+
+pub const CSV_HEADER: &str = "omega,psi,no_skid,rear_skid,front_skid,both_skid,delta_theta_deg,S,v,W,cot,periods_to_converge,converged,lifted_fraction,energy_residual,rear_friction_ratio,front_friction_ratio,starts,motions,error";
+
+/// The periodic run from rest at one frequency, as a row.
+pub fn run_one(
+    make: &(impl Fn(f64) -> HybridModel + Sync),
+    omega: f64,
+    tol: Tolerances,
+) -> SweepRow {
+    run_with_starts(make, omega, tol, 0)
+}
+
+/// As [`run_one`], with `seeded` more starts from seeded initial velocities counted in the
+/// row's `motions`.
+pub fn run_with_starts(
+    make: &(impl Fn(f64) -> HybridModel + Sync),
+    omega: f64,
+    tol: Tolerances,
+    seeded: usize,
+) -> SweepRow {
+    let model = make(omega);
+    let outcome = periodic::periodic(&model, tol)
+        .map(|(report, _)| report)
+        .map_err(|e| e.to_string());
+    let motions = if seeded == 0 {
+        outcome.as_ref().ok().filter(|r| r.converged).map(|_| 1)
+    } else {
+        let m = crate::simulation::starts::steady_motions(&model, tol, seeded);
+        (!m.motions.is_empty()).then_some(m.motions.len())
+    };
+    SweepRow {
+        omega,
+        outcome,
+        starts: seeded + 1,
+        motions,
+    }
+}
+
+/// Runs `periodic` for each frequency on all cores (from rest and `seeded` seeded starts);
+/// every frequency gives a row.
+pub fn sweep(
+    make: impl Fn(f64) -> HybridModel + Sync,
+    omegas: &[f64],
+    tol: Tolerances,
+    seeded: usize,
+    progress: impl Fn(usize, usize) + Sync,
+) -> Vec<SweepRow> {
+    parallel_map(
+        omegas,
+        |&w| run_with_starts(&make, w, tol, seeded),
+        progress,
+    )
+}
+
+/// Which skid states (no skid, rear, front, both) the steady period visits.
+pub fn visited(r: &PeriodicReport) -> [bool; 4] {
+    let f = &r.fraction;
+    [f.no_skid, f.rear_skid, f.front_skid, f.both_skid].map(|x| x > 0.0)
+}
