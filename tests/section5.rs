@@ -1,6 +1,7 @@
 //! Section 5's reported behaviour of the robot (mu = 0.3, d = 0.1 m, phi = 0.6 cos(omega t)).
+mod common;
+use common::rel;
 use twistcar::scenarios;
-use twistcar::simulation::hybrid::MODE_NAMES;
 use twistcar::simulation::normal_forces::Variant;
 use twistcar::simulation::periodic::{self, TOLERANCES};
 use twistcar::simulation::sweep::{self, Change, SweepSummary};
@@ -21,9 +22,10 @@ fn at_omega_2_5_only_the_front_axle_skids() {
         "{:?}",
         r.fraction
     );
-    // the paper reads Delta theta = 124 deg off its Figure 6; this model gives 120.6
+    // Delta theta against the SciPy peer's 120.60597368514854 deg (benches/peers/delta_theta.py,
+    // an independent implementation of eqs 3, 8 and 28); the paper reads 124 deg off Figure 6
     assert!(
-        (r.delta_theta_deg - 124.0).abs() < 0.05 * 124.0,
+        rel(r.delta_theta_deg, 120.605_973_685_148_54) < 1e-8,
         "Delta theta = {}",
         r.delta_theta_deg
     );
@@ -44,82 +46,13 @@ fn at_omega_6_the_front_always_skids_and_the_rear_alternates() {
         "{:?}",
         r.fraction
     );
-    // the paper: Delta theta = 38 deg; this model gives 37.3
+    // Delta theta against the SciPy peer's 37.305120395277655 deg (benches/peers/delta_theta.py);
+    // the paper: 38 deg
     assert!(
-        (r.delta_theta_deg - 38.0).abs() < 0.05 * 38.0,
+        rel(r.delta_theta_deg, 37.305_120_395_277_655) < 1e-8,
         "Delta theta = {}",
         r.delta_theta_deg
     );
-}
-
-/// Every transition located by bisection is checked by a local sweep run here, independently of
-/// the bisection (steps of 1e-4 rad/s across the located frequency): where the state's presence
-/// flips once, the flip must lie in the bisection's bracket; where it flips more often (nearby
-/// frequencies reach different steady motions from rest), the summary must say so. Checked for
-/// both normal-force variants; the paper's qualitative claims (both axles come to skid, the
-/// no-skid state vanishes) must hold in each.
-#[test]
-fn located_transitions_agree_with_a_local_sweep() {
-    for variant in [Variant::Vector, Variant::Printed] {
-        let make = |w: f64| scenarios::section5_model(w, variant);
-        let omegas = sweep::frequencies(2.8, 3.6, 0.05);
-        let rows = sweep::sweep(make, &omegas, TOLERANCES, 0, |_, _| {});
-        let summary = SweepSummary::new(make, &rows, TOLERANCES, variant);
-        assert!(
-            summary.failed.is_empty(),
-            "{variant:?}: {:?}",
-            summary.failed
-        );
-        assert!(
-            summary.first("both_skid", Change::Appears).is_some(),
-            "{variant:?}: both-skid never appears: {:?}",
-            summary.transitions
-        );
-        assert!(
-            summary.first("no_skid", Change::Disappears).is_some(),
-            "{variant:?}: the no-skid state never ends: {:?}",
-            summary.transitions
-        );
-        for t in &summary.transitions {
-            if !t.located {
-                // a run inside the bracket failed: the summary must name it and why
-                let (w, why) = summary
-                    .bisection_failed
-                    .iter()
-                    .find(|(w, _)| t.bracket[0] <= *w && *w <= t.bracket[1])
-                    .unwrap_or_else(|| panic!("{variant:?}: {t:?} unlocated without a reason"));
-                assert!(
-                    !why.is_empty(),
-                    "{variant:?}: failed run at {w} without a reason"
-                );
-                continue;
-            }
-            assert!(t.bracket[1] - t.bracket[0] <= sweep::TRANSITION_TOLERANCE);
-            let state = MODE_NAMES.iter().position(|m| *m == t.state).unwrap();
-            let local: Vec<f64> = (-3..=3).map(|k| t.omega + 1e-4 * k as f64).collect();
-            let present: Vec<bool> = sweep::sweep(make, &local, TOLERANCES, 0, |_, _| {})
-                .iter()
-                .map(|r| sweep::visited(r.steady().expect("steady near a transition"))[state])
-                .collect();
-            let flips: Vec<usize> = (0..present.len() - 1)
-                .filter(|&i| present[i] != present[i + 1])
-                .collect();
-            let in_bracket =
-                |i: usize| local[i] - 1e-12 <= t.bracket[1] && t.bracket[0] <= local[i + 1] + 1e-12;
-            let clean_here = flips.len() == 1 && in_bracket(flips[0]);
-            assert_eq!(
-                clean_here, t.clean,
-                "{variant:?} {t:?}: local presence {present:?} at {local:?}"
-            );
-            if t.clean {
-                assert_eq!(
-                    present[0],
-                    t.change == Change::Disappears,
-                    "{variant:?} {t:?}: wrong direction"
-                );
-            }
-        }
-    }
 }
 
 /// Over Section 5.2's whole grid (0.3 to 8.5 rad/s in steps of 0.05) and for both normal-force
@@ -127,7 +60,8 @@ fn located_transitions_agree_with_a_local_sweep() {
 /// sticking axle exceeded its bound), the largest friction ratio of a sticking axle in every
 /// steady period stays within the audit's slack, and every skid-state transition is located by
 /// bisection to 1e-4 rad/s with no failed run inside its bracket and a single flip in the local
-/// scan around it.
+/// scan around it (the scan itself is tested on a closed-form presence in
+/// `simulation::sweep::transitions`).
 #[test]
 fn the_whole_grid_stays_within_the_friction_bound_and_every_transition_is_located() {
     use twistcar::simulation::hybrid::FRICTION_BOUND_SLACK;
@@ -163,11 +97,18 @@ fn the_whole_grid_stays_within_the_friction_bound_and_every_transition_is_locate
             "{variant:?}: {:?}",
             summary.bisection_failed
         );
-        assert!(
-            summary.transitions.len() >= 4,
-            "{variant:?}: {:?}",
-            summary.transitions
-        );
+        // the paper's qualitative claims hold in each variant: both axles come to skid, and the
+        // no-skid state vanishes
+        for (state, change) in [
+            ("both_skid", Change::Appears),
+            ("no_skid", Change::Disappears),
+        ] {
+            assert!(
+                summary.first(state, change).is_some(),
+                "{variant:?}: {state} never {change:?}: {:?}",
+                summary.transitions
+            );
+        }
         for t in &summary.transitions {
             assert!(t.located && t.clean, "{variant:?}: {t:?}");
             assert!(t.bracket[1] - t.bracket[0] <= sweep::TRANSITION_TOLERANCE);

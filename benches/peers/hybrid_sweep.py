@@ -5,7 +5,10 @@ Section 5's robot, phi = 0.6 cos(omega t), mu = 0.3, d = 0.1 m, g = 9.81 m/s^2, 
 from the static balance (28) with the true positions. Each axle sticks (eq 9, |lambda| <= mu N)
 or skids with lambda = -mu N s; the switches are terminal events of solve_ivp (a sticking axle's
 mu N - |lambda| or a skidding axle's s sigma falling through zero), after which the next skid
-state is the first consistent one, fewest skidding axles first, as in the Rust runtime. Each
+state is the first consistent one, fewest skidding axles first. The Rust runtime differs in two
+ways: it solves the Coulomb contact problem at a switch (the same state wherever exactly one is
+consistent, tests/contact.rs), and it also finds zeros of an event function inside a step,
+where solve_ivp sees only sign changes between steps. Each
 frequency runs from rest until the body-frame velocities at two successive period boundaries
 agree to 1e-7 (at most 400 periods); rtol 1e-10, atol 1e-12. Frequencies 0.3, 0.35, ..., 8.5
 rad/s run on `--processes` worker processes (default 2, the cores of these machines).

@@ -14,8 +14,8 @@ pub use summary::{
     Optima, Optimum, PRACTICAL_MAX_DELTA_THETA_DEG, SweepSummary, optima, practical,
 };
 pub use transitions::{
-    Change, LOCAL_SCAN_POINTS, TRANSITION_STARTS, TRANSITION_TOLERANCE, Transition,
-    locate_transitions,
+    Change, LOCAL_SCAN_POINTS, Presence, TRANSITION_STARTS, TRANSITION_TOLERANCE, Transition,
+    locate_transitions, locate_with,
 };
 
 use super::hybrid::HybridModel;

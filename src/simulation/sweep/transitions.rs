@@ -48,23 +48,62 @@ pub const TRANSITION_STARTS: usize = 8;
 /// Frequencies of the local scan around each located transition.
 pub const LOCAL_SCAN_POINTS: usize = 7;
 
-/// Locates, between each pair of neighbouring steady rows, every state whose presence differs.
-/// Returns the transitions sorted by omega and the frequencies (with the reason) at which a
-/// bisection run failed.
+/// Which skid states the steady period visits at one frequency, or why there is no steady
+/// state there.
+pub type Presence = Result<[bool; 4], String>;
+
+/// Locates, between each pair of neighbouring steady rows, every state whose presence differs,
+/// with the runs from rest of `make`'s models, and counts the steady motions from seeded
+/// starts at each bracket's ends. Returns the transitions sorted by omega and the frequencies
+/// (with the reason) at which a bisection run failed.
 pub fn locate_transitions(
     make: impl Fn(f64) -> HybridModel + Sync,
     rows: &[SweepRow],
     tol: Tolerances,
 ) -> (Vec<Transition>, Vec<(f64, String)>) {
+    let grid: Vec<(f64, Option<[bool; 4]>)> = rows
+        .iter()
+        .map(|r| (r.omega, r.steady().map(visited)))
+        .collect();
+    let presence = |w: f64| {
+        let row = run_one(&make, w, tol);
+        row.steady()
+            .map(visited)
+            .ok_or_else(|| row.problem().unwrap_or_default())
+    };
+    let (mut transitions, failed) = locate_with(presence, &grid);
+    let ends: Vec<f64> = transitions.iter().flat_map(|t| t.bracket).collect();
+    let motions = parallel_map(
+        &ends,
+        |&w| {
+            let m = crate::simulation::starts::steady_motions(&make(w), tol, TRANSITION_STARTS);
+            (!m.motions.is_empty()).then_some(m.motions.len())
+        },
+        |_, _| {},
+    );
+    for (t, m) in transitions.iter_mut().zip(motions.chunks(2)) {
+        t.motions_at_bracket = [m[0], m[1]];
+    }
+    (transitions, failed)
+}
+
+/// The bisection and the local scan of [`locate_transitions`], on any presence function: from
+/// each pair of neighbouring grid frequencies whose (steady) presence of a state differs, the
+/// bracket is halved down to [`TRANSITION_TOLERANCE`] (stopping where a run fails), then
+/// [`LOCAL_SCAN_POINTS`] frequencies [`TRANSITION_TOLERANCE`] apart around its midpoint are
+/// run. `motions_at_bracket` is left empty.
+pub fn locate_with(
+    presence: impl Fn(f64) -> Presence + Sync,
+    grid: &[(f64, Option<[bool; 4]>)],
+) -> (Vec<Transition>, Vec<(f64, String)>) {
     let mut tasks = vec![];
-    for pair in rows.windows(2) {
-        let (Some(a), Some(b)) = (pair[0].steady(), pair[1].steady()) else {
+    for pair in grid.windows(2) {
+        let ((w_a, Some(va)), (w_b, Some(vb))) = (pair[0], pair[1]) else {
             continue;
         };
-        let (va, vb) = (visited(a), visited(b));
         for state in 0..4 {
             if va[state] != vb[state] {
-                tasks.push((pair[0].omega, pair[1].omega, state, va[state]));
+                tasks.push((w_a, w_b, state, va[state]));
             }
         }
     }
@@ -74,38 +113,30 @@ pub fn locate_transitions(
             let mut failed = None;
             while hi - lo > TRANSITION_TOLERANCE {
                 let mid = 0.5 * (lo + hi);
-                let row = run_one(&make, mid, tol);
-                match row.steady() {
-                    Some(r) if visited(r)[state] == present_below => lo = mid,
-                    Some(_) => hi = mid,
-                    None => {
-                        failed = Some((mid, row.problem().unwrap_or_default()));
+                match presence(mid) {
+                    Ok(v) if v[state] == present_below => lo = mid,
+                    Ok(_) => hi = mid,
+                    Err(why) => {
+                        failed = Some((mid, why));
                         break;
                     }
                 }
             }
             let omega = 0.5 * (lo + hi);
             let half = (LOCAL_SCAN_POINTS / 2) as f64;
-            let presence: Vec<Option<bool>> = (0..LOCAL_SCAN_POINTS)
-                .map(|k| {
-                    let w = omega + (k as f64 - half) * TRANSITION_TOLERANCE;
-                    run_one(&make, w, tol).steady().map(|r| visited(r)[state])
-                })
-                .collect();
             let scan = |k: usize| omega + (k as f64 - half) * TRANSITION_TOLERANCE;
+            let present: Vec<Option<bool>> = (0..LOCAL_SCAN_POINTS)
+                .map(|k| presence(scan(k)).ok().map(|v| v[state]))
+                .collect();
             let flips: Vec<usize> = (0..LOCAL_SCAN_POINTS - 1)
-                .filter(|&k| presence[k] != presence[k + 1])
+                .filter(|&k| present[k] != present[k + 1])
                 .collect();
             let local_flips = flips.len();
             let clean = local_flips == 1
                 && scan(flips[0]) <= hi + 1e-12
                 && lo <= scan(flips[0] + 1) + 1e-12;
-            let motions_at_bracket = [lo, hi].map(|w| {
-                let m = crate::simulation::starts::steady_motions(&make(w), tol, TRANSITION_STARTS);
-                (!m.motions.is_empty()).then_some(m.motions.len())
-            });
             let t = Transition {
-                motions_at_bracket,
+                motions_at_bracket: [None; 2],
                 omega,
                 state: MODE_NAMES[state],
                 change: if present_below {
@@ -127,4 +158,68 @@ pub fn locate_transitions(
     let mut transitions: Vec<Transition> = results.into_iter().map(|r| r.0).collect();
     transitions.sort_by(|a, b| a.omega.total_cmp(&b.omega));
     (transitions, failed)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A presence known in closed form: rear skid from pi (clean), both skid flickering every
+    /// 1e-4 rad/s on (5.0, 5.0008) and present beyond, and no steady state on (7.00005, 7.00007)
+    /// inside the bracket of the front's appearance at 7.
+    fn presence(w: f64) -> Presence {
+        if w > 7.000_05 && w < 7.000_07 {
+            return Err("diverged".into());
+        }
+        let flicker = w > 5.0 && w < 5.0008 && ((w - 5.0) * 1e4).floor() as i64 % 2 == 0;
+        Ok([
+            true,
+            w > std::f64::consts::PI,
+            w > 7.0,
+            w >= 5.0008 || flicker,
+        ])
+    }
+
+    fn grid() -> Vec<(f64, Option<[bool; 4]>)> {
+        (0..=16)
+            .map(|i| 0.5 * i as f64)
+            .map(|w| (w, presence(w).ok()))
+            .collect()
+    }
+
+    #[test]
+    fn a_clean_transition_is_bracketed_to_the_tolerance_around_its_frequency() {
+        let (transitions, failed) = locate_with(presence, &grid());
+        let rear = transitions.iter().find(|t| t.state == "rear_skid").unwrap();
+        let pi = std::f64::consts::PI;
+        assert!(rear.bracket[0] <= pi && pi <= rear.bracket[1], "{rear:?}");
+        assert!(rear.bracket[1] - rear.bracket[0] <= TRANSITION_TOLERANCE);
+        assert_eq!(rear.change, Change::Appears);
+        assert!(
+            rear.located && rear.clean && rear.local_flips == 1,
+            "{rear:?}"
+        );
+        assert_eq!(failed.len(), 1, "{failed:?}");
+    }
+
+    #[test]
+    fn a_flickering_state_is_not_clean_and_a_failed_run_is_named() {
+        let (transitions, failed) = locate_with(presence, &grid());
+        let both = transitions.iter().find(|t| t.state == "both_skid").unwrap();
+        assert!(both.local_flips > 1 && !both.clean, "{both:?}");
+        let front = transitions
+            .iter()
+            .find(|t| t.state == "front_skid")
+            .unwrap();
+        assert!(!front.located && !front.clean, "{front:?}");
+        assert!(
+            front.bracket[0] <= 7.0 && 7.0 <= front.bracket[1],
+            "{front:?}"
+        );
+        let (w, why) = &failed[0];
+        assert!(
+            *w > 7.000_05 && *w < 7.000_07 && why == "diverged",
+            "{failed:?}"
+        );
+    }
 }
