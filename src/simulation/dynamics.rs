@@ -228,7 +228,9 @@ pub fn apply_rows(w: &[[f64; 4]; 2], v: &[f64; 4]) -> [f64; 2] {
 mod tests {
     use super::*;
 
-    /// The same equations as [`solve_mode`], as one dense 5x5 system (the reference in the tests).
+    /// The same equations as [`solve_mode`] with row 4 of eq (7) among them, as one dense 6x6
+    /// system in (x'', y'', theta'', lambda_1, lambda_2, tau) (the reference in the tests): the
+    /// torque is solved for, not computed by the production formula.
     fn solve_mode_dense(
         q: &[f64; 4],
         qd: &[f64; 4],
@@ -242,9 +244,10 @@ mod tests {
             &terms.velocity_terms,
             &terms.constraint_rows,
         );
-        let mut a = nalgebra::Matrix5::zeros();
-        let mut rhs = nalgebra::Vector5::zeros();
-        for i in 0..3 {
+        let mut a = nalgebra::Matrix6::zeros();
+        let mut rhs = nalgebra::Vector6::zeros();
+        // rows 1-4 of eq (7): M q'' + B = W^T Lambda + (0, 0, 0, tau)
+        for i in 0..4 {
             for j in 0..3 {
                 a[(i, j)] = m[i][j];
             }
@@ -252,27 +255,27 @@ mod tests {
             a[(i, 4)] = -w[1][i];
             rhs[i] = -b[i] - m[i][3] * phidd;
         }
+        a[(3, 5)] = -1.0;
         for k in 0..2 {
             match rows[k] {
                 AxleRow::Sticking => {
                     for j in 0..3 {
-                        a[(3 + k, j)] = w[k][j];
+                        a[(4 + k, j)] = w[k][j];
                     }
-                    rhs[3 + k] = -terms.constraint_drift[k] - w[k][3] * phidd;
+                    rhs[4 + k] = -terms.constraint_drift[k] - w[k][3] * phidd;
                 }
                 AxleRow::Force(f) => {
-                    a[(3 + k, 3 + k)] = 1.0;
-                    rhs[3 + k] = f;
+                    a[(4 + k, 3 + k)] = 1.0;
+                    rhs[4 + k] = f;
                 }
             }
         }
         let x = a.lu().solve(&rhs)?;
-        let qdd = [x[0], x[1], x[2], phidd];
-        let lambda = [x[3], x[4]];
-        let tau = (0..4).map(|j| m[3][j] * qdd[j]).sum::<f64>() + b[3]
-            - w[0][3] * lambda[0]
-            - w[1][3] * lambda[1];
-        Some(Accelerations { qdd, lambda, tau })
+        Some(Accelerations {
+            qdd: [x[0], x[1], x[2], phidd],
+            lambda: [x[3], x[4]],
+            tau: x[5],
+        })
     }
 
     #[test]
