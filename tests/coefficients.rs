@@ -4,8 +4,7 @@ use common::*;
 use twistcar::asymptotics::coefficients::{Coefficients, v2_v4_terms};
 use twistcar::crosscheck::errata::series_error_ratio;
 use twistcar::crosscheck::mean_acceleration::{
-    FIT_A2_TOLERANCE, FIT_A4_TOLERANCE, FIT_B2_TOLERANCE, STEPS_PER_PERIOD, fitted_a2_a4,
-    fitted_b2, mean_acceleration,
+    FIT_A2_TOLERANCE, FIT_A4_TOLERANCE, FIT_B2_TOLERANCE, STEPS_PER_PERIOD, fitted_a2_a4, fitted_b2,
 };
 use twistcar::params::{Phi0, Preset};
 
@@ -112,16 +111,26 @@ fn reduced_runs_are_converged_in_the_tolerance() {
     );
 }
 
+/// Section 1.2.1, Fig. 2a: about phi0 = pi the point-mass vehicle with b1 = 0.3 m has a negative
+/// mean acceleration of its forward speed v1 ("moving backwards"), and with b1 = 0.05 m < l2 a
+/// positive one (the text's sentence on b1 > l2 has the directions the other way round). The
+/// closed-form v1_a2 eps^2 + v1_a4 eps^4 + v1_a6 eps^6 must match the mean acceleration of v1
+/// simulated by the reduced ODE directly (no conversion factor), to the eps^8 left out.
 #[test]
 fn mean_acceleration_of_the_point_mass_reverses_with_b1() {
-    // Section 1.2.1: about phi0 = pi the point-mass vehicle moves forward (v1 grows) for b1 > l2
-    // and backward for b1 < l2 (Fig. 2a: b1 = 0.3 and 0.05 with l2 = 0.1).
+    use twistcar::asymptotics::reversal::Velocity;
+    use twistcar::crosscheck::mean_acceleration::numeric_mean_acceleration;
     let base = Preset::PointMass.physical().unwrap();
-    for (b1, sign) in [(0.3, 1.0), (0.05, -1.0)] {
+    let eps = 0.1;
+    for (b1, sign) in [(0.3, -1.0), (0.05, 1.0)] {
         let p = twistcar::params::Physical { b1, ..base }.nondimensional();
         let c = Coefficients::new(&p, Phi0::Pi);
-        assert_eq!(c.v1_a2.signum(), -sign, "b1 = {b1}: v1_a2 = {}", c.v1_a2);
-        let numeric = mean_acceleration(&p, Phi0::Pi, 0.1, 4) * (-1.0 - p.alpha);
-        assert_eq!(numeric.signum(), c.v1_a2.signum());
+        assert_eq!(c.v1_a2.signum(), sign, "b1 = {b1}: v1_a2 = {}", c.v1_a2);
+        let simulated = numeric_mean_acceleration(&p, Phi0::Pi, eps, 10, Velocity::V1);
+        let series = c.series(Velocity::V1, eps, 6);
+        assert!(
+            (simulated - series).abs() < 1e-6 * series.abs(),
+            "b1 = {b1}: simulated {simulated} vs series {series}"
+        );
     }
 }
