@@ -20,6 +20,9 @@
 //! 9. [`cli`]: the `twistcar` command line (clap arguments -> typed options -> one module per
 //!    subcommand, `bench` among them).
 //!
+//! Below the stages, any of them may use two utilities that know nothing of the model:
+//! [`parallel`] (a map over all cores) and [`csv`] (CSV fields and rows as text).
+//!
 //! From a vehicle's parameters to its closed-form coefficients, checked against simulation:
 //!
 //! ```
@@ -46,6 +49,7 @@
 pub mod asymptotics;
 pub mod cli;
 pub mod crosscheck;
+pub mod csv;
 pub mod figures;
 pub mod io;
 pub mod model;

@@ -1,5 +1,7 @@
 //! The paper's printed formulas, typed as printed (OCR damage read as docs/paper-notes.md says), so that
-//! the errata report can test them. These are claims under test, never used by the runtime.
+//! the errata report can test them. These are claims under test; the runtime never takes one
+//! of these functions (the one printed formula a run can use, eq (29) behind
+//! `--normal-forces printed`, is solved in `simulation::normal_forces`).
 //! zeta = cos phi0.
 
 use crate::params::Nondimensional;

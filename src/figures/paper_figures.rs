@@ -32,7 +32,7 @@ fn columns_csv(header: &[String], columns: &[Vec<f64>]) -> String {
     for i in 0..columns[0].len() {
         s += &columns
             .iter()
-            .map(|c| crate::io::CsvField::csv_field(&c[i]))
+            .map(|c| crate::csv::CsvField::csv_field(&c[i]))
             .collect::<Vec<_>>()
             .join(",");
         s += "\n";
