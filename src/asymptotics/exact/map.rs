@@ -1,0 +1,150 @@
+//! Maps over two parameters of the exact mean acceleration: its sign at one amplitude, or the
+//! first amplitude where it reverses.
+
+use super::*;
+
+/// What an exact map shows in each cell.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum ExactMapKind {
+    /// The sign of the exact mean acceleration at this amplitude.
+    SignAt(f64),
+    /// The first amplitude in (0, eps_max] where it changes sign, found on `scan` amplitudes
+    /// and refined to [`MAP_ROOT_TOLERANCE`] (sign changes closer than eps_max/scan can be
+    /// missed in pairs).
+    Reversal { eps_max: f64, scan: usize },
+}
+
+/// The reversal amplitudes of a map are located to this, times 1 + eps (a map needs no more).
+pub const MAP_ROOT_TOLERANCE: f64 = 1e-9;
+
+/// One cell: the 4th-order picture (a2, a4) and the exact one.
+#[derive(Clone, Copy, Debug)]
+pub struct ExactCell {
+    pub x: f64,
+    pub y: f64,
+    pub a2: f64,
+    pub a4: f64,
+    /// `SignAt`: Some(a_bar); `Reversal`: Some(first sign change) or None in range. Err: the
+    /// quadrature failed (the input passes near a singular angle).
+    pub exact: Result<Option<f64>, ()>,
+}
+
+pub struct ExactMap {
+    pub spec: crate::asymptotics::reversal::MapSpec,
+    pub kind: ExactMapKind,
+    /// Row-major, y outer.
+    pub cells: Vec<ExactCell>,
+}
+
+/// The exact map over `spec`'s grid, rows in parallel; `progress(rows done, rows)`.
+pub fn compute_map(
+    spec: &crate::asymptotics::reversal::MapSpec,
+    kind: ExactMapKind,
+    progress: impl Fn(usize, usize) + Sync,
+) -> ExactMap {
+    use crate::asymptotics::reversal::{a2_a4, centre};
+    let rows: Vec<usize> = (0..spec.ny).collect();
+    let cells = crate::parallel::parallel_map(
+        &rows,
+        |&j| {
+            let mut p = spec.base;
+            let y = centre(spec.y_range, spec.ny, j);
+            spec.y.set(&mut p, y);
+            (0..spec.nx)
+                .map(|i| {
+                    let x = centre(spec.x_range, spec.nx, i);
+                    spec.x.set(&mut p, x);
+                    let (a2, a4) = a2_a4(&p, spec.phi0, spec.velocity);
+                    let exact = match kind {
+                        ExactMapKind::SignAt(eps) => {
+                            mean_acceleration(&p, spec.phi0, eps, spec.velocity)
+                                .map(|m| Some(m.value))
+                        }
+                        ExactMapKind::Reversal { eps_max, scan } => sign_changes(
+                            &p,
+                            spec.phi0,
+                            spec.velocity,
+                            eps_max,
+                            scan,
+                            MAP_ROOT_TOLERANCE,
+                            1,
+                        )
+                        .map(|r| r.first().copied()),
+                    }
+                    .map_err(|_| ());
+                    ExactCell {
+                        x,
+                        y,
+                        a2,
+                        a4,
+                        exact,
+                    }
+                })
+                .collect::<Vec<_>>()
+        },
+        progress,
+    )
+    .into_iter()
+    .flatten()
+    .collect();
+    ExactMap {
+        spec: spec.clone(),
+        kind,
+        cells,
+    }
+}
+
+impl ExactMap {
+    pub fn csv(&self) -> String {
+        let column = match self.kind {
+            ExactMapKind::SignAt(_) => "exact_mean_acceleration",
+            ExactMapKind::Reversal { .. } => "exact_reversal_eps",
+        };
+        let mut s = format!(
+            "{},{},a2,a4,series_reverses,{column},status\n",
+            self.spec.x.name(),
+            self.spec.y.name()
+        );
+        for c in &self.cells {
+            let (value, status) = match c.exact {
+                Ok(Some(v)) => (Some(v), "ok"),
+                Ok(None) => (None, "no_reversal"),
+                Err(()) => (None, "failed"),
+            };
+            s += &crate::csv_row!(
+                c.x,
+                c.y,
+                c.a2,
+                c.a4,
+                u8::from(c.a2 * c.a4 < 0.0),
+                value,
+                status
+            );
+            s += "\n";
+        }
+        s
+    }
+
+    /// The columns of [`Self::csv`] with their units.
+    pub fn csv_columns(&self) -> Vec<(&'static str, &'static str)> {
+        let mut columns = self.spec.csv_columns();
+        columns.push(("series_reverses", "0/1 (a2 a4 < 0)"));
+        columns.push(match self.kind {
+            ExactMapKind::SignAt(_) => (
+                "exact_mean_acceleration",
+                "l1 omega^2 (nondimensional, asymptotics::exact)",
+            ),
+            ExactMapKind::Reversal { .. } => (
+                "exact_reversal_eps",
+                "rad (first sign change, empty if none)",
+            ),
+        });
+        columns.push(("status", "ok, no_reversal or failed"));
+        columns
+    }
+
+    /// Cells where the quadrature failed.
+    pub fn failed(&self) -> usize {
+        self.cells.iter().filter(|c| c.exact.is_err()).count()
+    }
+}

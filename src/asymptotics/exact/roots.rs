@@ -1,0 +1,91 @@
+//! The amplitudes where the exact mean acceleration, or a truncated series, changes sign.
+
+use super::*;
+
+/// Amplitudes scanned for sign changes of the exact mean acceleration per unit of eps.
+pub const ROOT_SCAN_PER_RAD: usize = 200;
+/// The sign changes are located to this in eps.
+pub const ROOT_TOLERANCE: f64 = 1e-12;
+
+/// Every sign change of the exact mean acceleration in (0, eps_max], located to
+/// [`ROOT_TOLERANCE`]; sign changes closer than the scan step (1/[`ROOT_SCAN_PER_RAD`] rad) can
+/// be missed in pairs.
+pub fn reversal_amplitudes(
+    p: &Nondimensional,
+    phi0: Phi0,
+    velocity: Velocity,
+    eps_max: f64,
+) -> Result<Vec<f64>, ExactError> {
+    let scan = ((eps_max * ROOT_SCAN_PER_RAD as f64).ceil() as usize).max(8);
+    sign_changes(p, phi0, velocity, eps_max, scan, ROOT_TOLERANCE, usize::MAX)
+}
+
+/// The first `limit` sign changes of the exact mean acceleration on `scan` equal steps of
+/// (0, eps_max], each refined by bisection to `tolerance` (1 + eps); sign changes closer than
+/// one step can be missed in pairs.
+pub fn sign_changes(
+    p: &Nondimensional,
+    phi0: Phi0,
+    velocity: Velocity,
+    eps_max: f64,
+    scan: usize,
+    tolerance: f64,
+    limit: usize,
+) -> Result<Vec<f64>, ExactError> {
+    let at = |eps: f64| mean_acceleration(p, phi0, eps, velocity).map(|m| m.value);
+    let step = |i: usize| eps_max * i as f64 / scan as f64;
+    let mut roots = vec![];
+    let mut previous = (step(1), at(step(1))?);
+    for i in 2..=scan {
+        if roots.len() >= limit {
+            break;
+        }
+        let (e, a) = (step(i), at(step(i))?);
+        if previous.1 == 0.0 {
+            roots.push(previous.0);
+        } else if previous.1 * a < 0.0 {
+            let (mut lo, mut hi, sign) = (previous.0, e, previous.1.signum());
+            while hi - lo > tolerance * (1.0 + hi) {
+                let mid = 0.5 * (lo + hi);
+                if at(mid)?.signum() == sign {
+                    lo = mid
+                } else {
+                    hi = mid
+                }
+            }
+            roots.push(0.5 * (lo + hi));
+        }
+        previous = (e, a);
+    }
+    Ok(roots)
+}
+
+/// The smallest positive root eps of the series truncated after a_order: sum_k a_2k eps^2k = 0
+/// with eps > 0 (None if it has none).
+pub fn truncated_root(coefficients: &[f64]) -> Option<f64> {
+    // sum_{k>=1} a_2k x^k = x P(x), P(x) = a_2 + a_4 x + ..., x = eps^2
+    let mut c: Vec<f64> = coefficients.to_vec();
+    while c.last().is_some_and(|x| *x == 0.0) {
+        c.pop();
+    }
+    let degree = c.len().checked_sub(1)?;
+    if degree == 0 {
+        return None;
+    }
+    let lead = c[degree];
+    let companion = nalgebra::DMatrix::from_fn(degree, degree, |i, j| {
+        if j == degree - 1 {
+            -c[i] / lead
+        } else if i == j + 1 {
+            1.0
+        } else {
+            0.0
+        }
+    });
+    companion
+        .complex_eigenvalues()
+        .iter()
+        .filter(|z| z.re > 0.0 && z.im.abs() <= 1e-9 * z.re)
+        .map(|z| z.re.sqrt())
+        .min_by(f64::total_cmp)
+}

@@ -1,0 +1,116 @@
+//! The singular angles of f1, f2, f3 (zeros of g and of w_v^T M_b w_v) and the radius of
+//! convergence they give the series.
+
+use super::*;
+
+/// The quadratic a c^2 + b c + d in c = cos(phi) that `f` is, from its values at c = 1, 0, -1;
+/// None unless it also matches at two other angles (to 1e-12 of its size).
+fn quadratic_in_cos(f: impl Fn(f64) -> f64) -> Option<[f64; 3]> {
+    use std::f64::consts::{FRAC_PI_2, PI};
+    let (at1, at0, at_minus1) = (f(0.0), f(FRAC_PI_2), f(PI));
+    let d = at0;
+    let (a, b) = (0.5 * (at1 + at_minus1) - d, 0.5 * (at1 - at_minus1));
+    let size = a.abs() + b.abs() + d.abs();
+    [0.7, 2.3]
+        .iter()
+        .all(|&phi: &f64| {
+            let c = phi.cos();
+            (a * c * c + b * c + d - f(phi)).abs() <= 1e-12 * size
+        })
+        .then_some([a, b, d])
+}
+
+/// Which denominator of f1, f2, f3 vanishes at a singular angle.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum SingularSource {
+    /// g(phi) of eq (14), in the denominators of f1 and f2.
+    G,
+    /// w_v^T M_b w_v, the denominator of F (eq 16) and so of f1, f2 and f3.
+    Inertia,
+}
+
+#[derive(Clone, Copy, Debug)]
+pub struct SingularAngle {
+    pub angle: Complex64,
+    pub source: SingularSource,
+}
+
+/// The complex angles where f1, f2, f3 are singular: the zeros of their denominators g(phi)
+/// (eq 14) and w_v^T M_b w_v, both quadratics in cos(phi), nearest to phi0 first.
+pub fn singular_angles(p: &Nondimensional, phi0: Phi0) -> Vec<SingularAngle> {
+    let inertia = |phi: f64| {
+        let (m, s) = (
+            reduced::body_mass_matrix(phi, p),
+            reduced::null_space(phi, p),
+        );
+        let w: Vec<f64> = (0..4).map(|i| s[i][1]).collect();
+        (0..4)
+            .map(|i| (0..4).map(|j| w[i] * m[i][j] * w[j]).sum::<f64>())
+            .sum::<f64>()
+    };
+    let distance = |z: &Complex64| (z - phi0.radians()).norm();
+    let mut angles = vec![];
+    for (quadratic, source) in [
+        (
+            quadratic_in_cos(|phi| reduced::g(phi, p)),
+            SingularSource::G,
+        ),
+        (quadratic_in_cos(inertia), SingularSource::Inertia),
+    ] {
+        let Some(quadratic) = quadratic else { continue };
+        let [a, b, d] = quadratic.map(|x| Complex64::new(x, 0.0));
+        let roots = if a.norm() > 1e-14 * (b.norm() + d.norm()) {
+            let disc = (b * b - a * d * 4.0).sqrt();
+            vec![(-b + disc) / (a * 2.0), (-b - disc) / (a * 2.0)]
+        } else if b.norm() > 0.0 {
+            vec![-d / b]
+        } else {
+            vec![]
+        };
+        for c in roots {
+            // phi = +-acos(c) + 2 pi n: the one nearest phi0
+            let principal = c.acos();
+            let candidates = [principal, -principal, TAU - principal, principal - TAU];
+            let angle = candidates
+                .into_iter()
+                .min_by(|x, y| distance(x).total_cmp(&distance(y)))
+                .unwrap();
+            angles.push(SingularAngle { angle, source });
+        }
+    }
+    angles.sort_by(|x, y| distance(&x.angle).total_cmp(&distance(&y.angle)));
+    angles
+}
+
+/// |phi* - phi0| for the nearest singular angle phi*: a_bar(eps) is analytic for |eps| below it
+/// (the input phi0 + eps sin t reaches phi* first at |eps| = |phi* - phi0|).
+pub fn singular_distance(p: &Nondimensional, phi0: Phi0) -> f64 {
+    singular_angles(p, phi0)
+        .first()
+        .map_or(f64::INFINITY, |a| (a.angle - phi0.radians()).norm())
+}
+
+/// The radius of convergence of a_bar's series: the distance to the nearest zero of
+/// w_v^T M_b w_v. The zeros of g, although poles of f1 and f2, were removable for a_bar where
+/// checked (numerically, not proved; compare [`ratio_radius`] for a new vehicle): the
+/// Cauchy integral on a circle around them gives the same coefficients as one inside them
+/// (tests/exact.rs), and the ratio test agrees with this radius, not with [`singular_distance`]
+/// (`twistcar reversal --preset robot --phi0 0` shows both).
+pub fn convergence_radius(p: &Nondimensional, phi0: Phi0) -> f64 {
+    singular_angles(p, phi0)
+        .iter()
+        .find(|a| a.source == SingularSource::Inertia)
+        .map_or(f64::INFINITY, |a| (a.angle - phi0.radians()).norm())
+}
+
+/// The radius of convergence from the coefficients (Domb-Sykes): |a_2k / a_2k+2|^(1/2) for the
+/// last pair whose error estimates are below a tenth of their values; None if there is none.
+pub fn ratio_radius(series: &SeriesCoefficients) -> Option<f64> {
+    series
+        .terms
+        .windows(2)
+        .filter(|w| w[0].2 < 0.1 * w[0].1.abs() && w[1].2 < 0.1 * w[1].1.abs() && w[1].1 != 0.0)
+        .map(|w| (w[0].1 / w[1].1).abs().sqrt())
+        .next_back()
+}
