@@ -1,0 +1,278 @@
+//! The options layer: clap's arguments turned into typed options once, before any work starts.
+//!
+//! Takes the parsed [`super::args`]; gives one options struct per subcommand whose fields are
+//! the runtime's own types (a [`Vehicle`], a [`Friction`], [`Tolerances`], checked paths), or an
+//! [`OptionError`] naming the flag and its bound. A subcommand in [`super::commands`] receives
+//! options that are known to be valid, so it never re-checks or unwraps them; a bad flag fails
+//! before anything is computed or written.
+
+mod maps;
+mod runs;
+mod series;
+
+pub use maps::*;
+pub use runs::*;
+pub use series::*;
+
+use super::args::{
+    FrictionArgs, InputArgs, MapArgs, ModelArg, NormalForcesArg, ParamArgs, PeriodicArgs, PhaseArg,
+    SimulateArgs, SweepArgs, VelocityArg,
+};
+use crate::asymptotics::exact::ExactMapKind;
+use crate::asymptotics::reversal::{self, Axis, MapSpec, Velocity};
+use crate::params::{Nondimensional, ParamError, ParameterSpec, Phi0, STANDARD_GRAVITY};
+use crate::simulation::hybrid::Friction;
+use crate::simulation::input::{Phase, Steering};
+use crate::simulation::integrator::Tolerances;
+use crate::simulation::normal_forces::Variant;
+use crate::simulation::noskid::Vehicle;
+use std::path::{Path, PathBuf};
+
+/// Samples `simulate` may write: beyond this a typo in `--dt` would fill the disk.
+pub const MAX_SAMPLES: f64 = 1e7;
+/// Frequencies one `sweep` may run.
+pub const MAX_FREQUENCIES: usize = 100_000;
+/// Cells per axis of a `map`.
+pub const MAX_CELLS_PER_AXIS: usize = 10_000;
+/// The integrator's absolute tolerance as a fraction of `--rtol`.
+pub const ATOL_PER_RTOL: f64 = 1e-2;
+
+/// A flag whose value cannot be used; the message names the flag.
+#[derive(Debug, thiserror::Error)]
+pub enum OptionError {
+    #[error(transparent)]
+    Parameter(#[from] ParamError),
+    #[error(
+        "missing {}: {}{hint}",
+        if flags.len() == 1 { "parameter" } else { "parameters" },
+        flags.iter().map(|f| format!("`--{f}`")).collect::<Vec<_>>().join(", ")
+    )]
+    Missing {
+        flags: Vec<&'static str>,
+        hint: &'static str,
+    },
+    #[error("`--{flag}` must lie in {bound}, got {value}")]
+    OutOfRange {
+        flag: &'static str,
+        bound: &'static str,
+        value: f64,
+    },
+    #[error("`--{flag}` {reason}")]
+    Invalid { flag: &'static str, reason: String },
+}
+
+type Result<T> = std::result::Result<T, OptionError>;
+
+fn invalid(flag: &'static str, reason: impl Into<String>) -> OptionError {
+    OptionError::Invalid {
+        flag,
+        reason: reason.into(),
+    }
+}
+
+/// `value` if `ok(value)` and finite, else an error stating `bound` (with its unit).
+fn bounded(flag: &'static str, value: f64, bound: &'static str, ok: bool) -> Result<f64> {
+    if value.is_finite() && ok {
+        Ok(value)
+    } else {
+        Err(OptionError::OutOfRange { flag, bound, value })
+    }
+}
+
+/// An output file: its folder must exist and it must not be a folder.
+fn output_file(path: &Path, flag: &'static str) -> Result<PathBuf> {
+    let dir = path
+        .parent()
+        .filter(|d| !d.as_os_str().is_empty())
+        .unwrap_or(Path::new("."));
+    if !dir.is_dir() {
+        return Err(invalid(
+            flag,
+            format!(
+                "{}: folder `{}` does not exist",
+                path.display(),
+                dir.display()
+            ),
+        ));
+    }
+    if path.is_dir() {
+        return Err(invalid(
+            flag,
+            format!("{} is a folder, not a file", path.display()),
+        ));
+    }
+    Ok(path.to_path_buf())
+}
+
+/// A picture's path: a writable file ending in .svg, .png or .pdf (its format).
+fn picture_file(path: &Path, flag: &'static str) -> Result<PathBuf> {
+    crate::figures::render::Formats::from_extension(path).map_err(|e| invalid(flag, e))?;
+    output_file(path, flag)
+}
+
+/// A header line saying which nondimensional flags were converted onto a dimensional vehicle.
+fn conversion_note(spec: &ParameterSpec) -> Result<Option<String>> {
+    let flags = spec.converted_flags()?;
+    let Some(p) = spec.physical()?.filter(|_| !flags.is_empty()) else {
+        return Ok(None);
+    };
+    let given: Vec<String> = flags.iter().map(|f| format!("--{f}")).collect();
+    Ok(Some(format!(
+        "parameters: {} converted by eq (10) keeping l1 = {} m, m1 = {} kg: l2 = {} m, b1 = {} m, b2 = {} m, m2 = {} kg, J1 = {} kg m^2, J2 = {} kg m^2",
+        given.join(", "),
+        p.l1,
+        p.m1,
+        p.l2,
+        p.b1,
+        p.b2,
+        p.m2,
+        p.j1,
+        p.j2
+    )))
+}
+
+/// `--phi0`, or the preset's.
+pub fn phi0(phi0: Option<Phi0>, spec: &ParameterSpec) -> Result<Phi0> {
+    match (phi0, spec.preset()?) {
+        (Some(phi0), _) => Ok(phi0),
+        (None, Some(preset)) => Ok(preset.input().phi0),
+        (None, None) => Err(OptionError::Missing {
+            flags: vec!["phi0"],
+            hint: " (0 or pi)",
+        }),
+    }
+}
+
+/// The vehicle and its steering input (a nondimensional-only vehicle gets l1 = 1 m, m1 = 1 kg).
+/// `omega` overrides `--omega` (a sweep sets it per frequency).
+pub fn vehicle(params: &ParamArgs, input: &InputArgs, omega: Option<f64>) -> Result<Vehicle> {
+    let spec = params.spec();
+    let preset_input = spec.preset()?.map(|pr| pr.input());
+    // every missing vehicle and input flag in one error
+    let mut missing = vec![];
+    let p = match spec
+        .physical()
+        .and_then(|p| p.map_or_else(|| Ok(spec.nondimensional()?.to_physical_unit()), Ok))
+    {
+        Ok(p) => Some(p),
+        Err(ParamError::Missing { names }) => {
+            missing.extend(names);
+            None
+        }
+        Err(e) => return Err(e.into()),
+    };
+    let mut given = |flag: &'static str, value: Option<f64>| {
+        if value.is_none() {
+            missing.push(flag);
+        }
+        value.unwrap_or(f64::NAN)
+    };
+    let phi0 = given(
+        "phi0",
+        input.phi0.or(preset_input.map(|i| i.phi0.radians())),
+    );
+    let eps = given("eps", input.eps.or(preset_input.map(|i| i.eps)));
+    let omega = given(
+        "omega",
+        omega.or(input.omega).or(preset_input.map(|i| i.omega)),
+    );
+    let Some(p) = p.filter(|_| missing.is_empty()) else {
+        return Err(OptionError::Missing {
+            flags: missing,
+            hint: " (give them, or a `--preset` that sets them)",
+        });
+    };
+    let eps = bounded("eps", eps, "[0, inf) rad", eps >= 0.0)?;
+    let omega = bounded("omega", omega, "(0, inf) rad/s", omega > 0.0)?;
+    let phase = match (input.phase, preset_input) {
+        (Some(PhaseArg::Sin), _) => Phase::Sin,
+        (Some(PhaseArg::Cos), _) => Phase::Cos,
+        (None, Some(i)) if i.cosine => Phase::Cos,
+        (None, _) => Phase::Sin,
+    };
+    Ok(Vehicle {
+        p,
+        steering: Steering {
+            phi0,
+            eps,
+            omega,
+            phase,
+        },
+    })
+}
+
+/// The vehicle with its input and the friction: every missing flag of both in one error.
+pub fn vehicle_and_friction(
+    params: &ParamArgs,
+    input: &InputArgs,
+    omega: Option<f64>,
+    f: &FrictionArgs,
+) -> Result<(Vehicle, Friction)> {
+    match (vehicle(params, input, omega), friction(params, f)) {
+        (Ok(v), Ok(f)) => Ok((v, f)),
+        (
+            Err(OptionError::Missing { mut flags, .. }),
+            Err(OptionError::Missing { flags: more, .. }),
+        ) => {
+            flags.extend(more);
+            Err(OptionError::Missing {
+                flags,
+                hint: " (give them, or a `--preset` that sets them; robot-hybrid is the one that sets mu and d)",
+            })
+        }
+        (Err(e), _) | (_, Err(e)) => Err(e),
+    }
+}
+
+/// Coulomb friction and contact geometry: the flags, else the preset's contact.
+pub fn friction(params: &ParamArgs, f: &FrictionArgs) -> Result<Friction> {
+    let contact = params.spec().preset()?.and_then(|p| p.contact());
+    const HINT: &str = " (or `--preset robot-hybrid`)";
+    let (mu, d) = match (f.mu.or(contact.map(|c| c.mu)), f.d.or(contact.map(|c| c.d))) {
+        (Some(mu), Some(d)) => (mu, d),
+        (mu, d) => {
+            return Err(OptionError::Missing {
+                flags: [("mu", mu), ("d", d)]
+                    .iter()
+                    .filter(|(_, v)| v.is_none())
+                    .map(|(f, _)| *f)
+                    .collect(),
+                hint: HINT,
+            });
+        }
+    };
+    let gravity =
+        f.g.or(contact.map(|c| c.gravity))
+            .unwrap_or(STANDARD_GRAVITY);
+    Ok(Friction {
+        mu: bounded("mu", mu, "(0, inf)", mu > 0.0)?,
+        d: bounded("d", d, "(0, inf) m", d > 0.0)?,
+        gravity: bounded("g", gravity, "(0, inf) m/s^2", gravity > 0.0)?,
+        normal_forces: match f.normal_forces {
+            NormalForcesArg::Vector => Variant::Vector,
+            NormalForcesArg::Printed => Variant::Printed,
+        },
+    })
+}
+
+/// The highest series order the runtime computes.
+pub const MAX_SERIES_ORDER: usize = 40;
+
+/// An even series order in [lowest, MAX_SERIES_ORDER].
+fn series_order(order: usize, lowest: usize) -> Result<usize> {
+    if order.is_multiple_of(2) && (lowest..=MAX_SERIES_ORDER).contains(&order) {
+        Ok(order)
+    } else {
+        Err(invalid(
+            "order",
+            format!("must be even and lie in [{lowest}, {MAX_SERIES_ORDER}], got {order}"),
+        ))
+    }
+}
+
+fn velocity_of(v: VelocityArg) -> Velocity {
+    match v {
+        VelocityArg::V => Velocity::V,
+        VelocityArg::V1 => Velocity::V1,
+    }
+}

@@ -1,0 +1,216 @@
+//! The options of the simulation commands: simulate, periodic, sweep.
+
+use super::*;
+
+/// `twistcar simulate`.
+pub struct SimulateOptions {
+    pub vehicle: Vehicle,
+    /// `None` for the no-skid model.
+    pub friction: Option<Friction>,
+    pub conversion_note: Option<String>,
+    pub t_end: f64,
+    pub dt: f64,
+    pub tolerances: Tolerances,
+    pub csv: Option<PathBuf>,
+    pub plot: Option<PathBuf>,
+    pub json: bool,
+}
+
+impl TryFrom<&SimulateArgs> for SimulateOptions {
+    type Error = OptionError;
+    fn try_from(a: &SimulateArgs) -> Result<Self> {
+        let (vehicle, friction) = match a.model {
+            ModelArg::Noskid => (vehicle(&a.params, &a.input, None)?, None),
+            ModelArg::Hybrid => {
+                let (v, f) = vehicle_and_friction(&a.params, &a.input, None, &a.friction)?;
+                (v, Some(f))
+            }
+        };
+        let t_end = bounded("t-end", a.t_end, "(0, inf) s", a.t_end > 0.0)?;
+        let dt = bounded("dt", a.dt, "(0, t-end] s", a.dt > 0.0 && a.dt <= t_end)?;
+        if t_end / dt > MAX_SAMPLES {
+            return Err(invalid(
+                "dt",
+                format!(
+                    "gives {:.0} samples up to `--t-end`; at most {MAX_SAMPLES:e}",
+                    t_end / dt
+                ),
+            ));
+        }
+        let rtol = bounded(
+            "rtol",
+            a.rtol,
+            "[1e-14, 1)",
+            a.rtol >= 1e-14 && a.rtol < 1.0,
+        )?;
+        Ok(Self {
+            vehicle,
+            friction,
+            conversion_note: conversion_note(&a.params.spec())?,
+            t_end,
+            dt,
+            tolerances: Tolerances {
+                rtol,
+                atol: rtol * ATOL_PER_RTOL,
+            },
+            csv: a
+                .out
+                .as_deref()
+                .map(|p| output_file(p, "out"))
+                .transpose()?,
+            plot: a
+                .plot
+                .as_deref()
+                .map(|p| picture_file(p, "plot"))
+                .transpose()?,
+            json: a.json,
+        })
+    }
+}
+
+/// `twistcar periodic`.
+pub struct PeriodicOptions {
+    pub vehicle: Vehicle,
+    pub friction: Friction,
+    pub conversion_note: Option<String>,
+    /// Seeded starts besides rest.
+    pub starts: usize,
+    pub json: bool,
+}
+
+/// At most this many seeded starts per frequency.
+pub const MAX_STARTS: usize = 10_000;
+
+fn starts(n: usize) -> Result<usize> {
+    if n > MAX_STARTS {
+        return Err(invalid("starts", format!("{n} is more than {MAX_STARTS}")));
+    }
+    Ok(n)
+}
+
+impl TryFrom<&PeriodicArgs> for PeriodicOptions {
+    type Error = OptionError;
+    fn try_from(a: &PeriodicArgs) -> Result<Self> {
+        let (vehicle, friction) = vehicle_and_friction(&a.params, &a.input, None, &a.friction)?;
+        Ok(Self {
+            vehicle,
+            friction,
+            conversion_note: conversion_note(&a.params.spec())?,
+            starts: starts(a.starts)?,
+            json: a.json,
+        })
+    }
+}
+
+/// `twistcar sweep`.
+pub struct SweepOptions {
+    /// The vehicle at `--omega-min`; each frequency replaces its omega.
+    pub vehicle: Vehicle,
+    pub friction: Friction,
+    pub conversion_note: Option<String>,
+    /// The whole sweep's frequencies, and the part this shard runs.
+    pub frequencies: Vec<f64>,
+    /// Seeded starts besides rest at each frequency.
+    pub starts: usize,
+    pub shard: Shard,
+    pub csv: PathBuf,
+    pub summary: Option<PathBuf>,
+    /// The sweep's picture, SVG or PNG by its extension.
+    pub plot: Option<PathBuf>,
+}
+
+/// Shard K of N (1-based): a contiguous block of the frequencies.
+#[derive(Clone, Copy, Debug)]
+pub struct Shard {
+    pub k: usize,
+    pub n: usize,
+}
+
+impl Shard {
+    pub fn parse(text: &str) -> Result<Self> {
+        let (k, n) = text
+            .split_once('/')
+            .ok_or_else(|| invalid("shard", format!("must be K/N, got `{text}`")))?;
+        let whole = |s: &str| {
+            s.trim()
+                .parse::<usize>()
+                .map_err(|_| invalid("shard", format!("`{s}` is not a whole number")))
+        };
+        let (k, n) = (whole(k)?, whole(n)?);
+        if n == 0 || !(1..=n).contains(&k) {
+            return Err(invalid(
+                "shard",
+                format!("K/N needs 1 <= K <= N, got {k}/{n}"),
+            ));
+        }
+        Ok(Self { k, n })
+    }
+
+    /// This shard's block of `all`.
+    pub fn of<T>(self, all: &[T]) -> &[T] {
+        &all[(self.k - 1) * all.len() / self.n..self.k * all.len() / self.n]
+    }
+}
+
+impl TryFrom<&SweepArgs> for SweepOptions {
+    type Error = OptionError;
+    fn try_from(a: &SweepArgs) -> Result<Self> {
+        let omega_min = bounded(
+            "omega-min",
+            a.omega_min,
+            "(0, inf) rad/s",
+            a.omega_min > 0.0,
+        )?;
+        let omega_max = bounded(
+            "omega-max",
+            a.omega_max,
+            "[omega-min, inf) rad/s",
+            a.omega_max >= omega_min,
+        )?;
+        let step = bounded("step", a.step, "(0, inf) rad/s", a.step > 0.0)?;
+        let shard = match &a.shard {
+            Some(text) => Shard::parse(text)?,
+            None => Shard { k: 1, n: 1 },
+        };
+        // as many as `sweep::frequencies` makes, counted before allocating them
+        let count = ((omega_max - omega_min) / step + 0.5).floor() + 1.0;
+        if count > MAX_FREQUENCIES as f64 {
+            return Err(invalid(
+                "step",
+                format!("gives {count:.0} frequencies; at most {MAX_FREQUENCIES}"),
+            ));
+        }
+        let csv = output_file(&a.out, "out")?;
+        let summary = a
+            .summary
+            .as_deref()
+            .map(|p| output_file(p, "summary"))
+            .transpose()?;
+        if summary.as_deref() == Some(crate::io::sidecar_path(&csv).as_path()) {
+            return Err(invalid(
+                "summary",
+                format!(
+                    "would overwrite the CSV's sidecar `{}` (the inputs and column units of --out); choose another name",
+                    crate::io::sidecar_path(&csv).display()
+                ),
+            ));
+        }
+        let (vehicle, friction) =
+            vehicle_and_friction(&a.params, &a.input, Some(omega_min), &a.friction)?;
+        Ok(Self {
+            vehicle,
+            friction,
+            conversion_note: conversion_note(&a.params.spec())?,
+            frequencies: crate::simulation::sweep::frequencies(omega_min, omega_max, step),
+            starts: starts(a.starts)?,
+            shard,
+            csv,
+            summary,
+            plot: a
+                .plot
+                .as_deref()
+                .map(|p| picture_file(p, "plot"))
+                .transpose()?,
+        })
+    }
+}

@@ -1,0 +1,159 @@
+//! The options of the series commands: coeffs, meanacc, reversal, dets, verify.
+
+use super::*;
+
+/// `twistcar coeffs`.
+pub struct CoeffsOptions {
+    pub parameters: Nondimensional,
+    /// The dimensional vehicle, where the flags give one: the coefficients also in SI.
+    pub physical: Option<crate::params::Physical>,
+    pub phi0: Phi0,
+    /// The numeric series to this order, if asked.
+    pub order: Option<usize>,
+    pub json: bool,
+}
+
+impl CoeffsOptions {
+    pub fn new(
+        params: &ParamArgs,
+        phi0_flag: Option<Phi0>,
+        order: Option<usize>,
+        json: bool,
+    ) -> Result<Self> {
+        let spec = params.spec();
+        Ok(Self {
+            parameters: spec.nondimensional()?,
+            physical: spec.physical()?,
+            phi0: phi0(phi0_flag, &spec)?,
+            order: order.map(|n| series_order(n, 2)).transpose()?,
+            json,
+        })
+    }
+}
+
+/// `twistcar meanacc`.
+pub struct MeanaccOptions {
+    pub parameters: Nondimensional,
+    pub phi0: Phi0,
+    pub amplitudes: Vec<f64>,
+    pub velocity: Velocity,
+    pub order: usize,
+    pub simulate: bool,
+    pub json: bool,
+}
+
+impl MeanaccOptions {
+    #[allow(clippy::too_many_arguments)]
+    pub fn new(
+        params: &ParamArgs,
+        phi0_flag: Option<Phi0>,
+        eps: &[f64],
+        velocity: VelocityArg,
+        order: usize,
+        simulate: bool,
+        json: bool,
+    ) -> Result<Self> {
+        let spec = params.spec();
+        for &e in eps {
+            bounded("eps", e, "[0, inf) rad", e >= 0.0)?;
+        }
+        Ok(Self {
+            parameters: spec.nondimensional()?,
+            phi0: phi0(phi0_flag, &spec)?,
+            amplitudes: eps.to_vec(),
+            velocity: velocity_of(velocity),
+            order: series_order(order, 2)?,
+            simulate,
+            json,
+        })
+    }
+}
+
+/// `twistcar reversal`.
+pub struct ReversalOptions {
+    pub parameters: Nondimensional,
+    pub phi0: Phi0,
+    pub velocity: Velocity,
+    pub eps_max: f64,
+    pub order: usize,
+    pub json: bool,
+}
+
+impl ReversalOptions {
+    pub fn new(
+        params: &ParamArgs,
+        phi0_flag: Option<Phi0>,
+        velocity: VelocityArg,
+        eps_max: f64,
+        order: usize,
+        json: bool,
+    ) -> Result<Self> {
+        let spec = params.spec();
+        Ok(Self {
+            parameters: spec.nondimensional()?,
+            phi0: phi0(phi0_flag, &spec)?,
+            velocity: velocity_of(velocity),
+            eps_max: bounded(
+                "eps-max",
+                eps_max,
+                "(0, 100] rad",
+                eps_max > 0.0 && eps_max <= 100.0,
+            )?,
+            order: series_order(order, 4)?,
+            json,
+        })
+    }
+}
+
+/// `twistcar dets`.
+pub struct DetsOptions {
+    pub parameters: Nondimensional,
+    pub phi: f64,
+    pub json: bool,
+}
+
+impl DetsOptions {
+    pub fn new(params: &ParamArgs, phi: f64, json: bool) -> Result<Self> {
+        Ok(Self {
+            phi: bounded("phi", phi, "(-inf, inf) rad (a finite angle)", true)?,
+            parameters: params.spec().nondimensional()?,
+            json,
+        })
+    }
+}
+
+/// `twistcar verify`.
+pub struct VerifyOptions {
+    pub parameters: Nondimensional,
+    pub phi0: Phi0,
+    pub amplitudes: Vec<f64>,
+    pub json: bool,
+}
+
+impl VerifyOptions {
+    pub fn new(
+        params: &ParamArgs,
+        phi0_flag: Option<Phi0>,
+        eps: &[f64],
+        json: bool,
+    ) -> Result<Self> {
+        let spec = params.spec();
+        let parameters = spec.nondimensional()?;
+        let phi0 = phi0(phi0_flag, &spec)?;
+        if eps.len() < 2 {
+            return Err(invalid(
+                "eps",
+                format!("needs at least two amplitudes, got {}", eps.len()),
+            ));
+        }
+        for &e in eps {
+            bounded("eps", e, "(0, inf)", e > 0.0)?;
+        }
+        Ok(Self {
+            parameters,
+            phi0,
+            amplitudes: eps.to_vec(),
+            json,
+        })
+    }
+}
