@@ -15,6 +15,7 @@
 pub mod body_frame;
 pub mod determinants;
 pub mod expansion;
+mod nelder_mead;
 pub mod normal_forces;
 pub mod reversal;
 pub mod table3;
