@@ -132,18 +132,8 @@ fn runs_at_the_same_psi_reach_the_same_motion() {
         let (a, b) = (run(mu_a, w_a), run(mu_b, w_b));
         let at = format!("mu, omega = {mu_a}, {w_a} and {mu_b}, {w_b}");
         assert!((a.psi - b.psi).abs() < 1e-12 * a.psi, "{at}");
-        let fa = [
-            a.fraction.no_skid,
-            a.fraction.rear_skid,
-            a.fraction.front_skid,
-            a.fraction.both_skid,
-        ];
-        let fb = [
-            b.fraction.no_skid,
-            b.fraction.rear_skid,
-            b.fraction.front_skid,
-            b.fraction.both_skid,
-        ];
+        let fa = a.fraction.values();
+        let fb = b.fraction.values();
         for k in 0..4 {
             assert!((fa[k] - fb[k]).abs() < 1e-7, "{at}: {fa:?} vs {fb:?}");
         }
@@ -200,12 +190,7 @@ fn skidding_axles_dissipate_in_runs_that_visit_every_state() {
             TOLERANCES,
         )
         .unwrap_or_else(|e| panic!("omega = {omega}: {e}"));
-        let f = [
-            r.fraction.no_skid,
-            r.fraction.rear_skid,
-            r.fraction.front_skid,
-            r.fraction.both_skid,
-        ];
+        let f = r.fraction.values();
         for k in 0..4 {
             visited[k] |= f[k] > 0.0;
         }

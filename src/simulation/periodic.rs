@@ -31,6 +31,18 @@ pub struct Fractions {
     pub both_skid: f64,
 }
 
+impl Fractions {
+    /// The fractions in the order of `MODE_NAMES` (no skid, rear, front, both).
+    pub fn values(&self) -> [f64; 4] {
+        [
+            self.no_skid,
+            self.rear_skid,
+            self.front_skid,
+            self.both_skid,
+        ]
+    }
+}
+
 #[derive(Clone, Debug, serde::Serialize)]
 pub struct PeriodicReport {
     /// rad/s

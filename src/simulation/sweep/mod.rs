@@ -196,6 +196,5 @@ pub fn sweep(
 
 /// Which skid states (no skid, rear, front, both) the steady period visits.
 pub fn visited(r: &PeriodicReport) -> [bool; 4] {
-    let f = &r.fraction;
-    [f.no_skid, f.rear_skid, f.front_skid, f.both_skid].map(|x| x > 0.0)
+    r.fraction.values().map(|x| x > 0.0)
 }
