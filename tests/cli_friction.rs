@@ -3,7 +3,10 @@ mod common;
 use common::cli::*;
 
 #[test]
-fn periodic_json_has_the_contract_keys() {
+fn periodic_json_reports_the_steady_motion_under_its_names() {
+    use twistcar::scenarios::section5_model;
+    use twistcar::simulation::normal_forces::Variant;
+    use twistcar::simulation::periodic::{TOLERANCES, periodic};
     let v = json(&[
         "periodic",
         "--preset",
@@ -12,21 +15,37 @@ fn periodic_json_has_the_contract_keys() {
         "2.5",
         "--json",
     ]);
-    for key in [
-        "delta_theta_deg",
-        "S",
-        "v",
-        "W",
-        "cot",
-        "psi",
-        "periods_to_converge",
-        "energy_residual",
+    let (r, _) = periodic(&section5_model(2.5, Variant::Vector), TOLERANCES).unwrap();
+    for (key, expected) in [
+        ("delta_theta_deg", r.delta_theta_deg),
+        ("S", r.distance_per_cycle),
+        ("v", r.mean_speed),
+        ("W", r.work_per_cycle),
+        ("cot", r.cot),
+        ("psi", r.psi),
+        ("energy_residual", r.energy_residual),
     ] {
-        assert!(v[key].as_f64().is_some_and(f64::is_finite), "{key} in {v}");
+        assert_eq!(v[key].as_f64(), Some(expected), "{key} in {v}");
     }
-    for key in ["no_skid", "rear_skid", "front_skid", "both_skid"] {
-        assert!(v["fraction"][key].as_f64().is_some(), "fraction.{key}");
+    assert_eq!(
+        v["periods_to_converge"].as_u64(),
+        r.periods_to_converge.map(|k| k as u64)
+    );
+    let f = r.fraction;
+    for (key, expected) in [
+        ("no_skid", f.no_skid),
+        ("rear_skid", f.rear_skid),
+        ("front_skid", f.front_skid),
+        ("both_skid", f.both_skid),
+    ] {
+        assert_eq!(
+            v["fraction"][key].as_f64(),
+            Some(expected),
+            "fraction.{key}"
+        );
     }
+    // the run from rest at 2.5 rad/s: the rear never skids (Section 5.1)
+    assert_eq!(f.rear_skid + f.both_skid, 0.0);
 }
 
 /// `periodic --starts N` runs rest and N seeded starts: the motion that rest reaches is the

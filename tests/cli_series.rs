@@ -3,14 +3,42 @@ mod common;
 use common::cli::*;
 
 #[test]
-fn coeffs_json_has_the_contract_keys() {
-    for phi0 in ["0", "pi"] {
+fn coeffs_json_reports_the_coefficients_under_their_names() {
+    use twistcar::asymptotics::coefficients::Coefficients;
+    use twistcar::params::{Nondimensional, Phi0};
+    let value = |name: &str| {
+        let i = ROBOT
+            .iter()
+            .position(|a| *a == format!("--{name}"))
+            .unwrap();
+        ROBOT[i + 1].parse::<f64>().unwrap()
+    };
+    let p = Nondimensional {
+        alpha: value("alpha"),
+        beta1: value("beta1"),
+        beta2: value("beta2"),
+        eta1: value("eta1"),
+        eta2: value("eta2"),
+        kappa: value("kappa"),
+    };
+    for (phi0, label) in [(Phi0::Zero, "0"), (Phi0::Pi, "pi")] {
         let mut args = vec!["coeffs"];
         args.extend(ROBOT);
-        args.extend(["--phi0", phi0, "--json"]);
+        args.extend(["--phi0", label, "--json"]);
         let v = json(&args);
-        for key in ["a2", "b2", "a4", "b4", "d4", "v1_a2", "v1_a4"] {
-            assert!(v[key].as_f64().is_some_and(f64::is_finite), "{key} in {v}");
+        let c = Coefficients::new(&p, phi0);
+        for (key, expected) in [
+            ("a2", c.a2),
+            ("b2", c.b2),
+            ("a4", c.a4),
+            ("b4", c.b4),
+            ("d4", c.d4),
+            ("v1_a2", c.v1_a2),
+            ("v1_a4", c.v1_a4),
+            ("a6", c.a6),
+            ("v1_a6", c.v1_a6),
+        ] {
+            assert_eq!(v[key].as_f64(), Some(expected), "{key} about {label}: {v}");
         }
     }
 }
