@@ -108,11 +108,10 @@ fn halving_rtol_changes_s_by_less_than_1e6() {
 /// Dynamic similarity: with the normal forces proportional to g and time measured in 1/omega,
 /// the motion depends on omega and mu only through psi = l1 omega^2 / (mu g). Runs at the same
 /// psi must reach the same steady motion: the same time in each skid state, the same S and
-/// Delta theta, after the same number of periods, and W in units of omega^2. This holds in
-/// every regime tried, from near-frictionless axles (mu = 0.01: the front axle skids all the
-/// period in front, both for 38%, 47 switches to the steady state) to ample friction, and fails
-/// if the contact problem, the event location or the friction and normal forces break the
-/// scaling.
+/// Delta theta, after the same number of periods, and W in units of omega^2. The pairs span
+/// near-frictionless axles (mu = 0.01) to ample friction (mu = 2); the test fails if the contact
+/// problem, the event location or the friction and normal forces break the scaling (it cannot
+/// see an error that respects it).
 #[test]
 fn runs_at_the_same_psi_reach_the_same_motion() {
     let run = |mu: f64, omega: f64| {
@@ -169,7 +168,9 @@ fn the_switch_cap_stops_a_run_that_switches_more_often_than_allowed() {
             assert_eq!((events, limit), (3, 2));
             let text = e.to_string();
             assert!(
-                text.starts_with("chattering: 3 skid-state switches in one period (limit 2)"),
+                text.starts_with(
+                    "chattering: 3 located events (skid-state switches and touches) in one period (limit 2)"
+                ),
                 "{text}"
             );
         }
@@ -177,9 +178,9 @@ fn the_switch_cap_stops_a_run_that_switches_more_often_than_allowed() {
     }
 }
 
-/// Friction must oppose slip: every hybrid run checks at each sample that a skidding axle moves
-/// in its skid direction (s sigma >= 0) against its force (lambda sigma <= 0), and stops with an
-/// error otherwise. These runs pass that check and between them visit all four skid states:
+/// Friction must oppose slip: every hybrid run checks at each step end, event and sample that a
+/// skidding axle moves in its skid direction (s sigma >= 0) against its force (lambda sigma <= 0),
+/// and stops with an error otherwise. These runs pass that check and between them visit all four skid states:
 /// omega = 2.5 (no skid, front skids), 3.5 (rear skids, among others), 6 (front, both).
 #[test]
 fn skidding_axles_dissipate_in_runs_that_visit_every_state() {

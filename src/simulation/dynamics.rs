@@ -140,17 +140,15 @@ pub fn contact_space(terms: &dynamics::Terms, phidd: f64) -> Option<([[f64; 2]; 
         &terms.velocity_terms,
         &terms.constraint_rows,
     );
-    let m_inv = inverse3(&Matrix3::from_fn(|i, j| m[i][j]))?;
-    let w3 = [0, 1].map(|k| Vector3::new(w[k][0], w[k][1], w[k][2]));
+    let inertia = ContactInertia::of(terms)?;
     let r = Vector3::new(
         -b[0] - m[0][3] * phidd,
         -b[1] - m[1][3] * phidd,
         -b[2] - m[2][3] * phidd,
     );
-    let (free, unit) = (m_inv * r, w3.map(|wk| m_inv * wk));
-    let a = [0, 1].map(|i| [0, 1].map(|j| w3[i].dot(&unit[j])));
-    let c = [0, 1].map(|k| w3[k].dot(&free) + terms.constraint_drift[k] + w[k][3] * phidd);
-    Some((a, c))
+    let free = inertia.m_inv * r;
+    let c = [0, 1].map(|k| inertia.w3[k].dot(&free) + terms.constraint_drift[k] + w[k][3] * phidd);
+    Some((inertia.a, c))
 }
 
 /// The velocities (x', y', theta') with the skid velocities of the axles `in_contact` set to
@@ -161,26 +159,53 @@ pub fn zero_slip_velocity(
     qd: &[f64; 4],
     in_contact: [bool; 2],
 ) -> Option<[f64; 3]> {
-    let (m, w) = (&terms.mass_matrix, &terms.constraint_rows);
-    let m_inv = inverse3(&Matrix3::from_fn(|i, j| m[i][j]))?;
-    let w3 = [0, 1].map(|k| Vector3::new(w[k][0], w[k][1], w[k][2]));
-    let unit = w3.map(|wk| m_inv * wk);
-    let a = [0, 1].map(|i| [0, 1].map(|j| w3[i].dot(&unit[j])));
-    let sigma = apply_rows(w, qd);
-    let p = match in_contact {
+    let inertia = ContactInertia::of(terms)?;
+    let sigma = apply_rows(&terms.constraint_rows, qd);
+    let p = solve_on_axles(&inertia.a, sigma.map(|s| -s), in_contact)?;
+    let u = &inertia.m_inv_w;
+    let v = Vector3::new(qd[0], qd[1], qd[2]) + u[0] * p[0] + u[1] * p[1];
+    Some([v.x, v.y, v.z])
+}
+
+/// M^-1, the rows w_k over (x, y, theta), M^-1 w_k and A = W M^-1 W^T at one state.
+struct ContactInertia {
+    m_inv: Matrix3<f64>,
+    w3: [Vector3<f64>; 2],
+    m_inv_w: [Vector3<f64>; 2],
+    a: [[f64; 2]; 2],
+}
+
+impl ContactInertia {
+    fn of(terms: &dynamics::Terms) -> Option<Self> {
+        let (m, w) = (&terms.mass_matrix, &terms.constraint_rows);
+        let m_inv = inverse3(&Matrix3::from_fn(|i, j| m[i][j]))?;
+        let w3 = [0, 1].map(|k| Vector3::new(w[k][0], w[k][1], w[k][2]));
+        let m_inv_w = w3.map(|wk| m_inv * wk);
+        let a = [0, 1].map(|i| [0, 1].map(|j| w3[i].dot(&m_inv_w[j])));
+        Some(ContactInertia {
+            m_inv,
+            w3,
+            m_inv_w,
+            a,
+        })
+    }
+}
+
+/// x with (A x)_k = r_k for the axles k in `axles` and x_k = 0 for the others (the 2x2 or 1x1
+/// system on those axles, by its explicit inverse); None if that system is singular.
+pub fn solve_on_axles(a: &[[f64; 2]; 2], r: [f64; 2], axles: [bool; 2]) -> Option<[f64; 2]> {
+    Some(match axles {
         [true, true] => {
             let det = nonzero(a[0][0] * a[1][1] - a[0][1] * a[1][0])?;
             [
-                -(a[1][1] * sigma[0] - a[0][1] * sigma[1]) / det,
-                -(a[0][0] * sigma[1] - a[1][0] * sigma[0]) / det,
+                (a[1][1] * r[0] - a[0][1] * r[1]) / det,
+                (a[0][0] * r[1] - a[1][0] * r[0]) / det,
             ]
         }
-        [true, false] => [-sigma[0] / nonzero(a[0][0])?, 0.0],
-        [false, true] => [0.0, -sigma[1] / nonzero(a[1][1])?],
+        [true, false] => [r[0] / nonzero(a[0][0])?, 0.0],
+        [false, true] => [0.0, r[1] / nonzero(a[1][1])?],
         [false, false] => [0.0, 0.0],
-    };
-    let v = Vector3::new(qd[0], qd[1], qd[2]) + unit[0] * p[0] + unit[1] * p[1];
-    Some([v.x, v.y, v.z])
+    })
 }
 
 fn nonzero(x: f64) -> Option<f64> {

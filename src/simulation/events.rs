@@ -26,8 +26,9 @@
 use crate::simulation::integrator::locate_root;
 
 /// The Hermite model's error allowed at the middle of a step by the screen (in the units of h;
-/// the event functions are scaled so that 1 is their natural size). Over Section 5's sweep, in
-/// every step whose sampled h came below 0.1, the model was within 4.5e-4 of h.
+/// the event functions are scaled so that 1 is their natural size). Chosen after a one-off
+/// measurement, with every step of Section 5's vector sweep searched: wherever the sampled h
+/// came below 0.1, the model was within 4.5e-4 of h.
 pub const SCREEN_MARGIN: f64 = 0.01;
 
 /// Equal subintervals at which an opened step samples h.
@@ -167,7 +168,7 @@ pub fn first_event(mut h: impl FnMut(f64) -> f64, e: &Ends, touch: f64, open: Op
     let last = first_nonpositive.unwrap_or(SAMPLES + 1);
     // every local minimum of the samples before it (at the ends by the slope there), refined
     // in order: the earliest zero wins
-    for i in 0..last.min(SAMPLES + 1) {
+    for i in 0..last {
         let falls_into = if i == 0 { e.da < 0.0 } else { v[i - 1] >= v[i] };
         let rises_out = if i == SAMPLES {
             e.db > 0.0
@@ -303,7 +304,7 @@ mod tests {
     }
 
     #[test]
-    fn the_screen_opens_a_step_that_could_reach_zero_and_no_other() {
+    fn the_screen_opens_steps_within_the_envelope_of_zero_and_not_those_clear_of_it() {
         // h = (s - 0.4)^2 - 0.01 + 0.1 s^3 on [0, 1]: a cubic, so the model is exact; it dips
         // to -0.0041 at s = 0.3785, where the envelope is 0.0089
         let h = |s: f64| (s - 0.4f64).powi(2) - 0.01 + 0.1 * s.powi(3);
@@ -379,14 +380,10 @@ mod tests {
 
     #[test]
     fn a_plain_crossing_is_located_as_before() {
+        // rises to 0.5 at t = 1, then falls through zero at cos(1 - t) = 1/2, t = 1 + pi/3
         let h = |t: f64| (1.0 - t).cos() - 0.5;
         let e = ends(&h, 0.0, 2.5);
-        let root = 1.0 - (0.5f64).acos();
-        let root = if root > 0.0 {
-            root
-        } else {
-            1.0 + 0.5f64.acos()
-        };
+        let root = 1.0 + std::f64::consts::FRAC_PI_3;
         let s = first_event(h, &e, 0.0, Open::Screen);
         assert!(
             matches!(s.found, Some(Found::Crossing(t)) if (t - root).abs() < 1e-13),

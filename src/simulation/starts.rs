@@ -51,6 +51,9 @@ pub struct Motions {
     pub not_converged: Vec<usize>,
     /// Starts whose run failed, with the error.
     pub failed: Vec<(usize, String)>,
+    /// The run from rest (start 0) as `periodic` reports it, converged or not.
+    #[serde(skip)]
+    pub from_rest: Result<PeriodicReport, String>,
 }
 
 /// The initial states of `seeded` starts after rest.
@@ -81,9 +84,17 @@ pub fn steady_motions(model: &HybridModel, tol: Tolerances, seeded: usize) -> Mo
         motions: vec![],
         not_converged: vec![],
         failed: vec![],
+        from_rest: Err(String::new()),
     };
     for (i, y0) in starts.iter().enumerate() {
-        match periodic_from(model, *y0, tol, Recording::SteadyPeriod) {
+        let outcome = periodic_from(model, *y0, tol, Recording::SteadyPeriod);
+        if i == 0 {
+            out.from_rest = outcome
+                .as_ref()
+                .map(|(r, _)| r.clone())
+                .map_err(|e| e.to_string());
+        }
+        match outcome {
             Err(e) => out.failed.push((i, e.to_string())),
             Ok((report, _)) if !report.converged => out.not_converged.push(i),
             Ok((report, run)) => {

@@ -11,8 +11,13 @@ use anyhow::ensure;
 pub fn run(o: PeriodicOptions) -> anyhow::Result<()> {
     print_conversion_note(&o.conversion_note, o.json);
     let model = HybridModel::new(o.vehicle, o.friction);
-    let (report, _) = periodic::periodic(&model, periodic::TOLERANCES)?;
-    let motions = (o.starts > 0).then(|| steady_motions(&model, periodic::TOLERANCES, o.starts));
+    // with --starts the run from rest is start 0 of the seeded runs
+    let (report, motions) = if o.starts > 0 {
+        let m = steady_motions(&model, periodic::TOLERANCES, o.starts);
+        (m.from_rest.clone().map_err(anyhow::Error::msg)?, Some(m))
+    } else {
+        (periodic::periodic(&model, periodic::TOLERANCES)?.0, None)
+    };
     if o.json {
         let mut value = serde_json::to_value(&report)?;
         value["parameters"] =

@@ -34,6 +34,7 @@
 
 use super::Mode;
 use super::modes::Axle;
+use crate::simulation::dynamics::solve_on_axles;
 
 /// The solution of the contact problem at the axles in contact.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -114,36 +115,22 @@ fn stationary_point(
     active: [bool; 2],
     set: [Bound; 2],
 ) -> Option<[f64; 2]> {
-    let mut x = [0.0; 2];
-    let mut free = vec![];
-    for k in 0..2 {
-        match set[k] {
-            Bound::Lower => x[k] = -bound[k],
-            Bound::Upper => x[k] = bound[k],
-            Bound::Free if active[k] => free.push(k),
-            Bound::Free => {}
-        }
-    }
-    match free.as_slice() {
-        [] => {}
-        [k] => {
-            let j = 1 - k;
-            let rhs = -(c[*k] + a[*k][j] * x[j]);
-            if a[*k][*k] <= 0.0 {
-                return None;
-            }
-            x[*k] = rhs / a[*k][*k];
-        }
-        _ => {
-            let det = a[0][0] * a[1][1] - a[0][1] * a[1][0];
-            if det.abs() <= f64::MIN_POSITIVE {
-                return None;
-            }
-            x[0] = (-c[0] * a[1][1] + c[1] * a[0][1]) / det;
-            x[1] = (-c[1] * a[0][0] + c[0] * a[1][0]) / det;
-        }
-    }
-    Some(x)
+    let fixed = [0, 1].map(|k| match set[k] {
+        Bound::Lower => -bound[k],
+        Bound::Upper => bound[k],
+        Bound::Free => 0.0,
+    });
+    let free = [0, 1].map(|k| active[k] && set[k] == Bound::Free);
+    // the free variables zero the gradient: (A x)_free = -c_free with the fixed ones in place
+    let r = [0, 1].map(|k| {
+        -(c[k]
+            + (0..2)
+                .filter(|&j| !free[j])
+                .map(|j| a[k][j] * fixed[j])
+                .sum::<f64>())
+    });
+    let x = solve_on_axles(a, r, free)?;
+    Some([0, 1].map(|k| if free[k] { x[k] } else { fixed[k] }))
 }
 
 /// The contact state of each axle in contact from the programme's solution.

@@ -27,13 +27,11 @@ mod model;
 mod modes;
 mod tracker;
 
-pub use model::{
-    Evaluation, FRICTION_BOUND_SLACK, Friction, HybridModel, LOOK_AHEAD, MAX_EVENTS_PER_PERIOD,
-};
+pub use model::{Evaluation, FRICTION_BOUND_SLACK, Friction, HybridModel, MAX_EVENTS_PER_PERIOD};
 pub use modes::{
-    AXLE_NAMES, Axle, MODE_NAMES, Mode, SLIP_SIGN_TOLERANCE, audit, check_dissipation, mode_index,
+    Axle, MODE_NAMES, Mode, SLIP_SIGN_TOLERANCE, audit, check_dissipation, mode_index,
 };
-pub use tracker::{Record, Recording, TOUCH_TOLERANCE, body_velocity, periodic_gap};
+pub use tracker::{Record, Recording, body_velocity, periodic_gap};
 
 use crate::simulation::integrator::{IntegrationError, Tolerances, integrate};
 use crate::simulation::state::N;
@@ -62,7 +60,7 @@ pub enum HybridError {
         ratio: f64,
     },
     #[error(
-        "chattering: {events} skid-state switches in one period (limit {limit}) before t = {t:.6} s; stopped"
+        "chattering: {events} located events (skid-state switches and touches) in one period (limit {limit}) before t = {t:.6} s; stopped"
     )]
     Chattering { t: f64, events: usize, limit: usize },
     #[error(
@@ -78,12 +76,23 @@ pub enum HybridError {
     Integration(#[from] IntegrationError),
 }
 
+impl HybridError {
+    /// The constrained system has no solution at time t in `mode`.
+    pub fn singular(t: f64, mode: Mode) -> Self {
+        HybridError::Singular {
+            t,
+            mode: MODE_NAMES[mode_index(mode)],
+        }
+    }
+}
+
 pub struct HybridRun {
     pub samples: Vec<Record>,
     pub period_states: Vec<Record>,
     pub mode_time: Vec<[f64; 4]>,
     pub events: usize,
-    /// Located tangent touches that left the skid state as it was.
+    /// Located events that left the skid state as it was: tangent touches, and crossings that
+    /// the contact problem resolved back to the same state.
     pub touches: usize,
     /// Every switch of the skid state: the time and the new state.
     pub switches: Vec<(f64, Mode)>,
@@ -126,10 +135,7 @@ pub fn simulate_from(
     let lifted_fraction = model.check_normal_forces()?;
     let e0 = model
         .evaluate(0.0, &y0, [Axle::Stick; 2])
-        .ok_or(HybridError::Singular {
-            t: 0.0,
-            mode: MODE_NAMES[0],
-        })?;
+        .ok_or(HybridError::singular(0.0, [Axle::Stick; 2]))?;
     // an axle that already slips skids that way; the others are in contact
     let slipping = e0
         .sigma

@@ -4,7 +4,7 @@
 
 use super::HybridError;
 use super::contact::{Contact, classify, first_order_mode};
-use super::modes::{Axle, MODE_NAMES, Mode, mode_index};
+use super::modes::{Axle, Mode};
 use crate::model::dynamics;
 use crate::simulation::dynamics::{
     Accelerations, AxleRow, apply_rows, contact_space, solve_with, zero_slip_velocity,
@@ -19,7 +19,8 @@ use std::cell::Cell;
 /// at a located transition the force sits on the bound up to rounding.
 pub const FRICTION_BOUND_SLACK: f64 = 1e-9;
 
-/// Skid-state switches allowed in one period before a run stops as chattering.
+/// Located events (skid-state switches, and touches that leave the state as it was) allowed in
+/// one period before a run stops as chattering.
 pub const MAX_EVENTS_PER_PERIOD: usize = 1000;
 
 #[derive(Clone, Copy, Debug, serde::Serialize)]
@@ -221,10 +222,7 @@ impl HybridModel {
         old: Mode,
         fired: [bool; 2],
     ) -> Result<(Mode, Evaluation, [f64; N]), HybridError> {
-        let singular = || HybridError::Singular {
-            t,
-            mode: MODE_NAMES[mode_index(old)],
-        };
+        let singular = || HybridError::singular(t, old);
         let in_contact = [0, 1].map(|k| old[k] == Axle::Stick || fired[k]);
         let y = &self.zero_slip(t, y, in_contact).ok_or_else(singular)?;
         let contact = self.contact(t, y, old, in_contact).ok_or_else(singular)?;

@@ -6,7 +6,7 @@
 
 use super::HybridError;
 use super::model::{Evaluation, HybridModel};
-use super::modes::{Axle, MODE_NAMES, Mode, audit, mode_index};
+use super::modes::{Axle, Mode, audit, mode_index};
 use crate::simulation::events::{Ends, Found, Open, first_event};
 use crate::simulation::integrator::{Observer, StepOutcome};
 use crate::simulation::state::N;
@@ -32,7 +32,8 @@ pub(super) struct Tracker<'a> {
     pub(super) mode_time: Vec<[f64; 4]>,
     pub(super) events: usize,
     pub(super) events_this_period: usize,
-    /// Located events that left the skid state as it was (tangent touches).
+    /// Located events that left the skid state as it was (tangent touches, and crossings that
+    /// the contact problem resolved back to the same state).
     pub(super) touches: usize,
     pub(super) switches: Vec<(f64, Mode)>,
     /// The event functions at the current step's start.
@@ -146,11 +147,7 @@ impl Tracker<'_> {
             }
             self.next_sample += 1;
             let y = dense(t.min(b));
-            let Some(e) = self.model.evaluate(t, &y, mode) else {
-                self.error = Some(HybridError::Singular {
-                    t,
-                    mode: MODE_NAMES[mode_index(mode)],
-                });
+            let Some(e) = self.evaluate_or_stop(t, &y, mode) else {
                 return true;
             };
             if self.audit_state(t, &y, mode, &e) {
@@ -219,6 +216,15 @@ impl Tracker<'_> {
         }
     }
 
+    /// The evaluation at (t, y) in `mode`; None with `error` set if the system is singular there.
+    fn evaluate_or_stop(&mut self, t: f64, y: &[f64; N], mode: Mode) -> Option<Evaluation> {
+        let e = self.model.evaluate(t, y, mode);
+        if e.is_none() {
+            self.error = Some(HybridError::singular(t, mode));
+        }
+        e
+    }
+
     /// Audits the contact law at a state and notes each sticking axle's friction ratio.
     fn audit_state(&mut self, t: f64, y: &[f64; N], mode: Mode, e: &Evaluation) -> bool {
         let (_, qd, _) = self.model.vehicle.q_qd(t, y);
@@ -270,11 +276,7 @@ impl Observer<N> for Tracker<'_> {
     ) -> StepOutcome<N> {
         let model = self.model;
         let mode = model.mode.get();
-        let Some(e_curr) = model.evaluate(t_curr, y_curr, mode) else {
-            self.error = Some(HybridError::Singular {
-                t: t_curr,
-                mode: MODE_NAMES[mode_index(mode)],
-            });
+        let Some(e_curr) = self.evaluate_or_stop(t_curr, y_curr, mode) else {
             return StepOutcome::Stop;
         };
         let end = self.ends_at(t_curr, y_curr, &e_curr, mode);
@@ -287,16 +289,10 @@ impl Observer<N> for Tracker<'_> {
             Some(s) => s,
             None => {
                 let y = dense(t_prev);
-                match model.evaluate(t_prev, &y, mode) {
-                    Some(e) => self.ends_at(t_prev, &y, &e, mode),
-                    None => {
-                        self.error = Some(HybridError::Singular {
-                            t: t_prev,
-                            mode: MODE_NAMES[mode_index(mode)],
-                        });
-                        return StepOutcome::Stop;
-                    }
-                }
+                let Some(e) = self.evaluate_or_stop(t_prev, &y, mode) else {
+                    return StepOutcome::Stop;
+                };
+                self.ends_at(t_prev, &y, &e, mode)
             }
         };
         let open = if model.interior_search {
@@ -343,16 +339,9 @@ impl Observer<N> for Tracker<'_> {
         };
         let t_event = found.time();
         let y = dense(t_event);
-        match model.evaluate(t_event, &y, mode) {
+        match self.evaluate_or_stop(t_event, &y, mode) {
             Some(e) if !self.audit_state(t_event, &y, mode, &e) => {}
-            Some(_) => return StepOutcome::Stop,
-            None => {
-                self.error = Some(HybridError::Singular {
-                    t: t_event,
-                    mode: MODE_NAMES[mode_index(mode)],
-                });
-                return StepOutcome::Stop;
-            }
+            _ => return StepOutcome::Stop,
         }
         let mut fired = [false; 2];
         fired[k] = true;

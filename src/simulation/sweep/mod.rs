@@ -161,14 +161,17 @@ pub fn run_with_starts(
     seeded: usize,
 ) -> SweepRow {
     let model = make(omega);
-    let outcome = periodic::periodic(&model, tol)
-        .map(|(report, _)| report)
-        .map_err(|e| e.to_string());
-    let motions = if seeded == 0 {
-        outcome.as_ref().ok().filter(|r| r.converged).map(|_| 1)
+    let (outcome, motions) = if seeded == 0 {
+        let outcome = periodic::periodic(&model, tol)
+            .map(|(report, _)| report)
+            .map_err(|e| e.to_string());
+        let motions = outcome.as_ref().ok().filter(|r| r.converged).map(|_| 1);
+        (outcome, motions)
     } else {
+        // the starts include rest: its run is the row's
         let m = crate::simulation::starts::steady_motions(&model, tol, seeded);
-        (!m.motions.is_empty()).then_some(m.motions.len())
+        let motions = (!m.motions.is_empty()).then_some(m.motions.len());
+        (m.from_rest, motions)
     };
     SweepRow {
         omega,
