@@ -2,7 +2,9 @@
 //! asymptotic analysis and hybrid dynamics of frictional skidding", derived symbolically at build
 //! time and simulated numerically at run time.
 //!
-//! The pipeline, one module per stage, each importing only the stages before it:
+//! The pipeline, one module per stage, each importing only the stages before it
+//! (`tests/layering.rs` reads the source and checks it, and that no two files refer to each
+//! other):
 //!
 //! 0. `src/derivation` (build time only, Symbolica, run by `build.rs`): Lagrangian -> body-frame
 //!    reduction -> perturbation expansion -> determinants -> emitted Rust in `generated/`.
@@ -10,18 +12,23 @@
 //!    friction contact, the paper's presets.
 //! 2. [`model`]: what `generated/` provides (M, B, W of eqs 6-9; M_b, S, g, f1, f2, f3 of eqs
 //!    12-16; the series coefficients; the determinants of eq 31).
-//! 3. [`asymptotics`]: the closed-form coefficients and series for a vehicle, reversal maps.
+//! 3. [`asymptotics`]: the closed-form coefficients and series for a vehicle, the exact mean
+//!    acceleration, reversal maps.
 //! 4. [`simulation`]: the no-skid DAE, the reduced ODE, the hybrid friction model, steady
 //!    periodic motion and frequency sweeps, on an integrator with event location.
-//! 5. [`scenarios`]: the paper's worked examples (Sections 2, 3.3 and 5), built once from presets.
+//! 5. [`scenarios`]: the paper's worked examples (Sections 2, 3.3 and 5), built once from
+//!    presets; Section 5's sweeps and runs.
 //! 6. [`crosscheck`]: independent numerical checks of every coefficient and the errata report.
-//! 7. [`io`] and [`report`]: whole-file writing, and the text reports of results.
-//! 8. [`figures`]: the paper's figures with their CSV/JSON data and `figures/summary.json`.
-//! 9. [`cli`]: the `twistcar` command line (clap arguments -> typed options -> one module per
-//!    subcommand, `bench` among them).
+//! 7. [`results`]: every figure's numbers as typed results, computed once.
+//! 8. [`output`]: the one output layer: CSV tables (header, rows and sidecar from one column
+//!    specification), whole-file writing, the inputs behind each output, the text reports.
+//! 9. [`figures`]: the paper's figures drawn from the results, with their data and
+//!    `figures/summary.json`.
+//! 10. [`cli`]: the `twistcar` command line (clap arguments -> typed options -> one module per
+//!     subcommand, `bench` among them).
 //!
 //! Below the stages, any of them may use two utilities that know nothing of the model:
-//! [`parallel`] (a map over all cores) and [`csv`] (CSV fields and rows as text).
+//! [`parallel`] (a map over all cores) and [`csv`] (CSV fields, rows and tables as text).
 //!
 //! From a vehicle's parameters to its closed-form coefficients, checked against simulation:
 //!
@@ -51,10 +58,10 @@ pub mod cli;
 pub mod crosscheck;
 pub mod csv;
 pub mod figures;
-pub mod io;
 pub mod model;
+pub mod output;
 pub mod parallel;
 pub mod params;
-pub mod report;
+pub mod results;
 pub mod scenarios;
 pub mod simulation;

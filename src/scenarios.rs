@@ -14,7 +14,7 @@
 
 use crate::asymptotics::reversal::{Axis, MapSpec, Velocity};
 use crate::params::{Nondimensional, Phi0, Physical, Preset};
-use crate::simulation::hybrid::{Friction, HybridError, HybridModel};
+use crate::simulation::hybrid::{Friction, HybridError, HybridModel, HybridRun, Recording};
 use crate::simulation::input::Steering;
 use crate::simulation::normal_forces::Variant;
 use crate::simulation::noskid::Vehicle;
@@ -199,10 +199,12 @@ pub struct Section5Variant {
     pub normal_forces: Variant,
     pub rows: Vec<SweepRow>,
     pub summary: SweepSummary,
-    /// Steady motion at omega = 2.5 rad/s (Figure 6).
+    /// Steady motion at omega = 2.5 rad/s (Figure 6) and its run from rest, every sample kept.
     pub at_fig6: PeriodicReport,
-    /// Steady motion at omega = 6 rad/s (Figure 7).
+    pub run_fig6: HybridRun,
+    /// Steady motion at omega = 6 rad/s (Figure 7) and its run.
     pub at_fig7: PeriodicReport,
+    pub run_fig7: HybridRun,
 }
 
 /// Steering frequencies of Figures 6 and 7, rad/s.
@@ -214,13 +216,17 @@ impl Section5Variant {
         let make = |w: f64| section5_model(w, normal_forces);
         let rows = section5_sweep(&section5_frequencies(), normal_forces);
         let summary = SweepSummary::new(make, &rows, TOLERANCES, normal_forces);
-        let at = |w: f64| periodic::periodic(&make(w), TOLERANCES).map(|(r, _)| r);
+        let at = |w: f64| periodic::periodic_recorded(&make(w), TOLERANCES, Recording::Everything);
+        let (at_fig6, run_fig6) = at(FIG6_OMEGA)?;
+        let (at_fig7, run_fig7) = at(FIG7_OMEGA)?;
         Ok(Section5Variant {
             normal_forces,
             rows,
             summary,
-            at_fig6: at(FIG6_OMEGA)?,
-            at_fig7: at(FIG7_OMEGA)?,
+            at_fig6,
+            run_fig6,
+            at_fig7,
+            run_fig7,
         })
     }
 }

@@ -3,7 +3,7 @@
 //! eps0 = sqrt(|a2/a4|): the direction of net motion reverses with the amplitude.
 
 use crate::model::expansion as ex;
-use crate::params::{NONDIM_NAMES, Nondimensional, Phi0};
+use crate::params::{Nondimensional, Phi0};
 
 /// Which velocity's coefficients.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
@@ -15,7 +15,23 @@ pub enum Velocity {
     V1,
 }
 
-/// One of the six nondimensional parameters, by index into [`NONDIM_NAMES`].
+impl Velocity {
+    /// The velocity's name in text, CSV and JSON ("v" or "v1", as serde writes it).
+    pub fn name(self) -> &'static str {
+        match self {
+            Velocity::V => "v",
+            Velocity::V1 => "v1",
+        }
+    }
+}
+
+impl std::fmt::Display for Velocity {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+/// One of the six nondimensional parameters, by index into [`Nondimensional::NAMES`].
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Axis(pub usize);
 
@@ -24,30 +40,22 @@ impl Axis {
     pub const KAPPA: Axis = Axis(5);
 
     pub fn parse(name: &str) -> Result<Self, String> {
-        NONDIM_NAMES
+        Nondimensional::NAMES
             .iter()
             .position(|n| *n == name)
             .map(Axis)
             .ok_or_else(|| {
                 format!(
                     "unknown parameter `{name}`; one of {}",
-                    NONDIM_NAMES.join(", ")
+                    Nondimensional::NAMES.join(", ")
                 )
             })
     }
     pub fn name(self) -> &'static str {
-        NONDIM_NAMES[self.0]
+        Nondimensional::NAMES[self.0]
     }
     pub fn set(self, p: &mut Nondimensional, value: f64) {
-        let slot = match self.0 {
-            0 => &mut p.alpha,
-            1 => &mut p.beta1,
-            2 => &mut p.beta2,
-            3 => &mut p.eta1,
-            4 => &mut p.eta2,
-            _ => &mut p.kappa,
-        };
-        *slot = value;
+        p.set(self.0, value);
     }
 }
 
@@ -67,30 +75,6 @@ pub struct MapSpec {
     pub y_range: (f64, f64),
     pub nx: usize,
     pub ny: usize,
-}
-
-impl MapSpec {
-    /// The fixed parameters, expansion point, velocity and grid, for a CSV's sidecar.
-    pub fn inputs(&self) -> serde_json::Value {
-        serde_json::json!({
-            "fixed_parameters": self.base,
-            "phi0": self.phi0.radians(),
-            "phi0_label": self.phi0.to_string(),
-            "velocity": self.velocity,
-            "x": {"parameter": self.x.name(), "range": [self.x_range.0, self.x_range.1], "cells": self.nx},
-            "y": {"parameter": self.y.name(), "range": [self.y_range.0, self.y_range.1], "cells": self.ny},
-        })
-    }
-
-    /// The first columns of every map CSV: the two axes, a2, a4.
-    pub fn csv_columns(&self) -> Vec<(&'static str, &'static str)> {
-        vec![
-            (self.x.name(), PARAMETER_UNIT),
-            (self.y.name(), PARAMETER_UNIT),
-            ("a2", COEFFICIENT_UNIT),
-            ("a4", COEFFICIENT_UNIT),
-        ]
-    }
 }
 
 pub struct ReversalMap {
@@ -135,26 +119,6 @@ pub fn compute(spec: &MapSpec) -> ReversalMap {
 }
 
 impl ReversalMap {
-    pub fn csv(&self) -> String {
-        let mut s = format!(
-            "{},{},a2,a4,reverses\n",
-            self.spec.x.name(),
-            self.spec.y.name()
-        );
-        for &(x, y, a2, a4) in &self.cells {
-            s += &crate::csv_row!(x, y, a2, a4, u8::from(a2 * a4 < 0.0));
-            s += "\n";
-        }
-        s
-    }
-
-    /// The columns of [`Self::csv`] with their units.
-    pub fn csv_columns(&self) -> Vec<(&'static str, &'static str)> {
-        let mut columns = self.spec.csv_columns();
-        columns.push(("reverses", "0/1 (a2 a4 < 0)"));
-        columns
-    }
-
     /// Fraction of cells with a2 a4 < 0.
     pub fn reversal_fraction(&self) -> f64 {
         self.cells.iter().filter(|c| c.2 * c.3 < 0.0).count() as f64 / self.cells.len() as f64

@@ -80,6 +80,10 @@ pub fn simulate_reduced_at(
     .v
 }
 
+/// Periods of the reduced ODE from rest behind a simulated mean acceleration (`meanacc
+/// --simulate`, `verify`, Figures 5a and 5c, the errata's reversal checks).
+pub const SIMULATED_PERIODS: usize = 10;
+
 /// Numerical mean acceleration (nondimensional) of v or v1 over `periods` periods from rest.
 pub fn numeric_mean_acceleration(
     p: &Nondimensional,

@@ -9,15 +9,13 @@
 //! the simulation. Where fewer than two amplitudes qualify the slope is null: f64 cannot resolve
 //! it there.
 
-use super::mean_acceleration::numeric_mean_acceleration;
+use super::mean_acceleration::{SIMULATED_PERIODS, numeric_mean_acceleration};
 use crate::asymptotics::coefficients::{Coefficients, series_sum};
 use crate::asymptotics::exact::{self, ExactError, ExactMean};
 use crate::asymptotics::reversal::Velocity;
 use crate::params::{Nondimensional, Phi0};
 
 pub const DEFAULT_EPS: [f64; 5] = [0.4, 0.2, 0.1, 0.05, 0.025];
-/// Periods over which the mean acceleration is fitted.
-pub const PERIODS: usize = 10;
 /// How far above the reference's own error a truncation error must stand to enter a slope.
 pub const RESOLUTION: f64 = 100.0;
 /// The truncation orders checked.
@@ -202,8 +200,20 @@ pub fn verify(
     let cauchy = "Cauchy integral of the exact formula (no closed form)";
     let (mut abar, mut abar1, mut exact_v, mut exact_v1) = (vec![], vec![], vec![], vec![]);
     for (k, &e) in eps.iter().enumerate() {
-        abar.push(numeric_mean_acceleration(p, phi0, e, PERIODS, Velocity::V));
-        abar1.push(numeric_mean_acceleration(p, phi0, e, PERIODS, Velocity::V1));
+        abar.push(numeric_mean_acceleration(
+            p,
+            phi0,
+            e,
+            SIMULATED_PERIODS,
+            Velocity::V,
+        ));
+        abar1.push(numeric_mean_acceleration(
+            p,
+            phi0,
+            e,
+            SIMULATED_PERIODS,
+            Velocity::V1,
+        ));
         exact_v.push(exact::mean_acceleration(p, phi0, e, Velocity::V)?);
         exact_v1.push(exact::mean_acceleration(p, phi0, e, Velocity::V1)?);
         progress(k + 1, eps.len());

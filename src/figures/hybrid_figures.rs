@@ -3,9 +3,9 @@
 use super::plot::{PALETTE, Panel, Series, draw};
 use super::render::Output;
 use super::style::{Stroke, significant};
-use crate::scenarios::section5_model;
-use crate::simulation::hybrid::{MODE_NAMES, Record, mode_index};
-use crate::simulation::normal_forces::Variant;
+use crate::csv::Table;
+use crate::scenarios::{FIG6_OMEGA, FIG7_OMEGA, Section5Variant, section5_model};
+use crate::simulation::hybrid::{Evaluation, HybridRun, MODE_NAMES, Record, mode_index};
 use crate::simulation::periodic::{self, PeriodicReport};
 use crate::simulation::sweep::{self, SweepRow, SweepSummary};
 
@@ -56,13 +56,15 @@ fn by_state(
     out
 }
 
-fn time_plot(out: &mut Output, stem: &str, omega: f64, steady_only: bool) -> anyhow::Result<()> {
-    let model = section5_model(omega, Variant::Vector);
-    let (report, run) = periodic::periodic_recorded(
-        &model,
-        periodic::TOLERANCES,
-        crate::simulation::hybrid::Recording::Everything,
-    )?;
+/// A time plot of Section 5's run at `omega` (a run kept with every sample).
+fn time_plot(
+    out: &mut Output,
+    stem: &str,
+    s5: &Section5Variant,
+    (omega, report, run): (f64, &PeriodicReport, &HybridRun),
+    steady_only: bool,
+) -> anyhow::Result<()> {
+    let model = section5_model(omega, s5.normal_forces);
     let tp = model.vehicle.steering.period();
     let t_last = run.period_states.last().unwrap().t;
     let t_from = if steady_only { t_last - 2.0 * tp } else { 0.0 };
@@ -77,23 +79,30 @@ fn time_plot(out: &mut Output, stem: &str, omega: f64, steady_only: bool) -> any
         .map(|r| model.evaluate(r.t, &r.y, r.mode).expect("recorded state"))
         .collect();
     let mu = model.friction.mu;
-    let mut csv =
-        String::from("t,mode,v1,theta,lambda1_over_muN1,lambda2_over_muN2,sigma1,sigma2\n");
-    for (r, e) in recs.iter().zip(&evals) {
-        csv += &format!(
-            "{}\n",
-            crate::csv_row!(
-                r.t,
-                MODE_NAMES[mode_index(r.mode)],
-                e.terms_forward_speed,
-                r.y[2],
-                e.acc.lambda[0] / (mu * e.normals[0]),
-                e.acc.lambda[1] / (mu * e.normals[1]),
-                e.sigma[0],
-                e.sigma[1]
-            )
-        );
-    }
+    let ratio = move |e: &Evaluation, k: usize| e.acc.lambda[k] / (mu * e.normals[k]);
+    type Row = (Record, Evaluation);
+    let table = Table::new()
+        .column("t", "s", |r: &Row| r.0.t)
+        .column("mode", "skid state", |r: &Row| {
+            MODE_NAMES[mode_index(r.0.mode)]
+        })
+        .column("v1", "m/s", |r: &Row| r.1.terms_forward_speed)
+        .column("theta", "rad", |r: &Row| r.0.y[2])
+        .column(
+            "lambda1_over_muN1",
+            "1 (rear friction force / (mu N1))",
+            move |r: &Row| ratio(&r.1, 0),
+        )
+        .column(
+            "lambda2_over_muN2",
+            "1 (front friction force / (mu N2))",
+            move |r: &Row| ratio(&r.1, 1),
+        )
+        .column("sigma1", "m/s (rear skid velocity)", |r: &Row| r.1.sigma[0])
+        .column("sigma2", "m/s (front skid velocity)", |r: &Row| {
+            r.1.sigma[1]
+        });
+    let rows: Vec<Row> = recs.iter().copied().zip(evals.iter().copied()).collect();
     let lookup = |r: &Record| {
         recs.iter()
             .position(|x| x.t == r.t)
@@ -165,31 +174,22 @@ fn time_plot(out: &mut Output, stem: &str, omega: f64, steady_only: bool) -> any
         "sigma2 (front)",
         &mut l,
     ));
-    out.csv(
+    out.table(
         &format!("{stem}.csv"),
-        &csv,
-        crate::report::run_inputs(
+        &table,
+        &rows,
+        crate::output::inputs::run_inputs(
             &model.vehicle,
             Some(&model.friction),
             Some(periodic::TOLERANCES),
         ),
-        &[
-            ("t", "s"),
-            ("mode", "skid state"),
-            ("v1", "m/s"),
-            ("theta", "rad"),
-            ("lambda1_over_muN1", "1 (rear friction force / (mu N1))"),
-            ("lambda2_over_muN2", "1 (front friction force / (mu N2))"),
-            ("sigma1", "m/s (rear skid velocity)"),
-            ("sigma2", "m/s (front skid velocity)"),
-        ],
     )?;
     let f = &model.friction;
     let subtitle = format!(
         "Section 5's robot: {}; {}; mu = {}, d = {} m, g = {} m/s^2, normal forces: {}",
         super::vehicle_line(&model.vehicle.p, &[]),
         super::input_line(
-            &crate::report::phi0_label(model.vehicle.steering.phi0),
+            &crate::output::text::phi0_label(model.vehicle.steering.phi0),
             &crate::params::Input {
                 omega,
                 ..crate::params::Preset::RobotHybrid.input()
@@ -203,20 +203,19 @@ fn time_plot(out: &mut Output, stem: &str, omega: f64, steady_only: bool) -> any
     out.figure(stem, (1000, 1450), &subtitle, |area| {
         draw(area, 4, 1, &[a, b, c, d])
     })?;
-    out.text(
-        &format!("{stem}_periodic.json"),
-        &serde_json::to_string_pretty(&report)?,
-    )
+    out.json(&format!("{stem}_periodic.json"), report)
 }
 
 /// Figure 6: omega = 2.5 rad/s from rest to the periodic motion.
-pub fn fig6(out: &mut Output) -> anyhow::Result<()> {
-    time_plot(out, "fig6", 2.5, false)
+pub fn fig6(out: &mut Output, s5: &Section5Variant) -> anyhow::Result<()> {
+    let at = (FIG6_OMEGA, &s5.at_fig6, &s5.run_fig6);
+    time_plot(out, "fig6", s5, at, false)
 }
 
 /// Figure 7: omega = 6 rad/s, two steady periods.
-pub fn fig7(out: &mut Output) -> anyhow::Result<()> {
-    time_plot(out, "fig7", 6.0, true)
+pub fn fig7(out: &mut Output, s5: &Section5Variant) -> anyhow::Result<()> {
+    let at = (FIG7_OMEGA, &s5.at_fig7, &s5.run_fig7);
+    time_plot(out, "fig7", s5, at, true)
 }
 
 /// The four sweep panels: (a) the time in each skid state, (b) Delta theta, (c) S and v,
@@ -349,11 +348,6 @@ pub fn fig8_fig9(
     rows: &[SweepRow],
     summary: &SweepSummary,
 ) -> anyhow::Result<()> {
-    let mut csv = format!("{}\n", sweep::CSV_HEADER);
-    for row in rows {
-        csv += &row.csv();
-        csv += "\n";
-    }
     let [mut a, mut b, c, d] = sweep_panels(
         rows,
         ["Fig. 8 (a)", "Fig. 8 (b)", "Fig. 9 (a)", "Fig. 9 (b)"],
@@ -382,12 +376,13 @@ pub fn fig8_fig9(
         summary.normal_forces,
     );
     let omegas: Vec<f64> = rows.iter().map(|r| r.omega).collect();
-    let inputs = crate::report::sweep_inputs(&model.vehicle, &model.friction, &omegas);
-    out.csv("fig8.csv", &csv, inputs.clone(), &sweep::CSV_COLUMNS)?;
+    let inputs = crate::output::inputs::sweep_inputs(&model.vehicle, &model.friction, &omegas);
+    let table = crate::output::tables::sweep();
+    out.table("fig8.csv", &table, rows, inputs.clone())?;
     out.figure("fig8", (1000, 1050), &subtitle, |area| {
         draw(area, 2, 1, &[a, b])
     })?;
-    out.csv("fig9.csv", &csv, inputs, &sweep::CSV_COLUMNS)?;
+    out.table("fig9.csv", &table, rows, inputs)?;
     out.figure("fig9", (1000, 1050), &subtitle, |area| {
         draw(area, 2, 1, &[c, d])
     })

@@ -7,6 +7,7 @@ use super::render::{Area, PanelLayout};
 use super::style::{PALETTE, parameter_symbol, px};
 use crate::asymptotics::exact::{ExactMap, ExactMapKind};
 use crate::asymptotics::reversal::{MapSpec, ReversalMap};
+use crate::results::reversal_plane::EstimateCell;
 use plotters::prelude::*;
 
 /// One map panel's SVG size, px.
@@ -288,34 +289,6 @@ fn draw_panel(
 }
 
 /// How one cell of Figure 5d compares a truncated series' reversal estimate with the exact one.
-#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
-#[serde(rename_all = "snake_case")]
-pub enum EstimateCell {
-    /// Both reverse: |estimate - exact| / exact.
-    RelativeError(f64),
-    /// The series predicts a reversal the exact mean acceleration does not make in range.
-    EstimateOnly,
-    /// The exact mean acceleration reverses; the truncated series has no positive root in range.
-    ExactOnly,
-    /// Neither reverses.
-    Neither,
-    /// The exact quadrature failed.
-    Failed,
-}
-
-impl EstimateCell {
-    /// A series root beyond `eps_max`, the end of the exact search, counts as none in range.
-    pub fn new(exact: Result<Option<f64>, ()>, estimate: Option<f64>, eps_max: f64) -> Self {
-        match (exact, estimate.filter(|e| *e <= eps_max)) {
-            (Err(()), _) => EstimateCell::Failed,
-            (Ok(Some(e)), Some(s)) => EstimateCell::RelativeError((s - e).abs() / e),
-            (Ok(None), Some(_)) => EstimateCell::EstimateOnly,
-            (Ok(Some(_)), None) => EstimateCell::ExactOnly,
-            (Ok(None), None) => EstimateCell::Neither,
-        }
-    }
-}
-
 /// The relative errors shaded on a log scale between these decades.
 const ERROR_DECADES: (f64, f64) = (-4.0, 0.0);
 const ESTIMATE_ONLY: RGBColor = RGBColor(230, 97, 1);

@@ -9,60 +9,54 @@ pub mod style;
 pub mod summary;
 
 use crate::asymptotics::coefficients::Coefficients;
-use crate::crosscheck::errata;
+use crate::csv::Table;
 use crate::params::{Input, Phi0, Physical, Preset};
-use crate::scenarios::Section5;
+use crate::results::PaperResults;
 use render::{Formats, Output};
 use std::path::Path;
 use style::significant;
 
-/// Writes every figure and report; `progress` gets a line per finished item.
+/// Computes every result ([`PaperResults`]) and writes every figure and report of it;
+/// `progress` gets a line per finished item.
 pub fn write_all(
     dir: &Path,
     formats: Formats,
     progress: &mut dyn FnMut(&str),
 ) -> anyhow::Result<Output> {
+    let results = PaperResults::compute(progress)?;
     let mut out = Output::new(dir, formats);
-    let s5 = Section5::compute()?;
-    progress("Section 5 sweeps (both normal-force variants)");
-    let report = errata::report_with(&s5);
-    out.text("errata.json", &serde_json::to_string_pretty(&report)?)?;
-    out.text("errata.txt", &crate::report::errata_text(&report))?;
-    let (csv, inputs, columns) = preset_coefficients();
-    out.csv("preset_coefficients.csv", &csv, inputs, &columns)?;
-    progress("errata and coefficients");
-    paper_figures::fig2(&mut out)?;
-    progress("fig2");
-    paper_figures::fig4(&mut out)?;
-    progress("fig4");
-    paper_figures::fig5a(&mut out, progress)?;
-    paper_figures::fig5b(&mut out)?;
-    progress("fig5b");
-    let fig5c = paper_figures::fig5c(&mut out, progress)?;
-    let fig5d = paper_figures::fig5d(&mut out)?;
-    progress("fig5d");
-    paper_figures::fig5e(&mut out)?;
-    progress("fig5e");
-    hybrid_figures::fig6(&mut out)?;
-    progress("fig6");
-    hybrid_figures::fig7(&mut out)?;
-    progress("fig7");
+    out.json("errata.json", &results.errata)?;
+    out.text(
+        "errata.txt",
+        &crate::output::text::errata_text(&results.errata),
+    )?;
+    preset_coefficients(&mut out)?;
+    paper_figures::fig2(&mut out, &results.fig2)?;
+    paper_figures::fig4(&mut out, &results.fig4)?;
+    paper_figures::fig5a(&mut out, &results.fig5a)?;
+    paper_figures::fig5b(&mut out, &results.fig5b)?;
+    paper_figures::fig5c(&mut out, &results.fig5c)?;
+    paper_figures::fig5d(&mut out, &results.fig5d)?;
+    paper_figures::fig5e(&mut out, &results.fig5e)?;
+    let s5 = &results.section5;
+    hybrid_figures::fig6(&mut out, &s5.vector)?;
+    hybrid_figures::fig7(&mut out, &s5.vector)?;
     hybrid_figures::fig8_fig9(&mut out, &s5.vector.rows, &s5.vector.summary)?;
     for v in s5.variants() {
-        out.text(
+        out.json(
             &format!("sweep_summary_{}.json", v.normal_forces.name()),
-            &serde_json::to_string_pretty(&v.summary.to_json())?,
+            &v.summary.to_json(),
         )?;
     }
-    progress("fig8, fig9");
-    let summary = summary::summary(&s5, &fig5c, &fig5d, &report, &out.figures);
-    out.text("summary.json", &serde_json::to_string_pretty(&summary)?)?;
+    progress("figures drawn");
+    let summary = summary::summary(&results, &out.figures);
+    out.json("summary.json", &summary)?;
     Ok(out)
 }
 
 /// A vehicle's SI parameters for a subtitle, leaving out the `varied` ones.
 pub fn vehicle_line(p: &Physical, varied: &[&str]) -> String {
-    crate::report::vehicle_with(p, |v| significant(v, 4), varied)
+    crate::output::text::vehicle_with(p, |v| significant(v, 4), varied)
 }
 
 /// A steering input for a subtitle: phi = phi0 + eps cos(omega t) (or sin).
@@ -118,67 +112,51 @@ pub fn plot_run(
     })
 }
 
-/// a2 ... v1_a4 of every preset with dimensional values, about both phi0: the CSV, its inputs
-/// and its columns' units.
-fn preset_coefficients() -> (String, serde_json::Value, Vec<(&'static str, &'static str)>) {
+/// a2 ... v1_a4 of every preset with dimensional values, about both phi0, with the presets'
+/// SI values in the sidecar.
+fn preset_coefficients(out: &mut Output) -> anyhow::Result<()> {
     use crate::asymptotics::reversal::{COEFFICIENT_UNIT, PARAMETER_UNIT};
+    use crate::params::Nondimensional;
     const VELOCITY_UNIT: &str = "l1 omega (nondimensional velocity coefficient)";
-    let columns = vec![
-        ("preset", "name"),
-        ("phi0", "0 or pi (expansion point)"),
-        ("alpha", PARAMETER_UNIT),
-        ("beta1", PARAMETER_UNIT),
-        ("beta2", PARAMETER_UNIT),
-        ("eta1", PARAMETER_UNIT),
-        ("eta2", PARAMETER_UNIT),
-        ("kappa", PARAMETER_UNIT),
-        ("a2", COEFFICIENT_UNIT),
-        ("b2", VELOCITY_UNIT),
-        ("a4", COEFFICIENT_UNIT),
-        ("b4", VELOCITY_UNIT),
-        ("d4", VELOCITY_UNIT),
-        ("v1_a2", COEFFICIENT_UNIT),
-        ("v1_a4", COEFFICIENT_UNIT),
-    ];
-    let mut vehicles = serde_json::Map::new();
-    let mut csv =
-        String::from("preset,phi0,alpha,beta1,beta2,eta1,eta2,kappa,a2,b2,a4,b4,d4,v1_a2,v1_a4\n");
-    for preset in [
+    const PRESETS: [Preset; 4] = [
         Preset::Robot,
         Preset::RobotHybrid,
         Preset::PointMass,
         Preset::Disc,
-    ] {
-        let physical = preset.physical().unwrap();
-        vehicles.insert(preset.name().into(), serde_json::json!(physical));
+    ];
+    type Row = (Preset, Phi0, Nondimensional, Coefficients);
+    let mut table = Table::new()
+        .column("preset", "name", |r: &Row| r.0.name())
+        .column("phi0", "0 or pi (expansion point)", |r: &Row| r.1);
+    for (i, name) in Nondimensional::NAMES.into_iter().enumerate() {
+        table.push(name, PARAMETER_UNIT, move |r: &Row| r.2.values()[i]);
+    }
+    type Coefficient = (&'static str, &'static str, fn(&Coefficients) -> f64);
+    let coefficients: [Coefficient; 7] = [
+        ("a2", COEFFICIENT_UNIT, |c| c.a2),
+        ("b2", VELOCITY_UNIT, |c| c.b2),
+        ("a4", COEFFICIENT_UNIT, |c| c.a4),
+        ("b4", VELOCITY_UNIT, |c| c.b4),
+        ("d4", VELOCITY_UNIT, |c| c.d4),
+        ("v1_a2", COEFFICIENT_UNIT, |c| c.v1_a2),
+        ("v1_a4", COEFFICIENT_UNIT, |c| c.v1_a4),
+    ];
+    for (name, unit, value) in coefficients {
+        table.push(name, unit, move |r: &Row| value(&r.3));
+    }
+    let mut rows: Vec<Row> = vec![];
+    let mut vehicles = serde_json::Map::new();
+    for preset in PRESETS {
+        let physical = preset.physical().expect("these presets are dimensional");
+        vehicles.insert(preset.name().into(), serde_json::to_value(physical)?);
         let p = physical.nondimensional();
         for phi0 in [Phi0::Zero, Phi0::Pi] {
-            let c = Coefficients::new(&p, phi0);
-            csv += &format!(
-                "{}\n",
-                crate::csv_row!(
-                    preset.name(),
-                    phi0,
-                    p.alpha,
-                    p.beta1,
-                    p.beta2,
-                    p.eta1,
-                    p.eta2,
-                    p.kappa,
-                    c.a2,
-                    c.b2,
-                    c.a4,
-                    c.b4,
-                    c.d4,
-                    c.v1_a2,
-                    c.v1_a4
-                )
-            );
+            rows.push((preset, phi0, p, Coefficients::new(&p, phi0)));
         }
     }
     let inputs = serde_json::json!({
         "vehicles_si": vehicles,
         "input": "phi = phi0 + eps sin t, from rest (the expansion's input)",
     });
-    (csv, inputs, columns)
+    out.table("preset_coefficients.csv", &table, &rows, inputs)
 }

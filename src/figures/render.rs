@@ -262,13 +262,13 @@ pub fn write_figure(
     let mut files = vec![];
     if formats.svg {
         let path = stem.with_extension("svg");
-        crate::io::write_atomic(&path, svg.as_bytes())?;
+        crate::output::files::write_atomic(&path, svg.as_bytes())?;
         files.push(path);
     }
     for (bytes, extension) in [(png, "png"), (pdf, "pdf")] {
         if let Some(bytes) = bytes {
             let path = stem.with_extension(extension);
-            crate::io::write_atomic(&path, &bytes)?;
+            crate::output::files::write_atomic(&path, &bytes)?;
             files.push(path);
         }
     }
@@ -318,25 +318,31 @@ impl Output {
     /// A data or report file beside the figures.
     pub fn text(&mut self, name: &str, contents: &str) -> anyhow::Result<()> {
         let path = self.dir.join(name);
-        crate::io::write_atomic(&path, contents.as_bytes())?;
+        crate::output::files::write_atomic(&path, contents.as_bytes())?;
         self.files.push(path);
         Ok(())
     }
 
-    /// A CSV beside the figures with its sidecar `<stem>.json`: the inputs and each column's unit.
-    pub fn csv<S: AsRef<str>>(
+    /// A CSV beside the figures by `table`, with its sidecar `<stem>.json`: the inputs and each
+    /// column's unit.
+    pub fn table<'r, R: 'r>(
         &mut self,
         name: &str,
-        csv: &str,
+        table: &crate::csv::Table<R>,
+        rows: impl IntoIterator<Item = &'r R>,
         inputs: serde_json::Value,
-        columns: &[(S, &str)],
     ) -> anyhow::Result<()> {
+        use crate::output::files::{Header, sidecar_path, write_table};
         let path = self.dir.join(name);
-        let columns: Vec<(&str, &str)> = columns.iter().map(|(n, u)| (n.as_ref(), *u)).collect();
-        crate::io::write_csv_with_sidecar(&path, csv, inputs, &columns)?;
-        self.files.push(crate::io::sidecar_path(&path));
+        write_table(&path, table, rows, Header::Written, inputs)?;
+        self.files.push(sidecar_path(&path));
         self.files.push(path);
         Ok(())
+    }
+
+    /// A result as JSON beside the figures.
+    pub fn json(&mut self, name: &str, result: &impl serde::Serialize) -> anyhow::Result<()> {
+        self.text(name, &crate::output::json(result)?)
     }
 
     pub fn figure(

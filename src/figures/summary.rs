@@ -1,9 +1,9 @@
 //! `figures/summary.json`: every number the README quotes about the figures, taken from the runs
 //! that drew them (`tests/readme_numbers.rs` checks the README against this file).
 
-use super::paper_figures::{Fig5cSummary, Fig5dSummary};
 use crate::crosscheck::paper;
-use crate::scenarios::{FIG6_OMEGA, FIG7_OMEGA, Section5, Section5Variant};
+use crate::results::PaperResults;
+use crate::scenarios::{FIG6_OMEGA, FIG7_OMEGA, Section5Variant};
 use crate::simulation::sweep::Change;
 use serde_json::{Value, json};
 
@@ -50,45 +50,10 @@ fn variant(v: &Section5Variant) -> Value {
     })
 }
 
-/// Figure 5a case (iii): the disc vehicle's ratios, the beta1 range where its forward speed
-/// reverses (v1_a2 > 0, scanned in steps of 1e-4), and the largest v1_a2 over beta1 for the
-/// ratios the text quotes (alpha = 0.5, eta1 = 1/22, kappa = 0.1; eta2 = 1/12, beta2 = 1/2).
-fn fig5a() -> Value {
-    use crate::asymptotics::coefficients::Coefficients;
-    use crate::params::{Nondimensional, Phi0, Preset};
-    let disc = Preset::Disc
-        .physical()
-        .expect("disc is dimensional")
-        .nondimensional();
-    let betas: Vec<f64> = (0..=10_000).map(|i| 1e-4 * i as f64).collect();
-    let v1_a2 = |p: &Nondimensional, b: f64| {
-        Coefficients::new(&Nondimensional { beta1: b, ..*p }, Phi0::Pi).v1_a2
-    };
-    let reversing: Vec<f64> = betas
-        .iter()
-        .copied()
-        .filter(|&b| v1_a2(&disc, b) > 0.0)
-        .collect();
-    let text = crate::scenarios::section3_text_vehicle();
-    let text_max = betas
-        .iter()
-        .map(|&b| v1_a2(&text, b))
-        .fold(f64::NEG_INFINITY, f64::max);
-    json!({
-        "disc": {"alpha": disc.alpha, "eta1": disc.eta1, "kappa": disc.kappa},
-        "disc_reversal_beta1": reversing.first().map(|lo| [*lo, *reversing.last().unwrap()]),
-        "text_case_max_v1_a2": text_max,
-    })
-}
-
-pub fn summary(
-    s5: &Section5,
-    fig5c: &Fig5cSummary,
-    fig5d: &Fig5dSummary,
-    errata: &[crate::crosscheck::errata::Entry],
-    figures: &[super::render::FigureLayout],
-) -> Value {
+/// The summary of `results`, with the layouts of the figures drawn from them.
+pub fn summary(results: &PaperResults, figures: &[super::render::FigureLayout]) -> Value {
     use crate::crosscheck::errata::Status;
+    let (s5, errata) = (&results.section5, &results.errata);
     let count = |s: Status| errata.iter().filter(|e| e.status == s).count();
     json!({
         "figures": figures,
@@ -98,7 +63,7 @@ pub fn summary(
             "disagrees": count(Status::Disagrees),
             "unresolved": count(Status::Unresolved),
         },
-        "fig5a": fig5a(),
+        "fig5a": results.fig5a.summary,
         "section5": {
             "fig6_omega": FIG6_OMEGA,
             "fig7_omega": FIG7_OMEGA,
@@ -111,7 +76,7 @@ pub fn summary(
                 "no_skid_gone": paper::SECTION5_NO_SKID_GONE,
             },
         },
-        "fig5c": fig5c,
-        "fig5d": fig5d,
+        "fig5c": results.fig5c.summary,
+        "fig5d": results.fig5d.summary,
     })
 }

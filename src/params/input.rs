@@ -35,6 +35,13 @@ impl fmt::Display for Phi0 {
     }
 }
 
+/// In CSV as in text: `0` or `pi`.
+impl crate::csv::CsvField for Phi0 {
+    fn csv_field(&self) -> String {
+        self.to_string()
+    }
+}
+
 impl std::str::FromStr for Phi0 {
     type Err = String;
     fn from_str(s: &str) -> Result<Self, String> {

@@ -9,5 +9,5 @@ mod vehicle;
 
 pub use contact::{Contact, STANDARD_GRAVITY};
 pub use input::{Input, Phi0};
-pub use presets::{NONDIM_NAMES, PHYSICAL_NAMES, ParameterSpec, Preset};
+pub use presets::{PHYSICAL_NAMES, ParameterSpec, Preset};
 pub use vehicle::{Nondimensional, ParamError, Physical};

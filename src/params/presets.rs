@@ -148,7 +148,6 @@ pub struct ParameterSpec {
 }
 
 pub const PHYSICAL_NAMES: [&str; 8] = ["l1", "l2", "b1", "b2", "m1", "m2", "j1", "j2"];
-pub const NONDIM_NAMES: [&str; 6] = ["alpha", "beta1", "beta2", "eta1", "eta2", "kappa"];
 
 impl ParameterSpec {
     pub fn preset(&self) -> Result<Option<Preset>, ParamError> {
@@ -161,7 +160,7 @@ impl ParameterSpec {
         Ok(if self.dimensional_base()?.is_some() {
             (0..6)
                 .filter(|&i| self.nondimensional[i].is_some())
-                .map(|i| NONDIM_NAMES[i])
+                .map(|i| Nondimensional::NAMES[i])
                 .collect()
         } else {
             vec![]
@@ -228,10 +227,9 @@ impl ParameterSpec {
     }
 
     pub fn nondimensional(&self) -> Result<Nondimensional, ParamError> {
-        let from_physical = self.dimensional_base()?.map(|p| {
-            let n = p.nondimensional();
-            [n.alpha, n.beta1, n.beta2, n.eta1, n.eta2, n.kappa]
-        });
+        let from_physical = self
+            .dimensional_base()?
+            .map(|p| p.nondimensional().values());
         let from_preset = self.preset()?.map(Preset::nondimensional);
         let mut v = [0.0; 6];
         let mut missing = vec![];
@@ -241,20 +239,13 @@ impl ParameterSpec {
                 .or(from_preset.and_then(|p| p[i]))
             {
                 Some(x) => v[i] = x,
-                None => missing.push(NONDIM_NAMES[i]),
+                None => missing.push(Nondimensional::NAMES[i]),
             }
         }
         if !missing.is_empty() {
             return Err(ParamError::Missing { names: missing });
         }
-        let n = Nondimensional {
-            alpha: v[0],
-            beta1: v[1],
-            beta2: v[2],
-            eta1: v[3],
-            eta2: v[4],
-            kappa: v[5],
-        };
+        let n = Nondimensional::from_values(v);
         n.validate()?;
         Ok(n)
     }

@@ -62,11 +62,40 @@ fn check(name: &'static str, value: f64, ok: bool, bound: &'static str) -> Resul
 }
 
 impl Nondimensional {
-    /// The values in the order of [`super::NONDIM_NAMES`].
+    /// The parameters' names, in the order of the indexed view ([`Self::values`], [`Self::get`],
+    /// [`Self::set`], [`Self::from_values`]), the one place that order is written.
+    pub const NAMES: [&'static str; 6] = ["alpha", "beta1", "beta2", "eta1", "eta2", "kappa"];
+
+    /// The values in the order of [`Self::NAMES`].
     pub fn values(&self) -> [f64; 6] {
         [
             self.alpha, self.beta1, self.beta2, self.eta1, self.eta2, self.kappa,
         ]
+    }
+
+    /// The vehicle with these values, in the order of [`Self::NAMES`].
+    pub fn from_values(v: [f64; 6]) -> Self {
+        let [alpha, beta1, beta2, eta1, eta2, kappa] = v;
+        Nondimensional {
+            alpha,
+            beta1,
+            beta2,
+            eta1,
+            eta2,
+            kappa,
+        }
+    }
+
+    /// Parameter `i` of [`Self::NAMES`].
+    pub fn get(&self, i: usize) -> f64 {
+        self.values()[i]
+    }
+
+    /// Sets parameter `i` of [`Self::NAMES`].
+    pub fn set(&mut self, i: usize, value: f64) {
+        let mut v = self.values();
+        v[i] = value;
+        *self = Self::from_values(v);
     }
 
     /// The bounds of the paper's analysis: alpha in (0, 1), beta_i in [0, 1], eta_i, kappa >= 0.

@@ -147,41 +147,6 @@ pub struct Sample {
     pub kinetic_energy: f64,
 }
 
-pub const CSV_HEADER: &str = "t,x,y,theta,phi,v1,sigma1,sigma2,lambda1,lambda2,residual";
-
-/// The columns of [`CSV_HEADER`] with their units.
-pub const CSV_COLUMNS: [(&str, &str); 11] = [
-    ("t", "s"),
-    ("x", "m"),
-    ("y", "m"),
-    ("theta", "rad"),
-    ("phi", "rad"),
-    ("v1", "m/s (rear-axle forward speed)"),
-    ("sigma1", "m/s (rear axle's skid velocity)"),
-    ("sigma2", "m/s (front axle's skid velocity)"),
-    ("lambda1", "N (rear axle's lateral force)"),
-    ("lambda2", "N (front axle's lateral force)"),
-    ("residual", "m/s (largest |sigma| of the sticking axles)"),
-];
-
-impl Sample {
-    pub fn csv_row(&self) -> String {
-        crate::csv_row!(
-            self.t,
-            self.x,
-            self.y,
-            self.theta,
-            self.phi,
-            self.v1,
-            self.sigma[0],
-            self.sigma[1],
-            self.lambda[0],
-            self.lambda[1],
-            self.residual
-        )
-    }
-}
-
 struct NoSkid<'a>(&'a Vehicle);
 
 impl System<N> for NoSkid<'_> {

@@ -95,54 +95,6 @@ pub fn compute_map(
 }
 
 impl ExactMap {
-    pub fn csv(&self) -> String {
-        let column = match self.kind {
-            ExactMapKind::SignAt(_) => "exact_mean_acceleration",
-            ExactMapKind::Reversal { .. } => "exact_reversal_eps",
-        };
-        let mut s = format!(
-            "{},{},a2,a4,series_reverses,{column},status\n",
-            self.spec.x.name(),
-            self.spec.y.name()
-        );
-        for c in &self.cells {
-            let (value, status) = match c.exact {
-                Ok(Some(v)) => (Some(v), "ok"),
-                Ok(None) => (None, "no_reversal"),
-                Err(()) => (None, "failed"),
-            };
-            s += &crate::csv_row!(
-                c.x,
-                c.y,
-                c.a2,
-                c.a4,
-                u8::from(c.a2 * c.a4 < 0.0),
-                value,
-                status
-            );
-            s += "\n";
-        }
-        s
-    }
-
-    /// The columns of [`Self::csv`] with their units.
-    pub fn csv_columns(&self) -> Vec<(&'static str, &'static str)> {
-        let mut columns = self.spec.csv_columns();
-        columns.push(("series_reverses", "0/1 (a2 a4 < 0)"));
-        columns.push(match self.kind {
-            ExactMapKind::SignAt(_) => (
-                "exact_mean_acceleration",
-                "l1 omega^2 (nondimensional, asymptotics::exact)",
-            ),
-            ExactMapKind::Reversal { .. } => (
-                "exact_reversal_eps",
-                "rad (first sign change, empty if none)",
-            ),
-        });
-        columns.push(("status", "ok, no_reversal or failed"));
-        columns
-    }
-
     /// Cells where the quadrature failed.
     pub fn failed(&self) -> usize {
         self.cells.iter().filter(|c| c.exact.is_err()).count()

@@ -73,13 +73,13 @@ pub fn run(o: CoeffsOptions) -> anyhow::Result<()> {
         println!("{}", serde_json::to_string_pretty(&value)?);
     } else {
         if let Some((v, _)) = &si {
-            println!("vehicle: {}", crate::report::vehicle_si(v));
+            println!("vehicle: {}", crate::output::text::vehicle_si(v));
         }
-        print!("{}", crate::report::coefficient_table(&p, o.phi0, &c));
+        print!("{}", crate::output::text::coefficient_table(&p, o.phi0, &c));
         if let Some((v, list)) = &si {
             println!(
                 "\nin SI for l1 = {} m ({SI_MEANING}):",
-                crate::report::human(v.l1)
+                crate::output::text::human(v.l1)
             );
             for (name, value) in list {
                 println!("{name:<10} {value:>21.15e} m");

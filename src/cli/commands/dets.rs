@@ -17,8 +17,8 @@ pub fn run(o: DetsOptions) -> anyhow::Result<()> {
     } else {
         println!(
             "eq (31) at phi = {} rad; {}",
-            crate::report::human(o.phi),
-            crate::report::parameters_line(&o.parameters)
+            crate::output::text::human(o.phi),
+            crate::output::text::parameters_line(&o.parameters)
         );
         for (k, v) in DETERMINANT_NAMES.iter().zip(d) {
             println!("{k:>5} = {v:.12e}");

@@ -5,7 +5,7 @@ pub fn run(json: bool) -> anyhow::Result<()> {
     if json {
         println!("{}", serde_json::to_string_pretty(&report)?);
     } else {
-        println!("{}", crate::report::errata_text(&report));
+        println!("{}", crate::output::text::errata_text(&report));
     }
     Ok(())
 }

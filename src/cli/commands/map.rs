@@ -4,12 +4,12 @@
 use super::super::options::MapOptions;
 use super::{progress, progress_done};
 use crate::asymptotics::exact::{self, ExactMapKind};
-use crate::asymptotics::reversal::{self, Velocity};
-use crate::io::write_csv_with_sidecar;
+use crate::asymptotics::reversal;
+use crate::output::files::{Header, write_table};
 
 /// The inputs of a map, for its CSV's sidecar.
 fn map_inputs(o: &MapOptions, exact: Option<ExactMapKind>) -> serde_json::Value {
-    let mut inputs = o.spec.inputs();
+    let mut inputs = crate::output::inputs::map(&o.spec);
     inputs["exact"] = match exact {
         None => serde_json::Value::Null,
         Some(ExactMapKind::SignAt(eps)) => serde_json::json!({"sign_at_eps": eps}),
@@ -28,8 +28,8 @@ fn map_inputs(o: &MapOptions, exact: Option<ExactMapKind>) -> serde_json::Value 
 /// The fixed parameters and the grid, for the picture's subtitle.
 fn map_subtitle(o: &MapOptions, exact: Option<ExactMapKind>) -> String {
     let s = &o.spec;
-    let h = crate::report::human;
-    let fixed: Vec<String> = crate::params::NONDIM_NAMES
+    let h = crate::output::text::human;
+    let fixed: Vec<String> = crate::params::Nondimensional::NAMES
         .iter()
         .zip(s.base.values())
         .enumerate()
@@ -38,10 +38,7 @@ fn map_subtitle(o: &MapOptions, exact: Option<ExactMapKind>) -> String {
         .collect();
     let mut text = format!(
         "coefficients of {} about phi0 = {} over {} in [{}, {}] and {} in [{}, {}], {} x {} cells; fixed: {}",
-        match s.velocity {
-            Velocity::V => "v",
-            Velocity::V1 => "v1",
-        },
+        s.velocity,
         s.phi0,
         s.x.name(),
         h(s.x_range.0),
@@ -79,15 +76,17 @@ pub fn run(o: MapOptions) -> anyhow::Result<()> {
     let start = std::time::Instant::now();
     let m = reversal::compute(&o.spec);
     let compute_time = start.elapsed();
-    write_csv_with_sidecar(&o.csv, &m.csv(), map_inputs(&o, None), &m.csv_columns())?;
+    let table = crate::output::tables::reversal_map(&m.spec);
+    write_table(
+        &o.csv,
+        &table,
+        &m.cells,
+        Header::Written,
+        map_inputs(&o, None),
+    )?;
     let title = format!(
         "Signs of a2, a4 of {} about phi0 = {}",
-        if o.spec.velocity == Velocity::V {
-            "v"
-        } else {
-            "v1"
-        },
-        o.spec.phi0
+        o.spec.velocity, o.spec.phi0
     );
     let layout = crate::figures::render::write_picture(
         &o.picture,
@@ -104,7 +103,7 @@ pub fn run(o: MapOptions) -> anyhow::Result<()> {
         100.0 * m.reversal_fraction(),
         o.picture.display(),
         o.csv.display(),
-        crate::io::sidecar_path(&o.csv).display()
+        crate::output::files::sidecar_path(&o.csv).display()
     );
     Ok(())
 }
@@ -117,17 +116,15 @@ fn exact(o: &MapOptions, kind: ExactMapKind) -> anyhow::Result<()> {
     });
     progress_done();
     let compute_time = start.elapsed();
-    write_csv_with_sidecar(
+    let table = crate::output::tables::exact_map(&m.spec, kind);
+    write_table(
         &o.csv,
-        &m.csv(),
+        &table,
+        &m.cells,
+        Header::Written,
         map_inputs(o, Some(kind)),
-        &m.csv_columns(),
     )?;
-    let velocity = if o.spec.velocity == Velocity::V {
-        "v"
-    } else {
-        "v1"
-    };
+    let velocity = o.spec.velocity;
     let title = match kind {
         ExactMapKind::SignAt(eps) => format!(
             "exact mean acceleration of {velocity} at eps = {eps} (phi0 = {})",
@@ -177,7 +174,7 @@ fn exact(o: &MapOptions, kind: ExactMapKind) -> anyhow::Result<()> {
         m.failed(),
         o.picture.display(),
         o.csv.display(),
-        crate::io::sidecar_path(&o.csv).display()
+        crate::output::files::sidecar_path(&o.csv).display()
     );
     Ok(())
 }

@@ -5,12 +5,8 @@ use super::super::options::MeanaccOptions;
 use super::{progress, progress_done};
 use crate::asymptotics::coefficients::series_sum;
 use crate::asymptotics::exact;
-use crate::asymptotics::reversal::Velocity;
+use crate::crosscheck::mean_acceleration::SIMULATED_PERIODS;
 use crate::crosscheck::mean_acceleration::numeric_mean_acceleration;
-
-/// Periods of each `--simulate` run (the per-period averages grow exactly linearly, so a few
-/// suffice).
-pub const SIMULATED_PERIODS: usize = 10;
 
 pub fn run(o: MeanaccOptions) -> anyhow::Result<()> {
     let p = &o.parameters;
@@ -48,10 +44,7 @@ pub fn run(o: MeanaccOptions) -> anyhow::Result<()> {
         }));
     }
     progress_done();
-    let velocity = match o.velocity {
-        Velocity::V => "v",
-        Velocity::V1 => "v1",
-    };
+    let velocity = o.velocity.name();
     if o.json {
         let value = serde_json::json!({
             "velocity": velocity,
@@ -71,7 +64,7 @@ pub fn run(o: MeanaccOptions) -> anyhow::Result<()> {
         "exact mean acceleration of {velocity} about phi0 = {} (nondimensional; {})\n{}",
         o.phi0,
         crate::asymptotics::MEAN_ACCELERATION,
-        crate::report::parameters_line(p)
+        crate::output::text::parameters_line(p)
     );
     let orders: Vec<String> = series
         .terms
@@ -103,7 +96,7 @@ pub fn run(o: MeanaccOptions) -> anyhow::Result<()> {
             .collect();
         println!(
             "{:>10} {:>22.15e} {:>9.1e}  {}{}{}",
-            crate::report::human(row["eps"].as_f64().unwrap_or(f64::NAN)),
+            crate::output::text::human(row["eps"].as_f64().unwrap_or(f64::NAN)),
             row["exact"].as_f64().unwrap_or(f64::NAN),
             row["exact_error"].as_f64().unwrap_or(f64::NAN),
             series.join(" "),

@@ -20,8 +20,11 @@ pub fn run(o: PeriodicOptions) -> anyhow::Result<()> {
     };
     if o.json {
         let mut value = serde_json::to_value(&report)?;
-        value["parameters"] =
-            crate::report::run_inputs(&o.vehicle, Some(&o.friction), Some(periodic::TOLERANCES));
+        value["parameters"] = crate::output::inputs::run_inputs(
+            &o.vehicle,
+            Some(&o.friction),
+            Some(periodic::TOLERANCES),
+        );
         if let Some(m) = &motions {
             value["starts"] = serde_json::to_value(m)?;
         }
@@ -29,11 +32,15 @@ pub fn run(o: PeriodicOptions) -> anyhow::Result<()> {
     } else {
         print!(
             "{}",
-            crate::report::run_header(&o.vehicle, Some(&o.friction), Some(periodic::TOLERANCES))
+            crate::output::text::run_header(
+                &o.vehicle,
+                Some(&o.friction),
+                Some(periodic::TOLERANCES)
+            )
         );
-        print!("{}", crate::report::periodic_text(&report));
+        print!("{}", crate::output::text::periodic_text(&report));
         if let Some(m) = &motions {
-            print!("{}", crate::report::motions_text(m));
+            print!("{}", crate::output::text::motions_text(m));
         }
     }
     ensure!(

@@ -43,12 +43,9 @@ pub fn run(o: ReversalOptions) -> anyhow::Result<()> {
     }
     println!(
         "{} about phi0 = {}; {}",
-        match o.velocity {
-            crate::asymptotics::reversal::Velocity::V => "v",
-            crate::asymptotics::reversal::Velocity::V1 => "v1",
-        },
+        o.velocity,
         o.phi0,
-        crate::report::parameters_line(p)
+        crate::output::text::parameters_line(p)
     );
     match roots.as_slice() {
         [] => println!(

@@ -3,33 +3,43 @@
 
 use super::super::options::SimulateOptions;
 use super::print_conversion_note;
+use crate::output::files::{Header, write_table};
+use crate::output::tables::{self, HybridSample};
 use crate::simulation::hybrid::{self, Friction, HybridModel, MODE_NAMES, mode_index};
-use crate::simulation::noskid::{self, CSV_HEADER, Vehicle};
+use crate::simulation::noskid::{self, Vehicle};
 use crate::simulation::state::INT_V1;
 use anyhow::Context;
 
 pub fn run(o: SimulateOptions) -> anyhow::Result<()> {
     print_conversion_note(&o.conversion_note, o.json);
-    let (run, csv) = match o.friction {
-        None => noskid_run(&o)?,
-        Some(friction) => hybrid_run(&o, friction)?,
-    };
-    if let Some(path) = &o.csv {
-        let mut columns = noskid::CSV_COLUMNS.to_vec();
-        if o.friction.is_some() {
-            columns.extend([
-                ("mode", "skid state"),
-                ("N1", "N (rear normal force)"),
-                ("N2", "N (front normal force)"),
-                ("tau", "N m (steering torque)"),
-            ]);
+    let inputs =
+        crate::output::inputs::run_inputs(&o.vehicle, o.friction.as_ref(), Some(o.tolerances));
+    let run = match o.friction {
+        None => {
+            let run = noskid::simulate(&o.vehicle, o.t_end, o.dt, o.tolerances)?;
+            if let Some(path) = &o.csv {
+                write_table(
+                    path,
+                    &tables::samples(),
+                    &run.samples,
+                    Header::Written,
+                    inputs,
+                )?;
+            }
+            run
         }
-        let inputs = crate::report::run_inputs(&o.vehicle, o.friction.as_ref(), Some(o.tolerances));
-        crate::io::write_csv_with_sidecar(path, &csv, inputs, &columns)?;
-    }
+        Some(friction) => {
+            let (run, samples) = hybrid_run(&o, friction)?;
+            if let Some(path) = &o.csv {
+                let table = tables::hybrid_samples();
+                write_table(path, &table, &samples, Header::Written, inputs)?;
+            }
+            run
+        }
+    };
     if let Some(path) = &o.plot {
         let subtitle =
-            crate::report::run_header(&o.vehicle, o.friction.as_ref(), Some(o.tolerances))
+            crate::output::text::run_header(&o.vehicle, o.friction.as_ref(), Some(o.tolerances))
                 .lines()
                 .collect::<Vec<_>>()
                 .join("; ");
@@ -39,13 +49,13 @@ pub fn run(o: SimulateOptions) -> anyhow::Result<()> {
     if o.json {
         let mut value = serde_json::to_value(last)?;
         value["parameters"] =
-            crate::report::run_inputs(&o.vehicle, o.friction.as_ref(), Some(o.tolerances));
+            crate::output::inputs::run_inputs(&o.vehicle, o.friction.as_ref(), Some(o.tolerances));
         println!("{}", serde_json::to_string_pretty(&value)?);
         return Ok(());
     }
     print!(
         "{}",
-        crate::report::run_header(&o.vehicle, o.friction.as_ref(), Some(o.tolerances))
+        crate::output::text::run_header(&o.vehicle, o.friction.as_ref(), Some(o.tolerances))
     );
     println!(
         "simulated {} samples to t = {} s",
@@ -112,18 +122,11 @@ fn print_predictions(o: &SimulateOptions) {
     }
 }
 
-fn noskid_run(o: &SimulateOptions) -> anyhow::Result<(noskid::Run, String)> {
-    let run = noskid::simulate(&o.vehicle, o.t_end, o.dt, o.tolerances)?;
-    let mut csv = format!("{CSV_HEADER}\n");
-    for s in &run.samples {
-        csv += &s.csv_row();
-        csv += "\n";
-    }
-    Ok((run, csv))
-}
-
 /// The hybrid run, with the skid state, normal forces and steering torque beside each sample.
-fn hybrid_run(o: &SimulateOptions, friction: Friction) -> anyhow::Result<(noskid::Run, String)> {
+fn hybrid_run(
+    o: &SimulateOptions,
+    friction: Friction,
+) -> anyhow::Result<(noskid::Run, Vec<HybridSample>)> {
     let vehicle: Vehicle = o.vehicle;
     let model = HybridModel::new(vehicle, friction);
     let h = hybrid::simulate(
@@ -134,24 +137,20 @@ fn hybrid_run(o: &SimulateOptions, friction: Friction) -> anyhow::Result<(noskid
         None,
         hybrid::Recording::Everything,
     )?;
-    let mut csv = format!("{CSV_HEADER},mode,N1,N2,tau\n");
     let mut samples = vec![];
+    let mut with_contact = vec![];
     for r in h.samples.iter().filter(|r| r.t <= o.t_end * (1.0 + 1e-12)) {
         let rows = model.rows(r.t, r.mode).context("singular normal forces")?;
         let s = vehicle.sample(r.t, &r.y, rows);
         let e = model
             .evaluate(r.t, &r.y, r.mode)
             .context("singular state")?;
-        csv += &format!(
-            "{}\n",
-            crate::csv_row!(
-                s.csv_row(),
-                MODE_NAMES[mode_index(r.mode)],
-                e.normals[0],
-                e.normals[1],
-                e.acc.tau
-            )
-        );
+        with_contact.push(HybridSample {
+            sample: s,
+            mode: MODE_NAMES[mode_index(r.mode)],
+            normals: e.normals,
+            tau: e.acc.tau,
+        });
         samples.push(s);
     }
     eprintln!(
@@ -164,5 +163,5 @@ fn hybrid_run(o: &SimulateOptions, friction: Friction) -> anyhow::Result<(noskid
         v1_integral_at_periods: h.period_states.iter().map(|r| r.y[INT_V1]).collect(),
         evaluations: 0,
     };
-    Ok((run, csv))
+    Ok((run, with_contact))
 }

@@ -3,7 +3,7 @@
 
 use super::super::options::SweepOptions;
 use super::{print_conversion_note, progress, progress_done};
-use crate::io::write_atomic;
+use crate::output::files::{Header, write_atomic, write_table};
 use crate::simulation::hybrid::HybridModel;
 use crate::simulation::periodic;
 use crate::simulation::sweep::{self, SweepSummary};
@@ -11,7 +11,7 @@ use crate::simulation::sweep::{self, SweepSummary};
 /// The run header of the sweep's vehicle, contact and tolerances with `input` for its input
 /// line (the run header's names one omega).
 fn header(o: &SweepOptions, input: &str) -> Vec<String> {
-    crate::report::run_header(&o.vehicle, Some(&o.friction), Some(periodic::TOLERANCES))
+    crate::output::text::run_header(&o.vehicle, Some(&o.friction), Some(periodic::TOLERANCES))
         .lines()
         .map(|l| {
             if l.starts_with("input") {
@@ -28,8 +28,8 @@ fn swept_input(o: &SweepOptions) -> String {
     let s = &o.vehicle.steering;
     format!(
         "input: phi = {} + {} {}(omega t) rad",
-        crate::report::phi0_label(s.phi0),
-        crate::report::human(s.eps),
+        crate::output::text::phi0_label(s.phi0),
+        crate::output::text::human(s.eps),
         match s.phase {
             crate::simulation::input::Phase::Sin => "sin",
             crate::simulation::input::Phase::Cos => "cos",
@@ -43,8 +43,8 @@ pub fn run(o: SweepOptions) -> anyhow::Result<()> {
         "{}, omega swept: {} frequencies from {} to {} rad/s",
         swept_input(&o),
         o.frequencies.len(),
-        crate::report::human(o.frequencies[0]),
-        crate::report::human(*o.frequencies.last().expect("a sweep has frequencies")),
+        crate::output::text::human(o.frequencies[0]),
+        crate::output::text::human(*o.frequencies.last().expect("a sweep has frequencies")),
     );
     println!("{}", header(&o, &swept).join("\n"));
     let omegas = o.shard.of(&o.frequencies);
@@ -62,16 +62,6 @@ pub fn run(o: SweepOptions) -> anyhow::Result<()> {
         |done, total| progress(&format!("sweep: {done}/{total} frequencies")),
     );
     progress_done();
-    // shards after the first omit the header so that the CSVs concatenate
-    let mut csv = if o.shard.k == 1 {
-        format!("{}\n", sweep::CSV_HEADER)
-    } else {
-        String::new()
-    };
-    for row in &rows {
-        csv += &row.csv();
-        csv += "\n";
-    }
     let summary = match &o.summary {
         Some(_) => {
             progress("sweep: locating the skid-state transitions");
@@ -81,10 +71,22 @@ pub fn run(o: SweepOptions) -> anyhow::Result<()> {
         }
         None => None,
     };
-    let mut inputs = crate::report::sweep_inputs(&o.vehicle, &o.friction, &o.frequencies);
+    let mut inputs = crate::output::inputs::sweep_inputs(&o.vehicle, &o.friction, &o.frequencies);
     inputs["steering"]["omega"]["this_shard"] = serde_json::json!(omegas);
     inputs["steering"]["omega"]["shard"] = format!("{}/{}", o.shard.k, o.shard.n).into();
-    crate::io::write_csv_with_sidecar(&o.csv, &csv, inputs, &sweep::CSV_COLUMNS)?;
+    // shards after the first omit the header so that the CSVs concatenate
+    let csv_header = if o.shard.k == 1 {
+        Header::Written
+    } else {
+        Header::Omitted
+    };
+    write_table(
+        &o.csv,
+        &crate::output::tables::sweep(),
+        &rows,
+        csv_header,
+        inputs,
+    )?;
     if let (Some(path), Some(s)) = (&o.summary, &summary) {
         write_atomic(path, serde_json::to_string_pretty(&s.to_json())?.as_bytes())?;
     }

@@ -16,8 +16,8 @@ pub fn run(o: VerifyOptions) -> anyhow::Result<()> {
     if o.json {
         println!("{}", serde_json::to_string_pretty(&report)?);
     } else {
-        println!("{}", crate::report::parameters_line(&o.parameters));
-        print!("{}", crate::report::verify_text(&report));
+        println!("{}", crate::output::text::parameters_line(&o.parameters));
+        print!("{}", crate::output::text::verify_text(&report));
     }
     let off: Vec<String> = [("v", &report.v), ("v1", &report.v1)]
         .iter()

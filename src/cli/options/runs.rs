@@ -186,12 +186,12 @@ impl TryFrom<&SweepArgs> for SweepOptions {
             .as_deref()
             .map(|p| output_file(p, "summary"))
             .transpose()?;
-        if summary.as_deref() == Some(crate::io::sidecar_path(&csv).as_path()) {
+        if summary.as_deref() == Some(crate::output::files::sidecar_path(&csv).as_path()) {
             return Err(invalid(
                 "summary",
                 format!(
                     "would overwrite the CSV's sidecar `{}` (the inputs and column units of --out); choose another name",
-                    crate::io::sidecar_path(&csv).display()
+                    crate::output::files::sidecar_path(&csv).display()
                 ),
             ));
         }

@@ -10,6 +10,7 @@ use super::verdict::{Entry, verdict};
 use crate::asymptotics::coefficients::Coefficients;
 use crate::asymptotics::exact;
 use crate::asymptotics::reversal::Velocity;
+use crate::crosscheck::mean_acceleration::SIMULATED_PERIODS;
 use crate::crosscheck::mean_acceleration::numeric_mean_acceleration;
 use crate::scenarios::{
     LANDSHARK_ALPHAS, LANDSHARK_KAPPA, LANDSHARK_PHI0, LANDSHARK_REVERSING, landshark,
@@ -23,15 +24,13 @@ pub const CONDITION_SCAN: usize = 32;
 pub const CONDITION_CELLS: usize = 16;
 /// Half-width of the bracket in which the simulation must change sign at an exact root.
 const BRACKET: f64 = 1e-4;
-/// Periods of each simulation.
-const PERIODS: usize = 10;
 
 fn simulated(alpha: f64, eps: f64) -> f64 {
     numeric_mean_acceleration(
         &landshark(alpha, LANDSHARK_KAPPA),
         LANDSHARK_PHI0,
         eps,
-        PERIODS,
+        SIMULATED_PERIODS,
         Velocity::V,
     )
 }
@@ -137,8 +136,14 @@ fn condition_entry() -> Entry {
             let signs: Vec<f64> = (1..=CONDITION_SCAN)
                 .map(|i| {
                     let eps = std::f64::consts::PI * i as f64 / CONDITION_SCAN as f64;
-                    numeric_mean_acceleration(&p, LANDSHARK_PHI0, eps, PERIODS, Velocity::V)
-                        .signum()
+                    numeric_mean_acceleration(
+                        &p,
+                        LANDSHARK_PHI0,
+                        eps,
+                        SIMULATED_PERIODS,
+                        Velocity::V,
+                    )
+                    .signum()
                 })
                 .collect();
             let sim_reverses = signs.iter().any(|s| *s != signs[0]);

@@ -56,16 +56,12 @@ pub struct Condition {
     pub parts: Vec<Part>,
 }
 
-fn value(p: &Nondimensional, i: usize) -> f64 {
-    [p.alpha, p.beta1, p.beta2, p.eta1, p.eta2, p.kappa][i]
-}
-
 impl Condition {
     /// Imposes every part except `skip` on (p, phi), parameters first.
     pub fn impose(&self, p: &mut Nondimensional, phi: &mut f64, skip: Option<usize>) {
         for (i, part) in self.parts.iter().enumerate() {
             if let (Part::Param(k, v), false) = (part, skip == Some(i)) {
-                crate::asymptotics::reversal::Axis(*k).set(p, *v);
+                p.set(*k, *v);
             }
         }
         for (i, part) in self.parts.iter().enumerate() {
@@ -78,7 +74,7 @@ impl Condition {
     /// Whether (p, phi) satisfies every part to [`MATCH`].
     pub fn holds_at(&self, p: &Nondimensional, phi: f64) -> bool {
         self.parts.iter().all(|part| match part {
-            Part::Param(k, v) => (value(p, *k) - v).abs() < MATCH,
+            Part::Param(k, v) => (p.get(*k) - v).abs() < MATCH,
             Part::Relation { residual, .. } => residual(p, phi).abs() < MATCH,
         })
     }

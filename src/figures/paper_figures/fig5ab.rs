@@ -2,113 +2,89 @@
 //! the signs of a2 and a4).
 
 use super::*;
+use crate::asymptotics::reversal::ReversalMap;
 
 /// Figure 5a: the forward speed's leading mean-acceleration coefficient (eq 24's quantity,
 /// v1_a2) against beta1, with the simulated a_bar/eps^2 of v1 at Section 2's eps.
-pub fn fig5a(out: &mut Output, progress: &mut dyn FnMut(&str)) -> anyhow::Result<()> {
+pub fn fig5a(out: &mut Output, fig: &Fig5a) -> anyhow::Result<()> {
+    use crate::asymptotics::reversal::{COEFFICIENT_UNIT, PARAMETER_UNIT};
+    use crate::crosscheck::mean_acceleration::SIMULATED_PERIODS;
     let mut panel = Panel::new(
         "(a) forward-speed mean acceleration / eps^2 against beta1",
         "beta1 = b1/l1",
         "a_bar(v1) / eps^2 [l1 omega^2]",
     );
-    let betas: Vec<f64> = (0..=100).map(|i| 0.01 * i as f64).collect();
-    let numeric_betas: Vec<f64> = (0..=20).map(|i| 0.05 * i as f64).collect();
-    let (mut header, mut cols) = (vec!["beta1".to_string()], vec![betas.clone()]);
-    // the amplitude of Section 2's runs
-    let eps = Preset::Robot.input().eps;
-    let mut numeric_csv = format!("case,beta1,abar_v1_over_eps2_eps{eps}\n");
-    for (k, (label, p)) in section3_vehicles().iter().enumerate() {
-        let series: Vec<(f64, f64)> = betas
-            .iter()
-            .map(|&b| {
-                (
-                    b,
-                    Coefficients::new(&Nondimensional { beta1: b, ..*p }, Phi0::Pi).v1_a2,
-                )
-            })
-            .collect();
-        cols.push(series.iter().map(|s| s.1).collect());
-        header.push(format!("v1_a2_case{}", k + 1));
+    let eps = fig.eps;
+    for (k, case) in fig.cases.iter().enumerate() {
         panel.series.push(Series::new(
-            format!("{label}: a2 of v1"),
-            series,
+            format!("{}: a2 of v1", case.label),
+            fig.betas
+                .iter()
+                .copied()
+                .zip(case.v1_a2.iter().copied())
+                .collect(),
             PALETTE[k],
             Stroke::Solid,
         ));
-        let numeric: Vec<(f64, f64)> = numeric_betas
-            .iter()
-            .map(|&b| {
-                (
-                    b,
-                    numeric_mean_acceleration(
-                        &Nondimensional { beta1: b, ..*p },
-                        Phi0::Pi,
-                        eps,
-                        10,
-                        Velocity::V1,
-                    ) / (eps * eps),
-                )
-            })
-            .collect();
-        for (b, a) in &numeric {
-            numeric_csv += &crate::csv_row!(k + 1, *b, *a);
-            numeric_csv += "\n";
-        }
         panel.series.push(Series::new(
             format!(
                 "{}: simulated, eps = {eps}",
-                label.split(' ').next().unwrap_or("")
+                case.label.split(' ').next().unwrap_or("")
             ),
-            numeric,
+            fig.simulated_betas
+                .iter()
+                .copied()
+                .zip(case.simulated.iter().copied())
+                .collect(),
             PALETTE[k],
             Stroke::Dashed,
         ));
-        progress(&format!("fig5a: case {} of 3", k + 1));
     }
-    use crate::asymptotics::reversal::{COEFFICIENT_UNIT, PARAMETER_UNIT};
-    let cases: Vec<serde_json::Value> = section3_vehicles()
+    let cases: Vec<serde_json::Value> = fig
+        .cases
         .iter()
         .enumerate()
-        .map(|(k, (label, p))| serde_json::json!({"case": k + 1, "label": label, "parameters": p}))
+        .map(|(k, c)| serde_json::json!({"case": k + 1, "label": c.label, "parameters": c.parameters}))
         .collect();
     let inputs = serde_json::json!({
         "phi0": std::f64::consts::PI,
         "phi0_label": "pi",
         "cases": cases,
         "beta1": "0, 0.01, ..., 1 (each case's beta1 replaced)",
-        "simulated": {"eps": eps, "periods": 10, "beta1": "0, 0.05, ..., 1", "method": "reduced ODE v' = F"},
+        "simulated": {"eps": eps, "periods": SIMULATED_PERIODS, "beta1": "0, 0.05, ..., 1", "method": "reduced ODE v' = F"},
     });
-    let unit = |name: &str| {
-        if name == "beta1" {
-            PARAMETER_UNIT
-        } else {
-            COEFFICIENT_UNIT
-        }
-    };
-    out.csv(
-        "fig5a_numeric.csv",
-        &numeric_csv,
-        inputs.clone(),
-        &[
-            ("case", "1 (row of `cases`)"),
-            ("beta1", PARAMETER_UNIT),
-            (
-                &*format!("abar_v1_over_eps2_eps{eps}"),
-                "l1 omega^2 (simulated mean acceleration of v1 / eps^2)",
-            ),
-        ],
-    )?;
-    let data = Data::new(columns_csv(&header, &cols), inputs, &header, unit);
+    // the simulated points: (case, index of the beta1)
+    let simulated: Vec<(usize, usize)> = (0..fig.cases.len())
+        .flat_map(|k| (0..fig.simulated_betas.len()).map(move |i| (k, i)))
+        .collect();
+    let table = Table::new()
+        .column("case", "1 (row of `cases`)", |r: &(usize, usize)| r.0 + 1)
+        .column("beta1", PARAMETER_UNIT, |r: &(usize, usize)| {
+            fig.simulated_betas[r.1]
+        })
+        .column(
+            format!("abar_v1_over_eps2_eps{eps}"),
+            "l1 omega^2 (simulated mean acceleration of v1 / eps^2)",
+            |r: &(usize, usize)| fig.cases[r.0].simulated[r.1],
+        );
+    out.table("fig5a_numeric.csv", &table, &simulated, inputs.clone())?;
+    let mut curves = Table::new().column("beta1", PARAMETER_UNIT, |&i: &usize| fig.betas[i]);
+    for (k, case) in fig.cases.iter().enumerate() {
+        curves.push(
+            format!("v1_a2_case{}", k + 1),
+            COEFFICIENT_UNIT,
+            move |&i: &usize| case.v1_a2[i],
+        );
+    }
     write_pair(
         out,
         "fig5a",
-        data,
+        (&curves, &(0..fig.betas.len()).collect::<Vec<_>>(), inputs),
         &[panel],
-        1,
-        1,
+        (1, 1),
         (1000, 760),
         &format!(
-            "alpha = 0.5, beta2 = 1/2 (the cases' other parameters in the legend); phi0 = pi; simulated: reduced ODE over 10 periods at eps = {eps}"
+            "alpha = 0.5, beta2 = 1/2 (the cases' other parameters in the legend); phi0 = pi; simulated: reduced ODE over {SIMULATED_PERIODS} periods at eps = {eps}"
         ),
     )
 }
@@ -130,15 +106,15 @@ pub(super) fn landshark_subtitle(spec: &crate::asymptotics::reversal::MapSpec) -
 }
 
 /// Figure 5b: the Landshark's (kappa, alpha) map about phi0 = pi.
-pub fn fig5b(out: &mut Output) -> anyhow::Result<()> {
-    let map = reversal::compute(&landshark_map());
+pub fn fig5b(out: &mut Output, map: &ReversalMap) -> anyhow::Result<()> {
     let markers = landshark_markers();
-    let mut inputs = map.spec.inputs();
+    let mut inputs = crate::output::inputs::map(&map.spec);
     inputs["markers"] = markers
         .iter()
         .map(|(x, y, label)| serde_json::json!({"x": x, "y": y, "label": label}))
         .collect();
-    out.csv("fig5b.csv", &map.csv(), inputs, &map.csv_columns())?;
+    let table = crate::output::tables::reversal_map(&map.spec);
+    out.table("fig5b.csv", &table, &map.cells, inputs)?;
     out.figure(
         "fig5b",
         crate::figures::map::size(1),
@@ -146,7 +122,7 @@ pub fn fig5b(out: &mut Output) -> anyhow::Result<()> {
         |area| {
             crate::figures::map::draw(
                 area,
-                &map,
+                map,
                 &markers,
                 "(b) Landshark about phi0 = pi: signs of a2, a4 of v",
             )

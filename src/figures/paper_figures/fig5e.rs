@@ -1,30 +1,21 @@
 //! Figure 5e: the Landshark vehicles' series coefficients against the order.
 
 use super::*;
-
-/// The highest order of Figure 5e's coefficients.
-pub const FIG5E_ORDER: usize = 30;
+use crate::results::reversal_plane::{FIG5E_ORDER, Fig5eVehicle, reliable};
 
 /// Figure 5e: log10 |a_2k| of the exact mean acceleration against the order 2k for Figure 5c's
 /// three vehicles, beside the slope -2k log10 R of the radius of convergence R
 /// (through the first coefficient). Coefficients whose error estimate exceeds a tenth of their
 /// size are drawn apart, as unreliable.
-pub fn fig5e(out: &mut Output) -> anyhow::Result<()> {
+pub fn fig5e(out: &mut Output, fig: &Fig5e) -> anyhow::Result<()> {
     let mut panel = Panel::new(
         "(e) Landshark series coefficients and the radius of convergence",
         "order 2k",
         "log10 |a_2k|",
     );
-    let mut csv = String::from("alpha,order,a,error,reliable,radius\n");
-    for (k, (kappa, alpha, label)) in landshark_markers().iter().enumerate() {
-        let p = landshark(*alpha, *kappa);
-        let series = exact::series_coefficients(&p, LANDSHARK_PHI0, Velocity::V, FIG5E_ORDER)?;
-        let radius = exact::convergence_radius(&p, LANDSHARK_PHI0);
-        let reliable = |t: &(usize, f64, f64)| t.2 <= 0.1 * t.1.abs();
-        for t in &series.terms {
-            csv += &crate::csv_row!(*alpha, t.0, t.1, t.2, reliable(t), radius);
-            csv += "\n";
-        }
+    for (k, v) in fig.vehicles.iter().enumerate() {
+        let (series, radius) = (&v.series, v.radius);
+        let label = format!("alpha = {}", v.alpha);
         let points = |keep: bool| -> Vec<(f64, f64)> {
             series
                 .terms
@@ -66,9 +57,6 @@ pub fn fig5e(out: &mut Output) -> anyhow::Result<()> {
             Stroke::Dashed,
         ));
     }
-    let header: Vec<String> = ["alpha", "order", "a", "error", "reliable", "radius"]
-        .map(String::from)
-        .to_vec();
     let inputs = serde_json::json!({
         "kappa": LANDSHARK_KAPPA,
         "alphas": LANDSHARK_ALPHAS,
@@ -77,20 +65,34 @@ pub fn fig5e(out: &mut Output) -> anyhow::Result<()> {
         "highest_order": FIG5E_ORDER,
         "method": "Taylor coefficients of the exact mean acceleration of v by a Cauchy integral",
     });
-    let data = Data::new(csv, inputs, &header, |name| match name {
-        "alpha" => crate::asymptotics::reversal::PARAMETER_UNIT,
-        "order" => "1 (power of eps)",
-        "a" | "error" => "l1 omega^2 (coefficient of eps^order, nondimensional)",
-        "reliable" => "true/false (error <= |a|/10)",
-        _ => "rad (radius of convergence in eps)",
-    });
+    const COEFFICIENT: &str = "l1 omega^2 (coefficient of eps^order, nondimensional)";
+    type Row<'v> = (&'v Fig5eVehicle, (usize, f64, f64));
+    let table = Table::new()
+        .column(
+            "alpha",
+            crate::asymptotics::reversal::PARAMETER_UNIT,
+            |r: &Row| r.0.alpha,
+        )
+        .column("order", "1 (power of eps)", |r: &Row| r.1.0)
+        .column("a", COEFFICIENT, |r: &Row| r.1.1)
+        .column("error", COEFFICIENT, |r: &Row| r.1.2)
+        .column("reliable", "true/false (error <= |a|/10)", |r: &Row| {
+            reliable(&r.1)
+        })
+        .column("radius", "rad (radius of convergence in eps)", |r: &Row| {
+            r.0.radius
+        });
+    let rows: Vec<Row> = fig
+        .vehicles
+        .iter()
+        .flat_map(|v| v.series.terms.iter().map(move |t| (v, *t)))
+        .collect();
     write_pair(
         out,
         "fig5e",
-        data,
+        (&table, &rows, inputs),
         &[panel],
-        1,
-        1,
+        (1, 1),
         (1000, 760),
         &format!(
             "Landshark (eta = 1, beta = 0), kappa = {LANDSHARK_KAPPA}, phi0 = {LANDSHARK_PHI0}; a_2k: Taylor coefficients of the exact mean acceleration of v (Cauchy integral)"

@@ -27,9 +27,10 @@ mod model;
 mod modes;
 mod tracker;
 
-pub use model::{Evaluation, FRICTION_BOUND_SLACK, Friction, HybridModel, MAX_EVENTS_PER_PERIOD};
+pub use model::{Evaluation, Friction, HybridModel, MAX_EVENTS_PER_PERIOD};
 pub use modes::{
-    Axle, MODE_NAMES, Mode, SLIP_SIGN_TOLERANCE, audit, check_dissipation, mode_index,
+    Axle, FRICTION_BOUND_SLACK, MODE_NAMES, Mode, SLIP_SIGN_TOLERANCE, audit, check_dissipation,
+    mode_index,
 };
 pub use tracker::{Record, Recording, body_velocity, periodic_gap};
 

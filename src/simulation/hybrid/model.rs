@@ -15,10 +15,6 @@ use crate::simulation::noskid::{Configuration, Vehicle};
 use crate::simulation::state::N;
 use std::cell::Cell;
 
-/// Relative slack of the friction bound |lambda| <= mu N that the audit allows a sticking axle:
-/// at a located transition the force sits on the bound up to rounding.
-pub const FRICTION_BOUND_SLACK: f64 = 1e-9;
-
 /// Located events (skid-state switches, and touches that leave the state as it was) allowed in
 /// one period before a run stops as chattering.
 pub const MAX_EVENTS_PER_PERIOD: usize = 1000;

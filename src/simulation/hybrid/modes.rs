@@ -2,7 +2,10 @@
 //! contact law that every state of a run must pass.
 
 use super::HybridError;
-use super::model::FRICTION_BOUND_SLACK;
+
+/// Relative slack of the friction bound |lambda| <= mu N that the audit allows a sticking axle:
+/// at a located transition the force sits on the bound up to rounding.
+pub const FRICTION_BOUND_SLACK: f64 = 1e-9;
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Axle {

@@ -7,7 +7,7 @@
 //! practical range (converged rows with S > 0 and Delta theta < 360 deg), all in a
 //! [`SweepSummary`].
 
-mod summary;
+pub(crate) mod summary;
 mod transitions;
 
 pub use summary::{
@@ -55,42 +55,6 @@ impl SweepRow {
             Ok(_) => None,
         }
     }
-
-    pub fn csv(&self) -> String {
-        let error = self
-            .problem()
-            .map(|e| format!("\"{}\"", e.replace('"', "'")))
-            .unwrap_or_default();
-        match &self.outcome {
-            Ok(r) => crate::csv_row!(
-                r.omega,
-                r.psi,
-                r.fraction.no_skid,
-                r.fraction.rear_skid,
-                r.fraction.front_skid,
-                r.fraction.both_skid,
-                r.delta_theta_deg,
-                r.distance_per_cycle,
-                r.mean_speed,
-                r.work_per_cycle,
-                r.cot,
-                r.periods_to_converge,
-                r.converged,
-                r.lifted_fraction,
-                r.energy_residual,
-                r.friction_ratio[0],
-                r.friction_ratio[1],
-                self.starts,
-                self.motions,
-                error
-            ),
-            Err(_) => format!(
-                "{},,,,,,,,,,,,false,,,,,{},{error}",
-                crate::csv_row!(self.omega),
-                crate::csv_row!(self.starts, self.motions)
-            ),
-        }
-    }
 }
 
 fn not_converged_text() -> String {
@@ -98,50 +62,6 @@ fn not_converged_text() -> String {
         "not periodic after {MAX_PERIODS} periods (tolerance {PERIODIC_TOLERANCE:e}); the numbers describe the last period run"
     )
 }
-
-/// The columns of [`CSV_HEADER`] with their units.
-pub const CSV_COLUMNS: [(&str, &str); 20] = [
-    ("omega", "rad/s"),
-    ("psi", "1 (l1 omega^2 / (mu g))"),
-    ("no_skid", "1 (fraction of the period)"),
-    ("rear_skid", "1 (fraction of the period)"),
-    ("front_skid", "1 (fraction of the period)"),
-    ("both_skid", "1 (fraction of the period)"),
-    ("delta_theta_deg", "deg (Delta theta of Section 5)"),
-    ("S", "m (displacement per cycle)"),
-    ("v", "m/s (S / period)"),
-    ("W", "J (input work per cycle)"),
-    ("cot", "J/m (W / |S|)"),
-    ("periods_to_converge", "periods (empty if not converged)"),
-    ("converged", "true/false"),
-    (
-        "lifted_fraction",
-        "1 (fraction of the period with a negative rear normal force, flat model; depends on phi only)",
-    ),
-    (
-        "energy_residual",
-        "1 (|W - dT - D| relative to the largest of |W|, |dT|, D)",
-    ),
-    (
-        "rear_friction_ratio",
-        "1 (largest |lambda1| / (mu N1) while the rear axle sticks in the steady period; empty if it never does)",
-    ),
-    (
-        "front_friction_ratio",
-        "1 (largest |lambda2| / (mu N2) while the front axle sticks in the steady period; empty if it never does)",
-    ),
-    (
-        "starts",
-        "runs (from rest, and from the seeded initial velocities of --starts)",
-    ),
-    (
-        "motions",
-        "distinct steady motions the starts reach (skid-state sequence and S); empty if none converged",
-    ),
-    ("error", "text (why the row has no numbers, or empty)"),
-];
-
-pub const CSV_HEADER: &str = "omega,psi,no_skid,rear_skid,front_skid,both_skid,delta_theta_deg,S,v,W,cot,periods_to_converge,converged,lifted_fraction,energy_residual,rear_friction_ratio,front_friction_ratio,starts,motions,error";
 
 /// The periodic run from rest at one frequency, as a row.
 pub fn run_one(

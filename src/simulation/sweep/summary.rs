@@ -156,11 +156,18 @@ impl SweepSummary {
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
     use crate::simulation::periodic::Fractions;
 
-    fn row(omega: f64, s: f64, delta_theta_deg: f64, cot: f64, converged: bool) -> SweepRow {
+    /// A steady (or unconverged) row with the given numbers, for tests of what reads rows.
+    pub(crate) fn row(
+        omega: f64,
+        s: f64,
+        delta_theta_deg: f64,
+        cot: f64,
+        converged: bool,
+    ) -> SweepRow {
         SweepRow {
             omega,
             outcome: Ok(PeriodicReport {
@@ -218,9 +225,5 @@ mod tests {
             .map(|r| r.omega)
             .collect();
         assert_eq!(problems, vec![2.5, 3.0]);
-        // every row stays in the CSV, failures with their reason and no numbers
-        assert!(rows[5].csv().starts_with("3.0,,,,") && rows[5].csv().ends_with(",1,,\"failed\""));
-        assert!(rows[4].csv().contains(",,false,") && rows[4].csv().contains("not periodic"));
-        assert!(rows[4].csv().contains(",0.5,,1,,\""), "{}", rows[4].csv());
     }
 }

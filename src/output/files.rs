@@ -2,6 +2,7 @@
 //! then renamed, so an interrupted or failed run never leaves a half-written CSV, JSON or image.
 //! Takes a path and the bytes (or a closure that writes the temporary file); gives the file.
 
+use crate::csv::Table;
 use anyhow::Context;
 use std::path::Path;
 
@@ -43,39 +44,58 @@ pub fn sidecar_path(csv: &Path) -> std::path::PathBuf {
     csv.with_extension("json")
 }
 
-/// Writes `csv` and its sidecar: the inputs that produced it (`parameters`) and each column's
-/// unit, so the CSV header can stay plain for pandas. `columns` are (name, unit) in the CSV's
-/// order; a CSV that starts with a header must start with exactly these names.
-pub fn write_csv_with_sidecar(
+/// Whether a CSV starts with its header (shards after the first leave it out so that the
+/// shards' files concatenate).
+#[derive(Clone, Copy, PartialEq, Eq)]
+pub enum Header {
+    Written,
+    Omitted,
+}
+
+/// Writes the rows as CSV by `table` and its sidecar `<stem>.json`: the inputs that produced it
+/// (`parameters`) and each column's unit, so the CSV header can stay plain for pandas. Both
+/// files or neither.
+pub fn write_table<'r, R: 'r>(
     path: &Path,
-    csv: &str,
+    table: &Table<R>,
+    rows: impl IntoIterator<Item = &'r R>,
+    header: Header,
     parameters: serde_json::Value,
-    columns: &[(&str, &str)],
 ) -> anyhow::Result<()> {
-    let names: Vec<&str> = columns.iter().map(|c| c.0).collect();
-    let first = csv.lines().next().unwrap_or_default();
-    if first.starts_with(names[0]) {
-        anyhow::ensure!(
-            first == names.join(","),
-            "the sidecar's columns {names:?} are not the CSV's header `{first}`"
-        );
-    }
-    let sidecar = serde_json::json!({
-        "csv": path.file_name().map(|f| f.to_string_lossy().into_owned()),
-        "parameters": parameters,
-        "columns": columns
+    let csv = match header {
+        Header::Written => table.csv(rows),
+        Header::Omitted => table.body(rows),
+    };
+    let sidecar = Sidecar {
+        csv: path.file_name().map(|f| f.to_string_lossy().into_owned()),
+        parameters,
+        columns: table
+            .columns()
             .iter()
-            .map(|(name, unit)| serde_json::json!({"name": name, "unit": unit}))
-            .collect::<Vec<_>>(),
-    });
+            .map(|c| ColumnUnit {
+                name: &c.name,
+                unit: &c.unit,
+            })
+            .collect(),
+    };
     write_atomic(path, csv.as_bytes())?;
-    let written = write_atomic(
-        &sidecar_path(path),
-        serde_json::to_string_pretty(&sidecar)?.as_bytes(),
-    );
+    let written = write_atomic(&sidecar_path(path), super::json(&sidecar)?.as_bytes());
     if written.is_err() {
         // not a CSV without its sidecar
         let _ = std::fs::remove_file(path);
     }
     written
+}
+
+#[derive(serde::Serialize)]
+struct Sidecar<'a> {
+    columns: Vec<ColumnUnit<'a>>,
+    csv: Option<String>,
+    parameters: serde_json::Value,
+}
+
+#[derive(serde::Serialize)]
+struct ColumnUnit<'a> {
+    name: &'a str,
+    unit: &'a str,
 }

@@ -8,7 +8,7 @@ use crate::params::{Nondimensional, Phi0};
 
 /// The nondimensional parameters of eq (10) in one line, rounded for people ([`human`]).
 pub fn parameters_line(p: &Nondimensional) -> String {
-    crate::params::NONDIM_NAMES
+    crate::params::Nondimensional::NAMES
         .iter()
         .zip(p.values())
         .map(|(name, v)| format!("{name} = {}", human(v)))
@@ -235,50 +235,6 @@ pub fn phi0_label(phi0: f64) -> String {
     }
 }
 
-/// What a run used, for JSON outputs and CSV sidecars: the vehicle in SI units and in the
-/// nondimensional parameters of eq (10), the steering input, the contact model (hybrid runs) and
-/// the tolerances. Numbers are exact; `phi0_label` names the angle for people.
-pub fn run_inputs(
-    vehicle: &crate::simulation::noskid::Vehicle,
-    friction: Option<&crate::simulation::hybrid::Friction>,
-    tolerances: Option<crate::simulation::integrator::Tolerances>,
-) -> serde_json::Value {
-    let s = &vehicle.steering;
-    serde_json::json!({
-        "vehicle_si": vehicle.p,
-        "nondimensional": vehicle.p.nondimensional(),
-        "steering": {
-            "phi0": s.phi0,
-            "phi0_label": phi0_label(s.phi0),
-            "eps": s.eps,
-            "omega": s.omega,
-            "phase": s.phase,
-            "input": match s.phase {
-                crate::simulation::input::Phase::Sin => "phi = phi0 + eps sin(omega t)",
-                crate::simulation::input::Phase::Cos => "phi = phi0 + eps cos(omega t)",
-            },
-            "links_fold": s.links_fold(),
-            "links_fold_meaning": LINKS_FOLD,
-        },
-        "contact": friction,
-        "tolerances": tolerances.map(|t| serde_json::json!({"rtol": t.rtol, "atol": t.atol})),
-        "units": "SI: m, kg, kg m^2, rad, rad/s, s; contact: mu (1), d (m), gravity (m/s^2)",
-    })
-}
-
-/// The inputs of a sweep over `frequencies` (rad/s): the run's inputs with omega swept and the
-/// periodic-motion tolerances.
-pub fn sweep_inputs(
-    vehicle: &crate::simulation::noskid::Vehicle,
-    friction: &crate::simulation::hybrid::Friction,
-    frequencies: &[f64],
-) -> serde_json::Value {
-    let tolerances = crate::simulation::periodic::TOLERANCES;
-    let mut inputs = run_inputs(vehicle, Some(friction), Some(tolerances));
-    inputs["steering"]["omega"] = serde_json::json!({ "swept": frequencies });
-    inputs
-}
-
 /// A number for people: rounded to 10 significant digits, then in its shortest form
 /// (`0.375`, not `0.37499999999999994`). JSON keeps the exact value.
 pub fn human(x: f64) -> String {
@@ -289,7 +245,7 @@ pub fn human(x: f64) -> String {
 
 /// The short text header of a run: the vehicle (SI and eq 10), the input, the contact model and
 /// the tolerances, rounded for people.
-const LINKS_FOLD: &str = "phi(t) passes 0 (mod 2 pi), where the links lie over each other (the front axle back along the rear link; phi = pi is straight); the model has no contact between the links and lets them pass";
+pub const LINKS_FOLD: &str = "phi(t) passes 0 (mod 2 pi), where the links lie over each other (the front axle back along the rear link; phi = pi is straight); the model has no contact between the links and lets them pass";
 
 /// A dimensional vehicle in one line, rounded for people ([`human`]).
 pub fn vehicle_si(p: &crate::params::Physical) -> String {

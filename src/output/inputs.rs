@@ -1,0 +1,60 @@
+//! The inputs behind each output, for JSON results and CSV sidecars: numbers exact, angles also
+//! named for people.
+
+use crate::asymptotics::reversal::MapSpec;
+
+/// What a run used, for JSON outputs and CSV sidecars: the vehicle in SI units and in the
+/// nondimensional parameters of eq (10), the steering input, the contact model (hybrid runs) and
+/// the tolerances. Numbers are exact; `phi0_label` names the angle for people.
+pub fn run_inputs(
+    vehicle: &crate::simulation::noskid::Vehicle,
+    friction: Option<&crate::simulation::hybrid::Friction>,
+    tolerances: Option<crate::simulation::integrator::Tolerances>,
+) -> serde_json::Value {
+    let s = &vehicle.steering;
+    serde_json::json!({
+        "vehicle_si": vehicle.p,
+        "nondimensional": vehicle.p.nondimensional(),
+        "steering": {
+            "phi0": s.phi0,
+            "phi0_label": super::text::phi0_label(s.phi0),
+            "eps": s.eps,
+            "omega": s.omega,
+            "phase": s.phase,
+            "input": match s.phase {
+                crate::simulation::input::Phase::Sin => "phi = phi0 + eps sin(omega t)",
+                crate::simulation::input::Phase::Cos => "phi = phi0 + eps cos(omega t)",
+            },
+            "links_fold": s.links_fold(),
+            "links_fold_meaning": super::text::LINKS_FOLD,
+        },
+        "contact": friction,
+        "tolerances": tolerances.map(|t| serde_json::json!({"rtol": t.rtol, "atol": t.atol})),
+        "units": "SI: m, kg, kg m^2, rad, rad/s, s; contact: mu (1), d (m), gravity (m/s^2)",
+    })
+}
+
+/// The inputs of a sweep over `frequencies` (rad/s): the run's inputs with omega swept and the
+/// periodic-motion tolerances.
+pub fn sweep_inputs(
+    vehicle: &crate::simulation::noskid::Vehicle,
+    friction: &crate::simulation::hybrid::Friction,
+    frequencies: &[f64],
+) -> serde_json::Value {
+    let tolerances = crate::simulation::periodic::TOLERANCES;
+    let mut inputs = run_inputs(vehicle, Some(friction), Some(tolerances));
+    inputs["steering"]["omega"] = serde_json::json!({ "swept": frequencies });
+    inputs
+}
+
+/// A map's fixed parameters, expansion point, velocity and grid.
+pub fn map(spec: &MapSpec) -> serde_json::Value {
+    serde_json::json!({
+        "fixed_parameters": spec.base,
+        "phi0": spec.phi0.radians(),
+        "phi0_label": spec.phi0.to_string(),
+        "velocity": spec.velocity,
+        "x": {"parameter": spec.x.name(), "range": [spec.x_range.0, spec.x_range.1], "cells": spec.nx},
+        "y": {"parameter": spec.y.name(), "range": [spec.y_range.0, spec.y_range.1], "cells": spec.ny},
+    })
+}

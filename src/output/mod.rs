@@ -1,0 +1,15 @@
+//! The one output layer: every result leaves the toolkit through here. [`tables`] holds the
+//! column specification of each CSV (header, rows and sidecar units from one list), [`files`]
+//! writes files whole or not at all (a CSV always with its sidecar), [`inputs`] describes what
+//! produced each output, [`text`] renders the text reports; JSON is each result's `Serialize`.
+
+pub mod files;
+pub mod inputs;
+pub mod tables;
+pub mod text;
+
+/// A result as pretty JSON, the one JSON form of every output: a struct's fields in their
+/// declared order.
+pub fn json(result: &impl serde::Serialize) -> serde_json::Result<String> {
+    serde_json::to_string_pretty(result)
+}

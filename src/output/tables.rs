@@ -1,0 +1,245 @@
+//! The column specifications of every CSV the toolkit writes: each [`Table`] gives a file's
+//! header, its rows and its sidecar's units from one list, so they cannot drift apart.
+
+use crate::asymptotics::exact::{ExactCell, ExactMapKind};
+use crate::asymptotics::reversal::{COEFFICIENT_UNIT, MapSpec, PARAMETER_UNIT};
+use crate::csv::{Table, quoted};
+use crate::simulation::noskid::Sample;
+use crate::simulation::periodic::PeriodicReport;
+use crate::simulation::sweep::SweepRow;
+
+/// A no-skid or hybrid run's samples (`twistcar simulate`).
+pub fn samples<'a>() -> Table<'a, Sample> {
+    Table::new()
+        .column("t", "s", |s: &Sample| s.t)
+        .column("x", "m", |s: &Sample| s.x)
+        .column("y", "m", |s: &Sample| s.y)
+        .column("theta", "rad", |s: &Sample| s.theta)
+        .column("phi", "rad", |s: &Sample| s.phi)
+        .column("v1", "m/s (rear-axle forward speed)", |s: &Sample| s.v1)
+        .column("sigma1", "m/s (rear axle's skid velocity)", |s: &Sample| {
+            s.sigma[0]
+        })
+        .column(
+            "sigma2",
+            "m/s (front axle's skid velocity)",
+            |s: &Sample| s.sigma[1],
+        )
+        .column("lambda1", "N (rear axle's lateral force)", |s: &Sample| {
+            s.lambda[0]
+        })
+        .column("lambda2", "N (front axle's lateral force)", |s: &Sample| {
+            s.lambda[1]
+        })
+        .column(
+            "residual",
+            "m/s (largest |sigma| of the sticking axles)",
+            |s: &Sample| s.residual,
+        )
+}
+
+/// A hybrid run's sample with what the contact model adds to it.
+pub struct HybridSample {
+    pub sample: Sample,
+    pub mode: &'static str,
+    pub normals: [f64; 2],
+    pub tau: f64,
+}
+
+impl HybridSample {
+    fn sample(&self) -> &Sample {
+        &self.sample
+    }
+}
+
+/// [`samples`] with the skid state, the normal forces and the steering torque.
+pub fn hybrid_samples<'a>() -> Table<'a, HybridSample> {
+    let mut t: Table<'a, HybridSample> = Table::new();
+    for c in samples().into_columns() {
+        t.push_field(c, HybridSample::sample);
+    }
+    t.column("mode", "skid state", |h: &HybridSample| h.mode)
+        .column("N1", "N (rear normal force)", |h: &HybridSample| {
+            h.normals[0]
+        })
+        .column("N2", "N (front normal force)", |h: &HybridSample| {
+            h.normals[1]
+        })
+        .column("tau", "N m (steering torque)", |h: &HybridSample| h.tau)
+}
+
+/// One row per swept frequency (`twistcar sweep`, Figures 8 and 9); a failed row keeps its
+/// frequency, its starts and its reason.
+pub fn sweep<'a>() -> Table<'a, SweepRow> {
+    const FRACTION: &str = "1 (fraction of the period)";
+    let mut t = Table::new().column("omega", "rad/s", |r: &SweepRow| r.omega);
+    let mut of_run = |name: &str, unit: &str, value: fn(&PeriodicReport) -> String| {
+        t.push(name, unit, move |r: &SweepRow| {
+            r.outcome.as_ref().map(value).unwrap_or_default()
+        });
+    };
+    use crate::csv::CsvField;
+    of_run("psi", "1 (l1 omega^2 / (mu g))", |r| r.psi.csv_field());
+    of_run("no_skid", FRACTION, |r| r.fraction.no_skid.csv_field());
+    of_run("rear_skid", FRACTION, |r| r.fraction.rear_skid.csv_field());
+    of_run("front_skid", FRACTION, |r| {
+        r.fraction.front_skid.csv_field()
+    });
+    of_run("both_skid", FRACTION, |r| r.fraction.both_skid.csv_field());
+    of_run("delta_theta_deg", "deg (Delta theta of Section 5)", |r| {
+        r.delta_theta_deg.csv_field()
+    });
+    of_run("S", "m (displacement per cycle)", |r| {
+        r.distance_per_cycle.csv_field()
+    });
+    of_run("v", "m/s (S / period)", |r| r.mean_speed.csv_field());
+    of_run("W", "J (input work per cycle)", |r| {
+        r.work_per_cycle.csv_field()
+    });
+    of_run("cot", "J/m (W / |S|)", |r| r.cot.csv_field());
+    of_run(
+        "periods_to_converge",
+        "periods (empty if not converged)",
+        |r| r.periods_to_converge.csv_field(),
+    );
+    t.push("converged", "true/false", |r: &SweepRow| {
+        r.outcome.as_ref().is_ok_and(|r| r.converged)
+    });
+    let mut of_run = |name: &str, unit: &str, value: fn(&PeriodicReport) -> String| {
+        t.push(name, unit, move |r: &SweepRow| {
+            r.outcome.as_ref().map(value).unwrap_or_default()
+        });
+    };
+    of_run(
+        "lifted_fraction",
+        "1 (fraction of the period with a negative rear normal force, flat model; depends on phi only)",
+        |r| r.lifted_fraction.csv_field(),
+    );
+    of_run(
+        "energy_residual",
+        "1 (|W - dT - D| relative to the largest of |W|, |dT|, D)",
+        |r| r.energy_residual.csv_field(),
+    );
+    of_run(
+        "rear_friction_ratio",
+        "1 (largest |lambda1| / (mu N1) while the rear axle sticks in the steady period; empty if it never does)",
+        |r| r.friction_ratio[0].csv_field(),
+    );
+    of_run(
+        "front_friction_ratio",
+        "1 (largest |lambda2| / (mu N2) while the front axle sticks in the steady period; empty if it never does)",
+        |r| r.friction_ratio[1].csv_field(),
+    );
+    t.column(
+        "starts",
+        "runs (from rest, and from the seeded initial velocities of --starts)",
+        |r: &SweepRow| r.starts,
+    )
+    .column(
+        "motions",
+        "distinct steady motions the starts reach (skid-state sequence and S); empty if none converged",
+        |r: &SweepRow| r.motions,
+    )
+    .column(
+        "error",
+        "text (why the row has no numbers, or empty)",
+        |r: &SweepRow| quoted(r.problem().as_deref()),
+    )
+}
+
+/// The first columns of every map: the two axes, a2 and a4 of the map's velocity.
+fn map_axes<'a, R: 'a>(spec: &MapSpec, axes: fn(&R) -> [f64; 4]) -> Table<'a, R> {
+    let mut t = Table::new();
+    for (k, name) in [spec.x.name(), spec.y.name(), "a2", "a4"]
+        .into_iter()
+        .enumerate()
+    {
+        let unit = if k < 2 {
+            PARAMETER_UNIT
+        } else {
+            COEFFICIENT_UNIT
+        };
+        t.push(name, unit, move |r: &R| axes(r)[k]);
+    }
+    t
+}
+
+/// The sign map of a2, a4 (`twistcar map`, Figure 5b): cells (x, y, a2, a4).
+pub fn reversal_map<'a>(spec: &MapSpec) -> Table<'a, (f64, f64, f64, f64)> {
+    map_axes(spec, |c: &(f64, f64, f64, f64)| [c.0, c.1, c.2, c.3]).column(
+        "reverses",
+        "0/1 (a2 a4 < 0)",
+        |c: &(f64, f64, f64, f64)| u8::from(c.2 * c.3 < 0.0),
+    )
+}
+
+/// The exact map (`twistcar map --exact`): the series' sign map beside the exact sign or the
+/// exact first reversal amplitude.
+pub fn exact_map<'a>(spec: &MapSpec, kind: ExactMapKind) -> Table<'a, ExactCell> {
+    let (name, unit) = match kind {
+        ExactMapKind::SignAt(_) => (
+            "exact_mean_acceleration",
+            "l1 omega^2 (nondimensional, asymptotics::exact)",
+        ),
+        ExactMapKind::Reversal { .. } => (
+            "exact_reversal_eps",
+            "rad (first sign change, empty if none)",
+        ),
+    };
+    map_axes(spec, |c: &ExactCell| [c.x, c.y, c.a2, c.a4])
+        .column("series_reverses", "0/1 (a2 a4 < 0)", |c: &ExactCell| {
+            u8::from(c.a2 * c.a4 < 0.0)
+        })
+        .column(name, unit, |c: &ExactCell| c.exact.ok().flatten())
+        .column(
+            "status",
+            "ok, no_reversal or failed",
+            |c: &ExactCell| match c.exact {
+                Ok(Some(_)) => "ok",
+                Ok(None) => "no_reversal",
+                Err(()) => "failed",
+            },
+        )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Every row stays in the CSV: a failed one with its frequency, its starts and its reason
+    /// and no numbers, an unconverged one with its numbers, `converged` false and the reason.
+    #[test]
+    fn failed_and_unconverged_sweep_rows_keep_their_place_and_reason() {
+        let table = sweep();
+        let failed = SweepRow {
+            omega: 3.0,
+            outcome: Err("failed, \"singular\"".into()),
+            starts: 1,
+            motions: None,
+        };
+        // omega, then psi .. periods_to_converge empty (11 fields), then converged
+        let empty = ",".repeat(12);
+        assert_eq!(
+            table.row(&failed),
+            format!("3.0{empty}false,,,,,1,,\"failed, 'singular'\"")
+        );
+        let unconverged =
+            crate::simulation::sweep::summary::tests::row(2.5, 9.0, 80.0, 0.01, false);
+        let line = table.row(&unconverged);
+        let fields: Vec<&str> = line.splitn(table.columns().len(), ',').collect();
+        let field = |name: &str| {
+            let i = table.columns().iter().position(|c| c.name == name).unwrap();
+            fields[i]
+        };
+        assert_eq!(
+            (field("omega"), field("S"), field("converged")),
+            ("2.5", "9.0", "false")
+        );
+        assert_eq!(
+            (field("rear_friction_ratio"), field("front_friction_ratio")),
+            ("0.5", "")
+        );
+        assert!(field("error").starts_with("\"not periodic after"), "{line}");
+        assert_eq!(table.header().split(',').count(), table.columns().len());
+    }
+}

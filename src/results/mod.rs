@@ -1,0 +1,60 @@
+//! The paper's results, each computed once into a typed value: the figures, the errata, the
+//! README's numbers (`figures/summary.json`) and the commands only present them.
+//!
+//! - [`section2`]: the no-skid runs of Figures 2 and 4.
+//! - [`section3`]: Figure 5a's beta1 interval, 5b's sign map, 5c's reversal amplitudes and
+//!   estimates.
+//! - [`reversal_plane`]: Figure 5d's cell classes and Figure 5e's series coefficients.
+//! - Section 5's sweeps and runs: [`crate::scenarios::Section5`] (the errata use them too).
+//!
+//! [`PaperResults::compute`] runs all of them, Section 5 once.
+
+pub mod reversal_plane;
+pub mod section2;
+pub mod section3;
+
+use crate::crosscheck::errata::{self, Entry};
+use crate::scenarios::Section5;
+
+/// Everything `twistcar figures` presents.
+pub struct PaperResults {
+    pub section5: Section5,
+    pub errata: Vec<Entry>,
+    pub fig2: section2::Fig2,
+    pub fig4: section2::Fig4,
+    pub fig5a: section3::Fig5a,
+    pub fig5b: crate::asymptotics::reversal::ReversalMap,
+    pub fig5c: section3::Fig5c,
+    pub fig5d: reversal_plane::Fig5d,
+    pub fig5e: reversal_plane::Fig5e,
+}
+
+impl PaperResults {
+    /// `progress` gets a line per finished result.
+    pub fn compute(progress: &mut dyn FnMut(&str)) -> anyhow::Result<Self> {
+        let section5 = Section5::compute()?;
+        progress("Section 5 sweeps (both normal-force variants)");
+        let errata = errata::report_with(&section5);
+        progress("errata");
+        let fig2 = section2::Fig2::compute()?;
+        let fig4 = section2::Fig4::compute()?;
+        progress("Section 2 runs (figs 2, 4)");
+        let fig5a = section3::Fig5a::compute(progress);
+        let fig5b = crate::asymptotics::reversal::compute(&crate::scenarios::landshark_map());
+        let fig5c = section3::Fig5c::compute(progress)?;
+        let fig5d = reversal_plane::Fig5d::compute();
+        progress("fig5d's plane");
+        let fig5e = reversal_plane::Fig5e::compute()?;
+        Ok(PaperResults {
+            section5,
+            errata,
+            fig2,
+            fig4,
+            fig5a,
+            fig5b,
+            fig5c,
+            fig5d,
+            fig5e,
+        })
+    }
+}
