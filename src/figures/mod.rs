@@ -45,7 +45,7 @@ pub fn write_all(
     for v in s5.variants() {
         out.json(
             &format!("sweep_summary_{}.json", v.normal_forces.name()),
-            &v.summary.to_json(),
+            &v.summary,
         )?;
     }
     progress("figures drawn");

@@ -46,7 +46,7 @@ fn variant(v: &Section5Variant) -> Value {
             .flat_map(|t| t.motions_at_bracket)
             .flatten()
             .max(),
-        "summary": s.to_json(),
+        "summary": s,
     })
 }
 

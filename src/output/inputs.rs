@@ -1,6 +1,7 @@
 //! The inputs behind each output, for JSON results and CSV sidecars: numbers exact, angles also
 //! named for people.
 
+use crate::asymptotics::exact::ExactMapKind;
 use crate::asymptotics::reversal::MapSpec;
 
 /// What a run used, for JSON outputs and CSV sidecars: the vehicle in SI units and in the
@@ -57,4 +58,23 @@ pub fn map(spec: &MapSpec) -> serde_json::Value {
         "x": {"parameter": spec.x.name(), "range": [spec.x_range.0, spec.x_range.1], "cells": spec.nx},
         "y": {"parameter": spec.y.name(), "range": [spec.y_range.0, spec.y_range.1], "cells": spec.ny},
     })
+}
+
+/// What an exact map computed per cell: the sign at one amplitude or the first reversal.
+pub fn exact_kind(kind: Option<ExactMapKind>) -> serde_json::Value {
+    match kind {
+        None => serde_json::Value::Null,
+        Some(ExactMapKind::SignAt(eps)) => serde_json::json!({"sign_at_eps": eps}),
+        Some(ExactMapKind::Reversal { eps_max, scan }) => {
+            serde_json::json!({"reversal_eps_max": eps_max, "scan": scan})
+        }
+    }
+}
+
+/// A map's markers (x, y, label).
+pub fn markers(markers: &[(f64, f64, String)]) -> serde_json::Value {
+    markers
+        .iter()
+        .map(|(x, y, label)| serde_json::json!({"x": x, "y": y, "label": label}))
+        .collect()
 }

@@ -5,6 +5,7 @@
 //! - [`section3`]: Figure 5a's beta1 interval, 5b's sign map, 5c's reversal amplitudes and
 //!   estimates.
 //! - [`reversal_plane`]: Figure 5d's cell classes and Figure 5e's series coefficients.
+//! - [`series`]: the series commands' results (`coeffs`, `meanacc`, `reversal`).
 //! - Section 5's sweeps and runs: [`crate::scenarios::Section5`] (the errata use them too).
 //!
 //! [`PaperResults::compute`] runs all of them, Section 5 once.
@@ -12,6 +13,7 @@
 pub mod reversal_plane;
 pub mod section2;
 pub mod section3;
+pub mod series;
 
 use crate::crosscheck::errata::{self, Entry};
 use crate::scenarios::Section5;

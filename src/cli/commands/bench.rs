@@ -73,8 +73,35 @@ fn time<T>(mut f: impl FnMut() -> T, repeats: usize) -> f64 {
     best
 }
 
+/// The machine a bench ran on.
+#[derive(serde::Serialize)]
+struct Machine {
+    cores: usize,
+    cpu: String,
+}
+
+/// One timed path, with the peer's time measured in the same run if there is one.
+#[derive(serde::Serialize)]
+struct Benchmark<'a> {
+    name: &'a str,
+    repeats: usize,
+    scipy_seconds_same_run: Option<f64>,
+    seconds: f64,
+    speedup_vs_scipy: Option<f64>,
+}
+
+/// `bench --json`.
+#[derive(serde::Serialize)]
+struct BenchReport<'a> {
+    benchmarks: Vec<Benchmark<'a>>,
+    machine: Machine,
+    peers_measured: bool,
+    sweep_rows_where_the_peer_differs: Option<usize>,
+    sweep_rows_without_steady_state: usize,
+}
+
 /// The processor model (from /proc/cpuinfo where there is one) and the cores available.
-fn machine() -> serde_json::Value {
+fn machine() -> Machine {
     let cpu = std::fs::read_to_string("/proc/cpuinfo")
         .ok()
         .and_then(|s| {
@@ -85,7 +112,7 @@ fn machine() -> serde_json::Value {
         })
         .unwrap_or_else(|| "unknown".into());
     let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
-    serde_json::json!({"cpu": cpu, "cores": cores})
+    Machine { cpu, cores }
 }
 
 /// The peers to run, if any: the interpreter and the folder of scripts.
@@ -331,27 +358,26 @@ pub fn run(json: bool, peers: Option<Peers>) -> anyhow::Result<()> {
         ),
     ];
     if json {
-        let v: Vec<_> = rows
-            .iter()
-            .map(|(name, t, repeats, reference)| serde_json::json!({"name": name, "seconds": t, "repeats": repeats, "scipy_seconds_same_run": reference, "speedup_vs_scipy": reference.map(|r| r / t)}))
-            .collect();
-        println!(
-            "{}",
-            serde_json::to_string_pretty(&serde_json::json!({
-                "machine": machine(),
-                "benchmarks": v,
-                "peers_measured": peers.is_some(),
-                "sweep_rows_without_steady_state": sweep_problems,
-                "sweep_rows_where_the_peer_differs": sweep_mismatches,
-            }))?
-        );
+        let report = BenchReport {
+            benchmarks: rows
+                .iter()
+                .map(|&(name, seconds, repeats, reference)| Benchmark {
+                    name,
+                    seconds,
+                    repeats,
+                    scipy_seconds_same_run: reference,
+                    speedup_vs_scipy: reference.map(|r| r / seconds),
+                })
+                .collect(),
+            machine: machine(),
+            peers_measured: peers.is_some(),
+            sweep_rows_where_the_peer_differs: sweep_mismatches,
+            sweep_rows_without_steady_state: sweep_problems,
+        };
+        println!("{}", crate::output::json(&report)?);
     } else {
         let m = machine();
-        println!(
-            "machine: {}, {} cores",
-            m["cpu"].as_str().unwrap_or("?"),
-            m["cores"]
-        );
+        println!("machine: {}, {} cores", m.cpu, m.cores);
         println!(
             "{:<52} {:>14} {:>12}",
             "benchmark (best of repeats)", "time", "vs SciPy"

@@ -3,7 +3,7 @@
 pub fn run(json: bool) -> anyhow::Result<()> {
     let report = crate::crosscheck::errata::report()?;
     if json {
-        println!("{}", serde_json::to_string_pretty(&report)?);
+        println!("{}", crate::output::json(&report)?);
     } else {
         println!("{}", crate::output::text::errata_text(&report));
     }

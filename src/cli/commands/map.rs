@@ -9,20 +9,11 @@ use crate::output::files::{Header, write_table};
 
 /// The inputs of a map, for its CSV's sidecar.
 fn map_inputs(o: &MapOptions, exact: Option<ExactMapKind>) -> serde_json::Value {
-    let mut inputs = crate::output::inputs::map(&o.spec);
-    inputs["exact"] = match exact {
-        None => serde_json::Value::Null,
-        Some(ExactMapKind::SignAt(eps)) => serde_json::json!({"sign_at_eps": eps}),
-        Some(ExactMapKind::Reversal { eps_max, scan }) => {
-            serde_json::json!({"reversal_eps_max": eps_max, "scan": scan})
-        }
-    };
-    inputs["markers"] = o
-        .markers
-        .iter()
-        .map(|(x, y, label)| serde_json::json!({"x": x, "y": y, "label": label}))
-        .collect();
-    inputs
+    use crate::output::inputs;
+    let mut all = inputs::map(&o.spec);
+    all["exact"] = inputs::exact_kind(exact);
+    all["markers"] = inputs::markers(&o.markers);
+    all
 }
 
 /// The fixed parameters and the grid, for the picture's subtitle.

@@ -28,7 +28,7 @@ pub fn run(o: PeriodicOptions) -> anyhow::Result<()> {
         if let Some(m) = &motions {
             value["starts"] = serde_json::to_value(m)?;
         }
-        println!("{}", serde_json::to_string_pretty(&value)?);
+        println!("{}", crate::output::json(&value)?);
     } else {
         print!(
             "{}",

@@ -50,7 +50,7 @@ pub fn run(o: SimulateOptions) -> anyhow::Result<()> {
         let mut value = serde_json::to_value(last)?;
         value["parameters"] =
             crate::output::inputs::run_inputs(&o.vehicle, o.friction.as_ref(), Some(o.tolerances));
-        println!("{}", serde_json::to_string_pretty(&value)?);
+        println!("{}", crate::output::json(&value)?);
         return Ok(());
     }
     print!(

@@ -72,7 +72,7 @@ pub fn run(o: SweepOptions) -> anyhow::Result<()> {
         None => None,
     };
     let mut inputs = crate::output::inputs::sweep_inputs(&o.vehicle, &o.friction, &o.frequencies);
-    inputs["steering"]["omega"]["this_shard"] = serde_json::json!(omegas);
+    inputs["steering"]["omega"]["this_shard"] = omegas.to_vec().into();
     inputs["steering"]["omega"]["shard"] = format!("{}/{}", o.shard.k, o.shard.n).into();
     // shards after the first omit the header so that the CSVs concatenate
     let csv_header = if o.shard.k == 1 {
@@ -88,7 +88,7 @@ pub fn run(o: SweepOptions) -> anyhow::Result<()> {
         inputs,
     )?;
     if let (Some(path), Some(s)) = (&o.summary, &summary) {
-        write_atomic(path, serde_json::to_string_pretty(&s.to_json())?.as_bytes())?;
+        write_atomic(path, crate::output::json(s)?.as_bytes())?;
     }
     if let Some(path) = &o.plot {
         use crate::figures::hybrid_figures::{sweep_panels, sweep_subtitle};

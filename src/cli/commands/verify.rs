@@ -14,7 +14,7 @@ pub fn run(o: VerifyOptions) -> anyhow::Result<()> {
         })?;
     progress_done();
     if o.json {
-        println!("{}", serde_json::to_string_pretty(&report)?);
+        println!("{}", crate::output::json(&report)?);
     } else {
         println!("{}", crate::output::text::parameters_line(&o.parameters));
         print!("{}", crate::output::text::verify_text(&report));

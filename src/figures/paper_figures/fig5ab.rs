@@ -109,10 +109,7 @@ pub(super) fn landshark_subtitle(spec: &crate::asymptotics::reversal::MapSpec) -
 pub fn fig5b(out: &mut Output, map: &ReversalMap) -> anyhow::Result<()> {
     let markers = landshark_markers();
     let mut inputs = crate::output::inputs::map(&map.spec);
-    inputs["markers"] = markers
-        .iter()
-        .map(|(x, y, label)| serde_json::json!({"x": x, "y": y, "label": label}))
-        .collect();
+    inputs["markers"] = crate::output::inputs::markers(&markers);
     let table = crate::output::tables::reversal_map(&map.spec);
     out.table("fig5b.csv", &table, &map.cells, inputs)?;
     out.figure(

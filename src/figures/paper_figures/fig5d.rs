@@ -3,7 +3,7 @@
 
 use super::*;
 use crate::asymptotics::reversal::{COEFFICIENT_UNIT, PARAMETER_UNIT};
-use crate::results::reversal_plane::{FIG5D_EPS_MAX, FIG5D_ORDERS, FIG5D_SCAN, Fig5dCell};
+use crate::results::reversal_plane::{FIG5D_ORDERS, FIG5D_SCAN, Fig5dCell};
 
 /// Figure 5d: the Landshark's true first reversal amplitude over (kappa, alpha) beside the
 /// errors of the 4th- and 6th-order estimates (the first positive root of the truncated series
@@ -11,7 +11,7 @@ use crate::results::reversal_plane::{FIG5D_EPS_MAX, FIG5D_ORDERS, FIG5D_SCAN, Fi
 pub fn fig5d(out: &mut Output, fig: &Fig5d) -> anyhow::Result<()> {
     let spec = &fig.spec;
     let mut inputs = crate::output::inputs::map(spec);
-    inputs["exact"] = serde_json::json!({"reversal_eps_max": FIG5D_EPS_MAX, "scan": FIG5D_SCAN});
+    inputs["exact"] = crate::output::inputs::exact_kind(Some(fig.map.kind));
     let mut table = Table::new()
         .column(spec.x.name(), PARAMETER_UNIT, |c: &Fig5dCell| c.kappa)
         .column(spec.y.name(), PARAMETER_UNIT, |c: &Fig5dCell| c.alpha)

@@ -126,32 +126,63 @@ impl SweepSummary {
             .iter()
             .find(|t| t.state == state && t.change == change)
     }
+}
 
-    pub fn to_json(&self) -> serde_json::Value {
-        let optimum = |o: &Option<Optimum>, key: &str| match o {
-            Some(o) => serde_json::json!({"omega": o.omega, key: o.value}),
-            None => serde_json::Value::Null,
-        };
-        serde_json::json!({
-            "normal_forces": self.normal_forces,
-            "rows": self.rows,
-            "transition_tolerance": TRANSITION_TOLERANCE,
-            "transition_starts": TRANSITION_STARTS,
-            "transitions": self.transitions,
-            "optima": {
-                "range": self.optima.range_text(),
-                "range_intervals": self.optima.range,
-                "max_S": optimum(&self.optima.max_s, "S"),
-                "max_v": optimum(&self.optima.max_v, "v"),
-                "min_cot": optimum(&self.optima.min_cot, "cot"),
-            },
-            "failed": self.failed,
-            "bisection_failed": self
-                .bisection_failed
-                .iter()
-                .map(|(omega, error)| serde_json::json!({"omega": omega, "error": error}))
-                .collect::<Vec<_>>(),
-        })
+/// An optimum as {"omega": .., <quantity>: value}.
+struct Named<'a>(&'static str, &'a Optimum);
+
+impl serde::Serialize for Named<'_> {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        use serde::ser::SerializeMap;
+        let mut m = s.serialize_map(Some(2))?;
+        m.serialize_entry("omega", &self.1.omega)?;
+        m.serialize_entry(self.0, &self.1.value)?;
+        m.end()
+    }
+}
+
+impl serde::Serialize for Optima {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        use serde::ser::SerializeStruct;
+        let mut o = s.serialize_struct("Optima", 5)?;
+        o.serialize_field("range", &self.range_text())?;
+        o.serialize_field("range_intervals", &self.range)?;
+        o.serialize_field("max_S", &self.max_s.as_ref().map(|m| Named("S", m)))?;
+        o.serialize_field("max_v", &self.max_v.as_ref().map(|m| Named("v", m)))?;
+        o.serialize_field("min_cot", &self.min_cot.as_ref().map(|m| Named("cot", m)))?;
+        o.end()
+    }
+}
+
+/// A frequency inside a bisection bracket whose run failed, and why.
+#[derive(serde::Serialize)]
+struct BisectionFailure<'a> {
+    omega: f64,
+    error: &'a str,
+}
+
+/// The summary as `sweep --summary` writes it, with the tolerance and starts of the bisection.
+impl serde::Serialize for SweepSummary {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        use serde::ser::SerializeStruct;
+        let failures: Vec<BisectionFailure> = self
+            .bisection_failed
+            .iter()
+            .map(|(omega, error)| BisectionFailure {
+                omega: *omega,
+                error,
+            })
+            .collect();
+        let mut o = s.serialize_struct("SweepSummary", 8)?;
+        o.serialize_field("normal_forces", &self.normal_forces)?;
+        o.serialize_field("rows", &self.rows)?;
+        o.serialize_field("transition_tolerance", &TRANSITION_TOLERANCE)?;
+        o.serialize_field("transition_starts", &TRANSITION_STARTS)?;
+        o.serialize_field("transitions", &self.transitions)?;
+        o.serialize_field("optima", &self.optima)?;
+        o.serialize_field("failed", &self.failed)?;
+        o.serialize_field("bisection_failed", &failures)?;
+        o.end()
     }
 }
 

@@ -1,0 +1,314 @@
+//! The series commands' results (`coeffs`, `meanacc`, `reversal`): each computed once into a
+//! typed value whose `Serialize` is the command's JSON and from which its text is printed.
+
+use crate::asymptotics::coefficients::{Coefficients, series_sum};
+use crate::asymptotics::exact::{self, ExactError, SeriesCoefficients, SingularSource};
+use crate::asymptotics::reversal::Velocity;
+use crate::crosscheck::mean_acceleration::{SIMULATED_PERIODS, numeric_mean_acceleration};
+use crate::params::{Nondimensional, Phi0, Physical};
+use std::collections::BTreeMap;
+
+/// The expansion point as a number and as people name it.
+#[derive(Clone, Debug, serde::Serialize)]
+pub struct ExpansionPoint {
+    pub phi0: f64,
+    /// `0` or `pi`.
+    pub phi0_label: String,
+}
+
+impl From<Phi0> for ExpansionPoint {
+    fn from(phi0: Phi0) -> Self {
+        ExpansionPoint {
+            phi0: phi0.radians(),
+            phi0_label: phi0.to_string(),
+        }
+    }
+}
+
+/// One Taylor coefficient of the exact mean acceleration, with its error estimate.
+#[derive(Clone, Copy, Debug, serde::Serialize)]
+pub struct Term {
+    pub order: usize,
+    pub a: f64,
+    pub error: f64,
+}
+
+fn terms(s: &SeriesCoefficients) -> Vec<Term> {
+    s.terms
+        .iter()
+        .map(|&(order, a, error)| Term { order, a, error })
+        .collect()
+}
+
+/// The mean-acceleration coefficients in SI for a vehicle of rear length `l1`: a_k l1, in m,
+/// so that a_bar = (a2 l1 eps^2 + a4 l1 eps^4 + ...) omega^2 is in m/s^2 at the input's omega.
+#[derive(Clone, Debug, serde::Serialize)]
+pub struct SiCoefficients {
+    pub a2_l1: f64,
+    pub a4_l1: f64,
+    pub a6_l1: f64,
+    pub v1_a2_l1: f64,
+    pub v1_a4_l1: f64,
+    pub v1_a6_l1: f64,
+    pub meaning: &'static str,
+}
+
+pub const SI_MEANING: &str = "a_k l1 in m: the mean acceleration in m/s^2 is (a2 l1 eps^2 + a4 l1 eps^4 + a6 l1 eps^6) omega^2 with omega in rad/s (v1_*: of the forward speed v1)";
+
+impl SiCoefficients {
+    pub fn new(c: &Coefficients, l1: f64) -> Self {
+        SiCoefficients {
+            a2_l1: c.a2 * l1,
+            a4_l1: c.a4 * l1,
+            a6_l1: c.a6 * l1,
+            v1_a2_l1: c.v1_a2 * l1,
+            v1_a4_l1: c.v1_a4 * l1,
+            v1_a6_l1: c.v1_a6 * l1,
+            meaning: SI_MEANING,
+        }
+    }
+
+    /// (name, value in m) in the order printed.
+    pub fn list(&self) -> [(&'static str, f64); 6] {
+        [
+            ("a2_l1", self.a2_l1),
+            ("a4_l1", self.a4_l1),
+            ("a6_l1", self.a6_l1),
+            ("v1_a2_l1", self.v1_a2_l1),
+            ("v1_a4_l1", self.v1_a4_l1),
+            ("v1_a6_l1", self.v1_a6_l1),
+        ]
+    }
+}
+
+/// Whether the 4th-order series reverses, for v and for v1.
+#[derive(Clone, Copy, Debug, serde::Serialize)]
+pub struct Reverses {
+    pub v: bool,
+    pub v1: bool,
+}
+
+/// `coeffs --order N`: the Taylor coefficients of the exact mean acceleration of v and v1.
+#[derive(Clone, Debug, serde::Serialize)]
+pub struct CauchySeries {
+    pub v: Vec<Term>,
+    pub v1: Vec<Term>,
+    pub method: &'static str,
+    pub circle: f64,
+}
+
+/// `twistcar coeffs`: the closed-form coefficients of a vehicle about phi0.
+#[derive(Clone, Debug, serde::Serialize)]
+pub struct CoefficientsResult {
+    #[serde(flatten)]
+    pub coefficients: Coefficients,
+    pub eps0: Option<f64>,
+    pub v1_eps0: Option<f64>,
+    pub eps0_meaning: &'static str,
+    pub reverses: Reverses,
+    pub reverses_meaning: &'static str,
+    #[serde(flatten)]
+    pub at: ExpansionPoint,
+    pub parameters: Nondimensional,
+    pub parameters_si: Option<Physical>,
+    pub si: Option<SiCoefficients>,
+    pub velocity: &'static str,
+    pub mean_acceleration: &'static str,
+    pub series: Option<CauchySeries>,
+    /// The Cauchy coefficients as computed (for the text table).
+    #[serde(skip)]
+    pub cauchy: Option<(SeriesCoefficients, SeriesCoefficients)>,
+}
+
+impl CoefficientsResult {
+    /// The coefficients of `p` about `phi0`, in SI too for a dimensional vehicle, with the
+    /// exact series to `order` if asked.
+    pub fn compute(
+        p: &Nondimensional,
+        phi0: Phi0,
+        physical: Option<Physical>,
+        order: Option<usize>,
+    ) -> Result<Self, ExactError> {
+        let c = Coefficients::new(p, phi0);
+        let cauchy = match order {
+            Some(n) => Some((
+                exact::series_coefficients(p, phi0, Velocity::V, n)?,
+                exact::series_coefficients(p, phi0, Velocity::V1, n)?,
+            )),
+            None => None,
+        };
+        Ok(CoefficientsResult {
+            coefficients: c,
+            eps0: c.critical_amplitude(),
+            v1_eps0: (c.v1_a2 * c.v1_a4 < 0.0).then(|| (c.v1_a2 / c.v1_a4).abs().sqrt()),
+            eps0_meaning: "eps0 = sqrt(|a2/a4|) (eq 25), where a2 eps^2 + a4 eps^4 changes sign; null where a2 a4 >= 0 (the 4th-order series keeps its sign). v1_eps0 the same with v1_a2, v1_a4. The exact sign changes: `twistcar reversal`",
+            reverses: Reverses {
+                v: c.a2 * c.a4 < 0.0,
+                v1: c.v1_a2 * c.v1_a4 < 0.0,
+            },
+            reverses_meaning: "a2 a4 < 0: by the 4th-order series the direction of motion reverses as the amplitude grows (Fig 5b)",
+            at: phi0.into(),
+            parameters: *p,
+            parameters_si: physical,
+            si: physical.map(|v| SiCoefficients::new(&c, v.l1)),
+            velocity: "a2..d4, a6: v, the constraint-free velocity of eq (13); v1_*: rear-axle forward speed v1 = p1'.e1; units of l1 omega (time 1/omega)",
+            mean_acceleration: crate::asymptotics::MEAN_ACCELERATION,
+            series: cauchy.as_ref().map(|(v, v1)| CauchySeries {
+                v: terms(v),
+                v1: terms(v1),
+                method: "Cauchy integral of the exact mean acceleration over |eps| = circle; error: change against a circle 0.8 as large",
+                circle: v.circle,
+            }),
+            cauchy,
+        })
+    }
+}
+
+/// One amplitude of `twistcar meanacc`.
+#[derive(Clone, Debug, serde::Serialize)]
+pub struct MeanAccelerationRow {
+    pub eps: f64,
+    pub exact: f64,
+    pub exact_error: f64,
+    /// The series truncated at each order, by order.
+    pub series: BTreeMap<String, f64>,
+    pub beyond_radius: bool,
+    pub simulated: Option<f64>,
+}
+
+/// `twistcar meanacc`: the exact mean acceleration at each amplitude beside its truncated
+/// series and, if asked, simulation.
+#[derive(Clone, Debug, serde::Serialize)]
+pub struct MeanAccelerationResult {
+    pub velocity: Velocity,
+    #[serde(flatten)]
+    pub at: ExpansionPoint,
+    pub parameters: Nondimensional,
+    pub series_circle: f64,
+    pub radius_of_convergence: f64,
+    pub beyond_radius_meaning: &'static str,
+    pub rows: Vec<MeanAccelerationRow>,
+    pub mean_acceleration: &'static str,
+    /// The series' orders, in the rows' `series`.
+    #[serde(skip)]
+    pub orders: Vec<usize>,
+}
+
+impl MeanAccelerationResult {
+    /// `progress(i, n)` after amplitude i of n.
+    pub fn compute(
+        p: &Nondimensional,
+        phi0: Phi0,
+        velocity: Velocity,
+        amplitudes: &[f64],
+        order: usize,
+        simulate: bool,
+        mut progress: impl FnMut(usize, usize),
+    ) -> Result<Self, ExactError> {
+        let series = exact::series_coefficients(p, phi0, velocity, order)?;
+        let radius = exact::convergence_radius(p, phi0);
+        let coefficients: Vec<f64> = series.terms.iter().map(|&(_, a, _)| a).collect();
+        let orders: Vec<usize> = series.terms.iter().map(|t| t.0).collect();
+        let mut rows = vec![];
+        for (i, &eps) in amplitudes.iter().enumerate() {
+            progress(i + 1, amplitudes.len());
+            let exact = exact::mean_acceleration(p, phi0, eps, velocity)?;
+            rows.push(MeanAccelerationRow {
+                eps,
+                exact: exact.value,
+                exact_error: exact.error,
+                series: orders
+                    .iter()
+                    .map(|&n| (n.to_string(), series_sum(&coefficients, eps, n)))
+                    .collect(),
+                beyond_radius: eps > radius,
+                simulated: simulate
+                    .then(|| numeric_mean_acceleration(p, phi0, eps, SIMULATED_PERIODS, velocity)),
+            });
+        }
+        Ok(MeanAccelerationResult {
+            velocity,
+            at: phi0.into(),
+            parameters: *p,
+            series_circle: series.circle,
+            radius_of_convergence: radius,
+            beyond_radius_meaning: "eps beyond the series' radius of convergence (`twistcar reversal`): the truncated series diverge there as the order grows; the exact value holds",
+            rows,
+            mean_acceleration: crate::asymptotics::MEAN_ACCELERATION,
+            orders,
+        })
+    }
+}
+
+/// A complex angle where f1, f2, f3 are singular.
+#[derive(Clone, Copy, Debug, serde::Serialize)]
+pub struct Singularity {
+    pub re: f64,
+    pub im: f64,
+    pub source: SingularSource,
+}
+
+/// `twistcar reversal`: the exact sign changes of the mean acceleration, the truncated
+/// series' first roots and the series' radius of convergence.
+#[derive(Clone, Debug, serde::Serialize)]
+pub struct ReversalResult {
+    #[serde(flatten)]
+    pub at: ExpansionPoint,
+    pub velocity: Velocity,
+    pub eps_max: f64,
+    pub parameters: Nondimensional,
+    pub roots: Vec<f64>,
+    /// The smallest positive root of the series truncated at each order (by order).
+    pub estimates: BTreeMap<String, Option<f64>>,
+    pub radius: f64,
+    pub radius_source: &'static str,
+    pub analytic_within: f64,
+    pub radius_ratio_test: Option<f64>,
+    pub singular_angles: Vec<Singularity>,
+    pub coefficients: Vec<Term>,
+    /// (order, estimate) in increasing order (for the text).
+    #[serde(skip)]
+    pub estimates_by_order: Vec<(usize, Option<f64>)>,
+}
+
+impl ReversalResult {
+    pub fn compute(
+        p: &Nondimensional,
+        phi0: Phi0,
+        velocity: Velocity,
+        eps_max: f64,
+        order: usize,
+    ) -> Result<Self, ExactError> {
+        let roots = exact::reversal_amplitudes(p, phi0, velocity, eps_max)?;
+        let series = exact::series_coefficients(p, phi0, velocity, order)?;
+        let coefficients: Vec<f64> = series.terms.iter().map(|t| t.1).collect();
+        let estimates_by_order: Vec<(usize, Option<f64>)> = (2..=order / 2)
+            .map(|k| (2 * k, exact::truncated_root(&coefficients[..k])))
+            .collect();
+        Ok(ReversalResult {
+            at: phi0.into(),
+            velocity,
+            eps_max,
+            parameters: *p,
+            roots,
+            estimates: estimates_by_order
+                .iter()
+                .map(|(n, e)| (n.to_string(), *e))
+                .collect(),
+            radius: exact::convergence_radius(p, phi0),
+            radius_source: "the nearest zero of w_v^T M_b w_v; the zeros of g were removable for the mean acceleration where checked (numerically): compare radius_ratio_test",
+            analytic_within: exact::singular_distance(p, phi0),
+            radius_ratio_test: exact::ratio_radius(&series),
+            singular_angles: exact::singular_angles(p, phi0)
+                .iter()
+                .map(|a| Singularity {
+                    re: a.angle.re,
+                    im: a.angle.im,
+                    source: a.source,
+                })
+                .collect(),
+            coefficients: terms(&series),
+            estimates_by_order,
+        })
+    }
+}
