@@ -7,7 +7,7 @@
 use super::dynamics::{Accelerations, AxleRow, apply_rows, solve_with};
 use super::input::Steering;
 use super::integrator::{System, Tolerances, integrate};
-use super::state::GridRecorder;
+use super::state::{GridRecorder, within_end};
 use crate::model::dynamics::{self, Angles};
 use crate::params::Physical;
 
@@ -181,7 +181,7 @@ pub fn simulate(
     let samples = rec
         .samples
         .iter()
-        .filter(|(t, _)| *t <= t_end * (1.0 + 1e-12))
+        .filter(|(t, _)| within_end(*t, t_end))
         .map(|(t, y)| vehicle.sample(*t, y, [AxleRow::Sticking; 2]))
         .collect();
     Ok(Run {

@@ -6,7 +6,7 @@
 
 use super::input::Steering;
 use super::integrator::{IntegrationError, System, Tolerances, integrate};
-use super::state::GridRecorder;
+use super::state::{GridRecorder, within_end};
 use crate::model::reduced as emitted;
 use crate::params::Nondimensional;
 
@@ -68,7 +68,7 @@ pub fn simulate(
     let kept: Vec<&(f64, [f64; N])> = rec
         .samples
         .iter()
-        .filter(|(t, _)| *t <= t_end * (1.0 + 1e-12))
+        .filter(|(t, _)| within_end(*t, t_end))
         .collect();
     Ok(ReducedRun {
         t: kept.iter().map(|s| s.0).collect(),

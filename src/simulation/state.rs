@@ -47,6 +47,25 @@ impl<const M: usize> GridRecorder<M> {
     }
 }
 
+/// Relative slack of time comparisons: a grid time k dt or a period boundary k t_p computed by
+/// multiplication may land a rounding error on either side of a step's end or of t_end.
+pub const TIME_SLACK: f64 = 1e-12;
+
+/// The absolute slack at time `t`.
+pub fn time_slack(t: f64) -> f64 {
+    TIME_SLACK * (1.0 + t.abs())
+}
+
+/// Whether a sample at `t` belongs to a run that ends at `t_end`.
+pub fn within_end(t: f64, t_end: f64) -> bool {
+    t <= t_end * (1.0 + TIME_SLACK)
+}
+
+/// The period (0, 1, ...) that time `t` lies in.
+pub fn period_index(t: f64, period: f64) -> usize {
+    (t / period + TIME_SLACK).floor().max(0.0) as usize
+}
+
 impl<const M: usize> Observer<M> for GridRecorder<M> {
     fn step(
         &mut self,
@@ -55,7 +74,7 @@ impl<const M: usize> Observer<M> for GridRecorder<M> {
         _y: &[f64; M],
         dense: &mut dyn FnMut(f64) -> [f64; M],
     ) -> StepOutcome<M> {
-        let slack = 1e-12 * (1.0 + t_curr.abs());
+        let slack = time_slack(t_curr);
         loop {
             let t = grid_time(self.samples.len(), self.dt);
             if t > t_curr + slack {

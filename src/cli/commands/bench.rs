@@ -9,7 +9,6 @@ use crate::crosscheck::verify::{DEFAULT_EPS, verify};
 use crate::model::reduced;
 use crate::params::{Phi0, Preset};
 use crate::simulation::dynamics::{AxleRow, solve_mode};
-use crate::simulation::integrator::Tolerances;
 use crate::simulation::noskid;
 use std::hint::black_box;
 use std::time::Instant;
@@ -183,10 +182,7 @@ pub fn run(json: bool, peers: Option<Peers>) -> anyhow::Result<()> {
                 &vehicle,
                 t_end,
                 t_end / 200.0,
-                Tolerances {
-                    rtol: 1e-10,
-                    atol: 1e-12,
-                },
+                crate::results::section2::NO_SKID_TOLERANCES,
             )
             .expect("the robot's no-skid run integrates");
             let last = run.samples.last().expect("samples");

@@ -7,7 +7,7 @@ use crate::output::files::{Header, write_table};
 use crate::output::tables::{self, HybridSample};
 use crate::simulation::hybrid::{self, Friction, HybridModel, MODE_NAMES, mode_index};
 use crate::simulation::noskid::{self, Vehicle};
-use crate::simulation::state::INT_V1;
+use crate::simulation::state::{INT_V1, within_end};
 use anyhow::Context;
 
 pub fn run(o: SimulateOptions) -> anyhow::Result<()> {
@@ -139,7 +139,7 @@ fn hybrid_run(
     )?;
     let mut samples = vec![];
     let mut with_contact = vec![];
-    for r in h.samples.iter().filter(|r| r.t <= o.t_end * (1.0 + 1e-12)) {
+    for r in h.samples.iter().filter(|r| within_end(r.t, o.t_end)) {
         let rows = model.rows(r.t, r.mode).context("singular normal forces")?;
         let s = vehicle.sample(r.t, &r.y, rows);
         let e = model

@@ -9,7 +9,7 @@ use super::model::{Evaluation, HybridModel};
 use super::modes::{Axle, Mode, audit, mode_index};
 use crate::simulation::events::{Ends, Found, Open, first_event};
 use crate::simulation::integrator::{Observer, StepOutcome};
-use crate::simulation::state::N;
+use crate::simulation::state::{N, period_index, time_slack};
 
 /// A recorded state.
 #[derive(Clone, Copy, Debug)]
@@ -68,7 +68,7 @@ impl Tracker<'_> {
     fn accumulate_mode_time(&mut self, a: f64, b: f64, mode: Mode) {
         let mut t = a;
         while t < b {
-            let k = (t / self.period + 1e-12).floor() as usize;
+            let k = period_index(t, self.period);
             let end = ((k + 1) as f64 * self.period).min(b);
             if self.mode_time.len() <= k {
                 self.mode_time.resize(k + 1, [0.0; 4]);
@@ -87,7 +87,7 @@ impl Tracker<'_> {
         mode: Mode,
         dense: &mut dyn FnMut(f64) -> [f64; N],
     ) -> bool {
-        let slack = 1e-12 * (1.0 + b.abs());
+        let slack = time_slack(b);
         if self.record_samples(b, slack, mode, dense) {
             return true;
         }
@@ -245,7 +245,7 @@ impl Tracker<'_> {
     }
 
     fn note_ratio(&mut self, t: f64, k: usize, ratio: f64) {
-        let p = (t / self.period + 1e-12).floor().max(0.0) as usize;
+        let p = period_index(t, self.period);
         if self.friction_ratio.len() <= p {
             self.friction_ratio.resize(p + 1, [None; 2]);
         }
