@@ -15,41 +15,36 @@ use twistcar::scenarios::{
 };
 use twistcar::simulation::normal_forces::{Variant, normal_forces};
 
-const IDS: [&str; 33] = [
-    "table1.a2",
-    "table1.b2",
-    "table1.a4",
-    "eq20",
-    "eq21",
-    "eq24",
-    "eq12",
-    "eq13",
-    "eq14",
-    "eq15",
-    "eq16",
-    "eq17",
-    "eq26.a2",
-    "eq26.a4",
-    "sec3.3.fig5c",
-    "sec3.3.condition",
-    "table2.D",
-    "table2.D4",
-    "table2.D5",
-    "table2.D6",
-    "table2.D45",
-    "table2.D46",
-    "table2.D56",
-    "table2.D456",
-    "table3.D",
-    "table3.D4",
-    "table3.D5",
-    "table3.D6",
-    "table3.D45",
-    "table3.D46",
-    "table3.D56",
-    "table3.D456",
-    "eq29",
-];
+/// The printed formulas the report must cover: the paper's equations by number, and Tables 2
+/// and 3 once per determinant (Delta and its principal minors over the rows 4, 5, 6 of eq 31).
+fn required_ids() -> Vec<String> {
+    let mut ids: Vec<String> = [
+        "table1.a2",
+        "table1.b2",
+        "table1.a4",
+        "eq20",
+        "eq21",
+        "eq24",
+        "eq12",
+        "eq13",
+        "eq14",
+        "eq15",
+        "eq16",
+        "eq17",
+        "eq26.a2",
+        "eq26.a4",
+        "sec3.3.fig5c",
+        "sec3.3.condition",
+        "eq29",
+    ]
+    .map(String::from)
+    .to_vec();
+    let minors = ["", "4", "5", "6", "45", "46", "56", "456"];
+    for table in ["table2", "table3"] {
+        ids.extend(minors.iter().map(|m| format!("{table}.D{m}")));
+    }
+    ids
+}
 
 /// The report, computed once for all tests of this file.
 fn report() -> &'static [errata::Entry] {
@@ -64,8 +59,11 @@ fn status(id: &str) -> Status {
 #[test]
 fn report_has_every_required_id_once_and_serialises() {
     let report = report();
-    let ids: Vec<&str> = report.iter().map(|e| e.id).collect();
-    assert_eq!(ids, IDS);
+    let mut ids: Vec<&str> = report.iter().map(|e| e.id).collect();
+    ids.sort();
+    let mut required = required_ids();
+    required.sort();
+    assert_eq!(ids, required, "each required formula once, nothing else");
     let json: serde_json::Value = serde_json::to_value(report).unwrap();
     for e in json.as_array().unwrap() {
         for key in ["id", "status", "printed", "derived", "evidence"] {
@@ -331,8 +329,78 @@ fn eq12_bb_column_lacks_alpha_on_delta2() {
     }
 }
 
+/// Eqs (13)-(17), checked here without the report: eq (13)'s w_u, w_v and eq (14)'s g typed
+/// from the paper, against eq (9)'s constraint rows typed by hand (at theta = 0 the body frame
+/// is the inertial one) and against the generated null space, g and F; eq (16)'s structure and
+/// eq (17)'s symmetry by finite differences of the generated F (tests/reduced_f.rs checks F
+/// against the inertial DAE). The report must say `agrees` for each.
 #[test]
-fn eqs_13_to_17_agree() {
+fn eqs_13_to_17_hold_and_the_report_says_so() {
+    use twistcar::model::reduced;
+    let dot = |a: &[f64; 4], b: &[f64; 4]| (0..4).map(|i| a[i] * b[i]).sum::<f64>();
+    let norm = |a: &[f64; 4]| dot(a, a).sqrt();
+    let mut r = rng(13);
+    let mut checked = 0;
+    for _ in 0..200 {
+        let p = random_nondimensional(&mut r);
+        let phi: f64 = rand::Rng::random_range(&mut r, -3.0..3.0);
+        let (s, c) = phi.sin_cos();
+        let (a, b1) = (p.alpha, p.beta1);
+        let g = (a - c).powi(2) + (1.0 + b1 * b1) * s * s;
+        if g < 1e-3 {
+            continue;
+        }
+        let w_v = [c - a, b1 * s, s, 0.0];
+        let w_u = [-a * s * (1.0 + b1 * b1), -a * b1 * (a - c), -a * (a - c), g];
+        // eq (13): orthogonal, and both annihilated by the constraints of eq (9)
+        assert!(dot(&w_u, &w_v).abs() < 1e-12 * norm(&w_u) * norm(&w_v));
+        for row in paper_constraint_rows(&[0.0, 0.0, 0.0, phi], &p.to_physical_unit()) {
+            for w in [&w_u, &w_v] {
+                assert!(dot(&row, w).abs() < 1e-12 * norm(&row) * norm(w), "phi = {phi}");
+            }
+        }
+        // the generated S spans the same plane: each printed vector is its own projection
+        let sm = reduced::null_space(phi, &p);
+        let col = |j: usize| [sm[0][j], sm[1][j], sm[2][j], sm[3][j]];
+        let (s_u, s_v) = (col(0), col(1));
+        for w in [&w_u, &w_v] {
+            let gram = [
+                [dot(&s_u, &s_u), dot(&s_u, &s_v)],
+                [dot(&s_u, &s_v), dot(&s_v, &s_v)],
+            ];
+            let rhs = [dot(&s_u, w), dot(&s_v, w)];
+            let det = gram[0][0] * gram[1][1] - gram[0][1] * gram[1][0];
+            let x = (rhs[0] * gram[1][1] - rhs[1] * gram[0][1]) / det;
+            let y = (gram[0][0] * rhs[1] - gram[1][0] * rhs[0]) / det;
+            let residual: Vec<f64> = (0..4).map(|i| w[i] - x * s_u[i] - y * s_v[i]).collect();
+            let size = residual.iter().fold(0f64, |m, e| m.max(e.abs()));
+            assert!(size < 1e-10 * norm(w), "phi = {phi}: {residual:?}");
+        }
+        // eq (14): phi' = g u; eq (15): the v direction does not move phi, so tau drops out
+        assert!(rel(reduced::g(phi, &p), g) < 1e-12, "phi = {phi}");
+        assert_eq!(s_v[3], 0.0);
+        // eq (16): F linear in v and phi'', quadratic in phi', zero at rest in phi
+        let f = |v: f64, phi: f64, phid: f64, phidd: f64| reduced::reduced_f(v, phi, phid, phidd, &p);
+        let (v, phid, phidd) = (0.7, -0.4, 0.9);
+        let f0 = f(v, phi, phid, phidd);
+        let scale = f0.abs().max(f(1.0, phi, 1.0, 1.0).abs()).max(1e-300);
+        let h = 0.5;
+        let curvature = |d: &dyn Fn(f64) -> f64| (d(h) - 2.0 * d(0.0) + d(-h)).abs() / scale;
+        assert!(curvature(&|e| f(v + e, phi, phid, phidd)) < 1e-9);
+        assert!(curvature(&|e| f(v, phi, phid, phidd + e)) < 1e-9);
+        let cubic = (f(v, phi, phid + 2.0 * h, phidd) - 3.0 * f(v, phi, phid + h, phidd)
+            + 3.0 * f0
+            - f(v, phi, phid - h, phidd))
+        .abs();
+        assert!(cubic < 1e-9 * scale);
+        assert_eq!(f(v, phi, 0.0, 0.0), 0.0);
+        // eq (17): even about phi = 0 and about phi = pi
+        assert!(rel(f(v, -phi, -phid, -phidd), f0) < 1e-9 || (f0.abs() < 1e-12));
+        let mirrored = f(v, 2.0 * std::f64::consts::PI - phi, -phid, -phidd);
+        assert!(rel(mirrored, f0) < 1e-9 || (f0.abs() < 1e-12));
+        checked += 1;
+    }
+    assert!(checked > 150, "{checked} angles away from g = 0");
     for id in ["eq13", "eq14", "eq15", "eq16", "eq17"] {
         assert_eq!(status(id), Status::Agrees, "{id}");
     }
