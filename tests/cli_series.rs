@@ -5,22 +5,8 @@ use common::cli::*;
 #[test]
 fn coeffs_json_reports_the_coefficients_under_their_names() {
     use twistcar::asymptotics::coefficients::Coefficients;
-    use twistcar::params::{Nondimensional, Phi0};
-    let value = |name: &str| {
-        let i = ROBOT
-            .iter()
-            .position(|a| *a == format!("--{name}"))
-            .unwrap();
-        ROBOT[i + 1].parse::<f64>().unwrap()
-    };
-    let p = Nondimensional {
-        alpha: value("alpha"),
-        beta1: value("beta1"),
-        beta2: value("beta2"),
-        eta1: value("eta1"),
-        eta2: value("eta2"),
-        kappa: value("kappa"),
-    };
+    use twistcar::params::Phi0;
+    let p = robot_parameters();
     for (phi0, label) in [(Phi0::Zero, "0"), (Phi0::Pi, "pi")] {
         let mut args = vec!["coeffs"];
         args.extend(ROBOT);
@@ -94,49 +80,42 @@ fn presets_and_dimensional_flags_agree() {
     }
 }
 
+/// Each minor under its name, against nalgebra's determinant of eq (31)'s A assembled from M
+/// and W with the named rows and columns removed (not the closed forms `dets` prints).
 #[test]
-fn dets_json_has_every_minor() {
+fn dets_json_gives_each_minor_under_its_name() {
+    use twistcar::crosscheck::errata::numeric_minor;
     let mut args = vec!["dets"];
     args.extend(ROBOT);
     args.extend(["--phi", "0.4", "--json"]);
     let v = json(&args);
+    let p = robot_parameters();
+    assert_eq!(v["phi"].as_f64(), Some(0.4));
     for key in ["D", "D4", "D5", "D6", "D45", "D46", "D56", "D456"] {
-        assert!(v[key].as_f64().is_some_and(f64::is_finite), "{key}");
+        let removed: Vec<usize> = key[1..]
+            .chars()
+            .map(|c| c.to_digit(10).unwrap() as usize)
+            .collect();
+        let expected = numeric_minor(0.4, &p, &removed);
+        let got = v[key].as_f64().unwrap();
+        assert!(
+            (got - expected).abs() <= 1e-9 * expected.abs(),
+            "{key}: {got} vs {expected}"
+        );
     }
 }
 
+/// `errata --json` is the report `twistcar figures` writes (`figures/errata.json`, which
+/// tests/figures.rs compares with a fresh run), entry for entry.
 #[test]
-fn errata_json_lists_the_required_ids() {
+fn errata_json_is_the_committed_report() {
     let v = json(&["errata", "--json"]);
-    let ids: Vec<&str> = v
-        .as_array()
-        .unwrap()
-        .iter()
-        .map(|e| e["id"].as_str().unwrap())
-        .collect();
-    for id in [
-        "table1.a2",
-        "eq12",
-        "eq13",
-        "eq14",
-        "eq15",
-        "eq16",
-        "eq17",
-        "table3.D",
-        "table3.D4",
-        "table3.D5",
-        "table3.D6",
-        "table3.D45",
-        "table3.D46",
-        "table3.D56",
-        "table3.D456",
-        "eq29",
-        "sec3.3.fig5c",
-        "sec3.3.condition",
-    ] {
-        assert!(ids.contains(&id), "{id} missing from {ids:?}");
-    }
-    assert_eq!(ids.len(), 33);
+    let committed: serde_json::Value = serde_json::from_str(
+        &std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/figures/errata.json"))
+            .unwrap(),
+    )
+    .unwrap();
+    assert_eq!(v, committed);
 }
 
 #[test]
@@ -170,7 +149,7 @@ fn verify_json_has_the_contract_keys_and_good_slopes() {
 }
 
 #[test]
-fn meanacc_and_reversal_json_have_the_contract_keys() {
+fn meanacc_and_reversal_json_agree_with_independent_paths() {
     let landshark = [
         "--preset",
         "landshark",
@@ -202,10 +181,36 @@ fn meanacc_and_reversal_json_have_the_contract_keys() {
             assert!(row["series"][order].as_f64().is_some(), "{row}");
         }
     }
+    // the Cauchy series to order 4 against the closed forms a2, a4 (an independent path)
+    use twistcar::asymptotics::coefficients::Coefficients;
+    use twistcar::asymptotics::{exact, reversal::Velocity};
+    use twistcar::params::Phi0;
+    let p = twistcar::scenarios::landshark(0.57, 1.8);
+    let c = Coefficients::new(&p, Phi0::Pi);
+    for row in rows {
+        let eps = row["eps"].as_f64().unwrap();
+        let closed = c.a2 * eps.powi(2) + c.a4 * eps.powi(4);
+        let cauchy = row["series"]["4"].as_f64().unwrap();
+        assert!((cauchy - closed).abs() < 1e-8 * closed.abs(), "{row}");
+    }
     let r = json(&[&["reversal"][..], &landshark, &["--order", "8", "--json"]].concat());
     let roots = r["roots"].as_array().unwrap();
     assert_eq!(roots.len(), 1, "{r}");
-    for order in ["4", "6", "8"] {
+    // the root is a sign change of the library's exact mean acceleration
+    let root = roots[0].as_f64().unwrap();
+    let at = |e: f64| {
+        exact::mean_acceleration(&p, Phi0::Pi, e, Velocity::V)
+            .unwrap()
+            .value
+    };
+    assert!(at(root - 1e-6) * at(root + 1e-6) < 0.0, "root {root}");
+    // the order-4 estimate is eq (25)'s eps0 with the closed forms
+    let eps0 = r["estimates"]["4"].as_f64().unwrap();
+    assert!(
+        (eps0 - c.critical_amplitude().unwrap()).abs() < 1e-6 * eps0,
+        "{r}"
+    );
+    for order in ["6", "8"] {
         assert!(r["estimates"][order].as_f64().is_some(), "{r}");
     }
     assert!(r["radius"].as_f64().unwrap() > roots[0].as_f64().unwrap());

@@ -356,7 +356,10 @@ fn eqs_13_to_17_hold_and_the_report_says_so() {
         assert!(dot(&w_u, &w_v).abs() < 1e-12 * norm(&w_u) * norm(&w_v));
         for row in paper_constraint_rows(&[0.0, 0.0, 0.0, phi], &p.to_physical_unit()) {
             for w in [&w_u, &w_v] {
-                assert!(dot(&row, w).abs() < 1e-12 * norm(&row) * norm(w), "phi = {phi}");
+                assert!(
+                    dot(&row, w).abs() < 1e-12 * norm(&row) * norm(w),
+                    "phi = {phi}"
+                );
             }
         }
         // the generated S spans the same plane: each printed vector is its own projection
@@ -380,7 +383,8 @@ fn eqs_13_to_17_hold_and_the_report_says_so() {
         assert!(rel(reduced::g(phi, &p), g) < 1e-12, "phi = {phi}");
         assert_eq!(s_v[3], 0.0);
         // eq (16): F linear in v and phi'', quadratic in phi', zero at rest in phi
-        let f = |v: f64, phi: f64, phid: f64, phidd: f64| reduced::reduced_f(v, phi, phid, phidd, &p);
+        let f =
+            |v: f64, phi: f64, phid: f64, phidd: f64| reduced::reduced_f(v, phi, phid, phidd, &p);
         let (v, phid, phidd) = (0.7, -0.4, 0.9);
         let f0 = f(v, phi, phid, phidd);
         let scale = f0.abs().max(f(1.0, phi, 1.0, 1.0).abs()).max(1e-300);

@@ -51,6 +51,20 @@ pub const ROBOT: [&str; 12] = [
     "0.0833", "--kappa", "0.1",
 ];
 
+/// The vehicle of [`ROBOT`]'s flags.
+pub fn robot_parameters() -> twistcar::params::Nondimensional {
+    let value = |name: &str| {
+        let i = ROBOT
+            .iter()
+            .position(|a| *a == format!("--{name}"))
+            .unwrap();
+        ROBOT[i + 1].parse::<f64>().unwrap()
+    };
+    twistcar::params::Nondimensional::from_values(
+        twistcar::params::Nondimensional::NAMES.map(value),
+    )
+}
+
 /// `args` fails with one error line that names every flag of `missing`, and not `given`.
 pub fn assert_names_missing(args: &[&str], missing: &[&str], given: &str) {
     let r = twistcar(args);
