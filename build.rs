@@ -31,6 +31,14 @@ fn derive() {
             std::fs::write(&path, contents).unwrap();
         }
     }
+    // the derivation's unit test (tests/derivation.rs) compares this with its committed fixture
+    let fixture = out.join("../fixture");
+    std::fs::create_dir_all(&fixture).unwrap();
+    std::fs::write(
+        fixture.join("cart_pendulum.rs"),
+        derivation::fixture::cart_pendulum(),
+    )
+    .unwrap();
     // Not part of the generated sources (it varies from run to run).
     std::fs::write(
         out.join("../derivation_seconds.txt"),

@@ -3212,93 +3212,11 @@ pub fn v4_terms_phi0_pi(p: &Nondimensional) -> [FourierTerm; 4] {
         },
     ]
 }
-/// a2 about phi0 = pi with beta2 = 1/2 (the case of eq 24); nondimensional (eq 10).
-#[allow(unused_variables, clippy::all)]
-#[inline]
-pub fn a2_beta2_half_phi0_pi(p: &Nondimensional) -> f64 {
-    let Nondimensional { alpha, beta1, beta2, eta1, eta2, kappa } = *p;
-    let t0 = alpha + 1.0;
-    let t0 = t0 * t0 * t0;
-    let t0 = 1.0 / t0;
-    let t1 = kappa + 1.0;
-    let t1 = 1.0 / t1;
-    let t2 = 4.0 * alpha;
-    let o0 = (-4.0) * beta1;
-    let t2 = t2 + o0;
-    let o0 = beta1 * t2;
-    let t2 = (-4.0) * eta1;
-    let t4 = 4.0 * eta2;
-    let t4 = 1.0 + t4;
-    let t4 = alpha * t4;
-    let t4 = (-2.0) + t4;
-    let t4 = kappa * t4;
-    let t2 = o0 + t2 + t4;
-    let o0 = (-(1.0 / 8.0)) * alpha * t0 * t1 * t2;
-    o0
-}
-/// `a2_beta2_half_phi0_pi` as plain text.
+/// a2 about phi0 = pi with beta2 = 1/2 (the case of eq 24), as plain text; nondimensional (eq 10).
 pub const A2_BETA2_HALF_PHI0_PI_TEXT: &str = "alpha * (4 * eta1 + 2 * kappa + 4 * beta1^2 - alpha * (4 * beta1 + kappa + 4 * eta2 * kappa)) / (8 * (1 + alpha)^3 * (1 + kappa))";
-/// v1_a2 about phi0 = pi with beta2 = 1/2 (the case of eq 24); nondimensional (eq 10).
-#[allow(unused_variables, clippy::all)]
-#[inline]
-pub fn v1_a2_beta2_half_phi0_pi(p: &Nondimensional) -> f64 {
-    let Nondimensional { alpha, beta1, beta2, eta1, eta2, kappa } = *p;
-    let t0 = alpha + 1.0;
-    let t0 = t0 * t0;
-    let t0 = 1.0 / t0;
-    let t1 = kappa + 1.0;
-    let t1 = 1.0 / t1;
-    let t2 = 4.0 * alpha;
-    let o0 = (-4.0) * beta1;
-    let t2 = t2 + o0;
-    let o0 = beta1 * t2;
-    let t2 = (-4.0) * eta1;
-    let t4 = 4.0 * eta2;
-    let t4 = 1.0 + t4;
-    let t4 = alpha * t4;
-    let t4 = (-2.0) + t4;
-    let t4 = kappa * t4;
-    let t2 = o0 + t2 + t4;
-    let o0 = (1.0 / 8.0) * alpha * t0 * t1 * t2;
-    o0
-}
-/// `v1_a2_beta2_half_phi0_pi` as plain text.
+/// v1_a2 about phi0 = pi with beta2 = 1/2 (the case of eq 24), as plain text; nondimensional (eq 10).
 pub const V1_A2_BETA2_HALF_PHI0_PI_TEXT: &str = "-alpha * (4 * eta1 + 2 * kappa + 4 * beta1^2 - alpha * (4 * beta1 + kappa + 4 * eta2 * kappa)) / (8 * (1 + alpha)^2 * (1 + kappa))";
-/// Landshark a2 about phi0 = pi: eta1 = eta2 = 1, beta1 = beta2 = 0 (eq 26); nondimensional (eq 10).
-#[allow(unused_variables, clippy::all)]
-#[inline]
-pub fn landshark_a2_phi0_pi(p: &Nondimensional) -> f64 {
-    let Nondimensional { alpha, beta1, beta2, eta1, eta2, kappa } = *p;
-    let o0 = alpha * kappa;
-    let o0 = (-1.0) + o0;
-    let t1 = alpha + 1.0;
-    let t1 = t1 * t1 * t1;
-    let t1 = 1.0 / t1;
-    let t2 = kappa + 1.0;
-    let t2 = 1.0 / t2;
-    let o0 = (-(1.0 / 2.0)) * alpha * o0 * t1 * t2;
-    o0
-}
-/// `landshark_a2_phi0_pi` as plain text.
+/// Landshark a2 about phi0 = pi: eta1 = eta2 = 1, beta1 = beta2 = 0 (eq 26), as plain text; nondimensional (eq 10).
 pub const LANDSHARK_A2_PHI0_PI_TEXT: &str = "alpha * (1 - alpha * kappa) / (2 * (1 + alpha)^3 * (1 + kappa))";
-/// Landshark a4 about phi0 = pi: eta1 = eta2 = 1, beta1 = beta2 = 0 (eq 26); nondimensional (eq 10).
-#[allow(unused_variables, clippy::all)]
-#[inline]
-pub fn landshark_a4_phi0_pi(p: &Nondimensional) -> f64 {
-    let Nondimensional { alpha, beta1, beta2, eta1, eta2, kappa } = *p;
-    let o0 = alpha * alpha;
-    let t1 = alpha + 1.0;
-    let t2 = t1 * t1;
-    let t1 = t1 * t2 * t2;
-    let t2 = 1.0 / t1;
-    let t1 = kappa + 1.0;
-    let t1 = 1.0 / t1;
-    let t3 = 4.0 * alpha;
-    let t3 = (-1.0) + t3;
-    let t3 = kappa * t3;
-    let t3 = alpha + (-4.0) + t3;
-    let o0 = (-(1.0 / 16.0)) * o0 * t2 * t1 * t3;
-    o0
-}
-/// `landshark_a4_phi0_pi` as plain text.
+/// Landshark a4 about phi0 = pi: eta1 = eta2 = 1, beta1 = beta2 = 0 (eq 26), as plain text; nondimensional (eq 10).
 pub const LANDSHARK_A4_PHI0_PI_TEXT: &str = "alpha^2 * (4 + kappa - alpha * (1 + 4 * kappa)) / (16 * (1 + alpha)^5 * (1 + kappa))";

@@ -3,7 +3,6 @@
 // Nondimensional body-frame model (theta = 0) and the reduced ODE v' = F(v, phi, phi', phi'').
 
 use crate::params::Nondimensional;
-use num_complex::Complex64;
 /// Body-frame inertia matrix M_b(phi) = M(theta = 0) of eq (12), nondimensional (eq 10).
 #[allow(unused_variables, clippy::all)]
 #[inline]
@@ -181,13 +180,51 @@ pub fn g(phi: f64, p: &Nondimensional) -> f64 {
     let o0 = 1.0 + t0 + t1;
     o0
 }
-/// (f1, f2, f3)(phi) of eq (16): F = f1 phi'' + f2 phi'^2 + f3 phi' v, with v the velocity
-/// coordinate of eq (13) along w_v. Nondimensional (eq 10); the closed forms are in closed_forms.md.
+/// (a, b, d) with g(phi) of eq (14) = a cos^2 phi + b cos phi + d.
 #[allow(unused_variables, clippy::all)]
 #[inline]
-pub fn f_coefficients(phi: f64, p: &Nondimensional) -> [f64; 3] {
+pub fn g_cos_quadratic(p: &Nondimensional) -> [f64; 3] {
     let Nondimensional { alpha, beta1, beta2, eta1, eta2, kappa } = *p;
-    let (sphi, cphi) = crate::model::sin_cos(phi);
+    let o2 = beta1 * beta1;
+    let o0 = -o2;
+    let o1 = (-2.0) * alpha;
+    let t3 = alpha * alpha;
+    let o2 = 1.0 + o2 + t3;
+    [o0, o1, o2]
+}
+/// (a, b, d) with w_v^T M_b w_v, the denominator of F (eq 16), = a cos^2 phi + b cos phi + d.
+#[allow(unused_variables, clippy::all)]
+#[inline]
+pub fn inertia_cos_quadratic(p: &Nondimensional) -> [f64; 3] {
+    let Nondimensional { alpha, beta1, beta2, eta1, eta2, kappa } = *p;
+    let o2 = beta1 * beta1;
+    let o2 = eta1 + o2;
+    let o0 = -o2;
+    let t2 = alpha * alpha;
+    let t3 = beta2 * beta2;
+    let t3 = eta2 + t3;
+    let o1 = -t3;
+    let o1 = 1.0 + o1;
+    let o1 = kappa * t2 * o1;
+    let o0 = 1.0 + o0 + o1;
+    let o1 = alpha * kappa;
+    let o1 = alpha + o1;
+    let o1 = (-2.0) * o1;
+    let t3 = t2 * t3;
+    let t3 = 1.0 + t3;
+    let t3 = kappa * t3;
+    let o2 = o2 + t2 + t3;
+    [o0, o1, o2]
+}
+/// (f1, f2, f3) of eq (16) at an angle given by its cos and sin, real or complex.
+#[allow(unused_variables, clippy::all)]
+#[inline]
+pub fn f_coefficients_at<T: crate::model::Number>(
+    cphi: T,
+    sphi: T,
+    p: &Nondimensional,
+) -> [T; 3] {
+    let Nondimensional { alpha, beta1, beta2, eta1, eta2, kappa } = *p;
     let t0 = beta1 * beta1;
     let t1 = cphi * t0;
     let t2 = 2.0 * alpha;
@@ -197,7 +234,7 @@ pub fn f_coefficients(phi: f64, p: &Nondimensional) -> [f64; 3] {
     let o2 = 1.0 + t0 + o1;
     let o2 = -o2;
     let t3 = t3 + o2;
-    let o2 = 1.0 / t3;
+    let o2 = crate::model::Number::recip(t3);
     let t6 = eta2 * kappa;
     let t7 = -kappa;
     let t8 = beta2 * beta2;
@@ -217,11 +254,11 @@ pub fn f_coefficients(phi: f64, p: &Nondimensional) -> [f64; 3] {
     let o0 = kappa + o0 + t15;
     let t15 = -o0;
     let o0 = t2 + t15;
-    let t2 = 1.0 / o0;
-    let t15 = alpha * t1 * t9;
+    let t2 = crate::model::Number::recip(o0);
+    let t15 = t1 * alpha * t9;
     let o0 = -eta1;
     let t1 = kappa * t0;
-    let t9 = 1.0 + t10 + t15 + o0 + t1;
+    let t9 = t15 + (1.0 + t10) + o0 + t1;
     let t1 = cphi * t9;
     let o0 = t0 * t8;
     let t15 = t14 + o0;
@@ -230,9 +267,9 @@ pub fn f_coefficients(phi: f64, p: &Nondimensional) -> [f64; 3] {
     let t14 = alpha * o0;
     let t15 = t1 + t14;
     let t9 = sphi * t2;
-    let o0 = alpha * o2 * t15 * t9;
+    let o0 = o2 * alpha * t15 * t9;
     let t1 = t3 * t3;
-    let t14 = 1.0 / t1;
+    let t14 = crate::model::Number::recip(t1);
     let o2 = t0 * t10;
     let t15 = beta2 * kappa;
     let t3 = t0 * t15;
@@ -283,7 +320,7 @@ pub fn f_coefficients(phi: f64, p: &Nondimensional) -> [f64; 3] {
     let t21 = t0 * t21;
     let t18 = 1.0 + t18 + t20 + t21;
     let t20 = t0 * t18;
-    let t21 = eta1 + (-1.0) + o2 + t17 + t20;
+    let t21 = o2 + (eta1 + (-1.0)) + t17 + t20;
     let t18 = cphi * t21;
     let o2 = beta1 * t16;
     let t17 = (-1.0) + o2;
@@ -330,7 +367,7 @@ pub fn f_coefficients(phi: f64, p: &Nondimensional) -> [f64; 3] {
     let t6 = t19 + o2 + t1;
     let t16 = t0 * t6;
     let t18 = t7 + t17 + t3 + t16;
-    let o1 = alpha * t2 * t14 * t18;
+    let o1 = t2 * alpha * t14 * t18;
     let t20 = beta1 + t15;
     let t21 = -t20;
     let t8 = t13 + t21;
@@ -338,6 +375,14 @@ pub fn f_coefficients(phi: f64, p: &Nondimensional) -> [f64; 3] {
     let t1 = t12 + t10;
     let o2 = t9 * t1;
     [o0, o1, o2]
+}
+/// (f1, f2, f3)(phi) of eq (16): F = f1 phi'' + f2 phi'^2 + f3 phi' v, with v the velocity
+/// coordinate of eq (13) along w_v. Nondimensional (eq 10); the closed forms are in closed_forms.md.
+#[allow(unused_variables, clippy::all)]
+#[inline]
+pub fn f_coefficients(phi: f64, p: &Nondimensional) -> [f64; 3] {
+    let (sphi, cphi) = crate::model::sin_cos(phi);
+    f_coefficients_at(cphi, sphi, p)
 }
 /// f1(phi) of eq (16): the coefficient of phi'' in F.
 #[allow(unused_variables, clippy::all)]
@@ -380,187 +425,24 @@ pub fn forward_speed_uv(phi: f64, u: f64, v: f64, p: &Nondimensional) -> f64 {
     let o0 = o0 + t1;
     o0
 }
-/// c_v(phi) = dv1/dv: v1 = c_u(phi) u + c_v(phi) v is linear in (u, v) (eq 13).
+/// c_v = dv1/dv at an angle given by its cos and sin, real or complex: v1 = c_u(phi) u + c_v(phi) v is
+/// linear in (u, v) (eq 13).
+#[allow(unused_variables, clippy::all)]
+#[inline]
+pub fn forward_speed_per_v_at<T: crate::model::Number>(
+    cphi: T,
+    sphi: T,
+    p: &Nondimensional,
+) -> T {
+    let Nondimensional { alpha, beta1, beta2, eta1, eta2, kappa } = *p;
+    let o0 = -alpha;
+    let o0 = cphi + o0;
+    o0
+}
+/// c_v(phi) = dv1/dv of [`forward_speed_per_v_at`] at a real angle.
 #[allow(unused_variables, clippy::all)]
 #[inline]
 pub fn forward_speed_per_v(phi: f64, p: &Nondimensional) -> f64 {
-    let Nondimensional { alpha, beta1, beta2, eta1, eta2, kappa } = *p;
     let (sphi, cphi) = crate::model::sin_cos(phi);
-    let o0 = -alpha;
-    let o0 = cphi + o0;
-    o0
-}
-/// (f1, f2, f3) of eq (16) at a complex angle given by its cos and sin: the expressions of [`f_coefficients`],
-/// for the analytic continuation of the mean acceleration (`asymptotics::exact`).
-#[allow(unused_variables, clippy::all)]
-#[inline]
-pub fn f_coefficients_complex(
-    cphi: Complex64,
-    sphi: Complex64,
-    p: &Nondimensional,
-) -> [Complex64; 3] {
-    let Nondimensional { alpha, beta1, beta2, eta1, eta2, kappa } = *p;
-    let t0 = beta1 * beta1;
-    let t1 = cphi * t0;
-    let t2 = 2.0 * alpha;
-    let t3 = t1 + t2;
-    let t3 = cphi * t3;
-    let o1 = alpha * alpha;
-    let o2 = 1.0 + t0 + o1;
-    let o2 = -o2;
-    let t3 = t3 + o2;
-    let o2 = 1.0 / t3;
-    let t6 = eta2 * kappa;
-    let t7 = -kappa;
-    let t8 = beta2 * beta2;
-    let t8 = kappa * t8;
-    let t8 = t6 + t8;
-    let t9 = t7 + t8;
-    let t10 = o1 * t9;
-    let o0 = eta1 + t0;
-    let t12 = (-1.0) + t10 + o0;
-    let t12 = cphi * t12;
-    let t13 = kappa + 1.0;
-    let t2 = t2 * t13;
-    let t2 = t12 + t2;
-    let t2 = cphi * t2;
-    let t14 = 1.0 + t8;
-    let t15 = o1 * t14;
-    let o0 = kappa + o0 + t15;
-    let t15 = -o0;
-    let o0 = t2 + t15;
-    let t2 = 1.0 / o0;
-    let t15 = alpha * t1 * t9;
-    let o0 = -eta1;
-    let t1 = kappa * t0;
-    let t9 = 1.0 + t10 + t15 + o0 + t1;
-    let t1 = cphi * t9;
-    let o0 = t0 * t8;
-    let t15 = t14 + o0;
-    let t9 = -t15;
-    let o0 = eta1 + kappa + t9;
-    let t14 = alpha * o0;
-    let t15 = t1 + t14;
-    let t9 = sphi * t2;
-    let o0 = alpha * o2 * t15 * t9;
-    let t1 = t3 * t3;
-    let t14 = 1.0 / t1;
-    let o2 = t0 * t10;
-    let t15 = beta2 * kappa;
-    let t3 = t0 * t15;
-    let t1 = 1.0 + t3;
-    let t10 = -t1;
-    let t3 = eta1 + t10;
-    let t1 = t0 * t3;
-    let t10 = o2 + t1;
-    let t3 = cphi * t10;
-    let t1 = 2.0 * kappa;
-    let o2 = (-2.0) * t8;
-    let t10 = t1 + o2;
-    let o2 = t0 * o1 * t10;
-    let t10 = kappa + (-1.0);
-    let t10 = beta1 * t10;
-    let t10 = 1.0 + t10;
-    let t10 = beta1 * t10;
-    let t16 = (-3.0) * t15;
-    let t17 = (-2.0) * eta1;
-    let t18 = 3.0 * kappa;
-    let t10 = 1.0 + t10 + t16 + t17 + t18;
-    let t16 = t0 * t10;
-    let t17 = o2 + t16;
-    let t18 = alpha * t17;
-    let t10 = t3 + t18;
-    let o2 = cphi * t10;
-    let t16 = -beta1;
-    let t17 = (-3.0) * kappa;
-    let t3 = t15 + t17;
-    let t18 = (-2.0) + t16 + t3;
-    let t10 = beta1 * t18;
-    let t17 = 2.0 + t10;
-    let t16 = beta1 * t17;
-    let t18 = (-2.0) * kappa;
-    let t10 = t15 + t18;
-    let t17 = beta2 * t10;
-    let t10 = eta1 + 1.0;
-    let t19 = -t10;
-    let t20 = -t8;
-    let t20 = kappa + t20;
-    let t20 = o1 * t20;
-    let t19 = kappa + t19;
-    let t16 = t6 + t16 + t17 + t20 + t19;
-    let t17 = o1 * t16;
-    let t20 = 2.0 * t15;
-    let t16 = 1.0 + t7;
-    let t21 = t20 + t16;
-    let t21 = t0 * t21;
-    let t18 = 1.0 + t18 + t20 + t21;
-    let t20 = t0 * t18;
-    let t21 = eta1 + (-1.0) + o2 + t17 + t20;
-    let t18 = cphi * t21;
-    let o2 = beta1 * t16;
-    let t17 = (-1.0) + o2;
-    let t20 = beta1 * t17;
-    let t21 = 3.0 * t15;
-    let o2 = 2.0 * t10;
-    let t17 = t20 + t21 + o2;
-    let t10 = beta1 * t17;
-    let o2 = (-1.0) + t10;
-    let t20 = beta1 * o2;
-    let t21 = 1.0 + t15;
-    let t17 = 3.0 * t21;
-    let t10 = 2.0 * t8;
-    let o2 = t16 + t10;
-    let t10 = beta1 * o2;
-    let t16 = (-3.0) + t10;
-    let o2 = beta1 * t16;
-    let t10 = 1.0 + t3 + o2;
-    let t16 = o1 * t10;
-    let t3 = t7 + t20 + t17 + t16;
-    let o2 = alpha * t3;
-    let t10 = t18 + o2;
-    let t7 = cphi * t10;
-    let t16 = eta1 + t15;
-    let t17 = -t16;
-    let t20 = kappa + t15;
-    let t3 = beta2 * t20;
-    let o2 = t6 + t3;
-    let t18 = 1.0 + o2;
-    let t10 = -t18;
-    let t16 = beta1 + kappa + t10;
-    let t20 = beta1 * t16;
-    let t3 = 1.0 + t20;
-    let t6 = beta1 * t3;
-    let t18 = -o2;
-    let t10 = beta1 + t8;
-    let t16 = o1 * t10;
-    let t20 = eta1 + (-2.0) + t1 + t6 + t18 + t16;
-    let t3 = o1 * t20;
-    let o2 = (-2.0) * t15;
-    let t8 = -t21;
-    let t10 = kappa + t8;
-    let t1 = t0 * t10;
-    let t6 = t19 + o2 + t1;
-    let t16 = t0 * t6;
-    let t18 = t7 + t17 + t3 + t16;
-    let o1 = alpha * t2 * t14 * t18;
-    let t20 = beta1 + t15;
-    let t21 = -t20;
-    let t8 = t13 + t21;
-    let t10 = alpha * t8;
-    let t1 = t12 + t10;
-    let o2 = t9 * t1;
-    [o0, o1, o2]
-}
-/// [`forward_speed_per_v`] at a complex angle given by its cos and sin.
-#[allow(unused_variables, clippy::all)]
-#[inline]
-pub fn forward_speed_per_v_complex(
-    cphi: Complex64,
-    sphi: Complex64,
-    p: &Nondimensional,
-) -> Complex64 {
-    let Nondimensional { alpha, beta1, beta2, eta1, eta2, kappa } = *p;
-    let o0 = -alpha;
-    let o0 = cphi + o0;
-    o0
+    forward_speed_per_v_at(cphi, sphi, p)
 }

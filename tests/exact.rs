@@ -213,7 +213,7 @@ fn the_singular_angles_are_poles_of_f1_f2_f3() {
         {
             let near = |d: f64| {
                 let phi = z + Complex64::new(d, 0.0);
-                let f = twistcar::model::reduced::f_coefficients_complex(phi.cos(), phi.sin(), &p);
+                let f = twistcar::model::reduced::f_coefficients_at(phi.cos(), phi.sin(), &p);
                 f.iter().map(|x| x.norm()).fold(0.0, f64::max)
             };
             // 1/distance growth: ten times closer, at least five times larger
@@ -241,7 +241,7 @@ fn the_robots_zeros_of_g_are_removable_for_the_mean_acceleration() {
     assert!(g_distance < circle && circle < radius);
     let inside = exact::series_coefficients(&p, Phi0::Zero, Velocity::V, 8).unwrap();
     let around = exact::cauchy_on_circle(&p, Phi0::Zero, Velocity::V, 8, circle, 0.5).unwrap();
-    for (t, a) in inside.terms.iter().zip(&around) {
+    for (t, (a, _)) in inside.terms.iter().zip(&around) {
         assert!(
             (t.1 - a).abs() <= 1e-9 * t.1.abs() + 10.0 * t.2,
             "order {}: inside {} around {a}",
@@ -250,7 +250,7 @@ fn the_robots_zeros_of_g_are_removable_for_the_mean_acceleration() {
         );
     }
     let beyond = exact::cauchy_on_circle(&p, Phi0::Zero, Velocity::V, 2, 1.3, 0.5).unwrap();
-    assert!((beyond[0] - inside.terms[0].1).abs() > 0.01 * inside.terms[0].1.abs());
+    assert!((beyond[0].0 - inside.terms[0].1).abs() > 0.01 * inside.terms[0].1.abs());
     // about both expansion points the ratio test finds the zero of w_v^T M_b w_v, not the
     // nearer zero of g
     for phi0 in [Phi0::Zero, Phi0::Pi] {

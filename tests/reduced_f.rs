@@ -154,3 +154,28 @@ fn f_is_even_about_both_symmetric_configurations() {
         }
     }
 }
+
+/// The build step's quadratics in cos phi of g (eq 14) and of w_v^T M_b w_v (the denominator of
+/// eq 16), against those quantities assembled here from eq (7)'s M typed from the paper (at
+/// theta = 0, l1 = m1 = 1) and eq (13)'s printed w_v and g.
+#[test]
+fn the_emitted_denominator_quadratics_are_g_and_the_inertia_along_w_v() {
+    let mut r = rng(16);
+    for _ in 0..200 {
+        let p = random_nondimensional(&mut r);
+        let phi: f64 = rand::Rng::random_range(&mut r, -6.0..6.0);
+        let m = paper_mass_matrix(&[0.0, 0.0, 0.0, phi], &p.to_physical_unit());
+        let (_, w, g) = printed_null_space(phi, &p);
+        let inertia: f64 = (0..4)
+            .map(|i| (0..4).map(|j| w[i] * m[i][j] * w[j]).sum::<f64>())
+            .sum();
+        let c = phi.cos();
+        let at = |[a, b, d]: [f64; 3]| a * c * c + b * c + d;
+        assert!((at(reduced::g_cos_quadratic(&p)) - g).abs() < 1e-12 * g.abs().max(1.0));
+        let emitted = at(reduced::inertia_cos_quadratic(&p));
+        assert!(
+            (emitted - inertia).abs() < 1e-12 * inertia.abs().max(1.0),
+            "{emitted} vs {inertia}"
+        );
+    }
+}

@@ -64,6 +64,26 @@ impl RustFile {
         self.append_fn(doc, name, args, ret, prelude, &body);
     }
 
+    /// As [`RustFile::append_computed`] for a function generic over `T: crate::model::Number`
+    /// ([`straight_line_generic`]), the inputs `generic` of type `T`.
+    #[allow(clippy::too_many_arguments)]
+    pub fn append_computed_generic(
+        &mut self,
+        doc: &str,
+        name: &str,
+        args: &str,
+        ret: &str,
+        prelude: &str,
+        exprs: &[Atom],
+        generic: &[&str],
+        shape: impl Fn(&[String]) -> String,
+    ) {
+        let (statements, outputs) = straight_line_generic(exprs, generic);
+        let body = format!("{statements}{}", shape(&outputs));
+        let name = format!("{name}<T: crate::model::Number>");
+        self.append_fn(doc, &name, args, ret, prelude, &body);
+    }
+
     /// Formatted with prettyplease so that long expressions break over lines deterministically.
     pub fn finish(self) -> String {
         let file = syn::parse_file(&self.buf)
@@ -106,6 +126,15 @@ const HORNER_ITERATIONS: usize = 100;
 /// the same name, so the caller's prelude must bind them. Returns the statements and the names
 /// holding the outputs, in the order of `exprs`.
 pub fn straight_line(exprs: &[Atom]) -> (String, Vec<String>) {
+    straight_line_generic(exprs, &[])
+}
+
+/// As [`straight_line`] for a function generic over a number type `T: crate::model::Number`
+/// whose inputs `generic` are of type `T` (the rest f64): every operation with a `T` operand
+/// keeps that operand on the left (`t * (2.0 * alpha)`, not `2.0 * alpha * t`, the same value
+/// bit for bit, since the f64 part keeps its grouping), inverses and powers of `T` go through
+/// `Number`'s methods, and f64 outputs are converted to `T`.
+pub fn straight_line_generic(exprs: &[Atom], generic: &[&str]) -> (String, Vec<String>) {
     let mut symbols: Vec<Symbol> = exprs
         .iter()
         .flat_map(|e| e.get_all_symbols(false))
@@ -147,11 +176,38 @@ pub fn straight_line(exprs: &[Atom]) -> (String, Vec<String>) {
         Slot::Temp(i) => format!("t{i}"),
         Slot::Out(i) => format!("o{i}"),
     };
+    // the slots that currently hold a `T` (temporaries are rebound, so this follows each `let`)
+    let mut typed: std::collections::HashSet<String> =
+        generic.iter().map(|g| g.to_string()).collect();
+    // `first op (rest)`, the first `T` operand moved before the f64 operands ahead of it
+    let chain = |items: &[String], op: &str, typed: &std::collections::HashSet<String>| match items
+        .iter()
+        .position(|f| typed.contains(f))
+    {
+        Some(j) if j > 0 => {
+            let head = items[..j].join(&format!(" {op} "));
+            let head = if j > 1 { format!("({head})") } else { head };
+            let mut parts = vec![format!("{} {op} {head}", items[j])];
+            parts.extend(items[j + 1..].iter().cloned());
+            parts.join(&format!(" {op} "))
+        }
+        _ => items.join(&format!(" {op} ")),
+    };
     let mut out = String::new();
     for instruction in &exported.instructions {
+        let operands: Vec<String> = match instruction {
+            Instruction::Add(_, args, _) | Instruction::Mul(_, args, _) => {
+                args.iter().map(slot).collect()
+            }
+            Instruction::Pow(_, b, _, _) => vec![slot(b)],
+            Instruction::Assign(_, v) => vec![slot(v)],
+            _ => vec![],
+        };
+        let is_typed = operands.iter().any(|o| typed.contains(o));
         let (target, value) = match instruction {
             Instruction::Add(o, args, _) => {
-                (o, args.iter().map(slot).collect::<Vec<_>>().join(" + "))
+                let terms: Vec<String> = args.iter().map(slot).collect();
+                (o, chain(&terms, "+", &typed))
             }
             Instruction::Mul(o, args, _) => {
                 // numbers first: `2.0 * alpha`
@@ -160,38 +216,59 @@ pub fn straight_line(exprs: &[Atom]) -> (String, Vec<String>) {
                 let minus_one = factors.iter().position(|f| f == "(-1.0)");
                 match minus_one {
                     Some(k) if factors.len() > 1 => {
-                        let rest: Vec<&str> = factors
+                        let rest: Vec<String> = factors
                             .iter()
                             .enumerate()
                             .filter(|(i, _)| *i != k)
-                            .map(|(_, f)| f.as_str())
+                            .map(|(_, f)| f.clone())
                             .collect();
-                        let product = rest.join(" * ");
+                        let product = chain(&rest, "*", &typed);
                         if rest.len() == 1 {
                             (o, format!("-{product}"))
                         } else {
                             (o, format!("-({product})"))
                         }
                     }
-                    _ => (o, factors.join(" * ")),
+                    _ => (o, chain(&factors, "*", &typed)),
                 }
             }
             Instruction::Pow(o, b, e, _) => {
                 let b = slot(b);
-                let value = match *e {
-                    -1 => format!("1.0 / {b}"),
-                    2 => format!("{b} * {b}"),
-                    e if e < 0 => format!("1.0 / {b}.powi({})", -e),
-                    e => format!("{b}.powi({e})"),
+                let value = match (*e, is_typed) {
+                    (-1, false) => format!("1.0 / {b}"),
+                    (-1, true) => format!("crate::model::Number::recip({b})"),
+                    (2, _) => format!("{b} * {b}"),
+                    (e, false) if e < 0 => format!("1.0 / {b}.powi({})", -e),
+                    (e, true) if e < 0 => format!(
+                        "crate::model::Number::recip(crate::model::Number::powi({b}, {}))",
+                        -e
+                    ),
+                    (e, false) => format!("{b}.powi({e})"),
+                    (e, true) => format!("crate::model::Number::powi({b}, {e})"),
                 };
                 (o, value)
             }
             Instruction::Assign(o, v) => (o, slot(v)),
             other => panic!("unexpected instruction in an emitted expression: {other}"),
         };
-        out += &format!("let {} = {value};\n", slot(target));
+        let name = slot(target);
+        if is_typed {
+            typed.insert(name.clone());
+        } else {
+            typed.remove(&name);
+        }
+        out += &format!("let {name} = {value};\n");
     }
-    let outputs = (0..exprs.len()).map(|i| format!("o{i}")).collect();
+    let outputs = (0..exprs.len())
+        .map(|i| {
+            let name = format!("o{i}");
+            if generic.is_empty() || typed.contains(&name) {
+                name
+            } else {
+                format!("T::from_f64({name})")
+            }
+        })
+        .collect();
     (out, outputs)
 }
 

@@ -137,7 +137,7 @@ pub(super) fn emit_reduced(red: &reduction::Reduction, md: &mut MarkdownFile) ->
     let mut f = RustFile::new(
         "Nondimensional body-frame model (theta = 0) and the reduced ODE v' = F(v, phi, phi', phi'').",
     );
-    f.append_raw("use crate::params::Nondimensional;\nuse num_complex::Complex64;\n");
+    f.append_raw("use crate::params::Nondimensional;\n");
     let phi_args = "phi: f64, p: &Nondimensional";
     let pre = format!("{NONDIM}\n{PHI}");
     let flat = |m: &Matrix| m.iter().flatten().cloned().collect::<Vec<_>>();
@@ -173,11 +173,48 @@ pub(super) fn emit_reduced(red: &reduction::Reduction, md: &mut MarkdownFile) ->
         std::slice::from_ref(&red.g),
         |o| o[0].clone(),
     );
-    // factored, so that the evaluator sees the shared denominators g and w_v^T M_b w_v
-    f.append_computed(
+    // the zeros of g and of w_v^T M_b w_v are the singular angles of F (asymptotics::exact)
+    let pair = red.phi_pair;
+    for (name, what, value) in [
+        ("g_cos_quadratic", "g(phi) of eq (14)", &red.g),
+        (
+            "inertia_cos_quadratic",
+            "w_v^T M_b w_v, the denominator of F (eq 16),",
+            &red.inertia,
+        ),
+    ] {
+        f.append_computed(
+            &format!("(a, b, d) with {what} = a cos^2 phi + b cos phi + d."),
+            name,
+            "p: &Nondimensional",
+            "[f64; 3]",
+            NONDIM,
+            &reduction::cos_quadratic(value, pair),
+            emit::vector_of,
+        );
+    }
+    // one generic body for f64 and Complex64 angles (the mean acceleration at complex amplitude,
+    // asymptotics::exact); factored, so that the evaluator sees the shared denominators g and
+    // w_v^T M_b w_v
+    let angle = ["cphi", "sphi"];
+    f.append_computed_generic(
+        "(f1, f2, f3) of eq (16) at an angle given by its cos and sin, real or complex.",
+        "f_coefficients_at",
+        "cphi: T, sphi: T, p: &Nondimensional",
+        "[T; 3]",
+        NONDIM,
+        &red.f123.clone().map(|f| factor_for_display(&f)),
+        &angle,
+        emit::vector_of,
+    );
+    f.append_fn(
         "(f1, f2, f3)(phi) of eq (16): F = f1 phi'' + f2 phi'^2 + f3 phi' v, with v the velocity\ncoordinate of eq (13) along w_v. Nondimensional (eq 10); the closed forms are in closed_forms.md.",
-        "f_coefficients", phi_args, "[f64; 3]", &pre,
-        &red.f123.clone().map(|f| factor_for_display(&f)), emit::vector_of);
+        "f_coefficients",
+        phi_args,
+        "[f64; 3]",
+        PHI,
+        "f_coefficients_at(cphi, sphi, p)",
+    );
     for (k, what) in ["phi''", "phi'^2", "phi' v"].iter().enumerate() {
         f.append_fn(
             &format!(
@@ -206,29 +243,23 @@ pub(super) fn emit_reduced(red: &reduction::Reduction, md: &mut MarkdownFile) ->
             && simplify(&per_v.derivative(red.u)).is_zero(),
         "v1 is not linear in (u, v)"
     );
-    f.append_computed(
-        "c_v(phi) = dv1/dv: v1 = c_u(phi) u + c_v(phi) v is linear in (u, v) (eq 13).",
+    f.append_computed_generic(
+        "c_v = dv1/dv at an angle given by its cos and sin, real or complex: v1 = c_u(phi) u + c_v(phi) v is\nlinear in (u, v) (eq 13).",
+        "forward_speed_per_v_at",
+        "cphi: T, sphi: T, p: &Nondimensional",
+        "T",
+        NONDIM,
+        std::slice::from_ref(&per_v),
+        &angle,
+        |o| o[0].clone(),
+    );
+    f.append_fn(
+        "c_v(phi) = dv1/dv of [`forward_speed_per_v_at`] at a real angle.",
         "forward_speed_per_v",
         phi_args,
         "f64",
-        &pre,
-        std::slice::from_ref(&per_v),
-        |o| o[0].clone(),
-    );
-    // the same expressions at a complex angle, for the mean acceleration at complex amplitude
-    let complex_args = "cphi: Complex64, sphi: Complex64, p: &Nondimensional";
-    f.append_computed(
-        "(f1, f2, f3) of eq (16) at a complex angle given by its cos and sin: the expressions of [`f_coefficients`],\nfor the analytic continuation of the mean acceleration (`asymptotics::exact`).",
-        "f_coefficients_complex", complex_args, "[Complex64; 3]", NONDIM,
-        &red.f123.clone().map(|f| factor_for_display(&f)), emit::vector_of);
-    f.append_computed(
-        "[`forward_speed_per_v`] at a complex angle given by its cos and sin.",
-        "forward_speed_per_v_complex",
-        complex_args,
-        "Complex64",
-        NONDIM,
-        std::slice::from_ref(&per_v),
-        |o| o[0].clone(),
+        PHI,
+        "forward_speed_per_v_at(cphi, sphi, p)",
     );
 
     md.heading(2, "Reduction (eqs 13-16)");

@@ -248,18 +248,10 @@ fn emit_specialisations(about_pi: &Expansion, f: &mut RustFile, md: &mut Markdow
         "Special cases printed in the paper (about $\\phi_0 = \\pi$)",
     );
     for (name, what, value, rules, tex) in cases {
+        // only the text: the runtime evaluates the general closed form at the case's values
         let shown = factor_for_display(&algebra::substitute(&value, rules));
-        f.append_computed(
-            &format!("{what}; nondimensional (eq 10)."),
-            name,
-            "p: &Nondimensional",
-            "f64",
-            NONDIM,
-            std::slice::from_ref(&shown),
-            |o| o[0].clone(),
-        );
         f.append_raw(&format!(
-            "/// `{name}` as plain text.\npub const {}_TEXT: &str = {:?};\n",
+            "/// {what}, as plain text; nondimensional (eq 10).\npub const {}_TEXT: &str = {:?};\n",
             name.to_uppercase(),
             plain(&shown)
         ));

@@ -9,7 +9,9 @@
 //! link 2 at heading theta + phi. The kinetic energy, M, B (Euler-Lagrange), the no-skid rows
 //! W (from sigma_i = p_i' . e_i_perp) and the drift W' q' all follow by differentiation.
 
-use super::algebra::{Matrix, Vector, int, rational, reduce_trig_polynomial, time_derivative};
+use super::algebra::{
+    Coordinate, Matrix, Vector, int, rational, reduce_trig_polynomial, time_derivative,
+};
 use super::symbols::Symbols;
 use symbolica::prelude::*;
 
@@ -48,6 +50,37 @@ pub struct Mechanics {
     /// Rear-axle forward speed v1 = p1' . e1.
     pub forward_speed: Atom,
     pub positions: Positions,
+}
+
+/// Lagrange's equations of a kinetic energy T(q, q'): d/dt dT/dq' - dT/dq = M q'' + B, as
+/// (M, B) with M_ij = d^2 T / dq'_i dq'_j and B_i = sum_j d(dT/dq'_i)/dq_j q'_j - dT/dq_i, each
+/// entry through `reduce`.
+pub fn equations_of_motion(
+    kinetic_energy: &Atom,
+    coords: &[Coordinate],
+    reduce: impl Fn(&Atom) -> Atom,
+) -> (Matrix, Vector) {
+    let n = coords.len();
+    let dt_dqd: Vector = coords
+        .iter()
+        .map(|c| kinetic_energy.derivative(c.qd))
+        .collect();
+    let mass_matrix: Matrix = (0..n)
+        .map(|i| {
+            (0..n)
+                .map(|j| reduce(&dt_dqd[i].derivative(coords[j].qd)))
+                .collect()
+        })
+        .collect();
+    let velocity_terms: Vector = (0..n)
+        .map(|i| {
+            let convective = coords
+                .iter()
+                .fold(int(0), |acc, c| acc + c.partial(&dt_dqd[i]) * c.velocity());
+            reduce(&(convective - coords[i].partial(kinetic_energy)))
+        })
+        .collect();
+    (mass_matrix, velocity_terms)
 }
 
 pub fn derive(s: &Symbols) -> Mechanics {
@@ -92,27 +125,7 @@ pub fn derive(s: &Symbols) -> Mechanics {
             + &half * (&p.m2 * dot2(&c2d, &c2d) + &p.j2 * w2.pow(int(2)))),
     );
 
-    let n = coords.len();
-    let dt_dqd: Vector = coords
-        .iter()
-        .map(|c| kinetic_energy.derivative(c.qd))
-        .collect();
-    let mass_matrix: Matrix = (0..n)
-        .map(|i| {
-            (0..n)
-                .map(|j| reduce(&dt_dqd[i].derivative(coords[j].qd)))
-                .collect()
-        })
-        .collect();
-    // d/dt dT/dqd_i - dT/dq_i with the q'' part removed: sum_j d(dT/dqd_i)/dq_j qd_j - dT/dq_i
-    let velocity_terms: Vector = (0..n)
-        .map(|i| {
-            let convective = coords
-                .iter()
-                .fold(int(0), |acc, c| acc + c.partial(&dt_dqd[i]) * c.velocity());
-            reduce(&(convective - coords[i].partial(&kinetic_energy)))
-        })
-        .collect();
+    let (mass_matrix, velocity_terms) = equations_of_motion(&kinetic_energy, coords, reduce);
 
     let skid = [dot2(&p1d, &e1_perp), dot2(&p2d, &e2_perp)];
     let constraint_rows: Matrix = skid

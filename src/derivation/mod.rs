@@ -6,6 +6,8 @@
 //! 4. [`determinants`]: the 6x6 matrix A of eq (31) and its principal minors (Table 2)
 //! 5. [`emit`]: Rust source and a Markdown/LaTeX rendition, written to `generated/`-named files
 //!
+//! [`fixture`] runs a small model through the same machinery for the derivation's unit test.
+//!
 //! This module is not part of the library: the runtime only sees the emitted code.
 
 pub mod algebra;
@@ -14,6 +16,7 @@ pub mod determinants;
 pub mod display;
 pub mod emit;
 pub mod expansion;
+pub mod fixture;
 pub mod fourier;
 pub mod lagrangian;
 pub mod normal_forces;

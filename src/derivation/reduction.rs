@@ -36,6 +36,8 @@ pub struct Reduction {
     pub w_v: Vector,
     /// g(phi) = phi'/u, eq (14).
     pub g: Atom,
+    /// w_v^T M_b w_v, the denominator of F (eq 16).
+    pub inertia: Atom,
     /// F(v, phi, phi', phi'') of eq (16).
     pub f: Atom,
     /// F = f1(phi) phi'' + f2(phi) phi'^2 + f3(phi) phi' v, the structure stated under eq (16).
@@ -45,6 +47,23 @@ pub struct Reduction {
     /// The constraint-free velocity symbols (u, v).
     pub u: Symbol,
     pub v: Symbol,
+    /// The symbols (cos phi, sin phi).
+    pub phi_pair: (Symbol, Symbol),
+}
+
+/// (a, b, d) with `p` = a c^2 + b c + d in c = cos(angle), `pair` = (c, s) its cosine and sine
+/// symbols; panics unless `p` is such a quadratic once s^2 = 1 - c^2 is applied.
+pub fn cos_quadratic(p: &Atom, pair: (Symbol, Symbol)) -> [Atom; 3] {
+    let reduced = super::algebra::reduce_trig_polynomial(p, &[pair]);
+    let mut out = [int(0), int(0), int(0)];
+    for (e, coefficient) in super::algebra::coefficients(&reduced, &[pair.1, pair.0]) {
+        assert!(
+            e[0] == 0 && e[1] <= 2,
+            "not a quadratic in cos: exponents {e:?}"
+        );
+        out[2 - e[1] as usize] = &out[2 - e[1] as usize] + coefficient;
+    }
+    out.map(|a| a.expand())
 }
 
 fn cross3(a: &[Atom], b: &[Atom]) -> Vector {
@@ -190,7 +209,8 @@ pub fn derive(s: &Symbols, mech: &Mechanics) -> Reduction {
         .zip(&b_b_uv)
         .map(|(a, b)| a + b)
         .collect();
-    let f = simplify(&(-dot(&w_v, &generalized_force) / dot(&w_v, &mat_vec(&m_b, &w_v))));
+    let inertia = simplify(&dot(&w_v, &mat_vec(&m_b, &w_v)));
+    let f = simplify(&(-dot(&w_v, &generalized_force) / &inertia));
 
     let (f_numerators, f_denominator) = split_f(&f, &phidd, &phid, &Atom::var(v), simplify);
     let f123 = f_numerators
@@ -222,10 +242,12 @@ pub fn derive(s: &Symbols, mech: &Mechanics) -> Reduction {
         w_u,
         w_v,
         g,
+        inertia,
         f,
         f123,
         forward_speed_uv,
         u,
         v,
+        phi_pair: phi_pair[0],
     }
 }

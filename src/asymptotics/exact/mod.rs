@@ -157,8 +157,8 @@ impl Field for Complex64 {
         let phi = eps * sin_t + phi0;
         let (s, c) = (phi.sin(), phi.cos());
         (
-            reduced::f_coefficients_complex(c, s, p),
-            reduced::forward_speed_per_v_complex(c, s, p),
+            reduced::f_coefficients_at(c, s, p),
+            reduced::forward_speed_per_v_at(c, s, p),
         )
     }
 }

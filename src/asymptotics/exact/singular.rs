@@ -3,23 +3,6 @@
 
 use super::*;
 
-/// The quadratic a c^2 + b c + d in c = cos(phi) that `f` is, from its values at c = 1, 0, -1;
-/// None unless it also matches at two other angles (to 1e-12 of its size).
-fn quadratic_in_cos(f: impl Fn(f64) -> f64) -> Option<[f64; 3]> {
-    use std::f64::consts::{FRAC_PI_2, PI};
-    let (at1, at0, at_minus1) = (f(0.0), f(FRAC_PI_2), f(PI));
-    let d = at0;
-    let (a, b) = (0.5 * (at1 + at_minus1) - d, 0.5 * (at1 - at_minus1));
-    let size = a.abs() + b.abs() + d.abs();
-    [0.7, 2.3]
-        .iter()
-        .all(|&phi: &f64| {
-            let c = phi.cos();
-            (a * c * c + b * c + d - f(phi)).abs() <= 1e-12 * size
-        })
-        .then_some([a, b, d])
-}
-
 /// Which denominator of f1, f2, f3 vanishes at a singular angle.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
 #[serde(rename_all = "snake_case")]
@@ -39,26 +22,13 @@ pub struct SingularAngle {
 /// The complex angles where f1, f2, f3 are singular: the zeros of their denominators g(phi)
 /// (eq 14) and w_v^T M_b w_v, both quadratics in cos(phi), nearest to phi0 first.
 pub fn singular_angles(p: &Nondimensional, phi0: Phi0) -> Vec<SingularAngle> {
-    let inertia = |phi: f64| {
-        let (m, s) = (
-            reduced::body_mass_matrix(phi, p),
-            reduced::null_space(phi, p),
-        );
-        let w: Vec<f64> = (0..4).map(|i| s[i][1]).collect();
-        (0..4)
-            .map(|i| (0..4).map(|j| w[i] * m[i][j] * w[j]).sum::<f64>())
-            .sum::<f64>()
-    };
     let distance = |z: &Complex64| (z - phi0.radians()).norm();
     let mut angles = vec![];
+    // both denominators are quadratics in cos(phi), their coefficients derived at build time
     for (quadratic, source) in [
-        (
-            quadratic_in_cos(|phi| reduced::g(phi, p)),
-            SingularSource::G,
-        ),
-        (quadratic_in_cos(inertia), SingularSource::Inertia),
+        (reduced::g_cos_quadratic(p), SingularSource::G),
+        (reduced::inertia_cos_quadratic(p), SingularSource::Inertia),
     ] {
-        let Some(quadratic) = quadratic else { continue };
         let [a, b, d] = quadratic.map(|x| Complex64::new(x, 0.0));
         let roots = if a.norm() > 1e-14 * (b.norm() + d.norm()) {
             let disc = (b * b - a * d * 4.0).sqrt();

@@ -243,7 +243,7 @@ pub(super) fn eq26_entries() -> Vec<Entry> {
             paper::eq26_a2 as fn(f64, f64) -> f64,
             (|c: &Coefficients| c.a2) as fn(&Coefficients) -> f64,
             format!(
-                "a2 = {} (generated `landshark_a2_phi0_pi`)",
+                "a2 = {} (generated `LANDSHARK_A2_PHI0_PI_TEXT`: the general a2 about pi at eta_i = 1, beta_i = 0)",
                 ex::LANDSHARK_A2_PHI0_PI_TEXT
             ),
             &FIT_A2,
@@ -254,7 +254,7 @@ pub(super) fn eq26_entries() -> Vec<Entry> {
             paper::eq26_a4,
             |c: &Coefficients| c.a4,
             format!(
-                "a4 = {} (generated `landshark_a4_phi0_pi`)",
+                "a4 = {} (generated `LANDSHARK_A4_PHI0_PI_TEXT`: the general a4 about pi at eta_i = 1, beta_i = 0)",
                 ex::LANDSHARK_A4_PHI0_PI_TEXT
             ),
             &FIT_A4,
