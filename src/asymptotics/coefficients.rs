@@ -110,3 +110,22 @@ pub fn determinants(phi: f64, p: &Nondimensional) -> [f64; 8] {
 }
 
 pub const DETERMINANT_NAMES: [&str; 8] = ["D", "D4", "D5", "D6", "D45", "D46", "D56", "D456"];
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The sum stops after eps^order, whatever the coefficients given beyond it.
+    #[test]
+    fn the_series_sum_stops_at_its_order() {
+        let a = [3.0, -5.0, 7.0, 11.0];
+        let eps: f64 = 0.5;
+        assert_eq!(series_sum(&a, eps, 2), 3.0 * 0.25);
+        assert_eq!(series_sum(&a, eps, 4), 3.0 * 0.25 - 5.0 * 0.0625);
+        assert_eq!(
+            series_sum(&a, eps, 6),
+            3.0 * 0.25 - 5.0 * 0.0625 + 7.0 * eps.powi(6)
+        );
+        assert_eq!(series_sum(&a[..2], eps, 8), series_sum(&a, eps, 4));
+    }
+}

@@ -89,3 +89,22 @@ pub fn truncated_root(coefficients: &[f64]) -> Option<f64> {
         .map(|z| z.re.sqrt())
         .min_by(f64::total_cmp)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Roots in closed form: a2 eps^2 + a4 eps^4 = 0 at eps^2 = -a2/a4; a series that keeps its
+    /// sign, or whose only root is eps = 0, has none.
+    #[test]
+    fn truncated_roots_in_closed_form() {
+        let root = truncated_root(&[1.0, -4.0]).unwrap();
+        assert!((root - 0.5).abs() < 1e-15, "{root}");
+        // (eps^2 - 1)(eps^2 - 4) / eps^2 ... : a2 = 4, a4 = -5, a6 = 1, roots eps = 1 and 2
+        let root = truncated_root(&[4.0, -5.0, 1.0]).unwrap();
+        assert!((root - 1.0).abs() < 1e-12, "{root}");
+        assert_eq!(truncated_root(&[1.0, 4.0]), None);
+        assert_eq!(truncated_root(&[0.0, 1.0]), None);
+        assert_eq!(truncated_root(&[2.0, 0.0]), None);
+    }
+}

@@ -88,3 +88,24 @@ pub fn audit(
 
 /// (rear, front), as the errors name them.
 pub const AXLE_NAMES: [&str; 2] = ["rear", "front"];
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The slip-sign check allows rounding that grows with the run's speed scale, no more:
+    /// a skid velocity a little against its sign passes at a large scale and fails at a small
+    /// one, and a force that pushes along the slip fails.
+    #[test]
+    fn the_dissipation_check_scales_its_slack_with_the_speed() {
+        let mode = [Axle::Skid(1), Axle::Stick];
+        let against = -5.0 * SLIP_SIGN_TOLERANCE;
+        assert!(check_dissipation(0.0, mode, [against, 0.0], [-1.0, 0.0], 10.0).is_ok());
+        assert!(check_dissipation(0.0, mode, [against, 0.0], [-1.0, 0.0], 1.0).is_err());
+        // friction along the slip (lambda sigma > 0) dissipates nothing: refused
+        assert!(check_dissipation(0.0, mode, [0.5, 0.0], [1.0, 0.0], 1.0).is_err());
+        assert!(check_dissipation(0.0, mode, [0.5, 0.0], [-1.0, 0.0], 1.0).is_ok());
+        // a sticking axle is not checked here
+        assert!(check_dissipation(0.0, [Axle::Stick; 2], [0.5, 0.5], [1.0, 1.0], 1.0).is_ok());
+    }
+}
