@@ -329,82 +329,11 @@ fn eq12_bb_column_lacks_alpha_on_delta2() {
     }
 }
 
-/// Eqs (13)-(17), checked here without the report: eq (13)'s w_u, w_v and eq (14)'s g typed
-/// from the paper, against eq (9)'s constraint rows typed by hand (at theta = 0 the body frame
-/// is the inertial one) and against the generated null space, g and F; eq (16)'s structure and
-/// eq (17)'s symmetry by finite differences of the generated F (tests/reduced_f.rs checks F
-/// against the inertial DAE). The report must say `agrees` for each.
+/// Eqs (13)-(17): the report says `agrees`; tests/reduced_f.rs checks each claim without the
+/// report (eq 13's entries and constraints, eq 14's g, eq 15's tau, eq 16's f1, f2, f3 against
+/// the inertial DAE, eq 17's symmetry).
 #[test]
-fn eqs_13_to_17_hold_and_the_report_says_so() {
-    use twistcar::model::reduced;
-    let dot = |a: &[f64; 4], b: &[f64; 4]| (0..4).map(|i| a[i] * b[i]).sum::<f64>();
-    let norm = |a: &[f64; 4]| dot(a, a).sqrt();
-    let mut r = rng(13);
-    let mut checked = 0;
-    for _ in 0..200 {
-        let p = random_nondimensional(&mut r);
-        let phi: f64 = rand::Rng::random_range(&mut r, -3.0..3.0);
-        let (s, c) = phi.sin_cos();
-        let (a, b1) = (p.alpha, p.beta1);
-        let g = (a - c).powi(2) + (1.0 + b1 * b1) * s * s;
-        if g < 1e-3 {
-            continue;
-        }
-        let w_v = [c - a, b1 * s, s, 0.0];
-        let w_u = [-a * s * (1.0 + b1 * b1), -a * b1 * (a - c), -a * (a - c), g];
-        // eq (13): orthogonal, and both annihilated by the constraints of eq (9)
-        assert!(dot(&w_u, &w_v).abs() < 1e-12 * norm(&w_u) * norm(&w_v));
-        for row in paper_constraint_rows(&[0.0, 0.0, 0.0, phi], &p.to_physical_unit()) {
-            for w in [&w_u, &w_v] {
-                assert!(
-                    dot(&row, w).abs() < 1e-12 * norm(&row) * norm(w),
-                    "phi = {phi}"
-                );
-            }
-        }
-        // the generated S spans the same plane: each printed vector is its own projection
-        let sm = reduced::null_space(phi, &p);
-        let col = |j: usize| [sm[0][j], sm[1][j], sm[2][j], sm[3][j]];
-        let (s_u, s_v) = (col(0), col(1));
-        for w in [&w_u, &w_v] {
-            let gram = [
-                [dot(&s_u, &s_u), dot(&s_u, &s_v)],
-                [dot(&s_u, &s_v), dot(&s_v, &s_v)],
-            ];
-            let rhs = [dot(&s_u, w), dot(&s_v, w)];
-            let det = gram[0][0] * gram[1][1] - gram[0][1] * gram[1][0];
-            let x = (rhs[0] * gram[1][1] - rhs[1] * gram[0][1]) / det;
-            let y = (gram[0][0] * rhs[1] - gram[1][0] * rhs[0]) / det;
-            let residual: Vec<f64> = (0..4).map(|i| w[i] - x * s_u[i] - y * s_v[i]).collect();
-            let size = residual.iter().fold(0f64, |m, e| m.max(e.abs()));
-            assert!(size < 1e-10 * norm(w), "phi = {phi}: {residual:?}");
-        }
-        // eq (14): phi' = g u; eq (15): the v direction does not move phi, so tau drops out
-        assert!(rel(reduced::g(phi, &p), g) < 1e-12, "phi = {phi}");
-        assert_eq!(s_v[3], 0.0);
-        // eq (16): F linear in v and phi'', quadratic in phi', zero at rest in phi
-        let f =
-            |v: f64, phi: f64, phid: f64, phidd: f64| reduced::reduced_f(v, phi, phid, phidd, &p);
-        let (v, phid, phidd) = (0.7, -0.4, 0.9);
-        let f0 = f(v, phi, phid, phidd);
-        let scale = f0.abs().max(f(1.0, phi, 1.0, 1.0).abs()).max(1e-300);
-        let h = 0.5;
-        let curvature = |d: &dyn Fn(f64) -> f64| (d(h) - 2.0 * d(0.0) + d(-h)).abs() / scale;
-        assert!(curvature(&|e| f(v + e, phi, phid, phidd)) < 1e-9);
-        assert!(curvature(&|e| f(v, phi, phid, phidd + e)) < 1e-9);
-        let cubic = (f(v, phi, phid + 2.0 * h, phidd) - 3.0 * f(v, phi, phid + h, phidd)
-            + 3.0 * f0
-            - f(v, phi, phid - h, phidd))
-        .abs();
-        assert!(cubic < 1e-9 * scale);
-        assert_eq!(f(v, phi, 0.0, 0.0), 0.0);
-        // eq (17): even about phi = 0 and about phi = pi
-        assert!(rel(f(v, -phi, -phid, -phidd), f0) < 1e-9 || (f0.abs() < 1e-12));
-        let mirrored = f(v, 2.0 * std::f64::consts::PI - phi, -phid, -phidd);
-        assert!(rel(mirrored, f0) < 1e-9 || (f0.abs() < 1e-12));
-        checked += 1;
-    }
-    assert!(checked > 150, "{checked} angles away from g = 0");
+fn eqs_13_to_17_agree() {
     for id in ["eq13", "eq14", "eq15", "eq16", "eq17"] {
         assert_eq!(status(id), Status::Agrees, "{id}");
     }

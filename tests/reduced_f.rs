@@ -179,3 +179,33 @@ fn the_emitted_denominator_quadratics_are_g_and_the_inertia_along_w_v() {
         );
     }
 }
+
+/// Eq (13)'s claims beyond the entries (`generated_null_space_matches_eq13`): w_u and w_v typed
+/// from the paper are orthogonal and annihilated by eq (9)'s constraint rows typed by hand (at
+/// theta = 0 the body frame is the inertial one); eq (15): w_v does not move phi, so tau drops
+/// out of the equation for v. With the tests above (eq 14's g, eq 16's f1, f2, f3 against the
+/// inertial DAE, eq 17's symmetry) these are the errata's eqs 13-17, checked without its report.
+#[test]
+fn eq13_null_vectors_satisfy_the_constraints_and_eq15_drops_tau() {
+    let dot = |a: &[f64; 4], b: &[f64; 4]| (0..4).map(|i| a[i] * b[i]).sum::<f64>();
+    let norm = |a: &[f64; 4]| dot(a, a).sqrt();
+    let mut r = rng(13);
+    for _ in 0..200 {
+        let p = random_nondimensional(&mut r);
+        let phi: f64 = rand::Rng::random_range(&mut r, -3.0..3.0);
+        let (w_u, w_v, g) = printed_null_space(phi, &p);
+        if g < 1e-3 {
+            continue;
+        }
+        assert!(dot(&w_u, &w_v).abs() < 1e-12 * norm(&w_u) * norm(&w_v));
+        for row in paper_constraint_rows(&[0.0, 0.0, 0.0, phi], &p.to_physical_unit()) {
+            for w in [&w_u, &w_v] {
+                assert!(
+                    dot(&row, w).abs() < 1e-12 * norm(&row) * norm(w),
+                    "phi = {phi}"
+                );
+            }
+        }
+        assert_eq!(reduced::null_space(phi, &p)[3][1], 0.0);
+    }
+}
