@@ -375,3 +375,53 @@ fn the_audit_reports_a_sticking_axle_beyond_its_bound() {
         "the front axle sticks beyond its friction bound at t = 2.500000000 s: |lambda| / (mu N) = 1.010000000 (allowed 1 + 1e-9); a transition was missed"
     );
 }
+
+/// The event functions' rates (the screen's Hermite model uses them) are their time derivatives
+/// along the run: a central difference of the recorded event values, between samples of the
+/// same skid state, agrees with the rate to 1e-3 of the rates' scale. Where a sticking axle's
+/// force changes sign between the samples, |lambda| has a kink and no central difference holds:
+/// those are left out.
+#[test]
+fn event_rates_are_the_derivatives_of_the_event_values() {
+    let model = scenarios::section5_model(2.5, Variant::Vector);
+    let period = model.vehicle.steering.period();
+    let dt = period / 4000.0;
+    let run = hybrid::simulate(
+        &model,
+        2.0 * period,
+        dt,
+        TOLERANCES,
+        None,
+        hybrid::Recording::Everything,
+    )
+    .unwrap();
+    let evaluate = |r: &hybrid::Record| model.evaluate(r.t, &r.y, r.mode).unwrap();
+    let (mut checked, mut worst) = (0, 0f64);
+    for w in run.samples.windows(3) {
+        let (a, b, c) = (&w[0], &w[1], &w[2]);
+        if a.mode != b.mode || b.mode != c.mode || (c.t - a.t - 2.0 * dt).abs() > 1e-12 {
+            continue;
+        }
+        let (ea, eb, ec) = (evaluate(a), evaluate(b), evaluate(c));
+        let rates = model.event_rates(b.t, &b.y, &eb, b.mode);
+        let (ha, hc) = (
+            model.event_values(&ea, a.mode),
+            model.event_values(&ec, c.mode),
+        );
+        for k in 0..2 {
+            let signs = [&ea, &eb, &ec].map(|e| e.acc.lambda[k] > 0.0);
+            if b.mode[k] == hybrid::Axle::Stick && signs.iter().any(|s| *s != signs[0]) {
+                continue;
+            }
+            let difference = (hc[k] - ha[k]) / (c.t - a.t);
+            let scale = rates[k].abs().max(difference.abs()).max(1.0 / period);
+            worst = worst.max((rates[k] - difference).abs() / scale);
+            checked += 1;
+        }
+    }
+    assert!(checked > 8000, "{checked} rates checked");
+    assert!(
+        worst < 1e-3,
+        "rate against the central difference: {worst:e}"
+    );
+}

@@ -33,13 +33,8 @@ fn nondimensional() -> impl Strategy<Value = Nondimensional> {
         0.0..3.0f64,
         0.0..5.0f64,
     )
-        .prop_map(|(alpha, beta1, beta2, eta1, eta2, kappa)| Nondimensional {
-            alpha,
-            beta1,
-            beta2,
-            eta1,
-            eta2,
-            kappa,
+        .prop_map(|(alpha, beta1, beta2, eta1, eta2, kappa)| {
+            Nondimensional::from_values([alpha, beta1, beta2, eta1, eta2, kappa])
         })
 }
 

@@ -124,3 +124,35 @@ impl ReversalMap {
         self.cells.iter().filter(|c| c.2 * c.3 < 0.0).count() as f64 / self.cells.len() as f64
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The grid's cell centres, and the fraction of cells where a2 a4 < 0 counted from the cells.
+    #[test]
+    fn a_map_counts_its_reversing_cells_at_the_cell_centres() {
+        assert_eq!(centre((0.0, 1.0), 4, 0), 0.125);
+        assert_eq!(centre((1.0, 3.0), 2, 1), 2.5);
+        let map = ReversalMap {
+            spec: MapSpec {
+                base: Nondimensional::from_values([0.5, 0.0, 0.0, 1.0, 1.0, 1.0]),
+                phi0: Phi0::Pi,
+                velocity: Velocity::V,
+                x: Axis::KAPPA,
+                y: Axis::ALPHA,
+                x_range: (0.0, 1.0),
+                y_range: (0.0, 1.0),
+                nx: 2,
+                ny: 2,
+            },
+            cells: vec![
+                (0.0, 0.0, 1.0, -1.0),
+                (0.0, 0.0, 1.0, 1.0),
+                (0.0, 0.0, -1.0, -2.0),
+                (0.0, 0.0, -1.0, 3.0),
+            ],
+        };
+        assert_eq!(map.reversal_fraction(), 0.5);
+    }
+}

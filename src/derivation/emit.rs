@@ -59,13 +59,11 @@ impl RustFile {
         exprs: &[Atom],
         shape: impl Fn(&[String]) -> String,
     ) {
-        let (statements, outputs) = straight_line(exprs);
-        let body = format!("{statements}{}", shape(&outputs));
-        self.append_fn(doc, name, args, ret, prelude, &body);
+        self.append_computed_generic(doc, name, args, ret, prelude, exprs, &[], shape);
     }
 
     /// As [`RustFile::append_computed`] for a function generic over `T: crate::model::Number`
-    /// ([`straight_line_generic`]), the inputs `generic` of type `T`.
+    /// ([`straight_line`]), the inputs `generic` of type `T` (none: not generic).
     #[allow(clippy::too_many_arguments)]
     pub fn append_computed_generic(
         &mut self,
@@ -78,9 +76,13 @@ impl RustFile {
         generic: &[&str],
         shape: impl Fn(&[String]) -> String,
     ) {
-        let (statements, outputs) = straight_line_generic(exprs, generic);
+        let (statements, outputs) = straight_line(exprs, generic);
         let body = format!("{statements}{}", shape(&outputs));
-        let name = format!("{name}<T: crate::model::Number>");
+        let name = if generic.is_empty() {
+            name.to_string()
+        } else {
+            format!("{name}<T: crate::model::Number>")
+        };
         self.append_fn(doc, &name, args, ret, prelude, &body);
     }
 
@@ -125,16 +127,13 @@ const HORNER_ITERATIONS: usize = 100;
 /// (`t*` temporaries, which may be rebound; `o*` outputs). Every free symbol becomes an input of
 /// the same name, so the caller's prelude must bind them. Returns the statements and the names
 /// holding the outputs, in the order of `exprs`.
-pub fn straight_line(exprs: &[Atom]) -> (String, Vec<String>) {
-    straight_line_generic(exprs, &[])
-}
-
-/// As [`straight_line`] for a function generic over a number type `T: crate::model::Number`
-/// whose inputs `generic` are of type `T` (the rest f64): every operation with a `T` operand
+///
+/// With `generic` inputs the function is generic over a number type `T: crate::model::Number`
+/// (those inputs of type `T`, the rest f64): every operation with a `T` operand
 /// keeps that operand on the left (`t * (2.0 * alpha)`, not `2.0 * alpha * t`, the same value
 /// bit for bit, since the f64 part keeps its grouping), inverses and powers of `T` go through
 /// `Number`'s methods, and f64 outputs are converted to `T`.
-pub fn straight_line_generic(exprs: &[Atom], generic: &[&str]) -> (String, Vec<String>) {
+pub fn straight_line(exprs: &[Atom], generic: &[&str]) -> (String, Vec<String>) {
     let mut symbols: Vec<Symbol> = exprs
         .iter()
         .flat_map(|e| e.get_all_symbols(false))

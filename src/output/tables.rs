@@ -173,6 +173,15 @@ pub fn reversal_map<'a>(spec: &MapSpec) -> Table<'a, (f64, f64, f64, f64)> {
     )
 }
 
+/// An exact cell's status: `found` (a value, or a reversal), `no_reversal` or `failed`.
+pub fn exact_status(exact: Result<Option<f64>, ()>, found: &'static str) -> &'static str {
+    match exact {
+        Ok(Some(_)) => found,
+        Ok(None) => "no_reversal",
+        Err(()) => "failed",
+    }
+}
+
 /// The exact map (`twistcar map --exact`): the series' sign map beside the exact sign or the
 /// exact first reversal amplitude.
 pub fn exact_map<'a>(spec: &MapSpec, kind: ExactMapKind) -> Table<'a, ExactCell> {
@@ -191,15 +200,9 @@ pub fn exact_map<'a>(spec: &MapSpec, kind: ExactMapKind) -> Table<'a, ExactCell>
             u8::from(c.a2 * c.a4 < 0.0)
         })
         .column(name, unit, |c: &ExactCell| c.exact.ok().flatten())
-        .column(
-            "status",
-            "ok, no_reversal or failed",
-            |c: &ExactCell| match c.exact {
-                Ok(Some(_)) => "ok",
-                Ok(None) => "no_reversal",
-                Err(()) => "failed",
-            },
-        )
+        .column("status", "ok, no_reversal or failed", |c: &ExactCell| {
+            exact_status(c.exact, "ok")
+        })
 }
 
 #[cfg(test)]

@@ -38,11 +38,7 @@ pub fn fig5d(out: &mut Output, fig: &Fig5d) -> anyhow::Result<()> {
     let table = table.column(
         "status",
         "reverses, no_reversal or failed",
-        |c: &Fig5dCell| match c.exact {
-            Ok(Some(_)) => "reverses",
-            Ok(None) => "no_reversal",
-            Err(()) => "failed",
-        },
+        |c: &Fig5dCell| crate::output::tables::exact_status(c.exact, "reverses"),
     );
     out.table("fig5d.csv", &table, &fig.cells, inputs)?;
     let estimates: Vec<_> = FIG5D_ORDERS
