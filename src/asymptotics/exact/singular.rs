@@ -39,9 +39,10 @@ pub fn singular_angles(p: &Nondimensional, phi0: Phi0) -> Vec<SingularAngle> {
             vec![]
         };
         for c in roots {
-            // phi = +-acos(c) + 2 pi n: the one nearest phi0
+            // phi = +-acos(c) + 2 pi n, Re acos in [0, pi]: nearest phi0 = 0 is +-acos(c),
+            // nearest phi0 = pi is acos(c) or 2 pi - acos(c)
             let principal = c.acos();
-            let candidates = [principal, -principal, TAU - principal, principal - TAU];
+            let candidates = [principal, -principal, TAU - principal];
             let angle = candidates
                 .into_iter()
                 .min_by(|x, y| distance(x).total_cmp(&distance(y)))
