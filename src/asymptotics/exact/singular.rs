@@ -85,3 +85,21 @@ pub fn ratio_radius(series: &SeriesCoefficients) -> Option<f64> {
         .map(|w| (w[0].1 / w[1].1).abs().sqrt())
         .next_back()
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The ratio test reads only resolved coefficients (error below a tenth of the value): the
+    /// last such pair gives |a_2k / a_2k+2|^(1/2).
+    #[test]
+    fn the_ratio_test_skips_unresolved_coefficients() {
+        let series = |terms: Vec<(usize, f64, f64)>| SeriesCoefficients { terms, circle: 1.0 };
+        // a_2k = 4^-k: radius 2; the last pair is unresolved (error half its value)
+        let s = series(vec![(2, 0.25, 1e-18), (4, 0.0625, 1e-18), (6, 1e-3, 5e-4)]);
+        assert_eq!(ratio_radius(&s), Some(2.0));
+        // no resolved pair at all
+        let s = series(vec![(2, 0.25, 0.05), (4, 0.0625, 1e-18)]);
+        assert_eq!(ratio_radius(&s), None);
+    }
+}

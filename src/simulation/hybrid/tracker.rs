@@ -376,3 +376,27 @@ impl Observer<N> for Tracker<'_> {
         StepOutcome::Restart(t_event, y)
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// (v_x, v_y) of the rear link's frame: the inertial velocity turned by -theta.
+    #[test]
+    fn body_velocity_turns_the_inertial_velocity_into_the_rear_links_frame() {
+        let mut y = [0.0; N];
+        let theta = 0.3f64;
+        let (s, c) = theta.sin_cos();
+        // moving along e1 = (cos theta, sin theta) at 2 m/s, turning at 0.7 rad/s
+        (y[2], y[3], y[4], y[5]) = (theta, 2.0 * c, 2.0 * s, 0.7);
+        let v = body_velocity(&y);
+        assert!(
+            (v[0] - 2.0).abs() < 1e-15 && v[1].abs() < 1e-15 && v[2] == 0.7,
+            "{v:?}"
+        );
+        // along e1_perp = (-sin theta, cos theta)
+        (y[3], y[4]) = (-s, c);
+        let v = body_velocity(&y);
+        assert!(v[0].abs() < 1e-15 && (v[1] - 1.0).abs() < 1e-15, "{v:?}");
+    }
+}
