@@ -115,9 +115,6 @@ pub struct CoefficientsResult {
     pub velocity: &'static str,
     pub mean_acceleration: &'static str,
     pub series: Option<CauchySeries>,
-    /// The Cauchy coefficients as computed (for the text table).
-    #[serde(skip)]
-    pub cauchy: Option<(SeriesCoefficients, SeriesCoefficients)>,
 }
 
 impl CoefficientsResult {
@@ -159,7 +156,6 @@ impl CoefficientsResult {
                 method: "Cauchy integral of the exact mean acceleration over |eps| = circle; error: change against a circle 0.8 as large",
                 circle: v.circle,
             }),
-            cauchy,
         })
     }
 }

@@ -25,19 +25,19 @@ pub fn run(o: CoeffsOptions) -> anyhow::Result<()> {
             println!("{name:<10} {value:>21.15e} m");
         }
     }
-    if let Some((v, v1)) = &r.cauchy {
+    if let Some(series) = &r.series {
         println!(
             "series of the exact mean acceleration (Cauchy integral over |eps| = {:.4}):",
-            v.circle
+            series.circle
         );
         println!(
             "{:>6} {:>24} {:>9} {:>24} {:>9}",
             "order", "of v", "error", "of v1", "error"
         );
-        for (a, b) in v.terms.iter().zip(&v1.terms) {
+        for (a, b) in series.v.iter().zip(&series.v1) {
             println!(
                 "{:>6} {:>24.15e} {:>9.1e} {:>24.15e} {:>9.1e}",
-                a.0, a.1, a.2, b.1, b.2
+                a.order, a.a, a.error, b.a, b.error
             );
         }
     }
