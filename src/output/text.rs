@@ -320,6 +320,68 @@ pub fn run_header(
     text
 }
 
+/// The stability block of `periodic`: the orbit found by shooting and its Floquet multipliers.
+pub fn stability_text(orbit: &crate::simulation::floquet::shooting::OrbitOutcome) -> String {
+    use crate::simulation::floquet::body_frame::Verdict;
+    use crate::simulation::floquet::shooting::OrbitOutcome;
+    let o = match orbit {
+        OrbitOutcome::Found(o) => o,
+        OrbitOutcome::Failed { error } => return format!("stability: not computed ({error})\n"),
+    };
+    let s = &o.stability;
+    let mut out = format!(
+        "stability (Floquet multipliers of the map (v_x, v_y, theta') at t = 0 -> t = t_p; the SE(2) directions are factored out and the forced system has no time-direction multiplier):\n\
+         \x20 periodic orbit by shooting: {} Newton steps, residual {:.1e} (relative), (v_x, v_y, theta') = ({:.9}, {:.9}, {:.9})\n",
+        o.newton_steps, o.residual, o.state[0], o.state[1], o.state[2]
+    );
+    for (i, m) in s.multipliers.iter().enumerate() {
+        out += &format!(
+            "  mu{} = {:.9} {:+.9}i, |mu{}| = {:.9}\n",
+            i + 1,
+            m.re,
+            m.im,
+            i + 1,
+            m.modulus
+        );
+    }
+    if s.collapsed > 0 {
+        out += &format!(
+            "  {} direction(s) collapsed (multiplier 0): the skid state at t = 0 is {}, and a perturbation across a sticking axle's constraint is stopped at once\n",
+            s.collapsed, s.section_mode
+        );
+    }
+    let smallest = s
+        .crossings
+        .iter()
+        .map(|c| c.transversality.abs())
+        .fold(f64::INFINITY, f64::min);
+    out += &format!(
+        "  {} switches per period{}\n",
+        s.crossings.len(),
+        if s.crossings.is_empty() {
+            String::new()
+        } else {
+            format!(", smallest transversality |dg/dt|/omega = {smallest:.3e}")
+        }
+    );
+    out += &match s.verdict {
+        Verdict::Stable => format!(
+            "  verdict: stable, largest |mu| = {:.6} (perturbations shrink by that factor per period, rate {:.4} 1/s)\n",
+            s.largest_modulus, s.growth_rate
+        ),
+        Verdict::Unstable => format!(
+            "  verdict: unstable, largest |mu| = {:.6} (perturbations grow by that factor per period, rate {:.4} 1/s)\n",
+            s.largest_modulus, s.growth_rate
+        ),
+        Verdict::Neutral => format!(
+            "  verdict: undecided, largest |mu| = {:.9} is within {:e} of 1\n",
+            s.largest_modulus,
+            crate::simulation::floquet::body_frame::NEUTRAL_BAND
+        ),
+    };
+    out
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -2,6 +2,7 @@
 
 pub mod dynamics;
 pub mod events;
+pub mod floquet;
 pub mod hybrid;
 pub mod input;
 pub mod integrator;

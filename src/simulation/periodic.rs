@@ -227,9 +227,9 @@ pub fn skid_sequence(run: &HybridRun) -> Vec<&'static str> {
     let k = run.period_states.len() - 1;
     let (a, b) = (run.period_states[k - 1].t, run.period_states[k].t);
     let mut sequence = vec![MODE_NAMES[mode_index(run.period_states[k - 1].mode)]];
-    for &(t, m) in &run.switches {
-        let name = MODE_NAMES[mode_index(m)];
-        if t > a && t < b && sequence.last() != Some(&name) {
+    for switch in &run.switches {
+        let name = MODE_NAMES[mode_index(switch.to)];
+        if switch.t > a && switch.t < b && sequence.last() != Some(&name) {
             sequence.push(name);
         }
     }

@@ -3,6 +3,7 @@
 
 use super::super::options::PeriodicOptions;
 use super::print_conversion_note;
+use crate::simulation::floquet::shooting;
 use crate::simulation::hybrid::HybridModel;
 use crate::simulation::periodic;
 use crate::simulation::starts::steady_motions;
@@ -12,12 +13,11 @@ pub fn run(o: PeriodicOptions) -> anyhow::Result<()> {
     print_conversion_note(&o.conversion_note, o.json);
     let model = HybridModel::new(o.vehicle, o.friction);
     // with --starts the run from rest is start 0 of the seeded runs
-    let (report, motions) = if o.starts > 0 {
-        let m = steady_motions(&model, periodic::TOLERANCES, o.starts);
-        (m.from_rest.clone().map_err(anyhow::Error::msg)?, Some(m))
-    } else {
-        (periodic::periodic(&model, periodic::TOLERANCES)?.0, None)
-    };
+    let (report, run) = periodic::periodic(&model, periodic::TOLERANCES)?;
+    // the steady motion's stability, from the settled state of the run from rest
+    let orbit = shooting::from_settled_run(&model, &run).map(shooting::OrbitOutcome::from);
+    // with --starts the run from rest is start 0 of the seeded runs
+    let motions = (o.starts > 0).then(|| steady_motions(&model, periodic::TOLERANCES, o.starts));
     if o.json {
         let mut value = serde_json::to_value(&report)?;
         value["parameters"] = crate::output::inputs::run_inputs(
@@ -25,6 +25,9 @@ pub fn run(o: PeriodicOptions) -> anyhow::Result<()> {
             Some(&o.friction),
             Some(periodic::TOLERANCES),
         );
+        if let Some(orbit) = &orbit {
+            value["stability"] = serde_json::to_value(orbit)?;
+        }
         if let Some(m) = &motions {
             value["starts"] = serde_json::to_value(m)?;
         }
@@ -39,6 +42,9 @@ pub fn run(o: PeriodicOptions) -> anyhow::Result<()> {
             )
         );
         print!("{}", crate::output::text::periodic_text(&report));
+        if let Some(orbit) = &orbit {
+            print!("{}", crate::output::text::stability_text(orbit));
+        }
         if let Some(m) = &motions {
             print!("{}", crate::output::text::motions_text(m));
         }

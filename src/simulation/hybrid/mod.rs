@@ -32,7 +32,7 @@ pub use modes::{
     Axle, FRICTION_BOUND_SLACK, MODE_NAMES, Mode, SLIP_SIGN_TOLERANCE, audit, check_dissipation,
     mode_index,
 };
-pub use tracker::{Record, Recording, body_velocity, periodic_gap};
+pub use tracker::{Record, Recording, Switch, body_velocity, periodic_gap};
 
 use crate::simulation::integrator::{IntegrationError, Tolerances, integrate};
 use crate::simulation::state::N;
@@ -95,8 +95,8 @@ pub struct HybridRun {
     /// Located events that left the skid state as it was: tangent touches, and crossings that
     /// the contact problem resolved back to the same state.
     pub touches: usize,
-    /// Every switch of the skid state: the time and the new state.
-    pub switches: Vec<(f64, Mode)>,
+    /// Every switch of the skid state, in order.
+    pub switches: Vec<Switch>,
     /// Per period, the largest |lambda_k| / (mu N_k) while axle k sticks, at step ends, events,
     /// grid samples (a local maximum of three refined by the parabola through them) and the
     /// event search's refined minima; None where the axle never sticks.

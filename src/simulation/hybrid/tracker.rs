@@ -19,6 +19,16 @@ pub struct Record {
     pub mode: Mode,
 }
 
+/// A switch of the skid state: its time, the states before and after, and the axle whose event
+/// function reached zero (0 rear, 1 front; the contact problem may switch the other one too).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Switch {
+    pub t: f64,
+    pub from: Mode,
+    pub to: Mode,
+    pub fired: usize,
+}
+
 /// Follows a hybrid run: switches modes at located events, records a uniform grid and the
 /// states at period boundaries, accumulates the time in each mode per period, and stops once
 /// the motion is periodic (if asked to).
@@ -35,7 +45,7 @@ pub(super) struct Tracker<'a> {
     /// Located events that left the skid state as it was (tangent touches, and crossings that
     /// the contact problem resolved back to the same state).
     pub(super) touches: usize,
-    pub(super) switches: Vec<(f64, Mode)>,
+    pub(super) switches: Vec<Switch>,
     /// The event functions at the current step's start.
     pub(super) start: Option<EventEnds>,
     /// Per period, the largest |lambda_k| / (mu N_k) while axle k sticks (None: it never does).
@@ -356,7 +366,12 @@ impl Observer<N> for Tracker<'_> {
             self.touches += 1;
         } else {
             self.events += 1;
-            self.switches.push((t_event, next));
+            self.switches.push(Switch {
+                t: t_event,
+                from: mode,
+                to: next,
+                fired: k,
+            });
         }
         self.events_this_period += 1;
         if self.events_this_period > model.max_events_per_period {
