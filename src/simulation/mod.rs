@@ -1,5 +1,6 @@
 //! The numeric runtime: integrator, the constrained (no-skid) simulation, the reduced ODE.
 
+pub mod continuation;
 pub mod dynamics;
 pub mod events;
 pub mod floquet;

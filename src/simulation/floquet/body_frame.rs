@@ -25,11 +25,13 @@
 
 use super::{Crossing, Monodromy, MonodromyError, PiecewiseSmooth, eigenvalues, monodromy};
 use crate::model::dynamics;
+use crate::simulation::dynamics::AxleRow;
 use crate::simulation::hybrid::{
     Axle, HybridError, HybridModel, HybridRun, MODE_NAMES, Mode, Recording, body_velocity,
     mode_index, simulate_from,
 };
 use crate::simulation::integrator::Tolerances;
+use crate::simulation::noskid::Configuration;
 use crate::simulation::state::N;
 use nalgebra::{DMatrix, SMatrix, Vector3};
 
@@ -60,15 +62,28 @@ impl PiecewiseSmooth<3, 12> for BodyFrame<'_> {
     type Piece = BodyPiece;
 
     fn flow(&self, piece: &BodyPiece, t: f64, z: &BodyState) -> BodyState {
-        let mut dydt = [0.0; N];
-        let defined = self
-            .model
-            .rows(t, piece.mode)
-            .and_then(|rows| self.model.vehicle.derivative(t, &lift(z), rows, &mut dydt));
-        if defined.is_none() {
-            return [f64::NAN; 3];
+        match self.at_time(piece, t, z) {
+            Some((mut c, rows)) => body_flow(self.model, &mut c, rows, z),
+            None => [f64::NAN; 3],
         }
-        [dydt[3] + z[2] * z[1], dydt[4] - z[2] * z[0], dydt[5]]
+    }
+
+    /// The configuration (phi(t), theta = 0) and the skid state's rows (the normal forces
+    /// depend on phi(t) only) are the same at every difference point: computed once.
+    fn flow_with_jacobian(
+        &self,
+        piece: &BodyPiece,
+        t: f64,
+        z: &BodyState,
+    ) -> (BodyState, SMatrix<f64, 3, 3>) {
+        let Some((mut c, rows)) = self.at_time(piece, t, z) else {
+            return ([f64::NAN; 3], SMatrix::from_element(f64::NAN));
+        };
+        let f = body_flow(self.model, &mut c, rows, z);
+        let j = super::difference_jacobian(&self.scales(), z, |x| {
+            body_flow(self.model, &mut c, rows, x)
+        });
+        (f, j)
     }
 
     fn guard(&self, piece: &BodyPiece, t: f64, z: &BodyState) -> f64 {
@@ -87,6 +102,35 @@ impl PiecewiseSmooth<3, 12> for BodyFrame<'_> {
     fn time_scale(&self) -> f64 {
         1.0 / self.model.vehicle.steering.omega.abs()
     }
+}
+
+impl BodyFrame<'_> {
+    /// The configuration at time t with body-frame velocities z, and the rows of `piece`'s
+    /// skid state there.
+    fn at_time(
+        &self,
+        piece: &BodyPiece,
+        t: f64,
+        z: &BodyState,
+    ) -> Option<(Configuration, [AxleRow; 2])> {
+        let rows = self.model.rows(t, piece.mode)?;
+        Some((self.model.vehicle.configuration(t, &lift(z)), rows))
+    }
+}
+
+/// z' at the configuration c (theta = 0) with its velocities replaced by z.
+fn body_flow(
+    model: &HybridModel,
+    c: &mut Configuration,
+    rows: [AxleRow; 2],
+    z: &BodyState,
+) -> BodyState {
+    c.qd[..3].copy_from_slice(z);
+    let mut dydt = [0.0; N];
+    if model.vehicle.derivative_at(c, rows, &mut dydt).is_none() {
+        return [f64::NAN; 3];
+    }
+    [dydt[3] + z[2] * z[1], dydt[4] - z[2] * z[0], dydt[5]]
 }
 
 /// One steering period of the hybrid model from z at t = 0.

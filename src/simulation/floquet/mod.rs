@@ -21,10 +21,11 @@
 //! fact: every nearby motion joins the constraint). A switch with dg/dt = 0 is a grazing one
 //! and has no saltation matrix; the denominators are reported so that a near-grazing orbit shows.
 //!
-//! DF_m, Dg and dg/dt|_x are central differences of the flow and event functions with the steps
-//! [`DIFFERENCE_STEP`] times the system's own scales: the Twistcar's flow is emitted as f64 code
-//! only (no dual numbers), and central differences give about 1e-10 relative, well below the
-//! 1e-6 to which the monodromy is checked against finite differences of the Poincare map itself.
+//! DF_m is a fourth-order central difference of the flow ([`difference_jacobian`]), and Dg and
+//! dg/dt|_x are central differences of the event functions with the steps [`DIFFERENCE_STEP`]
+//! times the system's own scales: the Twistcar's flow is emitted as f64 code only (no dual
+//! numbers). Both are accurate to about 1e-10 relative, well below the 1e-6 to which the
+//! monodromy is checked against finite differences of the Poincare map itself.
 //! The variational equations are integrated with the runtime's Verner 9(8) integrator
 //! ([`crate::simulation::integrator`]) on the state and Phi together.
 
@@ -51,6 +52,19 @@ pub trait PiecewiseSmooth<const D: usize, const A: usize> {
     /// The state after the switch that ends `piece` (the identity unless overridden).
     fn reset(&self, _piece: &Self::Piece, _t: f64, x: &[f64; D]) -> [f64; D] {
         *x
+    }
+    /// x' and its Jacobian in x at (t, x); by default by [`flow_jacobian`], and a system may
+    /// share the work that depends on t alone between the difference points.
+    fn flow_with_jacobian(
+        &self,
+        piece: &Self::Piece,
+        t: f64,
+        x: &[f64; D],
+    ) -> ([f64; D], SMatrix<f64, D, D>)
+    where
+        Self: Sized,
+    {
+        (self.flow(piece, t, x), flow_jacobian(self, piece, t, x))
     }
     /// The size of each coordinate, for the difference steps.
     fn scales(&self) -> [f64; D];
@@ -90,20 +104,39 @@ pub fn flow_jacobian<const D: usize, const A: usize, S: PiecewiseSmooth<D, A>>(
     t: f64,
     x: &[f64; D],
 ) -> SMatrix<f64, D, D> {
-    let scales = system.scales();
+    difference_jacobian(&system.scales(), x, |y| system.flow(piece, t, y))
+}
+
+/// The Jacobian of f at x by the fourth-order central difference
+/// (8 f(x + h) - 8 f(x - h) - f(x + 2h) + f(x - 2h)) / 12h, h = [`JACOBIAN_STEP`] times each
+/// coordinate's scale. Its error is smooth in x (h^4, about 1e-12) and its rounding small
+/// (1e-16 / h): the variational equations' step control sees no noise, whereas the
+/// second-order difference's rounding at a step small enough for its own accuracy made the
+/// integrator's steps collapse below a tolerance of 1e-9 (a period took 40 times longer at
+/// 1e-10 than at 1e-8).
+pub fn difference_jacobian<const D: usize>(
+    scales: &[f64; D],
+    x: &[f64; D],
+    mut f: impl FnMut(&[f64; D]) -> [f64; D],
+) -> SMatrix<f64, D, D> {
     let mut j = SMatrix::<f64, D, D>::zeros();
     for c in 0..D {
-        let h = DIFFERENCE_STEP * scales[c];
-        let (mut up, mut down) = (*x, *x);
-        up[c] += h;
-        down[c] -= h;
-        let (fu, fd) = (system.flow(piece, t, &up), system.flow(piece, t, &down));
+        let h = JACOBIAN_STEP * scales[c];
+        let at = |k: f64| {
+            let mut y = *x;
+            y[c] += k * h;
+            y
+        };
+        let (p1, m1, p2, m2) = (f(&at(1.0)), f(&at(-1.0)), f(&at(2.0)), f(&at(-2.0)));
         for r in 0..D {
-            j[(r, c)] = (fu[r] - fd[r]) / (2.0 * h);
+            j[(r, c)] = (8.0 * (p1[r] - m1[r]) - (p2[r] - m2[r])) / (12.0 * h);
         }
     }
     j
 }
+
+/// Relative step of [`difference_jacobian`].
+pub const JACOBIAN_STEP: f64 = 1e-3;
 
 /// The gradient of the guard of `piece` in x, and its partial derivative in t, by central
 /// differences.
@@ -177,9 +210,8 @@ impl<const D: usize, const A: usize, S: PiecewiseSmooth<D, A>> System<A>
 {
     fn rhs(&self, t: f64, y: &[f64; A], dydt: &mut [f64; A]) {
         let x: [f64; D] = std::array::from_fn(|i| y[i]);
-        let f = self.system.flow(self.piece, t, &x);
+        let (f, j) = self.system.flow_with_jacobian(self.piece, t, &x);
         dydt[..D].copy_from_slice(&f);
-        let j = flow_jacobian(self.system, self.piece, t, &x);
         let phi = SMatrix::<f64, D, D>::from_column_slice(&y[D..]);
         dydt[D..].copy_from_slice((j * phi).as_slice());
     }

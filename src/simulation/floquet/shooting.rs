@@ -17,7 +17,7 @@ use super::{Monodromy, MonodromyError, PiecewiseSmooth};
 use crate::simulation::hybrid::{HybridError, HybridModel, MODE_NAMES, mode_index};
 use crate::simulation::integrator::Tolerances;
 use crate::simulation::periodic::{PeriodicReport, SAMPLES_PER_PERIOD, analyze};
-use nalgebra::{DMatrix, DVector};
+use nalgebra::{DMatrix, DVector, SMatrix};
 
 /// The integration tolerances of shooting and of the monodromy: tighter than a run from rest's,
 /// so that the map is smooth to well below [`RESIDUAL_TOLERANCE`].
@@ -117,23 +117,71 @@ pub fn finish(
 }
 
 /// Newton's method on z = P(z) from `guess` (the body-frame state at a period boundary of a run
-/// that has settled, say).
+/// that has settled, say), with the monodromy at each iterate as the Jacobian.
 pub fn shoot(model: &HybridModel, guess: &BodyState) -> Result<PeriodicOrbit, ShootingError> {
+    let fixed = solve(model, guess, None)?;
+    let m = match fixed.monodromy {
+        Some(m) => m,
+        None => monodromy_of(model, &fixed.image, MONODROMY_TOLERANCES)?,
+    };
+    finish(
+        model,
+        fixed.state,
+        fixed.residual,
+        fixed.steps,
+        fixed.image,
+        &m,
+    )
+}
+
+/// A fixed point of the Poincare map without its stability.
+pub struct FixedPoint {
+    pub state: BodyState,
+    pub residual: f64,
+    pub steps: usize,
+    pub image: PoincareImage,
+    /// The monodromy at `state`, where the iteration computed it.
+    pub monodromy: Option<Monodromy<3>>,
+}
+
+/// The chord method on z = P(z): Newton's iteration with the Jacobian of a nearby orbit's
+/// monodromy `m` (3 x 3, in z) held fixed; it converges linearly, at a rate of the order of the
+/// change in M, and costs one period per step instead of one period and its variational
+/// equations. With `None`, the monodromy at each iterate (Newton's method).
+pub fn solve(
+    model: &HybridModel,
+    guess: &BodyState,
+    fixed: Option<&SMatrix<f64, 3, 3>>,
+) -> Result<FixedPoint, ShootingError> {
     let tol = SHOOTING_TOLERANCES;
     let scales = BodyFrame { model }.scales();
     let mut image = poincare_map(model, guess, tol, 1)?;
     let mut z = image.start;
-    for steps in 0..=MAX_NEWTON_STEPS {
+    let steps_allowed = if fixed.is_some() {
+        2 * MAX_NEWTON_STEPS
+    } else {
+        MAX_NEWTON_STEPS
+    };
+    for steps in 0..=steps_allowed {
         let residual = relative_gap(&image.end, &z, &scales);
-        let m = monodromy_of(model, &image, MONODROMY_TOLERANCES)?;
         if residual <= RESIDUAL_TOLERANCE {
-            return finish(model, z, residual, steps, image, &m);
+            return Ok(FixedPoint {
+                state: z,
+                residual,
+                steps,
+                image,
+                monodromy: None,
+            });
         }
-        if steps == MAX_NEWTON_STEPS {
+        if steps == steps_allowed {
             return Err(ShootingError::NotConverged { steps, residual });
         }
+        let m = match fixed {
+            Some(m) => *m,
+            None => monodromy_of(model, &image, MONODROMY_TOLERANCES)?.matrix,
+        };
         let basis = section_basis(model, image.start_mode);
-        let full = DMatrix::from_column_slice(3, 3, m.matrix.as_slice());
+        let full = DMatrix::from_column_slice(3, 3, m.as_slice());
         let d = basis.ncols();
         let jacobian = basis.transpose() * full * &basis - DMatrix::identity(d, d);
         let r = DVector::from_iterator(3, (0..3).map(|i| image.end[i] - z[i]));

@@ -1,0 +1,248 @@
+//! Branches of periodic motions of the hybrid model followed in a scalar parameter (omega, mu,
+//! eps or d) by pseudo-arclength continuation, with the bifurcations along them located.
+//!
+//! A point of a branch is X = (zeta, p) with zeta = z / s(p) the body-frame state at t = 0 in
+//! units of its scales s = (l1 eps omega, l1 eps omega, eps omega) ([`BodyFrame`]): in these
+//! units a sticking axle's constraint at the section does not depend on omega, eps, mu or d, so
+//! the section is the same affine plane along a branch while the skid state at t = 0 stays.
+//! From a point X_0 with unit tangent T_0 the predictor is X_0 + h T_0, and Newton's method
+//! corrects it on
+//!
+//! ```text
+//!   B^T (P(zeta, p) - zeta) = 0,    T_0 . (X - X_pred) = 0
+//! ```
+//!
+//! (B the section's free directions, P the Poincare map in scaled units), with the Jacobian
+//! [B^T M B - I, B^T dP/dp] from the monodromy M ([`crate::simulation::floquet`]) and a forward
+//! difference in p. The step h grows after an easy correction, shrinks after a hard or failed
+//! one, and shrinks where the branch turns (the angle between successive tangents).
+//!
+//! Between two accepted points the branch is checked for ([`locate`]):
+//! - a change of the skid-state sequence of the period (a grazing or sliding bifurcation: a
+//!   stick or skid interval is born or dies where a sticking axle's friction margin or a
+//!   skidding axle's slip touches zero), located by bisection in p on which sequence the
+//!   corrected orbit has;
+//! - a fold: the tangent's p component changes sign;
+//! - a multiplier crossing the unit circle, located by bisection on the largest modulus, and
+//!   named by where it crosses: -1 (period doubling), +1, or a complex pair (Neimark-Sacker).
+
+mod corrector;
+mod locate;
+
+pub use corrector::{BranchState, Corrected};
+pub use locate::{Bifurcation, BifurcationKind};
+
+use crate::simulation::floquet::PiecewiseSmooth;
+use crate::simulation::floquet::body_frame::{BodyFrame, PoincareImage, Stability, Verdict};
+use crate::simulation::floquet::shooting::{PeriodicOrbit, ShootingError, shoot};
+use crate::simulation::hybrid::{HybridModel, MODE_NAMES, Mode, mode_index};
+use crate::simulation::periodic::Fractions;
+
+/// How a branch is followed.
+#[derive(Clone, Copy, Debug, serde::Serialize)]
+pub struct Settings {
+    /// First step in p.
+    pub initial_step: f64,
+    pub min_step: f64,
+    pub max_step: f64,
+    /// A bifurcation is located to this width in p.
+    pub location_tolerance: f64,
+    /// At most this many points per branch.
+    pub max_points: usize,
+}
+
+impl Settings {
+    /// Steps for a parameter interval of width `span`.
+    pub fn for_span(span: f64) -> Self {
+        Settings {
+            initial_step: span / 100.0,
+            min_step: span * 1e-7,
+            max_step: span / 25.0,
+            location_tolerance: 1e-9,
+            max_points: 2000,
+        }
+    }
+}
+
+/// One point of a branch.
+#[derive(Clone, Debug, serde::Serialize)]
+pub struct BranchPoint {
+    pub parameter: f64,
+    /// (v_x, v_y, theta') at t = 0.
+    pub state: [f64; 3],
+    /// The skid states of the period in order from t = 0, with slip directions.
+    pub sequence: String,
+    pub fraction: Fractions,
+    pub delta_theta_deg: f64,
+    #[serde(rename = "S")]
+    pub distance_per_cycle: f64,
+    pub stability: Stability,
+    pub residual: f64,
+}
+
+/// A followed branch.
+#[derive(Clone, Debug, serde::Serialize)]
+pub struct Branch {
+    /// Where the branch was started, and how (e.g. "run from rest").
+    pub seed: String,
+    pub points: Vec<BranchPoint>,
+    pub bifurcations: Vec<Bifurcation>,
+    /// Why the branch stopped before the end of the interval, if it did.
+    pub stopped: Option<String>,
+}
+
+/// The skid-state sequence of a period, as a cycle of modes from t = 0 (consecutive repeats
+/// merged).
+pub fn mode_cycle(image: &PoincareImage, period: f64) -> Vec<Mode> {
+    let mut cycle = vec![image.start_mode];
+    for s in image.run.switches.iter().filter(|s| s.t < period) {
+        if cycle.last() != Some(&s.to) {
+            cycle.push(s.to);
+        }
+    }
+    if cycle.len() > 1 && cycle.first() == cycle.last() {
+        cycle.pop();
+    }
+    cycle
+}
+
+/// The cycle with its smallest rotation first, so that cycles that differ only by where
+/// t = 0 falls compare equal.
+pub fn canonical_cycle(cycle: &[Mode]) -> Vec<String> {
+    let names: Vec<String> = cycle.iter().map(|m| mode_label(*m)).collect();
+    (0..names.len().max(1))
+        .map(|r| {
+            let mut rotated = names.clone();
+            rotated.rotate_left(r.min(names.len().saturating_sub(1)));
+            rotated
+        })
+        .min()
+        .unwrap_or_default()
+}
+
+/// A mode's name with its slip directions, e.g. "rear_skid(+)".
+pub fn mode_label(m: Mode) -> String {
+    use crate::simulation::hybrid::Axle;
+    let sign = |a: Axle| match a {
+        Axle::Skid(s) if s > 0 => "+",
+        Axle::Skid(_) => "-",
+        Axle::Stick => "",
+    };
+    let name = MODE_NAMES[mode_index(m)];
+    match m {
+        [Axle::Stick, Axle::Stick] => name.to_string(),
+        [Axle::Skid(_), Axle::Stick] => format!("{name}({})", sign(m[0])),
+        [Axle::Stick, Axle::Skid(_)] => format!("{name}({})", sign(m[1])),
+        _ => format!("{name}({}{})", sign(m[0]), sign(m[1])),
+    }
+}
+
+impl BranchPoint {
+    pub fn of(parameter: f64, orbit: &PeriodicOrbit) -> Self {
+        let r = &orbit.report;
+        let period = std::f64::consts::TAU / r.omega;
+        BranchPoint {
+            parameter,
+            state: orbit.state,
+            sequence: mode_cycle(&orbit.image, period)
+                .iter()
+                .map(|m| mode_label(*m))
+                .collect::<Vec<_>>()
+                .join(" > "),
+            fraction: r.fraction,
+            delta_theta_deg: r.delta_theta_deg,
+            distance_per_cycle: r.distance_per_cycle,
+            stability: orbit.stability.clone(),
+            residual: orbit.residual,
+        }
+    }
+
+    pub fn stable(&self) -> bool {
+        self.stability.verdict == Verdict::Stable
+    }
+}
+
+/// Follows the branch through the orbit that shooting finds from `guess` at p = `from`, to
+/// p = `to` (either direction), with `make(p)` the model at p (p's natural size is |from|).
+pub fn follow(
+    make: &(dyn Fn(f64) -> HybridModel + Sync),
+    from: f64,
+    to: f64,
+    guess: &[f64; 3],
+    seed: String,
+    settings: Settings,
+) -> Result<Branch, ShootingError> {
+    let model = make(from);
+    let orbit = shoot(&model, guess)?;
+    let direction = (to - from).signum();
+    let mut current = BranchState::new(from, orbit, &model, direction, make)?;
+    let mut branch = Branch {
+        seed,
+        points: vec![BranchPoint::of(from, &current.orbit)],
+        bifurcations: vec![],
+        stopped: None,
+    };
+    let mut h = settings.initial_step;
+    while branch.points.len() < settings.max_points {
+        let remaining = (to - current.parameter) * direction;
+        if remaining <= settings.location_tolerance {
+            break;
+        }
+        // the last step ends on `to` exactly, at fixed p
+        let last = current.tangent_parameter() * direction > 0.0
+            && h * current.tangent_parameter().abs() * current.parameter_scale >= remaining;
+        let next = if last {
+            corrector::at_parameter(make, &current, to)
+        } else {
+            corrector::arclength_step(make, &current, h)
+        };
+        let next = match next {
+            Ok(c) => c,
+            Err(e) => {
+                h *= 0.5;
+                if h < settings.min_step {
+                    branch.stopped = Some(format!(
+                        "at p = {:.9}: the corrector failed with the step at its minimum {:e} ({e})",
+                        current.parameter, settings.min_step
+                    ));
+                    break;
+                }
+                continue;
+            }
+        };
+        let turn = current.tangent_angle(&next.state);
+        if turn > MAX_TURN && h > settings.min_step && !last {
+            h *= 0.5;
+            continue;
+        }
+        branch.bifurcations.extend(locate::between(
+            make,
+            &current,
+            &next.state,
+            h,
+            settings.location_tolerance,
+        ));
+        // the corrector's chord iterations converge at a rate that grows with the step
+        h = if next.newton_steps <= 3 && turn < MAX_TURN / 4.0 {
+            (h * 1.5).min(settings.max_step)
+        } else if next.newton_steps >= 7 {
+            (h * 0.5).max(settings.min_step)
+        } else {
+            h
+        };
+        current = next.state;
+        branch
+            .points
+            .push(BranchPoint::of(current.parameter, &current.orbit));
+    }
+    Ok(branch)
+}
+
+/// The largest angle (rad, in the scaled coordinates) between successive tangents of an
+/// accepted step.
+pub const MAX_TURN: f64 = 0.2;
+
+/// The scales of z at a model.
+pub(crate) fn scales(model: &HybridModel) -> [f64; 3] {
+    BodyFrame { model }.scales()
+}
