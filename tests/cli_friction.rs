@@ -414,3 +414,52 @@ fn sweep_plot_draws_the_sweep_with_its_inputs() {
     }
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+/// `continue` refuses a range it cannot follow, naming the flag, and writes nothing; a run
+/// writes the CSV with its sidecar, whose rows are the JSON's points, and the periodic
+/// command's multipliers at the branch's first point are the branch's.
+#[test]
+fn continue_follows_a_branch_and_refuses_bad_ranges() {
+    let dir = scratch_dir("continue");
+    let csv = dir.join("branch.csv");
+    let out = csv.to_str().unwrap();
+    let base = ["continue", "--preset", "robot-hybrid", "--out", out];
+    assert_refused(&[&base[..], &["--from", "0"]].concat(), "--from");
+    assert_refused(&[&base[..], &["--from", "2", "--to", "2"]].concat(), "--to");
+    assert_refused(&[&base[..], &["--parameter", "mu"]].concat(), "--from");
+    assert_refused(
+        &[
+            &base[..],
+            &["--parameter", "mu", "--from", "0.3", "--to", "-1"],
+        ]
+        .concat(),
+        "--to",
+    );
+    assert_no_file_left(&dir);
+    let dir = scratch_dir("continue");
+    let v = json(&[&base[..], &["--from", "2.8", "--to", "2.9", "--json"]].concat());
+    let points = v["points"].as_array().unwrap();
+    let text = std::fs::read_to_string(&csv).unwrap();
+    assert_eq!(text.lines().count(), points.len() + 1, "one row per point");
+    let (sidecar, names) = read_sidecar(&csv.with_extension("json"));
+    assert_eq!(text.lines().next(), Some(names.as_str()));
+    assert_eq!(sidecar["parameters"]["continuation"]["parameter"], "omega");
+    let bifurcations = v["bifurcations"].as_array().unwrap();
+    assert_eq!(bifurcations.len(), 1, "{bifurcations:?}");
+    assert_eq!(bifurcations[0]["kind"], "grazing");
+    let first = &points[0];
+    let periodic = json(&[
+        "periodic",
+        "--preset",
+        "robot-hybrid",
+        "--omega",
+        "2.8",
+        "--json",
+    ]);
+    let (a, b) = (
+        first["stability"]["largest_modulus"].as_f64().unwrap(),
+        periodic["orbit"]["stability"]["largest_modulus"].as_f64().unwrap(),
+    );
+    assert!((a - b).abs() < 1e-9 * b, "{a} against {b}");
+    std::fs::remove_dir_all(&dir).unwrap();
+}

@@ -132,6 +132,10 @@ pub enum Command {
     /// Frequency sweep of the steady periodic motion, in parallel; one CSV row per frequency, and
     /// with --plot a picture of it.
     Sweep(SweepArgs),
+    /// Follow the branch of steady periodic motions of the hybrid model in a parameter
+    /// (pseudo-arclength continuation from the motion reached from rest): Floquet multipliers
+    /// along it, and its grazing bifurcations, folds and multiplier crossings located.
+    Continue(ContinueArgs),
     /// Time the hot paths in one run; with --peer-python, also the SciPy peers, as ratios.
     Bench {
         /// Print one JSON object instead of text.
@@ -318,6 +322,44 @@ pub struct SweepArgs {
     /// the optimal frequencies in the practical range, and the failed frequencies.
     #[arg(long)]
     pub summary: Option<std::path::PathBuf>,
+}
+
+#[derive(Args, Debug)]
+pub struct ContinueArgs {
+    #[command(flatten)]
+    pub params: ParamArgs,
+    #[command(flatten)]
+    pub input: InputArgs,
+    #[command(flatten)]
+    pub friction: FrictionArgs,
+    /// The parameter to follow the branch in.
+    #[arg(long, value_enum, default_value = "omega")]
+    pub parameter: ParameterArg,
+    /// Where the branch starts (default for omega: Section 5.2's lowest frequency; required
+    /// for the others).
+    #[arg(long, allow_negative_numbers = true)]
+    pub from: Option<f64>,
+    /// Where it ends (default for omega: Section 5.2's highest frequency).
+    #[arg(long, allow_negative_numbers = true)]
+    pub to: Option<f64>,
+    /// CSV output, one row per point of the branch.
+    #[arg(long, default_value = "continue.csv")]
+    pub out: std::path::PathBuf,
+    /// Bifurcation diagram (S, Delta theta and the multipliers' moduli against the parameter);
+    /// SVG, PNG or PDF by the extension.
+    #[arg(long)]
+    pub plot: Option<std::path::PathBuf>,
+    /// Print one JSON object (the branch with its bifurcations) instead of text.
+    #[arg(long)]
+    pub json: bool,
+}
+
+#[derive(clap::ValueEnum, Clone, Copy, Debug)]
+pub enum ParameterArg {
+    Omega,
+    Mu,
+    Eps,
+    D,
 }
 
 #[derive(clap::ValueEnum, Clone, Copy, Debug)]

@@ -1,5 +1,6 @@
 //! Figures and reports written by `twistcar figures`, each with machine-readable data beside it.
 
+pub mod continuation;
 pub mod hybrid_figures;
 pub mod map;
 pub mod paper_figures;

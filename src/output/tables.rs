@@ -246,3 +246,69 @@ mod tests {
         assert_eq!(table.header().split(',').count(), table.columns().len());
     }
 }
+
+/// A branch of `twistcar continue`: one row per point, with the parameter's name and unit.
+pub fn branch<'a>(
+    parameter: crate::simulation::continuation::Parameter,
+) -> Table<'a, crate::simulation::continuation::BranchPoint> {
+    use crate::simulation::continuation::BranchPoint;
+    const FRACTION: &str = "1 (fraction of the period)";
+    let mut t = Table::new()
+        .column(parameter.name(), parameter.unit(), |p: &BranchPoint| {
+            p.parameter
+        })
+        .column("S", "m (displacement per cycle)", |p: &BranchPoint| {
+            p.distance_per_cycle
+        })
+        .column(
+            "delta_theta_deg",
+            "deg (Delta theta of Section 5)",
+            |p: &BranchPoint| p.delta_theta_deg,
+        )
+        .column("no_skid", FRACTION, |p: &BranchPoint| p.fraction.no_skid)
+        .column("rear_skid", FRACTION, |p: &BranchPoint| {
+            p.fraction.rear_skid
+        })
+        .column("front_skid", FRACTION, |p: &BranchPoint| {
+            p.fraction.front_skid
+        })
+        .column("both_skid", FRACTION, |p: &BranchPoint| {
+            p.fraction.both_skid
+        })
+        .column(
+            "stability",
+            "stable/unstable/neutral (largest |mu| below, above or within 1e-6 of 1)",
+            |p: &BranchPoint| p.stability.verdict.name(),
+        )
+        .column(
+            "largest_modulus",
+            "1 (largest |mu| of the map (v_x, v_y, theta') over one period)",
+            |p: &BranchPoint| p.stability.largest_modulus,
+        );
+    for k in 0..3 {
+        let m = move |p: &BranchPoint| p.stability.multipliers.get(k).copied();
+        t.push(
+            format!("mu{}_re", k + 1),
+            "1 (Floquet multiplier, by decreasing modulus; empty where the section has fewer free directions)",
+            move |p: &BranchPoint| m(p).map(|m| m.re),
+        );
+        t.push(format!("mu{}_im", k + 1), "1", move |p: &BranchPoint| {
+            m(p).map(|m| m.im)
+        });
+    }
+    t.column(
+        "collapsed",
+        "directions removed by an axle sticking at t = 0 (multiplier 0 each)",
+        |p: &BranchPoint| p.stability.collapsed,
+    )
+    .column(
+        "residual",
+        "1 (max |P(z) - z| relative to the velocity scale)",
+        |p: &BranchPoint| p.residual,
+    )
+    .column(
+        "sequence",
+        "text (the skid states of the period in order from t = 0, slip directions in brackets)",
+        |p: &BranchPoint| quoted(Some(p.sequence.as_str())),
+    )
+}

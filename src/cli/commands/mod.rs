@@ -3,6 +3,7 @@
 
 mod bench;
 mod coeffs;
+mod continuation;
 mod dets;
 mod errata;
 mod figures;
@@ -61,6 +62,7 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
         Command::Map(args) => map::run((&args).try_into()?),
         Command::Periodic(args) => periodic::run((&args).try_into()?),
         Command::Sweep(args) => sweep::run((&args).try_into()?),
+        Command::Continue(args) => continuation::run((&args).try_into()?),
         Command::Bench {
             json,
             peer_python,

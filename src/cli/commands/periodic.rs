@@ -26,7 +26,7 @@ pub fn run(o: PeriodicOptions) -> anyhow::Result<()> {
             Some(periodic::TOLERANCES),
         );
         if let Some(orbit) = &orbit {
-            value["stability"] = serde_json::to_value(orbit)?;
+            value["orbit"] = serde_json::to_value(orbit)?;
         }
         if let Some(m) = &motions {
             value["starts"] = serde_json::to_value(m)?;

@@ -23,25 +23,11 @@ fn header(o: &SweepOptions, input: &str) -> Vec<String> {
         .collect()
 }
 
-/// The steering input with omega left open.
-fn swept_input(o: &SweepOptions) -> String {
-    let s = &o.vehicle.steering;
-    format!(
-        "input: phi = {} + {} {}(omega t) rad",
-        crate::output::text::phi0_label(s.phi0),
-        crate::output::text::human(s.eps),
-        match s.phase {
-            crate::simulation::input::Phase::Sin => "sin",
-            crate::simulation::input::Phase::Cos => "cos",
-        }
-    )
-}
-
 pub fn run(o: SweepOptions) -> anyhow::Result<()> {
     print_conversion_note(&o.conversion_note, false);
     let swept = format!(
         "{}, omega swept: {} frequencies from {} to {} rad/s",
-        swept_input(&o),
+        crate::output::text::input_without_omega(&o.vehicle.steering),
         o.frequencies.len(),
         crate::output::text::human(o.frequencies[0]),
         crate::output::text::human(*o.frequencies.last().expect("a sweep has frequencies")),
@@ -93,7 +79,10 @@ pub fn run(o: SweepOptions) -> anyhow::Result<()> {
     if let Some(path) = &o.plot {
         use crate::figures::hybrid_figures::{sweep_panels, sweep_subtitle};
         // the subtitle counts the frequencies drawn (this shard's)
-        let fixed = header(&o, &swept_input(&o));
+        let fixed = header(
+            &o,
+            &crate::output::text::input_without_omega(&o.vehicle.steering),
+        );
         let subtitle = sweep_subtitle(&fixed.join("; "), &rows);
         let panels = sweep_panels(&rows, ["(a)", "(b)", "(c)", "(d)"]);
         crate::figures::render::write_picture(path, (1000, 1900), &subtitle, |area| {

@@ -15,8 +15,8 @@ pub use runs::*;
 pub use series::*;
 
 use super::args::{
-    FrictionArgs, InputArgs, MapArgs, ModelArg, NormalForcesArg, ParamArgs, PeriodicArgs, PhaseArg,
-    SimulateArgs, SweepArgs, VelocityArg,
+    ContinueArgs, FrictionArgs, InputArgs, MapArgs, ModelArg, NormalForcesArg, ParamArgs,
+    ParameterArg, PeriodicArgs, PhaseArg, SimulateArgs, SweepArgs, VelocityArg,
 };
 use crate::asymptotics::exact::ExactMapKind;
 use crate::asymptotics::reversal::{self, Axis, MapSpec, Velocity};

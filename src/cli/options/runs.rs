@@ -214,3 +214,73 @@ impl TryFrom<&SweepArgs> for SweepOptions {
         })
     }
 }
+
+/// `twistcar continue`.
+pub struct ContinueOptions {
+    pub vehicle: Vehicle,
+    pub friction: Friction,
+    pub conversion_note: Option<String>,
+    pub parameter: crate::simulation::continuation::Parameter,
+    pub from: f64,
+    pub to: f64,
+    pub csv: PathBuf,
+    pub plot: Option<PathBuf>,
+    pub json: bool,
+}
+
+impl TryFrom<&ContinueArgs> for ContinueOptions {
+    type Error = OptionError;
+    fn try_from(a: &ContinueArgs) -> Result<Self> {
+        use crate::simulation::continuation::Parameter;
+        let parameter = match a.parameter {
+            ParameterArg::Omega => Parameter::Omega,
+            ParameterArg::Mu => Parameter::Mu,
+            ParameterArg::Eps => Parameter::Eps,
+            ParameterArg::D => Parameter::D,
+        };
+        let default = |flag: &'static str, omega_default: f64| match parameter {
+            Parameter::Omega => Ok(omega_default),
+            _ => Err(invalid(
+                flag,
+                format!("is required with --parameter {}", parameter.name()),
+            )),
+        };
+        let from = match a.from {
+            Some(x) => x,
+            None => default("from", crate::scenarios::SECTION5_SWEEP.0)?,
+        };
+        let to = match a.to {
+            Some(x) => x,
+            None => default("to", crate::scenarios::SECTION5_SWEEP.1)?,
+        };
+        // every parameter that can be followed is positive
+        let bound = match parameter {
+            Parameter::Omega => "(0, inf) rad/s",
+            Parameter::Mu => "(0, inf)",
+            Parameter::Eps => "(0, inf) rad",
+            Parameter::D => "(0, inf) m",
+        };
+        let from = bounded("from", from, bound, from > 0.0)?;
+        let to = bounded("to", to, bound, to > 0.0)?;
+        if from == to {
+            return Err(invalid("to", format!("must differ from --from ({from})")));
+        }
+        let omega = (parameter == Parameter::Omega).then_some(from);
+        let (vehicle, friction) = vehicle_and_friction(&a.params, &a.input, omega, &a.friction)?;
+        Ok(Self {
+            vehicle,
+            friction,
+            conversion_note: conversion_note(&a.params.spec())?,
+            parameter,
+            from,
+            to,
+            csv: output_file(&a.out, "out")?,
+            plot: a
+                .plot
+                .as_deref()
+                .map(|p| picture_file(p, "plot"))
+                .transpose()?,
+            json: a.json,
+        })
+    }
+}

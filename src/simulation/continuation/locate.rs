@@ -24,6 +24,18 @@ pub enum BifurcationKind {
     NeimarkSacker,
 }
 
+impl BifurcationKind {
+    pub fn name(self) -> &'static str {
+        match self {
+            BifurcationKind::Grazing => "grazing",
+            BifurcationKind::Fold => "fold",
+            BifurcationKind::PeriodDoubling => "period doubling",
+            BifurcationKind::MultiplierOne => "multiplier +1",
+            BifurcationKind::NeimarkSacker => "Neimark-Sacker",
+        }
+    }
+}
+
 /// A located bifurcation.
 #[derive(Clone, Debug, serde::Serialize)]
 pub struct Bifurcation {

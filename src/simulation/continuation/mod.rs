@@ -246,3 +246,78 @@ pub const MAX_TURN: f64 = 0.2;
 pub(crate) fn scales(model: &HybridModel) -> [f64; 3] {
     BodyFrame { model }.scales()
 }
+
+/// The parameters a branch can be followed in.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Parameter {
+    /// The steering frequency, rad/s.
+    Omega,
+    /// The Coulomb coefficient.
+    Mu,
+    /// The steering amplitude, rad.
+    Eps,
+    /// Half the rear axle's track, m.
+    D,
+}
+
+impl Parameter {
+    pub fn name(self) -> &'static str {
+        match self {
+            Parameter::Omega => "omega",
+            Parameter::Mu => "mu",
+            Parameter::Eps => "eps",
+            Parameter::D => "d",
+        }
+    }
+
+    pub fn unit(self) -> &'static str {
+        match self {
+            Parameter::Omega => "rad/s",
+            Parameter::Mu => "1",
+            Parameter::Eps => "rad",
+            Parameter::D => "m",
+        }
+    }
+
+    /// The hybrid model of `vehicle` and `friction` with this parameter set to `value`.
+    pub fn model_at(
+        self,
+        vehicle: &crate::simulation::noskid::Vehicle,
+        friction: &crate::simulation::hybrid::Friction,
+        value: f64,
+    ) -> HybridModel {
+        let (mut vehicle, mut friction) = (*vehicle, *friction);
+        match self {
+            Parameter::Omega => vehicle.steering.omega = value,
+            Parameter::Mu => friction.mu = value,
+            Parameter::Eps => vehicle.steering.eps = value,
+            Parameter::D => friction.d = value,
+        }
+        HybridModel::new(vehicle, friction)
+    }
+}
+
+/// A branch followed from the steady motion that a run from rest reaches at p = `from`.
+pub fn follow_from_rest(
+    make: &(dyn Fn(f64) -> HybridModel + Sync),
+    parameter: Parameter,
+    from: f64,
+    to: f64,
+    settings: Settings,
+) -> Result<Branch, String> {
+    use crate::simulation::periodic::{TOLERANCES, periodic};
+    let (report, run) = periodic(&make(from), TOLERANCES).map_err(|e| e.to_string())?;
+    let Some(k) = report.periods_to_converge else {
+        return Err(format!(
+            "the run from rest at {} = {from} did not become periodic: no branch to follow",
+            parameter.name()
+        ));
+    };
+    let guess = crate::simulation::hybrid::body_velocity(&run.period_states[k].y);
+    let seed = format!(
+        "the steady motion reached from rest at {} = {from}",
+        parameter.name()
+    );
+    follow(make, from, to, &guess, seed, settings).map_err(|e| e.to_string())
+}

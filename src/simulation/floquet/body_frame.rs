@@ -244,6 +244,16 @@ pub enum Verdict {
     Neutral,
 }
 
+impl Verdict {
+    pub fn name(self) -> &'static str {
+        match self {
+            Verdict::Stable => "stable",
+            Verdict::Unstable => "unstable",
+            Verdict::Neutral => "neutral",
+        }
+    }
+}
+
 /// |mu| - 1 within this counts as on the unit circle.
 pub const NEUTRAL_BAND: f64 = 1e-6;
 
