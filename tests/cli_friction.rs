@@ -458,7 +458,9 @@ fn continue_follows_a_branch_and_refuses_bad_ranges() {
     ]);
     let (a, b) = (
         first["stability"]["largest_modulus"].as_f64().unwrap(),
-        periodic["orbit"]["stability"]["largest_modulus"].as_f64().unwrap(),
+        periodic["orbit"]["stability"]["largest_modulus"]
+            .as_f64()
+            .unwrap(),
     );
     assert!((a - b).abs() < 1e-9 * b, "{a} against {b}");
     std::fs::remove_dir_all(&dir).unwrap();

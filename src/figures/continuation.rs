@@ -31,7 +31,8 @@ fn split(branch: &Branch, value: fn(&BranchPoint) -> f64, stable: bool) -> Vec<(
 /// Three panels: S, Delta theta and the largest |mu| against the parameter.
 pub fn branch_panels(drawn: &[Drawn], parameter: Parameter) -> [Panel; 3] {
     let x_label = format!("{} [{}]", parameter.name(), parameter.unit());
-    let quantities: [(&str, &str, fn(&BranchPoint) -> f64); 3] = [
+    type Quantity = (&'static str, &'static str, fn(&BranchPoint) -> f64);
+    let quantities: [Quantity; 3] = [
         (
             "(a) displacement per cycle S along the branch",
             "S [m]",

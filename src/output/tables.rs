@@ -205,48 +205,6 @@ pub fn exact_map<'a>(spec: &MapSpec, kind: ExactMapKind) -> Table<'a, ExactCell>
         })
 }
 
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    /// Every row stays in the CSV: a failed one with its frequency, its starts and its reason
-    /// and no numbers, an unconverged one with its numbers, `converged` false and the reason.
-    #[test]
-    fn failed_and_unconverged_sweep_rows_keep_their_place_and_reason() {
-        let table = sweep();
-        let failed = SweepRow {
-            omega: 3.0,
-            outcome: Err("failed, \"singular\"".into()),
-            starts: 1,
-            motions: None,
-        };
-        // omega, then psi .. periods_to_converge empty (11 fields), then converged
-        let empty = ",".repeat(12);
-        assert_eq!(
-            table.row(&failed),
-            format!("3.0{empty}false,,,,,1,,\"failed, 'singular'\"")
-        );
-        let unconverged =
-            crate::simulation::sweep::summary::tests::row(2.5, 9.0, 80.0, 0.01, false);
-        let line = table.row(&unconverged);
-        let fields: Vec<&str> = line.splitn(table.columns().len(), ',').collect();
-        let field = |name: &str| {
-            let i = table.columns().iter().position(|c| c.name == name).unwrap();
-            fields[i]
-        };
-        assert_eq!(
-            (field("omega"), field("S"), field("converged")),
-            ("2.5", "9.0", "false")
-        );
-        assert_eq!(
-            (field("rear_friction_ratio"), field("front_friction_ratio")),
-            ("0.5", "")
-        );
-        assert!(field("error").starts_with("\"not periodic after"), "{line}");
-        assert_eq!(table.header().split(',').count(), table.columns().len());
-    }
-}
-
 /// A branch of `twistcar continue`: one row per point, with the parameter's name and unit.
 pub fn branch<'a>(
     parameter: crate::simulation::continuation::Parameter,
@@ -311,4 +269,46 @@ pub fn branch<'a>(
         "text (the skid states of the period in order from t = 0, slip directions in brackets)",
         |p: &BranchPoint| quoted(Some(p.sequence.as_str())),
     )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Every row stays in the CSV: a failed one with its frequency, its starts and its reason
+    /// and no numbers, an unconverged one with its numbers, `converged` false and the reason.
+    #[test]
+    fn failed_and_unconverged_sweep_rows_keep_their_place_and_reason() {
+        let table = sweep();
+        let failed = SweepRow {
+            omega: 3.0,
+            outcome: Err("failed, \"singular\"".into()),
+            starts: 1,
+            motions: None,
+        };
+        // omega, then psi .. periods_to_converge empty (11 fields), then converged
+        let empty = ",".repeat(12);
+        assert_eq!(
+            table.row(&failed),
+            format!("3.0{empty}false,,,,,1,,\"failed, 'singular'\"")
+        );
+        let unconverged =
+            crate::simulation::sweep::summary::tests::row(2.5, 9.0, 80.0, 0.01, false);
+        let line = table.row(&unconverged);
+        let fields: Vec<&str> = line.splitn(table.columns().len(), ',').collect();
+        let field = |name: &str| {
+            let i = table.columns().iter().position(|c| c.name == name).unwrap();
+            fields[i]
+        };
+        assert_eq!(
+            (field("omega"), field("S"), field("converged")),
+            ("2.5", "9.0", "false")
+        );
+        assert_eq!(
+            (field("rear_friction_ratio"), field("front_friction_ratio")),
+            ("0.5", "")
+        );
+        assert!(field("error").starts_with("\"not periodic after"), "{line}");
+        assert_eq!(table.header().split(',').count(), table.columns().len());
+    }
 }
