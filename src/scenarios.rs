@@ -14,6 +14,9 @@
 
 use crate::asymptotics::reversal::{Axis, MapSpec, Velocity};
 use crate::params::{Nondimensional, Phi0, Physical, Preset};
+use crate::simulation::continuation::{
+    Branch, Parameter, Settings, TransitionMatch, follow_from_rest, match_transitions,
+};
 use crate::simulation::hybrid::{Friction, HybridError, HybridModel, HybridRun, Recording};
 use crate::simulation::input::Steering;
 use crate::simulation::normal_forces::Variant;
@@ -205,6 +208,23 @@ pub struct Section5Variant {
     /// Steady motion at omega = 6 rad/s (Figure 7) and its run.
     pub at_fig7: PeriodicReport,
     pub run_fig7: HybridRun,
+    /// The branch through the motion reached from rest at the sweep's lowest frequency,
+    /// followed to its highest, and the sweep's transitions against its grazing points.
+    pub branch: Result<Branch, String>,
+    pub matches: Vec<TransitionMatch>,
+}
+
+/// The Section 5 branch of one variant over the sweep's frequencies.
+pub fn section5_branch(normal_forces: Variant) -> Result<Branch, String> {
+    let make = move |w: f64| section5_model(w, normal_forces);
+    let (min, max, _) = SECTION5_SWEEP;
+    follow_from_rest(
+        &make,
+        Parameter::Omega,
+        min,
+        max,
+        Settings::for_span(max - min),
+    )
 }
 
 /// Steering frequencies of Figures 6 and 7, rad/s.
@@ -219,6 +239,10 @@ impl Section5Variant {
         let at = |w: f64| periodic::periodic_recorded(&make(w), TOLERANCES, Recording::Everything);
         let (at_fig6, run_fig6) = at(FIG6_OMEGA)?;
         let (at_fig7, run_fig7) = at(FIG7_OMEGA)?;
+        let branch = section5_branch(normal_forces);
+        let matches = branch
+            .as_ref()
+            .map_or(vec![], |b| match_transitions(&summary.transitions, b));
         Ok(Section5Variant {
             normal_forces,
             rows,
@@ -227,6 +251,8 @@ impl Section5Variant {
             run_fig6,
             at_fig7,
             run_fig7,
+            branch,
+            matches,
         })
     }
 }
@@ -238,10 +264,19 @@ pub struct Section5 {
 }
 
 impl Section5 {
+    /// Both variants at once: each one's branch is followed on one thread.
     pub fn compute() -> Result<Self, HybridError> {
+        let (vector, printed) = std::thread::scope(|s| {
+            let printed = s.spawn(|| Section5Variant::compute(Variant::Printed));
+            let vector = Section5Variant::compute(Variant::Vector);
+            (
+                vector,
+                printed.join().expect("the printed variant's thread"),
+            )
+        });
         Ok(Section5 {
-            vector: Section5Variant::compute(Variant::Vector)?,
-            printed: Section5Variant::compute(Variant::Printed)?,
+            vector: vector?,
+            printed: printed?,
         })
     }
 

@@ -133,6 +133,78 @@ fn figure_sentences(s: &Value) -> Vec<String> {
     ]
 }
 
+/// The continuation's sentences of the section on stability and continuation.
+fn continuation_sentences(s: &Value) -> Vec<String> {
+    let s5 = &s["section5"];
+    let c = |v: &str| &s5[v]["continuation"];
+    let (v, p) = (c("vector"), c("printed"));
+    let f = |x: &Value| x.as_f64().unwrap();
+    let grazing = |c: &Value| -> Vec<f64> {
+        c["bifurcations"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .filter(|b| b["kind"] == "grazing" && b["located"] == true)
+            .map(|b| f(&b["omega"]))
+            .collect()
+    };
+    let list = |xs: &[f64]| {
+        xs.iter()
+            .map(|x| format!("{x:.6}"))
+            .collect::<Vec<_>>()
+            .join(", ")
+    };
+    // the grazing points that no transition of the sweep is
+    let unmatched = |c: &Value| -> Vec<f64> {
+        let matched: Vec<f64> = c["matches"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .filter_map(|m| m["grazing_omega"].as_f64())
+            .collect();
+        grazing(c)
+            .into_iter()
+            .filter(|g| !matched.contains(g))
+            .collect()
+    };
+    for x in [v, p] {
+        assert_eq!(x["all_stable"], true, "the README says every point is stable");
+        assert_eq!(x["stopped"], Value::Null, "the README says the branch reaches 8.5");
+        let other: Vec<&Value> = x["bifurcations"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .filter(|b| b["kind"] != "grazing")
+            .collect();
+        assert!(other.is_empty(), "the README names grazing points only: {other:?}");
+    }
+    vec![
+        format!(
+            "- every point of both branches is stable: the largest |mu| along them is {:.3} (vector) and {:.3} (printed), and no fold or multiplier crossing occurs;",
+            f(&v["largest_modulus"]),
+            f(&p["largest_modulus"])
+        ),
+        format!(
+            "- grazing bifurcations, located to 1e-9 rad/s: vector at {} rad/s; printed at {} rad/s;",
+            list(&grazing(v)),
+            list(&grazing(p))
+        ),
+        format!(
+            "- each of the {} (vector) and {} (printed) skid-state transitions that the sweep brackets on runs from rest is one of them where the same state appears or disappears: {} and {} matched, the farthest {:.1e} rad/s from the sweep's bracket midpoint (whose bracket is 1e-4 rad/s wide);",
+            v["transitions"],
+            p["transitions"],
+            v["transitions_matched"],
+            p["transitions_matched"],
+            f(&v["largest_difference"]).max(f(&p["largest_difference"]))
+        ),
+        format!(
+            "- the grazing points no transition matches ({} rad/s, vector; {} rad/s, printed) change the order of the skid states, not which occur: the no-skid interval between the front axle's stop and the rear axle's start closes, and beyond it the front's stop makes the rear skid at once, which a sweep that records which states occur cannot see.",
+            list(&unmatched(v)),
+            list(&unmatched(p))
+        ),
+    ]
+}
+
 fn bench_sentences(b: &Value) -> Vec<String> {
     let m = &b["machine"];
     let mut out = vec![format!(
@@ -177,6 +249,7 @@ fn readme_numbers_are_the_computed_ones() {
     );
     let missing: Vec<String> = figure_sentences(&committed)
         .into_iter()
+        .chain(continuation_sentences(&committed))
         .chain(bench_sentences(&bench))
         .filter(|s| !readme.contains(s.as_str()))
         .collect();

@@ -49,7 +49,7 @@ pub fn branch_panels(drawn: &[Drawn], parameter: Parameter) -> [Panel; 3] {
             |p| p.stability.largest_modulus,
         ),
     ];
-    quantities.map(|(title, y_label, value)| {
+    let [a, b, mut c] = quantities.map(|(title, y_label, value)| {
         let mut panel = Panel::new(title, x_label.clone(), y_label);
         for d in drawn {
             for (stable, stroke, kind) in [
@@ -77,5 +77,83 @@ pub fn branch_panels(drawn: &[Drawn], parameter: Parameter) -> [Panel; 3] {
             }
         }
         panel
+    });
+    // the next multiplier, where the section has a second free direction
+    for d in drawn {
+        let second = d
+            .branch
+            .points
+            .iter()
+            .map(|p| {
+                let m = p.stability.multipliers.get(1);
+                (p.parameter, m.map_or(f64::NAN, |m| m.modulus))
+            })
+            .collect();
+        c.series.push(Series::new(
+            format!("{}, second |mu|", d.name),
+            second,
+            d.color,
+            Stroke::Dotted,
+        ));
+    }
+    c.title = "(c) moduli of the two largest Floquet multipliers (stable below 1)".into();
+    [a, b, c]
+}
+
+/// The bifurcation diagram of Section 5 for both normal-force variants (`bifurcation.*`) with
+/// each branch's points beside it (`bifurcation_<variant>.csv`). A variant whose branch could
+/// not be followed is named in the subtitle instead of drawn.
+pub fn section5_bifurcation(
+    out: &mut super::render::Output,
+    s5: &crate::scenarios::Section5,
+) -> anyhow::Result<()> {
+    let mut drawn = vec![];
+    let mut missing = vec![];
+    for (k, v) in s5.variants().into_iter().enumerate() {
+        match &v.branch {
+            Ok(branch) => {
+                let model = crate::scenarios::section5_model(
+                    crate::scenarios::SECTION5_SWEEP.0,
+                    v.normal_forces,
+                );
+                let mut inputs = crate::output::inputs::run_inputs(
+                    &model.vehicle,
+                    Some(&model.friction),
+                    Some(crate::simulation::floquet::shooting::SHOOTING_TOLERANCES),
+                );
+                let (min, max, _) = crate::scenarios::SECTION5_SWEEP;
+                inputs["continuation"] = crate::output::inputs::continuation_inputs(
+                    Parameter::Omega,
+                    min,
+                    max,
+                    &crate::simulation::continuation::Settings::for_span(max - min),
+                );
+                out.table(
+                    &format!("bifurcation_{}.csv", v.normal_forces.name()),
+                    &crate::output::tables::branch(Parameter::Omega),
+                    &branch.points,
+                    inputs,
+                )?;
+                drawn.push(Drawn {
+                    name: v.normal_forces.name(),
+                    branch,
+                    color: super::plot::PALETTE[k],
+                });
+            }
+            Err(e) => missing.push(format!("{}: no branch ({e})", v.normal_forces.name())),
+        }
+    }
+    let panels = branch_panels(&drawn, Parameter::Omega);
+    let mut subtitle = format!(
+        "Section 5's robot, phi = {} cos(omega t): the branch through the motion reached from rest at omega = {} rad/s, followed to {} rad/s by pseudo-arclength continuation; normal forces: vector and printed",
+        super::style::significant(crate::params::Preset::RobotHybrid.input().eps, 4),
+        crate::scenarios::SECTION5_SWEEP.0,
+        crate::scenarios::SECTION5_SWEEP.1,
+    );
+    for m in &missing {
+        subtitle += &format!("; {m}");
+    }
+    out.figure("bifurcation", (1000, 1500), &subtitle, |area| {
+        super::plot::draw(area, 3, 1, &panels)
     })
 }

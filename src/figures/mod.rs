@@ -43,6 +43,7 @@ pub fn write_all(
     hybrid_figures::fig6(&mut out, &s5.vector)?;
     hybrid_figures::fig7(&mut out, &s5.vector)?;
     hybrid_figures::fig8_fig9(&mut out, &s5.vector.rows, &s5.vector.summary)?;
+    continuation::section5_bifurcation(&mut out, s5)?;
     for v in s5.variants() {
         out.json(
             &format!("sweep_summary_{}.json", v.normal_forces.name()),

@@ -47,7 +47,36 @@ fn variant(v: &Section5Variant) -> Value {
             .flatten()
             .max(),
         "summary": s,
+        "continuation": continuation(v),
     })
+}
+
+/// The branch of a variant: its extent, stability and bifurcations, and the sweep's transitions
+/// matched to its grazing points.
+fn continuation(v: &Section5Variant) -> Value {
+    match &v.branch {
+        Err(e) => json!({ "error": e }),
+        Ok(b) => json!({
+            "points": b.points.len(),
+            "from": b.points.first().map(|p| p.parameter),
+            "to": b.points.last().map(|p| p.parameter),
+            "stopped": b.stopped,
+            "all_stable": b.points.iter().all(|p| p.stable()),
+            "largest_modulus": b.points.iter().map(|p| p.stability.largest_modulus).fold(0.0, f64::max),
+            "bifurcations": b.bifurcations.iter().map(|e| json!({
+                "kind": e.kind,
+                "omega": e.parameter,
+                "bracket_width": e.bracket[1] - e.bracket[0],
+                "located": e.located,
+                "before": e.sequence_before,
+                "after": e.sequence_after,
+            })).collect::<Vec<_>>(),
+            "transitions_matched": v.matches.iter().filter(|m| m.matched).count(),
+            "transitions": v.matches.len(),
+            "largest_difference": v.matches.iter().filter_map(|m| m.difference).fold(0.0, f64::max),
+            "matches": v.matches,
+        }),
+    }
 }
 
 /// The summary of `results`, with the layouts of the figures drawn from them.

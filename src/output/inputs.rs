@@ -78,3 +78,18 @@ pub fn markers(markers: &[(f64, f64, String)]) -> serde_json::Value {
         .map(|(x, y, label)| serde_json::json!({"x": x, "y": y, "label": label}))
         .collect()
 }
+
+/// A continuation's own inputs, for its sidecars and JSON.
+pub fn continuation_inputs(
+    parameter: crate::simulation::continuation::Parameter,
+    from: f64,
+    to: f64,
+    settings: &crate::simulation::continuation::Settings,
+) -> serde_json::Value {
+    serde_json::json!({
+        "parameter": parameter,
+        "from": from,
+        "to": to,
+        "settings": settings,
+    })
+}

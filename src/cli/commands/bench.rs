@@ -56,6 +56,7 @@ const MAP_REPEATS: usize = 3;
 const EXACT_MAP_REPEATS: usize = 1;
 const SWEEP_REPEATS: usize = 1;
 const PERIODIC_REPEATS: usize = 3;
+const CONTINUATION_REPEATS: usize = 1;
 
 /// The frequencies of the periodic benchmark: Figures 6 and 7's, and one where the rear axle
 /// alone skids too.
@@ -234,6 +235,22 @@ pub fn run(json: bool, peers: Option<Peers>) -> anyhow::Result<()> {
         },
         EXACT_MAP_REPEATS,
     );
+    // both variants' branches, one thread each, as `figures` follows them
+    let continuation_time = time(
+        || {
+            use crate::simulation::normal_forces::Variant;
+            std::thread::scope(|s| {
+                let printed = s.spawn(|| crate::scenarios::section5_branch(Variant::Printed));
+                let vector = crate::scenarios::section5_branch(Variant::Vector);
+                let printed = printed.join().expect("the printed branch's thread");
+                black_box((
+                    vector.expect("the vector branch is followed"),
+                    printed.expect("the printed branch is followed"),
+                ))
+            })
+        },
+        CONTINUATION_REPEATS,
+    );
     let periodic_time = time(
         || {
             for omega in PERIODIC_OMEGAS {
@@ -344,6 +361,12 @@ pub fn run(json: bool, peers: Option<Peers>) -> anyhow::Result<()> {
             "periodic from rest at omega = 2.5, 3.5, 6 rad/s (one core)",
             periodic_time,
             PERIODIC_REPEATS,
+            None,
+        ),
+        (
+            "continue over omega in [0.3, 8.5], both variants (a thread each)",
+            continuation_time,
+            CONTINUATION_REPEATS,
             None,
         ),
         (

@@ -24,12 +24,8 @@ pub fn run(o: ContinueOptions) -> anyhow::Result<()> {
     progress_done();
     let mut inputs =
         crate::output::inputs::run_inputs(&o.vehicle, Some(&o.friction), Some(SHOOTING_TOLERANCES));
-    inputs["continuation"] = serde_json::to_value(ContinuationInputs {
-        parameter: o.parameter,
-        from: o.from,
-        to: o.to,
-        settings,
-    })?;
+    inputs["continuation"] =
+        crate::output::inputs::continuation_inputs(o.parameter, o.from, o.to, &settings);
     write_table(
         &o.csv,
         &crate::output::tables::branch(o.parameter),
@@ -74,15 +70,6 @@ pub fn run(o: ContinueOptions) -> anyhow::Result<()> {
         );
     }
     Ok(())
-}
-
-/// The continuation's own inputs, for the sidecar and the JSON.
-#[derive(serde::Serialize)]
-struct ContinuationInputs {
-    parameter: crate::simulation::continuation::Parameter,
-    from: f64,
-    to: f64,
-    settings: Settings,
 }
 
 fn header(

@@ -321,3 +321,62 @@ pub fn follow_from_rest(
     );
     follow(make, from, to, &guess, seed, settings).map_err(|e| e.to_string())
 }
+
+/// A skid-state transition of a sweep (bisected on runs from rest) against the branch's
+/// grazing bifurcations.
+#[derive(Clone, Debug, serde::Serialize)]
+pub struct TransitionMatch {
+    pub state: &'static str,
+    pub change: crate::simulation::sweep::Change,
+    /// Where the sweep's bisection put it, rad/s (to its bracket of 1e-4).
+    pub sweep_omega: f64,
+    /// The nearest grazing point of the branch at which the state appears or disappears in
+    /// the same way, if any.
+    pub grazing_omega: Option<f64>,
+    /// |grazing - sweep|, rad/s.
+    pub difference: Option<f64>,
+    /// Within the sweep's bracket tolerance.
+    pub matched: bool,
+}
+
+/// Each transition of a sweep matched to the branch's grazing bifurcations: the skid state
+/// must be absent from the cycle on one side and present on the other, as the sweep says.
+pub fn match_transitions(
+    transitions: &[crate::simulation::sweep::Transition],
+    branch: &Branch,
+) -> Vec<TransitionMatch> {
+    use crate::simulation::sweep::{Change, TRANSITION_TOLERANCE};
+    transitions
+        .iter()
+        .map(|t| {
+            let nearest = branch
+                .bifurcations
+                .iter()
+                .filter(|g| g.kind == BifurcationKind::Grazing)
+                .filter(|g| {
+                    let (before, after) = (
+                        g.sequence_before.contains(t.state),
+                        g.sequence_after.contains(t.state),
+                    );
+                    match t.change {
+                        Change::Appears => !before && after,
+                        Change::Disappears => before && !after,
+                    }
+                })
+                .min_by(|a, b| {
+                    (a.parameter - t.omega)
+                        .abs()
+                        .total_cmp(&(b.parameter - t.omega).abs())
+                });
+            let difference = nearest.map(|g| (g.parameter - t.omega).abs());
+            TransitionMatch {
+                state: t.state,
+                change: t.change,
+                sweep_omega: t.omega,
+                grazing_omega: nearest.map(|g| g.parameter),
+                difference,
+                matched: difference.is_some_and(|d| d <= TRANSITION_TOLERANCE),
+            }
+        })
+        .collect()
+}
