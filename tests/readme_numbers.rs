@@ -168,15 +168,25 @@ fn continuation_sentences(s: &Value) -> Vec<String> {
             .collect()
     };
     for x in [v, p] {
-        assert_eq!(x["all_stable"], true, "the README says every point is stable");
-        assert_eq!(x["stopped"], Value::Null, "the README says the branch reaches 8.5");
+        assert_eq!(
+            x["all_stable"], true,
+            "the README says every point is stable"
+        );
+        assert_eq!(
+            x["stopped"],
+            Value::Null,
+            "the README says the branch reaches 8.5"
+        );
         let other: Vec<&Value> = x["bifurcations"]
             .as_array()
             .unwrap()
             .iter()
             .filter(|b| b["kind"] != "grazing")
             .collect();
-        assert!(other.is_empty(), "the README names grazing points only: {other:?}");
+        assert!(
+            other.is_empty(),
+            "the README names grazing points only: {other:?}"
+        );
     }
     vec![
         format!(

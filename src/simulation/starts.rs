@@ -10,7 +10,7 @@
 //! to the larger |S|, plus 1e-9 m); "coexisting motions" at a frequency means that this finds
 //! more than one.
 
-use super::hybrid::{HybridModel, Recording};
+use super::hybrid::{HybridError, HybridModel, HybridRun, Recording};
 use super::integrator::Tolerances;
 use super::periodic::{PeriodicReport, periodic_from, skid_sequence};
 use super::state::N;
@@ -76,6 +76,18 @@ pub fn initial_states(model: &HybridModel, seeded: usize) -> Vec<[f64; N]> {
 
 /// Runs rest and `seeded` seeded starts to their steady motions and groups them.
 pub fn steady_motions(model: &HybridModel, tol: Tolerances, seeded: usize) -> Motions {
+    steady_motions_and_rest(model, tol, seeded).0
+}
+
+/// The run from rest (start 0) and its outcome, as [`periodic_from`] gives it.
+pub type RestRun = Result<(PeriodicReport, HybridRun), HybridError>;
+
+/// As [`steady_motions`], also returning the run from rest itself.
+pub fn steady_motions_and_rest(
+    model: &HybridModel,
+    tol: Tolerances,
+    seeded: usize,
+) -> (Motions, RestRun) {
     let starts = initial_states(model, seeded);
     let mut out = Motions {
         omega: model.vehicle.steering.omega,
@@ -86,6 +98,7 @@ pub fn steady_motions(model: &HybridModel, tol: Tolerances, seeded: usize) -> Mo
         failed: vec![],
         from_rest: Err(String::new()),
     };
+    let mut rest = None;
     for (i, y0) in starts.iter().enumerate() {
         let outcome = periodic_from(model, *y0, tol, Recording::SteadyPeriod);
         if i == 0 {
@@ -94,11 +107,11 @@ pub fn steady_motions(model: &HybridModel, tol: Tolerances, seeded: usize) -> Mo
                 .map(|(r, _)| r.clone())
                 .map_err(|e| e.to_string());
         }
-        match outcome {
+        match &outcome {
             Err(e) => out.failed.push((i, e.to_string())),
             Ok((report, _)) if !report.converged => out.not_converged.push(i),
             Ok((report, run)) => {
-                let sequence = skid_sequence(&run);
+                let sequence = skid_sequence(run);
                 let s = report.distance_per_cycle;
                 let same = |m: &SteadyMotion| {
                     m.sequence == sequence
@@ -113,15 +126,18 @@ pub fn steady_motions(model: &HybridModel, tol: Tolerances, seeded: usize) -> Mo
                         distance_per_cycle: s,
                         starts: vec![i],
                         fraction: 0.0,
-                        report,
+                        report: report.clone(),
                     }),
                 }
             }
+        }
+        if i == 0 {
+            rest = Some(outcome);
         }
     }
     let n = out.starts as f64;
     for m in &mut out.motions {
         m.fraction = m.starts.len() as f64 / n;
     }
-    out
+    (out, rest.expect("start 0 is rest"))
 }

@@ -6,18 +6,23 @@ use super::print_conversion_note;
 use crate::simulation::floquet::shooting;
 use crate::simulation::hybrid::HybridModel;
 use crate::simulation::periodic;
-use crate::simulation::starts::steady_motions;
+use crate::simulation::starts::steady_motions_and_rest;
 use anyhow::ensure;
 
 pub fn run(o: PeriodicOptions) -> anyhow::Result<()> {
     print_conversion_note(&o.conversion_note, o.json);
     let model = HybridModel::new(o.vehicle, o.friction);
     // with --starts the run from rest is start 0 of the seeded runs
-    let (report, run) = periodic::periodic(&model, periodic::TOLERANCES)?;
+    // with --starts the run from rest is start 0 of the seeded runs
+    let (motions, rest) = if o.starts > 0 {
+        let (m, rest) = steady_motions_and_rest(&model, periodic::TOLERANCES, o.starts);
+        (Some(m), rest)
+    } else {
+        (None, periodic::periodic(&model, periodic::TOLERANCES))
+    };
+    let (report, run) = rest?;
     // the steady motion's stability, from the settled state of the run from rest
     let orbit = shooting::from_settled_run(&model, &run).map(shooting::OrbitOutcome::from);
-    // with --starts the run from rest is start 0 of the seeded runs
-    let motions = (o.starts > 0).then(|| steady_motions(&model, periodic::TOLERANCES, o.starts));
     if o.json {
         let mut value = serde_json::to_value(&report)?;
         value["parameters"] = crate::output::inputs::run_inputs(
