@@ -463,5 +463,12 @@ fn continue_follows_a_branch_and_refuses_bad_ranges() {
             .unwrap(),
     );
     assert!((a - b).abs() < 1e-9 * b, "{a} against {b}");
+    // the text names the followed range in place of a single frequency
+    let text = twistcar(&[&base[..], &["--from", "2.8", "--to", "2.85"]].concat());
+    let text = String::from_utf8_lossy(&text.stdout);
+    assert!(
+        text.contains("(omega t) rad, omega followed from 2.8 to 2.85 rad/s"),
+        "{text}"
+    );
     std::fs::remove_dir_all(&dir).unwrap();
 }

@@ -50,14 +50,7 @@ pub fn run(o: ContinueOptions) -> anyhow::Result<()> {
         value["parameters"] = inputs;
         println!("{}", crate::output::json(&value)?);
     } else {
-        print!(
-            "{}",
-            crate::output::text::run_header(
-                &o.vehicle,
-                Some(&o.friction),
-                Some(SHOOTING_TOLERANCES)
-            )
-        );
+        print!("{}", header(&o, Some(SHOOTING_TOLERANCES)));
         print!("{}", crate::output::text::branch_text(o.parameter, &branch));
         println!(
             "{} points in {:.2} s; wrote {}{}",
