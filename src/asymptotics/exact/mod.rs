@@ -100,8 +100,15 @@ trait Field: Copy + std::ops::Mul<Output = Self> + std::ops::Add<Output = Self> 
     fn magnitude(self) -> f64;
     /// (e^-G, e^G).
     fn exp_pair(g: Complex64) -> (Self, Self);
-    /// (sin, cos) of the angle phi0 + eps sin t, and f1, f2, f3 and c_v there.
-    fn model(phi0: f64, eps: Self, sin_t: f64, p: &Nondimensional) -> ([Self; 3], Self);
+    /// f1, f2, f3 at the angle phi0 + eps sin t, and c_v there if `per_v` (else 1: the mean
+    /// acceleration of v does not use it).
+    fn model(
+        phi0: f64,
+        eps: Self,
+        sin_t: f64,
+        p: &Nondimensional,
+        per_v: bool,
+    ) -> ([Self; 3], Self);
 }
 
 impl Field for f64 {
@@ -122,11 +129,16 @@ impl Field for f64 {
         let e = g.re.exp();
         (1.0 / e, e)
     }
-    fn model(phi0: f64, eps: f64, sin_t: f64, p: &Nondimensional) -> ([f64; 3], f64) {
-        let phi = phi0 + eps * sin_t;
+    fn model(phi0: f64, eps: f64, sin_t: f64, p: &Nondimensional, per_v: bool) -> ([f64; 3], f64) {
+        // one sin_cos for both (f_coefficients and forward_speed_per_v each take their own)
+        let (s, c) = crate::model::sin_cos(phi0 + eps * sin_t);
         (
-            reduced::f_coefficients(phi, p),
-            reduced::forward_speed_per_v(phi, p),
+            reduced::f_coefficients_at(c, s, p),
+            if per_v {
+                reduced::forward_speed_per_v_at(c, s, p)
+            } else {
+                1.0
+            },
         )
     }
 }
@@ -153,12 +165,17 @@ impl Field for Complex64 {
         eps: Complex64,
         sin_t: f64,
         p: &Nondimensional,
+        per_v: bool,
     ) -> ([Complex64; 3], Complex64) {
         let phi = eps * sin_t + phi0;
         let (s, c) = (phi.sin(), phi.cos());
         (
             reduced::f_coefficients_at(c, s, p),
-            reduced::forward_speed_per_v_at(c, s, p),
+            if per_v {
+                reduced::forward_speed_per_v_at(c, s, p)
+            } else {
+                Complex64::new(1.0, 0.0)
+            },
         )
     }
 }
@@ -203,6 +220,7 @@ fn samples<T: Field>(
     eps: T,
     n: usize,
     coarser: Option<&Samples<T>>,
+    per_v: bool,
 ) -> Samples<T> {
     let trig = nodes(n);
     // the coarser quadrature's nodes are the even ones here; t_j and pi - t_j (node
@@ -226,7 +244,7 @@ fn samples<T: Field>(
         let ([f1, f2, f3], per_v) = match (model[j], model[mirror]) {
             (Some(m), _) | (None, Some(m)) => m,
             (None, None) => {
-                let m = T::model(phi0, eps, sin_t, p);
+                let m = T::model(phi0, eps, sin_t, p, per_v);
                 model[j] = Some(m);
                 m
             }
@@ -346,7 +364,14 @@ fn mean_with<T: Field>(
     let mut n = START_NODES;
     let mut previous: Option<(Complex64, Samples<T>)> = None;
     loop {
-        let s = samples(p, phi0.radians(), eps, n, previous.as_ref().map(|x| &x.1));
+        let s = samples(
+            p,
+            phi0.radians(),
+            eps,
+            n,
+            previous.as_ref().map(|x| &x.1),
+            velocity == Velocity::V1,
+        );
         if !s.g.iter().all(|g| g.is_finite()) || !s.q.iter().all(|q| q.to_complex().is_finite()) {
             return Err(ExactError::Singular { eps: eps_size });
         }
