@@ -31,10 +31,10 @@ pub struct BranchState {
     linearisation: Linearisation,
 }
 
-/// A corrected point and the Newton steps it took.
+/// A corrected point and the corrector steps it took.
 pub struct Corrected {
     pub state: BranchState,
-    pub newton_steps: usize,
+    pub corrector_steps: usize,
 }
 
 type Make<'a> = &'a (dyn Fn(f64) -> HybridModel + Sync);
@@ -211,7 +211,7 @@ pub fn arclength_step(make: Make, from: &BranchState, h: f64) -> Result<Correcte
                     orbit,
                     linearisation: lin,
                 },
-                newton_steps: steps,
+                corrector_steps: steps,
             });
         }
         if steps == MAX_CORRECTOR_STEPS {
@@ -252,7 +252,7 @@ pub fn at_parameter(make: Make, from: &BranchState, p: f64) -> Result<Corrected,
     let s = scales(&model);
     let (lin, _) = linearise(make, &model, &orbit.image, p, from.parameter_scale)?;
     let tangent = tangent(&lin, &from.tangent).ok_or(ShootingError::Singular)?;
-    let newton_steps = orbit.steps;
+    let corrector_steps = orbit.steps;
     Ok(Corrected {
         state: BranchState {
             parameter: p,
@@ -262,6 +262,6 @@ pub fn at_parameter(make: Make, from: &BranchState, p: f64) -> Result<Corrected,
             orbit,
             linearisation: lin,
         },
-        newton_steps,
+        corrector_steps,
     })
 }

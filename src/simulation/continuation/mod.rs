@@ -5,8 +5,9 @@
 //! units of its scales s = (l1 eps omega, l1 eps omega, eps omega) ([`BodyFrame`]): in these
 //! units a sticking axle's constraint at the section does not depend on omega, eps, mu or d, so
 //! the section is the same affine plane along a branch while the skid state at t = 0 stays.
-//! From a point X_0 with unit tangent T_0 the predictor is X_0 + h T_0, and Newton's method
-//! corrects it on
+//! From a point X_0 with unit tangent T_0 the predictor is X_0 + h T_0, and the chord method
+//! (Newton's iteration with X_0's Jacobian held fixed, recomputed only where the skid state at
+//! t = 0 changes) corrects it on
 //!
 //! ```text
 //!   B^T (P(zeta, p) - zeta) = 0,    T_0 . (X - X_pred) = 0
@@ -14,8 +15,10 @@
 //!
 //! (B the section's free directions, P the Poincare map in scaled units), with the Jacobian
 //! [B^T M B - I, B^T dP/dp] from the monodromy M ([`crate::simulation::floquet`]) and a forward
-//! difference in p. The step h grows after an easy correction, shrinks after a hard or failed
-//! one, and shrinks where the branch turns (the angle between successive tangents).
+//! difference in p. Each iteration costs one period; the monodromy is computed once per
+//! accepted point (for its stability and tangent). The step h grows after an easy correction,
+//! shrinks after a hard or failed one, and shrinks where the branch turns (the angle between
+//! successive tangents).
 //!
 //! Between two accepted points the branch is checked for ([`locate`]):
 //! - a change of the skid-state sequence of the period (a grazing or sliding bifurcation: a
@@ -223,9 +226,9 @@ pub fn follow(
             settings.location_tolerance,
         ));
         // the corrector's chord iterations converge at a rate that grows with the step
-        h = if next.newton_steps <= 3 && turn < MAX_TURN / 4.0 {
+        h = if next.corrector_steps <= 3 && turn < MAX_TURN / 4.0 {
             (h * 1.5).min(settings.max_step)
-        } else if next.newton_steps >= 7 {
+        } else if next.corrector_steps >= 7 {
             (h * 0.5).max(settings.min_step)
         } else {
             h
@@ -234,6 +237,13 @@ pub fn follow(
         branch
             .points
             .push(BranchPoint::of(current.parameter, &current.orbit));
+    }
+    let remaining = (to - current.parameter) * direction;
+    if branch.stopped.is_none() && remaining > settings.location_tolerance {
+        branch.stopped = Some(format!(
+            "at p = {:.9}: the branch reached its limit of {} points",
+            current.parameter, settings.max_points
+        ));
     }
     Ok(branch)
 }
