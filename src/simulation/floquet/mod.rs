@@ -7,8 +7,8 @@
 //! variational equation Phi' = DF_m(t, x) Phi, Phi(t_start) = I. A piece ends where the event
 //! function g of the switch it makes reaches zero (positive before); the state then jumps by the
 //! reset R (the identity for the Twistcar) and the flow changes to F+. A perturbation crosses
-//! the switch by the saltation matrix (Kong, Leve and Johnson 2023, eq 12; Aizerman and
-//! Gantmacher 1958)
+//! the switch by the saltation matrix (Aizerman and Gantmacher 1958; Kong, Payne, Zhu and
+//! Johnson 2023, arXiv 2306.06862)
 //!
 //! ```text
 //!   Xi = DR + (F+ - DR F-) Dg / (dg/dt),   dg/dt = Dg F- + dg/dt|_x   (the transversality)
@@ -300,7 +300,7 @@ mod tests {
     use super::*;
 
     /// A ball falling onto a flat floor that restitutes e: at the impact the saltation matrix
-    /// has both eigenvalues -e (Kong et al. 2023, section 3.1).
+    /// has both eigenvalues -e.
     #[test]
     fn the_bouncing_balls_saltation_matrix_has_the_eigenvalues_minus_e() {
         let (e, g, v) = (0.7, 9.81, -3.0);
