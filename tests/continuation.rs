@@ -3,13 +3,13 @@
 //! path: no shooting, no monodromy), and its points against the runs from rest themselves.
 
 use twistcar::scenarios::section5_model;
-use twistcar::simulation::continuation::{BifurcationKind, Settings, follow};
+use twistcar::simulation::continuation::{BifurcationKind, Settings, follow, match_transitions};
 use twistcar::simulation::floquet::shooting::shoot;
 use twistcar::simulation::hybrid::body_velocity;
 use twistcar::simulation::normal_forces::Variant;
 use twistcar::simulation::periodic::{TOLERANCES, periodic};
+use twistcar::simulation::sweep::locate_transitions;
 use twistcar::simulation::sweep::run_one;
-use twistcar::simulation::sweep::{Change, TRANSITION_TOLERANCE, locate_transitions};
 
 /// Over [2.8, 3.1] rad/s (vector normal forces) the rear axle starts to skid, both axles come
 /// to skid together, and the no-skid phase ends: each transition the sweep's bisection of runs
@@ -42,27 +42,25 @@ fn the_branch_locates_every_transition_the_sweep_brackets() {
     let (transitions, failed) = locate_transitions(make, &rows, TOLERANCES);
     assert!(failed.is_empty(), "{failed:?}");
     assert!(transitions.len() >= 3, "{transitions:?}");
-    let grazing: Vec<_> = branch
-        .bifurcations
-        .iter()
-        .filter(|e| e.kind == BifurcationKind::Grazing)
-        .collect();
-    for t in &transitions {
-        let state = t.state;
-        let matched = grazing.iter().find(|g| {
-            let before = g.sequence_before.contains(state);
-            let after = g.sequence_after.contains(state);
-            let change = match t.change {
-                Change::Appears => !before && after,
-                Change::Disappears => before && !after,
-            };
-            change && (g.parameter - t.omega).abs() <= TRANSITION_TOLERANCE
-        });
-        let g = matched.unwrap_or_else(|| panic!("no grazing point for {t:?} in {grazing:?}"));
+    // the summary's matching: the state absent on one side of a grazing point and present on
+    // the other, as the sweep says, within the sweep's bracket
+    let matches = match_transitions(&transitions, &branch);
+    for (t, m) in transitions.iter().zip(&matches) {
+        assert!(
+            m.matched,
+            "no grazing point for {t:?}: {m:?} in {:?}",
+            branch.bifurcations
+        );
+        let g = branch
+            .bifurcations
+            .iter()
+            .find(|g| Some(g.parameter) == m.grazing_omega)
+            .unwrap();
+        assert!(g.kind == BifurcationKind::Grazing, "{g:?}");
         assert!(g.located && g.bracket[1] - g.bracket[0] <= 1e-9, "{g:?}");
         println!(
             "{} {:?} at {} (sweep) and {} (branch)",
-            state, t.change, t.omega, g.parameter
+            t.state, t.change, t.omega, g.parameter
         );
     }
     assert!(branch.points.iter().all(|p| p.stable()));

@@ -5,7 +5,7 @@
 use nalgebra::{Complex, DMatrix, SMatrix};
 use twistcar::scenarios::section5_model;
 use twistcar::simulation::floquet::body_frame::{
-    BodyFrame, PoincareImage, Verdict, monodromy_of, poincare_map, section_basis,
+    BodyFrame, PoincareImage, Verdict, poincare_map, section_basis,
 };
 use twistcar::simulation::floquet::shooting::{SHOOTING_TOLERANCES, shoot};
 use twistcar::simulation::floquet::{PiecewiseSmooth, eigenvalues, monodromy};
@@ -216,9 +216,10 @@ fn twistcar_multipliers_match_finite_differences_of_the_poincare_map() {
             let orbit = shoot(&model, &body_velocity(&settled.y))
                 .unwrap_or_else(|e| panic!("{variant:?} omega {omega}: {e}"));
             assert!(orbit.steps <= 4, "{omega}: {} steps", orbit.steps);
-            let m = monodromy_of(&model, &orbit.image, SHOOTING_TOLERANCES).unwrap();
+            // the monodromy that `periodic` reports
+            let m = orbit.stability.matrix();
             let basis = section_basis(&model, orbit.image.start_mode);
-            let full = DMatrix::from_column_slice(3, 3, m.matrix.as_slice());
+            let full = DMatrix::from_column_slice(3, 3, m.as_slice());
             let analytic = full * &basis;
             let fd = finite_difference_monodromy(&model, &orbit.image);
             let error = (&analytic - &fd).norm() / fd.norm();

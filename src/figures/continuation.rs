@@ -126,7 +126,7 @@ pub fn section5_bifurcation(
                     Parameter::Omega,
                     min,
                     max,
-                    &crate::simulation::continuation::Settings::for_span(max - min),
+                    &branch.settings,
                 );
                 out.table(
                     &format!("bifurcation_{}.csv", v.normal_forces.name()),

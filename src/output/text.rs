@@ -395,6 +395,14 @@ pub fn input_without_omega(s: &crate::simulation::input::Steering) -> String {
     )
 }
 
+/// " unit" after a value of `parameter`, nothing for a pure number.
+fn unit_suffix(parameter: crate::simulation::continuation::Parameter) -> String {
+    match parameter.unit() {
+        "1" => String::new(),
+        u => format!(" {u}"),
+    }
+}
+
 /// The run header of a continuation: the followed parameter's range in place of its value.
 pub fn continuation_header(
     vehicle: &crate::simulation::noskid::Vehicle,
@@ -404,10 +412,7 @@ pub fn continuation_header(
     range: [f64; 2],
 ) -> String {
     use crate::simulation::continuation::Parameter;
-    let unit = match parameter.unit() {
-        "1" => String::new(),
-        u => format!(" {u}"),
-    };
+    let unit = unit_suffix(parameter);
     let followed = format!(
         "{} followed from {} to {}{unit}",
         parameter.name(),
@@ -435,10 +440,7 @@ pub fn branch_text(
     branch: &crate::simulation::continuation::Branch,
 ) -> String {
     let name = parameter.name();
-    let unit = match parameter.unit() {
-        "1" => String::new(),
-        u => format!(" {u}"),
-    };
+    let unit = unit_suffix(parameter);
     let (first, last) = (
         branch.points.first().expect("a branch has its first point"),
         branch.points.last().expect("a branch has its first point"),

@@ -25,7 +25,7 @@ pub fn run(o: ContinueOptions) -> anyhow::Result<()> {
     let mut inputs =
         crate::output::inputs::run_inputs(&o.vehicle, Some(&o.friction), Some(SHOOTING_TOLERANCES));
     inputs["continuation"] =
-        crate::output::inputs::continuation_inputs(o.parameter, o.from, o.to, &settings);
+        crate::output::inputs::continuation_inputs(o.parameter, o.from, o.to, &branch.settings);
     write_table(
         &o.csv,
         &crate::output::tables::branch(o.parameter),

@@ -13,7 +13,6 @@ pub fn run(o: PeriodicOptions) -> anyhow::Result<()> {
     print_conversion_note(&o.conversion_note, o.json);
     let model = HybridModel::new(o.vehicle, o.friction);
     // with --starts the run from rest is start 0 of the seeded runs
-    // with --starts the run from rest is start 0 of the seeded runs
     let (motions, rest) = if o.starts > 0 {
         let (m, rest) = steady_motions_and_rest(&model, periodic::TOLERANCES, o.starts);
         (Some(m), rest)

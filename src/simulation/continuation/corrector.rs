@@ -10,7 +10,7 @@ use crate::simulation::floquet::shooting::{
     finish, shoot,
 };
 use crate::simulation::hybrid::HybridModel;
-use nalgebra::{DMatrix, DVector};
+use nalgebra::{DMatrix, DVector, SMatrix};
 
 /// Corrector steps (chord iterations) before a step is refused (and retried shorter).
 pub const MAX_CORRECTOR_STEPS: usize = 10;
@@ -52,18 +52,19 @@ fn scaled_residual(image: &PoincareImage, s: &[f64; 3]) -> [f64; 3] {
     [0, 1, 2].map(|i| (image.end[i] - image.start[i]) / s[i])
 }
 
+/// The linearisation at the point `image` ran, whose monodromy in z is `m`.
 fn linearise(
     make: Make,
     model: &HybridModel,
     image: &PoincareImage,
+    m: &SMatrix<f64, 3, 3>,
     parameter: f64,
     parameter_scale: f64,
-) -> Result<(Linearisation, crate::simulation::floquet::Monodromy<3>), ShootingError> {
+) -> Result<Linearisation, ShootingError> {
     let s = scales(model);
-    let m = monodromy_of(model, image, MONODROMY_TOLERANCES)?;
     let basis = scaled_section_basis(model, image.start_mode, &s);
     // M in scaled coordinates: S^-1 M S
-    let scaled = DMatrix::from_fn(3, 3, |i, j| m.matrix[(i, j)] * s[j] / s[i]);
+    let scaled = DMatrix::from_fn(3, 3, |i, j| m[(i, j)] * s[j] / s[i]);
     let d = basis.ncols();
     let mut jacobian = DMatrix::zeros(d, d + 1);
     let a = basis.transpose() * scaled * &basis - DMatrix::identity(d, d);
@@ -83,32 +84,33 @@ fn linearise(
     jacobian
         .view_mut((0, d), (d, 1))
         .copy_from(&(basis.transpose() * dr));
-    Ok((
-        Linearisation {
-            mode: image.start_mode,
-            basis,
-            jacobian,
-        },
-        m,
-    ))
+    Ok(Linearisation {
+        mode: image.start_mode,
+        basis,
+        jacobian,
+    })
+}
+
+/// The bordered matrix [J; T_u, T_p]: the Jacobian with the row of a tangent `t` (in
+/// (zeta, p) coordinates) on the section's free directions.
+fn bordered(lin: &Linearisation, t: &[f64; 4]) -> DMatrix<f64> {
+    let d = lin.basis.ncols();
+    let t_u = lin.basis.transpose() * DVector::from_column_slice(&t[..3]);
+    let mut m = DMatrix::zeros(d + 1, d + 1);
+    m.view_mut((0, 0), (d, d + 1)).copy_from(&lin.jacobian);
+    for j in 0..d {
+        m[(d, j)] = t_u[j];
+    }
+    m[(d, d)] = t[3];
+    m
 }
 
 /// The unit tangent at a point: the null vector of the Jacobian, oriented along `previous`.
 fn tangent(lin: &Linearisation, previous: &[f64; 4]) -> Option<[f64; 4]> {
     let d = lin.basis.ncols();
-    let prev_zeta = DVector::from_column_slice(&previous[..3]);
-    let prev_u = lin.basis.transpose() * prev_zeta;
-    let mut bordered = DMatrix::zeros(d + 1, d + 1);
-    bordered
-        .view_mut((0, 0), (d, d + 1))
-        .copy_from(&lin.jacobian);
-    for j in 0..d {
-        bordered[(d, j)] = prev_u[j];
-    }
-    bordered[(d, d)] = previous[3];
     let mut rhs = DVector::zeros(d + 1);
     rhs[d] = 1.0;
-    let t = bordered.lu().solve(&rhs)?;
+    let t = bordered(lin, previous).lu().solve(&rhs)?;
     let t_zeta = &lin.basis * t.rows(0, d);
     let mut out = [t_zeta[0], t_zeta[1], t_zeta[2], t[d]];
     let norm = out.iter().map(|x| x * x).sum::<f64>().sqrt();
@@ -130,7 +132,14 @@ impl BranchState {
     ) -> Result<Self, ShootingError> {
         let parameter_scale = parameter.abs().max(f64::MIN_POSITIVE);
         let s = scales(model);
-        let (lin, _) = linearise(make, model, &orbit.image, parameter, parameter_scale)?;
+        let lin = linearise(
+            make,
+            model,
+            &orbit.image,
+            &orbit.stability.matrix(),
+            parameter,
+            parameter_scale,
+        )?;
         let tangent = tangent(&lin, &[0.0, 0.0, 0.0, direction]).ok_or(ShootingError::Singular)?;
         Ok(BranchState {
             parameter,
@@ -198,7 +207,8 @@ pub fn arclength_step(make: Make, from: &BranchState, h: f64) -> Result<Correcte
             .sum::<f64>()
             + from.tangent[3] * (p - predicted_p) / pscale;
         if residual <= RESIDUAL_TOLERANCE && arc.abs() <= 1e-9 * h.abs().max(1e-12) {
-            let (lin, m) = linearise(make, &model, &image, p, pscale)?;
+            let m = monodromy_of(&model, &image, MONODROMY_TOLERANCES)?;
+            let lin = linearise(make, &model, &image, &m.matrix, p, pscale)?;
             let tangent = tangent(&lin, &from.tangent).ok_or(ShootingError::Singular)?;
             let z = image.start;
             let orbit = finish(&model, z, residual, steps, image, &m)?;
@@ -219,17 +229,12 @@ pub fn arclength_step(make: Make, from: &BranchState, h: f64) -> Result<Correcte
         }
         // the chord: the last point's Jacobian while the section is the same
         if chord.mode != image.start_mode {
-            chord = linearise(make, &model, &image, p, pscale)?.0;
+            let m = monodromy_of(&model, &image, MONODROMY_TOLERANCES)?;
+            chord = linearise(make, &model, &image, &m.matrix, p, pscale)?;
         }
         let lin = &chord;
         let d = lin.basis.ncols();
-        let mut system = DMatrix::zeros(d + 1, d + 1);
-        system.view_mut((0, 0), (d, d + 1)).copy_from(&lin.jacobian);
-        let t_u = lin.basis.transpose() * DVector::from_column_slice(&from.tangent[..3]);
-        for j in 0..d {
-            system[(d, j)] = t_u[j];
-        }
-        system[(d, d)] = from.tangent[3];
+        let system = bordered(lin, &from.tangent);
         let r_u = lin.basis.transpose() * DVector::from_column_slice(&r);
         let mut rhs = DVector::zeros(d + 1);
         for i in 0..d {
@@ -250,7 +255,14 @@ pub fn at_parameter(make: Make, from: &BranchState, p: f64) -> Result<Corrected,
     let model = make(p);
     let orbit = shoot(&model, &from.extrapolate_to(&model, p))?;
     let s = scales(&model);
-    let (lin, _) = linearise(make, &model, &orbit.image, p, from.parameter_scale)?;
+    let lin = linearise(
+        make,
+        &model,
+        &orbit.image,
+        &orbit.stability.matrix(),
+        p,
+        from.parameter_scale,
+    )?;
     let tangent = tangent(&lin, &from.tangent).ok_or(ShootingError::Singular)?;
     let corrector_steps = orbit.steps;
     Ok(Corrected {

@@ -79,14 +79,13 @@ struct Side {
 
 impl Side {
     fn of(p: f64, orbit: &PeriodicOrbit) -> Self {
-        let m = &orbit.stability.monodromy;
         Side {
             p,
             state: orbit.state,
             orbit_cycle: cycle_text(&orbit.image, std::f64::consts::TAU / orbit.report.omega),
             largest: orbit.stability.largest_modulus,
             crossing: crossing_kind(orbit),
-            monodromy: SMatrix::<f64, 3, 3>::from_fn(|i, j| m[i][j]),
+            monodromy: orbit.stability.matrix(),
             exact: true,
         }
     }

@@ -92,6 +92,8 @@ pub struct Branch {
     pub bifurcations: Vec<Bifurcation>,
     /// Why the branch stopped before the end of the interval, if it did.
     pub stopped: Option<String>,
+    /// How it was followed.
+    pub settings: Settings,
 }
 
 /// The skid-state sequence of a period, as a cycle of modes from t = 0 (consecutive repeats
@@ -113,10 +115,10 @@ pub fn mode_cycle(image: &PoincareImage, period: f64) -> Vec<Mode> {
 /// t = 0 falls compare equal.
 pub fn canonical_cycle(cycle: &[Mode]) -> Vec<String> {
     let names: Vec<String> = cycle.iter().map(|m| mode_label(*m)).collect();
-    (0..names.len().max(1))
+    (0..names.len())
         .map(|r| {
             let mut rotated = names.clone();
-            rotated.rotate_left(r.min(names.len().saturating_sub(1)));
+            rotated.rotate_left(r);
             rotated
         })
         .min()
@@ -184,6 +186,7 @@ pub fn follow(
         points: vec![BranchPoint::of(from, &current.orbit)],
         bifurcations: vec![],
         stopped: None,
+        settings,
     };
     let mut h = settings.initial_step;
     while branch.points.len() < settings.max_points {

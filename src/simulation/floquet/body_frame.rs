@@ -278,6 +278,13 @@ pub struct Stability {
     pub monodromy: [[f64; 3]; 3],
 }
 
+impl Stability {
+    /// The monodromy matrix in z.
+    pub fn matrix(&self) -> SMatrix<f64, 3, 3> {
+        SMatrix::from_fn(|i, j| self.monodromy[i][j])
+    }
+}
+
 /// The monodromy matrix of the period that `image` ran.
 pub fn monodromy_of(
     model: &HybridModel,

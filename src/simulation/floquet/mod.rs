@@ -37,7 +37,7 @@ use crate::simulation::integrator::{
 };
 use nalgebra::{Complex, DMatrix, SMatrix};
 
-/// Relative step of the central differences of flows and event functions.
+/// Relative step of the central differences of event functions and resets.
 pub const DIFFERENCE_STEP: f64 = 1e-6;
 
 /// A piecewise-smooth system of dimension D, with A = D (D + 1) the size of the state with its

@@ -19,8 +19,8 @@ use crate::simulation::integrator::Tolerances;
 use crate::simulation::periodic::{PeriodicReport, SAMPLES_PER_PERIOD, analyze};
 use nalgebra::{DMatrix, DVector, SMatrix};
 
-/// The integration tolerances of shooting and of the monodromy: tighter than a run from rest's,
-/// so that the map is smooth to well below [`RESIDUAL_TOLERANCE`].
+/// The integration tolerances of the Poincare map in shooting and continuation: tighter than a
+/// run from rest's, so that the map is smooth to well below [`RESIDUAL_TOLERANCE`].
 pub const SHOOTING_TOLERANCES: Tolerances = Tolerances {
     rtol: 1e-12,
     atol: 1e-14,
@@ -120,10 +120,7 @@ pub fn finish(
 /// that has settled, say), with the monodromy at each iterate as the Jacobian.
 pub fn shoot(model: &HybridModel, guess: &BodyState) -> Result<PeriodicOrbit, ShootingError> {
     let fixed = solve(model, guess, None)?;
-    let m = match fixed.monodromy {
-        Some(m) => m,
-        None => monodromy_of(model, &fixed.image, MONODROMY_TOLERANCES)?,
-    };
+    let m = monodromy_of(model, &fixed.image, MONODROMY_TOLERANCES)?;
     finish(
         model,
         fixed.state,
@@ -140,8 +137,6 @@ pub struct FixedPoint {
     pub residual: f64,
     pub steps: usize,
     pub image: PoincareImage,
-    /// The monodromy at `state`, where the iteration computed it.
-    pub monodromy: Option<Monodromy<3>>,
 }
 
 /// The chord method on z = P(z): Newton's iteration with the Jacobian of a nearby orbit's
@@ -170,7 +165,6 @@ pub fn solve(
                 residual,
                 steps,
                 image,
-                monodromy: None,
             });
         }
         if steps == steps_allowed {
