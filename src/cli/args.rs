@@ -414,8 +414,10 @@ pub struct MapArgs {
     /// With --exact --reversal: the largest amplitude searched, rad.
     #[arg(long, default_value_t = std::f64::consts::PI, allow_negative_numbers = true)]
     pub eps_max: f64,
-    /// With --exact --reversal: amplitudes scanned per cell for a sign change (sign changes
-    /// closer than eps-max/scan can be missed in pairs).
+    /// With --exact --reversal: the sign changes come from one expansion in the angle per cell,
+    /// bracketed on 512 amplitudes; where that expansion is unresolved (the input passes near a
+    /// singular angle), the quadrature scans this many amplitudes of (0, eps-max] instead (sign
+    /// changes closer than one step can be missed in pairs).
     #[arg(long, default_value_t = 64)]
     pub scan: usize,
     /// The map's picture; SVG, PNG or PDF by the extension (.svg, .png, .pdf).

@@ -27,6 +27,8 @@ pub struct ExactCell {
     /// `SignAt`: Some(a_bar); `Reversal`: Some(first sign change) or None in range. Err: the
     /// quadrature failed (the input passes near a singular angle).
     pub exact: Result<Option<f64>, ()>,
+    /// Why it failed.
+    pub failure: Option<ExactError>,
 }
 
 pub struct ExactMap {
@@ -60,24 +62,24 @@ pub fn compute_map(
                             mean_acceleration(&p, spec.phi0, eps, spec.velocity)
                                 .map(|m| Some(m.value))
                         }
-                        ExactMapKind::Reversal { eps_max, scan } => sign_changes(
+                        ExactMapKind::Reversal { eps_max, scan } => reversals(
                             &p,
                             spec.phi0,
                             spec.velocity,
                             eps_max,
-                            scan,
                             MAP_ROOT_TOLERANCE,
                             1,
+                            scan,
                         )
-                        .map(|r| r.first().copied()),
-                    }
-                    .map_err(|_| ());
+                        .map(|r| r.amplitudes.first().copied()),
+                    };
                     ExactCell {
                         x,
                         y,
                         a2,
                         a4,
-                        exact,
+                        exact: exact.map_err(|_| ()),
+                        failure: exact.err(),
                     }
                 })
                 .collect::<Vec<_>>()
@@ -98,5 +100,28 @@ impl ExactMap {
     /// Cells where the quadrature failed.
     pub fn failed(&self) -> usize {
         self.cells.iter().filter(|c| c.exact.is_err()).count()
+    }
+
+    /// The failed cells by reason, with the smallest amplitude each failed at: "3 where the
+    /// quadrature did not converge (from eps = 3.1), 1 where f1, f2, f3 are not finite (...)".
+    pub fn failure_summary(&self) -> String {
+        let (mut unconverged, mut singular) = ((0, f64::INFINITY), (0, f64::INFINITY));
+        for f in self.cells.iter().filter_map(|c| c.failure.as_ref()) {
+            let (count, eps) = match *f {
+                ExactError::NotConverged { eps, .. } => (&mut unconverged, eps),
+                ExactError::Singular { eps } => (&mut singular, eps),
+            };
+            count.0 += 1;
+            count.1 = count.1.min(eps);
+        }
+        [
+            (unconverged, "the quadrature did not converge"),
+            (singular, "f1, f2, f3 are not finite"),
+        ]
+        .iter()
+        .filter(|((n, _), _)| *n > 0)
+        .map(|((n, eps), why)| format!("{n} where {why} (from eps = {eps})"))
+        .collect::<Vec<_>>()
+        .join(", ")
     }
 }

@@ -52,11 +52,13 @@ mod map;
 mod roots;
 mod series;
 mod singular;
+mod spectral;
 
 pub use map::*;
 pub use roots::*;
 pub use series::*;
 pub use singular::*;
+pub use spectral::*;
 
 use super::reversal::Velocity;
 use crate::model::reduced;
@@ -70,10 +72,15 @@ use std::sync::Arc;
 pub const START_NODES: usize = 64;
 /// The largest quadrature size before [`ExactError::NotConverged`].
 pub const MAX_NODES: usize = 1 << 16;
-/// Agreement of two successive quadratures that stops the doubling, relative to the scale.
+/// Agreement of two successive quadratures that stops the doubling, relative to the scale,
 pub const RELATIVE_TOLERANCE: f64 = 1e-14;
+/// or two changes in turn below this, the second not a tenth of the first (the larger is then
+/// the error estimate): a converging quadrature squares its change when n doubles, so a change
+/// that stalls is the floor that the rounding of the samples sets (f1, f2 near a singular angle
+/// lose digits to cancellation).
+pub const ROUNDING_FLOOR: f64 = 1e-9;
 
-#[derive(Debug, thiserror::Error, PartialEq)]
+#[derive(Clone, Copy, Debug, thiserror::Error, PartialEq)]
 pub enum ExactError {
     #[error(
         "the quadrature of the mean acceleration did not converge with {nodes} nodes at eps = {eps} (last change {change:.1e} of its scale): the input passes close to a singular angle"
@@ -341,16 +348,21 @@ fn average<T: Field>(
     ((a * b).to_complex() / (m * m), scale_a * scale_b / (m * m))
 }
 
+/// The calling thread's FFT plans.
+fn with_plans<R>(f: impl FnOnce(&mut Plans) -> R) -> R {
+    thread_local! {
+        static PLANS: std::cell::RefCell<Plans> = std::cell::RefCell::new(Plans::new());
+    }
+    PLANS.with(|plans| f(&mut plans.borrow_mut()))
+}
+
 fn mean_at<T: Field>(
     p: &Nondimensional,
     phi0: Phi0,
     eps: T,
     velocity: Velocity,
 ) -> Result<(T, f64, usize), ExactError> {
-    thread_local! {
-        static PLANS: std::cell::RefCell<Plans> = std::cell::RefCell::new(Plans::new());
-    }
-    PLANS.with(|plans| mean_with(p, phi0, eps, velocity, &mut plans.borrow_mut()))
+    with_plans(|plans| mean_with(p, phi0, eps, velocity, plans))
 }
 
 fn mean_with<T: Field>(
@@ -363,6 +375,7 @@ fn mean_with<T: Field>(
     let eps_size = eps.magnitude();
     let mut n = START_NODES;
     let mut previous: Option<(Complex64, Samples<T>)> = None;
+    let mut previous_change = None;
     loop {
         let s = samples(
             p,
@@ -384,6 +397,13 @@ fn mean_with<T: Field>(
         if change <= RELATIVE_TOLERANCE * scale || scale == 0.0 {
             return Ok((T::from_complex(value), change, n));
         }
+        if let Some(c) = previous_change
+            && change >= c / 10.0
+            && change.max(c) <= ROUNDING_FLOOR * scale
+        {
+            return Ok((T::from_complex(value), change.max(c), n));
+        }
+        previous_change = Some(change);
         if n >= MAX_NODES {
             return Err(ExactError::NotConverged {
                 eps: eps_size,

@@ -8,8 +8,9 @@ pub const ROOT_SCAN_PER_RAD: usize = 200;
 pub const ROOT_TOLERANCE: f64 = 1e-12;
 
 /// Every sign change of the exact mean acceleration in (0, eps_max], located to
-/// [`ROOT_TOLERANCE`]; sign changes closer than the scan step (1/[`ROOT_SCAN_PER_RAD`] rad) can
-/// be missed in pairs.
+/// [`ROOT_TOLERANCE`] by [`reversals`] (the quadrature scans 1/[`ROOT_SCAN_PER_RAD`] rad steps
+/// where the expansion in the angle is unresolved); sign changes closer than the bracketing
+/// step can be missed in pairs.
 pub fn reversal_amplitudes(
     p: &Nondimensional,
     phi0: Phi0,
@@ -17,7 +18,7 @@ pub fn reversal_amplitudes(
     eps_max: f64,
 ) -> Result<Vec<f64>, ExactError> {
     let scan = ((eps_max * ROOT_SCAN_PER_RAD as f64).ceil() as usize).max(8);
-    sign_changes(p, phi0, velocity, eps_max, scan, ROOT_TOLERANCE, usize::MAX)
+    reversals(p, phi0, velocity, eps_max, ROOT_TOLERANCE, usize::MAX, scan).map(|r| r.amplitudes)
 }
 
 /// The first `limit` sign changes of the exact mean acceleration on `scan` equal steps of
@@ -32,11 +33,26 @@ pub fn sign_changes(
     tolerance: f64,
     limit: usize,
 ) -> Result<Vec<f64>, ExactError> {
+    sign_changes_on(p, phi0, velocity, eps_max, scan, 1, tolerance, limit)
+}
+
+/// [`sign_changes`] on the steps `first`..=`scan` only.
+#[allow(clippy::too_many_arguments)]
+pub(super) fn sign_changes_on(
+    p: &Nondimensional,
+    phi0: Phi0,
+    velocity: Velocity,
+    eps_max: f64,
+    scan: usize,
+    first: usize,
+    tolerance: f64,
+    limit: usize,
+) -> Result<Vec<f64>, ExactError> {
     let at = |eps: f64| mean_acceleration(p, phi0, eps, velocity).map(|m| m.value);
     let step = |i: usize| eps_max * i as f64 / scan as f64;
     let mut roots = vec![];
-    let mut previous = (step(1), at(step(1))?);
-    for i in 2..=scan {
+    let mut previous = (step(first), at(step(first))?);
+    for i in first + 1..=scan {
         if roots.len() >= limit {
             break;
         }

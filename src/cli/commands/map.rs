@@ -42,7 +42,10 @@ fn map_subtitle(o: &MapOptions, exact: Option<ExactMapKind>) -> String {
         fixed.join(", ")
     );
     if let Some(ExactMapKind::Reversal { scan, .. }) = exact {
-        text += &format!("; {scan} amplitudes scanned per cell");
+        text += &format!(
+            "; first sign change from the expansion in the angle ({} amplitudes bracketed), the quadrature's scan of {scan} where unresolved",
+            exact::BRACKET_POINTS
+        );
     }
     text
 }
@@ -157,12 +160,15 @@ fn exact(o: &MapOptions, kind: ExactMapKind) -> anyhow::Result<()> {
             )
         }
     };
+    let failed = match m.failed() {
+        0 => "no cell failed".to_string(),
+        n => format!("{n} cells failed (shown black): {}", m.failure_summary()),
+    };
     println!(
-        "{} x {} cells in {:.3} s: {summary}; {} cells failed (shown black); wrote {}, {} and {}",
+        "{} x {} cells in {:.3} s: {summary}; {failed}; wrote {}, {} and {}",
         o.spec.nx,
         o.spec.ny,
         compute_time.as_secs_f64(),
-        m.failed(),
         o.picture.display(),
         o.csv.display(),
         crate::output::files::sidecar_path(&o.csv).display()

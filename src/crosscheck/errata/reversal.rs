@@ -18,7 +18,8 @@ use crate::scenarios::{
 
 /// Figure 5c's amplitude range.
 pub const FIG5C_EPS_MAX: f64 = 1.2;
-/// The amplitudes (0, pi] scanned for a sign change per cell of the condition check.
+/// The amplitudes (0, pi] the quadrature scans for a sign change per cell of the condition
+/// check where the expansion in the angle is unresolved.
 pub const CONDITION_SCAN: usize = 32;
 /// Cells per axis of the condition check over Figure 5b's plane.
 pub const CONDITION_CELLS: usize = 16;
@@ -80,20 +81,20 @@ fn fig5c_entry() -> Entry {
     }
 }
 
-/// Whether the exact mean acceleration changes sign on [`CONDITION_SCAN`] amplitudes in
-/// (0, pi]; None if the quadrature failed.
+/// Whether the exact mean acceleration changes sign in (0, pi] ([`exact::reversals`]); None if
+/// the quadrature failed.
 fn reverses_below_pi(p: &crate::params::Nondimensional) -> Option<bool> {
-    exact::sign_changes(
+    exact::reversals(
         p,
         LANDSHARK_PHI0,
         Velocity::V,
         std::f64::consts::PI,
-        CONDITION_SCAN,
         exact::MAP_ROOT_TOLERANCE,
         1,
+        CONDITION_SCAN,
     )
     .ok()
-    .map(|r| !r.is_empty())
+    .map(|r| !r.amplitudes.is_empty())
 }
 
 /// a2 a4 < 0 against the exact answer over Figure 5b's plane.

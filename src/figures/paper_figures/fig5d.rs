@@ -50,7 +50,7 @@ pub fn fig5d(out: &mut Output, fig: &Fig5d) -> anyhow::Result<()> {
         "fig5d",
         crate::figures::map::size(1 + estimates.len()),
         &format!(
-            "{}; exact: first sign change in (0, pi], {FIG5D_SCAN} amplitudes scanned per cell",
+            "{}; exact: first sign change in (0, pi] from the expansion in the angle, {FIG5D_SCAN} amplitudes scanned where unresolved",
             landshark_subtitle(spec)
         ),
         |area| {

@@ -1,0 +1,911 @@
+//! The exact mean acceleration at every amplitude of (0, eps_max] at once, from one Chebyshev
+//! expansion in the angle per vehicle, and its sign changes (the reversal amplitudes).
+//!
+//! **Why it works.** In a_bar = <e^-G q> <c e^G> (see [`super`]) every factor depends on t
+//! through phi = phi0 + eps sin t only, apart from the powers of phi' and phi''. With t = pi/2 -
+//! theta (sin t = cos theta) and H(phi) = int_phi0^phi f3, G = H(phi):
+//!
+//! ```text
+//!   <e^-G q>  = -eps (1/pi) int_0^pi K1(phi0 + eps cos th) cos th dth
+//!               + eps^2 (1/pi) int_0^pi K2(phi0 + eps cos th) sin^2 th dth,
+//!   <c e^G>   =      (1/pi) int_0^pi L(phi0 + eps cos th) dth,
+//! ```
+//!
+//! with K1 = e^-H f1, K2 = e^-H f2 and L = e^H c (c = 1 for v, c_v for v1): functions of the
+//! angle alone, the same for every amplitude. Expanded once in Chebyshev polynomials of
+//! x = (phi - phi0) / eps_max on [-1, 1], K1 = sum a_k T_k(x) and so on, each integral is a sum of
+//! universal moments of T_k(r cos th), r = eps / eps_max:
+//!
+//! ```text
+//!   <e^-G q> / eps^2 = sum_k odd  -(a_k / eps_max) nu_k(r) + sum_k even  b_k mu_k(r),
+//!   <c e^G>          = sum_k even  l_k lambda_k(r),
+//!   nu_k = (1/pi) int T_k(r cos th) cos th dth / r,   mu_k = (1/pi) int T_k(r cos th) sin^2 th dth,
+//!   lambda_k = (1/pi) int T_k(r cos th) dth,
+//! ```
+//!
+//! polynomials in r^2 of degree k/2 (Gauss-Chebyshev quadrature computes them exactly). Both
+//! factors are therefore Chebyshev series in 2 r^2 - 1 of half the degree, valid on all of
+//! (0, eps_max], and a_bar / eps^2 (its double zero at eps = 0 divided out, a2 at 0) is their
+//! product. The moments' coefficient tables depend only on the degree and are computed once.
+//!
+//! **Cost.** One expansion takes n + 1 evaluations of f1, f2, f3 (and c_v) and four FFTs of size
+//! 2n; the scan it replaces took a full quadrature (64 to 256 evaluations) per amplitude.
+//!
+//! **Resolution.** H comes from the spectral integral of f3's series. The degree n doubles from
+//! [`START_DEGREE`] (reusing every value) until the last three coefficients of f3, K1, K2 and L
+//! are below [`TAIL`] of their largest; a vehicle whose input passes near a singular angle
+//! (slow decay) and stays unresolved at [`MAX_DEGREE`] is reported as such, and
+//! [`reversals`] scans it with the quadrature instead.
+//!
+//! **Roots.** Sign changes of the product are bracketed on [`BRACKET_POINTS`] equal steps of r
+//! and refined by the Illinois method on the series; each root's error is estimated from the
+//! neglected coefficients and the slope, and a root whose estimate exceeds the tolerance asked
+//! for is polished on the quadrature. The expansion, not this scan, is what is checked against
+//! the quadrature (tests/exact.rs, tests/reversal_engine.rs).
+
+use super::*;
+use std::sync::OnceLock;
+
+/// The first degree of the expansion in the angle.
+pub const START_DEGREE: usize = 16;
+/// The largest degree before the vehicle counts as unresolved.
+pub const MAX_DEGREE: usize = 1024;
+/// An expansion is resolved when its last three coefficients are below this times the largest,
+pub const TAIL: f64 = 1e-13;
+/// or below this at two degrees in turn, the second not a tenth of the first: a resolving
+/// series squares its tail when the degree doubles, so a tail that stalls is the floor that the
+/// rounding of the values sets (f1, f2 near a singular angle lose digits to cancellation).
+pub const FLOOR: f64 = 1e-9;
+/// Equal steps of r = eps / eps_max on which sign changes of the series are bracketed (the
+/// reference scan of tests/reversal_engine.rs uses as many amplitudes).
+pub const BRACKET_POINTS: usize = 512;
+
+/// The mean acceleration over (0, eps_max] as two Chebyshev series in t = 2 (eps/eps_max)^2 - 1.
+#[derive(Clone, Debug)]
+pub struct Expansion {
+    pub eps_max: f64,
+    /// The degree of the expansion in the angle.
+    pub degree: usize,
+    /// <e^-G q> / eps^2.
+    first: Vec<f64>,
+    /// <c e^G>.
+    second: Vec<f64>,
+    /// The error model: the neglected terms are taken as large as the last three kept,
+    /// (k, |weight| times `spread`) of each series, plus a bound on the rounding and the
+    /// dropped weights (absolute).
+    first_tail: Vec<(usize, f64)>,
+    second_tail: Vec<(usize, f64)>,
+    first_rounding: f64,
+    second_rounding: f64,
+    tables: &'static Moments,
+    /// Whether the sign of a_bar is the sign of `first` alone (v: <e^G> > 0).
+    first_only: bool,
+}
+
+/// Why a vehicle has no expansion.
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Unresolved {
+    /// f1, f2, f3 or e^H is not finite at an angle in reach.
+    Singular,
+    /// The coefficients still decay too slowly at [`MAX_DEGREE`], by this much of their largest.
+    Tail(f64),
+    /// A root of the expansion whose bracket the quadrature did not confirm.
+    Unconfirmed,
+    /// The expansion was resolved over part of the range only.
+    Beyond,
+}
+
+/// The moments' coefficient tables of one degree n: row j holds the coefficients of T_j(t) of
+/// each moment, k = 0..=n.
+#[derive(Debug)]
+struct Moments {
+    /// nu_k (odd k) or mu_k (even k), (n/2 + 1) x (n + 1).
+    first: Vec<f64>,
+    /// lambda_k for even k = 2i, (n/2 + 1) x (n/2 + 1).
+    second: Vec<f64>,
+}
+
+const DEGREES: usize = (MAX_DEGREE / START_DEGREE).trailing_zeros() as usize + 1;
+
+fn index(n: usize) -> usize {
+    (n / START_DEGREE).trailing_zeros() as usize
+}
+
+/// cos(k pi / n) for k = 0..=n/2.
+fn nodes(n: usize) -> &'static [f64] {
+    static NODES: [OnceLock<Vec<f64>>; DEGREES] = [const { OnceLock::new() }; DEGREES];
+    NODES[index(n)].get_or_init(|| {
+        (0..=n / 2)
+            .map(|k| (std::f64::consts::PI * k as f64 / n as f64).cos())
+            .collect()
+    })
+}
+
+fn moments(n: usize) -> &'static Moments {
+    static TABLES: [OnceLock<Moments>; DEGREES] = [const { OnceLock::new() }; DEGREES];
+    TABLES[index(n)].get_or_init(|| moment_tables(n))
+}
+
+fn moment_tables(n: usize) -> Moments {
+    use std::f64::consts::PI;
+    let d = n / 2;
+    // Gauss-Chebyshev: (1/pi) int_0^pi F(cos th) dth = mean of F at th_j = (j + 1/2) pi / m,
+    // exact for F of degree < 2m (the integrands have degree <= n + 2). They are even in
+    // cos th, so the m/2 nodes with cos th > 0 suffice; LANES of them at once.
+    let m = (n + 4).next_multiple_of(2 * LANES);
+    let gauss: Vec<f64> = (0..m / 2)
+        .map(|j| ((j as f64 + 0.5) * PI / m as f64).cos())
+        .collect();
+    let mut values_first = vec![Complex64::new(0.0, 0.0); (d + 1) * (n + 1)];
+    let mut values_second = vec![Complex64::new(0.0, 0.0); (d + 1) * (n + 1)];
+    for i in 0..=d {
+        // Lobatto nodes in t = 2 r^2 - 1: t_i = cos(i pi / d)
+        let r = ((1.0 + (i as f64 * PI / d as f64).cos()) / 2.0)
+            .max(0.0)
+            .sqrt();
+        let (first, second) = (
+            &mut values_first[i * (n + 1)..(i + 1) * (n + 1)],
+            &mut values_second[i * (n + 1)..(i + 1) * (n + 1)],
+        );
+        for c in gauss.chunks_exact(LANES) {
+            let x: [f64; LANES] = std::array::from_fn(|l| r * c[l]);
+            let even: [f64; LANES] = std::array::from_fn(|l| 1.0 - c[l] * c[l]);
+            let odd: [f64; LANES] = std::array::from_fn(|l| if r > 0.0 { c[l] / r } else { 0.0 });
+            let (mut previous, mut t) = ([1.0; LANES], x);
+            first[0].re += even.iter().sum::<f64>();
+            second[0].re += LANES as f64;
+            for k in 1..=n {
+                if k > 1 {
+                    let next: [f64; LANES] =
+                        std::array::from_fn(|l| 2.0 * x[l] * t[l] - previous[l]);
+                    (previous, t) = (t, next);
+                }
+                if k % 2 == 0 {
+                    first[k].re += (0..LANES).map(|l| t[l] * even[l]).sum::<f64>();
+                    second[k].re += t.iter().sum::<f64>();
+                } else {
+                    first[k].re += (0..LANES).map(|l| t[l] * odd[l]).sum::<f64>();
+                }
+            }
+        }
+        for k in 0..=n {
+            first[k] /= (m / 2) as f64;
+            second[k] /= (m / 2) as f64;
+            if k % 2 == 1 && r == 0.0 {
+                // nu_k(0) = T_k'(0) / 2 = k (-1)^((k-1)/2) / 2
+                first[k] =
+                    Complex64::new(k as f64 * if (k / 2) % 2 == 0 { 0.5 } else { -0.5 }, 0.0);
+            }
+        }
+    }
+    // values at the d + 1 nodes -> coefficients in T_j(t), column by column
+    let to_coefficients = |values: &[Complex64], columns: &mut dyn Iterator<Item = usize>| {
+        // (the caller holds the thread's plans)
+        let mut plans = Plans::new();
+        let mut out = vec![0.0; (d + 1) * (n + 1)];
+        for k in columns {
+            let column: Vec<Complex64> = (0..=d).map(|i| values[i * (n + 1) + k]).collect();
+            for (j, c) in chebyshev_coefficients(&column, &mut plans)
+                .into_iter()
+                .enumerate()
+            {
+                out[j * (n + 1) + k] = c.re;
+            }
+        }
+        out
+    };
+    let second = to_coefficients(&values_second, &mut (0..=n).step_by(2));
+    Moments {
+        first: to_coefficients(&values_first, &mut (0..=n)),
+        second: (0..=d)
+            .flat_map(|j| (0..=d).map(move |i| (j, 2 * i)))
+            .map(|(j, k)| second[j * (n + 1) + k])
+            .collect(),
+    }
+}
+
+/// sum_k a_k b_k with independent partial sums (a plain fold is one serial chain of adds).
+fn dot(a: &[f64], b: &[f64]) -> f64 {
+    let mut lanes = [0.0; LANES];
+    let (a_chunks, b_chunks) = (a.chunks_exact(LANES), b.chunks_exact(LANES));
+    let tail: f64 = a_chunks
+        .remainder()
+        .iter()
+        .zip(b_chunks.remainder())
+        .map(|(x, y)| x * y)
+        .sum();
+    for (x, y) in a_chunks.zip(b_chunks) {
+        for l in 0..LANES {
+            lanes[l] += x[l] * y[l];
+        }
+    }
+    lanes.iter().sum::<f64>() + tail
+}
+
+/// Y_j = x_0 + (-1)^j x_n + 2 sum_{0<k<n} x_k cos(pi j k / n), j = 0..=n, by an FFT of size 2n
+/// (real and imaginary parts are two independent series).
+fn dct1(x: &[Complex64], plans: &mut Plans) -> Vec<Complex64> {
+    let n = x.len() - 1;
+    let mut e = Vec::with_capacity(2 * n);
+    e.extend_from_slice(x);
+    e.extend(x[1..n].iter().rev());
+    plans.get(2 * n).0.process(&mut e);
+    e.truncate(n + 1);
+    e
+}
+
+/// Chebyshev coefficients of the values at x_k = cos(k pi / n).
+fn chebyshev_coefficients(values: &[Complex64], plans: &mut Plans) -> Vec<Complex64> {
+    let n = values.len() - 1;
+    let mut c = dct1(values, plans);
+    for (j, cj) in c.iter_mut().enumerate() {
+        *cj /= if j == 0 || j == n {
+            2.0 * n as f64
+        } else {
+            n as f64
+        };
+    }
+    c
+}
+
+/// The values at x_k = cos(k pi / n) of a Chebyshev series of degree n.
+fn chebyshev_values(c: &[Complex64], plans: &mut Plans) -> Vec<Complex64> {
+    let n = c.len() - 1;
+    let mut scaled = c.to_vec();
+    scaled[0] *= 2.0;
+    scaled[n] *= 2.0;
+    dct1(&scaled, plans).into_iter().map(|y| y / 2.0).collect()
+}
+
+/// The largest of the last three of the n + 1 coefficients, in magnitude.
+fn tail_of(c: impl Iterator<Item = f64>, n: usize) -> f64 {
+    c.skip(n - 2).fold(0.0f64, |m, x| m.max(x.abs()))
+}
+
+fn largest(c: impl Iterator<Item = f64>) -> f64 {
+    c.fold(0.0f64, |m, x| m.max(x.abs()))
+}
+
+/// The series without its trailing coefficients below a thousandth of the error `bound`, their
+/// sum added to `rounding`.
+fn chop(mut c: Vec<f64>, rounding: f64, bound: f64) -> (Vec<f64>, f64) {
+    let mut dropped = 0.0;
+    while c.len() > 1 && dropped + c[c.len() - 1].abs() <= 1e-3 * bound {
+        dropped += c.pop().unwrap().abs();
+    }
+    (c, rounding + dropped)
+}
+
+/// Clenshaw at `LANES` points at once (independent chains, for the vector units).
+fn evaluate_lanes(c: &[f64], t: &[f64; LANES]) -> [f64; LANES] {
+    let (mut b1, mut b2) = ([0.0; LANES], [0.0; LANES]);
+    for &ck in c.iter().skip(1).rev() {
+        for l in 0..LANES {
+            (b1[l], b2[l]) = (2.0 * t[l] * b1[l] - b2[l] + ck, b1[l]);
+        }
+    }
+    std::array::from_fn(|l| t[l] * b1[l] - b2[l] + c[0])
+}
+
+const LANES: usize = 8;
+
+/// Clenshaw: sum_j c_j T_j(t).
+fn evaluate(c: &[f64], t: f64) -> f64 {
+    let (mut b1, mut b2) = (0.0, 0.0);
+    for &ck in c.iter().skip(1).rev() {
+        (b1, b2) = (2.0 * t * b1 - b2 + ck, b1);
+    }
+    t * b1 - b2 + c[0]
+}
+
+/// The model's values at the nodes of one degree: f1, f2, f3, c.
+struct NodeValues {
+    f: [Vec<f64>; 4],
+}
+
+impl Expansion {
+    /// The expansion of `velocity`'s mean acceleration over (0, eps_max] about `phi0`.
+    pub fn new(
+        p: &Nondimensional,
+        phi0: Phi0,
+        velocity: Velocity,
+        eps_max: f64,
+    ) -> Result<Expansion, Unresolved> {
+        with_plans(|plans| Self::with(p, phi0, velocity, eps_max, plans))
+    }
+
+    fn with(
+        p: &Nondimensional,
+        phi0: Phi0,
+        velocity: Velocity,
+        eps_max: f64,
+        plans: &mut Plans,
+    ) -> Result<Expansion, Unresolved> {
+        let per_v = velocity == Velocity::V1;
+        let mut n = START_DEGREE;
+        let mut previous: Option<NodeValues> = None;
+        let mut previous_tail = None;
+        loop {
+            // the nodes x >= 0 (k <= n/2); the others by the mirror symmetry phi0 + y ->
+            // phi0 - y, under which f1, f3 are odd and f2, c even
+            let x = nodes(n);
+            let mut values = NodeValues {
+                f: std::array::from_fn(|_| vec![0.0; n + 1]),
+            };
+            for (k, &xk) in x.iter().enumerate() {
+                let m = match &previous {
+                    Some(v) if k % 2 == 0 => std::array::from_fn(|i| v.f[i][k / 2]),
+                    _ => {
+                        let ([f1, f2, f3], c) = f64::model(phi0.radians(), eps_max, xk, p, per_v);
+                        [f1, f2, f3, c]
+                    }
+                };
+                for (i, (column, v)) in values.f.iter_mut().zip(m).enumerate() {
+                    column[k] = v;
+                    column[n - k] = if i == 0 || i == 2 { -v } else { v };
+                }
+            }
+            values.f[0][n / 2] = 0.0;
+            values.f[2][n / 2] = 0.0;
+            if !values.f.iter().flatten().all(|v| v.is_finite()) {
+                return Err(Unresolved::Singular);
+            }
+            match Self::from_values(&values, previous_tail, n, eps_max, velocity, plans) {
+                Err(Unresolved::Tail(t)) if n < MAX_DEGREE => {
+                    previous = Some(values);
+                    previous_tail = Some(t);
+                    n *= 2;
+                }
+                result => return result,
+            }
+        }
+    }
+
+    fn from_values(
+        values: &NodeValues,
+        previous_tail: Option<f64>,
+        n: usize,
+        eps_max: f64,
+        velocity: Velocity,
+        plans: &mut Plans,
+    ) -> Result<Expansion, Unresolved> {
+        let [f1, f2, f3, c] = &values.f;
+        let f3_series = chebyshev_coefficients(
+            &f3.iter()
+                .map(|&v| Complex64::new(v, 0.0))
+                .collect::<Vec<_>>(),
+            plans,
+        );
+        // H = eps_max int f3 dx: int T_0 = T_1, int T_1 = T_2 / 4, int T_k = (T_{k+1}/(k+1) -
+        // T_{k-1}/(k-1)) / 2; the last term (degree n + 1) is below the tail
+        let at = |k: usize| if k <= n { f3_series[k].re } else { 0.0 };
+        let mut h = vec![Complex64::new(0.0, 0.0); n + 1];
+        for (k, hk) in h.iter_mut().enumerate().skip(1) {
+            let coefficient = if k == 1 {
+                at(0) - at(2) / 2.0
+            } else {
+                (at(k - 1) - at(k + 1)) / (2.0 * k as f64)
+            };
+            *hk = Complex64::new(eps_max * coefficient, 0.0);
+        }
+        // H(phi0) = 0: T_k(0) = (-1)^(k/2) for even k, 0 for odd
+        h[0].re = -(2..=n)
+            .step_by(2)
+            .map(|k| if (k / 2) % 2 == 0 { h[k].re } else { -h[k].re })
+            .sum::<f64>();
+        let big_h = chebyshev_values(&h, plans);
+        if big_h
+            .iter()
+            .any(|g| g.re.abs().is_nan() || g.re.abs() >= 600.0)
+        {
+            return Err(Unresolved::Singular);
+        }
+        let (mut k12, mut l) = (Vec::with_capacity(n + 1), Vec::with_capacity(n + 1));
+        for i in 0..=n {
+            let e = big_h[i].re.exp();
+            k12.push(Complex64::new(f1[i] / e, f2[i] / e));
+            l.push(Complex64::new(e * c[i], 0.0));
+        }
+        let k12 = chebyshev_coefficients(&k12, plans);
+        let l = chebyshev_coefficients(&l, plans);
+        // H's error is the relative error of e^-H and e^H; K1 / eps_max and K2 enter one sum
+        let h_scale = big_h.iter().fold(1.0f64, |m, g| m.max(g.re.abs()));
+        let worst = [
+            eps_max * tail_of(f3_series.iter().map(|c| c.re), n) / h_scale,
+            tail_of(k12.iter().map(|c| c.re.abs().max(c.im.abs() * eps_max)), n)
+                / largest(k12.iter().map(|c| c.re.abs().max(c.im.abs() * eps_max))),
+            tail_of(l.iter().map(|c| c.re), n) / largest(l.iter().map(|c| c.re)),
+        ]
+        .into_iter()
+        .map(|t| if t.is_nan() { 0.0 } else { t })
+        .fold(0.0, f64::max);
+        let at_floor = previous_tail.is_some_and(|t| worst >= t / 10.0 && worst.max(t) <= FLOOR);
+        if worst > TAIL && !at_floor {
+            return Err(Unresolved::Tail(worst));
+        }
+        // the weights of the moments: -a_k / eps_max (odd k), b_k (even k); l_k (even k)
+        let w: Vec<f64> = (0..=n)
+            .map(|k| {
+                if k % 2 == 1 {
+                    -k12[k].re / eps_max
+                } else {
+                    k12[k].im
+                }
+            })
+            .collect();
+        // the error model: the neglected terms as large as the last three kept (times sqrt(n + 1)
+        // at a rounding floor, where every coefficient carries an error of that size), and the
+        // rounding of the sums; weights far below it change nothing and are dropped (their sum
+        // joins the rounding)
+        let spread = if worst > TAIL {
+            ((n + 1) as f64).sqrt()
+        } else {
+            1.0
+        };
+        let rounding = 16.0 * n as f64 * f64::EPSILON;
+        let weighted = |k: usize| w[k].abs() * (0.5 * k as f64).max(1.0);
+        let even_l: Vec<f64> = l.iter().step_by(2).map(|c| c.re).collect();
+        let mut first_rounding = rounding * (0..=n).map(weighted).sum::<f64>();
+        let mut second_rounding = rounding * even_l.iter().map(|c| c.abs()).sum::<f64>();
+        let first_tail: Vec<(usize, f64)> = (n - 2..=n).map(|k| (k, spread * w[k].abs())).collect();
+        let second_tail: Vec<(usize, f64)> = [n - 2, n]
+            .iter()
+            .map(|&k| (k, spread * l[k].re.abs()))
+            .collect();
+        let first_bound = first_rounding + spread * (n - 2..=n).map(weighted).sum::<f64>();
+        let second_bound = second_rounding + second_tail.iter().map(|t| t.1).sum::<f64>();
+        let mut used = n + 1;
+        while used > 1 && weighted(used - 1) <= 1e-3 * first_bound / n as f64 {
+            used -= 1;
+            first_rounding += weighted(used);
+        }
+        let mut used_l = even_l.len();
+        while used_l > 1 && even_l[used_l - 1].abs() <= 1e-3 * second_bound / n as f64 {
+            used_l -= 1;
+            second_rounding += even_l[used_l].abs();
+        }
+        let tables = moments(n);
+        let d = n / 2;
+        // T_j(t) enters the moments of T_k only for k >= 2j - 1; lambda_k only for even k
+        let first: Vec<f64> = (0..=used / 2)
+            .map(|j| {
+                let from = (2 * j).saturating_sub(1);
+                dot(
+                    &tables.first[j * (n + 1) + from..j * (n + 1) + used],
+                    &w[from..used],
+                )
+            })
+            .collect();
+        let second: Vec<f64> = (0..used_l)
+            .map(|j| {
+                dot(
+                    &tables.second[j * (d + 1) + j..j * (d + 1) + used_l],
+                    &even_l[j..used_l],
+                )
+            })
+            .collect();
+        let (first, first_rounding) = chop(first, first_rounding, first_bound);
+        let (second, second_rounding) = chop(second, second_rounding, second_bound);
+        Ok(Expansion {
+            eps_max,
+            degree: n,
+            first,
+            second,
+            first_tail,
+            second_tail,
+            first_rounding,
+            second_rounding,
+            tables,
+            first_only: velocity == Velocity::V,
+        })
+    }
+
+    /// a_bar(eps) / eps^2 for eps in [0, eps_max] (a2 at 0).
+    pub fn scaled_mean(&self, eps: f64) -> f64 {
+        let t = 2.0 * (eps / self.eps_max).powi(2) - 1.0;
+        evaluate(&self.first, t) * evaluate(&self.second, t)
+    }
+
+    /// a_bar(eps) for eps in [0, eps_max].
+    pub fn mean_acceleration(&self, eps: f64) -> f64 {
+        eps * eps * self.scaled_mean(eps)
+    }
+
+    /// What decides the sign at r = eps / eps_max.
+    fn sign_function(&self, r: f64) -> f64 {
+        let t = 2.0 * r * r - 1.0;
+        let a = evaluate(&self.first, t);
+        if self.first_only {
+            return a;
+        }
+        a * evaluate(&self.second, t)
+    }
+
+    /// The error estimate of [`Self::sign_function`] at r.
+    fn sign_error(&self, r: f64) -> f64 {
+        let t = 2.0 * r * r - 1.0;
+        let (first_error, second_error) = self.errors(t);
+        if self.first_only {
+            return first_error;
+        }
+        first_error * evaluate(&self.second, t).abs()
+            + second_error * evaluate(&self.first, t).abs()
+    }
+
+    /// The estimated errors of the two series at t.
+    fn errors(&self, t: f64) -> (f64, f64) {
+        let n = self.degree;
+        let d = n / 2;
+        let column = |table: &[f64], width: usize, k: usize| {
+            let c: Vec<f64> = (0..=d).map(|j| table[j * width + k]).collect();
+            evaluate(&c, t).abs()
+        };
+        let first = self
+            .first_tail
+            .iter()
+            .map(|&(k, w)| w * column(&self.tables.first, n + 1, k))
+            .sum::<f64>();
+        let second = self
+            .second_tail
+            .iter()
+            .map(|&(k, l)| l * column(&self.tables.second, d + 1, k / 2))
+            .sum::<f64>();
+        (first + self.first_rounding, second + self.second_rounding)
+    }
+
+    /// The signs' deciding function at LANES values of r.
+    fn sign_lanes(&self, r: &[f64; LANES]) -> [f64; LANES] {
+        let t = r.map(|r| 2.0 * r * r - 1.0);
+        let a = evaluate_lanes(&self.first, &t);
+        if self.first_only {
+            return a;
+        }
+        let b = evaluate_lanes(&self.second, &t);
+        std::array::from_fn(|l| a[l] * b[l])
+    }
+
+    /// The first `limit` sign changes in (0, eps_max], each with its estimated error in eps.
+    pub fn sign_changes(&self, limit: usize) -> Vec<(f64, f64)> {
+        let s = BRACKET_POINTS;
+        let mut roots = vec![];
+        let mut previous = (0.0, self.sign_function(0.0));
+        for chunk in 0..s.div_ceil(LANES) {
+            let r: [f64; LANES] =
+                std::array::from_fn(|l| ((chunk * LANES + l + 1).min(s)) as f64 / s as f64);
+            let f = self.sign_lanes(&r);
+            for l in 0..LANES {
+                if roots.len() >= limit {
+                    return roots;
+                }
+                if r[l] <= previous.0 {
+                    continue;
+                }
+                if previous.1 * f[l] < 0.0 || (f[l] == 0.0 && previous.1 != 0.0) {
+                    let (root, slope) = self.refine(previous, (r[l], f[l]));
+                    let error = self.sign_error(root) / slope.max(f64::MIN_POSITIVE);
+                    roots.push((root * self.eps_max, error * self.eps_max));
+                }
+                previous = (r[l], f[l]);
+            }
+        }
+        roots
+    }
+
+    /// A sign change in [a, b] by the Illinois method on the series; the root and the mean
+    /// slope of the bracket.
+    fn refine(&self, (mut a, mut fa): (f64, f64), (mut b, mut fb): (f64, f64)) -> (f64, f64) {
+        let slope = ((fb - fa) / (b - a)).abs();
+        // (a, b) brackets the root throughout, in either order; b is the newest iterate
+        for _ in 0..100 {
+            if fb == 0.0 || (b - a).abs() <= 4.0 * f64::EPSILON * b.abs().max(a.abs()) {
+                break;
+            }
+            let c = b - fb * (b - a) / (fb - fa);
+            let fc = self.sign_function(c);
+            if fc * fb < 0.0 {
+                (a, fa) = (b, fb);
+            } else {
+                fa *= 0.5;
+            }
+            (b, fb) = (c, fc);
+        }
+        (if fb == 0.0 { b } else { 0.5 * (a + b) }, slope)
+    }
+}
+
+/// How the reversal amplitudes of a vehicle were found.
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
+pub struct Method {
+    /// The expansion's degree and the amplitude it reached (None: unresolved at every reach
+    /// tried).
+    pub expansion: Option<(usize, f64)>,
+    /// Why the quadrature scanned the amplitudes beyond the expansion's reach, if it did.
+    pub scanned: Option<Unresolved>,
+}
+
+/// The first sign changes of the exact mean acceleration and how they were found.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Reversals {
+    pub amplitudes: Vec<f64>,
+    pub method: Method,
+}
+
+/// The fractions of eps_max tried in turn when the expansion is unresolved over all of it (a
+/// singular angle just beyond the reach slows the decay most).
+pub const REACHES: [f64; 5] = [1.0, 0.95, 0.8, 0.5, 0.25];
+
+/// The first `limit` sign changes of `velocity`'s exact mean acceleration in (0, eps_max], each
+/// to `tolerance` (1 + eps), from the [`Expansion`] over the largest of [`REACHES`] at which it
+/// is resolved, each root polished on the quadrature where its error estimate exceeds the
+/// tolerance. If fewer than `limit` lie within that reach, the quadrature scans the rest on
+/// steps of eps_max / `scan` ([`sign_changes`]), as it does where the quadrature does not
+/// confirm a polished root's bracket.
+pub fn reversals(
+    p: &Nondimensional,
+    phi0: Phi0,
+    velocity: Velocity,
+    eps_max: f64,
+    tolerance: f64,
+    limit: usize,
+    scan: usize,
+) -> Result<Reversals, ExactError> {
+    let mut why = Unresolved::Singular;
+    for fraction in REACHES {
+        let reach = fraction * eps_max;
+        let expansion = match Expansion::new(p, phi0, velocity, reach) {
+            Ok(e) => e,
+            Err(u) => {
+                why = u;
+                continue;
+            }
+        };
+        let mut amplitudes = vec![];
+        for (root, error) in expansion.sign_changes(limit) {
+            if error <= tolerance * (1.0 + root) {
+                amplitudes.push(root);
+                continue;
+            }
+            match polish(&expansion, p, phi0, velocity, root, error, tolerance)? {
+                Some(r) => amplitudes.push(r),
+                None => {
+                    return scanned_from(
+                        p,
+                        phi0,
+                        velocity,
+                        eps_max,
+                        tolerance,
+                        limit,
+                        scan,
+                        0.0,
+                        vec![],
+                        Method {
+                            expansion: Some((expansion.degree, reach)),
+                            scanned: Some(Unresolved::Unconfirmed),
+                        },
+                    );
+                }
+            }
+        }
+        let method = Method {
+            expansion: Some((expansion.degree, reach)),
+            scanned: None,
+        };
+        if amplitudes.len() >= limit || fraction == 1.0 {
+            return Ok(Reversals { amplitudes, method });
+        }
+        return scanned_from(
+            p,
+            phi0,
+            velocity,
+            eps_max,
+            tolerance,
+            limit,
+            scan,
+            reach,
+            amplitudes,
+            Method {
+                scanned: Some(why),
+                ..method
+            },
+        );
+    }
+    scanned_from(
+        p,
+        phi0,
+        velocity,
+        eps_max,
+        tolerance,
+        limit,
+        scan,
+        0.0,
+        vec![],
+        Method {
+            expansion: None,
+            scanned: Some(why),
+        },
+    )
+}
+
+/// `found` (the sign changes up to `from`) and those the quadrature's scan finds beyond `from`.
+#[allow(clippy::too_many_arguments)]
+fn scanned_from(
+    p: &Nondimensional,
+    phi0: Phi0,
+    velocity: Velocity,
+    eps_max: f64,
+    tolerance: f64,
+    limit: usize,
+    scan: usize,
+    from: f64,
+    mut found: Vec<f64>,
+    method: Method,
+) -> Result<Reversals, ExactError> {
+    let first = (from * scan as f64 / eps_max).floor() as usize;
+    let rest = sign_changes_on(
+        p,
+        phi0,
+        velocity,
+        eps_max,
+        scan,
+        first.max(1),
+        tolerance,
+        limit,
+    )?;
+    found.extend(rest.into_iter().filter(|r| *r > from));
+    found.truncate(limit);
+    Ok(Reversals {
+        amplitudes: found,
+        method,
+    })
+}
+
+/// The sign change near `root` on the quadrature, to `tolerance` (1 + eps): one Newton step
+/// with the expansion's slope, confirmed by the quadrature's signs at both ends of the
+/// tolerance's bracket about it; failing that, by bisection from the bracket root -+ 2 `error`.
+/// None if the quadrature does not confirm that bracket either.
+#[allow(clippy::too_many_arguments)]
+fn polish(
+    expansion: &Expansion,
+    p: &Nondimensional,
+    phi0: Phi0,
+    velocity: Velocity,
+    root: f64,
+    error: f64,
+    tolerance: f64,
+) -> Result<Option<f64>, ExactError> {
+    let at = |eps: f64| mean_acceleration(p, phi0, eps, velocity).map(|m| m.value);
+    let h = error.max(tolerance);
+    let slope = (expansion.mean_acceleration((root + h).min(expansion.eps_max))
+        - expansion.mean_acceleration(root - h))
+        / ((root + h).min(expansion.eps_max) - (root - h));
+    if slope != 0.0 {
+        let newton = root - at(root)? / slope;
+        let half = 0.5 * tolerance * (1.0 + newton);
+        if (newton - root).abs() <= 2.0 * h && at(newton - half)? * at(newton + half)? < 0.0 {
+            return Ok(Some(newton));
+        }
+    }
+    let (mut lo, mut hi) = ((root - 2.0 * h).max(0.5 * root), root + 2.0 * h);
+    let sign = at(lo)?.signum();
+    if sign == 0.0 || at(hi)?.signum() != -sign {
+        return Ok(None);
+    }
+    while hi - lo > tolerance * (1.0 + hi) {
+        let mid = 0.5 * (lo + hi);
+        if at(mid)?.signum() == sign {
+            lo = mid
+        } else {
+            hi = mid
+        }
+    }
+    Ok(Some(0.5 * (lo + hi)))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Vehicles spread over the admissible box (a fixed linear congruential sequence).
+    fn vehicles(count: usize) -> Vec<Nondimensional> {
+        let mut state = 0x2026_1219u64;
+        let mut next = move || {
+            state = state
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (state >> 11) as f64 / (1u64 << 53) as f64
+        };
+        (0..count)
+            .map(|_| {
+                Nondimensional::from_values([
+                    0.01 + 0.98 * next(),
+                    next(),
+                    next(),
+                    3.0 * next(),
+                    3.0 * next(),
+                    5.0 * next(),
+                ])
+            })
+            .collect()
+    }
+
+    /// The mirror symmetry the expansion uses: phi0 + y -> phi0 - y turns f1 and f3 into their
+    /// negatives and keeps f2 and c_v, about both phi0.
+    #[test]
+    fn f1_f3_are_odd_and_f2_c_v_even_about_phi0() {
+        for p in vehicles(20) {
+            for phi0 in [Phi0::Zero, Phi0::Pi] {
+                for y in [0.1, 0.7, 1.9, 2.8] {
+                    let (plus, c_plus) = f64::model(phi0.radians(), y, 1.0, &p, true);
+                    let (minus, c_minus) = f64::model(phi0.radians(), y, -1.0, &p, true);
+                    let scale = plus
+                        .iter()
+                        .chain([&c_plus])
+                        .fold(1.0f64, |m, v| m.max(v.abs()));
+                    for (a, b) in [
+                        (plus[0], -minus[0]),
+                        (plus[1], minus[1]),
+                        (plus[2], -minus[2]),
+                        (c_plus, c_minus),
+                    ] {
+                        assert!(
+                            (a - b).abs() <= 1e-13 * scale,
+                            "{p:?} {phi0:?} y {y}: {a} {b}"
+                        );
+                    }
+                }
+            }
+        }
+    }
+
+    /// The expansion against the quadrature at 20 amplitudes of (0, eps_max], at 20 vehicles,
+    /// both phi0 and both velocities: to 1e-11 of the largest |a_bar| there, and at eps = 0
+    /// against a2, wherever the expansion is resolved (most of them).
+    #[test]
+    fn the_expansion_is_the_quadrature() {
+        let (mut resolved, mut cases) = (0, 0);
+        for (i, p) in vehicles(20).into_iter().enumerate() {
+            let eps_max = [0.5, 2.0, std::f64::consts::PI][i % 3];
+            for phi0 in [Phi0::Zero, Phi0::Pi] {
+                for velocity in [Velocity::V, Velocity::V1] {
+                    cases += 1;
+                    let Ok(e) = Expansion::new(&p, phi0, velocity, eps_max) else {
+                        continue;
+                    };
+                    let amplitudes: Vec<f64> =
+                        (1..=20).map(|k| eps_max * k as f64 / 20.0).collect();
+                    let Ok(exact): Result<Vec<f64>, _> = amplitudes
+                        .iter()
+                        .map(|&eps| mean_acceleration(&p, phi0, eps, velocity).map(|m| m.value))
+                        .collect()
+                    else {
+                        continue;
+                    };
+                    resolved += 1;
+                    let scale = exact.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+                    for (&eps, &a) in amplitudes.iter().zip(&exact) {
+                        let value = e.mean_acceleration(eps);
+                        assert!(
+                            (value - a).abs() <= 1e-11 * scale,
+                            "{p:?} {phi0:?} {velocity:?} eps {eps} (degree {}): {value} against {a}",
+                            e.degree
+                        );
+                    }
+                    // at eps = 0 it is the series' a2, from the build step's closed form
+                    let c = crate::asymptotics::coefficients::Coefficients::new(&p, phi0);
+                    let a2 = if velocity == Velocity::V {
+                        c.a2
+                    } else {
+                        c.v1_a2
+                    };
+                    let at_zero = e.scaled_mean(0.0);
+                    assert!(
+                        (at_zero - a2).abs() <= 1e-11 * (a2.abs() + scale / (eps_max * eps_max)),
+                        "{p:?} {phi0:?} {velocity:?}: {at_zero} against a2 = {a2}"
+                    );
+                }
+            }
+        }
+        assert!(resolved * 10 >= 9 * cases, "{resolved} of {cases}");
+    }
+}
