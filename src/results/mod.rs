@@ -32,21 +32,37 @@ pub struct PaperResults {
 }
 
 impl PaperResults {
-    /// `progress` gets a line per finished result.
+    /// `progress` gets a line per finished result. Section 5 (its two variants on two
+    /// threads) runs beside everything that does not need it.
     pub fn compute(progress: &mut dyn FnMut(&str)) -> anyhow::Result<Self> {
-        let section5 = Section5::compute()?;
-        progress("Section 5 sweeps (both normal-force variants)");
-        let errata = errata::report_with(&section5);
+        let (section5, independent) = std::thread::scope(|s| {
+            let independent = s.spawn(|| -> anyhow::Result<_> {
+                let errata = errata::independent_entries();
+                let fig2 = section2::Fig2::compute()?;
+                let fig4 = section2::Fig4::compute()?;
+                let fig5a = section3::Fig5a::compute(&mut |_| {});
+                let fig5b =
+                    crate::asymptotics::reversal::compute(&crate::scenarios::landshark_map());
+                let fig5c = section3::Fig5c::compute(&mut |_| {})?;
+                let fig5d = reversal_plane::Fig5d::compute();
+                let fig5e = reversal_plane::Fig5e::compute()?;
+                Ok((errata, fig2, fig4, fig5a, fig5b, fig5c, fig5d, fig5e))
+            });
+            let section5 = Section5::compute();
+            (
+                section5,
+                independent
+                    .join()
+                    .expect("the thread of the results beside Section 5"),
+            )
+        });
+        let section5 = section5?;
+        let (errata, fig2, fig4, fig5a, fig5b, fig5c, fig5d, fig5e) = independent?;
+        progress(
+            "Section 5 sweeps and branches (both normal-force variants), and the rest beside them",
+        );
+        let errata = errata::with_section5(errata, &section5);
         progress("errata");
-        let fig2 = section2::Fig2::compute()?;
-        let fig4 = section2::Fig4::compute()?;
-        progress("Section 2 runs (figs 2, 4)");
-        let fig5a = section3::Fig5a::compute(progress);
-        let fig5b = crate::asymptotics::reversal::compute(&crate::scenarios::landshark_map());
-        let fig5c = section3::Fig5c::compute(progress)?;
-        let fig5d = reversal_plane::Fig5d::compute();
-        progress("fig5d's plane");
-        let fig5e = reversal_plane::Fig5e::compute()?;
         Ok(PaperResults {
             section5,
             errata,

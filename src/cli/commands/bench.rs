@@ -54,6 +54,9 @@ const DAE_REPEATS: usize = 5;
 const VERIFY_REPEATS: usize = 1;
 const MAP_REPEATS: usize = 3;
 const EXACT_MAP_REPEATS: usize = 1;
+const EXACT_REVERSAL_REPEATS: usize = 3;
+const LARGE_EXACT_REVERSAL_REPEATS: usize = 1;
+const FIGURES_REPEATS: usize = 1;
 const SWEEP_REPEATS: usize = 1;
 const PERIODIC_REPEATS: usize = 3;
 const CONTINUATION_REPEATS: usize = 1;
@@ -235,6 +238,56 @@ pub fn run(json: bool, peers: Option<Peers>) -> anyhow::Result<()> {
         },
         EXACT_MAP_REPEATS,
     );
+    // the README's example: the Landshark about pi to eps = pi, as `map --exact --reversal`
+    let reversal_spec = |cells: usize| MapSpec {
+        y_range: (0.01, 0.99),
+        nx: cells,
+        ny: cells,
+        ..spec.clone()
+    };
+    let reversal_kind = crate::asymptotics::exact::ExactMapKind::Reversal {
+        eps_max: std::f64::consts::PI,
+        scan: 64,
+    };
+    let exact_reversal_time = |cells: usize, repeats: usize| {
+        time(
+            || {
+                crate::asymptotics::exact::compute_map(
+                    &reversal_spec(cells),
+                    reversal_kind,
+                    |_, _| {},
+                )
+                .failed()
+            },
+            repeats,
+        )
+    };
+    let exact_reversal_small = exact_reversal_time(200, EXACT_REVERSAL_REPEATS);
+    let exact_reversal_large = exact_reversal_time(1000, LARGE_EXACT_REVERSAL_REPEATS);
+    let figures_dir =
+        std::env::temp_dir().join(format!("twistcar-bench-figures-{}", std::process::id()));
+    let mut figures_outcome = Ok(0);
+    let figures_time = time(
+        || {
+            figures_outcome = std::fs::create_dir_all(&figures_dir)
+                .map_err(anyhow::Error::from)
+                .and_then(|_| {
+                    crate::figures::write_all(
+                        &figures_dir,
+                        crate::figures::render::Formats {
+                            svg: true,
+                            png: true,
+                            pdf: false,
+                        },
+                        &mut |_| {},
+                    )
+                })
+                .map(|written| written.files.len());
+        },
+        FIGURES_REPEATS,
+    );
+    std::fs::remove_dir_all(&figures_dir)?;
+    anyhow::Context::context(figures_outcome, "the figures benchmark")?;
     // both variants' branches, one thread each, as `figures` follows them
     let continuation_time = time(
         || {
@@ -355,6 +408,24 @@ pub fn run(json: bool, peers: Option<Peers>) -> anyhow::Result<()> {
             "exact map 1000 x 1000 at eps = 1 (compute, all cores)",
             exact_map_time,
             EXACT_MAP_REPEATS,
+            None,
+        ),
+        (
+            "exact reversal map 200 x 200 to eps = pi (compute, all cores)",
+            exact_reversal_small,
+            EXACT_REVERSAL_REPEATS,
+            None,
+        ),
+        (
+            "exact reversal map 1000 x 1000 to eps = pi (compute, all cores)",
+            exact_reversal_large,
+            LARGE_EXACT_REVERSAL_REPEATS,
+            None,
+        ),
+        (
+            "twistcar figures (svg and png, all cores)",
+            figures_time,
+            FIGURES_REPEATS,
             None,
         ),
         (

@@ -38,6 +38,11 @@ pub fn report() -> anyhow::Result<Vec<Entry>> {
 
 /// The whole report, with Section 5's results computed once by the caller.
 pub fn report_with(s5: &Section5) -> Vec<Entry> {
+    with_section5(independent_entries(), s5)
+}
+
+/// Every entry that does not need Section 5's runs, in the report's order.
+pub fn independent_entries() -> Vec<Entry> {
     expansion::entries()
         .into_iter()
         .chain(body_frame::entries())
@@ -45,6 +50,11 @@ pub fn report_with(s5: &Section5) -> Vec<Entry> {
         .chain(reversal::entries())
         .chain(determinants::entries())
         .chain(table3::entries())
-        .chain([normal_forces::eq29_entry(s5)])
         .collect()
+}
+
+/// The report: `independent` ([`independent_entries`]) and the entries from Section 5's runs.
+pub fn with_section5(mut independent: Vec<Entry>, s5: &Section5) -> Vec<Entry> {
+    independent.push(normal_forces::eq29_entry(s5));
+    independent
 }
