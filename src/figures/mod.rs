@@ -25,31 +25,51 @@ pub fn write_all(
     progress: &mut dyn FnMut(&str),
 ) -> anyhow::Result<Output> {
     let results = PaperResults::compute(progress)?;
-    let mut out = Output::new(dir, formats);
-    out.json("errata.json", &results.errata)?;
-    out.text(
-        "errata.txt",
-        &crate::output::text::errata_text(&results.errata),
-    )?;
-    preset_coefficients(&mut out)?;
-    paper_figures::fig2(&mut out, &results.fig2)?;
-    paper_figures::fig4(&mut out, &results.fig4)?;
-    paper_figures::fig5a(&mut out, &results.fig5a)?;
-    paper_figures::fig5b(&mut out, &results.fig5b)?;
-    paper_figures::fig5c(&mut out, &results.fig5c)?;
-    paper_figures::fig5d(&mut out, &results.fig5d)?;
-    paper_figures::fig5e(&mut out, &results.fig5e)?;
-    let s5 = &results.section5;
-    hybrid_figures::fig6(&mut out, &s5.vector)?;
-    hybrid_figures::fig7(&mut out, &s5.vector)?;
-    hybrid_figures::fig8_fig9(&mut out, &s5.vector.rows, &s5.vector.summary)?;
-    continuation::section5_bifurcation(&mut out, s5)?;
-    for v in s5.variants() {
-        out.json(
-            &format!("sweep_summary_{}.json", v.normal_forces.name()),
-            &v.summary,
-        )?;
-    }
+    // the paper's figures and Section 5's, drawn on two threads, listed in this order
+    let (out, hybrid) = std::thread::scope(|scope| {
+        let hybrid = scope.spawn(|| -> anyhow::Result<Output> {
+            let mut out = Output::new(dir, formats);
+            let s5 = &results.section5;
+            hybrid_figures::fig6(&mut out, &s5.vector)?;
+            hybrid_figures::fig7(&mut out, &s5.vector)?;
+            hybrid_figures::fig8_fig9(&mut out, &s5.vector.rows, &s5.vector.summary)?;
+            continuation::section5_bifurcation(&mut out, s5)?;
+            for v in s5.variants() {
+                out.json(
+                    &format!("sweep_summary_{}.json", v.normal_forces.name()),
+                    &v.summary,
+                )?;
+            }
+            Ok(out)
+        });
+        let paper = (|| -> anyhow::Result<Output> {
+            let mut out = Output::new(dir, formats);
+            out.json("errata.json", &results.errata)?;
+            out.text(
+                "errata.txt",
+                &crate::output::text::errata_text(&results.errata),
+            )?;
+            preset_coefficients(&mut out)?;
+            paper_figures::fig2(&mut out, &results.fig2)?;
+            paper_figures::fig4(&mut out, &results.fig4)?;
+            paper_figures::fig5a(&mut out, &results.fig5a)?;
+            paper_figures::fig5b(&mut out, &results.fig5b)?;
+            paper_figures::fig5c(&mut out, &results.fig5c)?;
+            paper_figures::fig5d(&mut out, &results.fig5d)?;
+            paper_figures::fig5e(&mut out, &results.fig5e)?;
+            Ok(out)
+        })();
+        (
+            paper,
+            hybrid
+                .join()
+                .expect("the thread drawing Section 5's figures"),
+        )
+    });
+    let mut out = out?;
+    let hybrid = hybrid?;
+    out.files.extend(hybrid.files);
+    out.figures.extend(hybrid.figures);
     progress("figures drawn");
     let summary = summary::summary(&results, &out.figures);
     out.json("summary.json", &summary)?;

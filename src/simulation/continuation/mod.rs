@@ -217,6 +217,7 @@ pub fn follow(
             }
         };
         let turn = current.tangent_angle(&next.state);
+
         if turn > MAX_TURN && h > settings.min_step && !last {
             h *= 0.5;
             continue;
@@ -228,8 +229,9 @@ pub fn follow(
             h,
             settings.location_tolerance,
         ));
-        // the corrector's chord iterations converge at a rate that grows with the step
-        h = if next.corrector_steps <= 3 && turn < MAX_TURN / 4.0 {
+        // the corrector's chord iterations converge at a rate that grows with the step: four or
+        // fewer on a nearly straight branch let the step grow
+        h = if next.corrector_steps <= 4 && turn < MAX_TURN / 4.0 {
             (h * 1.5).min(settings.max_step)
         } else if next.corrector_steps >= 7 {
             (h * 0.5).max(settings.min_step)
