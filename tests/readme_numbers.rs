@@ -245,6 +245,20 @@ fn bench_sentences(b: &Value) -> Vec<String> {
             row["name"].as_str().unwrap()
         ));
     }
+    let seconds = |name: &str| {
+        b["benchmarks"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|r| r["name"] == name)
+            .and_then(|r| r["seconds"].as_f64())
+            .unwrap_or_else(|| panic!("no bench row `{name}`"))
+    };
+    out.push(format!(
+        "In that run the expansion in the angle computed the 200 x 200 exact reversal map {:.0}x faster than the quadrature's 64-amplitude scan it replaced.",
+        seconds("the same map by the quadrature's 64-amplitude scan it replaced")
+            / seconds("exact reversal map 200 x 200 to eps = pi (compute, all cores)")
+    ));
     out
 }
 

@@ -60,20 +60,30 @@ pub(super) fn sign_changes_on(
         if previous.1 == 0.0 {
             roots.push(previous.0);
         } else if previous.1 * a < 0.0 {
-            let (mut lo, mut hi, sign) = (previous.0, e, previous.1.signum());
-            while hi - lo > tolerance * (1.0 + hi) {
-                let mid = 0.5 * (lo + hi);
-                if at(mid)?.signum() == sign {
-                    lo = mid
-                } else {
-                    hi = mid
-                }
-            }
-            roots.push(0.5 * (lo + hi));
+            roots.push(bisect(&at, previous.0, e, previous.1.signum(), tolerance)?);
         }
         previous = (e, a);
     }
     Ok(roots)
+}
+
+/// The sign change of `at` in [lo, hi] (`sign` at lo), by bisection to `tolerance` (1 + eps).
+pub(super) fn bisect(
+    at: &impl Fn(f64) -> Result<f64, ExactError>,
+    mut lo: f64,
+    mut hi: f64,
+    sign: f64,
+    tolerance: f64,
+) -> Result<f64, ExactError> {
+    while hi - lo > tolerance * (1.0 + hi) {
+        let mid = 0.5 * (lo + hi);
+        if at(mid)?.signum() == sign {
+            lo = mid
+        } else {
+            hi = mid
+        }
+    }
+    Ok(0.5 * (lo + hi))
 }
 
 /// The smallest positive root eps of the series truncated after a_order: sum_k a_2k eps^2k = 0

@@ -650,6 +650,17 @@ pub fn reversals(
     limit: usize,
     scan: usize,
 ) -> Result<Reversals, ExactError> {
+    // `found` (the sign changes up to `from`) and those the quadrature's scan finds beyond it
+    let scanned = |from: f64, mut found: Vec<f64>, method: Method| {
+        let first = ((from * scan as f64 / eps_max).floor() as usize).max(1);
+        let rest = sign_changes_on(p, phi0, velocity, eps_max, scan, first, tolerance, limit)?;
+        found.extend(rest.into_iter().filter(|r| *r > from));
+        found.truncate(limit);
+        Ok(Reversals {
+            amplitudes: found,
+            method,
+        })
+    };
     let mut why = Unresolved::Singular;
     for fraction in REACHES {
         let reach = fraction * eps_max;
@@ -660,6 +671,10 @@ pub fn reversals(
                 continue;
             }
         };
+        let method = |scanned| Method {
+            expansion: Some((expansion.degree, reach)),
+            scanned,
+        };
         let mut amplitudes = vec![];
         for (root, error) in expansion.sign_changes(limit) {
             if error <= tolerance * (1.0 + root) {
@@ -668,56 +683,18 @@ pub fn reversals(
             }
             match polish(&expansion, p, phi0, velocity, root, error, tolerance)? {
                 Some(r) => amplitudes.push(r),
-                None => {
-                    return scanned_from(
-                        p,
-                        phi0,
-                        velocity,
-                        eps_max,
-                        tolerance,
-                        limit,
-                        scan,
-                        0.0,
-                        vec![],
-                        Method {
-                            expansion: Some((expansion.degree, reach)),
-                            scanned: Some(Unresolved::Unconfirmed),
-                        },
-                    );
-                }
+                None => return scanned(0.0, vec![], method(Some(Unresolved::Unconfirmed))),
             }
         }
-        let method = Method {
-            expansion: Some((expansion.degree, reach)),
-            scanned: None,
-        };
         if amplitudes.len() >= limit || fraction == 1.0 {
-            return Ok(Reversals { amplitudes, method });
+            return Ok(Reversals {
+                amplitudes,
+                method: method(None),
+            });
         }
-        return scanned_from(
-            p,
-            phi0,
-            velocity,
-            eps_max,
-            tolerance,
-            limit,
-            scan,
-            reach,
-            amplitudes,
-            Method {
-                scanned: Some(why),
-                ..method
-            },
-        );
+        return scanned(reach, amplitudes, method(Some(why)));
     }
-    scanned_from(
-        p,
-        phi0,
-        velocity,
-        eps_max,
-        tolerance,
-        limit,
-        scan,
+    scanned(
         0.0,
         vec![],
         Method {
@@ -725,39 +702,6 @@ pub fn reversals(
             scanned: Some(why),
         },
     )
-}
-
-/// `found` (the sign changes up to `from`) and those the quadrature's scan finds beyond `from`.
-#[allow(clippy::too_many_arguments)]
-fn scanned_from(
-    p: &Nondimensional,
-    phi0: Phi0,
-    velocity: Velocity,
-    eps_max: f64,
-    tolerance: f64,
-    limit: usize,
-    scan: usize,
-    from: f64,
-    mut found: Vec<f64>,
-    method: Method,
-) -> Result<Reversals, ExactError> {
-    let first = (from * scan as f64 / eps_max).floor() as usize;
-    let rest = sign_changes_on(
-        p,
-        phi0,
-        velocity,
-        eps_max,
-        scan,
-        first.max(1),
-        tolerance,
-        limit,
-    )?;
-    found.extend(rest.into_iter().filter(|r| *r > from));
-    found.truncate(limit);
-    Ok(Reversals {
-        amplitudes: found,
-        method,
-    })
 }
 
 /// The sign change near `root` on the quadrature, to `tolerance` (1 + eps): one Newton step
@@ -786,20 +730,12 @@ fn polish(
             return Ok(Some(newton));
         }
     }
-    let (mut lo, mut hi) = ((root - 2.0 * h).max(0.5 * root), root + 2.0 * h);
+    let (lo, hi) = ((root - 2.0 * h).max(0.5 * root), root + 2.0 * h);
     let sign = at(lo)?.signum();
     if sign == 0.0 || at(hi)?.signum() != -sign {
         return Ok(None);
     }
-    while hi - lo > tolerance * (1.0 + hi) {
-        let mid = 0.5 * (lo + hi);
-        if at(mid)?.signum() == sign {
-            lo = mid
-        } else {
-            hi = mid
-        }
-    }
-    Ok(Some(0.5 * (lo + hi)))
+    bisect(&at, lo, hi, sign, tolerance).map(Some)
 }
 
 #[cfg(test)]

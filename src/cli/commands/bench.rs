@@ -55,6 +55,7 @@ const VERIFY_REPEATS: usize = 1;
 const MAP_REPEATS: usize = 3;
 const EXACT_MAP_REPEATS: usize = 1;
 const EXACT_REVERSAL_REPEATS: usize = 3;
+const SCANNED_REVERSAL_REPEATS: usize = 1;
 const LARGE_EXACT_REVERSAL_REPEATS: usize = 1;
 const FIGURES_REPEATS: usize = 1;
 const SWEEP_REPEATS: usize = 1;
@@ -263,6 +264,40 @@ pub fn run(json: bool, peers: Option<Peers>) -> anyhow::Result<()> {
         )
     };
     let exact_reversal_small = exact_reversal_time(200, EXACT_REVERSAL_REPEATS);
+    // the method the expansion replaced, on the same map: the quadrature at 64 amplitudes per
+    // cell, each sign change bisected to the map's tolerance
+    let scanned_reversal_small = time(
+        || {
+            let spec = reversal_spec(200);
+            let rows: Vec<usize> = (0..spec.ny).collect();
+            crate::parallel::parallel_map(
+                &rows,
+                |&j| {
+                    let mut p = spec.base;
+                    spec.y
+                        .set(&mut p, reversal::centre(spec.y_range, spec.ny, j));
+                    (0..spec.nx)
+                        .filter(|&i| {
+                            spec.x
+                                .set(&mut p, reversal::centre(spec.x_range, spec.nx, i));
+                            crate::asymptotics::exact::sign_changes(
+                                &p,
+                                spec.phi0,
+                                spec.velocity,
+                                std::f64::consts::PI,
+                                64,
+                                crate::asymptotics::exact::MAP_ROOT_TOLERANCE,
+                                1,
+                            )
+                            .is_err()
+                        })
+                        .count()
+                },
+                |_, _| {},
+            )
+        },
+        SCANNED_REVERSAL_REPEATS,
+    );
     let exact_reversal_large = exact_reversal_time(1000, LARGE_EXACT_REVERSAL_REPEATS);
     let figures_dir =
         std::env::temp_dir().join(format!("twistcar-bench-figures-{}", std::process::id()));
@@ -414,6 +449,12 @@ pub fn run(json: bool, peers: Option<Peers>) -> anyhow::Result<()> {
             "exact reversal map 200 x 200 to eps = pi (compute, all cores)",
             exact_reversal_small,
             EXACT_REVERSAL_REPEATS,
+            None,
+        ),
+        (
+            "the same map by the quadrature's 64-amplitude scan it replaced",
+            scanned_reversal_small,
+            SCANNED_REVERSAL_REPEATS,
             None,
         ),
         (
