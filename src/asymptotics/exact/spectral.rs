@@ -137,48 +137,59 @@ fn moment_tables(n: usize) -> Moments {
     let gauss: Vec<f64> = (0..m / 2)
         .map(|j| ((j as f64 + 0.5) * PI / m as f64).cos())
         .collect();
-    let mut values_first = vec![Complex64::new(0.0, 0.0); (d + 1) * (n + 1)];
-    let mut values_second = vec![Complex64::new(0.0, 0.0); (d + 1) * (n + 1)];
-    for i in 0..=d {
-        // Lobatto nodes in t = 2 r^2 - 1: t_i = cos(i pi / d)
+    // one row of values per Lobatto node in t = 2 r^2 - 1, t_i = cos(i pi / d); the rows are
+    // independent and the largest tables take a noticeable time, so they share the cores
+    let row = |&i: &usize| {
         let r = ((1.0 + (i as f64 * PI / d as f64).cos()) / 2.0)
             .max(0.0)
             .sqrt();
-        let (first, second) = (
-            &mut values_first[i * (n + 1)..(i + 1) * (n + 1)],
-            &mut values_second[i * (n + 1)..(i + 1) * (n + 1)],
-        );
+        // per-lane partial sums over the Gauss nodes, summed across the lanes at the end
+        let mut first = vec![[0.0; LANES]; n + 1];
+        let mut second = vec![[0.0; LANES]; n + 1];
         for c in gauss.chunks_exact(LANES) {
             let x: [f64; LANES] = std::array::from_fn(|l| r * c[l]);
             let even: [f64; LANES] = std::array::from_fn(|l| 1.0 - c[l] * c[l]);
             let odd: [f64; LANES] = std::array::from_fn(|l| if r > 0.0 { c[l] / r } else { 0.0 });
             let (mut previous, mut t) = ([1.0; LANES], x);
-            first[0].re += even.iter().sum::<f64>();
-            second[0].re += LANES as f64;
+            for l in 0..LANES {
+                first[0][l] += even[l];
+                second[0][l] += 1.0;
+            }
             for k in 1..=n {
                 if k > 1 {
                     let next: [f64; LANES] =
                         std::array::from_fn(|l| 2.0 * x[l] * t[l] - previous[l]);
                     (previous, t) = (t, next);
                 }
+                let weight = if k % 2 == 0 { &even } else { &odd };
+                for l in 0..LANES {
+                    first[k][l] += t[l] * weight[l];
+                }
                 if k % 2 == 0 {
-                    first[k].re += (0..LANES).map(|l| t[l] * even[l]).sum::<f64>();
-                    second[k].re += t.iter().sum::<f64>();
-                } else {
-                    first[k].re += (0..LANES).map(|l| t[l] * odd[l]).sum::<f64>();
+                    for l in 0..LANES {
+                        second[k][l] += t[l];
+                    }
                 }
             }
         }
-        for k in 0..=n {
-            first[k] /= (m / 2) as f64;
-            second[k] /= (m / 2) as f64;
-            if k % 2 == 1 && r == 0.0 {
-                // nu_k(0) = T_k'(0) / 2 = k (-1)^((k-1)/2) / 2
-                first[k] =
-                    Complex64::new(k as f64 * if (k / 2) % 2 == 0 { 0.5 } else { -0.5 }, 0.0);
+        let mean = |lanes: &[f64; LANES]| lanes.iter().sum::<f64>() / (m / 2) as f64;
+        let mut first: Vec<f64> = first.iter().map(mean).collect();
+        let second: Vec<f64> = second.iter().map(mean).collect();
+        if r == 0.0 {
+            // nu_k(0) = T_k'(0) / 2 = k (-1)^((k-1)/2) / 2
+            for (k, f) in first.iter_mut().enumerate().skip(1).step_by(2) {
+                *f = k as f64 * if (k / 2) % 2 == 0 { 0.5 } else { -0.5 };
             }
         }
-    }
+        (first, second)
+    };
+    let rows = crate::parallel::parallel_map(&(0..=d).collect::<Vec<_>>(), row, |_, _| {});
+    let flatten = |pick: fn(&(Vec<f64>, Vec<f64>)) -> &Vec<f64>| -> Vec<Complex64> {
+        rows.iter()
+            .flat_map(|r| pick(r).iter().map(|&v| Complex64::new(v, 0.0)))
+            .collect()
+    };
+    let (values_first, values_second) = (flatten(|r| &r.0), flatten(|r| &r.1));
     // values at the d + 1 nodes -> coefficients in T_j(t), column by column
     let to_coefficients = |values: &[Complex64], columns: &mut dyn Iterator<Item = usize>| {
         // (the caller holds the thread's plans)
@@ -567,6 +578,12 @@ impl Expansion {
 
     /// The first `limit` sign changes in (0, eps_max], each with its estimated error in eps.
     pub fn sign_changes(&self, limit: usize) -> Vec<(f64, f64)> {
+        // |T_j| <= 1 on [-1, 1]: a series whose first coefficient outweighs all the others has
+        // no zero there, and the scan below would find no sign change
+        let no_zero = |c: &[f64]| c[0].abs() > c[1..].iter().map(|x| x.abs()).sum::<f64>();
+        if no_zero(&self.first) && (self.first_only || no_zero(&self.second)) {
+            return vec![];
+        }
         let s = BRACKET_POINTS;
         let mut roots = vec![];
         let mut previous = (0.0, self.sign_function(0.0));
