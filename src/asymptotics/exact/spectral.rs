@@ -184,12 +184,14 @@ fn moment_tables(n: usize) -> Moments {
         (first, second)
     };
     let rows = crate::parallel::parallel_map(&(0..=d).collect::<Vec<_>>(), row, |_, _| {});
-    let flatten = |pick: fn(&(Vec<f64>, Vec<f64>)) -> &Vec<f64>| -> Vec<Complex64> {
-        rows.iter()
-            .flat_map(|r| pick(r).iter().map(|&v| Complex64::new(v, 0.0)))
+    let (firsts, seconds): (Vec<Vec<f64>>, Vec<Vec<f64>>) = rows.into_iter().unzip();
+    let flatten = |rows: Vec<Vec<f64>>| -> Vec<Complex64> {
+        rows.into_iter()
+            .flatten()
+            .map(|v| Complex64::new(v, 0.0))
             .collect()
     };
-    let (values_first, values_second) = (flatten(|r| &r.0), flatten(|r| &r.1));
+    let (values_first, values_second) = (flatten(firsts), flatten(seconds));
     // values at the d + 1 nodes -> coefficients in T_j(t), column by column
     let to_coefficients = |values: &[Complex64], columns: &mut dyn Iterator<Item = usize>| {
         // (the caller holds the thread's plans)
