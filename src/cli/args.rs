@@ -1,4 +1,4 @@
-use crate::params::{ParameterSpec, Phi0};
+use crate::params::{ParameterSpec, Phi0, parse_angle};
 use clap::{Args, Parser, Subcommand};
 
 mod params;
@@ -20,7 +20,8 @@ pub enum Command {
     Coeffs {
         #[command(flatten)]
         params: ParamArgs,
-        /// Expansion point of the series, rad: 0 or pi (the expansion and the exact formula are
+        /// Expansion point of the series: 0 (folded) or pi (straight), also `folded`, `straight`,
+        /// `180deg` (the expansion and the exact formula are
         /// about these); default: the preset's, required without a preset.
         #[arg(long)]
         phi0: Option<Phi0>,
@@ -37,12 +38,15 @@ pub enum Command {
     Meanacc {
         #[command(flatten)]
         params: ParamArgs,
-        /// Expansion point of the series, rad: 0 or pi (the expansion and the exact formula are
+        /// Expansion point of the series: 0 (folded) or pi (straight), also `folded`, `straight`,
+        /// `180deg` (the expansion and the exact formula are
         /// about these); default: the preset's, required without a preset.
         #[arg(long)]
         phi0: Option<Phi0>,
         /// Amplitudes, rad, comma-separated.
         #[arg(
+            value_parser = parse_angle,
+            allow_hyphen_values = true,
             long,
             value_delimiter = ',',
             required = true,
@@ -68,7 +72,8 @@ pub enum Command {
     Reversal {
         #[command(flatten)]
         params: ParamArgs,
-        /// Expansion point of the series, rad: 0 or pi (the expansion and the exact formula are
+        /// Expansion point of the series: 0 (folded) or pi (straight), also `folded`, `straight`,
+        /// `180deg` (the expansion and the exact formula are
         /// about these); default: the preset's, required without a preset.
         #[arg(long)]
         phi0: Option<Phi0>,
@@ -76,7 +81,7 @@ pub enum Command {
         #[arg(long, value_enum, default_value = "v")]
         velocity: VelocityArg,
         /// Largest amplitude searched, rad.
-        #[arg(long, default_value_t = std::f64::consts::PI, allow_negative_numbers = true)]
+        #[arg(value_parser = parse_angle, allow_hyphen_values = true, long, default_value_t = std::f64::consts::PI, allow_negative_numbers = true)]
         eps_max: f64,
         /// Highest series order of the estimates (even, 4..40).
         #[arg(long, default_value_t = 10)]
@@ -90,7 +95,7 @@ pub enum Command {
         #[command(flatten)]
         params: ParamArgs,
         /// Steering angle phi, rad.
-        #[arg(long, allow_negative_numbers = true)]
+        #[arg(value_parser = parse_angle, allow_hyphen_values = true, long, allow_negative_numbers = true)]
         phi: f64,
         /// Print one JSON object instead of text.
         #[arg(long)]
@@ -111,12 +116,13 @@ pub enum Command {
     Verify {
         #[command(flatten)]
         params: ParamArgs,
-        /// Expansion point of the series, rad: 0 or pi (the expansion and the exact formula are
+        /// Expansion point of the series: 0 (folded) or pi (straight), also `folded`, `straight`,
+        /// `180deg` (the expansion and the exact formula are
         /// about these); default: the preset's, required without a preset.
         #[arg(long)]
         phi0: Option<Phi0>,
         /// Amplitudes, comma-separated (at least two, all > 0).
-        #[arg(long, value_delimiter = ',', default_values_t = crate::crosscheck::verify::DEFAULT_EPS, allow_negative_numbers = true)]
+        #[arg(value_parser = parse_angle, allow_hyphen_values = true, long, value_delimiter = ',', default_values_t = crate::crosscheck::verify::DEFAULT_EPS, allow_negative_numbers = true)]
         eps: Vec<f64>,
         /// Print one JSON object instead of text.
         #[arg(long)]
@@ -168,37 +174,15 @@ pub enum FormatArg {
     Pdf,
 }
 
-/// An angle in rad: a number, or pi, pi/N, N*pi, each with an optional minus sign.
-fn parse_angle(s: &str) -> Result<f64, String> {
-    let t = s.trim().to_ascii_lowercase();
-    let (sign, body) = match t.strip_prefix('-') {
-        Some(rest) => (-1.0, rest),
-        None => (1.0, t.as_str()),
-    };
-    let pi = std::f64::consts::PI;
-    let number = |x: &str| x.trim().parse::<f64>().ok().filter(|v| v.is_finite());
-    let value = if body == "pi" {
-        Some(pi)
-    } else if let Some(n) = body.strip_prefix("pi/") {
-        number(n).filter(|n| *n != 0.0).map(|n| pi / n)
-    } else if let Some(n) = body.strip_suffix("*pi") {
-        number(n).map(|n| n * pi)
-    } else {
-        number(body)
-    };
-    value
-        .map(|v| sign * v)
-        .ok_or_else(|| format!("`{s}` is not an angle (a number in rad, pi, pi/N or N*pi)"))
-}
-
 #[derive(Args, Debug, Clone)]
 pub struct InputArgs {
-    /// Centre of the steering oscillation, rad: any angle (a number, pi, -pi, pi/N or N*pi; a
+    /// Centre of the steering oscillation, rad: any angle (a number, pi, -pi, pi/N, N*pi, 30deg,
+    /// folded = 0 or straight = pi; a
     /// simulation needs no expansion point); default: the preset's, required without a preset.
-    #[arg(long, value_parser = parse_angle, allow_negative_numbers = true)]
+    #[arg(long, value_parser = parse_angle, allow_hyphen_values = true, allow_negative_numbers = true)]
     pub phi0: Option<f64>,
     /// Steering amplitude, rad; default: the preset's, required without a preset.
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(value_parser = parse_angle, allow_hyphen_values = true, long, allow_negative_numbers = true)]
     pub eps: Option<f64>,
     /// Steering frequency, rad/s; default: the preset's, required without a preset.
     #[arg(long, allow_negative_numbers = true)]
@@ -373,7 +357,8 @@ pub struct MapArgs {
     /// The fixed parameters (the two mapped ones are overridden).
     #[command(flatten)]
     pub params: ParamArgs,
-    /// Expansion point of the series, rad: 0 or pi; default: the preset's, required without
+    /// Expansion point of the series: 0 (folded) or pi (straight), also `folded`, `straight`,
+    /// `180deg`; default: the preset's, required without
     /// a preset.
     #[arg(long)]
     pub phi0: Option<Phi0>,
@@ -406,13 +391,13 @@ pub struct MapArgs {
     #[arg(long)]
     pub exact: bool,
     /// With --exact: the amplitude, rad.
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(value_parser = parse_angle, allow_hyphen_values = true, long, allow_negative_numbers = true)]
     pub eps: Option<f64>,
     /// With --exact: shade by the first reversal amplitude in (0, --eps-max].
     #[arg(long)]
     pub reversal: bool,
     /// With --exact --reversal: the largest amplitude searched, rad.
-    #[arg(long, default_value_t = std::f64::consts::PI, allow_negative_numbers = true)]
+    #[arg(value_parser = parse_angle, allow_hyphen_values = true, long, default_value_t = std::f64::consts::PI, allow_negative_numbers = true)]
     pub eps_max: f64,
     /// With --exact --reversal: the sign changes come from one expansion in the angle per cell,
     /// bracketed on 512 amplitudes; where that expansion is unresolved (the input passes near a

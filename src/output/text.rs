@@ -2,7 +2,6 @@
 //! the coefficient table (asymptotics), the verify and errata reports (cross-checks) and the
 //! periodic-motion report (simulation). Takes the result structs; gives plain text.
 
-use crate::asymptotics::coefficients::Coefficients;
 use crate::crosscheck::errata::{Entry, Status};
 use crate::params::{Nondimensional, Phi0};
 
@@ -16,7 +15,8 @@ pub fn parameters_line(p: &Nondimensional) -> String {
         .join(", ")
 }
 
-pub fn coefficient_table(p: &Nondimensional, phi0: Phi0, c: &Coefficients) -> String {
+pub fn coefficient_table(phi0: Phi0, r: &crate::results::series::CoefficientsResult) -> String {
+    let (p, c) = (&r.parameters, &r.coefficients);
     let mut s = format!(
         "Twistcar expansion about phi0 = {phi0}, phi = phi0 + eps sin t from rest\n\
          {}\n\n\
@@ -55,14 +55,28 @@ pub fn coefficient_table(p: &Nondimensional, phi0: Phi0, c: &Coefficients) -> St
     for (name, value, meaning) in rows {
         s += &format!("{name:<8} {value:>22.15e}  {meaning}\n");
     }
-    match c.critical_amplitude() {
-        Some(e0) => {
-            s += &format!(
-                "\na2 a4 < 0: the direction of v reverses at eps0 = sqrt(|a2/a4|) = {e0:.6}\n"
-            )
-        }
-        None => s += "\na2 a4 >= 0: no amplitude-dependent reversal of v\n",
+    s += "\n";
+    for (name, eps0, caveat) in [
+        ("v", r.eps0, &r.eps0_caveat),
+        ("v1", r.v1_eps0, &r.v1_eps0_caveat),
+    ] {
+        let prefix = if name == "v" { "" } else { "v1_" };
+        s += &match (eps0, caveat) {
+            (Some(e0), None) => format!(
+                "{prefix}a2 {prefix}a4 < 0: by the 4th-order series the direction of {name} reverses at eps0 = sqrt(|{prefix}a2/{prefix}a4|) = {e0:.6}\n"
+            ),
+            (Some(e0), Some(why)) => format!(
+                "{prefix}a2 {prefix}a4 < 0: the 4th-order series of {name} changes sign at eps0 = {e0:.6}: MEANINGLESS, {why}; the exact sign changes: `twistcar reversal`\n"
+            ),
+            (None, _) => format!(
+                "{prefix}a2 {prefix}a4 >= 0: no amplitude-dependent reversal of {name} by the 4th-order series\n"
+            ),
+        };
     }
+    s += &format!(
+        "(the series' radius of convergence in eps: {:.6})\n",
+        r.radius_of_convergence
+    );
     s += "\nv: constraint-free velocity of eq (13); units of l1 omega, time in 1/omega.\n";
     s += crate::asymptotics::MEAN_ACCELERATION;
     s += "\n";

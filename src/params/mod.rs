@@ -8,6 +8,6 @@ mod presets;
 mod vehicle;
 
 pub use contact::{Contact, STANDARD_GRAVITY};
-pub use input::{Input, Phi0};
+pub use input::{Input, Phi0, parse_angle};
 pub use presets::{PHYSICAL_NAMES, ParameterSpec, Preset};
 pub use vehicle::{Nondimensional, ParamError, Physical};

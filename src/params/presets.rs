@@ -278,15 +278,21 @@ mod tests {
             preset: Some("robot".into()),
             ..Default::default()
         };
-        spec.nondimensional[0] = Some(1.0);
+        spec.nondimensional[0] = Some(0.0);
         assert_eq!(
             spec.nondimensional(),
             Err(ParamError::OutOfBounds {
                 name: "alpha",
                 bound: "(0, 1)",
-                value: 1.0
+                value: 0.0
             })
         );
+        // alpha = 1: the refusal says how to relabel a vehicle whose front link is longer
+        spec.nondimensional[0] = Some(1.0);
+        assert!(matches!(
+            spec.nondimensional(),
+            Err(ParamError::LongerFront { name: "alpha", .. })
+        ));
         let mut spec = ParameterSpec {
             preset: Some("robot".into()),
             ..Default::default()

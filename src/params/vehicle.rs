@@ -45,6 +45,14 @@ pub enum ParamError {
         names.iter().map(|n| format!("`--{n}`")).collect::<Vec<_>>().join(", ")
     )]
     Missing { names: Vec<&'static str> },
+    #[error(
+        "`--{name}` must be below {bound} (link 1 is the longer link), got {value}: a vehicle whose front link is the longer one is the same vehicle with its links relabelled. Give the longer link's values as --l1 --b1 --m1 --j1 and the shorter's as --l2 --b2 --m2 --j2 (b_i measured from link i's own axle; alpha, beta_i, eta_i, kappa then follow by eq (10) with the new labels). Relabelled, phi changes sign (0 and pi stay the expansion points) and v1 is the other axle's speed along its own link: about phi0 = pi (straight) a positive v1 is then the opposite direction of travel, about 0 (folded) the same"
+    )]
+    LongerFront {
+        name: &'static str,
+        bound: String,
+        value: f64,
+    },
     #[error("unknown preset `{0}`; known presets: {known}", known = Preset::NAMES.join(", "))]
     UnknownPreset(String),
     #[error(
@@ -100,6 +108,13 @@ impl Nondimensional {
 
     /// The bounds of the paper's analysis: alpha in (0, 1), beta_i in [0, 1], eta_i, kappa >= 0.
     pub fn validate(&self) -> Result<(), ParamError> {
+        if self.alpha >= 1.0 && self.alpha.is_finite() {
+            return Err(ParamError::LongerFront {
+                name: "alpha",
+                bound: "1".into(),
+                value: self.alpha,
+            });
+        }
         check(
             "alpha",
             self.alpha,
@@ -149,6 +164,13 @@ impl Nondimensional {
 impl Physical {
     pub fn validate(&self) -> Result<(), ParamError> {
         check("l1", self.l1, self.l1 > 0.0, "(0, inf) m")?;
+        if self.l2 >= self.l1 && self.l2.is_finite() {
+            return Err(ParamError::LongerFront {
+                name: "l2",
+                bound: format!("--l1 = {} m", self.l1),
+                value: self.l2,
+            });
+        }
         check(
             "l2",
             self.l2,

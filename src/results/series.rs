@@ -31,13 +31,60 @@ pub struct Term {
     pub order: usize,
     pub a: f64,
     pub error: f64,
+    /// Whether the error estimate is below a tenth of the value ([`exact::RESOLVED`]); an
+    /// unresolved coefficient is not known to one digit and the ratio test skips it.
+    pub resolved: bool,
 }
 
 fn terms(s: &SeriesCoefficients) -> Vec<Term> {
     s.terms
         .iter()
-        .map(|&(order, a, error)| Term { order, a, error })
+        .map(|&(order, a, error)| Term {
+            order,
+            a,
+            error,
+            resolved: exact::resolved(a, error),
+        })
         .collect()
+}
+
+/// Why a root of a truncated series says nothing about the motion, if it does not: a root
+/// beyond the radius of convergence is an artefact of the truncation (the truncated series
+/// diverge there as the order grows), and no steering amplitude beyond pi is one the
+/// expansion was meant for.
+pub fn series_root_caveat(eps: f64, radius: f64) -> Option<String> {
+    if eps > radius {
+        Some(format!(
+            "beyond the series' radius of convergence {radius:.6}"
+        ))
+    } else if eps > std::f64::consts::PI {
+        Some("beyond pi".to_string())
+    } else {
+        None
+    }
+}
+
+/// Which of the two radius estimates to believe, in one sentence.
+pub fn radius_verdict(radius: f64, ratio_test: Option<f64>, coefficients: &[Term]) -> String {
+    let resolved = coefficients.iter().filter(|t| t.resolved).count();
+    match ratio_test {
+        None => format!(
+            "use {radius:.6}: the ratio test has no two consecutive resolved coefficients ({resolved} of {} resolved)",
+            coefficients.len()
+        ),
+        Some(r) if (r - radius).abs() <= 0.1 * radius => format!(
+            "the ratio test ({r:.6}) agrees with the nearest singular angle ({radius:.6}) within 10%"
+        ),
+        Some(r) => format!(
+            "use {radius:.6}, the distance to the nearest singular angle (exact); the ratio test's {r:.6} rests on finitely many coefficients ({resolved} of {} resolved) and approaches the radius only as the order grows{}",
+            coefficients.len(),
+            if r > radius {
+                " (a larger value can also mean that this singularity is weak or cancels in the mean)"
+            } else {
+                ""
+            }
+        ),
+    }
 }
 
 /// The mean-acceleration coefficients in SI for a vehicle of rear length `l1`: a_k l1, in m,
@@ -105,6 +152,11 @@ pub struct CoefficientsResult {
     pub eps0: Option<f64>,
     pub v1_eps0: Option<f64>,
     pub eps0_meaning: &'static str,
+    /// Why eps0 means nothing, where it lies beyond the series' radius of convergence or pi.
+    pub eps0_caveat: Option<String>,
+    pub v1_eps0_caveat: Option<String>,
+    /// The series' radius of convergence in eps (the nearest singular angle's distance).
+    pub radius_of_convergence: f64,
     pub reverses: Reverses,
     pub reverses_meaning: &'static str,
     #[serde(flatten)]
@@ -127,6 +179,10 @@ impl CoefficientsResult {
         order: Option<usize>,
     ) -> Result<Self, ExactError> {
         let c = Coefficients::new(p, phi0);
+        let radius = exact::convergence_radius(p, phi0);
+        let eps0 = c.critical_amplitude();
+        let v1_eps0 = (c.v1_a2 * c.v1_a4 < 0.0).then(|| (c.v1_a2 / c.v1_a4).abs().sqrt());
+        let caveat = |e: Option<f64>| e.and_then(|e| series_root_caveat(e, radius));
         let cauchy = match order {
             Some(n) => Some((
                 exact::series_coefficients(p, phi0, Velocity::V, n)?,
@@ -136,9 +192,12 @@ impl CoefficientsResult {
         };
         Ok(CoefficientsResult {
             coefficients: c,
-            eps0: c.critical_amplitude(),
-            v1_eps0: (c.v1_a2 * c.v1_a4 < 0.0).then(|| (c.v1_a2 / c.v1_a4).abs().sqrt()),
-            eps0_meaning: "eps0 = sqrt(|a2/a4|) (eq 25), where a2 eps^2 + a4 eps^4 changes sign; null where a2 a4 >= 0 (the 4th-order series keeps its sign). v1_eps0 the same with v1_a2, v1_a4. The exact sign changes: `twistcar reversal`",
+            eps0,
+            v1_eps0,
+            eps0_meaning: "eps0 = sqrt(|a2/a4|) (eq 25), where a2 eps^2 + a4 eps^4 changes sign; null where a2 a4 >= 0 (the 4th-order series keeps its sign). v1_eps0 the same with v1_a2, v1_a4. eps0_caveat is set where eps0 lies beyond the radius of convergence or beyond pi: such a root means nothing. The exact sign changes: `twistcar reversal`",
+            eps0_caveat: caveat(eps0),
+            v1_eps0_caveat: caveat(v1_eps0),
+            radius_of_convergence: radius,
             reverses: Reverses {
                 v: c.a2 * c.a4 < 0.0,
                 v1: c.v1_a2 * c.v1_a4 < 0.0,
@@ -256,7 +315,14 @@ pub struct ReversalResult {
     pub roots: Vec<f64>,
     /// The smallest positive root of the series truncated at each order (by order).
     pub estimates: BTreeMap<String, Option<f64>>,
+    /// By order, where that root lies beyond the radius or beyond pi.
+    pub estimate_caveats: BTreeMap<String, String>,
+    /// The other velocity's exact sign changes in (0, eps_max] (v1 for v, v for v1): the
+    /// direction of motion depends on which velocity is meant.
+    pub other_velocity: Velocity,
+    pub other_velocity_roots: Vec<f64>,
     pub radius: f64,
+    pub radius_verdict: String,
     pub radius_source: &'static str,
     pub analytic_within: f64,
     pub radius_ratio_test: Option<f64>,
@@ -276,7 +342,15 @@ impl ReversalResult {
         order: usize,
     ) -> Result<Self, ExactError> {
         let roots = exact::reversal_amplitudes(p, phi0, velocity, eps_max)?;
+        let other_velocity = match velocity {
+            Velocity::V => Velocity::V1,
+            Velocity::V1 => Velocity::V,
+        };
+        let other_velocity_roots = exact::reversal_amplitudes(p, phi0, other_velocity, eps_max)?;
         let series = exact::series_coefficients(p, phi0, velocity, order)?;
+        let radius = exact::convergence_radius(p, phi0);
+        let radius_ratio_test = exact::ratio_radius(&series);
+        let coefficient_terms = terms(&series);
         let coefficients: Vec<f64> = series.terms.iter().map(|t| t.1).collect();
         let estimates_by_order: Vec<(usize, Option<f64>)> = (2..=order / 2)
             .map(|k| (2 * k, exact::truncated_root(&coefficients[..k])))
@@ -291,10 +365,17 @@ impl ReversalResult {
                 .iter()
                 .map(|(n, e)| (n.to_string(), *e))
                 .collect(),
-            radius: exact::convergence_radius(p, phi0),
+            estimate_caveats: estimates_by_order
+                .iter()
+                .filter_map(|(n, e)| Some((n.to_string(), series_root_caveat((*e)?, radius)?)))
+                .collect(),
+            other_velocity,
+            other_velocity_roots,
+            radius,
+            radius_verdict: radius_verdict(radius, radius_ratio_test, &coefficient_terms),
             radius_source: "the nearest zero of w_v^T M_b w_v; the zeros of g were removable for the mean acceleration where checked (numerically): compare radius_ratio_test",
             analytic_within: exact::singular_distance(p, phi0),
-            radius_ratio_test: exact::ratio_radius(&series),
+            radius_ratio_test,
             singular_angles: exact::singular_angles(p, phi0)
                 .iter()
                 .map(|a| Singularity {
@@ -303,7 +384,7 @@ impl ReversalResult {
                     source: a.source,
                 })
                 .collect(),
-            coefficients: terms(&series),
+            coefficients: coefficient_terms,
             estimates_by_order,
         })
     }

@@ -75,13 +75,21 @@ pub fn convergence_radius(p: &Nondimensional, phi0: Phi0) -> f64 {
         .map_or(f64::INFINITY, |a| (a.angle - phi0.radians()).norm())
 }
 
+/// A Taylor coefficient counts as resolved when its error estimate is below this part of it.
+pub const RESOLVED: f64 = 0.1;
+
+/// Whether a coefficient `a` with error estimate `error` is known to one digit.
+pub fn resolved(a: f64, error: f64) -> bool {
+    error < RESOLVED * a.abs()
+}
+
 /// The radius of convergence from the coefficients (Domb-Sykes): |a_2k / a_2k+2|^(1/2) for the
 /// last pair whose error estimates are below a tenth of their values; None if there is none.
 pub fn ratio_radius(series: &SeriesCoefficients) -> Option<f64> {
     series
         .terms
         .windows(2)
-        .filter(|w| w[0].2 < 0.1 * w[0].1.abs() && w[1].2 < 0.1 * w[1].1.abs() && w[1].1 != 0.0)
+        .filter(|w| resolved(w[0].1, w[0].2) && resolved(w[1].1, w[1].2) && w[1].1 != 0.0)
         .map(|w| (w[0].1 / w[1].1).abs().sqrt())
         .next_back()
 }

@@ -12,10 +12,7 @@ pub fn run(o: CoeffsOptions) -> anyhow::Result<()> {
     if let Some(v) = &r.parameters_si {
         println!("vehicle: {}", crate::output::text::vehicle_si(v));
     }
-    print!(
-        "{}",
-        crate::output::text::coefficient_table(&r.parameters, o.phi0, &r.coefficients)
-    );
+    print!("{}", crate::output::text::coefficient_table(o.phi0, &r));
     if let (Some(v), Some(si)) = (&r.parameters_si, &r.si) {
         println!(
             "\nin SI for l1 = {} m ({SI_MEANING}):",
@@ -34,10 +31,22 @@ pub fn run(o: CoeffsOptions) -> anyhow::Result<()> {
             "{:>6} {:>24} {:>9} {:>24} {:>9}",
             "order", "of v", "error", "of v1", "error"
         );
+        let mark = |t: &crate::results::series::Term| if t.resolved { ' ' } else { '*' };
         for (a, b) in series.v.iter().zip(&series.v1) {
             println!(
-                "{:>6} {:>24.15e} {:>9.1e} {:>24.15e} {:>9.1e}",
-                a.order, a.a, a.error, b.a, b.error
+                "{:>6} {:>24.15e} {:>9.1e}{} {:>23.15e} {:>9.1e}{}",
+                a.order,
+                a.a,
+                a.error,
+                mark(a),
+                b.a,
+                b.error,
+                mark(b)
+            );
+        }
+        if series.v.iter().chain(&series.v1).any(|t| !t.resolved) {
+            println!(
+                "* unresolved: the error estimate exceeds a tenth of the value (not known to one digit)"
             );
         }
     }

@@ -69,7 +69,7 @@ impl TryFrom<&MapArgs> for MapOptions {
         let mut spec = a.params.spec();
         spec.nondimensional[x.0] = Some(0.5 * (x_range.0 + x_range.1));
         spec.nondimensional[y.0] = Some(0.5 * (y_range.0 + y_range.1));
-        let base = spec.nondimensional()?;
+        let base = nondimensional(&spec)?;
         // every computed cell centre must lie inside the bounds; the extreme ones suffice
         for (axis, range, n, flag) in [(x, x_range, a.nx, "x-range"), (y, y_range, a.ny, "y-range")]
         {
@@ -94,6 +94,10 @@ impl TryFrom<&MapArgs> for MapOptions {
         }
         let phi0 = phi0(a.phi0, &spec)?;
         let markers = a.marker.iter().map(|m| marker(m)).collect::<Result<_>>()?;
+        warn_angles("eps", a.eps.as_slice(), std::f64::consts::PI, "pi");
+        if a.reversal {
+            warn_angles("eps-max", &[a.eps_max], std::f64::consts::PI, "pi");
+        }
         let exact = match (a.exact, a.eps, a.reversal) {
             (false, None, false) => None,
             (false, _, _) => return Err(invalid("eps", "and `--reversal` need `--exact`")),

@@ -79,6 +79,64 @@ fn bounded(flag: &'static str, value: f64, bound: &'static str, ok: bool) -> Res
     }
 }
 
+/// A likely unit mistake, said on stderr in one line that names the flag, once per process
+/// (a sweep builds its options per frequency); the run goes on.
+fn warn(flag: &str, message: String) {
+    use std::sync::Mutex;
+    static SAID: Mutex<Vec<String>> = Mutex::new(Vec::new());
+    let line = format!("warning: `--{flag}` {message}");
+    let mut said = SAID.lock().unwrap_or_else(|e| e.into_inner());
+    if !said.contains(&line) {
+        eprintln!("{line}");
+        said.push(line);
+    }
+}
+
+/// Ratios J_i/(m_i l_i^2) that real links do not have (a uniform bar has 1/12): below 1e-3 or
+/// above 10 they are most likely lengths and inertias in mixed units. Zero (a point mass) is
+/// an idealisation, not a mistake.
+pub const ETA_PLAUSIBLE: (f64, f64) = (1e-3, 10.0);
+
+fn warn_units(p: &Nondimensional, dimensional: bool) {
+    for (flag, eta, given) in [
+        ("eta1", p.eta1, "--j1, --m1, --l1"),
+        ("eta2", p.eta2, "--j2, --m2, --l2"),
+    ] {
+        if eta != 0.0 && !(ETA_PLAUSIBLE.0..=ETA_PLAUSIBLE.1).contains(&eta) {
+            let source = if dimensional {
+                format!(" (from {given})")
+            } else {
+                String::new()
+            };
+            warn(
+                flag,
+                format!(
+                    "= {eta:.3e}{source} lies outside [{}, {}], where real links are (a uniform bar has 1/12): check the units (lengths in m, masses in kg, inertias in kg m^2 about the centre of mass)",
+                    ETA_PLAUSIBLE.0, ETA_PLAUSIBLE.1
+                ),
+            );
+        }
+    }
+}
+
+/// Steering amplitudes beyond pi swing past the opposite configuration, and an oscillation
+/// centre beyond 2 pi is most likely degrees given without `deg`.
+fn warn_angles(flag: &str, values: &[f64], limit: f64, limit_name: &str) {
+    if let Some(v) = values.iter().find(|v| v.abs() > limit) {
+        warn(
+            flag,
+            format!("= {v} rad exceeds {limit_name}: if that was meant in degrees, write `{v}deg`"),
+        );
+    }
+}
+
+/// The nondimensional vehicle of `spec`, warning of implausible units.
+fn nondimensional(spec: &ParameterSpec) -> Result<Nondimensional> {
+    let p = spec.nondimensional()?;
+    warn_units(&p, spec.physical().ok().flatten().is_some());
+    Ok(p)
+}
+
 /// An output file: its folder must exist and it must not be a folder.
 fn output_file(path: &Path, flag: &'static str) -> Result<PathBuf> {
     let dir = path
@@ -184,6 +242,12 @@ pub fn vehicle(params: &ParamArgs, input: &InputArgs, omega: Option<f64>) -> Res
     };
     let eps = bounded("eps", eps, "[0, inf) rad", eps >= 0.0)?;
     let omega = bounded("omega", omega, "(0, inf) rad/s", omega > 0.0)?;
+    warn_units(
+        &p.nondimensional(),
+        spec.physical().ok().flatten().is_some(),
+    );
+    warn_angles("phi0", &[phi0], 2.0 * std::f64::consts::PI, "2 pi");
+    warn_angles("eps", &[eps], std::f64::consts::PI, "pi");
     let phase = match (input.phase, preset_input) {
         (Some(PhaseArg::Sin), _) => Phase::Sin,
         (Some(PhaseArg::Cos), _) => Phase::Cos,

@@ -22,7 +22,7 @@ impl CoeffsOptions {
     ) -> Result<Self> {
         let spec = params.spec();
         Ok(Self {
-            parameters: spec.nondimensional()?,
+            parameters: nondimensional(&spec)?,
             physical: spec.physical()?,
             phi0: phi0(phi0_flag, &spec)?,
             order: order.map(|n| series_order(n, 2)).transpose()?,
@@ -57,8 +57,9 @@ impl MeanaccOptions {
         for &e in eps {
             bounded("eps", e, "[0, inf) rad", e >= 0.0)?;
         }
+        warn_angles("eps", eps, std::f64::consts::PI, "pi");
         Ok(Self {
-            parameters: spec.nondimensional()?,
+            parameters: nondimensional(&spec)?,
             phi0: phi0(phi0_flag, &spec)?,
             amplitudes: eps.to_vec(),
             velocity: velocity_of(velocity),
@@ -89,8 +90,9 @@ impl ReversalOptions {
         json: bool,
     ) -> Result<Self> {
         let spec = params.spec();
+        warn_angles("eps-max", &[eps_max], std::f64::consts::PI, "pi");
         Ok(Self {
-            parameters: spec.nondimensional()?,
+            parameters: nondimensional(&spec)?,
             phi0: phi0(phi0_flag, &spec)?,
             velocity: velocity_of(velocity),
             eps_max: bounded(
@@ -115,8 +117,11 @@ pub struct DetsOptions {
 impl DetsOptions {
     pub fn new(params: &ParamArgs, phi: f64, json: bool) -> Result<Self> {
         Ok(Self {
-            phi: bounded("phi", phi, "(-inf, inf) rad (a finite angle)", true)?,
-            parameters: params.spec().nondimensional()?,
+            phi: {
+                warn_angles("phi", &[phi], 2.0 * std::f64::consts::PI, "2 pi");
+                bounded("phi", phi, "(-inf, inf) rad (a finite angle)", true)?
+            },
+            parameters: nondimensional(&params.spec())?,
             json,
         })
     }
@@ -138,7 +143,7 @@ impl VerifyOptions {
         json: bool,
     ) -> Result<Self> {
         let spec = params.spec();
-        let parameters = spec.nondimensional()?;
+        let parameters = nondimensional(&spec)?;
         let phi0 = phi0(phi0_flag, &spec)?;
         if eps.len() < 2 {
             return Err(invalid(
@@ -149,6 +154,7 @@ impl VerifyOptions {
         for &e in eps {
             bounded("eps", e, "(0, inf)", e > 0.0)?;
         }
+        warn_angles("eps", eps, std::f64::consts::PI, "pi");
         Ok(Self {
             parameters,
             phi0,

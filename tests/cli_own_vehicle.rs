@@ -1,0 +1,231 @@
+//! A researcher's own vehicle: angles in every spelling, answers that mean nothing marked as
+//! such, likely unit mistakes warned of, and the refusal of a longer front link explained.
+mod common;
+use common::cli::*;
+
+fn stderr_of(args: &[&str]) -> String {
+    let out = twistcar(args);
+    assert!(
+        out.status.success(),
+        "{args:?}: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    String::from_utf8_lossy(&out.stderr).into_owned()
+}
+
+#[test]
+fn every_spelling_of_an_expansion_point_is_the_same_run() {
+    for spellings in [["pi", "straight", "180deg"], ["0", "folded", "0deg"]] {
+        let runs: Vec<serde_json::Value> = spellings
+            .iter()
+            .map(|s| json(&["coeffs", "--preset", "robot", "--phi0", s, "--json"]))
+            .collect();
+        assert!(runs.iter().all(|r| r == &runs[0]), "{spellings:?}");
+    }
+    assert_refused(&["coeffs", "--preset", "robot", "--phi0", "1.2"], "--phi0");
+    assert_refused(
+        &["coeffs", "--preset", "robot", "--phi0", "90deg"],
+        "--phi0",
+    );
+}
+
+#[test]
+fn every_angle_flag_reads_pi_and_degrees() {
+    let dets = |phi: &str| json(&["dets", "--preset", "robot", "--phi", phi, "--json"]);
+    assert_eq!(dets("pi"), dets("3.141592653589793"));
+    assert_eq!(dets("pi/2"), dets("90deg"));
+    assert_eq!(dets("-pi/4"), dets("-45deg"));
+    let meanacc = |eps: &str| {
+        json(&[
+            "meanacc", "--preset", "robot", "--phi0", "pi", "--eps", eps, "--json",
+        ])
+    };
+    assert_eq!(meanacc("pi/6,pi/4"), meanacc("30deg,45deg"));
+    let reversal = |eps_max: &str| {
+        json(&[
+            "reversal",
+            "--preset",
+            "robot",
+            "--phi0",
+            "0",
+            "--eps-max",
+            eps_max,
+            "--json",
+        ])
+    };
+    assert_eq!(reversal("pi/2"), reversal("90deg"));
+}
+
+/// A series root beyond the radius of convergence (or pi) is marked, in JSON and in text; one
+/// within is not.
+#[test]
+fn series_roots_beyond_the_radius_are_marked_meaningless() {
+    let mut marked = 0;
+    for (preset, phi0) in [
+        ("robot", "0"),
+        ("robot", "pi"),
+        ("disc", "0"),
+        ("disc", "pi"),
+    ] {
+        let c = json(&["coeffs", "--preset", preset, "--phi0", phi0, "--json"]);
+        let radius = c["radius_of_convergence"].as_f64().unwrap();
+        for (root, caveat) in [("eps0", "eps0_caveat"), ("v1_eps0", "v1_eps0_caveat")] {
+            let beyond = c[root]
+                .as_f64()
+                .is_some_and(|e| e > radius || e > std::f64::consts::PI);
+            assert_eq!(c[caveat].is_string(), beyond, "{preset} {phi0} {root}: {c}");
+            marked += beyond as usize;
+        }
+        let r = json(&[
+            "reversal", "--preset", preset, "--phi0", phi0, "--order", "16", "--json",
+        ]);
+        let radius = r["radius"].as_f64().unwrap();
+        for (order, estimate) in r["estimates"].as_object().unwrap() {
+            let beyond = estimate.as_f64().is_some_and(|e| e > radius);
+            assert_eq!(
+                r["estimate_caveats"].get(order).is_some(),
+                beyond,
+                "{order}: {r}"
+            );
+            marked += beyond as usize;
+        }
+    }
+    assert!(
+        marked > 0,
+        "no case had a root beyond the radius: the test checks nothing"
+    );
+    let text = twistcar(&["coeffs", "--preset", "robot", "--phi0", "0"]);
+    let text = String::from_utf8_lossy(&text.stdout);
+    assert!(
+        text.contains("v1 changes sign at eps0 = 1.809828: MEANINGLESS, beyond the series' radius")
+            && text.contains("`twistcar reversal`"),
+        "{text}"
+    );
+}
+
+/// `reversal` states the other velocity's sign changes too: the same as asking for it.
+#[test]
+fn reversal_states_both_velocities() {
+    let base = ["reversal", "--preset", "robot", "--phi0", "0", "--json"];
+    let v = json(&base);
+    let mut args = base.to_vec();
+    args.extend(["--velocity", "v1"]);
+    let v1 = json(&args);
+    assert_eq!(v["other_velocity"], "v1");
+    assert_eq!(v["other_velocity_roots"], v1["roots"]);
+    assert_eq!(v1["other_velocity_roots"], v["roots"]);
+    assert!(
+        v1["roots"].as_array().is_some_and(|r| !r.is_empty()),
+        "v1 reverses here: {v1}"
+    );
+}
+
+/// A coefficient counts as resolved exactly when its error is below a tenth of it, and the
+/// text marks the others.
+#[test]
+fn unresolved_coefficients_are_marked() {
+    let args = [
+        "coeffs",
+        "--alpha",
+        "0.9563534346576094",
+        "--beta1",
+        "0.30954791767795276",
+        "--beta2",
+        "0.35658391701398706",
+        "--eta1",
+        "0.0010086516476959565",
+        "--eta2",
+        "0.02166172924299443",
+        "--kappa",
+        "0.2654183116085222",
+        "--phi0",
+        "0",
+        "--order",
+        "24",
+    ];
+    let mut with_json = args.to_vec();
+    with_json.push("--json");
+    let c = json(&with_json);
+    let mut unresolved = 0;
+    for t in c["series"]["v"].as_array().unwrap() {
+        let (a, e) = (t["a"].as_f64().unwrap(), t["error"].as_f64().unwrap());
+        assert_eq!(t["resolved"].as_bool(), Some(e < 0.1 * a.abs()), "{t}");
+        unresolved += (e >= 0.1 * a.abs()) as usize;
+    }
+    assert!(
+        unresolved > 0,
+        "this vehicle's high orders are unresolved: {c}"
+    );
+    let text = String::from_utf8_lossy(&twistcar(&args).stdout).into_owned();
+    assert!(text.contains("* unresolved"), "{text}");
+}
+
+#[test]
+fn likely_unit_mistakes_are_warned_of_in_one_line_naming_the_flag() {
+    // the Section 2 robot in cm with its inertias in kg m^2
+    let cm = [
+        "coeffs", "--l1", "36", "--l2", "19", "--b1", "20.6", "--b2", "9.5", "--m1", "2.3", "--m2",
+        "0.23", "--j1", "0.02484", "--j2", "0.000692", "--phi0", "pi",
+    ];
+    let err = stderr_of(&cm);
+    assert!(
+        err.lines().any(|l| l.starts_with("warning: `--eta1`")),
+        "{err}"
+    );
+    assert!(
+        err.lines().any(|l| l.starts_with("warning: `--eta2`")),
+        "{err}"
+    );
+    for (args, flag) in [
+        (
+            vec![
+                "simulate", "--model", "noskid", "--preset", "robot", "--phi0", "180",
+            ],
+            "--phi0",
+        ),
+        (
+            vec![
+                "meanacc", "--preset", "robot", "--phi0", "pi", "--eps", "0.5,30",
+            ],
+            "--eps",
+        ),
+    ] {
+        let dir = scratch_dir(&format!("warn-{flag}"));
+        let out = dir.join("run.csv");
+        let mut args = args.clone();
+        if args[0] == "simulate" {
+            args.extend(["--t-end", "0.5", "--out", out.to_str().unwrap()]);
+        }
+        let err = stderr_of(&args);
+        let warnings: Vec<&str> = err.lines().filter(|l| l.starts_with("warning:")).collect();
+        assert_eq!(warnings.len(), 1, "{args:?}: {err}");
+        assert!(
+            warnings[0].contains(flag) && warnings[0].contains("deg"),
+            "{err}"
+        );
+        std::fs::remove_dir_all(dir).unwrap();
+    }
+    // plausible input: no warning
+    let err = stderr_of(&["coeffs", "--preset", "robot", "--phi0", "pi"]);
+    assert!(!err.contains("warning"), "{err}");
+}
+
+#[test]
+fn a_longer_front_link_is_refused_with_how_to_relabel() {
+    let swapped = [
+        "coeffs", "--l1", "0.19", "--l2", "0.36", "--b1", "0.095", "--b2", "0.206", "--m1", "0.23",
+        "--m2", "2.3", "--j1", "0.00069", "--j2", "0.0248", "--phi0", "pi",
+    ];
+    assert_refused(&swapped, "--l2");
+    let err = String::from_utf8_lossy(&twistcar(&swapped).stderr).into_owned();
+    assert!(
+        err.contains("relabelled") && err.contains("phi changes sign"),
+        "{err}"
+    );
+    assert_refused(
+        &[
+            "coeffs", "--preset", "robot", "--alpha", "1.5", "--phi0", "pi",
+        ],
+        "--alpha",
+    );
+}
