@@ -229,3 +229,78 @@ fn a_longer_front_link_is_refused_with_how_to_relabel() {
         "--alpha",
     );
 }
+
+/// The static axle loads from the derived eq (28) system against the moment balance about the
+/// rear axle's line typed here: N2 (l1 - l2 cos phi) = g (m1 b1 + m2 (l1 - h2 cos phi)), the
+/// rear pair's total independent of the half-track.
+#[test]
+fn axle_loads_are_the_moment_balance_about_the_rear_axle() {
+    use twistcar::simulation::normal_forces::{Variant, normal_forces};
+    use twistcar::simulation::noskid::axle_loads;
+    let mut r = common::rng(23);
+    for _ in 0..50 {
+        let p = common::random_physical(&mut r);
+        let phi: f64 = rand::Rng::random_range(&mut r, -3.0..3.0);
+        let g = 9.81;
+        let [n1, n2] = axle_loads(&p, phi, g).unwrap();
+        let h2 = p.l2 - p.b2;
+        let expected =
+            g * (p.m1 * p.b1 + p.m2 * (p.l1 - h2 * phi.cos())) / (p.l1 - p.l2 * phi.cos());
+        assert!(common::rel(n2, expected) < 1e-12, "{n2} vs {expected}");
+        assert!(common::rel(n1 + n2, (p.m1 + p.m2) * g) < 1e-12);
+        for d in [0.01, 0.3] {
+            let [a, b, _] = normal_forces(Variant::Vector, phi.cos(), phi.sin(), &p, d, g).unwrap();
+            assert!(common::rel(a + b, n1) < 1e-12, "half-track {d}");
+        }
+    }
+}
+
+/// `simulate --model noskid` reports the friction its motion needs: the largest |lambda_i| /
+/// N_i over the CSV's own samples, with the loads of the moment balance; above 1 it says so.
+#[test]
+fn simulate_reports_the_friction_the_no_skid_motion_needs() {
+    let dir = scratch_dir("friction-needed");
+    for (eps, omega) in [("0.3", "2"), ("1", "6")] {
+        let csv = dir.join(format!("run-{omega}.csv"));
+        let args = [
+            "simulate",
+            "--model",
+            "noskid",
+            "--preset",
+            "robot",
+            "--eps",
+            eps,
+            "--omega",
+            omega,
+            "--t-end",
+            "10",
+            "--dt",
+            "0.01",
+            "--out",
+            csv.to_str().unwrap(),
+        ];
+        let mut with_json = args.to_vec();
+        with_json.push("--json");
+        let needed = json(&with_json)["required_friction"].clone();
+        let text = String::from_utf8_lossy(&twistcar(&args).stdout).into_owned();
+        let p = twistcar::params::Preset::Robot.physical().unwrap();
+        let (g, h2) = (needed["gravity"].as_f64().unwrap(), p.l2 - p.b2);
+        let body = std::fs::read_to_string(&csv).unwrap();
+        let mut lines = body.lines();
+        let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+        let col = |name: &str| header.iter().position(|h| *h == name).unwrap();
+        let (phi, l1, l2) = (col("phi"), col("lambda1"), col("lambda2"));
+        let mut worst = 0.0f64;
+        for line in lines {
+            let v: Vec<f64> = line.split(',').map(|x| x.parse().unwrap()).collect();
+            let n2 = g * (p.m1 * p.b1 + p.m2 * (p.l1 - h2 * v[phi].cos()))
+                / (p.l1 - p.l2 * v[phi].cos());
+            let n1 = (p.m1 + p.m2) * g - n2;
+            worst = worst.max(v[l1].abs() / n1).max(v[l2].abs() / n2);
+        }
+        let mu = needed["mu"].as_f64().unwrap();
+        assert!(common::rel(mu, worst) < 1e-9, "{mu} vs {worst}");
+        assert_eq!(text.contains("exceeds 1"), worst > 1.0, "{text}");
+    }
+    std::fs::remove_dir_all(dir).unwrap();
+}

@@ -190,3 +190,53 @@ pub fn simulate(
         evaluations,
     })
 }
+
+/// The friction coefficient a no-skid run needs: the largest |lambda_i| / N_i over its samples,
+/// lambda_i the lateral force the no-skid constraint of axle i carries (N) and N_i that axle's
+/// static share of the weight. Above 1 no real wheel holds the motion without skidding.
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
+pub struct RequiredFriction {
+    pub mu: f64,
+    /// Where it is reached: the sample's time (s) and the axle (1 rear, 2 front).
+    pub t: f64,
+    pub axle: usize,
+    pub gravity: f64,
+    pub meaning: &'static str,
+}
+
+pub const REQUIRED_FRICTION_MEANING: &str = "largest |lambda_i| / N_i over the output samples: lambda_i the lateral constraint force at axle i, N_i the axle's static normal force (eq 28 with the true wheel positions, the rear pair summed) under gravity g; a Coulomb contact with mu below this would skid. The no-skid model accelerates forever and its constraint forces grow with the speed: a longer run needs more";
+
+/// The static normal forces [rear axle (both wheels), front axle] in N at steering angle phi,
+/// from the derived eq (28) system. The rear wheels' half-track only splits the rear load
+/// between them (the moment about the rear axle's line does not see it), so any positive one
+/// gives the axle totals; link 1's length is used.
+pub fn axle_loads(p: &Physical, phi: f64, gravity: f64) -> Option<[f64; 2]> {
+    use super::normal_forces::{Variant, normal_forces};
+    let [n1a, n1b, n2] = normal_forces(Variant::Vector, phi.cos(), phi.sin(), p, p.l1, gravity)?;
+    Some([n1a + n1b, n2])
+}
+
+/// The friction coefficient `run` needs under `gravity` (None if an axle's static load is not
+/// positive at some sample: the vehicle would tip, and no coefficient describes that).
+pub fn required_friction(run: &Run, p: &Physical, gravity: f64) -> Option<RequiredFriction> {
+    let mut worst = RequiredFriction {
+        mu: 0.0,
+        t: 0.0,
+        axle: 1,
+        gravity,
+        meaning: REQUIRED_FRICTION_MEANING,
+    };
+    for s in &run.samples {
+        let loads = axle_loads(p, s.phi, gravity)?;
+        for axle in 0..2 {
+            if loads[axle] <= 0.0 {
+                return None;
+            }
+            let mu = s.lambda[axle].abs() / loads[axle];
+            if mu > worst.mu {
+                (worst.mu, worst.t, worst.axle) = (mu, s.t, axle + 1);
+            }
+        }
+    }
+    Some(worst)
+}

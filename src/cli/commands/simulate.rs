@@ -46,8 +46,16 @@ pub fn run(o: SimulateOptions) -> anyhow::Result<()> {
         crate::figures::plot_run(path, &run, &subtitle)?;
     }
     let last = run.samples.last().context("no samples")?;
+    // what the ideal model's motion asks of real wheels
+    let friction_needed = o
+        .friction
+        .is_none()
+        .then(|| noskid::required_friction(&run, &o.vehicle.p, crate::params::STANDARD_GRAVITY));
     if o.json {
         let mut value = serde_json::to_value(last)?;
+        if let Some(needed) = friction_needed {
+            value["required_friction"] = serde_json::to_value(needed)?;
+        }
         value["parameters"] =
             crate::output::inputs::run_inputs(&o.vehicle, o.friction.as_ref(), Some(o.tolerances));
         println!("{}", crate::output::json(&value)?);
@@ -66,6 +74,23 @@ pub fn run(o: SimulateOptions) -> anyhow::Result<()> {
         "final: x = {:.6} m, y = {:.6} m, theta = {:.6} rad, v1 = {:.6} m/s, residual = {:.2e} m/s",
         last.x, last.y, last.theta, last.v1, last.residual
     );
+    match friction_needed {
+        None => {}
+        Some(None) => println!(
+            "friction needed: undefined, an axle's static normal force is not positive at some sample (the vehicle would tip)"
+        ),
+        Some(Some(f)) => {
+            println!(
+                "friction needed: mu = {:.4} (largest |lambda_i|/N_i, axle {} at t = {:.4} s; static normal forces, g = {} m/s^2)",
+                f.mu, f.axle, f.t, f.gravity
+            );
+            if f.mu > 1.0 {
+                println!(
+                    "  exceeds 1: no real wheel holds this motion without skidding; the friction model (`--model hybrid`) says what happens instead"
+                );
+            }
+        }
+    }
     if run.v1_integral_at_periods.len() >= 3 {
         let abar = crate::simulation::reduced::mean_acceleration(
             &run.v1_integral_at_periods,
