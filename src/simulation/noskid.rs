@@ -228,11 +228,11 @@ pub fn required_friction(run: &Run, p: &Physical, gravity: f64) -> Option<Requir
     };
     for s in &run.samples {
         let loads = axle_loads(p, s.phi, gravity)?;
-        for axle in 0..2 {
-            if loads[axle] <= 0.0 {
+        for (axle, (load, lambda)) in loads.iter().zip(s.lambda).enumerate() {
+            if *load <= 0.0 {
                 return None;
             }
-            let mu = s.lambda[axle].abs() / loads[axle];
+            let mu = lambda.abs() / load;
             if mu > worst.mu {
                 (worst.mu, worst.t, worst.axle) = (mu, s.t, axle + 1);
             }
