@@ -304,3 +304,58 @@ fn simulate_reports_the_friction_the_no_skid_motion_needs() {
     }
     std::fs::remove_dir_all(dir).unwrap();
 }
+
+/// `meanacc --simulate`'s friction scale K is the dimensional run's mu divided by l1 omega^2/g:
+/// the robot steered at 2 rad/s over the same ten periods, sampled as often per period.
+#[test]
+fn meanacc_friction_scale_is_the_dimensional_runs_over_l1_omega2_over_g() {
+    let r = json(&[
+        "meanacc",
+        "--preset",
+        "robot",
+        "--phi0",
+        "pi",
+        "--eps",
+        "0.4",
+        "--simulate",
+        "--json",
+    ]);
+    let k = r["rows"][0]["friction_per_l1_omega2_over_g"]
+        .as_f64()
+        .unwrap();
+    let dir = scratch_dir("friction-scale");
+    let omega = 2.0f64;
+    let period = std::f64::consts::TAU / omega;
+    let (t_end, dt) = (format!("{}", 10.0 * period), format!("{}", period / 200.0));
+    let csv = dir.join("run.csv");
+    let s = json(&[
+        "simulate",
+        "--model",
+        "noskid",
+        "--preset",
+        "robot",
+        "--phi0",
+        "pi",
+        "--eps",
+        "0.4",
+        "--omega",
+        "2",
+        "--phase",
+        "sin",
+        "--t-end",
+        &t_end,
+        "--dt",
+        &dt,
+        "--out",
+        csv.to_str().unwrap(),
+        "--json",
+    ]);
+    let mu = s["required_friction"]["mu"].as_f64().unwrap();
+    let g = s["required_friction"]["gravity"].as_f64().unwrap();
+    let l1 = twistcar::params::Preset::Robot.physical().unwrap().l1;
+    assert!(
+        common::rel(mu, k * l1 * omega * omega / g) < 1e-6,
+        "{mu} vs {k}"
+    );
+    std::fs::remove_dir_all(dir).unwrap();
+}

@@ -100,6 +100,27 @@ pub fn numeric_mean_acceleration(
     reduced::mean_acceleration(integrals, TAU)
 }
 
+/// The friction coefficient the no-skid motion of [`numeric_mean_acceleration`]'s run needs,
+/// in units of l1 omega^2 / g: K such that mu = K l1 omega^2 / g for the vehicle of link length
+/// l1 steered at omega (the constraint forces scale with m1 l1 omega^2, the normal forces with
+/// m1 g). From the full DAE over the same periods on the vehicle with l1 = 1 m, m1 = 1 kg,
+/// omega = 1 rad/s, g = 1 m/s^2, sampled 200 times a period; None if an axle would tip.
+pub fn friction_scale(p: &Nondimensional, phi0: Phi0, eps: f64, periods: usize) -> Option<f64> {
+    use crate::simulation::noskid::{self, Vehicle};
+    let vehicle = Vehicle {
+        p: p.to_physical_unit(),
+        steering: input(phi0, eps),
+    };
+    let run = noskid::simulate(
+        &vehicle,
+        TAU * periods as f64,
+        TAU / 200.0,
+        Tolerances::default(),
+    )
+    .ok()?;
+    noskid::required_friction(&run, &vehicle.p, 1.0).map(|f| f.mu)
+}
+
 /// Numerical mean acceleration of v.
 pub fn mean_acceleration(p: &Nondimensional, phi0: Phi0, eps: f64, periods: usize) -> f64 {
     numeric_mean_acceleration(p, phi0, eps, periods, Velocity::V)

@@ -4,7 +4,9 @@
 use crate::asymptotics::coefficients::{Coefficients, series_sum};
 use crate::asymptotics::exact::{self, ExactError, SeriesCoefficients, SingularSource};
 use crate::asymptotics::reversal::Velocity;
-use crate::crosscheck::mean_acceleration::{SIMULATED_PERIODS, numeric_mean_acceleration};
+use crate::crosscheck::mean_acceleration::{
+    SIMULATED_PERIODS, friction_scale, numeric_mean_acceleration,
+};
 use crate::params::{Nondimensional, Phi0, Physical};
 use std::collections::BTreeMap;
 
@@ -229,6 +231,9 @@ pub struct MeanAccelerationRow {
     pub series: BTreeMap<String, f64>,
     pub beyond_radius: bool,
     pub simulated: Option<f64>,
+    /// With the simulation: K of the friction coefficient the no-skid motion needs over the
+    /// same periods, mu = K l1 omega^2 / g (null where an axle would tip).
+    pub friction_per_l1_omega2_over_g: Option<f64>,
 }
 
 /// `twistcar meanacc`: the exact mean acceleration at each amplitude beside its truncated
@@ -279,6 +284,9 @@ impl MeanAccelerationResult {
                 beyond_radius: eps > radius,
                 simulated: simulate
                     .then(|| numeric_mean_acceleration(p, phi0, eps, SIMULATED_PERIODS, velocity)),
+                friction_per_l1_omega2_over_g: simulate
+                    .then(|| friction_scale(p, phi0, eps, SIMULATED_PERIODS))
+                    .flatten(),
             });
         }
         Ok(MeanAccelerationResult {

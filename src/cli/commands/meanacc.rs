@@ -39,7 +39,11 @@ pub fn run(o: MeanaccOptions) -> anyhow::Result<()> {
         "exact",
         "error",
         orders.join(" "),
-        if o.simulate { "      simulated" } else { "" }
+        if o.simulate {
+            "      simulated  mu needed"
+        } else {
+            ""
+        }
     );
     for row in &r.rows {
         let series: Vec<String> = r
@@ -53,8 +57,11 @@ pub fn run(o: MeanaccOptions) -> anyhow::Result<()> {
             row.exact,
             row.exact_error,
             series.join(" "),
-            row.simulated
-                .map_or(String::new(), |s| format!(" {s:>14.6e}")),
+            row.simulated.map_or(String::new(), |s| format!(
+                " {s:>14.6e} {:>10}",
+                row.friction_per_l1_omega2_over_g
+                    .map_or("tips".to_string(), |k| format!("{k:.3e}"))
+            )),
             if row.beyond_radius {
                 format!(
                     "  <- eps beyond the radius of convergence {:.4}: the series diverge",
@@ -63,6 +70,11 @@ pub fn run(o: MeanaccOptions) -> anyhow::Result<()> {
             } else {
                 String::new()
             }
+        );
+    }
+    if o.simulate {
+        println!(
+            "mu needed: K of the friction coefficient mu = K l1 omega^2 / g that the no-skid motion needs over the simulated periods (from the full DAE); wheels whose friction coefficient is below mu would skid"
         );
     }
     Ok(())
