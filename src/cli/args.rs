@@ -284,9 +284,13 @@ pub struct SweepArgs {
     /// Highest frequency, rad/s.
     #[arg(long, default_value_t = crate::scenarios::SECTION5_SWEEP.1, allow_negative_numbers = true)]
     pub omega_max: f64,
-    /// Frequency step, rad/s.
+    /// Frequency step, rad/s (the last frequency is --omega-max where the steps reach it, never
+    /// beyond it).
     #[arg(long, default_value_t = crate::scenarios::SECTION5_SWEEP.2, allow_negative_numbers = true)]
     pub step: f64,
+    /// Instead of --step: this many frequencies from --omega-min to --omega-max, both included.
+    #[arg(long, conflicts_with = "step")]
+    pub count: Option<usize>,
     /// Also start each frequency from N seeded initial velocities; the CSV's `motions` column
     /// counts the distinct steady motions reached (the other columns stay those from rest).
     #[arg(long, default_value_t = 0)]

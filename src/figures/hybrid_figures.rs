@@ -293,14 +293,35 @@ pub fn sweep_panels(rows: &[SweepRow], labels: [&str; 4]) -> [Panel; 4] {
         PALETTE[1],
         Stroke::Dashed,
     ));
+    // beyond two decades (the spike where S passes through zero) a linear axis hides the
+    // optimum: log10 then
+    let cot = pts(&|r| r.cot);
+    let positive = cot
+        .iter()
+        .map(|p| p.1)
+        .filter(|c| c.is_finite() && *c > 0.0);
+    let (low, high) = positive.fold((f64::INFINITY, 0.0f64), |(l, h), c| (l.min(c), h.max(c)));
+    let logarithmic = high > 100.0 * low;
     let mut d = Panel::new(
-        format!("{} cost of transport W / |S|", labels[3]),
+        format!(
+            "{} cost of transport W / |S|{}",
+            labels[3],
+            if logarithmic { " (log scale)" } else { "" }
+        ),
         "omega [rad/s]",
-        "W / |S| [J/m]",
+        if logarithmic {
+            "log10 (W / |S| in J/m)"
+        } else {
+            "W / |S| [J/m]"
+        },
     );
     d.series.push(Series::new(
-        "W / |S|",
-        pts(&|r| r.cot),
+        "W / |S| [J/m]",
+        if logarithmic {
+            cot.iter().map(|&(w, c)| (w, c.log10())).collect()
+        } else {
+            cot
+        },
         PALETTE[0],
         Stroke::Solid,
     ));

@@ -172,14 +172,30 @@ impl TryFrom<&SweepArgs> for SweepOptions {
             Some(text) => Shard::parse(text)?,
             None => Shard { k: 1, n: 1 },
         };
-        // as many as `sweep::frequencies` makes, counted before allocating them
-        let count = ((omega_max - omega_min) / step + 0.5).floor() + 1.0;
-        if count > MAX_FREQUENCIES as f64 {
-            return Err(invalid(
+        // counted before allocating them
+        let (count, flag) = match a.count {
+            Some(n) => (n as f64, "count"),
+            None => (
+                ((omega_max - omega_min) / step + 1e-6).floor() + 1.0,
                 "step",
-                format!("gives {count:.0} frequencies; at most {MAX_FREQUENCIES}"),
+            ),
+        };
+        if count > MAX_FREQUENCIES as f64 || count < 1.0 {
+            return Err(invalid(
+                flag,
+                format!("gives {count:.0} frequencies; from 1 to {MAX_FREQUENCIES}"),
             ));
         }
+        if a.count.is_some_and(|n| n > 1) && omega_max == omega_min {
+            return Err(invalid(
+                "count",
+                "needs --omega-max above --omega-min for more than one frequency",
+            ));
+        }
+        let frequencies = match a.count {
+            Some(n) => crate::simulation::sweep::frequencies_between(omega_min, omega_max, n),
+            None => crate::simulation::sweep::frequencies(omega_min, omega_max, step),
+        };
         let csv = output_file(&a.out, "out")?;
         let summary = a
             .summary
@@ -201,7 +217,7 @@ impl TryFrom<&SweepArgs> for SweepOptions {
             vehicle,
             friction,
             conversion_note: conversion_note(&a.params.spec())?,
-            frequencies: crate::simulation::sweep::frequencies(omega_min, omega_max, step),
+            frequencies,
             starts: starts(a.starts)?,
             shard,
             csv,

@@ -23,10 +23,46 @@ use super::integrator::Tolerances;
 use super::periodic::{self, MAX_PERIODS, PERIODIC_TOLERANCE, PeriodicReport};
 use crate::parallel::parallel_map;
 
-/// Frequencies min, min + step, ... up to max (inclusive within half a step).
+/// Frequencies min, min + step, ... up to max, never beyond it (max itself where the steps
+/// reach it to within a millionth of a step), each rounded to the decimals that min and step
+/// are written with (0.3 + 11 x 0.05 is 0.85, not 0.8500000000000001): the value simulated is
+/// the value written.
 pub fn frequencies(min: f64, max: f64, step: f64) -> Vec<f64> {
-    let n = ((max - min) / step + 0.5).floor() as usize;
-    (0..=n).map(|i| min + step * i as f64).collect()
+    let n = ((max - min) / step + 1e-6).floor() as usize;
+    let decimals = decimals_of(min).max(decimals_of(step));
+    (0..=n)
+        .map(|i| tidy(min + step * i as f64, decimals).min(max))
+        .collect()
+}
+
+/// `count` frequencies from min to max, both included, evenly spaced, each rounded to 12
+/// significant digits.
+pub fn frequencies_between(min: f64, max: f64, count: usize) -> Vec<f64> {
+    if count == 1 {
+        return vec![min];
+    }
+    (0..count)
+        .map(|i| {
+            let x = min + (max - min) * i as f64 / (count - 1) as f64;
+            let decimals = 11 - x.abs().log10().floor() as i32;
+            tidy(x, decimals.clamp(0, 15) as u32).clamp(min, max)
+        })
+        .collect()
+}
+
+/// The decimals of x's shortest round-trip form (15 if it needs an exponent or more).
+fn decimals_of(x: f64) -> u32 {
+    let text = format!("{x}");
+    match text.split_once('.') {
+        _ if text.contains('e') => 15,
+        Some((_, fraction)) => (fraction.len() as u32).min(15),
+        None => 0,
+    }
+}
+
+/// x rounded to `decimals` decimals, written back as the nearest double.
+fn tidy(x: f64, decimals: u32) -> f64 {
+    format!("{x:.*}", decimals as usize).parse().unwrap_or(x)
 }
 
 /// One requested frequency and its periodic run, or the reason there is none.
@@ -120,4 +156,24 @@ pub fn sweep(
 /// Which skid states (no skid, rear, front, both) the steady period visits.
 pub fn visited(r: &PeriodicReport) -> [bool; 4] {
     r.fraction.values().map(|x| x > 0.0)
+}
+
+#[cfg(test)]
+mod frequency_tests {
+    use super::*;
+
+    #[test]
+    fn frequencies_are_written_as_given_and_never_pass_the_end() {
+        let f = frequencies(0.3, 8.5, 0.05);
+        assert_eq!(f.len(), 165);
+        assert_eq!(f[11], 0.85);
+        assert_eq!(*f.last().unwrap(), 8.5);
+        // an end between two steps is not passed
+        assert_eq!(*frequencies(0.3, 8.53, 0.05).last().unwrap(), 8.5);
+        assert_eq!(frequencies(1.0, 1.0, 0.1), vec![1.0]);
+        assert_eq!(frequencies_between(0.5, 2.0, 4), vec![0.5, 1.0, 1.5, 2.0]);
+        let h = frequencies_between(0.3, 8.5, 7);
+        assert_eq!((h[0], h[6], h.len()), (0.3, 8.5, 7));
+        assert!(h.windows(2).all(|w| w[1] > w[0]));
+    }
 }
