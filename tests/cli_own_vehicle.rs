@@ -359,3 +359,54 @@ fn meanacc_friction_scale_is_the_dimensional_runs_over_l1_omega2_over_g() {
     );
     std::fs::remove_dir_all(dir).unwrap();
 }
+
+/// Sweep frequencies are written as a person would type them, never pass `--omega-max`, and
+/// `--count` gives that many from min to max.
+#[test]
+fn sweep_frequencies_are_tidy_and_bounded() {
+    let dir = scratch_dir("sweep-tidy");
+    let csv = dir.join("sweep.csv");
+    let omegas = |extra: &[&str]| -> Vec<String> {
+        let mut args = vec![
+            "sweep",
+            "--preset",
+            "robot-hybrid",
+            "--omega-min",
+            "0.3",
+            "--out",
+            csv.to_str().unwrap(),
+        ];
+        args.extend(extra);
+        let out = twistcar(&args);
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let body = std::fs::read_to_string(&csv).unwrap();
+        body.lines()
+            .skip(1)
+            .map(|l| l.split(',').next().unwrap().to_string())
+            .collect()
+    };
+    let stepped = omegas(&["--omega-max", "1.02", "--step", "0.05"]);
+    let expected: Vec<String> = (0..15)
+        .map(|i| format!("{:?}", (30 + 5 * i) as f64 / 100.0))
+        .collect();
+    assert_eq!(stepped, expected);
+    let counted = omegas(&["--omega-max", "1.2", "--count", "4"]);
+    assert_eq!(counted, ["0.3", "0.6", "0.9", "1.2"]);
+    assert_refused(
+        &[
+            "sweep",
+            "--preset",
+            "robot-hybrid",
+            "--count",
+            "0",
+            "--out",
+            csv.to_str().unwrap(),
+        ],
+        "--count",
+    );
+    std::fs::remove_dir_all(dir).unwrap();
+}
