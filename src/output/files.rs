@@ -1,10 +1,45 @@
 //! Writing files whole or not at all: each goes to a temporary file beside the target and is
 //! then renamed, so an interrupted or failed run never leaves a half-written CSV, JSON or image.
+//! Inside [`all_or_none`] the renames wait until the command has written everything, so a
+//! command's outputs (a CSV, its sidecar, its picture) appear together or not at all.
 //! Takes a path and the bytes (or a closure that writes the temporary file); gives the file.
 
 use crate::csv::Table;
 use anyhow::Context;
-use std::path::Path;
+use std::path::{Path, PathBuf};
+use std::sync::Mutex;
+
+/// The (temporary, target) renames waiting for the end of [`all_or_none`]; None outside it.
+/// Process-wide, so that a command's worker threads join its batch: one command per process.
+static PENDING: Mutex<Option<Vec<(PathBuf, PathBuf)>>> = Mutex::new(None);
+
+fn pending() -> std::sync::MutexGuard<'static, Option<Vec<(PathBuf, PathBuf)>>> {
+    PENDING.lock().unwrap_or_else(|e| e.into_inner())
+}
+
+/// Runs `command` holding every file it writes back as a temporary beside its target, then
+/// renames them all if it succeeds and removes them if it fails: no target is touched by a
+/// command that fails or is interrupted before its end.
+pub fn all_or_none<T>(command: impl FnOnce() -> anyhow::Result<T>) -> anyhow::Result<T> {
+    *pending() = Some(vec![]);
+    let result = command();
+    let renames = pending().take().unwrap_or_default();
+    match result {
+        Ok(value) => {
+            for (tmp, path) in &renames {
+                std::fs::rename(tmp, path)
+                    .with_context(|| format!("cannot write `{}`", path.display()))?;
+            }
+            Ok(value)
+        }
+        Err(e) => {
+            for (tmp, _) in &renames {
+                let _ = std::fs::remove_file(tmp);
+            }
+            Err(e)
+        }
+    }
+}
 
 pub fn write_atomic(path: &Path, contents: &[u8]) -> anyhow::Result<()> {
     with_temporary(path, |tmp| Ok(std::fs::write(tmp, contents)?))
@@ -32,7 +67,17 @@ pub fn with_temporary(
         name.to_string_lossy(),
         std::process::id()
     ));
-    let result = make(&tmp).and_then(|()| Ok(std::fs::rename(&tmp, path)?));
+    let result = make(&tmp).and_then(|()| {
+        match pending().as_mut() {
+            // a second write of the same target in one command replaces the first
+            Some(renames) => {
+                renames.retain(|(_, target)| target != path);
+                renames.push((tmp.clone(), path.to_path_buf()));
+            }
+            None => std::fs::rename(&tmp, path)?,
+        }
+        Ok(())
+    });
     if result.is_err() {
         let _ = std::fs::remove_file(&tmp);
     }
@@ -98,4 +143,40 @@ struct Sidecar<'a> {
 struct ColumnUnit<'a> {
     name: &'a str,
     unit: &'a str,
+}
+
+#[cfg(test)]
+mod all_or_none_tests {
+    use super::*;
+
+    /// A command that fails after writing leaves no file, not even a temporary; one that
+    /// succeeds leaves all of them, the last write of a target winning.
+    #[test]
+    fn a_commands_files_appear_together_or_not_at_all() {
+        let dir = std::env::temp_dir().join(format!("twistcar-all-or-none-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let (a, b) = (dir.join("a.csv"), dir.join("a.png"));
+        let failed: anyhow::Result<()> = all_or_none(|| {
+            write_atomic(&a, b"rows")?;
+            assert!(!a.exists(), "renamed before the command ended");
+            write_atomic(&b, b"picture")?;
+            anyhow::bail!("interrupted while plotting")
+        });
+        assert!(failed.is_err());
+        assert_eq!(
+            std::fs::read_dir(&dir).unwrap().count(),
+            0,
+            "a file was left"
+        );
+        all_or_none(|| {
+            write_atomic(&a, b"first")?;
+            write_atomic(&a, b"rows")?;
+            write_atomic(&b, b"picture")
+        })
+        .unwrap();
+        assert_eq!(std::fs::read(&a).unwrap(), b"rows");
+        assert_eq!(std::fs::read(&b).unwrap(), b"picture");
+        assert_eq!(std::fs::read_dir(&dir).unwrap().count(), 2);
+        std::fs::remove_dir_all(dir).unwrap();
+    }
 }

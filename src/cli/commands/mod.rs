@@ -19,7 +19,17 @@ use super::args::{Cli, Command};
 use super::options;
 use std::io::IsTerminal;
 
+/// Every command's files appear together when it ends, or none do
+/// ([`crate::output::files::all_or_none`]); the bench, which writes and removes a scratch folder
+/// of figures, writes through.
 pub fn run(cli: Cli) -> anyhow::Result<()> {
+    if matches!(cli.command, Command::Bench { .. }) {
+        return dispatch(cli);
+    }
+    crate::output::files::all_or_none(|| dispatch(cli))
+}
+
+fn dispatch(cli: Cli) -> anyhow::Result<()> {
     match cli.command {
         Command::Coeffs {
             params,
