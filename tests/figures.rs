@@ -199,3 +199,83 @@ fn the_readme_gallery_shows_every_committed_figure() {
         assert!(readme.contains(&entry), "README lacks `{entry}`");
     }
 }
+
+/// The vehicle drawing's points are the model's: moved with q' (finite differences of the
+/// drawing's own positions, c1 at (x, y)), they give the generated kinetic energy, no-skid rows
+/// and forward speed.
+#[test]
+fn the_vehicle_drawing_shows_the_models_geometry() {
+    use rand::{Rng, SeedableRng};
+    use twistcar::figures::vehicle::points;
+    use twistcar::model::dynamics::{constraint_rows, forward_speed, kinetic_energy};
+    let mut r = rand::rngs::StdRng::seed_from_u64(7);
+    for _ in 0..20 {
+        let l1 = r.random_range(0.2..1.0);
+        let l2 = l1 * r.random_range(0.1..0.9);
+        let (m1, m2) = (r.random_range(0.5..5.0), r.random_range(0.05..3.0));
+        let p = twistcar::params::Physical {
+            l1,
+            l2,
+            b1: l1 * r.random_range(0.05..0.95),
+            b2: l2 * r.random_range(0.05..0.95),
+            m1,
+            m2,
+            j1: m1 * l1 * l1 * r.random_range(0.01..0.5),
+            j2: m2 * l2 * l2 * r.random_range(0.01..0.5),
+        };
+        let q: [f64; 4] = std::array::from_fn(|_| r.random_range(-2.0..2.0));
+        let qd: [f64; 4] = std::array::from_fn(|_| r.random_range(-2.0..2.0));
+        // the drawing's points at time s along q + s q', translated so that c1 = (x, y)
+        let at = |s: f64| {
+            let v = points(&p, q[2] + s * qd[2], q[3] + s * qd[3]);
+            let shift = [q[0] + s * qd[0] - v.c1[0], q[1] + s * qd[1] - v.c1[1]];
+            let moved = |a: [f64; 2]| [a[0] + shift[0], a[1] + shift[1]];
+            (
+                moved(v.p1),
+                moved(v.c1),
+                moved(v.c2),
+                moved(v.p2),
+                v.e1,
+                v.e2,
+            )
+        };
+        let h = 1e-6;
+        let (a, b) = (at(h), at(-h));
+        let rate =
+            |x: [f64; 2], y: [f64; 2]| [(x[0] - y[0]) / (2.0 * h), (x[1] - y[1]) / (2.0 * h)];
+        let (p1d, c1d, c2d, p2d) = (
+            rate(a.0, b.0),
+            rate(a.1, b.1),
+            rate(a.2, b.2),
+            rate(a.3, b.3),
+        );
+        let (e1, e2) = (at(0.0).4, at(0.0).5);
+        let sq = |v: [f64; 2]| v[0] * v[0] + v[1] * v[1];
+        let t = 0.5
+            * (m1 * sq(c1d) + m2 * sq(c2d) + p.j1 * qd[2].powi(2) + p.j2 * (qd[2] + qd[3]).powi(2));
+        let close = |x: f64, y: f64, what: &str| {
+            assert!(
+                (x - y).abs() <= 1e-7 * (1.0 + y.abs()),
+                "{what}: drawing {x}, model {y}"
+            )
+        };
+        close(t, kinetic_energy(&q, &qd, &p), "kinetic energy");
+        let w = constraint_rows(&q, &p);
+        let row = |k: usize| (0..4).map(|j| w[k][j] * qd[j]).sum::<f64>();
+        close(
+            -p1d[0] * e1[1] + p1d[1] * e1[0],
+            row(0),
+            "rear axle's sideways speed",
+        );
+        close(
+            -p2d[0] * e2[1] + p2d[1] * e2[0],
+            row(1),
+            "front axle's sideways speed",
+        );
+        close(
+            p1d[0] * e1[0] + p1d[1] * e1[1],
+            forward_speed(&q, &qd, &p),
+            "v1",
+        );
+    }
+}

@@ -8,6 +8,7 @@ pub mod plot;
 pub mod render;
 pub mod style;
 pub mod summary;
+pub mod vehicle;
 
 use crate::asymptotics::coefficients::Coefficients;
 use crate::csv::Table;
@@ -44,6 +45,9 @@ pub fn write_all(
         });
         let paper = (|| -> anyhow::Result<Output> {
             let mut out = Output::new(dir, formats);
+            let robot = Preset::Robot.physical().expect("the robot is dimensional");
+            let half_track = Preset::RobotHybrid.contact().map_or(0.05, |c| c.d);
+            vehicle::vehicle_drawing(&mut out, &robot, half_track)?;
             out.json("errata.json", &results.errata)?;
             out.text(
                 "errata.txt",
