@@ -410,3 +410,79 @@ fn sweep_frequencies_are_tidy_and_bounded() {
     );
     std::fs::remove_dir_all(dir).unwrap();
 }
+
+fn read_csv(path: &std::path::Path) -> (Vec<String>, Vec<Vec<f64>>) {
+    let body = std::fs::read_to_string(path).unwrap();
+    let mut lines = body.lines();
+    let header = lines.next().unwrap().split(',').map(String::from).collect();
+    let rows = lines
+        .map(|l| l.split(',').map(|x| x.parse().unwrap()).collect())
+        .collect();
+    (header, rows)
+}
+
+/// `meanacc --plot` and `reversal --plot` write the picture with the curve's CSV and sidecar:
+/// the series columns are the JSON's coefficients summed, and the exact curve changes sign
+/// between the rows that bracket each reported reversal.
+#[test]
+fn meanacc_and_reversal_plot_with_their_curves() {
+    let dir = scratch_dir("series-plots");
+    let vehicle = [
+        "--preset",
+        "landshark",
+        "--alpha",
+        "0.57",
+        "--kappa",
+        "1.8",
+        "--phi0",
+        "pi",
+    ];
+    let picture = dir.join("meanacc.svg");
+    let mut args = vec!["meanacc", "--eps", "0.5,1.5"];
+    args.extend(vehicle);
+    args.extend(["--plot", picture.to_str().unwrap(), "--json"]);
+    let r = json(&args);
+    for ext in ["svg", "csv", "json"] {
+        assert!(picture.with_extension(ext).is_file(), "{ext}");
+    }
+    let (header, rows) = read_csv(&picture.with_extension("csv"));
+    let coefficients: Vec<f64> = r["series_coefficients"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|t| t["a"].as_f64().unwrap())
+        .collect();
+    let order10 = header.iter().position(|h| h == "order10").unwrap();
+    for row in &rows {
+        let sum: f64 = (0..5)
+            .map(|j| coefficients[j] * row[0].powi(2 * j as i32 + 2))
+            .sum();
+        assert!(
+            (row[order10] - sum).abs() <= 1e-12 * sum.abs().max(1e-300),
+            "{row:?}"
+        );
+    }
+    assert_eq!(rows.last().unwrap()[0], 1.5);
+    let picture = dir.join("reversal.png");
+    let mut args = vec!["reversal"];
+    args.extend(vehicle);
+    args.extend(["--plot", picture.to_str().unwrap(), "--json"]);
+    let r = json(&args);
+    let (_, rows) = read_csv(&picture.with_extension("csv"));
+    let roots = r["roots"].as_array().unwrap();
+    assert!(!roots.is_empty());
+    for root in roots {
+        let root = root.as_f64().unwrap();
+        let k = rows.iter().position(|row| row[0] > root).unwrap();
+        assert!(
+            rows[k - 1][1] * rows[k][1] < 0.0,
+            "no sign change around {root}"
+        );
+    }
+    let mut bad = vec!["reversal"];
+    bad.extend(vehicle);
+    let text_file = dir.join("r.txt");
+    bad.extend(["--plot", text_file.to_str().unwrap()]);
+    assert_refused(&bad, "--plot");
+    std::fs::remove_dir_all(dir).unwrap();
+}

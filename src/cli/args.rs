@@ -62,6 +62,11 @@ pub enum Command {
         /// Also simulate the reduced ODE from rest (10 periods) at each amplitude.
         #[arg(long)]
         simulate: bool,
+        /// A picture of the exact mean acceleration, the series at each order and the simulated
+        /// points against eps up to the largest amplitude (SVG, PNG or PDF by the extension),
+        /// with the curve's CSV beside it.
+        #[arg(long)]
+        plot: Option<std::path::PathBuf>,
         /// Print one JSON object instead of text.
         #[arg(long)]
         json: bool,
@@ -86,6 +91,11 @@ pub enum Command {
         /// Highest series order of the estimates (even, 4..40).
         #[arg(long, default_value_t = 10)]
         order: usize,
+        /// A picture of the exact mean acceleration over (0, eps-max] with its sign changes, the
+        /// series' roots and the radius of convergence marked (SVG, PNG or PDF by the
+        /// extension), with the curve's CSV beside it.
+        #[arg(long)]
+        plot: Option<std::path::PathBuf>,
         /// Print one JSON object instead of text.
         #[arg(long)]
         json: bool,

@@ -186,3 +186,71 @@ fn preset_coefficients(out: &mut Output) -> anyhow::Result<()> {
     });
     out.table("preset_coefficients.csv", &table, &rows, inputs)
 }
+
+/// `meanacc --plot` and `reversal --plot` (SVG, PNG or PDF by the extension): the exact mean
+/// acceleration against eps, the series truncated at each order (drawn where within three times
+/// the exact curve's range: beyond the radius of convergence they diverge), the simulated
+/// points, and the marked amplitudes; the series and strokes of Figure 5c.
+pub fn plot_mean_acceleration(
+    path: &Path,
+    curve: &crate::results::series::MeanAccelerationCurve,
+    simulated: &[(f64, f64)],
+    marks: &[(f64, String)],
+    title: &str,
+    subtitle: &str,
+) -> anyhow::Result<render::FigureLayout> {
+    use plot::{PALETTE, Panel, Series};
+    use style::Stroke;
+    let mut panel = Panel::new(title, "eps [rad]", "a_bar [l1 omega^2]");
+    let pair = |values: &[f64]| -> Vec<(f64, f64)> {
+        curve
+            .eps
+            .iter()
+            .copied()
+            .zip(values.iter().copied())
+            .collect()
+    };
+    panel.series.push(Series::new(
+        "exact",
+        pair(&curve.exact),
+        PALETTE[0],
+        Stroke::Solid,
+    ));
+    let range = curve.exact.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    let strokes = [Stroke::LongDash, Stroke::Dashed, Stroke::Dotted];
+    for (k, (order, values)) in curve.series.iter().enumerate() {
+        let clipped: Vec<f64> = values
+            .iter()
+            .map(|&v| if v.abs() <= 3.0 * range { v } else { f64::NAN })
+            .collect();
+        panel.series.push(Series::new(
+            format!("series to eps^{order}"),
+            pair(&clipped),
+            PALETTE[1 + k % (PALETTE.len() - 2)],
+            strokes[k % strokes.len()],
+        ));
+    }
+    if !simulated.is_empty() {
+        panel.series.push(Series::new(
+            "simulated (reduced ODE)",
+            simulated.to_vec(),
+            PALETTE[PALETTE.len() - 1],
+            Stroke::Dotted,
+        ));
+    }
+    let eps_max = curve.eps.last().copied().unwrap_or(1.0);
+    panel.series.push(Series::new(
+        "",
+        vec![(0.0, 0.0), (eps_max, 0.0)],
+        plotters::style::RGBColor(0, 0, 0),
+        Stroke::Solid,
+    ));
+    for (eps, label) in marks {
+        if *eps <= eps_max {
+            panel.mark(*eps, label.clone());
+        }
+    }
+    render::write_picture(path, (1000, 700), subtitle, |area| {
+        plot::draw(area, 1, 1, &[panel])
+    })
+}

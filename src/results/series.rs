@@ -248,6 +248,8 @@ pub struct MeanAccelerationResult {
     pub radius_of_convergence: f64,
     pub beyond_radius_meaning: &'static str,
     pub rows: Vec<MeanAccelerationRow>,
+    /// The Taylor coefficients the series are summed from.
+    pub series_coefficients: Vec<Term>,
     pub mean_acceleration: &'static str,
     /// The series' orders, in the rows' `series`.
     #[serde(skip)]
@@ -297,6 +299,7 @@ impl MeanAccelerationResult {
             radius_of_convergence: radius,
             beyond_radius_meaning: "eps beyond the series' radius of convergence (`twistcar reversal`): the truncated series diverge there as the order grows; the exact value holds",
             rows,
+            series_coefficients: terms(&series),
             mean_acceleration: crate::asymptotics::MEAN_ACCELERATION,
             orders,
         })
@@ -395,5 +398,63 @@ impl ReversalResult {
             coefficients: coefficient_terms,
             estimates_by_order,
         })
+    }
+}
+
+/// Points of [`MeanAccelerationCurve`] on (0, eps_max].
+pub const CURVE_POINTS: usize = 200;
+
+/// The exact mean acceleration and the series truncated at each order on [`CURVE_POINTS`]
+/// equal steps of (0, eps_max]: what `meanacc --plot` and `reversal --plot` draw, and the CSV
+/// beside the picture.
+#[derive(Clone, Debug, serde::Serialize)]
+pub struct MeanAccelerationCurve {
+    pub eps: Vec<f64>,
+    pub exact: Vec<f64>,
+    /// (order, values) for each order of the series.
+    pub series: Vec<(usize, Vec<f64>)>,
+}
+
+impl MeanAccelerationCurve {
+    pub fn compute(
+        p: &Nondimensional,
+        phi0: Phi0,
+        velocity: Velocity,
+        eps_max: f64,
+        terms: &[Term],
+    ) -> Result<Self, ExactError> {
+        let eps: Vec<f64> = (1..=CURVE_POINTS)
+            .map(|i| eps_max * i as f64 / CURVE_POINTS as f64)
+            .collect();
+        let exact = eps
+            .iter()
+            .map(|&e| exact::mean_acceleration(p, phi0, e, velocity).map(|m| m.value))
+            .collect::<Result<Vec<_>, _>>()?;
+        let coefficients: Vec<f64> = terms.iter().map(|t| t.a).collect();
+        let series = terms
+            .iter()
+            .map(|t| {
+                let values = eps
+                    .iter()
+                    .map(|&e| series_sum(&coefficients, e, t.order))
+                    .collect();
+                (t.order, values)
+            })
+            .collect();
+        Ok(MeanAccelerationCurve { eps, exact, series })
+    }
+
+    /// The CSV of the curve: eps, exact, then one column per order.
+    pub fn table(&self) -> crate::csv::Table<'_, usize> {
+        const UNIT: &str = "l1 omega^2 (mean acceleration, nondimensional)";
+        let mut table = crate::csv::Table::new()
+            .column("eps", "rad", |&i: &usize| self.eps[i])
+            .column("exact", UNIT, |&i: &usize| self.exact[i]);
+        for (k, (order, _)) in self.series.iter().enumerate() {
+            table = table.column(format!("order{order}"), UNIT, move |&i: &usize| {
+                self.series[k].1[i]
+            });
+        }
+        table
     }
 }

@@ -17,6 +17,9 @@ pub fn run(o: MeanaccOptions) -> anyhow::Result<()> {
         |i, n| progress(&format!("meanacc: amplitude {i} of {n}")),
     )?;
     progress_done();
+    if let Some(path) = &o.plot {
+        write_plot(path, &o, &r)?;
+    }
     if o.json {
         println!("{}", crate::output::json(&r)?);
         return Ok(());
@@ -78,4 +81,73 @@ pub fn run(o: MeanaccOptions) -> anyhow::Result<()> {
         );
     }
     Ok(())
+}
+
+/// The picture and, beside it, the curve's CSV with its sidecar.
+fn write_plot(
+    path: &std::path::Path,
+    o: &MeanaccOptions,
+    r: &MeanAccelerationResult,
+) -> anyhow::Result<()> {
+    use crate::results::series::MeanAccelerationCurve;
+    let eps_max = o.amplitudes.iter().copied().fold(0.0, f64::max);
+    anyhow::ensure!(eps_max > 0.0, "`--plot` needs an amplitude above 0");
+    let curve = MeanAccelerationCurve::compute(
+        &o.parameters,
+        o.phi0,
+        o.velocity,
+        eps_max,
+        &r.series_coefficients,
+    )?;
+    let simulated: Vec<(f64, f64)> = r
+        .rows
+        .iter()
+        .filter_map(|row| row.simulated.map(|s| (row.eps, s)))
+        .collect();
+    let marks = [(
+        r.radius_of_convergence,
+        format!(
+            "radius of convergence {:.4}: the series diverge beyond",
+            r.radius_of_convergence
+        ),
+    )];
+    let subtitle = format!(
+        "{}; about phi0 = {}; exact: asymptotics::exact",
+        crate::output::text::parameters_line(&o.parameters),
+        o.phi0
+    );
+    crate::figures::plot_mean_acceleration(
+        path,
+        &curve,
+        &simulated,
+        &marks,
+        &format!("mean acceleration of {} against the amplitude", o.velocity),
+        &subtitle,
+    )?;
+    write_curve(path, &curve, &o.parameters, o.phi0, o.velocity)
+}
+
+/// `<stem>.csv` beside a picture of `curve`, with its sidecar.
+pub fn write_curve(
+    picture: &std::path::Path,
+    curve: &crate::results::series::MeanAccelerationCurve,
+    p: &crate::params::Nondimensional,
+    phi0: crate::params::Phi0,
+    velocity: crate::asymptotics::reversal::Velocity,
+) -> anyhow::Result<()> {
+    let rows: Vec<usize> = (0..curve.eps.len()).collect();
+    crate::output::files::write_table(
+        &picture.with_extension("csv"),
+        &curve.table(),
+        &rows,
+        crate::output::files::Header::Written,
+        serde_json::json!({
+            "parameters": p,
+            "phi0": phi0.radians(),
+            "phi0_label": phi0.to_string(),
+            "velocity": velocity,
+            "exact": "asymptotics::exact",
+            "series": "the Taylor coefficients of the exact mean acceleration (Cauchy integral), summed to each order",
+        }),
+    )
 }

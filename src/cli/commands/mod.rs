@@ -44,9 +44,17 @@ fn dispatch(cli: Cli) -> anyhow::Result<()> {
             velocity,
             order,
             simulate,
+            plot,
             json,
         } => meanacc::run(options::MeanaccOptions::new(
-            &params, phi0, &eps, velocity, order, simulate, json,
+            &params,
+            phi0,
+            &eps,
+            velocity,
+            order,
+            simulate,
+            plot.as_deref(),
+            json,
         )?),
         Command::Reversal {
             params,
@@ -54,9 +62,16 @@ fn dispatch(cli: Cli) -> anyhow::Result<()> {
             velocity,
             eps_max,
             order,
+            plot,
             json,
         } => reversal::run(options::ReversalOptions::new(
-            &params, phi0, velocity, eps_max, order, json,
+            &params,
+            phi0,
+            velocity,
+            eps_max,
+            order,
+            plot.as_deref(),
+            json,
         )?),
         Command::Dets { params, phi, json } => {
             dets::run(options::DetsOptions::new(&params, phi, json)?)

@@ -7,6 +7,9 @@ use crate::results::series::ReversalResult;
 pub fn run(o: ReversalOptions) -> anyhow::Result<()> {
     let p = &o.parameters;
     let r = ReversalResult::compute(p, o.phi0, o.velocity, o.eps_max, o.order)?;
+    if let Some(path) = &o.plot {
+        write_plot(path, &o, &r)?;
+    }
     if o.json {
         println!("{}", crate::output::json(&r)?);
         return Ok(());
@@ -72,4 +75,53 @@ pub fn run(o: ReversalOptions) -> anyhow::Result<()> {
         );
     }
     Ok(())
+}
+
+/// The exact mean acceleration over (0, eps-max] with its sign changes, the series' roots
+/// (marked meaningless where they are) and the radius; the curve's CSV beside it.
+fn write_plot(
+    path: &std::path::Path,
+    o: &ReversalOptions,
+    r: &ReversalResult,
+) -> anyhow::Result<()> {
+    use crate::results::series::MeanAccelerationCurve;
+    let curve = MeanAccelerationCurve::compute(
+        &o.parameters,
+        o.phi0,
+        o.velocity,
+        o.eps_max,
+        &r.coefficients,
+    )?;
+    let mut marks: Vec<(f64, String)> = r
+        .roots
+        .iter()
+        .map(|e| (*e, format!("exact: sign change at eps = {e:.4}")))
+        .collect();
+    for (order, estimate) in &r.estimates_by_order {
+        if let Some(e) = estimate {
+            let meaningless = r.estimate_caveats.contains_key(&order.to_string());
+            marks.push((
+                *e,
+                format!(
+                    "series to eps^{order}: root {e:.4}{}",
+                    if meaningless { " (meaningless)" } else { "" }
+                ),
+            ));
+        }
+    }
+    marks.push((r.radius, format!("radius of convergence {:.4}", r.radius)));
+    let subtitle = format!(
+        "{}; about phi0 = {}; exact: asymptotics::exact",
+        crate::output::text::parameters_line(&o.parameters),
+        o.phi0
+    );
+    crate::figures::plot_mean_acceleration(
+        path,
+        &curve,
+        &[],
+        &marks,
+        &format!("where the direction of {} reverses", o.velocity),
+        &subtitle,
+    )?;
+    super::meanacc::write_curve(path, &curve, &o.parameters, o.phi0, o.velocity)
 }

@@ -39,6 +39,8 @@ pub struct MeanaccOptions {
     pub velocity: Velocity,
     pub order: usize,
     pub simulate: bool,
+    /// The picture and its curve's CSV.
+    pub plot: Option<PathBuf>,
     pub json: bool,
 }
 
@@ -51,6 +53,7 @@ impl MeanaccOptions {
         velocity: VelocityArg,
         order: usize,
         simulate: bool,
+        plot: Option<&Path>,
         json: bool,
     ) -> Result<Self> {
         let spec = params.spec();
@@ -65,6 +68,7 @@ impl MeanaccOptions {
             velocity: velocity_of(velocity),
             order: series_order(order, 2)?,
             simulate,
+            plot: plot.map(plot_with_csv).transpose()?,
             json,
         })
     }
@@ -77,6 +81,8 @@ pub struct ReversalOptions {
     pub velocity: Velocity,
     pub eps_max: f64,
     pub order: usize,
+    /// The picture and its curve's CSV.
+    pub plot: Option<PathBuf>,
     pub json: bool,
 }
 
@@ -87,6 +93,7 @@ impl ReversalOptions {
         velocity: VelocityArg,
         eps_max: f64,
         order: usize,
+        plot: Option<&Path>,
         json: bool,
     ) -> Result<Self> {
         let spec = params.spec();
@@ -102,6 +109,7 @@ impl ReversalOptions {
                 eps_max > 0.0 && eps_max <= 100.0,
             )?,
             order: series_order(order, 4)?,
+            plot: plot.map(plot_with_csv).transpose()?,
             json,
         })
     }
@@ -162,4 +170,11 @@ impl VerifyOptions {
             json,
         })
     }
+}
+
+/// A picture's path whose CSV (same stem) goes beside it: both must be writable.
+fn plot_with_csv(path: &Path) -> Result<PathBuf> {
+    let picture = picture_file(path, "plot")?;
+    output_file(&picture.with_extension("csv"), "plot")?;
+    Ok(picture)
 }
