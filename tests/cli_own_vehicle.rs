@@ -486,3 +486,29 @@ fn meanacc_and_reversal_plot_with_their_curves() {
     assert_refused(&bad, "--plot");
     std::fs::remove_dir_all(dir).unwrap();
 }
+
+/// `verify` passes at random admissible vehicles: a slope is judged only where the truncation
+/// error is in its asymptotic regime, so the self-check fails on a wrong series only (the
+/// library test `the_slope_check_fails_a_wrong_series_and_passes_the_right_one` shows it does).
+#[test]
+fn verify_passes_at_random_vehicles() {
+    let mut r = common::rng(2023);
+    for _ in 0..12 {
+        let p = common::random_nondimensional(&mut r);
+        let flags: Vec<String> = twistcar::params::Nondimensional::NAMES
+            .iter()
+            .zip(p.values())
+            .flat_map(|(name, v)| [format!("--{name}"), v.to_string()])
+            .collect();
+        for phi0 in ["0", "pi"] {
+            let mut args = vec!["verify", "--phi0", phi0, "--json"];
+            args.extend(flags.iter().map(String::as_str));
+            let out = twistcar(&args);
+            assert!(
+                out.status.success(),
+                "{args:?}: {}",
+                String::from_utf8_lossy(&out.stderr)
+            );
+        }
+    }
+}

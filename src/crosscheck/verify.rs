@@ -6,8 +6,12 @@
 //! (no closed form). A slope is measured between the two smallest amplitudes whose errors stand
 //! [`RESOLUTION`] times above the reference's own error: the quadrature's error estimate for the
 //! exact formula (at least 1e-15 of it), and the simulation's distance from the exact formula for
-//! the simulation. Where fewer than two amplitudes qualify the slope is null: f64 cannot resolve
-//! it there.
+//! the simulation, and where the truncation error is in its asymptotic regime: its next term
+//! small beside its first, |a_(n+4)| eps^2 <= [`REGIME`] |a_(n+2)| with both coefficients resolved
+//! (Cauchy integrals of the exact formula to order 12), so that the slope measured is n + 2 to
+//! about 2 REGIME and not a pre-asymptotic value a correct series also shows. Where fewer than
+//! two amplitudes qualify the slope is null (not resolved) and does not enter the pass/fail
+//! check.
 
 use super::mean_acceleration::{SIMULATED_PERIODS, numeric_mean_acceleration};
 use crate::asymptotics::coefficients::{Coefficients, series_sum};
@@ -20,6 +24,9 @@ pub const DEFAULT_EPS: [f64; 5] = [0.4, 0.2, 0.1, 0.05, 0.025];
 pub const RESOLUTION: f64 = 100.0;
 /// The truncation orders checked.
 pub const ORDERS: [usize; 4] = [2, 4, 6, 8];
+/// The largest ratio of the truncation error's second term to its first at which a slope is
+/// measured.
+pub const REGIME: f64 = 0.05;
 
 /// The series truncated at one order against both references.
 #[derive(Clone, Debug, serde::Serialize)]
@@ -34,6 +41,8 @@ pub struct OrderCheck {
     pub slope_vs_exact: Option<f64>,
     pub slope_vs_simulation: Option<f64>,
     pub expected_slope: f64,
+    /// By amplitude: whether the truncation error is in its asymptotic regime ([`REGIME`]).
+    pub asymptotic: Vec<bool>,
 }
 
 impl OrderCheck {
@@ -54,9 +63,10 @@ pub struct Convergence {
     pub series4: Vec<f64>,
     pub err2: Vec<f64>,
     pub err4: Vec<f64>,
-    /// Log-log slope of err2 between the two smallest amplitudes (expected 4).
+    /// Log-log slope of err2 between the two smallest amplitudes (expected 4), shown as the
+    /// classic measure; the pass/fail check reads the regime-filtered slopes of `orders`.
     pub slope2: f64,
-    /// Log-log slope of err4 between the two smallest amplitudes (expected 6).
+    /// Log-log slope of err4 between the two smallest amplitudes (expected 6), likewise.
     pub slope4: f64,
     /// The exact mean acceleration at each amplitude and its quadrature error estimate.
     pub exact: Vec<f64>,
@@ -65,18 +75,18 @@ pub struct Convergence {
 }
 
 impl Convergence {
+    /// Whether every slope measured in its asymptotic regime is within `tolerance` of its
+    /// expected value (the orders 2 and 4 against simulation are among them).
     pub fn slopes_ok(&self, tolerance: f64) -> bool {
-        (self.slope2 - 4.0).abs() <= tolerance
-            && (self.slope4 - 6.0).abs() <= tolerance
-            && self.orders.iter().all(|o| o.slopes_ok(tolerance))
+        self.orders.iter().all(|o| o.slopes_ok(tolerance))
     }
 }
 
 /// The log-log slope of `errors` between the two smallest amplitudes where they exceed
-/// RESOLUTION times `floor`.
-fn resolved_slope(eps: &[f64], errors: &[f64], floor: &[f64]) -> Option<f64> {
+/// RESOLUTION times `floor` and are `asymptotic`.
+fn resolved_slope(eps: &[f64], errors: &[f64], floor: &[f64], asymptotic: &[bool]) -> Option<f64> {
     let mut resolved: Vec<usize> = (0..eps.len())
-        .filter(|&i| errors[i] > RESOLUTION * floor[i])
+        .filter(|&i| errors[i] > RESOLUTION * floor[i] && asymptotic[i])
         .collect();
     resolved.sort_by(|&i, &j| eps[i].total_cmp(&eps[j]));
     match resolved[..] {
@@ -91,6 +101,7 @@ fn order_checks(
     simulated: &[f64],
     exact: &[ExactMean],
     coefficients: [(f64, &'static str); 4],
+    higher: &exact::SeriesCoefficients,
 ) -> Vec<OrderCheck> {
     let exact_floor: Vec<f64> = exact
         .iter()
@@ -118,11 +129,33 @@ fn order_checks(
                 .zip(&series)
                 .map(|(a, s)| (a - s).abs())
                 .collect();
+            // the truncation error's first two terms, a_(n+2) and a_(n+4)
+            let term = |n: usize| {
+                higher
+                    .terms
+                    .iter()
+                    .find(|t| t.0 == n)
+                    .filter(|t| exact::resolved(t.1, t.2))
+                    .map(|t| t.1)
+            };
+            let asymptotic: Vec<bool> = eps
+                .iter()
+                .map(|&e| match (term(order + 2), term(order + 4)) {
+                    (Some(first), Some(next)) => next.abs() * e * e <= REGIME * first.abs(),
+                    _ => false,
+                })
+                .collect();
             OrderCheck {
                 order,
                 coefficient_source: coefficients[k].1,
-                slope_vs_exact: resolved_slope(eps, &error_vs_exact, &exact_floor),
-                slope_vs_simulation: resolved_slope(eps, &error_vs_simulation, &simulation_floor),
+                slope_vs_exact: resolved_slope(eps, &error_vs_exact, &exact_floor, &asymptotic),
+                slope_vs_simulation: resolved_slope(
+                    eps,
+                    &error_vs_simulation,
+                    &simulation_floor,
+                    &asymptotic,
+                ),
+                asymptotic,
                 expected_slope: (order + 2) as f64,
                 series,
                 error_vs_exact,
@@ -137,6 +170,7 @@ fn convergence(
     abar: Vec<f64>,
     exact: Vec<ExactMean>,
     coefficients: [(f64, &'static str); 4],
+    higher: &exact::SeriesCoefficients,
 ) -> Convergence {
     let a: Vec<f64> = coefficients.iter().map(|(a, _)| *a).collect();
     let series2: Vec<f64> = eps.iter().map(|&e| series_sum(&a, e, 2)).collect();
@@ -159,7 +193,7 @@ fn convergence(
     Convergence {
         slope2: slope(&err2),
         slope4: slope(&err4),
-        orders: order_checks(eps, &abar, &exact, coefficients),
+        orders: order_checks(eps, &abar, &exact, coefficients, higher),
         exact: exact.iter().map(|e| e.value).collect(),
         exact_error: exact.iter().map(|e| e.error).collect(),
         eps: eps.to_vec(),
@@ -193,8 +227,16 @@ pub fn verify(
 ) -> Result<VerifyReport, ExactError> {
     assert!(eps.len() >= 2, "verify needs at least two amplitudes");
     let c = Coefficients::new(p, phi0);
+    // a8 and, for the regime of each truncation error, the coefficients to a12
+    let higher_v = exact::series_coefficients(p, phi0, Velocity::V, 12)?;
+    let higher_v1 = exact::series_coefficients(p, phi0, Velocity::V1, 12)?;
     let a8 = |velocity| -> Result<f64, ExactError> {
-        Ok(exact::series_coefficients(p, phi0, velocity, 8)?.terms[3].1)
+        let s = if velocity == Velocity::V {
+            &higher_v
+        } else {
+            &higher_v1
+        };
+        Ok(s.terms[3].1)
     };
     let closed = "closed form";
     let cauchy = "Cauchy integral of the exact formula (no closed form)";
@@ -229,6 +271,7 @@ pub fn verify(
                 (c.a6, closed),
                 (a8(Velocity::V)?, cauchy),
             ],
+            &higher_v,
         ),
         v1: convergence(
             eps,
@@ -240,10 +283,48 @@ pub fn verify(
                 (c.v1_a6, closed),
                 (a8(Velocity::V1)?, cauchy),
             ],
+            &higher_v1,
         ),
         phi0: phi0.radians(),
         phi0_label: phi0.to_string(),
         parameters: *p,
         definition: crate::asymptotics::MEAN_ACCELERATION,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The regime-filtered slopes pass the correct series and fail one with a6 off by 1%.
+    #[test]
+    fn the_slope_check_fails_a_wrong_series_and_passes_the_right_one() {
+        let p = crate::params::Preset::Robot
+            .physical()
+            .unwrap()
+            .nondimensional();
+        let phi0 = Phi0::Pi;
+        let eps = DEFAULT_EPS;
+        let report = verify(&p, phi0, &eps, |_, _| {}).unwrap();
+        assert!(report.v.slopes_ok(0.3), "{:?}", report.v.orders);
+        let c = Coefficients::new(&p, phi0);
+        let higher = exact::series_coefficients(&p, phi0, Velocity::V, 12).unwrap();
+        let exact: Vec<ExactMean> = eps
+            .iter()
+            .map(|&e| exact::mean_acceleration(&p, phi0, e, Velocity::V).unwrap())
+            .collect();
+        let wrong = convergence(
+            &eps,
+            report.v.abar.clone(),
+            exact,
+            [
+                (c.a2, "closed form"),
+                (c.a4, "closed form"),
+                (c.a6 * 1.01, "perturbed"),
+                (higher.terms[3].1, "Cauchy"),
+            ],
+            &higher,
+        );
+        assert!(!wrong.slopes_ok(0.3), "{:?}", wrong.orders);
+    }
 }

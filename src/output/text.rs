@@ -129,7 +129,7 @@ pub fn verify_text(r: &crate::crosscheck::verify::VerifyReport) -> String {
             );
         }
         s += &format!(
-            "log-log slopes at the smallest amplitudes: err2 {:.3} (expected 4), err4 {:.3} (expected 6)\n",
+            "log-log slopes at the two smallest amplitudes: err2 {:.3} (expected 4), err4 {:.3} (expected 6); shown, the check below judges\n",
             c.slope2, c.slope4
         );
         s += &format!(
@@ -162,8 +162,9 @@ pub fn verify_text(r: &crate::crosscheck::verify::VerifyReport) -> String {
         }
     }
     s += &format!(
-        "(a slope uses the two smallest amplitudes whose error is {} times the reference's own error)\n",
-        crate::crosscheck::verify::RESOLUTION
+        "(a slope uses the two smallest amplitudes whose error is {} times the reference's own error and in its asymptotic regime, |a_(n+4)| eps^2 <= {} |a_(n+2)|; 'not resolved' where fewer than two are)\n",
+        crate::crosscheck::verify::RESOLUTION,
+        crate::crosscheck::verify::REGIME
     );
     s
 }

@@ -22,14 +22,9 @@ pub fn run(o: VerifyOptions) -> anyhow::Result<()> {
     let off: Vec<String> = [("v", &report.v), ("v1", &report.v1)]
         .iter()
         .flat_map(|(name, c)| {
+            // the slopes measured in their asymptotic regime (the table's two-smallest-amplitude
+            // slopes are shown, not judged: a correct series can be pre-asymptotic there)
             let mut off = vec![];
-            for (order, slope) in [(2, c.slope2), (4, c.slope4)] {
-                if (slope - (order + 2) as f64).abs() > SLOPE_TOLERANCE {
-                    off.push(format!(
-                        "{name} order {order} against simulation (table): {slope:.3}"
-                    ));
-                }
-            }
             for o in &c.orders {
                 for (against, slope) in [
                     ("exact", o.slope_vs_exact),
