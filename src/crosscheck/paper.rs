@@ -6,6 +6,30 @@
 
 use crate::params::Nondimensional;
 
+// The printed formulas as text, each the one its function below evaluates (tests/printed_formulas.rs
+// parses every text and compares it with its function): what the errata report shows as read.
+// zeta = cos phi0; J_i = beta_i^2 + eta_i.
+
+pub const TABLE1_A2_TEXT: &str = "alpha [(beta1^2 + eta1 + beta2 kappa) + zeta alpha (kappa beta2^2 + beta1 + eta2 kappa)] / [2 (alpha + 1)^3 (kappa + 1)]";
+pub const TABLE1_B2_TEXT: &str = "[alpha (beta2 kappa - eta1 + 2 beta1^2 kappa + beta1^2 + 2) + zeta alpha^2 (beta1 - kappa beta2^2 + 2 kappa - eta2 kappa)] / [4 (1 - alpha zeta)^3 (kappa + 1)]";
+pub const TABLE1_A4_TEXT: &str = "{alpha^2 kappa (2 + beta1 + 2 beta2 + 2 eta1 - 4 eta2 + 2 beta1^2 - 4 beta2^2 + 5 beta1^2 beta2^2 - beta1 beta2 + beta2 eta1 + 5 eta1 eta2) + alpha^2 (4 eta1 - 4 beta1 + 4 beta1 eta1 + 4 beta1^2 + 4 beta1^3 + kappa^2 (4 beta2 + eta2) + kappa (beta1^2 beta2 + 5 beta1^2 eta2 + 5 beta2^2 eta1)) + alpha^4 kappa (beta2^2 + eta2 - 1) (5 kappa beta1^2 + 3 beta1 + 5 eta2 kappa + 2) + zeta alpha (beta1^2 + eta1 - 1) (5 beta1^2 + 5 eta1 + 2 kappa + 3 beta2 kappa) + zeta alpha^3 (4 beta1 + eta1 + kappa^2 (4 beta2 eta2 - 4 beta2 + 4 eta2 + 4 beta2^2 + 4 beta2^3) + kappa (2 + 2 beta1 + beta2 - 4 eta1 + 2 eta2 - 4 beta1^2)) + zeta kappa alpha^3 (2 beta2^2 + 5 beta1^2 beta2^2 - beta1 beta2 + beta1 eta2 + 5 eta1 eta2 + beta1 beta2^2 + 5 beta1^2 eta2 + 5 beta2^2 eta1)} / [16 (alpha + 1)^5 (kappa + 1)^2]";
+pub const EQ24_A2_TEXT: &str = "alpha [4 beta1 (alpha - beta1) - 4 eta1 - kappa (2 - alpha) + 4 alpha eta2 kappa] / [8 (alpha + 1)^2 (kappa + 1)]";
+pub const EQ26_A2_TEXT: &str = "alpha (1 - alpha kappa) / [2 (1 + alpha)^3 (1 + kappa)]";
+pub const EQ26_A4_TEXT: &str =
+    "alpha^2 [kappa (1 - 4 alpha) + 4 + alpha] / [16 (1 + alpha)^5 (1 + kappa)]";
+/// Table 2's Delta, Delta4, Delta5, Delta6, Delta45, Delta46, Delta56, Delta456, as
+/// [`table2`] reads them.
+pub const TABLE2_TEXT: [&str; 8] = [
+    "alpha^2 [(kappa cos^2 phi + 1) J1 + kappa sin^2 phi (J1 J2 + 1) + kappa (cos^2 phi + kappa) J2]",
+    "sin^2 phi (J1 + kappa alpha^2 J2) + kappa (1 - alpha cos phi)^2 + (alpha - cos phi)^2",
+    "alpha^2 [(1 + kappa) eta1 (kappa J2 + 1) + kappa (1 - beta1)^2 ((kappa + cos^2 phi) J2 + sin^2 phi)]",
+    "alpha^2 kappa [(kappa + 1) eta2 (J1 + kappa) + (1 - beta2)^2 (J1 (kappa cos^2 phi + 1) + kappa sin^2 phi)]",
+    "(kappa + 1) (eta1 + eta2 alpha^2 kappa) + alpha^2 beta2^2 kappa^2 + kappa (alpha^2 beta2^2 + (alpha - (1 - beta1))^2 + 2 alpha (1 - beta1) (1 - cos phi)) + (alpha - (1 - beta1) cos phi)^2",
+    "(kappa + 1) (eta1 + eta2 alpha^2 kappa) + kappa^2 (1 - (1 - beta2) alpha cos phi)^2 + beta1^2 + kappa ((1 - (1 - beta2) alpha)^2 + 2 alpha (1 - beta2) (1 - cos phi) + beta1^2)",
+    "alpha^2 kappa [(kappa + 1)^2 eta1 eta2 + (kappa + 1) ((1 - beta2)^2 eta1 + kappa (1 - beta1)^2 eta2) + kappa sin^2 phi (1 - beta1)^2 (1 - beta2)^2]",
+    "(kappa + 1) (eta1 + eta2 alpha^2 kappa + beta1^2) + kappa ((1 - alpha (1 - beta2))^2 + 2 alpha (1 - cos phi) (1 - beta2)) + kappa^2 (1 - alpha (1 - beta2) cos phi)^2",
+];
+
 /// Table 1, a2.
 pub fn table1_a2(p: &Nondimensional, zeta: f64) -> f64 {
     let Nondimensional {

@@ -98,7 +98,11 @@ pub(super) fn entries() -> Vec<Entry> {
             Entry {
                 id: ids[k],
                 status: verdict(first_difference.is_none(), backs, rejects),
-                printed: format!("Table 2, {}", DETERMINANT_NAMES[k].replace('D', "Delta")),
+                printed: format!(
+                    "Table 2, {} = {} (J_i = beta_i^2 + eta_i)",
+                    DETERMINANT_NAMES[k].replace('D', "Delta"),
+                    paper::TABLE2_TEXT[k]
+                ),
                 derived: format!("generated/determinants.rs `{}`", generated_determinant(k)),
                 evidence,
             }

@@ -212,10 +212,14 @@ pub(super) fn eq24_entry() -> Entry {
     Entry {
         id: "eq24",
         status: verdict(agree, c.backs_derived(), c.rejects_printed()),
-        printed: "(24): a2 = alpha [4 beta1 (alpha - beta1) - 4 eta1 - kappa (2 - alpha) + 4 alpha eta2 kappa] / [8 (alpha + 1)^2 (kappa + 1)] (phi0 = pi, beta2 = 1/2), named the a2 of v".into(),
+        printed: format!(
+            "(24): a2 = {} (phi0 = pi, beta2 = 1/2), named the a2 of v",
+            paper::EQ24_A2_TEXT
+        ),
         derived: format!(
             "a2 of v = {}; the mean acceleration of the forward speed v1 at order eps^2, v1_a2 = {}",
-            ex::A2_BETA2_HALF_PHI0_PI_TEXT, ex::V1_A2_BETA2_HALF_PHI0_PI_TEXT
+            ex::A2_BETA2_HALF_PHI0_PI_TEXT,
+            ex::V1_A2_BETA2_HALF_PHI0_PI_TEXT
         ),
         evidence: format!(
             "against the a2 of v: {text}. Against v1_a2: {v1_text}. v1_a2 / a2 = -(1 + alpha) to {ratio_gap:.1e} relative at every point. {}",
@@ -239,7 +243,7 @@ pub(super) fn eq26_entries() -> Vec<Entry> {
     [
         (
             "eq26.a2",
-            "(26): a2 = alpha (1 - alpha kappa) / [2 (1 + alpha)^3 (1 + kappa)]",
+            format!("(26): a2 = {}", paper::EQ26_A2_TEXT),
             paper::eq26_a2 as fn(f64, f64) -> f64,
             (|c: &Coefficients| c.a2) as fn(&Coefficients) -> f64,
             format!(
@@ -250,7 +254,7 @@ pub(super) fn eq26_entries() -> Vec<Entry> {
         ),
         (
             "eq26.a4",
-            "(26): a4 = alpha^2 [kappa (1 - 4 alpha) + 4 + alpha] / [16 (1 + alpha)^5 (1 + kappa)]",
+            format!("(26): a4 = {}", paper::EQ26_A4_TEXT),
             paper::eq26_a4,
             |c: &Coefficients| c.a4,
             format!(
@@ -272,7 +276,7 @@ pub(super) fn eq26_entries() -> Vec<Entry> {
         Entry {
             id,
             status: verdict(agree, c.backs_derived(), c.rejects_printed()),
-            printed: printed.into(),
+            printed,
             derived,
             evidence: format!("Landshark (eta_i = 1, beta_i = 0), {text}."),
         }
@@ -287,7 +291,7 @@ pub(super) fn entries() -> Vec<Entry> {
     vec![
         coefficient_entry(
             "table1.a2",
-            "Table 1: a2 = alpha [(beta1^2 + eta1 + beta2 kappa) + zeta alpha (kappa beta2^2 + beta1 + eta2 kappa)] / [2 (alpha + 1)^3 (kappa + 1)]",
+            &format!("Table 1: a2 = {}", paper::TABLE1_A2_TEXT),
             paper::table1_a2,
             |c| c.a2,
             format!("a2 {}", about_both(ex::A2_PHI0_0_TEXT, ex::A2_PHI0_PI_TEXT)),
@@ -295,7 +299,7 @@ pub(super) fn entries() -> Vec<Entry> {
         ),
         coefficient_entry(
             "table1.b2",
-            "Table 1: b2 = [alpha (beta2 kappa - eta1 + 2 beta1^2 kappa + beta1^2 + 2) + zeta alpha^2 (beta1 - kappa beta2^2 + 2 kappa - eta2 kappa)] / [4 (1 - alpha zeta)^3 (kappa + 1)]",
+            &format!("Table 1: b2 = {}", paper::TABLE1_B2_TEXT),
             paper::table1_b2,
             |c| c.b2,
             format!("b2 {}", about_both(ex::B2_PHI0_0_TEXT, ex::B2_PHI0_PI_TEXT)),
@@ -303,7 +307,10 @@ pub(super) fn entries() -> Vec<Entry> {
         ),
         coefficient_entry(
             "table1.a4",
-            "Table 1: a4 (OCR-damaged; read from its unmangled lines, the mangled duplicate dropped)",
+            &format!(
+                "Table 1 (OCR-damaged; read from its unmangled lines, the mangled duplicate dropped): a4 = {}",
+                paper::TABLE1_A4_TEXT
+            ),
             paper::table1_a4,
             |c| c.a4,
             "generated/closed_forms.md (a_4 about phi0 = 0 and pi); generated/expansion.rs `a4_phi0_0`, `a4_phi0_pi`".into(),
