@@ -512,3 +512,30 @@ fn verify_passes_at_random_vehicles() {
         }
     }
 }
+
+/// `verify` reports the same friction scale as `meanacc --simulate` at each amplitude (the
+/// latter is checked against a dimensional run above).
+#[test]
+fn verify_reports_the_friction_the_motion_needs() {
+    let v = json(&[
+        "verify", "--preset", "robot", "--phi0", "pi", "--eps", "0.4,0.2", "--json",
+    ]);
+    let m = json(&[
+        "meanacc",
+        "--preset",
+        "robot",
+        "--phi0",
+        "pi",
+        "--eps",
+        "0.4,0.2",
+        "--simulate",
+        "--json",
+    ]);
+    for i in 0..2 {
+        assert_eq!(
+            v["friction_per_l1_omega2_over_g"][i], m["rows"][i]["friction_per_l1_omega2_over_g"],
+            "amplitude {i}"
+        );
+    }
+    assert!(v["friction_per_l1_omega2_over_g"][0].as_f64().unwrap() > 0.0);
+}

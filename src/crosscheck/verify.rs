@@ -13,7 +13,7 @@
 //! two amplitudes qualify the slope is null (not resolved) and does not enter the pass/fail
 //! check.
 
-use super::mean_acceleration::{SIMULATED_PERIODS, numeric_mean_acceleration};
+use super::mean_acceleration::{SIMULATED_PERIODS, friction_scale, numeric_mean_acceleration};
 use crate::asymptotics::coefficients::{Coefficients, series_sum};
 use crate::asymptotics::exact::{self, ExactError, ExactMean};
 use crate::asymptotics::reversal::Velocity;
@@ -215,6 +215,9 @@ pub struct VerifyReport {
     pub phi0_label: String,
     pub parameters: Nondimensional,
     pub definition: &'static str,
+    /// By amplitude: K of the friction coefficient mu = K l1 omega^2 / g the no-skid motion
+    /// needs over the simulated periods (full DAE; null where an axle would tip).
+    pub friction_per_l1_omega2_over_g: Vec<Option<f64>>,
 }
 
 /// `progress(k, n)` is called after each amplitude. Fails where the exact formula or the
@@ -289,6 +292,10 @@ pub fn verify(
         phi0_label: phi0.to_string(),
         parameters: *p,
         definition: crate::asymptotics::MEAN_ACCELERATION,
+        friction_per_l1_omega2_over_g: eps
+            .iter()
+            .map(|&e| friction_scale(p, phi0, e, SIMULATED_PERIODS))
+            .collect(),
     })
 }
 

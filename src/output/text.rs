@@ -162,6 +162,20 @@ pub fn verify_text(r: &crate::crosscheck::verify::VerifyReport) -> String {
         }
     }
     s += &format!(
+        "\nfriction the no-skid motion needs over the simulated periods, mu = K l1 omega^2 / g (full DAE): {}\n",
+        r.v.eps
+            .iter()
+            .zip(&r.friction_per_l1_omega2_over_g)
+            .map(|(e, k)| format!(
+                "K = {} at eps = {e}",
+                k.map_or("undefined (an axle would tip)".to_string(), |k| format!(
+                    "{k:.3e}"
+                ))
+            ))
+            .collect::<Vec<_>>()
+            .join(", ")
+    );
+    s += &format!(
         "(a slope uses the two smallest amplitudes whose error is {} times the reference's own error and in its asymptotic regime, |a_(n+4)| eps^2 <= {} |a_(n+2)|; 'not resolved' where fewer than two are)\n",
         crate::crosscheck::verify::RESOLUTION,
         crate::crosscheck::verify::REGIME
