@@ -427,3 +427,38 @@ fn reversal_statements_by_the_exact_mean_acceleration() {
     let sim = |eps: f64| numeric_mean_acceleration(&p, LANDSHARK_PHI0, eps, 10, Velocity::V);
     assert!(sim(root - 1e-4) * sim(root + 1e-4) < 0.0, "{p:?} at {root}");
 }
+
+/// The two families Table 3's Delta456 row lacks are zeros of nalgebra's determinant of the
+/// assembled matrix (not the generated closed form) at random vehicles imposed onto them, and
+/// the report finds no zero outside them and the printed row.
+#[test]
+fn delta456_families_the_print_lacks_are_singular() {
+    use twistcar::crosscheck::errata::table3::unprinted_families;
+    let families = unprinted_families();
+    assert_eq!(families.iter().filter(|f| f.determinant == 7).count(), 2);
+    let mut r = common::rng(456);
+    for family in &families {
+        for _ in 0..20 {
+            let base = common::random_nondimensional(&mut r);
+            let phi0: f64 = rand::Rng::random_range(&mut r, 0.2..2.9);
+            let (mut p, mut phi) = (base, phi0);
+            family.impose(&mut p, &mut phi, None);
+            let removed = twistcar::crosscheck::errata::removed_indices("D456");
+            let generic = numeric_minor(phi0, &base, &removed).abs();
+            let at_family = numeric_minor(phi, &p, &removed).abs();
+            assert!(
+                at_family <= 1e-12 * generic,
+                "{}: {at_family} vs {generic}",
+                family.text
+            );
+        }
+    }
+    let entry = report().iter().find(|e| e.id == "table3.D456").unwrap();
+    assert!(
+        entry
+            .evidence
+            .contains("every zero outside the printed conditions lies in a named family"),
+        "{}",
+        entry.evidence
+    );
+}

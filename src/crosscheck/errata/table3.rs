@@ -236,6 +236,41 @@ pub fn table3_conditions() -> Vec<Condition> {
     ]
 }
 
+/// Families of zeros Table 3 does not print, each a hypothesis this module tests like a printed
+/// condition (it must make the determinant vanish on generic points of the family) before it
+/// names the zeros of the search it explains.
+pub fn unprinted_families() -> Vec<Condition> {
+    use Part::Param;
+    vec![
+        Condition {
+            determinant: 7,
+            text: "Delta456 = 0: eta1 = eta2 = 0, beta1 = beta2 = 1 (both centres of mass point masses at the joint; any phi)",
+            parts: vec![
+                Param(ETA1, 0.0),
+                Param(ETA2, 0.0),
+                Param(BETA1, 1.0),
+                Param(BETA2, 1.0),
+            ],
+        },
+        Condition {
+            determinant: 7,
+            text: "Delta456 = 0: eta1 = eta2 = 0, phi = 0, l1 - b1 = l2 - b2 (folded, the centres of mass coincide)",
+            parts: vec![
+                Param(ETA1, 0.0),
+                Param(ETA2, 0.0),
+                Part::Relation {
+                    residual: |_, phi| if phi.cos() > 0.0 { phi.sin() } else { 1.0 },
+                    impose: |_, phi| *phi = 0.0,
+                },
+                Part::Relation {
+                    residual: |p, _| (1.0 - p.beta1) - p.alpha * (1.0 - p.beta2),
+                    impose: |p, _| p.beta1 = 1.0 - p.alpha * (1.0 - p.beta2),
+                },
+            ],
+        },
+    ]
+}
+
 /// |det| / (product of the column norms) of the assembled minor: 0 when singular, at most 1.
 pub fn singularity_ratio(phi: f64, p: &Nondimensional, k: usize) -> f64 {
     let removed = removed_indices(DETERMINANT_NAMES[k]);
@@ -386,12 +421,41 @@ pub fn entries() -> Vec<Entry> {
             if !extra.is_empty() {
                 evidence += &format!("; over-constrained: {}", extra.join("; "));
             }
-            if let Some((p, phi)) = unexplained.first() {
+            // the unprinted families that hold (tested like a printed condition), each with the
+            // search's zeros it explains
+            let mut rest = unexplained.clone();
+            for family in unprinted_families().iter().filter(|f| f.determinant == k) {
+                let (closed, numeric) = residual(family, None);
+                if closed > VANISHING || numeric > VANISHING {
+                    continue;
+                }
+                let (inside, outside): (Vec<_>, Vec<_>) =
+                    rest.into_iter().partition(|(p, phi)| family.holds_at(p, *phi));
+                rest = outside;
                 evidence += &format!(
-                    "; a zero no printed condition explains: {} (|Delta| / bound {:.1e})",
-                    fmt_point(p, *phi),
-                    singularity_ratio(*phi, p, k)
+                    "; a family the print lacks, {} (vanishes on generic points of it, |Delta|/scale {closed:.1e}): {} of the search's zeros{}",
+                    family.text.split_once(": ").map_or(family.text, |t| t.1),
+                    inside.len(),
+                    inside.first().map_or(String::new(), |(p, phi)| format!(
+                        ", e.g. {} (|Delta| / bound {:.1e})",
+                        fmt_point(p, *phi),
+                        singularity_ratio(*phi, p, k)
+                    ))
                 );
+            }
+            match rest.first() {
+                Some((p, phi)) => {
+                    evidence += &format!(
+                        "; {} zero(s) no printed condition or named family explains, e.g. {} (|Delta| / bound {:.1e})",
+                        rest.len(),
+                        fmt_point(p, *phi),
+                        singularity_ratio(*phi, p, k)
+                    )
+                }
+                None if !unexplained.is_empty() => {
+                    evidence += "; every zero outside the printed conditions lies in a named family"
+                }
+                None => {}
             }
             Entry {
                 id: ids[k],
