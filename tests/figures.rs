@@ -4,6 +4,7 @@
 //! file under `figures/` (the README's numbers in `summary.json` among them) is what a fresh
 //! run writes, byte for byte.
 
+mod common;
 use serde_json::Value;
 use std::path::{Path, PathBuf};
 
@@ -205,24 +206,13 @@ fn the_readme_gallery_shows_every_committed_figure() {
 /// and forward speed.
 #[test]
 fn the_vehicle_drawing_shows_the_models_geometry() {
-    use rand::{Rng, SeedableRng};
+    use rand::Rng;
     use twistcar::figures::vehicle::points;
     use twistcar::model::dynamics::{constraint_rows, forward_speed, kinetic_energy};
-    let mut r = rand::rngs::StdRng::seed_from_u64(7);
+    let mut r = common::rng(7);
     for _ in 0..20 {
-        let l1 = r.random_range(0.2..1.0);
-        let l2 = l1 * r.random_range(0.1..0.9);
-        let (m1, m2) = (r.random_range(0.5..5.0), r.random_range(0.05..3.0));
-        let p = twistcar::params::Physical {
-            l1,
-            l2,
-            b1: l1 * r.random_range(0.05..0.95),
-            b2: l2 * r.random_range(0.05..0.95),
-            m1,
-            m2,
-            j1: m1 * l1 * l1 * r.random_range(0.01..0.5),
-            j2: m2 * l2 * l2 * r.random_range(0.01..0.5),
-        };
+        let p = common::random_physical(&mut r);
+        let (m1, m2) = (p.m1, p.m2);
         let q: [f64; 4] = std::array::from_fn(|_| r.random_range(-2.0..2.0));
         let qd: [f64; 4] = std::array::from_fn(|_| r.random_range(-2.0..2.0));
         // the drawing's points at time s along q + s q', translated so that c1 = (x, y)

@@ -197,8 +197,12 @@ pub fn plot_mean_acceleration(
     simulated: &[(f64, f64)],
     marks: &[(f64, String)],
     title: &str,
-    subtitle: &str,
+    (p, phi0): (&crate::params::Nondimensional, Phi0),
 ) -> anyhow::Result<render::FigureLayout> {
+    let subtitle = format!(
+        "{}; about phi0 = {phi0}; exact: asymptotics::exact",
+        crate::output::text::parameters_line(p)
+    );
     use plot::{PALETTE, Panel, Series};
     use style::Stroke;
     let mut panel = Panel::new(title, "eps [rad]", "a_bar [l1 omega^2]");
@@ -250,7 +254,7 @@ pub fn plot_mean_acceleration(
             panel.mark(*eps, label.clone());
         }
     }
-    render::write_picture(path, (1000, 700), subtitle, |area| {
+    render::write_picture(path, (1000, 700), &subtitle, |area| {
         plot::draw(area, 1, 1, &[panel])
     })
 }

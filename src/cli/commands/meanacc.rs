@@ -111,18 +111,13 @@ fn write_plot(
             r.radius_of_convergence
         ),
     )];
-    let subtitle = format!(
-        "{}; about phi0 = {}; exact: asymptotics::exact",
-        crate::output::text::parameters_line(&o.parameters),
-        o.phi0
-    );
     crate::figures::plot_mean_acceleration(
         path,
         &curve,
         &simulated,
         &marks,
         &format!("mean acceleration of {} against the amplitude", o.velocity),
-        &subtitle,
+        (&o.parameters, o.phi0),
     )?;
     write_curve(path, &curve, &o.parameters, o.phi0, o.velocity)
 }

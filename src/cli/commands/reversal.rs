@@ -110,18 +110,13 @@ fn write_plot(
         }
     }
     marks.push((r.radius, format!("radius of convergence {:.4}", r.radius)));
-    let subtitle = format!(
-        "{}; about phi0 = {}; exact: asymptotics::exact",
-        crate::output::text::parameters_line(&o.parameters),
-        o.phi0
-    );
     crate::figures::plot_mean_acceleration(
         path,
         &curve,
         &[],
         &marks,
         &format!("where the direction of {} reverses", o.velocity),
-        &subtitle,
+        (&o.parameters, o.phi0),
     )?;
     super::meanacc::write_curve(path, &curve, &o.parameters, o.phi0, o.velocity)
 }
