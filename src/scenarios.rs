@@ -161,10 +161,18 @@ pub const SECTION5_SWEEP: (f64, f64, f64) = (0.3, 8.5, 0.05);
 
 /// Section 5's robot at steering frequency `omega` (rad/s) with the given normal-force variant.
 pub fn section5_model(omega: f64, normal_forces: Variant) -> HybridModel {
+    section5_model_about(omega, normal_forces, Preset::RobotHybrid.input().phi0)
+}
+
+/// Section 5's robot steered about `phi0` instead of the printed phi = 0 (folded).
+pub fn section5_model_about(omega: f64, normal_forces: Variant, phi0: Phi0) -> HybridModel {
     let preset = Preset::RobotHybrid;
     let p = preset.physical().expect("robot-hybrid is dimensional");
     let c = preset.contact().expect("robot-hybrid has friction values");
-    let input = preset.input();
+    let input = crate::params::Input {
+        phi0,
+        ..preset.input()
+    };
     HybridModel::new(
         Vehicle {
             p,
@@ -208,6 +216,8 @@ pub struct Section5Variant {
     /// Steady motion at omega = 6 rad/s (Figure 7) and its run.
     pub at_fig7: PeriodicReport,
     pub run_fig7: HybridRun,
+    /// The steady motion at omega = 2.5 rad/s about the straight configuration phi0 = pi.
+    pub at_fig6_straight: PeriodicReport,
     /// The branch through the motion reached from rest at the sweep's lowest frequency,
     /// followed to its highest, and the sweep's transitions against its grazing points.
     pub branch: Result<Branch, String>,
@@ -239,6 +249,10 @@ impl Section5Variant {
         let at = |w: f64| periodic::periodic_recorded(&make(w), TOLERANCES, Recording::Everything);
         let (at_fig6, run_fig6) = at(FIG6_OMEGA)?;
         let (at_fig7, run_fig7) = at(FIG7_OMEGA)?;
+        let (at_fig6_straight, _) = periodic::periodic(
+            &section5_model_about(FIG6_OMEGA, normal_forces, Phi0::Pi),
+            TOLERANCES,
+        )?;
         let branch = section5_branch(normal_forces);
         let matches = branch
             .as_ref()
@@ -251,6 +265,7 @@ impl Section5Variant {
             run_fig6,
             at_fig7,
             run_fig7,
+            at_fig6_straight,
             branch,
             matches,
         })

@@ -82,6 +82,23 @@ fn figure_sentences(s: &Value) -> Vec<String> {
             "the front skids for {:.0}% of the period",
             f(&v["front_skid_percent_fig6"])
         ),
+        {
+            let straight = &v["straight_fig6"];
+            assert_eq!(
+                straight["converged"], true,
+                "the README quotes a steady motion"
+            );
+            let s = f(&straight["distance_per_cycle"]);
+            format!(
+                "About the straight configuration the same robot at omega = 2.5 rad/s (vector variant) turns through Delta theta = {:.1} deg per period against {:.1} deg about phi = 0, and moves S = {:.3} m per cycle against {:.3} m{}; no axle skids for {:.0}% of its period.",
+                f(&straight["delta_theta_deg"]),
+                f(&v["delta_theta_deg_fig6"]),
+                s,
+                f(&v["distance_per_cycle_fig6"]),
+                if s < 0.0 { " (backwards)" } else { "" },
+                f(&straight["no_skid_percent"])
+            )
+        },
         format!(
             "negative (the wheel would lift) for {:.0}% (vector) and {:.0}% (printed) of the period",
             f(&v["lifted_percent"]),

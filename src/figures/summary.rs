@@ -29,6 +29,14 @@ fn variant(v: &Section5Variant) -> Value {
         "delta_theta_deg_fig6": f6.delta_theta_deg,
         "delta_theta_deg_fig7": v.at_fig7.delta_theta_deg,
         "front_skid_percent_fig6": 100.0 * f6.fraction.front_skid,
+        "distance_per_cycle_fig6": f6.distance_per_cycle,
+        // the same input about the straight configuration phi0 = pi
+        "straight_fig6": {
+            "delta_theta_deg": v.at_fig6_straight.delta_theta_deg,
+            "distance_per_cycle": v.at_fig6_straight.distance_per_cycle,
+            "no_skid_percent": 100.0 * v.at_fig6_straight.fraction.no_skid,
+            "converged": v.at_fig6_straight.converged,
+        },
         "rear_skids_fig6": f6.fraction.rear_skid + f6.fraction.both_skid > 0.0,
         "front_always_skids_fig7": v.at_fig7.fraction.no_skid + v.at_fig7.fraction.rear_skid == 0.0,
         "lifted_percent": 100.0 * f6.lifted_fraction,
