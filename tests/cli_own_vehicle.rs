@@ -94,11 +94,16 @@ fn series_roots_beyond_the_radius_are_marked_meaningless() {
         marked > 0,
         "no case had a root beyond the radius: the test checks nothing"
     );
+    // the text says so for the robot's v1 about 0, whose eps0 lies beyond the radius (JSON)
+    let c = json(&["coeffs", "--preset", "robot", "--phi0", "0", "--json"]);
+    let eps0 = c["v1_eps0"].as_f64().unwrap();
+    assert!(eps0 > c["radius_of_convergence"].as_f64().unwrap(), "{c}");
     let text = twistcar(&["coeffs", "--preset", "robot", "--phi0", "0"]);
     let text = String::from_utf8_lossy(&text.stdout);
     assert!(
-        text.contains("v1 changes sign at eps0 = 1.809828: MEANINGLESS, beyond the series' radius")
-            && text.contains("`twistcar reversal`"),
+        text.contains(&format!(
+            "v1 changes sign at eps0 = {eps0:.6}: MEANINGLESS, beyond the series' radius"
+        )) && text.contains("`twistcar reversal`"),
         "{text}"
     );
 }

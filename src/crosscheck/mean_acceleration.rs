@@ -104,7 +104,8 @@ pub fn numeric_mean_acceleration(
 /// in units of l1 omega^2 / g: K such that mu = K l1 omega^2 / g for the vehicle of link length
 /// l1 steered at omega (the constraint forces scale with m1 l1 omega^2, the normal forces with
 /// m1 g). From the full DAE over the same periods on the vehicle with l1 = 1 m, m1 = 1 kg,
-/// omega = 1 rad/s, g = 1 m/s^2, sampled 200 times a period; None if an axle would tip.
+/// omega = 1 rad/s, g = 1 m/s^2, sampled 200 times a period; None if an axle would tip or
+/// the DAE run fails.
 pub fn friction_scale(p: &Nondimensional, phi0: Phi0, eps: f64, periods: usize) -> Option<f64> {
     use crate::simulation::noskid::{self, Vehicle};
     let vehicle = Vehicle {

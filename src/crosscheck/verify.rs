@@ -216,7 +216,7 @@ pub struct VerifyReport {
     pub parameters: Nondimensional,
     pub definition: &'static str,
     /// By amplitude: K of the friction coefficient mu = K l1 omega^2 / g the no-skid motion
-    /// needs over the simulated periods (full DAE; null where an axle would tip).
+    /// needs over the simulated periods (full DAE; null where an axle would tip or the run failed).
     pub friction_per_l1_omega2_over_g: Vec<Option<f64>>,
 }
 
@@ -233,14 +233,7 @@ pub fn verify(
     // a8 and, for the regime of each truncation error, the coefficients to a12
     let higher_v = exact::series_coefficients(p, phi0, Velocity::V, 12)?;
     let higher_v1 = exact::series_coefficients(p, phi0, Velocity::V1, 12)?;
-    let a8 = |velocity| -> Result<f64, ExactError> {
-        let s = if velocity == Velocity::V {
-            &higher_v
-        } else {
-            &higher_v1
-        };
-        Ok(s.terms[3].1)
-    };
+    let a8 = |s: &exact::SeriesCoefficients| s.terms[3].1;
     let closed = "closed form";
     let cauchy = "Cauchy integral of the exact formula (no closed form)";
     let (mut abar, mut abar1, mut exact_v, mut exact_v1) = (vec![], vec![], vec![], vec![]);
@@ -272,7 +265,7 @@ pub fn verify(
                 (c.a2, closed),
                 (c.a4, closed),
                 (c.a6, closed),
-                (a8(Velocity::V)?, cauchy),
+                (a8(&higher_v), cauchy),
             ],
             &higher_v,
         ),
@@ -284,7 +277,7 @@ pub fn verify(
                 (c.v1_a2, closed),
                 (c.v1_a4, closed),
                 (c.v1_a6, closed),
-                (a8(Velocity::V1)?, cauchy),
+                (a8(&higher_v1), cauchy),
             ],
             &higher_v1,
         ),

@@ -46,7 +46,10 @@ pub fn write_all(
         let paper = (|| -> anyhow::Result<Output> {
             let mut out = Output::new(dir, formats);
             let robot = Preset::Robot.physical().expect("the robot is dimensional");
-            let half_track = Preset::RobotHybrid.contact().map_or(0.05, |c| c.d);
+            let half_track = Preset::RobotHybrid
+                .contact()
+                .expect("robot-hybrid has its contact")
+                .d;
             vehicle::vehicle_drawing(&mut out, &robot, half_track)?;
             out.json("errata.json", &results.errata)?;
             out.text(

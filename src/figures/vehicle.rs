@@ -195,20 +195,15 @@ fn draw(
         label(&name, plus(mid, s, 0.4), 14.0, &GREY)?;
     }
     // e1 and e2, the steering angle phi between them at the joint, and the sign of v1
-    arrow(v.p1, v.e1, 0.08, PALETTE[0])?;
-    label(
-        "e1",
-        plus(plus(v.p1, v.e1, 0.06), perp(v.e1), 0.025),
-        15.0,
-        &PALETTE[0],
-    )?;
-    arrow(v.p2, v.e2, 0.08, PALETTE[0])?;
-    label(
-        "e2",
-        plus(plus(v.p2, v.e2, 0.06), perp(v.e2), 0.025),
-        15.0,
-        &PALETTE[0],
-    )?;
+    for (axle, e, name) in [(v.p1, v.e1, "e1"), (v.p2, v.e2, "e2")] {
+        arrow(axle, e, 0.08, PALETTE[0])?;
+        label(
+            name,
+            plus(plus(axle, e, 0.06), perp(e), 0.025),
+            15.0,
+            &PALETTE[0],
+        )?;
+    }
     arrow(v.joint, v.e1, 0.07, PALETTE[2])?;
     arrow(v.joint, v.e2, 0.07, PALETTE[2])?;
     area.draw(&PathElement::new(

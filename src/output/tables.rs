@@ -271,6 +271,23 @@ pub fn branch<'a>(
     )
 }
 
+/// A [`MeanAccelerationCurve`](crate::results::series::MeanAccelerationCurve) by row index
+/// (`meanacc --plot`, `reversal --plot`): eps, exact, then one column per series order.
+pub fn mean_acceleration_curve(
+    curve: &crate::results::series::MeanAccelerationCurve,
+) -> Table<'_, usize> {
+    const UNIT: &str = "l1 omega^2 (mean acceleration, nondimensional)";
+    let mut table = Table::new()
+        .column("eps", "rad", |&i: &usize| curve.eps[i])
+        .column("exact", UNIT, |&i: &usize| curve.exact[i]);
+    for (k, (order, _)) in curve.series.iter().enumerate() {
+        table = table.column(format!("order{order}"), UNIT, move |&i: &usize| {
+            curve.series[k].1[i]
+        });
+    }
+    table
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -168,9 +168,10 @@ pub fn verify_text(r: &crate::crosscheck::verify::VerifyReport) -> String {
             .zip(&r.friction_per_l1_omega2_over_g)
             .map(|(e, k)| format!(
                 "K = {} at eps = {e}",
-                k.map_or("undefined (an axle would tip)".to_string(), |k| format!(
-                    "{k:.3e}"
-                ))
+                k.map_or(
+                    "undefined (an axle would tip or the run failed)".to_string(),
+                    |k| format!("{k:.3e}")
+                )
             ))
             .collect::<Vec<_>>()
             .join(", ")

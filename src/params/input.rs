@@ -64,9 +64,9 @@ impl std::str::FromStr for Phi0 {
 }
 
 /// An angle in rad: a number, pi, pi/N or N*pi, each with an optional minus sign, or a number
-/// of degrees with the suffix `deg` (`180deg`); `folded` is 0 and `straight` is pi (phi is the
-/// angle between link 1's direction and link 2's reversed: at 0 the links lie folded over each
-/// other, at pi in a straight line).
+/// of degrees with the suffix `deg` (`180deg`); `folded` is 0 and `straight` is pi (phi turns
+/// e1 into e2, both pointing towards the joint: at 0 the links lie folded over each other, at
+/// pi in a straight line).
 pub fn parse_angle(s: &str) -> Result<f64, String> {
     let t = s.trim().to_ascii_lowercase();
     let pi = std::f64::consts::PI;

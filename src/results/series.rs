@@ -75,10 +75,10 @@ pub fn radius_verdict(radius: f64, ratio_test: Option<f64>, coefficients: &[Term
             coefficients.len()
         ),
         Some(r) if (r - radius).abs() <= 0.1 * radius => format!(
-            "the ratio test ({r:.6}) agrees with the nearest singular angle ({radius:.6}) within 10%"
+            "the ratio test ({r:.6}) agrees with the distance to the nearest zero of w_v^T M_b w_v ({radius:.6}) within 10%"
         ),
         Some(r) => format!(
-            "use {radius:.6}, the distance to the nearest singular angle (exact); the ratio test's {r:.6} rests on finitely many coefficients ({resolved} of {} resolved) and approaches the radius only as the order grows{}",
+            "use {radius:.6}, the distance to the nearest zero of w_v^T M_b w_v (computed, not estimated); the ratio test's {r:.6} rests on finitely many coefficients ({resolved} of {} resolved) and approaches the radius only as the order grows{}",
             coefficients.len(),
             if r > radius {
                 " (a larger value can also mean that this singularity is weak or cancels in the mean)"
@@ -232,7 +232,7 @@ pub struct MeanAccelerationRow {
     pub beyond_radius: bool,
     pub simulated: Option<f64>,
     /// With the simulation: K of the friction coefficient the no-skid motion needs over the
-    /// same periods, mu = K l1 omega^2 / g (null where an axle would tip).
+    /// same periods, mu = K l1 omega^2 / g (null where an axle would tip or the run failed).
     pub friction_per_l1_omega2_over_g: Option<f64>,
 }
 
@@ -442,19 +442,5 @@ impl MeanAccelerationCurve {
             })
             .collect();
         Ok(MeanAccelerationCurve { eps, exact, series })
-    }
-
-    /// The CSV of the curve: eps, exact, then one column per order.
-    pub fn table(&self) -> crate::csv::Table<'_, usize> {
-        const UNIT: &str = "l1 omega^2 (mean acceleration, nondimensional)";
-        let mut table = crate::csv::Table::new()
-            .column("eps", "rad", |&i: &usize| self.eps[i])
-            .column("exact", UNIT, |&i: &usize| self.exact[i]);
-        for (k, (order, _)) in self.series.iter().enumerate() {
-            table = table.column(format!("order{order}"), UNIT, move |&i: &usize| {
-                self.series[k].1[i]
-            });
-        }
-        table
     }
 }

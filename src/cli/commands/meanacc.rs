@@ -43,7 +43,7 @@ pub fn run(o: MeanaccOptions) -> anyhow::Result<()> {
         "error",
         orders.join(" "),
         if o.simulate {
-            "      simulated  mu needed"
+            "      simulated  friction K"
         } else {
             ""
         }
@@ -63,7 +63,7 @@ pub fn run(o: MeanaccOptions) -> anyhow::Result<()> {
             row.simulated.map_or(String::new(), |s| format!(
                 " {s:>14.6e} {:>10}",
                 row.friction_per_l1_omega2_over_g
-                    .map_or("tips".to_string(), |k| format!("{k:.3e}"))
+                    .map_or("undefined".to_string(), |k| format!("{k:.3e}"))
             )),
             if row.beyond_radius {
                 format!(
@@ -77,7 +77,7 @@ pub fn run(o: MeanaccOptions) -> anyhow::Result<()> {
     }
     if o.simulate {
         println!(
-            "mu needed: K of the friction coefficient mu = K l1 omega^2 / g that the no-skid motion needs over the simulated periods (from the full DAE); wheels whose friction coefficient is below mu would skid"
+            "friction K: the no-skid motion needs the friction coefficient mu = K l1 omega^2 / g over the simulated periods (from the full DAE; undefined where an axle would tip or the run failed); wheels whose friction coefficient is below mu would skid"
         );
     }
     Ok(())
@@ -119,30 +119,5 @@ fn write_plot(
         &format!("mean acceleration of {} against the amplitude", o.velocity),
         (&o.parameters, o.phi0),
     )?;
-    write_curve(path, &curve, &o.parameters, o.phi0, o.velocity)
-}
-
-/// `<stem>.csv` beside a picture of `curve`, with its sidecar.
-pub fn write_curve(
-    picture: &std::path::Path,
-    curve: &crate::results::series::MeanAccelerationCurve,
-    p: &crate::params::Nondimensional,
-    phi0: crate::params::Phi0,
-    velocity: crate::asymptotics::reversal::Velocity,
-) -> anyhow::Result<()> {
-    let rows: Vec<usize> = (0..curve.eps.len()).collect();
-    crate::output::files::write_table(
-        &picture.with_extension("csv"),
-        &curve.table(),
-        &rows,
-        crate::output::files::Header::Written,
-        serde_json::json!({
-            "parameters": p,
-            "phi0": phi0.radians(),
-            "phi0_label": phi0.to_string(),
-            "velocity": velocity,
-            "exact": "asymptotics::exact",
-            "series": "the Taylor coefficients of the exact mean acceleration (Cauchy integral), summed to each order",
-        }),
-    )
+    super::write_curve(path, &curve, &o.parameters, o.phi0, o.velocity)
 }

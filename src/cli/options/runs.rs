@@ -176,7 +176,7 @@ impl TryFrom<&SweepArgs> for SweepOptions {
         let (count, flag) = match a.count {
             Some(n) => (n as f64, "count"),
             None => (
-                ((omega_max - omega_min) / step + 1e-6).floor() + 1.0,
+                crate::simulation::sweep::frequency_count(omega_min, omega_max, step),
                 "step",
             ),
         };

@@ -28,11 +28,17 @@ use crate::parallel::parallel_map;
 /// are written with (0.3 + 11 x 0.05 is 0.85, not 0.8500000000000001): the value simulated is
 /// the value written.
 pub fn frequencies(min: f64, max: f64, step: f64) -> Vec<f64> {
-    let n = ((max - min) / step + 1e-6).floor() as usize;
+    let n = frequency_count(min, max, step) as usize - 1;
     let decimals = decimals_of(min).max(decimals_of(step));
     (0..=n)
         .map(|i| tidy(min + step * i as f64, decimals).min(max))
         .collect()
+}
+
+/// How many frequencies [`frequencies`] makes, as a float so that a typo in the step can be
+/// refused before anything is allocated.
+pub fn frequency_count(min: f64, max: f64, step: f64) -> f64 {
+    ((max - min) / step + 1e-6).floor() + 1.0
 }
 
 /// `count` frequencies from min to max, both included, evenly spaced, each rounded to 12
