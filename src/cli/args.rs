@@ -29,6 +29,10 @@ pub enum Command {
         /// from the exact formula (even N, 2..40).
         #[arg(long)]
         order: Option<usize>,
+        /// Print a2, a4, a6 of v and v1 as LaTeX instead: each the derived closed form in an
+        /// `aligned` block of ~80-character lines, then its value at this vehicle.
+        #[arg(long, conflicts_with_all = ["json", "order"])]
+        latex: bool,
         /// Print one JSON object instead of text.
         #[arg(long)]
         json: bool,

@@ -123,6 +123,10 @@ pub enum Dialect {
 pub struct Display<'a> {
     pub dialect: Dialect,
     pub rename: &'a dyn Fn(&str) -> String,
+    /// LaTeX for line breaking ([`latex_lines`]): a polynomial factor longer than this many
+    /// characters leaves the fraction and follows it as `\bigl(..\bigr)^{e}`, where it can be
+    /// broken at its signs; shorter ones stay in the fraction.
+    pub long_factor: Option<usize>,
 }
 
 impl Display<'_> {
@@ -305,6 +309,20 @@ impl Display<'_> {
             .collect();
         symbols.sort_by_key(|(n, _)| rank(n));
         polys.sort_by_key(|(_, e)| *e < 0);
+        // factors too long for one line follow the fraction, where a line break may split them
+        let mut trailing = vec![];
+        if let Some(limit) = self.long_factor {
+            polys.retain(|(text, e)| {
+                let keep = text.len() <= limit;
+                if !keep {
+                    trailing.push(match e {
+                        1 => format!("\\bigl({text}\\bigr)"),
+                        e => format!("\\bigl({text}\\bigr)^{{{e}}}"),
+                    });
+                }
+                keep
+            });
+        }
         let mut numerator = vec![];
         let mut denominator = vec![];
         if num_c != "1" {
@@ -323,7 +341,10 @@ impl Display<'_> {
         let denominator_factors = polys.iter().filter(|(_, e)| *e < 0).count();
         for (text, e) in &polys {
             if *e > 0 {
-                let alone = numerator.is_empty() && numerator_factors == 1 && *e == 1;
+                let alone = numerator.is_empty()
+                    && numerator_factors == 1
+                    && *e == 1
+                    && trailing.is_empty();
                 numerator.push(if alone && self.latex() {
                     text.clone()
                 } else {
@@ -338,17 +359,24 @@ impl Display<'_> {
                 });
             }
         }
+        let sign = if neg { "-" } else { "" };
+        if numerator.is_empty() && denominator.is_empty() && !trailing.is_empty() {
+            return format!("{sign}{}", trailing.join(" "));
+        }
         let numerator = if numerator.is_empty() {
             "1".to_string()
         } else {
             numerator.join(self.times())
         };
-        let sign = if neg { "-" } else { "" };
-        match (denominator.is_empty(), self.latex()) {
+        let head = match (denominator.is_empty(), self.latex()) {
             (true, _) => format!("{sign}{numerator}"),
             (false, true) => format!("{sign}\\frac{{{numerator}}}{{{}}}", denominator.join(" ")),
             (false, false) => format!("{sign}{numerator} / ({})", denominator.join(" * ")),
-        }
+        };
+        std::iter::once(head)
+            .chain(trailing)
+            .collect::<Vec<_>>()
+            .join(" ")
     }
 
     /// Whether the first printed term of the polynomial is negative.
@@ -381,8 +409,83 @@ pub fn latex(a: &Atom) -> String {
     Display {
         dialect: Dialect::Latex,
         rename: &|n| n.to_string(),
+        long_factor: None,
     }
     .render(a)
+}
+
+/// Source characters per line of a broken formula: about one column of a two-column page.
+pub const LINE_WIDTH: usize = 80;
+
+/// LaTeX of `a` in lines of about [`LINE_WIDTH`] source characters, for an `aligned` or
+/// `align*` block: the continuation lines start with their sign (`+ ...`, `- ...`). One line if
+/// [`latex`] fits; otherwise the polynomial factors longer than half a line follow the fraction
+/// in `\bigl(..\bigr)` (which, unlike `\left(..\right)`, may open and close on different
+/// lines) and the text is broken before a sign outside any `{..}` and `\left..\right`.
+/// `tests/closed_forms_tex.rs` parses the lines back and evaluates them against the emitted code.
+pub fn latex_lines(a: &Atom) -> Vec<String> {
+    latex_lines_within(a, LINE_WIDTH)
+}
+
+/// [`latex_lines`] for lines of `width` characters (less, where the caller adds to a line).
+pub fn latex_lines_within(a: &Atom, width: usize) -> Vec<String> {
+    let one = latex(a);
+    if one.len() <= width {
+        return vec![one];
+    }
+    let long = Display {
+        dialect: Dialect::Latex,
+        rename: &|n| n.to_string(),
+        long_factor: Some(width / 2),
+    }
+    .render(a);
+    break_lines(&long, width)
+}
+
+/// Splits `text` before ` + ` and ` - ` at brace depth 0 and outside `\\left..\\right`, each
+/// line within `width` where a break allows: of the breaks in the line's second half, the one
+/// at the fewest open parentheses (then the last), so that `(1 + 5 \\kappa)` stays whole.
+pub fn break_lines(text: &str, width: usize) -> Vec<String> {
+    let bytes = text.as_bytes();
+    // (position, open parentheses there)
+    let mut breaks = vec![];
+    let (mut braces, mut delimiters, mut parentheses) = (0i32, 0i32, 0i32);
+    for i in 0..bytes.len() {
+        match bytes[i] {
+            b'{' => braces += 1,
+            b'}' => braces -= 1,
+            b'(' => parentheses += 1,
+            b')' => parentheses -= 1,
+            b'\\' if text[i..].starts_with("\\left") => delimiters += 1,
+            b'\\' if text[i..].starts_with("\\right") => delimiters -= 1,
+            b' ' if braces == 0
+                && delimiters == 0
+                && i > 0
+                && (text[i..].starts_with(" + ") || text[i..].starts_with(" - ")) =>
+            {
+                breaks.push((i, parentheses))
+            }
+            _ => {}
+        }
+    }
+    let mut lines = vec![];
+    let mut start = 0;
+    while text.len() - start > width {
+        let after: Vec<(usize, i32)> = breaks.iter().copied().filter(|b| b.0 > start).collect();
+        let Some(&first) = after.first() else { break };
+        let fitting = after.iter().filter(|b| b.0 - start <= width);
+        let cut = fitting
+            .clone()
+            .filter(|b| b.0 - start >= width / 2)
+            .min_by_key(|b| (b.1, std::cmp::Reverse(b.0)))
+            .or_else(|| fitting.clone().next_back())
+            .unwrap_or(&first)
+            .0;
+        lines.push(text[start..cut].to_string());
+        start = cut + 1;
+    }
+    lines.push(text[start..].to_string());
+    lines
 }
 
 /// Plain text of `a` with the symbols' own names, checked: Symbolica parses it back to `a`.
@@ -390,6 +493,7 @@ pub fn checked_plain(a: &Atom) -> String {
     let text = Display {
         dialect: Dialect::Plain,
         rename: &|n| n.to_string(),
+        long_factor: None,
     }
     .render(a);
     let back = symbolica::try_parse!(text.as_str())

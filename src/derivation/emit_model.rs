@@ -129,11 +129,12 @@ fn readable(a: &Atom) -> String {
     Display {
         dialect: Dialect::Plain,
         rename: &rename,
+        long_factor: None,
     }
     .render(a)
 }
 
-pub(super) fn emit_reduced(red: &reduction::Reduction, md: &mut MarkdownFile) -> String {
+pub(super) fn emit_reduced(red: &reduction::Reduction, doc: &mut ClosedForms) -> String {
     let mut f = RustFile::new(
         "Nondimensional body-frame model (theta = 0) and the reduced ODE v' = F(v, phi, phi', phi'').",
     );
@@ -262,23 +263,25 @@ pub(super) fn emit_reduced(red: &reduction::Reduction, md: &mut MarkdownFile) ->
         "forward_speed_per_v_at(cphi, sphi, p)",
     );
 
-    md.heading(2, "Reduction (eqs 13-16)");
-    for (name, w) in [("w_u", &red.w_u), ("w_v", &red.w_v)] {
-        let entries: Vec<String> = w.iter().map(|e| latex(&factor_for_display(e))).collect();
-        md.equation(
+    doc.heading(2, "Reduction (eqs 13-16)");
+    for (column, (name, w)) in [("w_u", &red.w_u), ("w_v", &red.w_v)]
+        .into_iter()
+        .enumerate()
+    {
+        let entries: Vec<Atom> = w.iter().map(factor_for_display).collect();
+        doc.vector(
             &format!("\\mathbf{{{name}}}"),
-            &format!(
-                "\\begin{{pmatrix}} {} \\end{{pmatrix}}",
-                entries.join(" \\\\ ")
-            ),
+            &entries,
+            &format!("null_space column={column}"),
         );
     }
-    md.equation("g(\\phi)", &latex(&red.g));
-    md.paragraph("$F = f_1(\\phi)\\,\\ddot\\phi + f_2(\\phi)\\,\\dot\\phi^2 + f_3(\\phi)\\,\\dot\\phi\\, v$ (eq 16), with");
+    doc.equation("g(\\phi)", &red.g, "g");
+    doc.paragraph("$F = f_1(\\phi)\\,\\ddot\\phi + f_2(\\phi)\\,\\dot\\phi^2 + f_3(\\phi)\\,\\dot\\phi\\, v$ (eq 16), with");
     for (k, fk) in red.f123.iter().enumerate() {
-        md.equation(
+        doc.equation(
             &format!("f_{}(\\phi)", k + 1),
-            &latex(&factor_for_display(fk)),
+            &factor_for_display(fk),
+            &format!("f{}", k + 1),
         );
     }
     f.finish()

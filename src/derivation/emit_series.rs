@@ -11,34 +11,79 @@ fn wave_name(w: Wave) -> &'static str {
     }
 }
 
+/// The time factor of a Fourier term: `\\, t^{2}\\, \\sin(2t)`.
+fn time_factor(t: &fourier::Term) -> String {
+    let time = match t.t_power {
+        0 => String::new(),
+        1 => "\\, t".into(),
+        p => format!("\\, t^{{{p}}}"),
+    };
+    let wave = match (t.harmonic, t.wave) {
+        (0, _) => String::new(),
+        (1, w) => format!("\\, \\{}(t)", wave_name(w).to_lowercase()),
+        (n, w) => format!("\\, \\{}({n}t)", wave_name(w).to_lowercase()),
+    };
+    format!("{time}{wave}")
+}
+
 fn fourier_latex(fp: &FourierPoly) -> String {
     let parts: Vec<String> = fp
         .terms
         .iter()
         .map(|(t, c)| {
-            let time = match t.t_power {
-                0 => String::new(),
-                1 => "\\, t".into(),
-                p => format!("\\, t^{{{p}}}"),
-            };
-            let wave = match (t.harmonic, t.wave) {
-                (0, _) => String::new(),
-                (1, w) => format!("\\, \\{}(t)", wave_name(w).to_lowercase()),
-                (n, w) => format!("\\, \\{}({n}t)", wave_name(w).to_lowercase()),
-            };
             format!(
-                "\\left({}\\right){time}{wave}",
-                latex(&factor_for_display(c))
+                "\\left({}\\right){}",
+                latex(&factor_for_display(c)),
+                time_factor(t)
             )
         })
         .collect();
     parts.join("\n + ")
 }
 
+/// The coefficients `coeffs --latex` prints, besides a6 and v1_a6.
+const LATEX_FOR_CLI: [&str; 4] = ["a2", "a4", "v1_a2", "v1_a4"];
+
+/// `<NAME>_LATEX`: the lines of [`latex_lines`] for `coeffs --latex`.
+fn emit_latex_lines(f: &mut RustFile, name: &str, shown: &Atom) {
+    f.append_raw(&format!(
+        "/// `{name}` as LaTeX lines of about {} characters (continuations start with their sign).\npub const {}_LATEX: &[&str] = &{:?};\n",
+        display::LINE_WIDTH,
+        name.to_uppercase(),
+        latex_lines(shown)
+    ));
+}
+
+/// `name=value ...` of a substitution, for an `% eval:` comment.
+fn substitution_text(rules: &[(Atom, Atom)]) -> String {
+    let parts: Vec<String> = rules
+        .iter()
+        .map(|(k, v)| format!("{}={v}", plain(k)))
+        .collect();
+    parts.join(" ")
+}
+
+/// The LaTeX lines of a Fourier polynomial: each term's coefficient in `\bigl[..\bigr]`, broken
+/// by [`latex_lines`], and the term's time factor after it.
+fn fourier_lines(fp: &FourierPoly) -> Vec<String> {
+    let mut lines = vec![];
+    for (i, (t, c)) in fp.terms.iter().enumerate() {
+        // room for the bracket and the time factor the first and last lines get
+        let width = display::LINE_WIDTH - 24;
+        let mut coefficient = display::latex_lines_within(&factor_for_display(c), width);
+        let sign = if i == 0 { "" } else { "+ " };
+        coefficient[0] = format!("{sign}\\bigl[{}", coefficient[0]);
+        let last = coefficient.len() - 1;
+        coefficient[last] = format!("{}\\bigr]{}", coefficient[last], time_factor(t));
+        lines.extend(coefficient);
+    }
+    lines
+}
+
 pub(super) fn emit_expansion(
     expansions: &[Expansion],
     averaged: &[averaged::Averaged],
-    md: &mut MarkdownFile,
+    doc: &mut ClosedForms,
 ) -> String {
     let mut f = RustFile::new(
         "Perturbation expansion of Section 3.2: phi = phi0 + eps sin t from rest, v = eps^2 v2 + eps^4 v4.",
@@ -47,11 +92,11 @@ pub(super) fn emit_expansion(
         "use crate::params::Nondimensional;\nuse crate::model::series::{FourierTerm, Wave};\n",
     );
     let args = "p: &Nondimensional";
-    md.heading(2, "Perturbation expansion (Section 3.2)");
+    doc.heading(2, "Perturbation expansion (Section 3.2)");
     for (e, avg) in expansions.iter().zip(averaged) {
         let at = e.phi0.name();
         let label = if at == "pi" { "\\pi" } else { "0" };
-        md.heading(3, &format!("About $\\phi_0 = {label}$"));
+        doc.heading(3, &format!("About $\\phi_0 = {label}$"));
         let named = [
             (
                 "a2",
@@ -95,7 +140,10 @@ pub(super) fn emit_expansion(
                     plain(&shown)
                 ));
             }
-            md.equation(tex, &latex(&shown));
+            if LATEX_FOR_CLI.contains(name) {
+                emit_latex_lines(&mut f, &format!("{name}_phi0_{at}"), &shown);
+            }
+            doc.equation(tex, &shown, &format!("{name}_phi0_{at}"));
         }
         let mut sixth = vec![];
         for (name, value, what) in [
@@ -106,12 +154,13 @@ pub(super) fn emit_expansion(
             f.append_computed(
                 &format!("{name} about phi0 = {at}: the mean acceleration of {what} at order eps^6, from the averaged formula <e^-G q> <e^G> expanded in eps (src/derivation/averaged.rs; its a2, a4 equal the time-domain ones).\nNondimensional (eq 10); too long for closed_forms.md, whose family forms are shorter."),
                 &format!("{name}_phi0_{at}"), args, "f64", NONDIM, std::slice::from_ref(&shown), |o| o[0].clone());
+            emit_latex_lines(&mut f, &format!("{name}_phi0_{at}"), &shown);
             sixth.push(format!(
                 "`{name}_phi0_{at}` ({} characters)",
                 plain(&shown).len()
             ));
         }
-        md.paragraph(&format!(
+        doc.paragraph(&format!(
             "$a_6$ and $a_6^{{(v_1)}}$ are in `generated/expansion.rs`: {} of plain text, too long \
              to read; the Landshark and point-mass families below are short.",
             sixth.join(" and ")
@@ -138,22 +187,24 @@ pub(super) fn emit_expansion(
                 &format!("Every term of {name}(t) about phi0 = {at} (Section 3.2): sum of coeff t^t_power cos|sin(harmonic t)."),
                 &format!("{name}_terms_phi0_{at}"), args, &format!("[FourierTerm; {}]", fp.terms.len()), NONDIM,
                 &coefficients, terms);
-            md.paragraph(&format!("All terms of ${name}(t)$:"));
-            md.equation(
+            doc.paragraph(&format!("All terms of ${name}(t)$:"));
+            doc.equation_lines(
                 &format!("{}_{{{}}}(t)", &name[..1], &name[1..]),
                 &fourier_latex(fp),
+                &fourier_lines(fp),
+                &format!("{name}_terms_phi0_{at}"),
             );
         }
     }
-    emit_specialisations(&expansions[1], &mut f, md);
-    emit_families(averaged, md);
+    emit_specialisations(&expansions[1], &mut f, doc);
+    emit_families(averaged, doc);
     f.finish()
 }
 
 /// The mean acceleration to eps^6 for the Landshark (eta_i = 1, beta_i = 0, eq 26) and the
 /// point mass (eta1 = kappa = 0, Section 1.2.1), about both expansion points: the extension of
 /// eq (26) and of Table 1.
-fn emit_families(averaged: &[averaged::Averaged], md: &mut MarkdownFile) {
+fn emit_families(averaged: &[averaged::Averaged], doc: &mut ClosedForms) {
     let n = symbols::Symbols::new().nondim;
     let var = |s: Symbol| Atom::var(s);
     let families = [
@@ -176,11 +227,11 @@ fn emit_families(averaged: &[averaged::Averaged], md: &mut MarkdownFile) {
             ],
         ),
     ];
-    md.heading(
+    doc.heading(
         3,
         "Mean acceleration to $\\varepsilon^6$ for two families (extends eq 26 and Table 1)",
     );
-    md.paragraph(
+    doc.paragraph(
         "From the averaged formula $\\bar a = \\langle e^{-G} q\\rangle \\langle e^{G}\\rangle$ \
          expanded in $\\varepsilon$ (src/derivation/averaged.rs); $\\bar a = a_2 \\varepsilon^2 + \
          a_4 \\varepsilon^4 + a_6 \\varepsilon^6 + O(\\varepsilon^8)$.",
@@ -188,13 +239,19 @@ fn emit_families(averaged: &[averaged::Averaged], md: &mut MarkdownFile) {
     for (family, condition, rules) in &families {
         for a in averaged {
             let at = if a.phi0.name() == "pi" { "\\pi" } else { "0" };
-            md.paragraph(&format!(
+            doc.paragraph(&format!(
                 "{family} (${condition}$), about $\\phi_0 = {at}$:"
             ));
-            for (series, sup) in [(&a.v, ""), (&a.v1, "^{(v_1)}")] {
+            for (series, sup, function) in [(&a.v, "", "a"), (&a.v1, "^{(v_1)}", "v1_a")] {
                 for (k, value) in series.iter().enumerate() {
                     let shown = factor_for_display(&algebra::substitute(value, rules));
-                    md.equation(&format!("a_{}{sup}", 2 * k + 2), &latex(&shown));
+                    let eval = format!(
+                        "{function}{}_phi0_{} {}",
+                        2 * k + 2,
+                        a.phi0.name(),
+                        substitution_text(rules)
+                    );
+                    doc.equation(&format!("a_{}{sup}", 2 * k + 2), &shown, &eval);
                 }
             }
         }
@@ -203,7 +260,7 @@ fn emit_families(averaged: &[averaged::Averaged], md: &mut MarkdownFile) {
 
 /// The special cases the paper prints separately, about phi0 = pi: eq (24) (beta2 = 1/2) and
 /// eq (26) (the Landshark, eta_i = 1, beta_i = 0), as functions and as plain-text formulas.
-fn emit_specialisations(about_pi: &Expansion, f: &mut RustFile, md: &mut MarkdownFile) {
+fn emit_specialisations(about_pi: &Expansion, f: &mut RustFile, doc: &mut ClosedForms) {
     let n = symbols::Symbols::new().nondim;
     let var = |s: Symbol| Atom::var(s);
     let half_beta2 = [(var(n.beta2), algebra::rational(1, 2))];
@@ -243,11 +300,18 @@ fn emit_specialisations(about_pi: &Expansion, f: &mut RustFile, md: &mut Markdow
             "a_4^{\\rm Landshark}",
         ),
     ];
-    md.heading(
+    doc.heading(
         3,
         "Special cases printed in the paper (about $\\phi_0 = \\pi$)",
     );
     for (name, what, value, rules, tex) in cases {
+        let general = if name.contains("a4") {
+            "a4"
+        } else if name.starts_with("v1_") {
+            "v1_a2"
+        } else {
+            "a2"
+        };
         // only the text: the runtime evaluates the general closed form at the case's values
         let shown = factor_for_display(&algebra::substitute(&value, rules));
         f.append_raw(&format!(
@@ -255,20 +319,21 @@ fn emit_specialisations(about_pi: &Expansion, f: &mut RustFile, md: &mut Markdow
             name.to_uppercase(),
             plain(&shown)
         ));
-        md.equation(tex, &latex(&shown));
+        let eval = format!("{general}_phi0_pi {}", substitution_text(rules));
+        doc.equation(tex, &shown, &eval);
     }
 }
 
 pub(super) fn emit_determinants(
     dets: &[determinants::Determinant],
-    md: &mut MarkdownFile,
+    doc: &mut ClosedForms,
 ) -> String {
     let mut f = RustFile::new(
         "Determinants of the constrained-dynamics matrix A of eq (31) and its principal minors (Table 2).",
     );
     f.append_raw("use crate::params::Nondimensional;\n");
-    md.heading(2, "Determinants of eq (31) (Table 2)");
-    md.paragraph("$A = [M, -W^T; W, 0]$ nondimensional at $\\theta = 0$; $\\Delta_{ijk}$ removes rows and columns $i, j, k$.");
+    doc.heading(2, "Determinants of eq (31) (Table 2)");
+    doc.paragraph("$A = [M, -W^T; W, 0]$ nondimensional at $\\theta = 0$; $\\Delta_{ijk}$ removes rows and columns $i, j, k$.");
     for d in dets {
         let name = if d.removed.is_empty() {
             "det_a".to_string()
@@ -303,7 +368,7 @@ pub(super) fn emit_determinants(
         } else {
             format!("\\Delta_{{{}}}", d.removed)
         };
-        md.equation(&tex, &latex(&shown));
+        doc.equation(&tex, &shown, &name);
     }
     f.finish()
 }

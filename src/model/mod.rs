@@ -89,7 +89,7 @@ pub mod determinants {
 
 /// The freshly derived files, for the bootstrap test that compares them with `generated/`.
 #[cfg(feature = "derive")]
-pub const DERIVED_FILES: [(&str, &str); 5] = [
+pub const DERIVED_FILES: [(&str, &str); 6] = [
     (
         "model.rs",
         include_str!(concat!(env!("OUT_DIR"), "/generated/model.rs")),
@@ -109,5 +109,9 @@ pub const DERIVED_FILES: [(&str, &str); 5] = [
     (
         "closed_forms.md",
         include_str!(concat!(env!("OUT_DIR"), "/generated/closed_forms.md")),
+    ),
+    (
+        "closed_forms.tex",
+        include_str!(concat!(env!("OUT_DIR"), "/generated/closed_forms.tex")),
     ),
 ];

@@ -1,10 +1,11 @@
 //! The one output layer: every result leaves the toolkit through here. [`tables`] holds the
 //! column specification of each CSV (header, rows and sidecar units from one list), [`files`]
 //! writes files whole or not at all (a CSV always with its sidecar), [`inputs`] describes what
-//! produced each output, [`text`] renders the text reports; JSON is each result's `Serialize`.
+//! produced each output, [`text`] renders the text reports, [`latex`] the LaTeX one; JSON is each result's `Serialize`.
 
 pub mod files;
 pub mod inputs;
+pub mod latex;
 pub mod tables;
 pub mod text;
 

@@ -9,6 +9,10 @@ pub fn run(o: CoeffsOptions) -> anyhow::Result<()> {
         println!("{}", crate::output::json(&r)?);
         return Ok(());
     }
+    if o.latex {
+        print!("{}", crate::output::latex::coefficient_report(o.phi0, &r));
+        return Ok(());
+    }
     if let Some(v) = &r.parameters_si {
         println!("vehicle: {}", crate::output::text::vehicle_si(v));
     }

@@ -35,8 +35,11 @@ fn dispatch(cli: Cli) -> anyhow::Result<()> {
             params,
             phi0,
             order,
+            latex,
             json,
-        } => coeffs::run(options::CoeffsOptions::new(&params, phi0, order, json)?),
+        } => coeffs::run(options::CoeffsOptions::new(
+            &params, phi0, order, latex, json,
+        )?),
         Command::Meanacc {
             params,
             phi0,

@@ -10,6 +10,8 @@ pub struct CoeffsOptions {
     pub phi0: Phi0,
     /// The numeric series to this order, if asked.
     pub order: Option<usize>,
+    /// The LaTeX report instead of text.
+    pub latex: bool,
     pub json: bool,
 }
 
@@ -18,6 +20,7 @@ impl CoeffsOptions {
         params: &ParamArgs,
         phi0_flag: Option<Phi0>,
         order: Option<usize>,
+        latex: bool,
         json: bool,
     ) -> Result<Self> {
         let spec = params.spec();
@@ -26,6 +29,7 @@ impl CoeffsOptions {
             physical: spec.physical()?,
             phi0: phi0(phi0_flag, &spec)?,
             order: order.map(|n| series_order(n, 2)).transpose()?,
+            latex,
             json,
         })
     }
