@@ -416,6 +416,59 @@ fn sweep_frequencies_are_tidy_and_bounded() {
     std::fs::remove_dir_all(dir).unwrap();
 }
 
+/// `sweep --plot` draws W/|S| as log10 exactly when its range spans more than two decades:
+/// a sweep that ends just past the zero of S (robot-hybrid's S changes sign near 0.3125 rad/s)
+/// spans them, the same sweep ending at 0.35 does not. The CSV's cot column decides which.
+#[test]
+fn sweep_plot_draws_the_cost_of_transport_on_a_log_scale_beyond_two_decades() {
+    let dir = scratch_dir("sweep-log");
+    let (csv, svg) = (dir.join("sweep.csv"), dir.join("sweep.svg"));
+    let mut drawn = vec![];
+    for (omega_max, count) in [("0.3125", "2"), ("0.35", "6")] {
+        let out = twistcar(&[
+            "sweep",
+            "--preset",
+            "robot-hybrid",
+            "--omega-min",
+            "0.3",
+            "--omega-max",
+            omega_max,
+            "--count",
+            count,
+            "--out",
+            csv.to_str().unwrap(),
+            "--plot",
+            svg.to_str().unwrap(),
+        ]);
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let body = std::fs::read_to_string(&csv).unwrap();
+        let header: Vec<&str> = body.lines().next().unwrap().split(',').collect();
+        let cot = header.iter().position(|h| *h == "cot").unwrap();
+        let costs: Vec<f64> = body
+            .lines()
+            .skip(1)
+            .map(|l| l.split(',').nth(cot).unwrap().parse().unwrap())
+            .collect();
+        let span = costs.iter().cloned().fold(0.0, f64::max)
+            / costs.iter().cloned().fold(f64::INFINITY, f64::min);
+        let picture = std::fs::read_to_string(&svg).unwrap();
+        let logarithmic = picture.contains("W / |S| (log scale)");
+        assert_eq!(
+            logarithmic,
+            span > 100.0,
+            "omega-max {omega_max}: W/|S| spans a factor {span}, log scale drawn: {logarithmic}"
+        );
+        assert_eq!(logarithmic, picture.contains("log₁₀ (W / |S| in J/m)"));
+        drawn.push(logarithmic);
+    }
+    assert_eq!(drawn, [true, false], "both cases are exercised");
+    std::fs::remove_dir_all(dir).unwrap();
+}
+
 fn read_csv(path: &std::path::Path) -> (Vec<String>, Vec<Vec<f64>>) {
     let body = std::fs::read_to_string(path).unwrap();
     let mut lines = body.lines();
