@@ -130,6 +130,21 @@ impl<'a, R> Table<'a, R> {
     }
 }
 
+/// The fields of one line written by [`Table::row`], the quotes of a [`quoted`] field removed
+/// (a comma inside quotes stays in its field).
+pub fn fields(line: &str) -> Vec<String> {
+    let mut out = vec![String::new()];
+    let mut inside = false;
+    for c in line.chars() {
+        match c {
+            '"' => inside = !inside,
+            ',' if !inside => out.push(String::new()),
+            c => out.last_mut().expect("one field").push(c),
+        }
+    }
+    out
+}
+
 /// A text field quoted for CSV (inner double quotes become single), empty if `None`.
 pub fn quoted(text: Option<&str>) -> String {
     text.map(|t| format!("\"{}\"", t.replace('"', "'")))

@@ -245,7 +245,7 @@ impl Section5Variant {
     pub fn compute(normal_forces: Variant) -> Result<Self, HybridError> {
         let make = |w: f64| section5_model(w, normal_forces);
         let rows = section5_sweep(&section5_frequencies(), normal_forces);
-        let summary = SweepSummary::new(make, &rows, TOLERANCES, normal_forces);
+        let summary = SweepSummary::new(make, &sweep::points(&rows), TOLERANCES, normal_forces);
         let at = |w: f64| periodic::periodic_recorded(&make(w), TOLERANCES, Recording::Everything);
         let (at_fig6, run_fig6) = at(FIG6_OMEGA)?;
         let (at_fig7, run_fig7) = at(FIG7_OMEGA)?;

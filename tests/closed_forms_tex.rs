@@ -3,7 +3,7 @@
 //! and its value at random vehicles, angles and times is compared with the emitted function
 //! that the formula's `% eval:` comment names. A formula with one sign flipped must fail, so the
 //! comparison can tell a wrong formula from a right one. If `pdflatex` is on the PATH the
-//! document is also compiled (skipped, saying so, where it is not).
+//! document is also compiled (skipped, saying so, where it is not; `.ci/run` installs it).
 
 mod common;
 
@@ -499,6 +499,11 @@ fn the_tex_compiles_as_a_standalone_document() {
         .arg("--version")
         .output()
     else {
+        // .ci/run installs it and sets this: there the test must not skip
+        assert!(
+            std::env::var("TWISTCAR_REQUIRE_PDFLATEX").is_err(),
+            "TWISTCAR_REQUIRE_PDFLATEX is set but pdflatex is not on the PATH"
+        );
         eprintln!("skipped: pdflatex is not on the PATH (Debian: texlive-latex-base)");
         return;
     };

@@ -39,7 +39,11 @@ fn the_branch_locates_every_transition_the_sweep_brackets() {
         .iter()
         .map(|&w| run_one(&make, w, TOLERANCES))
         .collect();
-    let (transitions, failed) = locate_transitions(make, &rows, TOLERANCES);
+    let (transitions, failed) = locate_transitions(
+        make,
+        &twistcar::simulation::sweep::points(&rows),
+        TOLERANCES,
+    );
     assert!(failed.is_empty(), "{failed:?}");
     assert!(transitions.len() >= 3, "{transitions:?}");
     // the summary's matching: the state absent on one side of a grazing point and present on

@@ -86,7 +86,12 @@ fn the_whole_grid_stays_within_the_friction_bound_and_every_transition_is_locate
                 "{variant:?}: worst friction ratio of the {axle} axle is {w}"
             );
         }
-        let summary = SweepSummary::new(make, &rows, TOLERANCES, variant);
+        let summary = SweepSummary::new(
+            make,
+            &twistcar::simulation::sweep::points(&rows),
+            TOLERANCES,
+            variant,
+        );
         assert!(
             summary.failed.is_empty(),
             "{variant:?}: {:?}",

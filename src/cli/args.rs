@@ -152,6 +152,25 @@ pub enum Command {
     /// Frequency sweep of the steady periodic motion, in parallel; one CSV row per frequency, and
     /// with --plot a picture of it.
     Sweep(SweepArgs),
+    /// Join the CSVs of a sharded sweep (`--shard K/N` or a Slurm array) into the one CSV,
+    /// sidecar and summary the whole sweep writes on one machine, after checking that every
+    /// shard ran with the same inputs and that the rows cover the grid exactly once.
+    Merge {
+        /// The shards' CSVs (each with its sidecar `<stem>.json` beside it), in any order.
+        #[arg(required = true)]
+        shards: Vec<std::path::PathBuf>,
+        /// The merged CSV (its sidecar is written beside it).
+        #[arg(long, default_value = "sweep.csv")]
+        out: std::path::PathBuf,
+        /// Also the summary `sweep --summary` writes, recomputed on the merged rows
+        /// (transitions across shard boundaries located by bisection).
+        #[arg(long)]
+        summary: Option<std::path::PathBuf>,
+        /// Write nothing; print the shard numbers K still to run, comma-separated (for
+        /// `sbatch --array=...`), or nothing if the grid is complete.
+        #[arg(long)]
+        missing: bool,
+    },
     /// Follow the branch of steady periodic motions of the hybrid model in a parameter
     /// (pseudo-arclength continuation from the motion reached from rest): Floquet multipliers
     /// along it, and its grazing bifurcations, folds and multiplier crossings located.

@@ -10,7 +10,12 @@ use clap::Parser;
 /// Parses the arguments and runs the command. Usage errors are reported in one line naming the
 /// flag; `--help` and `--version` print as usual.
 pub fn run(args: impl IntoIterator<Item = std::ffi::OsString>) -> anyhow::Result<()> {
-    let cli = match Cli::try_parse_from(args) {
+    let args: Vec<std::ffi::OsString> = args.into_iter().collect();
+    let argv: Vec<String> = args
+        .iter()
+        .map(|a| a.to_string_lossy().into_owned())
+        .collect();
+    let cli = match Cli::try_parse_from(&args) {
         Ok(cli) => cli,
         Err(e)
             if matches!(
@@ -42,7 +47,7 @@ pub fn run(args: impl IntoIterator<Item = std::ffi::OsString>) -> anyhow::Result
             anyhow::bail!("{first}{tips}; try '--help'");
         }
     };
-    commands::run(cli)
+    commands::run(cli, &argv)
 }
 
 /// Every flag of every subcommand that has no help line, as `subcommand --flag` (empty when all

@@ -325,7 +325,7 @@ pub fn sweep_panels(rows: &[SweepRow], labels: [&str; 4]) -> [Panel; 4] {
         PALETTE[0],
         Stroke::Solid,
     ));
-    let o = sweep::optima(rows);
+    let o = sweep::optima(&sweep::points(rows));
     if let Some(m) = o.max_s {
         c.mark(
             m.omega,

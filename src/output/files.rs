@@ -111,6 +111,17 @@ pub fn write_table<'r, R: 'r>(
         Header::Written => table.csv(rows),
         Header::Omitted => table.body(rows),
     };
+    write_csv_text(path, table, &csv, parameters)
+}
+
+/// Writes `csv`, text already laid out by `table` (a merge of shards' rows), and its sidecar,
+/// as [`write_table`] does.
+pub fn write_csv_text<R>(
+    path: &Path,
+    table: &Table<R>,
+    csv: &str,
+    parameters: serde_json::Value,
+) -> anyhow::Result<()> {
     let sidecar = Sidecar {
         csv: path.file_name().map(|f| f.to_string_lossy().into_owned()),
         parameters,

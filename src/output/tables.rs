@@ -6,7 +6,7 @@ use crate::asymptotics::reversal::{COEFFICIENT_UNIT, MapSpec, PARAMETER_UNIT};
 use crate::csv::{Table, quoted};
 use crate::simulation::noskid::Sample;
 use crate::simulation::periodic::PeriodicReport;
-use crate::simulation::sweep::SweepRow;
+use crate::simulation::sweep::{SteadyNumbers, SweepPoint, SweepRow};
 
 /// A no-skid or hybrid run's samples (`twistcar simulate`).
 pub fn samples<'a>() -> Table<'a, Sample> {
@@ -286,6 +286,54 @@ pub fn mean_acceleration_curve(
         });
     }
     table
+}
+
+/// A row of [`sweep`]'s CSV read back as the summary's [`SweepPoint`] (`twistcar merge`): the
+/// numbers read back exactly (they are written in the shortest form that does), so the merged
+/// summary equals the whole sweep's.
+pub fn sweep_point(header: &[String], line: &str) -> Result<SweepPoint, String> {
+    let fields = crate::csv::fields(line);
+    if fields.len() != header.len() {
+        return Err(format!(
+            "{} fields, the header has {}",
+            fields.len(),
+            header.len()
+        ));
+    }
+    let field = |name: &str| -> Result<&str, String> {
+        header
+            .iter()
+            .position(|h| h == name)
+            .map(|i| fields[i].as_str())
+            .ok_or_else(|| format!("no column `{name}`"))
+    };
+    let number = |name: &str| -> Result<f64, String> {
+        let text = field(name)?;
+        text.parse()
+            .map_err(|_| format!("column `{name}`: `{text}` is not a number"))
+    };
+    let problem = Some(field("error")?.to_string()).filter(|e| !e.is_empty());
+    let steady = if field("converged")? == "true" && problem.is_none() {
+        Some(SteadyNumbers {
+            visited: [
+                number("no_skid")? > 0.0,
+                number("rear_skid")? > 0.0,
+                number("front_skid")? > 0.0,
+                number("both_skid")? > 0.0,
+            ],
+            distance_per_cycle: number("S")?,
+            mean_speed: number("v")?,
+            cot: number("cot")?,
+            delta_theta_deg: number("delta_theta_deg")?,
+        })
+    } else {
+        None
+    };
+    Ok(SweepPoint {
+        omega: number("omega")?,
+        steady,
+        problem,
+    })
 }
 
 #[cfg(test)]

@@ -9,6 +9,7 @@ mod errata;
 mod figures;
 mod map;
 mod meanacc;
+mod merge;
 mod periodic;
 mod reversal;
 mod simulate;
@@ -22,14 +23,14 @@ use std::io::IsTerminal;
 /// Every command's files appear together when it ends, or none do
 /// ([`crate::output::files::all_or_none`]); the bench, which writes and removes a scratch folder
 /// of figures, writes through.
-pub fn run(cli: Cli) -> anyhow::Result<()> {
+pub fn run(cli: Cli, argv: &[String]) -> anyhow::Result<()> {
     if matches!(cli.command, Command::Bench { .. }) {
-        return dispatch(cli);
+        return dispatch(cli, argv);
     }
-    crate::output::files::all_or_none(|| dispatch(cli))
+    crate::output::files::all_or_none(|| dispatch(cli, argv))
 }
 
-fn dispatch(cli: Cli) -> anyhow::Result<()> {
+fn dispatch(cli: Cli, argv: &[String]) -> anyhow::Result<()> {
     match cli.command {
         Command::Coeffs {
             params,
@@ -89,7 +90,22 @@ fn dispatch(cli: Cli) -> anyhow::Result<()> {
         } => verify::run(options::VerifyOptions::new(&params, phi0, &eps, json)?),
         Command::Map(args) => map::run((&args).try_into()?),
         Command::Periodic(args) => periodic::run((&args).try_into()?),
-        Command::Sweep(args) => sweep::run((&args).try_into()?),
+        Command::Sweep(args) => {
+            let mut o: options::SweepOptions = (&args).try_into()?;
+            o.command = merge::recorded_command(&argv[1..]);
+            sweep::run(o)
+        }
+        Command::Merge {
+            shards,
+            out,
+            summary,
+            missing,
+        } => merge::run(options::MergeOptions::new(
+            &shards,
+            &out,
+            summary.as_deref(),
+            missing,
+        )?),
         Command::Continue(args) => continuation::run((&args).try_into()?),
         Command::Bench {
             json,

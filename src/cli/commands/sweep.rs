@@ -23,6 +23,20 @@ fn header(o: &SweepOptions, input: &str) -> Vec<String> {
         .collect()
 }
 
+/// The sidecar's `parameters` of a sweep (or of this shard of it, `omegas`): the inputs, the
+/// shard and where it came from, and the command line `merge` parses again.
+pub(super) fn sidecar_inputs(o: &SweepOptions, omegas: &[f64]) -> serde_json::Value {
+    let mut inputs = crate::output::inputs::sweep_inputs(&o.vehicle, &o.friction, &o.frequencies);
+    inputs["steering"]["omega"]["this_shard"] = omegas.to_vec().into();
+    inputs["steering"]["omega"]["shard"] = format!("{}/{}", o.shard.k, o.shard.n).into();
+    inputs["shard_source"] = o.shard_source.text().into();
+    if let super::super::options::ShardSource::Slurm { task_min, .. } = o.shard_source {
+        inputs["slurm_array_task_min"] = task_min.into();
+    }
+    inputs["command"] = o.command.clone().into();
+    inputs
+}
+
 pub fn run(o: SweepOptions) -> anyhow::Result<()> {
     print_conversion_note(&o.conversion_note, false);
     let swept = format!(
@@ -51,15 +65,18 @@ pub fn run(o: SweepOptions) -> anyhow::Result<()> {
     let summary = match &o.summary {
         Some(_) => {
             progress("sweep: locating the skid-state transitions");
-            let s = SweepSummary::new(make, &rows, periodic::TOLERANCES, o.friction.normal_forces);
+            let s = SweepSummary::new(
+                make,
+                &sweep::points(&rows),
+                periodic::TOLERANCES,
+                o.friction.normal_forces,
+            );
             progress_done();
             Some(s)
         }
         None => None,
     };
-    let mut inputs = crate::output::inputs::sweep_inputs(&o.vehicle, &o.friction, &o.frequencies);
-    inputs["steering"]["omega"]["this_shard"] = omegas.to_vec().into();
-    inputs["steering"]["omega"]["shard"] = format!("{}/{}", o.shard.k, o.shard.n).into();
+    let inputs = sidecar_inputs(&o, omegas);
     // shards after the first omit the header so that the CSVs concatenate
     let csv_header = if o.shard.k == 1 {
         Header::Written

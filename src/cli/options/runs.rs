@@ -113,6 +113,10 @@ pub struct SweepOptions {
     /// Seeded starts besides rest at each frequency.
     pub starts: usize,
     pub shard: Shard,
+    pub shard_source: ShardSource,
+    /// The command line that gave these options, without its output and shard flags (the
+    /// sidecar records it; `merge` parses it again); set by the dispatcher.
+    pub command: Vec<String>,
     pub csv: PathBuf,
     pub summary: Option<PathBuf>,
     /// The sweep's picture, SVG or PNG by its extension.
@@ -126,7 +130,110 @@ pub struct Shard {
     pub n: usize,
 }
 
+/// Where a run's shard came from: `--shard`, a Slurm array task, or neither (the whole).
+#[derive(Clone, Debug, PartialEq)]
+pub enum ShardSource {
+    Flag,
+    /// `SLURM_ARRAY_TASK_ID` and the array's first index (`SLURM_ARRAY_TASK_MIN`).
+    Slurm {
+        task_id: usize,
+        task_min: usize,
+    },
+    Whole,
+}
+
+impl ShardSource {
+    pub fn text(&self) -> String {
+        match self {
+            ShardSource::Flag => "--shard".into(),
+            ShardSource::Slurm { task_id, task_min } => format!(
+                "Slurm array task {task_id} (SLURM_ARRAY_TASK_ID; the array starts at {task_min})"
+            ),
+            ShardSource::Whole => "none (the whole grid)".into(),
+        }
+    }
+}
+
 impl Shard {
+    /// `--shard` if given; else, inside a Slurm array task, shard ID - MIN + 1 of COUNT; else
+    /// the whole. An array with a step, or whose count is not MAX - MIN + 1 (`--array=1,3,7`),
+    /// is refused: its tasks would not tile the grid. `env` reads a variable (the process's
+    /// environment in the CLI).
+    pub fn resolve(
+        flag: Option<&str>,
+        env: impl Fn(&str) -> Option<String>,
+    ) -> Result<(Self, ShardSource)> {
+        if let Some(text) = flag {
+            return Ok((Self::parse(text)?, ShardSource::Flag));
+        }
+        if env("SLURM_ARRAY_TASK_ID").is_none() {
+            return Ok((Self { k: 1, n: 1 }, ShardSource::Whole));
+        }
+        let variable = |name: &str| -> Result<Option<usize>> {
+            env(name)
+                .map(|v| {
+                    v.trim().parse::<usize>().map_err(|_| {
+                        invalid(
+                            "shard",
+                            format!("is absent and {name} = `{v}` is not a whole number"),
+                        )
+                    })
+                })
+                .transpose()
+        };
+        let id = variable("SLURM_ARRAY_TASK_ID")?.unwrap_or_default();
+        let needed = |name: &str| {
+            variable(name)?.ok_or_else(|| {
+                invalid(
+                    "shard",
+                    format!(
+                        "is absent and SLURM_ARRAY_TASK_ID is set without {name}: give --shard K/N"
+                    ),
+                )
+            })
+        };
+        let (min, count) = (
+            needed("SLURM_ARRAY_TASK_MIN")?,
+            needed("SLURM_ARRAY_TASK_COUNT")?,
+        );
+        if let Some(step) = variable("SLURM_ARRAY_TASK_STEP")?.filter(|&s| s != 1) {
+            return Err(invalid(
+                "shard",
+                format!(
+                    "is absent and the Slurm array has step {step}: its tasks would skip shards; submit --array=MIN-MAX without a step, or give --shard K/N"
+                ),
+            ));
+        }
+        if let Some(max) = variable("SLURM_ARRAY_TASK_MAX")?
+            && max + 1 != min + count
+        {
+            return Err(invalid(
+                "shard",
+                format!(
+                    "is absent and the Slurm array's {count} tasks do not fill its range {min}-{max}: submit a contiguous --array=MIN-MAX, or give --shard K/N"
+                ),
+            ));
+        }
+        if count == 0 || id < min || id - min >= count {
+            return Err(invalid(
+                "shard",
+                format!(
+                    "is absent and SLURM_ARRAY_TASK_ID = {id} lies outside the array {min}..{min}+{count}"
+                ),
+            ));
+        }
+        Ok((
+            Self {
+                k: id - min + 1,
+                n: count,
+            },
+            ShardSource::Slurm {
+                task_id: id,
+                task_min: min,
+            },
+        ))
+    }
+
     pub fn parse(text: &str) -> Result<Self> {
         let (k, n) = text
             .split_once('/')
@@ -168,10 +275,8 @@ impl TryFrom<&SweepArgs> for SweepOptions {
             a.omega_max >= omega_min,
         )?;
         let step = bounded("step", a.step, "(0, inf) rad/s", a.step > 0.0)?;
-        let shard = match &a.shard {
-            Some(text) => Shard::parse(text)?,
-            None => Shard { k: 1, n: 1 },
-        };
+        let (shard, shard_source) =
+            Shard::resolve(a.shard.as_deref(), |name| std::env::var(name).ok())?;
         // counted before allocating them
         let (count, flag) = match a.count {
             Some(n) => (n as f64, "count"),
@@ -220,6 +325,8 @@ impl TryFrom<&SweepArgs> for SweepOptions {
             frequencies,
             starts: starts(a.starts)?,
             shard,
+            shard_source,
+            command: vec![],
             csv,
             summary,
             plot: a
@@ -298,5 +405,141 @@ impl TryFrom<&ContinueArgs> for ContinueOptions {
                 .transpose()?,
             json: a.json,
         })
+    }
+}
+
+/// `twistcar merge`.
+pub struct MergeOptions {
+    pub shards: Vec<PathBuf>,
+    pub csv: PathBuf,
+    pub summary: Option<PathBuf>,
+    pub missing: bool,
+}
+
+impl MergeOptions {
+    pub fn new(
+        shards: &[PathBuf],
+        out: &Path,
+        summary: Option<&Path>,
+        missing: bool,
+    ) -> Result<Self> {
+        for s in shards {
+            if !s.is_file() {
+                return Err(invalid(
+                    "shards",
+                    format!("lists `{}`, which is not a file", s.display()),
+                ));
+            }
+        }
+        let csv = output_file(out, "out")?;
+        if shards.iter().any(|s| s == &csv) {
+            return Err(invalid(
+                "out",
+                format!(
+                    "`{}` is one of the shards; choose another name",
+                    csv.display()
+                ),
+            ));
+        }
+        Ok(Self {
+            shards: shards.to_vec(),
+            csv,
+            summary: summary.map(|p| output_file(p, "summary")).transpose()?,
+            missing,
+        })
+    }
+}
+
+#[cfg(test)]
+mod shard_tests {
+    use super::*;
+
+    fn slurm(vars: &[(&str, &str)]) -> Result<(Shard, ShardSource)> {
+        let vars: Vec<(String, String)> = vars
+            .iter()
+            .map(|(k, v)| (k.to_string(), v.to_string()))
+            .collect();
+        Shard::resolve(None, move |name| {
+            vars.iter().find(|(k, _)| k == name).map(|(_, v)| v.clone())
+        })
+    }
+
+    #[test]
+    fn a_slurm_array_task_is_the_shard_of_its_index_in_the_array() {
+        let (s, source) = slurm(&[
+            ("SLURM_ARRAY_TASK_ID", "7"),
+            ("SLURM_ARRAY_TASK_MIN", "5"),
+            ("SLURM_ARRAY_TASK_MAX", "8"),
+            ("SLURM_ARRAY_TASK_COUNT", "4"),
+            ("SLURM_ARRAY_TASK_STEP", "1"),
+        ])
+        .unwrap();
+        assert_eq!((s.k, s.n), (3, 4));
+        assert_eq!(
+            source,
+            ShardSource::Slurm {
+                task_id: 7,
+                task_min: 5
+            }
+        );
+        let (s, source) = slurm(&[]).unwrap();
+        assert_eq!((s.k, s.n, source), (1, 1, ShardSource::Whole));
+        // the flag wins over the environment
+        let (s, source) = Shard::resolve(Some("2/3"), |_| Some("9".to_string())).unwrap();
+        assert_eq!((s.k, s.n, source), (2, 3, ShardSource::Flag));
+    }
+
+    #[test]
+    fn arrays_whose_tasks_would_not_tile_the_grid_are_refused() {
+        let refused = |vars: &[(&str, &str)], why: &str| {
+            let e = slurm(vars).unwrap_err().to_string();
+            assert!(e.contains("--shard") && e.contains(why), "{e}");
+        };
+        let base = [("SLURM_ARRAY_TASK_ID", "3"), ("SLURM_ARRAY_TASK_MIN", "1")];
+        refused(
+            &[
+                base[0],
+                base[1],
+                ("SLURM_ARRAY_TASK_COUNT", "4"),
+                ("SLURM_ARRAY_TASK_STEP", "2"),
+                ("SLURM_ARRAY_TASK_MAX", "7"),
+            ],
+            "step 2",
+        );
+        refused(
+            &[
+                base[0],
+                base[1],
+                ("SLURM_ARRAY_TASK_COUNT", "3"),
+                ("SLURM_ARRAY_TASK_MAX", "7"),
+            ],
+            "do not fill its range 1-7",
+        );
+        refused(&[base[0], base[1]], "without SLURM_ARRAY_TASK_COUNT");
+        refused(
+            &[
+                ("SLURM_ARRAY_TASK_ID", "x"),
+                base[1],
+                ("SLURM_ARRAY_TASK_COUNT", "3"),
+            ],
+            "not a whole number",
+        );
+        refused(
+            &[
+                ("SLURM_ARRAY_TASK_ID", "9"),
+                base[1],
+                ("SLURM_ARRAY_TASK_COUNT", "3"),
+            ],
+            "outside the array",
+        );
+    }
+
+    #[test]
+    fn shards_tile_the_grid_in_order() {
+        let all: Vec<usize> = (0..11).collect();
+        let joined: Vec<usize> = (1..=4)
+            .flat_map(|k| Shard { k, n: 4 }.of(&all).to_vec())
+            .collect();
+        assert_eq!(joined, all);
     }
 }

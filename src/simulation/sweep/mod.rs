@@ -99,7 +99,51 @@ impl SweepRow {
     }
 }
 
-fn not_converged_text() -> String {
+/// What a sweep's summary reads of one grid frequency. A live [`SweepRow`] and a row read back
+/// from a sweep's CSV (`twistcar merge`) give the same point, so a merged summary is the one the
+/// whole sweep would have written.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SweepPoint {
+    pub omega: f64,
+    /// The steady motion's numbers; None where the run failed or did not converge.
+    pub steady: Option<SteadyNumbers>,
+    /// Why there is no steady motion (None where there is one).
+    pub problem: Option<String>,
+}
+
+/// The numbers of a steady row that the summary uses.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SteadyNumbers {
+    /// Which skid states (no skid, rear, front, both) the steady period visits.
+    pub visited: [bool; 4],
+    pub distance_per_cycle: f64,
+    pub mean_speed: f64,
+    pub cot: f64,
+    pub delta_theta_deg: f64,
+}
+
+impl SweepRow {
+    pub fn point(&self) -> SweepPoint {
+        SweepPoint {
+            omega: self.omega,
+            steady: self.steady().map(|r| SteadyNumbers {
+                visited: visited(r),
+                distance_per_cycle: r.distance_per_cycle,
+                mean_speed: r.mean_speed,
+                cot: r.cot,
+                delta_theta_deg: r.delta_theta_deg,
+            }),
+            problem: self.problem(),
+        }
+    }
+}
+
+/// The rows' [`SweepPoint`]s.
+pub fn points(rows: &[SweepRow]) -> Vec<SweepPoint> {
+    rows.iter().map(SweepRow::point).collect()
+}
+
+pub(crate) fn not_converged_text() -> String {
     format!(
         "not periodic after {MAX_PERIODS} periods (tolerance {PERIODIC_TOLERANCE:e}); the numbers describe the last period run"
     )

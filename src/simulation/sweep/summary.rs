@@ -1,14 +1,13 @@
 //! What a sweep shows: the optimal frequencies of Fig 9 in the practical range and the summary
 //! `sweep --summary` and `twistcar figures` write.
 
-use super::SweepRow;
 use super::transitions::{
     Change, TRANSITION_STARTS, TRANSITION_TOLERANCE, Transition, locate_transitions,
 };
+use super::{SteadyNumbers, SweepPoint};
 use crate::simulation::hybrid::HybridModel;
 use crate::simulation::integrator::Tolerances;
 use crate::simulation::normal_forces::Variant;
-use crate::simulation::periodic::PeriodicReport;
 
 /// The practical range of Section 5.2 excludes motions that turn a full revolution per cycle.
 pub const PRACTICAL_MAX_DELTA_THETA_DEG: f64 = 360.0;
@@ -31,13 +30,13 @@ pub struct Optima {
 }
 
 /// Whether a row lies in the practical range: converged, S > 0, Delta theta < 360 deg.
-pub fn practical(row: &SweepRow) -> bool {
-    row.steady().is_some_and(|r| {
+pub fn practical(row: &SweepPoint) -> bool {
+    row.steady.is_some_and(|r| {
         r.distance_per_cycle > 0.0 && r.delta_theta_deg < PRACTICAL_MAX_DELTA_THETA_DEG
     })
 }
 
-pub fn optima(rows: &[SweepRow]) -> Optima {
+pub fn optima(rows: &[SweepPoint]) -> Optima {
     let mut range: Vec<[f64; 2]> = vec![];
     let mut previous_in = false;
     for row in rows {
@@ -49,15 +48,15 @@ pub fn optima(rows: &[SweepRow]) -> Optima {
         }
         previous_in = inside;
     }
-    let best = |score: &dyn Fn(&PeriodicReport) -> f64, value: fn(&PeriodicReport) -> f64| {
+    let best = |score: &dyn Fn(&SteadyNumbers) -> f64, value: fn(&SteadyNumbers) -> f64| {
         rows.iter()
             .filter(|r| practical(r))
-            .filter_map(|r| r.steady())
-            .filter(|r| score(r).is_finite())
-            .max_by(|a, b| score(a).total_cmp(&score(b)))
-            .map(|r| Optimum {
-                omega: r.omega,
-                value: value(r),
+            .filter_map(|r| r.steady.map(|s| (r.omega, s)))
+            .filter(|(_, r)| score(r).is_finite())
+            .max_by(|a, b| score(&a.1).total_cmp(&score(&b.1)))
+            .map(|(omega, r)| Optimum {
+                omega,
+                value: value(&r),
             })
     };
     Optima {
@@ -101,7 +100,7 @@ pub struct SweepSummary {
 impl SweepSummary {
     pub fn new(
         make: impl Fn(f64) -> HybridModel + Sync,
-        rows: &[SweepRow],
+        rows: &[SweepPoint],
         tol: Tolerances,
         normal_forces: Variant,
     ) -> Self {
@@ -113,7 +112,7 @@ impl SweepSummary {
             optima: optima(rows),
             failed: rows
                 .iter()
-                .filter(|r| r.problem().is_some())
+                .filter(|r| r.problem.is_some())
                 .map(|r| r.omega)
                 .collect(),
             bisection_failed,
@@ -189,7 +188,8 @@ impl serde::Serialize for SweepSummary {
 #[cfg(test)]
 pub(crate) mod tests {
     use super::*;
-    use crate::simulation::periodic::Fractions;
+    use crate::simulation::periodic::{Fractions, PeriodicReport};
+    use crate::simulation::sweep::SweepRow;
 
     /// A steady (or unconverged) row with the given numbers, for tests of what reads rows.
     pub(crate) fn row(
@@ -245,7 +245,7 @@ pub(crate) mod tests {
             },
             row(3.5, 0.5, 50.0, f64::INFINITY, true),
         ];
-        let o = optima(&rows);
+        let o = optima(&crate::simulation::sweep::points(&rows));
         assert_eq!(o.range, vec![[1.5, 2.0], [3.5, 3.5]]);
         assert_eq!(o.max_s.unwrap().omega, 2.0);
         assert_eq!(o.min_cot.unwrap().omega, 2.0);

@@ -1,7 +1,7 @@
 //! Skid-state transitions of a sweep, located by bisection on omega and checked by a local scan
 //! and by seeded starts at the bracket's ends.
 
-use super::{SweepRow, run_one, visited};
+use super::{SweepPoint, run_one, visited};
 use crate::parallel::parallel_map;
 use crate::simulation::hybrid::{HybridModel, MODE_NAMES};
 use crate::simulation::integrator::Tolerances;
@@ -58,12 +58,12 @@ pub type Presence = Result<[bool; 4], String>;
 /// (with the reason) at which a bisection run failed.
 pub fn locate_transitions(
     make: impl Fn(f64) -> HybridModel + Sync,
-    rows: &[SweepRow],
+    rows: &[SweepPoint],
     tol: Tolerances,
 ) -> (Vec<Transition>, Vec<(f64, String)>) {
     let grid: Vec<(f64, Option<[bool; 4]>)> = rows
         .iter()
-        .map(|r| (r.omega, r.steady().map(visited)))
+        .map(|r| (r.omega, r.steady.map(|s| s.visited)))
         .collect();
     let presence = |w: f64| {
         let row = run_one(&make, w, tol);

@@ -1,0 +1,169 @@
+//! `twistcar merge` without a cluster: shards taken from `--shard` and from the Slurm array
+//! variables merge to the bytes of the whole sweep; shards of different sweeps, a shard given
+//! twice and a missing shard are refused with what is wrong named, and nothing is written.
+
+mod common;
+
+use common::cli::scratch_dir;
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+const SWEEP: [&str; 8] = [
+    "--preset",
+    "robot-hybrid",
+    "--omega-min",
+    "0.5",
+    "--omega-max",
+    "3",
+    "--step",
+    "0.25",
+];
+
+fn twistcar(args: &[&str], env: &[(&str, String)], dir: &Path) -> Output {
+    let mut c = Command::new(env!("CARGO_BIN_EXE_twistcar"));
+    c.args(args).current_dir(dir);
+    for (k, v) in env {
+        c.env(k, v);
+    }
+    // the environment of a test run inside a Slurm job must not leak into the shards
+    for k in [
+        "SLURM_ARRAY_TASK_ID",
+        "SLURM_ARRAY_TASK_MIN",
+        "SLURM_ARRAY_TASK_MAX",
+        "SLURM_ARRAY_TASK_COUNT",
+        "SLURM_ARRAY_TASK_STEP",
+    ] {
+        if !env.iter().any(|(name, _)| name == &k) {
+            c.env_remove(k);
+        }
+    }
+    c.output().unwrap()
+}
+
+fn ok(out: Output) -> Output {
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    out
+}
+
+/// The sweep run whole in `dir/whole` and as `n` shards in `dir/shards` (Slurm variables for
+/// array indices starting at 5); returns the shards' CSVs.
+fn whole_and_shards(dir: &Path, n: usize, extra: &[&str]) -> Vec<PathBuf> {
+    let (whole, shards) = (dir.join("whole"), dir.join("shards"));
+    std::fs::create_dir_all(&whole).unwrap();
+    std::fs::create_dir_all(&shards).unwrap();
+    let mut args: Vec<&str> = vec!["sweep"];
+    args.extend(SWEEP);
+    args.extend(extra);
+    let mut whole_args = args.clone();
+    whole_args.extend(["--out", "sweep.csv", "--summary", "sweep_summary.json"]);
+    ok(twistcar(&whole_args, &[], &whole));
+    (1..=n)
+        .map(|k| {
+            let name = format!("shard_{k}.csv");
+            let mut shard_args = args.clone();
+            shard_args.extend(["--out", &name]);
+            let env = [
+                ("SLURM_ARRAY_TASK_ID", (4 + k).to_string()),
+                ("SLURM_ARRAY_TASK_MIN", "5".to_string()),
+                ("SLURM_ARRAY_TASK_MAX", (4 + n).to_string()),
+                ("SLURM_ARRAY_TASK_COUNT", n.to_string()),
+            ];
+            ok(twistcar(&shard_args, &env, &shards));
+            shards.join(name)
+        })
+        .collect()
+}
+
+fn paths(shards: &[PathBuf]) -> Vec<&str> {
+    shards.iter().map(|p| p.to_str().unwrap()).collect()
+}
+
+#[test]
+fn shards_from_slurm_variables_merge_to_the_whole_sweep_byte_for_byte() {
+    let dir = scratch_dir("merge-whole");
+    // one frequency per shard: every pair of neighbouring rows lies in two shards, so the
+    // transition the summary bisects (rear skid appears near 2.88 rad/s) crosses a boundary
+    let shards = whole_and_shards(&dir, 11, &[]);
+    let merged = dir.join("merged");
+    std::fs::create_dir_all(&merged).unwrap();
+    // given out of order
+    let mut args = vec!["merge"];
+    args.extend(paths(&shards).into_iter().rev());
+    args.extend(["--out", "sweep.csv", "--summary", "sweep_summary.json"]);
+    ok(twistcar(&args, &[], &merged));
+    for name in ["sweep.csv", "sweep.json", "sweep_summary.json"] {
+        assert!(
+            std::fs::read(dir.join("whole").join(name)).unwrap()
+                == std::fs::read(merged.join(name)).unwrap(),
+            "{name} differs from the whole sweep's"
+        );
+    }
+    // each shard says which part it ran and where that came from
+    let sidecar = std::fs::read_to_string(dir.join("shards/shard_2.json")).unwrap();
+    assert!(sidecar.contains("\"shard\": \"2/11\""), "{sidecar}");
+    assert!(sidecar.contains("Slurm array task 6"), "{sidecar}");
+    // the merged summary located the transition between two shards' rows
+    let summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(merged.join("sweep_summary.json")).unwrap())
+            .unwrap();
+    assert!(!summary["transitions"].as_array().unwrap().is_empty());
+    std::fs::remove_dir_all(dir).unwrap();
+}
+
+#[test]
+fn merge_refuses_missing_doubled_and_foreign_shards_naming_them() {
+    let dir = scratch_dir("merge-refused");
+    let shards = whole_and_shards(&dir, 4, &[]);
+    let out = dir.join("merged.csv");
+    let merge = |list: &[&str], extra: &[&str]| {
+        let mut args = vec!["merge"];
+        args.extend(list);
+        args.extend(["--out", out.to_str().unwrap()]);
+        args.extend(extra);
+        twistcar(&args, &[], &dir)
+    };
+    let refused = |list: &[&str], words: &[&str]| {
+        let o = merge(list, &[]);
+        let e = String::from_utf8_lossy(&o.stderr).to_string();
+        assert_eq!(o.status.code(), Some(2), "{e}");
+        for w in words {
+            assert!(e.contains(w), "`{w}` not in: {e}");
+        }
+        assert!(!out.exists(), "nothing written");
+    };
+    let all = paths(&shards);
+    // shard 2 of 4 holds omega 1.0 .. 1.5 of the 11 frequencies
+    refused(
+        &[all[0], all[2], all[3]],
+        &["incomplete", "3 of 11", "1.0, 1.25, 1.5", "2/4"],
+    );
+    let missing = merge(&[all[0], all[2]], &["--missing"]);
+    assert_eq!(String::from_utf8_lossy(&missing.stdout).trim(), "2,4");
+    assert!(!out.exists());
+    refused(
+        &[all[0], all[1], all[1], all[2], all[3]],
+        &["more than one shard", "1.0"],
+    );
+    // a shard of another sweep (another friction coefficient)
+    let foreign_dir = dir.join("foreign");
+    std::fs::create_dir_all(&foreign_dir).unwrap();
+    let mut args = vec!["sweep"];
+    args.extend(SWEEP);
+    args.extend(["--mu", "0.4", "--shard", "3/4", "--out", "shard_3.csv"]);
+    ok(twistcar(&args, &[], &foreign_dir));
+    let foreign = foreign_dir.join("shard_3.csv");
+    refused(
+        &[all[0], all[1], foreign.to_str().unwrap(), all[3]],
+        &["not shards of one sweep", "--mu 0.4"],
+    );
+    // a CSV that is not a sweep's
+    std::fs::write(dir.join("other.csv"), "x\n1\n").unwrap();
+    std::fs::write(dir.join("other.json"), "{\"parameters\": {}}").unwrap();
+    let other = dir.join("other.csv");
+    refused(&[all[0], other.to_str().unwrap()], &["not a sweep shard"]);
+    std::fs::remove_dir_all(dir).unwrap();
+}
