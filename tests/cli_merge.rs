@@ -114,6 +114,79 @@ fn shards_from_slurm_variables_merge_to_the_whole_sweep_byte_for_byte() {
     std::fs::remove_dir_all(dir).unwrap();
 }
 
+/// A grid over mu and eps besides omega: rows in the documented order with a column per ranged
+/// axis, one summary per line, and the shards merge to it.
+#[test]
+fn a_grid_over_mu_and_eps_runs_in_order_and_merges() {
+    let dir = scratch_dir("merge-grid");
+    let shards = whole_and_shards(&dir, 4, &["--mu", "0.2:0.4:0.1", "--eps", "0.5:0.6:0.1"]);
+    let whole = dir.join("whole");
+    let body = std::fs::read_to_string(whole.join("sweep.csv")).unwrap();
+    assert!(body.starts_with("mu,eps,omega,psi,"), "{}", &body[..40]);
+    let points: Vec<Vec<String>> = body
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').take(3).map(String::from).collect())
+        .collect();
+    assert_eq!(points.len(), 3 * 2 * 11);
+    // mu outermost, then eps, omega innermost
+    assert_eq!(points[0], ["0.2", "0.5", "0.5"]);
+    assert_eq!(points[1], ["0.2", "0.5", "0.75"]);
+    assert_eq!(points[11], ["0.2", "0.6", "0.5"]);
+    assert_eq!(points[22], ["0.3", "0.5", "0.5"]);
+    assert_eq!(points[65], ["0.4", "0.6", "3.0"]);
+    let summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(whole.join("sweep_summary.json")).unwrap())
+            .unwrap();
+    assert_eq!(summary["axes"], serde_json::json!(["mu", "eps"]));
+    let lines = summary["lines"].as_array().unwrap();
+    assert_eq!(lines.len(), 6);
+    assert_eq!(
+        (lines[1]["mu"].as_f64(), lines[1]["eps"].as_f64()),
+        (Some(0.2), Some(0.6))
+    );
+    assert_eq!(lines[1]["summary"]["rows"], 11);
+    let merged = dir.join("merged");
+    std::fs::create_dir_all(&merged).unwrap();
+    let mut args = vec!["merge"];
+    args.extend(paths(&shards));
+    args.extend(["--out", "sweep.csv", "--summary", "sweep_summary.json"]);
+    ok(twistcar(&args, &[], &merged));
+    for name in ["sweep.csv", "sweep.json", "sweep_summary.json"] {
+        assert!(
+            std::fs::read(whole.join(name)).unwrap() == std::fs::read(merged.join(name)).unwrap(),
+            "{name} differs from the whole grid's"
+        );
+    }
+    // a range is refused where one value is meant, and a bad range names its flag
+    let refused = twistcar(
+        &[
+            "periodic",
+            "--preset",
+            "robot-hybrid",
+            "--mu",
+            "0.2:0.4:0.1",
+        ],
+        &[],
+        &dir,
+    );
+    let e = String::from_utf8_lossy(&refused.stderr);
+    assert!(
+        !refused.status.success() && e.contains("`--mu` takes one value here"),
+        "{e}"
+    );
+    let mut args = vec!["sweep"];
+    args.extend(SWEEP);
+    args.extend(["--d", "0.2:0.1:0.05", "--out", "x.csv"]);
+    let refused = twistcar(&args, &[], &dir);
+    let e = String::from_utf8_lossy(&refused.stderr);
+    assert!(
+        !refused.status.success() && e.contains("`--d` range 0.2:0.1:0.05"),
+        "{e}"
+    );
+    std::fs::remove_dir_all(dir).unwrap();
+}
+
 #[test]
 fn merge_refuses_missing_doubled_and_foreign_shards_naming_them() {
     let dir = scratch_dir("merge-refused");
@@ -139,7 +212,12 @@ fn merge_refuses_missing_doubled_and_foreign_shards_naming_them() {
     // shard 2 of 4 holds omega 1.0 .. 1.5 of the 11 frequencies
     refused(
         &[all[0], all[2], all[3]],
-        &["incomplete", "3 of 11", "1.0, 1.25, 1.5", "2/4"],
+        &[
+            "incomplete",
+            "3 of 11",
+            "omega = 1.0, omega = 1.25, omega = 1.5",
+            "2/4",
+        ],
     );
     let missing = merge(&[all[0], all[2]], &["--missing"]);
     assert_eq!(String::from_utf8_lossy(&missing.stdout).trim(), "2,4");

@@ -11,9 +11,9 @@ mod common;
 use std::path::Path;
 use std::process::Command;
 
-/// A small sweep whose grid crosses a skid-state transition, so the merged summary bisects
-/// across a shard boundary.
-const SWEEP: [&str; 8] = [
+/// A small two-parameter sweep (mu x omega, 3 x 11 points) whose lines cross skid-state
+/// transitions, so the merged summary bisects across shard boundaries.
+const SWEEP: [&str; 10] = [
     "--preset",
     "robot-hybrid",
     "--omega-min",
@@ -22,6 +22,8 @@ const SWEEP: [&str; 8] = [
     "3",
     "--step",
     "0.25",
+    "--mu",
+    "0.2:0.4:0.1",
 ];
 
 fn slurm_missing() -> Option<String> {

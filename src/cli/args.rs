@@ -207,6 +207,41 @@ pub enum FormatArg {
     Pdf,
 }
 
+/// A flag's value: one number, or a range `from:to:step` (the grid axes of `sweep`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Values {
+    One(f64),
+    Range { from: f64, to: f64, step: f64 },
+}
+
+fn values_with(text: &str, one: impl Fn(&str) -> Result<f64, String>) -> Result<Values, String> {
+    match text.split(':').collect::<Vec<_>>().as_slice() {
+        [x] => Ok(Values::One(one(x)?)),
+        [from, to, step] => Ok(Values::Range {
+            from: one(from)?,
+            to: one(to)?,
+            step: one(step)?,
+        }),
+        _ => Err(format!(
+            "`{text}` is neither one value nor a range from:to:step"
+        )),
+    }
+}
+
+/// A number or a range of numbers.
+pub fn parse_values(text: &str) -> Result<Values, String> {
+    values_with(text, |x| {
+        x.trim()
+            .parse::<f64>()
+            .map_err(|_| format!("`{x}` is not a number"))
+    })
+}
+
+/// An angle or a range of angles ([`parse_angle`] for each end and the step).
+pub fn parse_angle_values(text: &str) -> Result<Values, String> {
+    values_with(text, parse_angle)
+}
+
 #[derive(Args, Debug, Clone)]
 pub struct InputArgs {
     /// Centre of the steering oscillation, rad: any angle (a number, pi, -pi, pi/N, N*pi, 30deg,
@@ -214,9 +249,10 @@ pub struct InputArgs {
     /// simulation needs no expansion point); default: the preset's, required without a preset.
     #[arg(long, value_parser = parse_angle, allow_hyphen_values = true, allow_negative_numbers = true)]
     pub phi0: Option<f64>,
-    /// Steering amplitude, rad; default: the preset's, required without a preset.
-    #[arg(value_parser = parse_angle, allow_hyphen_values = true, long, allow_negative_numbers = true)]
-    pub eps: Option<f64>,
+    /// Steering amplitude, rad; default: the preset's, required without a preset. `sweep` also
+    /// takes a range from:to:step (a grid axis).
+    #[arg(value_parser = parse_angle_values, allow_hyphen_values = true, long, allow_negative_numbers = true)]
+    pub eps: Option<Values>,
     /// Steering frequency, rad/s; default: the preset's, required without a preset.
     #[arg(long, allow_negative_numbers = true)]
     pub omega: Option<f64>,
@@ -228,12 +264,12 @@ pub struct InputArgs {
 /// Coulomb friction and the flat vehicle's contact geometry (Section 4).
 #[derive(Args, Debug, Clone)]
 pub struct FrictionArgs {
-    /// Friction coefficient, > 0.
-    #[arg(long, allow_negative_numbers = true)]
-    pub mu: Option<f64>,
-    /// Half the rear axle's track, m, > 0.
-    #[arg(long, allow_negative_numbers = true)]
-    pub d: Option<f64>,
+    /// Friction coefficient, > 0. `sweep` also takes a range from:to:step (a grid axis).
+    #[arg(long, value_parser = parse_values, allow_hyphen_values = true, allow_negative_numbers = true)]
+    pub mu: Option<Values>,
+    /// Half the rear axle's track, m, > 0. `sweep` also takes a range from:to:step.
+    #[arg(long, value_parser = parse_values, allow_hyphen_values = true, allow_negative_numbers = true)]
+    pub d: Option<Values>,
     /// Gravity, m/s^2, > 0.
     #[arg(long, allow_negative_numbers = true)]
     pub g: Option<f64>,

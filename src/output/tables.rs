@@ -6,7 +6,7 @@ use crate::asymptotics::reversal::{COEFFICIENT_UNIT, MapSpec, PARAMETER_UNIT};
 use crate::csv::{Table, quoted};
 use crate::simulation::noskid::Sample;
 use crate::simulation::periodic::PeriodicReport;
-use crate::simulation::sweep::{SteadyNumbers, SweepPoint, SweepRow};
+use crate::simulation::sweep::{GridAxis, SteadyNumbers, SweepPoint, SweepRow};
 
 /// A no-skid or hybrid run's samples (`twistcar simulate`).
 pub fn samples<'a>() -> Table<'a, Sample> {
@@ -288,6 +288,18 @@ pub fn mean_acceleration_curve(
     table
 }
 
+/// [`sweep`] with a column for each grid axis before omega (none for a sweep in omega alone).
+pub fn sweep_on<'a>(axes: &[GridAxis]) -> Table<'a, SweepRow> {
+    let mut t = Table::new();
+    for (i, axis) in axes.iter().enumerate() {
+        t.push(axis.name, axis.unit, move |r: &SweepRow| r.grid[i]);
+    }
+    for c in sweep().into_columns() {
+        t.push_field(c, |r| r);
+    }
+    t
+}
+
 /// A row of [`sweep`]'s CSV read back as the summary's [`SweepPoint`] (`twistcar merge`): the
 /// numbers read back exactly (they are written in the shortest form that does), so the merged
 /// summary equals the whole sweep's.
@@ -346,6 +358,7 @@ mod tests {
     fn failed_and_unconverged_sweep_rows_keep_their_place_and_reason() {
         let table = sweep();
         let failed = SweepRow {
+            grid: vec![],
             omega: 3.0,
             outcome: Err("failed, \"singular\"".into()),
             starts: 1,

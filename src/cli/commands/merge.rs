@@ -10,9 +10,6 @@
 
 use super::super::options::{MergeOptions, SweepOptions};
 use crate::output::files::{sidecar_path, write_atomic, write_csv_text};
-use crate::simulation::hybrid::HybridModel;
-use crate::simulation::periodic;
-use crate::simulation::sweep::SweepSummary;
 use anyhow::{Context, bail};
 use std::path::{Path, PathBuf};
 
@@ -71,7 +68,15 @@ fn read_shard(path: &Path) -> anyhow::Result<ShardFile> {
         );
     };
     let mut lines: Vec<String> = text.lines().map(String::from).collect();
-    let header = (!lines.is_empty() && lines[0].starts_with("omega,")).then(|| lines.remove(0));
+    // the header is the line whose first field is a name, not a number
+    let header = lines
+        .first()
+        .is_some_and(|l| {
+            l.split(',')
+                .next()
+                .is_some_and(|f| f.parse::<f64>().is_err())
+        })
+        .then(|| lines.remove(0));
     Ok(ShardFile {
         path: path.to_path_buf(),
         header,
@@ -121,16 +126,6 @@ fn sweep_options(command: &[String], csv: &Path) -> anyhow::Result<SweepOptions>
     Ok(o)
 }
 
-fn listed(omegas: &[f64]) -> String {
-    let shown: Vec<String> = omegas.iter().take(12).map(|w| format!("{w:?}")).collect();
-    let more = omegas.len().saturating_sub(12);
-    if more > 0 {
-        format!("{} and {more} more", shown.join(", "))
-    } else {
-        shown.join(", ")
-    }
-}
-
 pub fn run(o: MergeOptions) -> anyhow::Result<()> {
     let shards: Vec<ShardFile> = o
         .shards
@@ -165,15 +160,45 @@ pub fn run(o: MergeOptions) -> anyhow::Result<()> {
         .map(|a| a.as_str().unwrap_or_default().to_string())
         .collect();
     let options = sweep_options(&command, &o.csv)?;
-    let grid = &options.frequencies;
+    let grid = super::sweep::grid_points(&options);
+    let axes = options.axes.len();
+    // a point as its CSV row starts: the other axes' values, then omega
+    let key_of = |&(line, omega): &(usize, f64)| {
+        let mut at = options.lines[line].clone();
+        at.push(omega);
+        at
+    };
+    let index: std::collections::HashMap<Vec<u64>, usize> = grid
+        .iter()
+        .enumerate()
+        .map(|(i, p)| (key_of(p).iter().map(|x| x.to_bits()).collect(), i))
+        .collect();
+    let names: Vec<&str> = options
+        .axes
+        .iter()
+        .map(|a| a.name)
+        .chain(["omega"])
+        .collect();
+    let describe = |i: usize| {
+        let at: Vec<String> = names
+            .iter()
+            .zip(key_of(&grid[i]))
+            .map(|(n, v)| format!("{n} = {v:?}"))
+            .collect();
+        if axes == 0 {
+            at.join(", ")
+        } else {
+            format!("({})", at.join(", "))
+        }
+    };
     let n = first.n;
-    // which shard and row covers each grid frequency
+    // which shard and row covers each grid point
     let mut cover: Vec<Vec<(usize, usize)>> = vec![vec![]; grid.len()];
     for (i, s) in shards.iter().enumerate() {
-        let block = super::super::options::Shard { k: s.k, n }.of(grid);
+        let block = super::super::options::Shard { k: s.k, n }.of(&grid);
         if s.rows.len() != block.len() {
             bail!(
-                "`{}` has {} rows; shard {}/{n} of the grid has {} frequencies",
+                "`{}` has {} rows; shard {}/{n} of the grid has {} points",
                 s.path.display(),
                 s.rows.len(),
                 s.k,
@@ -181,38 +206,37 @@ pub fn run(o: MergeOptions) -> anyhow::Result<()> {
             );
         }
         for (j, line) in s.rows.iter().enumerate() {
-            let omega: f64 = line
-                .split(',')
-                .next()
-                .and_then(|w| w.parse().ok())
-                .with_context(|| format!("`{}` row {}: no omega", s.path.display(), j + 1))?;
-            let Some(at) = grid.iter().position(|&w| w == omega) else {
+            let key: Option<Vec<u64>> = crate::csv::fields(line)
+                .iter()
+                .take(axes + 1)
+                .map(|x| x.parse::<f64>().ok().map(f64::to_bits))
+                .collect();
+            let Some(&at) = key.as_ref().and_then(|k| index.get(k)) else {
                 bail!(
-                    "`{}` has a row at omega = {omega:?}, which is not on the sweep's grid",
-                    s.path.display()
+                    "`{}` row {} is not a point of the sweep's grid",
+                    s.path.display(),
+                    j + 1
                 );
             };
             cover[at].push((i, j));
         }
     }
-    let missing: Vec<f64> = (0..grid.len())
-        .filter(|&i| cover[i].is_empty())
-        .map(|i| grid[i])
-        .collect();
-    let doubled: Vec<f64> = (0..grid.len())
-        .filter(|&i| cover[i].len() > 1)
-        .map(|i| grid[i])
-        .collect();
-    // the shards whose blocks hold a missing frequency
+    let missing: Vec<usize> = (0..grid.len()).filter(|&i| cover[i].is_empty()).collect();
+    let doubled: Vec<usize> = (0..grid.len()).filter(|&i| cover[i].len() > 1).collect();
+    let listed = |points: &[usize]| {
+        let shown: Vec<String> = points.iter().take(12).map(|&i| describe(i)).collect();
+        match points.len().saturating_sub(12) {
+            0 => shown.join(", "),
+            more => format!("{} and {more} more", shown.join(", ")),
+        }
+    };
+    // the shards whose blocks hold a missing point
     let shard_of = |i: usize| {
         (1..=n)
             .find(|&k| i < k * grid.len() / n)
             .expect("in the grid")
     };
-    let mut to_run: Vec<usize> = (0..grid.len())
-        .filter(|&i| cover[i].is_empty())
-        .map(shard_of)
-        .collect();
+    let mut to_run: Vec<usize> = missing.iter().map(|&i| shard_of(i)).collect();
     to_run.dedup();
     if o.missing {
         let k: Vec<String> = to_run.iter().map(usize::to_string).collect();
@@ -221,7 +245,7 @@ pub fn run(o: MergeOptions) -> anyhow::Result<()> {
     }
     if !doubled.is_empty() {
         bail!(
-            "{} grid frequencies are covered by more than one shard: omega = {}",
+            "{} grid points are covered by more than one shard: {}",
             doubled.len(),
             listed(&doubled)
         );
@@ -229,7 +253,7 @@ pub fn run(o: MergeOptions) -> anyhow::Result<()> {
     if !missing.is_empty() {
         let k: Vec<String> = to_run.iter().map(|k| format!("{k}/{n}")).collect();
         bail!(
-            "incomplete: {} of {} grid frequencies have no row: omega = {}; run the shards {} (or `merge --missing` for their numbers)",
+            "incomplete: {} of {} grid points have no row: {}; run the shards {} (or `merge --missing` for their numbers)",
             missing.len(),
             grid.len(),
             listed(&missing),
@@ -239,7 +263,7 @@ pub fn run(o: MergeOptions) -> anyhow::Result<()> {
     let Some(header) = shards.iter().find_map(|s| s.header.clone()) else {
         bail!("no shard has the CSV header (shard 1 writes it)");
     };
-    let table = crate::output::tables::sweep();
+    let table = crate::output::tables::sweep_on(&options.axes);
     if header != table.header() {
         bail!(
             "the shards' header is not this version's sweep header: merge with the twistcar that ran them"
@@ -248,31 +272,19 @@ pub fn run(o: MergeOptions) -> anyhow::Result<()> {
     let header_fields: Vec<String> = header.split(',').map(String::from).collect();
     let mut csv = format!("{header}\n");
     let mut points = vec![];
-    for c in &cover {
+    for (c, p) in cover.iter().zip(&grid) {
         let (i, j) = c[0];
         let line = &shards[i].rows[j];
-        points.push(
-            crate::output::tables::sweep_point(&header_fields, line).map_err(|e| {
-                anyhow::anyhow!("`{}` row {}: {e}", shards[i].path.display(), j + 1)
-            })?,
-        );
+        let point = crate::output::tables::sweep_point(&header_fields, line)
+            .map_err(|e| anyhow::anyhow!("`{}` row {}: {e}", shards[i].path.display(), j + 1))?;
+        points.push((p.0, point));
         csv += line;
         csv.push('\n');
     }
     let summary = match &o.summary {
         Some(_) => {
             super::progress("merge: locating the skid-state transitions");
-            let make = |omega: f64| {
-                let mut vehicle = options.vehicle;
-                vehicle.steering.omega = omega;
-                HybridModel::new(vehicle, options.friction)
-            };
-            let s = SweepSummary::new(
-                make,
-                &points,
-                periodic::TOLERANCES,
-                options.friction.normal_forces,
-            );
+            let s = super::sweep::summary_json(&options, &points)?;
             super::progress_done();
             Some(s)
         }
@@ -282,13 +294,13 @@ pub fn run(o: MergeOptions) -> anyhow::Result<()> {
         &o.csv,
         &table,
         &csv,
-        super::sweep::sidecar_inputs(&options, grid),
+        super::sweep::sidecar_inputs(&options, &grid),
     )?;
     if let (Some(path), Some(s)) = (&o.summary, &summary) {
-        write_atomic(path, crate::output::json(s)?.as_bytes())?;
+        write_atomic(path, s.as_bytes())?;
     }
     println!(
-        "merged {} shards of {n}: {} rows, every grid frequency once; wrote {}{}",
+        "merged {} shards of {n}: {} rows, every grid point once; wrote {}{}",
         shards.len(),
         grid.len(),
         o.csv.display(),

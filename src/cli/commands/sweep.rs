@@ -4,7 +4,6 @@
 use super::super::options::SweepOptions;
 use super::{print_conversion_note, progress, progress_done};
 use crate::output::files::{Header, write_atomic, write_table};
-use crate::simulation::hybrid::HybridModel;
 use crate::simulation::periodic;
 use crate::simulation::sweep::{self, SweepSummary};
 
@@ -23,18 +22,89 @@ fn header(o: &SweepOptions, input: &str) -> Vec<String> {
         .collect()
 }
 
-/// The sidecar's `parameters` of a sweep (or of this shard of it, `omegas`): the inputs, the
-/// shard and where it came from, and the command line `merge` parses again.
-pub(super) fn sidecar_inputs(o: &SweepOptions, omegas: &[f64]) -> serde_json::Value {
+/// The grid's points in [`sweep::GRID_ORDER`]: (index of the line of the other axes' values,
+/// omega). A shard runs a contiguous block of them.
+pub(super) fn grid_points(o: &SweepOptions) -> Vec<(usize, f64)> {
+    (0..o.lines.len())
+        .flat_map(|line| o.frequencies.iter().map(move |&w| (line, w)))
+        .collect()
+}
+
+/// The sidecar's `parameters` of a sweep (or of this shard of it, `points`): the inputs, the
+/// grid, the shard and where it came from, and the command line `merge` parses again.
+pub(super) fn sidecar_inputs(o: &SweepOptions, points: &[(usize, f64)]) -> serde_json::Value {
     let mut inputs = crate::output::inputs::sweep_inputs(&o.vehicle, &o.friction, &o.frequencies);
-    inputs["steering"]["omega"]["this_shard"] = omegas.to_vec().into();
+    inputs["steering"]["omega"]["this_shard"] = if o.axes.is_empty() {
+        points.iter().map(|p| p.1).collect::<Vec<f64>>().into()
+    } else {
+        points
+            .iter()
+            .map(|&(line, w)| {
+                let mut at = o.lines[line].clone();
+                at.push(w);
+                at
+            })
+            .collect::<Vec<_>>()
+            .into()
+    };
     inputs["steering"]["omega"]["shard"] = format!("{}/{}", o.shard.k, o.shard.n).into();
+    if !o.axes.is_empty() {
+        for axis in &o.axes {
+            let swept = serde_json::json!({ "swept": axis.values });
+            match axis.name {
+                "eps" => inputs["steering"]["eps"] = swept,
+                name => inputs["contact"][name] = swept,
+            }
+        }
+        inputs["grid"] = serde_json::json!({
+            "axes": o.axes.iter().map(|a| a.name).chain(["omega"]).collect::<Vec<_>>(),
+            "order": sweep::GRID_ORDER,
+            "points": o.lines.len() * o.frequencies.len(),
+        });
+    }
     inputs["shard_source"] = o.shard_source.text().into();
     if let super::super::options::ShardSource::Slurm { task_min, .. } = o.shard_source {
         inputs["slurm_array_task_min"] = task_min.into();
     }
     inputs["command"] = o.command.clone().into();
     inputs
+}
+
+/// The summary of `points` (line index, point) as `sweep --summary` writes it: one
+/// [`SweepSummary`] along omega, or one per line of a grid.
+pub(super) fn summary_json(
+    o: &SweepOptions,
+    points: &[(usize, sweep::SweepPoint)],
+) -> anyhow::Result<String> {
+    let summarise = |line: usize| {
+        let on_line: Vec<sweep::SweepPoint> = points
+            .iter()
+            .filter(|p| p.0 == line)
+            .map(|p| p.1.clone())
+            .collect();
+        let make =
+            |omega: f64| sweep::model_at(o.vehicle, o.friction, &o.axes, &o.lines[line], omega);
+        SweepSummary::new(
+            make,
+            &on_line,
+            periodic::TOLERANCES,
+            o.friction.normal_forces,
+        )
+    };
+    let mut lines: Vec<usize> = points.iter().map(|p| p.0).collect();
+    lines.dedup();
+    Ok(if o.axes.is_empty() {
+        crate::output::json(&summarise(0))?
+    } else {
+        let grid = sweep::GridSummary {
+            axes: o.axes.iter().map(|a| a.name).collect(),
+            lines: lines
+                .iter()
+                .map(|&l| (o.lines[l].clone(), summarise(l)))
+                .collect(),
+        };
+        crate::output::json(&grid)?
+    })
 }
 
 pub fn run(o: SweepOptions) -> anyhow::Result<()> {
@@ -47,36 +117,51 @@ pub fn run(o: SweepOptions) -> anyhow::Result<()> {
         crate::output::text::human(*o.frequencies.last().expect("a sweep has frequencies")),
     );
     println!("{}", header(&o, &swept).join("\n"));
-    let omegas = o.shard.of(&o.frequencies);
-    let make = |omega: f64| {
-        let mut vehicle = o.vehicle;
-        vehicle.steering.omega = omega;
-        HybridModel::new(vehicle, o.friction)
-    };
+    for axis in &o.axes {
+        println!(
+            "grid: {} = {} .. {} ({} values; the lines above show the first)",
+            axis.name,
+            crate::output::text::human(axis.values[0]),
+            crate::output::text::human(*axis.values.last().expect("an axis has values")),
+            axis.values.len()
+        );
+    }
+    let all = grid_points(&o);
+    let points = o.shard.of(&all);
     let start = std::time::Instant::now();
-    let rows = sweep::sweep(
-        make,
-        omegas,
-        periodic::TOLERANCES,
-        o.starts,
-        |done, total| progress(&format!("sweep: {done}/{total} frequencies")),
-    );
+    // one parallel sweep in omega per line of the other axes' values
+    let mut rows = vec![];
+    let mut lines: Vec<usize> = points.iter().map(|p| p.0).collect();
+    lines.dedup();
+    for &line in &lines {
+        let omegas: Vec<f64> = points.iter().filter(|p| p.0 == line).map(|p| p.1).collect();
+        let make =
+            |omega: f64| sweep::model_at(o.vehicle, o.friction, &o.axes, &o.lines[line], omega);
+        let done = rows.len();
+        let mut on_line = sweep::sweep(make, &omegas, periodic::TOLERANCES, o.starts, |k, _| {
+            progress(&format!("sweep: {}/{} points", done + k, points.len()))
+        });
+        for r in &mut on_line {
+            r.grid = o.lines[line].clone();
+        }
+        rows.extend(on_line);
+    }
     progress_done();
     let summary = match &o.summary {
         Some(_) => {
             progress("sweep: locating the skid-state transitions");
-            let s = SweepSummary::new(
-                make,
-                &sweep::points(&rows),
-                periodic::TOLERANCES,
-                o.friction.normal_forces,
-            );
+            let indexed: Vec<(usize, sweep::SweepPoint)> = points
+                .iter()
+                .zip(&rows)
+                .map(|(p, r)| (p.0, r.point()))
+                .collect();
+            let s = summary_json(&o, &indexed)?;
             progress_done();
             Some(s)
         }
         None => None,
     };
-    let inputs = sidecar_inputs(&o, omegas);
+    let inputs = sidecar_inputs(&o, points);
     // shards after the first omit the header so that the CSVs concatenate
     let csv_header = if o.shard.k == 1 {
         Header::Written
@@ -85,13 +170,13 @@ pub fn run(o: SweepOptions) -> anyhow::Result<()> {
     };
     write_table(
         &o.csv,
-        &crate::output::tables::sweep(),
+        &crate::output::tables::sweep_on(&o.axes),
         &rows,
         csv_header,
         inputs,
     )?;
     if let (Some(path), Some(s)) = (&o.summary, &summary) {
-        write_atomic(path, crate::output::json(s)?.as_bytes())?;
+        write_atomic(path, s.as_bytes())?;
     }
     if let Some(path) = &o.plot {
         use crate::figures::hybrid_figures::{sweep_panels, sweep_subtitle};
@@ -112,12 +197,12 @@ pub fn run(o: SweepOptions) -> anyhow::Result<()> {
         .filter(|r| r.outcome.as_ref().is_ok_and(|r| !r.converged))
         .count();
     println!(
-        "{} frequencies (shard {}/{}) in {:.2} s: {} steady, {failed} failed, {unconverged} not converged; wrote {}{}{}",
-        omegas.len(),
+        "{} points (shard {}/{}) in {:.2} s: {} steady, {failed} failed, {unconverged} not converged; wrote {}{}{}",
+        points.len(),
         o.shard.k,
         o.shard.n,
         start.elapsed().as_secs_f64(),
-        omegas.len() - failed - unconverged,
+        points.len() - failed - unconverged,
         o.csv.display(),
         o.summary
             .as_ref()

@@ -16,7 +16,7 @@ pub use series::*;
 
 use super::args::{
     ContinueArgs, FrictionArgs, InputArgs, MapArgs, ModelArg, NormalForcesArg, ParamArgs,
-    ParameterArg, PeriodicArgs, PhaseArg, SimulateArgs, SweepArgs, VelocityArg,
+    ParameterArg, PeriodicArgs, PhaseArg, SimulateArgs, SweepArgs, Values, VelocityArg,
 };
 use crate::asymptotics::exact::ExactMapKind;
 use crate::asymptotics::reversal::{self, Axis, MapSpec, Velocity};
@@ -67,6 +67,17 @@ fn invalid(flag: &'static str, reason: impl Into<String>) -> OptionError {
     OptionError::Invalid {
         flag,
         reason: reason.into(),
+    }
+}
+
+/// The one value of a flag that `sweep` alone takes as a range.
+fn one_value(flag: &'static str, v: Values) -> Result<f64> {
+    match v {
+        Values::One(x) => Ok(x),
+        Values::Range { .. } => Err(invalid(
+            flag,
+            "takes one value here; a range from:to:step is a grid axis of `sweep`",
+        )),
     }
 }
 
@@ -229,7 +240,14 @@ pub fn vehicle(params: &ParamArgs, input: &InputArgs, omega: Option<f64>) -> Res
         "phi0",
         input.phi0.or(preset_input.map(|i| i.phi0.radians())),
     );
-    let eps = given("eps", input.eps.or(preset_input.map(|i| i.eps)));
+    let eps = given(
+        "eps",
+        input
+            .eps
+            .map(|v| one_value("eps", v))
+            .transpose()?
+            .or(preset_input.map(|i| i.eps)),
+    );
     let omega = given(
         "omega",
         omega.or(input.omega).or(preset_input.map(|i| i.omega)),
@@ -292,7 +310,9 @@ pub fn vehicle_and_friction(
 pub fn friction(params: &ParamArgs, f: &FrictionArgs) -> Result<Friction> {
     let contact = params.spec().preset()?.and_then(|p| p.contact());
     const HINT: &str = " (or `--preset robot-hybrid`)";
-    let (mu, d) = match (f.mu.or(contact.map(|c| c.mu)), f.d.or(contact.map(|c| c.d))) {
+    let mu = f.mu.map(|v| one_value("mu", v)).transpose()?;
+    let d = f.d.map(|v| one_value("d", v)).transpose()?;
+    let (mu, d) = match (mu.or(contact.map(|c| c.mu)), d.or(contact.map(|c| c.d))) {
         (Some(mu), Some(d)) => (mu, d),
         (mu, d) => {
             return Err(OptionError::Missing {

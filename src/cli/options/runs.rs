@@ -102,6 +102,9 @@ impl TryFrom<&PeriodicArgs> for PeriodicOptions {
     }
 }
 
+/// The flags that may carry a grid axis's range, by axis name.
+const GRID_FLAGS: [&str; 3] = ["mu", "eps", "d"];
+
 /// `twistcar sweep`.
 pub struct SweepOptions {
     /// The vehicle at `--omega-min`; each frequency replaces its omega.
@@ -110,6 +113,10 @@ pub struct SweepOptions {
     pub conversion_note: Option<String>,
     /// The whole sweep's frequencies, and the part this shard runs.
     pub frequencies: Vec<f64>,
+    /// The ranged ones of --mu, --eps, --d, in GRID_ORDER (empty: a sweep in omega alone), and
+    /// every combination of their values; the grid is lines x frequencies, omega innermost.
+    pub axes: Vec<crate::simulation::sweep::GridAxis>,
+    pub lines: Vec<Vec<f64>>,
     /// Seeded starts besides rest at each frequency.
     pub starts: usize,
     pub shard: Shard,
@@ -316,13 +323,89 @@ impl TryFrom<&SweepArgs> for SweepOptions {
                 ),
             ));
         }
+        // the ranged axes; the vehicle and friction are built at each axis's first value
+        let (mut input, mut friction_args) = (a.input.clone(), a.friction.clone());
+        let mut axes = vec![];
+        for (name, unit) in crate::simulation::sweep::GRID_AXES {
+            let slot = match name {
+                "mu" => &mut friction_args.mu,
+                "eps" => &mut input.eps,
+                _ => &mut friction_args.d,
+            };
+            if let Some(Values::Range { from, to, step }) = *slot {
+                let flag = GRID_FLAGS
+                    .iter()
+                    .find(|f| **f == name)
+                    .expect("a grid flag");
+                if !(step > 0.0
+                    && step.is_finite()
+                    && to >= from
+                    && from.is_finite()
+                    && to.is_finite())
+                {
+                    return Err(invalid(
+                        flag,
+                        format!("range {from}:{to}:{step} needs from <= to and a step > 0"),
+                    ));
+                }
+                let count = crate::simulation::sweep::frequency_count(from, to, step);
+                if count > MAX_FREQUENCIES as f64 {
+                    return Err(invalid(
+                        flag,
+                        format!("range gives {count:.0} values; at most {MAX_FREQUENCIES}"),
+                    ));
+                }
+                let values = crate::simulation::sweep::frequencies(from, to, step);
+                *slot = Some(Values::One(values[0]));
+                axes.push(crate::simulation::sweep::GridAxis { name, unit, values });
+            }
+        }
         let (vehicle, friction) =
-            vehicle_and_friction(&a.params, &a.input, Some(omega_min), &a.friction)?;
+            vehicle_and_friction(&a.params, &input, Some(omega_min), &friction_args)?;
+        for axis in &axes {
+            let flag = GRID_FLAGS
+                .iter()
+                .find(|f| **f == axis.name)
+                .expect("a grid flag");
+            for &v in &axis.values {
+                match axis.name {
+                    "eps" => bounded(flag, v, "[0, inf) rad", v >= 0.0)?,
+                    "mu" => bounded(flag, v, "(0, inf)", v > 0.0)?,
+                    _ => bounded(flag, v, "(0, inf) m", v > 0.0)?,
+                };
+            }
+        }
+        let lines = crate::simulation::sweep::grid_lines(&axes);
+        if (lines.len() * frequencies.len()) as f64 > MAX_FREQUENCIES as f64 {
+            return Err(invalid(
+                GRID_FLAGS[0],
+                format!(
+                    "the grid has {} x {} points; at most {MAX_FREQUENCIES}",
+                    lines.len(),
+                    frequencies.len()
+                ),
+            ));
+        }
+        if !axes.is_empty() && a.plot.is_some() {
+            return Err(invalid(
+                "plot",
+                format!(
+                    "draws one sweep in omega; this grid has {} (ranged {}): plot the CSV's lines, or sweep one value at a time",
+                    lines.len(),
+                    axes.iter()
+                        .map(|x| format!("--{}", x.name))
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                ),
+            ));
+        }
         Ok(Self {
             vehicle,
             friction,
             conversion_note: conversion_note(&a.params.spec())?,
             frequencies,
+            axes,
+            lines,
             starts: starts(a.starts)?,
             shard,
             shard_source,

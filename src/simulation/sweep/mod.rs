@@ -11,7 +11,7 @@ pub(crate) mod summary;
 mod transitions;
 
 pub use summary::{
-    Optima, Optimum, PRACTICAL_MAX_DELTA_THETA_DEG, SweepSummary, optima, practical,
+    GridSummary, Optima, Optimum, PRACTICAL_MAX_DELTA_THETA_DEG, SweepSummary, optima, practical,
 };
 pub use transitions::{
     Change, LOCAL_SCAN_POINTS, Presence, TRANSITION_STARTS, TRANSITION_TOLERANCE, Transition,
@@ -74,6 +74,8 @@ fn tidy(x: f64, decimals: u32) -> f64 {
 /// One requested frequency and its periodic run, or the reason there is none.
 #[derive(Clone, Debug)]
 pub struct SweepRow {
+    /// The values of the grid's other axes ([`GridAxis`]; empty for a sweep in omega alone).
+    pub grid: Vec<f64>,
     pub omega: f64,
     /// The run from rest.
     pub outcome: Result<PeriodicReport, String>,
@@ -97,6 +99,60 @@ impl SweepRow {
             Ok(_) => None,
         }
     }
+}
+
+/// A grid axis of a sweep besides omega (`sweep --mu 0.1:0.6:0.05`): mu, eps or d.
+#[derive(Clone, Debug, PartialEq)]
+pub struct GridAxis {
+    pub name: &'static str,
+    pub unit: &'static str,
+    pub values: Vec<f64>,
+}
+
+/// The order of a grid sweep's rows.
+pub const GRID_ORDER: &str =
+    "mu outermost, then eps, then d, omega innermost (each ranged axis's column before omega)";
+
+/// The axes that may be ranged, in [`GRID_ORDER`], with their units.
+pub const GRID_AXES: [(&str, &str); 3] = [("mu", "1"), ("eps", "rad"), ("d", "m")];
+
+/// Every combination of the axes' values, in [`GRID_ORDER`] (one empty line without axes).
+pub fn grid_lines(axes: &[GridAxis]) -> Vec<Vec<f64>> {
+    let mut lines = vec![vec![]];
+    for axis in axes {
+        lines = lines
+            .iter()
+            .flat_map(|line| {
+                axis.values.iter().map(move |&v| {
+                    let mut l: Vec<f64> = line.clone();
+                    l.push(v);
+                    l
+                })
+            })
+            .collect();
+    }
+    lines
+}
+
+/// The model at one grid line and frequency: `base` with the line's mu, eps and d.
+pub fn model_at(
+    vehicle: crate::simulation::noskid::Vehicle,
+    friction: super::hybrid::Friction,
+    axes: &[GridAxis],
+    line: &[f64],
+    omega: f64,
+) -> HybridModel {
+    let (mut vehicle, mut friction) = (vehicle, friction);
+    vehicle.steering.omega = omega;
+    for (axis, &value) in axes.iter().zip(line) {
+        match axis.name {
+            "mu" => friction.mu = value,
+            "eps" => vehicle.steering.eps = value,
+            "d" => friction.d = value,
+            other => unreachable!("no grid axis {other}"),
+        }
+    }
+    HybridModel::new(vehicle, friction)
 }
 
 /// What a sweep's summary reads of one grid frequency. A live [`SweepRow`] and a row read back
@@ -180,6 +236,7 @@ pub fn run_with_starts(
         (m.from_rest, motions)
     };
     SweepRow {
+        grid: vec![],
         omega,
         outcome,
         starts: seeded + 1,

@@ -185,6 +185,39 @@ impl serde::Serialize for SweepSummary {
     }
 }
 
+/// The summaries of a grid sweep, one per line of its other axes' values ([`super::GRID_ORDER`]),
+/// each along omega.
+pub struct GridSummary {
+    pub axes: Vec<&'static str>,
+    pub lines: Vec<(Vec<f64>, SweepSummary)>,
+}
+
+impl serde::Serialize for GridSummary {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        use serde::ser::SerializeStruct;
+        let lines: Vec<serde_json::Value> = self
+            .lines
+            .iter()
+            .map(|(at, summary)| {
+                let mut line = serde_json::Map::new();
+                for (name, value) in self.axes.iter().zip(at) {
+                    line.insert(name.to_string(), (*value).into());
+                }
+                line.insert(
+                    "summary".into(),
+                    serde_json::to_value(summary).unwrap_or_default(),
+                );
+                line.into()
+            })
+            .collect();
+        let mut o = s.serialize_struct("GridSummary", 3)?;
+        o.serialize_field("order", super::GRID_ORDER)?;
+        o.serialize_field("axes", &self.axes)?;
+        o.serialize_field("lines", &lines)?;
+        o.end()
+    }
+}
+
 #[cfg(test)]
 pub(crate) mod tests {
     use super::*;
@@ -200,6 +233,7 @@ pub(crate) mod tests {
         converged: bool,
     ) -> SweepRow {
         SweepRow {
+            grid: vec![],
             omega,
             outcome: Ok(PeriodicReport {
                 omega,
@@ -238,6 +272,7 @@ pub(crate) mod tests {
             row(2.0, 1.5, 90.0, 4.0, true),
             row(2.5, 9.0, 80.0, 0.01, false), // not converged: outside
             SweepRow {
+                grid: vec![],
                 omega: 3.0,
                 outcome: Err("failed".into()),
                 starts: 1,
