@@ -236,12 +236,88 @@ fn merge_refuses_missing_doubled_and_foreign_shards_naming_them() {
     let foreign = foreign_dir.join("shard_3.csv");
     refused(
         &[all[0], all[1], foreign.to_str().unwrap(), all[3]],
-        &["not shards of one sweep", "--mu 0.4"],
+        &["not shards of one run", "--mu 0.4"],
     );
     // a CSV that is not a sweep's
     std::fs::write(dir.join("other.csv"), "x\n1\n").unwrap();
     std::fs::write(dir.join("other.json"), "{\"parameters\": {}}").unwrap();
     let other = dir.join("other.csv");
-    refused(&[all[0], other.to_str().unwrap()], &["not a sweep shard"]);
+    refused(&[all[0], other.to_str().unwrap()], &["is not a shard"]);
+    std::fs::remove_dir_all(dir).unwrap();
+}
+
+/// Maps shard by rows: the plain and the exact map's shards merge to the whole run's CSV,
+/// sidecar and picture, byte for byte; a missing shard is named by its cells and number.
+#[test]
+fn map_shards_merge_to_the_whole_map_and_its_picture() {
+    let dir = scratch_dir("merge-map");
+    let plane = [
+        "--preset",
+        "landshark",
+        "--phi0",
+        "pi",
+        "--x",
+        "kappa",
+        "--x-range",
+        "0.1:5",
+        "--y",
+        "alpha",
+        "--y-range",
+        "0.05:0.95",
+        "--nx",
+        "12",
+        "--ny",
+        "10",
+    ];
+    for (name, extra) in [
+        ("plain", &[][..]),
+        ("exact", &["--exact", "--reversal"][..]),
+    ] {
+        let (whole, shards) = (dir.join(name).join("whole"), dir.join(name).join("shards"));
+        std::fs::create_dir_all(&whole).unwrap();
+        std::fs::create_dir_all(&shards).unwrap();
+        let mut args = vec!["map"];
+        args.extend(plane);
+        args.extend(extra);
+        let mut whole_args = args.clone();
+        whole_args.extend(["--out", "map.svg", "--csv", "map.csv"]);
+        ok(twistcar(&whole_args, &[], &whole));
+        let mut csvs = vec![];
+        for k in 1..=3 {
+            let csv = format!("shard_{k}.csv");
+            let shard = format!("{k}/3");
+            let mut shard_args = args.clone();
+            shard_args.extend(["--shard", &shard, "--csv", &csv]);
+            let out = ok(twistcar(&shard_args, &[], &shards));
+            assert!(String::from_utf8_lossy(&out.stdout).contains("no picture"));
+            assert!(!shards.join("map.png").exists(), "a shard draws no picture");
+            csvs.push(shards.join(csv).display().to_string());
+        }
+        let list: Vec<&str> = csvs.iter().map(String::as_str).collect();
+        let mut merge = vec!["merge"];
+        merge.extend(&list);
+        merge.extend(["--out", "map.csv", "--picture", "map.svg"]);
+        ok(twistcar(&merge, &[], &shards));
+        for file in ["map.csv", "map.json", "map.svg"] {
+            assert!(
+                std::fs::read(whole.join(file)).unwrap()
+                    == std::fs::read(shards.join(file)).unwrap(),
+                "{name}: {file} differs from the whole map's"
+            );
+        }
+        // rows 3..6 of 10 are shard 2's
+        let mut partial = vec!["merge", list[0], list[2], "--out", "again.csv"];
+        let refused = twistcar(&partial, &[], &shards);
+        let e = String::from_utf8_lossy(&refused.stderr);
+        assert_eq!(refused.status.code(), Some(2), "{e}");
+        assert!(
+            e.contains("36 of 120 grid points") && e.contains("2/3"),
+            "{e}"
+        );
+        partial.push("--summary");
+        partial.push("s.json");
+        let refused = twistcar(&partial, &[], &shards);
+        assert!(String::from_utf8_lossy(&refused.stderr).contains("`--summary` is a sweep's"));
+    }
     std::fs::remove_dir_all(dir).unwrap();
 }

@@ -1,6 +1,7 @@
-//! A sweep as a Slurm job array on a real Slurm (`.ci/run` starts a one-node cluster with
-//! `.ci/slurm-cluster`): `contrib/slurm/submit.sh` runs 4 shards and the dependent merge job; the
-//! merged CSV, sidecar and summary must equal the same sweep run as one process byte for byte.
+//! A sweep and an exact map as Slurm job arrays on a real Slurm (`.ci/run` starts a one-node
+//! cluster with `.ci/slurm-cluster`): `contrib/slurm/submit.sh` runs 4 shards and the dependent
+//! merge job; the merged CSV, sidecar and summary (the map's picture) must equal the same run
+//! as one process byte for byte.
 //! Then one shard's output is removed: `merge` must refuse, naming its frequencies and shard,
 //! `merge --missing` must print its number, and rerunning only that shard as the README says
 //! must complete the merge. Skipped, saying why, where `sbatch` is not on the PATH or no Slurm
@@ -24,6 +25,28 @@ const SWEEP: [&str; 10] = [
     "0.25",
     "--mu",
     "0.2:0.4:0.1",
+];
+
+/// A small exact reversal map of the Landshark about pi (with reversing cells).
+const EXACT_MAP: [&str; 18] = [
+    "--preset",
+    "landshark",
+    "--phi0",
+    "pi",
+    "--x",
+    "kappa",
+    "--x-range",
+    "0.1:5",
+    "--y",
+    "alpha",
+    "--y-range",
+    "0.05:0.95",
+    "--nx",
+    "24",
+    "--ny",
+    "16",
+    "--exact",
+    "--reversal",
 ];
 
 fn slurm_missing() -> Option<String> {
@@ -62,7 +85,7 @@ fn same_bytes(a: &Path, b: &Path) {
 }
 
 #[test]
-fn a_sweep_as_a_slurm_array_merges_to_the_single_process_result() {
+fn a_sweep_and_an_exact_map_as_slurm_arrays_merge_to_the_single_process_results() {
     if let Some(why) = slurm_missing() {
         assert!(
             std::env::var("TWISTCAR_REQUIRE_SLURM").is_err(),
@@ -89,6 +112,7 @@ fn a_sweep_as_a_slurm_array_merges_to_the_single_process_result() {
     run(Command::new(root.join("contrib/slurm/submit.sh"))
         .arg("4")
         .arg(&shards)
+        .arg("sweep")
         .args(SWEEP)
         .env("SBATCH_WAIT", "1")
         .env("TWISTCAR", bin)
@@ -136,8 +160,9 @@ fn a_sweep_as_a_slurm_array_merges_to_the_single_process_result() {
     std::fs::remove_file(shards.join("sweep.csv")).unwrap();
     run(Command::new("sbatch")
         .args(["--wait", "--array=3"])
-        .arg(root.join("contrib/slurm/sweep.sbatch"))
+        .arg(root.join("contrib/slurm/shard.sbatch"))
         .arg(&shards)
+        .arg("sweep")
         .args(SWEEP)
         .env("TWISTCAR_SHARDS", "4")
         .env("TWISTCAR", bin)
@@ -146,10 +171,30 @@ fn a_sweep_as_a_slurm_array_merges_to_the_single_process_result() {
         .arg("--wait")
         .arg(root.join("contrib/slurm/merge.sbatch"))
         .arg(&shards)
+        .arg("sweep")
         .env("TWISTCAR", bin)
         .current_dir(&dir));
     for name in ["sweep.csv", "sweep.json", "sweep_summary.json"] {
         same_bytes(&single.join(name), &shards.join(name));
+    }
+
+    // an exact reversal map as a 4-task array: CSV, sidecar and picture as one process's
+    let maps = dir.join("maps");
+    run(Command::new(bin)
+        .arg("map")
+        .args(EXACT_MAP)
+        .args(["--out", "map.png", "--csv", "map.csv"])
+        .current_dir(&single));
+    run(Command::new(root.join("contrib/slurm/submit.sh"))
+        .arg("4")
+        .arg(&maps)
+        .arg("map")
+        .args(EXACT_MAP)
+        .env("SBATCH_WAIT", "1")
+        .env("TWISTCAR", bin)
+        .current_dir(&dir));
+    for name in ["map.csv", "map.json", "map.png"] {
+        same_bytes(&single.join(name), &maps.join(name));
     }
     std::fs::remove_dir_all(dir).unwrap();
 }

@@ -100,9 +100,14 @@ pub fn centre(range: (f64, f64), n: usize, i: usize) -> f64 {
 }
 
 pub fn compute(spec: &MapSpec) -> ReversalMap {
-    let mut cells = Vec::with_capacity(spec.nx * spec.ny);
+    compute_rows(spec, 0..spec.ny)
+}
+
+/// [`compute`] on the rows `rows` of the grid only (a shard of the map).
+pub fn compute_rows(spec: &MapSpec, rows: std::ops::Range<usize>) -> ReversalMap {
+    let mut cells = Vec::with_capacity(spec.nx * rows.len());
     let mut p = spec.base;
-    for j in 0..spec.ny {
+    for j in rows {
         let y = centre(spec.y_range, spec.ny, j);
         spec.y.set(&mut p, y);
         for i in 0..spec.nx {

@@ -152,9 +152,10 @@ pub enum Command {
     /// Frequency sweep of the steady periodic motion, in parallel; one CSV row per frequency, and
     /// with --plot a picture of it.
     Sweep(SweepArgs),
-    /// Join the CSVs of a sharded sweep (`--shard K/N` or a Slurm array) into the one CSV,
-    /// sidecar and summary the whole sweep writes on one machine, after checking that every
-    /// shard ran with the same inputs and that the rows cover the grid exactly once.
+    /// Join the CSVs of a sharded sweep or map (`--shard K/N` or a Slurm array) into the CSV,
+    /// sidecar and summary (a sweep's) or picture (a map's) the whole run writes on one machine,
+    /// after checking that every shard ran with the same inputs and that the rows cover the
+    /// grid exactly once.
     Merge {
         /// The shards' CSVs (each with its sidecar `<stem>.json` beside it), in any order.
         #[arg(required = true)]
@@ -166,6 +167,10 @@ pub enum Command {
         /// (transitions across shard boundaries located by bisection).
         #[arg(long)]
         summary: Option<std::path::PathBuf>,
+        /// For map shards: the picture to draw (SVG, PNG or PDF by the extension; default: --out
+        /// with .png).
+        #[arg(long)]
+        picture: Option<std::path::PathBuf>,
         /// Write nothing; print the shard numbers K still to run, comma-separated (for
         /// `sbatch --array=...`), or nothing if the grid is complete.
         #[arg(long)]
@@ -479,6 +484,11 @@ pub struct MapArgs {
     #[arg(long, default_value_t = 64)]
     pub scan: usize,
     /// The map's picture; SVG, PNG or PDF by the extension (.svg, .png, .pdf).
+    /// Compute only shard K of N (K/N, 1-based): a contiguous block of rows (y), written as
+    /// CSV rows that `twistcar merge` joins and draws; without it, inside a Slurm array task,
+    /// the shard comes from the array (see `sweep --shard`).
+    #[arg(long)]
+    pub shard: Option<String>,
     #[arg(long, default_value = "map.png")]
     pub out: std::path::PathBuf,
     /// CSV output (default: the PNG's stem with .csv).

@@ -44,8 +44,18 @@ pub fn compute_map(
     kind: ExactMapKind,
     progress: impl Fn(usize, usize) + Sync,
 ) -> ExactMap {
+    compute_map_rows(spec, kind, 0..spec.ny, progress)
+}
+
+/// [`compute_map`] on the rows `rows` of the grid only (a shard of the map).
+pub fn compute_map_rows(
+    spec: &crate::asymptotics::reversal::MapSpec,
+    kind: ExactMapKind,
+    rows: std::ops::Range<usize>,
+    progress: impl Fn(usize, usize) + Sync,
+) -> ExactMap {
     use crate::asymptotics::reversal::{a2_a4, centre};
-    let rows: Vec<usize> = (0..spec.ny).collect();
+    let rows: Vec<usize> = rows.collect();
     let cells = crate::parallel::parallel_map(
         &rows,
         |&j| {
@@ -114,6 +124,12 @@ impl ExactMap {
             count.0 += 1;
             count.1 = count.1.min(eps);
         }
+        // a map merged from shards' CSVs keeps which cells failed, not why
+        let unrecorded = self
+            .cells
+            .iter()
+            .filter(|c| c.exact.is_err() && c.failure.is_none())
+            .count();
         [
             (unconverged, "the quadrature did not converge"),
             (singular, "f1, f2, f3 are not finite"),
@@ -121,6 +137,9 @@ impl ExactMap {
         .iter()
         .filter(|((n, _), _)| *n > 0)
         .map(|((n, eps), why)| format!("{n} where {why} (from eps = {eps})"))
+        .chain((unrecorded > 0).then(|| {
+            format!("{unrecorded} whose reason a merged map does not record (the shards' output says it)")
+        }))
         .collect::<Vec<_>>()
         .join(", ")
     }

@@ -7,13 +7,52 @@ use crate::asymptotics::exact::{self, ExactMapKind};
 use crate::asymptotics::reversal;
 use crate::output::files::{Header, write_table};
 
-/// The inputs of a map, for its CSV's sidecar.
-fn map_inputs(o: &MapOptions, exact: Option<ExactMapKind>) -> serde_json::Value {
+/// The inputs of a map, for its CSV's sidecar: the map, the shard and where it came from, and
+/// the command line `merge` parses again.
+pub(super) fn map_inputs(o: &MapOptions, exact: Option<ExactMapKind>) -> serde_json::Value {
     use crate::output::inputs;
     let mut all = inputs::map(&o.spec);
     all["exact"] = inputs::exact_kind(exact);
     all["markers"] = inputs::markers(&o.markers);
+    all["shard"] = format!("{}/{}", o.shard.k, o.shard.n).into();
+    all["shard_source"] = o.shard_source.text().into();
+    if let super::super::options::ShardSource::Slurm { task_min, .. } = o.shard_source {
+        all["slurm_array_task_min"] = task_min.into();
+    }
+    all["command"] = o.command.clone().into();
     all
+}
+
+/// The rows (y indices) this run computes.
+pub(super) fn rows_of(o: &MapOptions) -> std::ops::Range<usize> {
+    let all: Vec<usize> = (0..o.spec.ny).collect();
+    let block = o.shard.of(&all);
+    block
+        .first()
+        .map_or(0..0, |&first| first..first + block.len())
+}
+
+fn csv_header(o: &MapOptions) -> Header {
+    // shards after the first omit the header so that the CSVs concatenate
+    if o.shard.k == 1 {
+        Header::Written
+    } else {
+        Header::Omitted
+    }
+}
+
+/// A shard of several writes its rows only; the merge draws the whole.
+fn shard_done(o: &MapOptions, seconds: f64) -> anyhow::Result<()> {
+    println!(
+        "shard {}/{}: rows {:?} of {} in {seconds:.3} s; wrote {} and {} (no picture: `twistcar merge` draws the whole map)",
+        o.shard.k,
+        o.shard.n,
+        rows_of(o),
+        o.spec.ny,
+        o.csv.display(),
+        crate::output::files::sidecar_path(&o.csv).display()
+    );
+    Ok(())
 }
 
 /// The fixed parameters and the grid, for the picture's subtitle.
@@ -68,27 +107,20 @@ pub fn run(o: MapOptions) -> anyhow::Result<()> {
         return exact(&o, kind);
     }
     let start = std::time::Instant::now();
-    let m = reversal::compute(&o.spec);
+    let m = reversal::compute_rows(&o.spec, rows_of(&o));
     let compute_time = start.elapsed();
     let table = crate::output::tables::reversal_map(&m.spec);
     write_table(
         &o.csv,
         &table,
         &m.cells,
-        Header::Written,
+        csv_header(&o),
         map_inputs(&o, None),
     )?;
-    let title = format!(
-        "Signs of a2, a4 of {} about phi0 = {}",
-        o.spec.velocity, o.spec.phi0
-    );
-    let layout = crate::figures::render::write_picture(
-        &o.picture,
-        crate::figures::map::size(1),
-        &map_subtitle(&o, None),
-        |area| crate::figures::map::draw(area, &m, &o.markers, &title),
-    )?;
-    warn_markers_outside(&layout);
+    if o.shard.n > 1 {
+        return shard_done(&o, compute_time.as_secs_f64());
+    }
+    draw_plain(&o, &m)?;
     println!(
         "{} x {} cells in {:.3} s: a2 a4 < 0 on {:.2}% of the map; wrote {}, {} and {}",
         o.spec.nx,
@@ -102,10 +134,26 @@ pub fn run(o: MapOptions) -> anyhow::Result<()> {
     Ok(())
 }
 
+/// The picture of the plain map.
+pub(super) fn draw_plain(o: &MapOptions, m: &reversal::ReversalMap) -> anyhow::Result<()> {
+    let title = format!(
+        "Signs of a2, a4 of {} about phi0 = {}",
+        o.spec.velocity, o.spec.phi0
+    );
+    let layout = crate::figures::render::write_picture(
+        &o.picture,
+        crate::figures::map::size(1),
+        &map_subtitle(o, None),
+        |area| crate::figures::map::draw(area, m, &o.markers, &title),
+    )?;
+    warn_markers_outside(&layout);
+    Ok(())
+}
+
 /// `--exact`: the exact map beside the 4th-order one.
 fn exact(o: &MapOptions, kind: ExactMapKind) -> anyhow::Result<()> {
     let start = std::time::Instant::now();
-    let m = exact::compute_map(&o.spec, kind, |done, total| {
+    let m = exact::compute_map_rows(&o.spec, kind, rows_of(o), |done, total| {
         progress(&format!("map: row {done} of {total}"))
     });
     progress_done();
@@ -115,9 +163,31 @@ fn exact(o: &MapOptions, kind: ExactMapKind) -> anyhow::Result<()> {
         &o.csv,
         &table,
         &m.cells,
-        Header::Written,
+        csv_header(o),
         map_inputs(o, Some(kind)),
     )?;
+    if o.shard.n > 1 {
+        return shard_done(o, compute_time.as_secs_f64());
+    }
+    let summary = draw_exact(o, kind, &m)?;
+    println!(
+        "{} x {} cells in {:.3} s: {summary}; wrote {}, {} and {}",
+        o.spec.nx,
+        o.spec.ny,
+        compute_time.as_secs_f64(),
+        o.picture.display(),
+        o.csv.display(),
+        crate::output::files::sidecar_path(&o.csv).display()
+    );
+    Ok(())
+}
+
+/// The picture of the exact map; returns what it shows in one line.
+pub(super) fn draw_exact(
+    o: &MapOptions,
+    kind: ExactMapKind,
+    m: &exact::ExactMap,
+) -> anyhow::Result<String> {
     let velocity = o.spec.velocity;
     let title = match kind {
         ExactMapKind::SignAt(eps) => format!(
@@ -133,7 +203,7 @@ fn exact(o: &MapOptions, kind: ExactMapKind) -> anyhow::Result<()> {
         &o.picture,
         crate::figures::map::size(2),
         &map_subtitle(o, Some(kind)),
-        |area| crate::figures::map::draw_exact(area, &m, &o.markers, &title),
+        |area| crate::figures::map::draw_exact(area, m, &o.markers, &title),
     )?;
     warn_markers_outside(&layout);
     let summary = match kind {
@@ -164,14 +234,5 @@ fn exact(o: &MapOptions, kind: ExactMapKind) -> anyhow::Result<()> {
         0 => "no cell failed".to_string(),
         n => format!("{n} cells failed (shown black): {}", m.failure_summary()),
     };
-    println!(
-        "{} x {} cells in {:.3} s: {summary}; {failed}; wrote {}, {} and {}",
-        o.spec.nx,
-        o.spec.ny,
-        compute_time.as_secs_f64(),
-        o.picture.display(),
-        o.csv.display(),
-        crate::output::files::sidecar_path(&o.csv).display()
-    );
-    Ok(())
+    Ok(format!("{summary}; {failed}"))
 }

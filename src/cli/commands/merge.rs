@@ -14,7 +14,7 @@ use anyhow::{Context, bail};
 use std::path::{Path, PathBuf};
 
 /// Flags that name outputs or the shard: a shard's command line without them is the sweep's.
-const NOT_RECORDED: [&str; 4] = ["--out", "--plot", "--summary", "--shard"];
+const NOT_RECORDED: [&str; 5] = ["--out", "--plot", "--summary", "--shard", "--csv"];
 
 /// `args` (after the program name) without [`NOT_RECORDED`] and their values.
 pub(super) fn recorded_command(args: &[String]) -> Vec<String> {
@@ -57,13 +57,15 @@ fn read_shard(path: &Path) -> anyhow::Result<ShardFile> {
         })?)
         .with_context(|| format!("`{}` is not JSON", sidecar.display()))?;
     let parameters = json["parameters"].clone();
+    // a sweep records its shard beside its frequencies, a map at the top
     let shard = parameters["steering"]["omega"]["shard"]
         .as_str()
+        .or(parameters["shard"].as_str())
         .and_then(|s| s.split_once('/'))
         .and_then(|(k, n)| Some((k.parse().ok()?, n.parse().ok()?)));
     let (Some((k, n)), Some(_)) = (shard, parameters["command"].as_array()) else {
         bail!(
-            "`{}` is not a sweep shard: its sidecar has no shard and command (written by `twistcar sweep`)",
+            "`{}` is not a shard: its sidecar has no shard and command (written by `twistcar sweep` or `twistcar map`)",
             sidecar.display()
         );
     };
@@ -95,125 +97,78 @@ fn common(p: &serde_json::Value) -> serde_json::Value {
             .as_object_mut()
             .map(|o| o.remove(key));
     }
-    for key in ["shard_source", "slurm_array_task_min"] {
+    for key in ["shard", "shard_source", "slurm_array_task_min"] {
         p.as_object_mut().map(|o| o.remove(key));
     }
     p
 }
 
-/// The sweep's options from a shard's recorded command, as the whole run (shard 1/1).
-fn sweep_options(command: &[String], csv: &Path) -> anyhow::Result<SweepOptions> {
+/// The command line a shard recorded, parsed again as the whole run (shard 1/1) writing
+/// `outputs` (flag, path) pairs.
+fn reparse(
+    command: &[String],
+    outputs: &[(&str, &Path)],
+) -> anyhow::Result<super::super::args::Command> {
     use clap::Parser;
     let mut argv = vec!["twistcar".to_string()];
     argv.extend(command.iter().cloned());
     argv.extend(["--shard".into(), "1/1".into()]);
-    argv.extend(["--out".into(), csv.display().to_string()]);
+    for (flag, path) in outputs {
+        argv.extend([flag.to_string(), path.display().to_string()]);
+    }
     let cli = super::super::args::Cli::try_parse_from(&argv).with_context(|| {
         format!(
             "the shards' recorded command `{}` does not parse",
             command.join(" ")
         )
     })?;
-    let super::super::args::Command::Sweep(args) = cli.command else {
-        bail!(
-            "the shards' recorded command `{}` is not a sweep",
-            command.join(" ")
-        );
-    };
-    let mut o: SweepOptions = (&args).try_into()?;
-    o.shard_source = super::super::options::ShardSource::Whole;
-    o.command = command.to_vec();
-    Ok(o)
+    Ok(cli.command)
 }
 
-pub fn run(o: MergeOptions) -> anyhow::Result<()> {
-    let shards: Vec<ShardFile> = o
-        .shards
-        .iter()
-        .map(|p| read_shard(p))
-        .collect::<Result<_, _>>()?;
-    let first = &shards[0];
-    for s in &shards[1..] {
-        if s.parameters["command"] != first.parameters["command"] {
-            bail!(
-                "`{}` ran `{}`, `{}` ran `{}`: not shards of one sweep",
-                first.path.display(),
-                join_command(&first.parameters),
-                s.path.display(),
-                join_command(&s.parameters)
-            );
-        }
-        if common(&s.parameters) != common(&first.parameters) || s.n != first.n {
-            bail!(
-                "`{}` and `{}` record different inputs (or shard counts {} and {}): not shards of one sweep",
-                first.path.display(),
-                s.path.display(),
-                first.n,
-                s.n
-            );
-        }
-    }
-    let command: Vec<String> = first.parameters["command"]
-        .as_array()
-        .expect("checked")
-        .iter()
-        .map(|a| a.as_str().unwrap_or_default().to_string())
-        .collect();
-    let options = sweep_options(&command, &o.csv)?;
-    let grid = super::sweep::grid_points(&options);
-    let axes = options.axes.len();
-    // a point as its CSV row starts: the other axes' values, then omega
-    let key_of = |&(line, omega): &(usize, f64)| {
-        let mut at = options.lines[line].clone();
-        at.push(omega);
-        at
-    };
-    let index: std::collections::HashMap<Vec<u64>, usize> = grid
+/// What a merge joins: the grid's points, each keyed by the numbers its CSV row starts with,
+/// grouped in units a shard takes whole (a sweep's point, a map's row).
+struct Grid<'a> {
+    keys: Vec<Vec<u64>>,
+    key_fields: usize,
+    per_unit: usize,
+    describe: Box<dyn Fn(usize) -> String + 'a>,
+}
+
+/// Each grid point's (shard, row) after checking that the shards cover the grid exactly once;
+/// None where `--missing` asked only for the shards still to run (printed).
+fn join(
+    o: &MergeOptions,
+    shards: &[ShardFile],
+    grid: &Grid,
+) -> anyhow::Result<Option<Vec<(usize, usize)>>> {
+    let n = shards[0].n;
+    let units: Vec<usize> = (0..grid.keys.len() / grid.per_unit).collect();
+    let index: std::collections::HashMap<&[u64], usize> = grid
+        .keys
         .iter()
         .enumerate()
-        .map(|(i, p)| (key_of(p).iter().map(|x| x.to_bits()).collect(), i))
+        .map(|(i, k)| (k.as_slice(), i))
         .collect();
-    let names: Vec<&str> = options
-        .axes
-        .iter()
-        .map(|a| a.name)
-        .chain(["omega"])
-        .collect();
-    let describe = |i: usize| {
-        let at: Vec<String> = names
-            .iter()
-            .zip(key_of(&grid[i]))
-            .map(|(n, v)| format!("{n} = {v:?}"))
-            .collect();
-        if axes == 0 {
-            at.join(", ")
-        } else {
-            format!("({})", at.join(", "))
-        }
-    };
-    let n = first.n;
-    // which shard and row covers each grid point
-    let mut cover: Vec<Vec<(usize, usize)>> = vec![vec![]; grid.len()];
+    let mut cover: Vec<Vec<(usize, usize)>> = vec![vec![]; grid.keys.len()];
     for (i, s) in shards.iter().enumerate() {
-        let block = super::super::options::Shard { k: s.k, n }.of(&grid);
-        if s.rows.len() != block.len() {
+        let block = super::super::options::Shard { k: s.k, n }.of(&units).len() * grid.per_unit;
+        if s.rows.len() != block {
             bail!(
-                "`{}` has {} rows; shard {}/{n} of the grid has {} points",
+                "`{}` has {} rows; shard {}/{n} of the grid has {block}",
                 s.path.display(),
                 s.rows.len(),
                 s.k,
-                block.len()
             );
         }
         for (j, line) in s.rows.iter().enumerate() {
             let key: Option<Vec<u64>> = crate::csv::fields(line)
                 .iter()
-                .take(axes + 1)
+                .take(grid.key_fields)
                 .map(|x| x.parse::<f64>().ok().map(f64::to_bits))
                 .collect();
-            let Some(&at) = key.as_ref().and_then(|k| index.get(k)) else {
+            let Some(&at) = key.as_deref().and_then(|k| index.get(k)) else {
                 bail!(
-                    "`{}` row {} is not a point of the sweep's grid",
+                    "`{}` row {} is not a point of the grid",
                     s.path.display(),
                     j + 1
                 );
@@ -221,10 +176,14 @@ pub fn run(o: MergeOptions) -> anyhow::Result<()> {
             cover[at].push((i, j));
         }
     }
-    let missing: Vec<usize> = (0..grid.len()).filter(|&i| cover[i].is_empty()).collect();
-    let doubled: Vec<usize> = (0..grid.len()).filter(|&i| cover[i].len() > 1).collect();
+    let missing: Vec<usize> = (0..cover.len()).filter(|&i| cover[i].is_empty()).collect();
+    let doubled: Vec<usize> = (0..cover.len()).filter(|&i| cover[i].len() > 1).collect();
     let listed = |points: &[usize]| {
-        let shown: Vec<String> = points.iter().take(12).map(|&i| describe(i)).collect();
+        let shown: Vec<String> = points
+            .iter()
+            .take(12)
+            .map(|&i| (grid.describe)(i))
+            .collect();
         match points.len().saturating_sub(12) {
             0 => shown.join(", "),
             more => format!("{} and {more} more", shown.join(", ")),
@@ -232,8 +191,9 @@ pub fn run(o: MergeOptions) -> anyhow::Result<()> {
     };
     // the shards whose blocks hold a missing point
     let shard_of = |i: usize| {
+        let unit = i / grid.per_unit;
         (1..=n)
-            .find(|&k| i < k * grid.len() / n)
+            .find(|&k| unit < k * units.len() / n)
             .expect("in the grid")
     };
     let mut to_run: Vec<usize> = missing.iter().map(|&i| shard_of(i)).collect();
@@ -241,7 +201,7 @@ pub fn run(o: MergeOptions) -> anyhow::Result<()> {
     if o.missing {
         let k: Vec<String> = to_run.iter().map(usize::to_string).collect();
         println!("{}", k.join(","));
-        return Ok(());
+        return Ok(None);
     }
     if !doubled.is_empty() {
         bail!(
@@ -255,36 +215,133 @@ pub fn run(o: MergeOptions) -> anyhow::Result<()> {
         bail!(
             "incomplete: {} of {} grid points have no row: {}; run the shards {} (or `merge --missing` for their numbers)",
             missing.len(),
-            grid.len(),
+            cover.len(),
             listed(&missing),
             k.join(", ")
         );
     }
-    let Some(header) = shards.iter().find_map(|s| s.header.clone()) else {
+    Ok(Some(cover.into_iter().map(|c| c[0]).collect()))
+}
+
+/// The merged CSV's text (header, then the rows in grid order) after checking the header.
+fn merged_csv(
+    shards: &[ShardFile],
+    rows: &[(usize, usize)],
+    header: &str,
+) -> anyhow::Result<String> {
+    let Some(found) = shards.iter().find_map(|s| s.header.clone()) else {
         bail!("no shard has the CSV header (shard 1 writes it)");
     };
-    let table = crate::output::tables::sweep_on(&options.axes);
-    if header != table.header() {
-        bail!(
-            "the shards' header is not this version's sweep header: merge with the twistcar that ran them"
-        );
+    if found != header {
+        bail!("the shards' header is not this version's: merge with the twistcar that ran them");
     }
-    let header_fields: Vec<String> = header.split(',').map(String::from).collect();
     let mut csv = format!("{header}\n");
-    let mut points = vec![];
-    for (c, p) in cover.iter().zip(&grid) {
-        let (i, j) = c[0];
-        let line = &shards[i].rows[j];
-        let point = crate::output::tables::sweep_point(&header_fields, line)
-            .map_err(|e| anyhow::anyhow!("`{}` row {}: {e}", shards[i].path.display(), j + 1))?;
-        points.push((p.0, point));
-        csv += line;
+    for &(i, j) in rows {
+        csv += &shards[i].rows[j];
         csv.push('\n');
+    }
+    Ok(csv)
+}
+
+pub fn run(o: MergeOptions) -> anyhow::Result<()> {
+    let shards: Vec<ShardFile> = o
+        .shards
+        .iter()
+        .map(|p| read_shard(p))
+        .collect::<Result<_, _>>()?;
+    let first = &shards[0];
+    for s in &shards[1..] {
+        if s.parameters["command"] != first.parameters["command"] {
+            bail!(
+                "`{}` ran `{}`, `{}` ran `{}`: not shards of one run",
+                first.path.display(),
+                join_command(&first.parameters),
+                s.path.display(),
+                join_command(&s.parameters)
+            );
+        }
+        if common(&s.parameters) != common(&first.parameters) || s.n != first.n {
+            bail!(
+                "`{}` and `{}` record different inputs (or shard counts {} and {}): not shards of one run",
+                first.path.display(),
+                s.path.display(),
+                first.n,
+                s.n
+            );
+        }
+    }
+    let command: Vec<String> = first.parameters["command"]
+        .as_array()
+        .expect("checked")
+        .iter()
+        .map(|a| a.as_str().unwrap_or_default().to_string())
+        .collect();
+    match command.first().map(String::as_str) {
+        Some("sweep") => merge_sweep(&o, &shards, &command),
+        Some("map") => merge_map(&o, &shards, &command),
+        _ => bail!(
+            "the shards ran `{}`: only `sweep` and `map` shards merge",
+            command.join(" ")
+        ),
+    }
+}
+
+fn merge_sweep(o: &MergeOptions, shards: &[ShardFile], command: &[String]) -> anyhow::Result<()> {
+    let super::super::args::Command::Sweep(args) = reparse(command, &[("--out", &o.csv)])? else {
+        unreachable!("a sweep's command");
+    };
+    let mut options: SweepOptions = (&args).try_into()?;
+    options.shard_source = super::super::options::ShardSource::Whole;
+    options.command = command.to_vec();
+    let points = super::sweep::grid_points(&options);
+    let names: Vec<&str> = options
+        .axes
+        .iter()
+        .map(|a| a.name)
+        .chain(["omega"])
+        .collect();
+    // a point as its CSV row starts: the other axes' values, then omega
+    let key_of = |&(line, omega): &(usize, f64)| {
+        let mut at = options.lines[line].clone();
+        at.push(omega);
+        at
+    };
+    let grid = Grid {
+        keys: points
+            .iter()
+            .map(|p| key_of(p).iter().map(|x| x.to_bits()).collect())
+            .collect(),
+        key_fields: names.len(),
+        per_unit: 1,
+        describe: Box::new(|i| {
+            let at: Vec<String> = names
+                .iter()
+                .zip(key_of(&points[i]))
+                .map(|(n, v)| format!("{n} = {v:?}"))
+                .collect();
+            if names.len() == 1 {
+                at.join(", ")
+            } else {
+                format!("({})", at.join(", "))
+            }
+        }),
+    };
+    let Some(rows) = join(o, shards, &grid)? else {
+        return Ok(());
+    };
+    let table = crate::output::tables::sweep_on(&options.axes);
+    let csv = merged_csv(shards, &rows, &table.header())?;
+    let header: Vec<String> = table.header().split(',').map(String::from).collect();
+    let mut read = vec![];
+    for (&(i, j), p) in rows.iter().zip(&points) {
+        let point = crate::output::tables::sweep_point(&header, &shards[i].rows[j])
+            .map_err(|e| anyhow::anyhow!("`{}` row {}: {e}", shards[i].path.display(), j + 1))?;
+        read.push((p.0, point));
     }
     let summary = match &o.summary {
         Some(_) => {
             super::progress("merge: locating the skid-state transitions");
-            let s = super::sweep::summary_json(&options, &points)?;
+            let s = super::sweep::summary_json(&options, &read)?;
             super::progress_done();
             Some(s)
         }
@@ -294,19 +351,140 @@ pub fn run(o: MergeOptions) -> anyhow::Result<()> {
         &o.csv,
         &table,
         &csv,
-        super::sweep::sidecar_inputs(&options, &grid),
+        super::sweep::sidecar_inputs(&options, &points),
     )?;
     if let (Some(path), Some(s)) = (&o.summary, &summary) {
         write_atomic(path, s.as_bytes())?;
     }
     println!(
-        "merged {} shards of {n}: {} rows, every grid point once; wrote {}{}",
+        "merged {} shards of {}: {} rows, every grid point once; wrote {}{}",
         shards.len(),
-        grid.len(),
+        shards[0].n,
+        points.len(),
         o.csv.display(),
         o.summary
             .as_ref()
             .map_or(String::new(), |p| format!(" and {}", p.display()))
+    );
+    Ok(())
+}
+
+fn merge_map(o: &MergeOptions, shards: &[ShardFile], command: &[String]) -> anyhow::Result<()> {
+    use crate::asymptotics::exact::{ExactCell, ExactMap};
+    use crate::asymptotics::reversal::{ReversalMap, centre};
+    if o.summary.is_some() {
+        bail!("`--summary` is a sweep's; a map's merge writes its CSV, sidecar and picture");
+    }
+    let picture = o
+        .picture
+        .clone()
+        .unwrap_or_else(|| o.csv.with_extension("png"));
+    let super::super::args::Command::Map(args) =
+        reparse(command, &[("--csv", &o.csv), ("--out", &picture)])?
+    else {
+        unreachable!("a map's command");
+    };
+    let mut options: super::super::options::MapOptions = (&args).try_into()?;
+    options.shard_source = super::super::options::ShardSource::Whole;
+    options.command = command.to_vec();
+    let spec = options.spec.clone();
+    let centres = |j: usize, i: usize| {
+        (
+            centre(spec.x_range, spec.nx, i),
+            centre(spec.y_range, spec.ny, j),
+        )
+    };
+    let grid = Grid {
+        keys: (0..spec.ny)
+            .flat_map(|j| (0..spec.nx).map(move |i| (j, i)))
+            .map(|(j, i)| {
+                let (x, y) = centres(j, i);
+                vec![x.to_bits(), y.to_bits()]
+            })
+            .collect(),
+        key_fields: 2,
+        per_unit: spec.nx,
+        describe: Box::new(|k| {
+            let (x, y) = centres(k / spec.nx, k % spec.nx);
+            format!("({} = {x:?}, {} = {y:?})", spec.x.name(), spec.y.name())
+        }),
+    };
+    let Some(rows) = join(o, shards, &grid)? else {
+        return Ok(());
+    };
+    let number = |text: &str, what: &str| -> anyhow::Result<f64> {
+        text.parse()
+            .with_context(|| format!("`{text}` in column {what} is not a number"))
+    };
+    let fields: Vec<Vec<String>> = rows
+        .iter()
+        .map(|&(i, j)| crate::csv::fields(&shards[i].rows[j]))
+        .collect();
+    let quad = |f: &[String]| -> anyhow::Result<[f64; 4]> {
+        Ok([
+            number(&f[0], "x")?,
+            number(&f[1], "y")?,
+            number(&f[2], "a2")?,
+            number(&f[3], "a4")?,
+        ])
+    };
+    let inputs = super::map::map_inputs(&options, options.exact);
+    match options.exact {
+        None => {
+            let table = crate::output::tables::reversal_map(&spec);
+            let csv = merged_csv(shards, &rows, &table.header())?;
+            let cells = fields
+                .iter()
+                .map(|f| quad(f).map(|[x, y, a2, a4]| (x, y, a2, a4)))
+                .collect::<anyhow::Result<_>>()?;
+            let m = ReversalMap {
+                spec: spec.clone(),
+                cells,
+            };
+            write_csv_text(&o.csv, &table, &csv, inputs)?;
+            super::map::draw_plain(&options, &m)?;
+        }
+        Some(kind) => {
+            let table = crate::output::tables::exact_map(&spec, kind);
+            let csv = merged_csv(shards, &rows, &table.header())?;
+            let cells = fields
+                .iter()
+                .map(|f| {
+                    let [x, y, a2, a4] = quad(f)?;
+                    // the columns after series_reverses: the value (empty if none), the status
+                    let exact = match f[6].as_str() {
+                        "failed" => Err(()),
+                        "no_reversal" => Ok(None),
+                        _ => Ok(Some(number(&f[5], "exact")?)),
+                    };
+                    Ok(ExactCell {
+                        x,
+                        y,
+                        a2,
+                        a4,
+                        exact,
+                        failure: None,
+                    })
+                })
+                .collect::<anyhow::Result<_>>()?;
+            let m = ExactMap {
+                spec: spec.clone(),
+                kind,
+                cells,
+            };
+            write_csv_text(&o.csv, &table, &csv, inputs)?;
+            let shows = super::map::draw_exact(&options, kind, &m)?;
+            println!("{shows}");
+        }
+    }
+    println!(
+        "merged {} shards of {}: {} x {} cells, every cell once; wrote {}, its sidecar and {}",
+        shards.len(),
+        shards[0].n,
+        spec.nx,
+        spec.ny,
+        o.csv.display(),
+        picture.display()
     );
     Ok(())
 }

@@ -88,7 +88,11 @@ fn dispatch(cli: Cli, argv: &[String]) -> anyhow::Result<()> {
             eps,
             json,
         } => verify::run(options::VerifyOptions::new(&params, phi0, &eps, json)?),
-        Command::Map(args) => map::run((&args).try_into()?),
+        Command::Map(args) => {
+            let mut o: options::MapOptions = (&args).try_into()?;
+            o.command = merge::recorded_command(&argv[1..]);
+            map::run(o)
+        }
         Command::Periodic(args) => periodic::run((&args).try_into()?),
         Command::Sweep(args) => {
             let mut o: options::SweepOptions = (&args).try_into()?;
@@ -99,11 +103,13 @@ fn dispatch(cli: Cli, argv: &[String]) -> anyhow::Result<()> {
             shards,
             out,
             summary,
+            picture,
             missing,
         } => merge::run(options::MergeOptions::new(
             &shards,
             &out,
             summary.as_deref(),
+            picture.as_deref(),
             missing,
         )?),
         Command::Continue(args) => continuation::run((&args).try_into()?),

@@ -11,6 +11,12 @@ pub struct MapOptions {
     /// The picture, SVG or PNG by its extension.
     pub picture: PathBuf,
     pub csv: PathBuf,
+    /// The block of rows this run computes; a shard of several writes no picture.
+    pub shard: Shard,
+    pub shard_source: ShardSource,
+    /// The command line without its output and shard flags (recorded in the sidecar); set by
+    /// the dispatcher.
+    pub command: Vec<String>,
 }
 
 /// `MIN:MAX` with MIN < MAX.
@@ -129,6 +135,8 @@ impl TryFrom<&MapArgs> for MapOptions {
                 })
             }
         };
+        let (shard, shard_source) =
+            Shard::resolve(a.shard.as_deref(), |name| std::env::var(name).ok())?;
         let picture = picture_file(&a.out, "out")?;
         let csv = output_file(
             &a.csv.clone().unwrap_or_else(|| a.out.with_extension("csv")),
@@ -150,6 +158,9 @@ impl TryFrom<&MapArgs> for MapOptions {
             markers,
             picture,
             csv,
+            shard,
+            shard_source,
+            command: vec![],
         })
     }
 }

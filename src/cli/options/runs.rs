@@ -496,6 +496,7 @@ pub struct MergeOptions {
     pub shards: Vec<PathBuf>,
     pub csv: PathBuf,
     pub summary: Option<PathBuf>,
+    pub picture: Option<PathBuf>,
     pub missing: bool,
 }
 
@@ -504,6 +505,7 @@ impl MergeOptions {
         shards: &[PathBuf],
         out: &Path,
         summary: Option<&Path>,
+        picture: Option<&Path>,
         missing: bool,
     ) -> Result<Self> {
         for s in shards {
@@ -528,6 +530,7 @@ impl MergeOptions {
             shards: shards.to_vec(),
             csv,
             summary: summary.map(|p| output_file(p, "summary")).transpose()?,
+            picture: picture.map(|p| picture_file(p, "picture")).transpose()?,
             missing,
         })
     }
