@@ -369,8 +369,10 @@ pub struct SweepArgs {
     /// counts the distinct steady motions reached (the other columns stay those from rest).
     #[arg(long, default_value_t = 0)]
     pub starts: usize,
-    /// Run only shard K of N (K/N, 1-based): contiguous blocks whose CSVs concatenate, in
-    /// order, to the whole (only shard 1 writes the header).
+    /// Run only shard K of N (K/N, 1-based): contiguous blocks of the grid whose CSVs
+    /// concatenate, in order, to the whole (only shard 1 writes the header); `twistcar merge`
+    /// joins them with their summary. Without it, inside a Slurm array task, K and N come from
+    /// SLURM_ARRAY_TASK_ID, _MIN and _COUNT.
     #[arg(long)]
     pub shard: Option<String>,
     /// CSV output, one row per frequency.
@@ -483,12 +485,13 @@ pub struct MapArgs {
     /// changes closer than one step can be missed in pairs).
     #[arg(long, default_value_t = 64)]
     pub scan: usize,
-    /// The map's picture; SVG, PNG or PDF by the extension (.svg, .png, .pdf).
     /// Compute only shard K of N (K/N, 1-based): a contiguous block of rows (y), written as
     /// CSV rows that `twistcar merge` joins and draws; without it, inside a Slurm array task,
     /// the shard comes from the array (see `sweep --shard`).
     #[arg(long)]
     pub shard: Option<String>,
+    /// The map's picture; SVG, PNG or PDF by the extension (.svg, .png, .pdf); not drawn by a
+    /// shard of several.
     #[arg(long, default_value = "map.png")]
     pub out: std::path::PathBuf,
     /// CSV output (default: the PNG's stem with .csv).
