@@ -251,24 +251,8 @@ fn merge_refuses_missing_doubled_and_foreign_shards_naming_them() {
 #[test]
 fn map_shards_merge_to_the_whole_map_and_its_picture() {
     let dir = scratch_dir("merge-map");
-    let plane = [
-        "--preset",
-        "landshark",
-        "--phi0",
-        "pi",
-        "--x",
-        "kappa",
-        "--x-range",
-        "0.1:5",
-        "--y",
-        "alpha",
-        "--y-range",
-        "0.05:0.95",
-        "--nx",
-        "12",
-        "--ny",
-        "10",
-    ];
+    let mut plane = common::cli::LANDSHARK_PLANE.to_vec();
+    plane.extend(["--nx", "12", "--ny", "10"]);
     for (name, extra) in [
         ("plain", &[][..]),
         ("exact", &["--exact", "--reversal"][..]),
@@ -277,7 +261,7 @@ fn map_shards_merge_to_the_whole_map_and_its_picture() {
         std::fs::create_dir_all(&whole).unwrap();
         std::fs::create_dir_all(&shards).unwrap();
         let mut args = vec!["map"];
-        args.extend(plane);
+        args.extend(&plane);
         args.extend(extra);
         let mut whole_args = args.clone();
         whole_args.extend(["--out", "map.svg", "--csv", "map.csv"]);

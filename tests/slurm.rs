@@ -27,27 +27,8 @@ const SWEEP: [&str; 10] = [
     "0.2:0.4:0.1",
 ];
 
-/// A small exact reversal map of the Landshark about pi (with reversing cells).
-const EXACT_MAP: [&str; 18] = [
-    "--preset",
-    "landshark",
-    "--phi0",
-    "pi",
-    "--x",
-    "kappa",
-    "--x-range",
-    "0.1:5",
-    "--y",
-    "alpha",
-    "--y-range",
-    "0.05:0.95",
-    "--nx",
-    "24",
-    "--ny",
-    "16",
-    "--exact",
-    "--reversal",
-];
+/// A small exact reversal map on [`common::cli::LANDSHARK_PLANE`].
+const EXACT_MAP: [&str; 6] = ["--nx", "24", "--ny", "16", "--exact", "--reversal"];
 
 fn slurm_missing() -> Option<String> {
     let sbatch = Command::new("sbatch").arg("--version").output();
@@ -182,6 +163,7 @@ fn a_sweep_and_an_exact_map_as_slurm_arrays_merge_to_the_single_process_results(
     let maps = dir.join("maps");
     run(Command::new(bin)
         .arg("map")
+        .args(common::cli::LANDSHARK_PLANE)
         .args(EXACT_MAP)
         .args(["--out", "map.png", "--csv", "map.csv"])
         .current_dir(&single));
@@ -189,6 +171,7 @@ fn a_sweep_and_an_exact_map_as_slurm_arrays_merge_to_the_single_process_results(
         .arg("4")
         .arg(&maps)
         .arg("map")
+        .args(common::cli::LANDSHARK_PLANE)
         .args(EXACT_MAP)
         .env("SBATCH_WAIT", "1")
         .env("TWISTCAR", bin)

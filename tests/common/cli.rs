@@ -89,3 +89,20 @@ pub fn read_sidecar(path: &std::path::Path) -> (serde_json::Value, String) {
         .collect();
     (sidecar, names.join(","))
 }
+
+/// The Landshark's (kappa, alpha) plane about pi, where about half the exact map reverses
+/// (append `--nx`, `--ny` and the kind of map).
+pub const LANDSHARK_PLANE: [&str; 12] = [
+    "--preset",
+    "landshark",
+    "--phi0",
+    "pi",
+    "--x",
+    "kappa",
+    "--x-range",
+    "0.1:5",
+    "--y",
+    "alpha",
+    "--y-range",
+    "0.05:0.95",
+];
