@@ -239,7 +239,7 @@ pub fn run(json: bool, peers: Option<Peers>) -> anyhow::Result<()> {
         },
         EXACT_MAP_REPEATS,
     );
-    // the README's example: the Landshark about pi to eps = pi, as `map --exact --reversal`
+    // the plane above (the robot's kappa and alpha about pi) to eps = pi, as `map --exact --reversal`
     let reversal_spec = |cells: usize| MapSpec {
         y_range: (0.01, 0.99),
         nx: cells,
