@@ -33,7 +33,8 @@
 //!
 //! **Resolution.** H comes from the spectral integral of f3's series. The degree n doubles from
 //! [`START_DEGREE`] (reusing every value) until the last three coefficients of f3, K1, K2 and L
-//! are below [`TAIL`] of their largest; a vehicle whose input passes near a singular angle
+//! are below a tail of their largest ([`TAIL`]; for roots, [`root_tail`] of the tolerance asked
+//! for); a vehicle whose input passes near a singular angle
 //! (slow decay) and stays unresolved at [`MAX_DEGREE`] is reported as such, and
 //! [`reversals`] scans it with the quadrature instead.
 //!
@@ -50,8 +51,20 @@ use std::sync::OnceLock;
 pub const START_DEGREE: usize = 16;
 /// The largest degree before the vehicle counts as unresolved.
 pub const MAX_DEGREE: usize = 1024;
-/// An expansion is resolved when its last three coefficients are below this times the largest,
+/// An expansion is resolved when its last three coefficients are below this times the largest
+/// ([`Expansion::new`]; [`reversals`] asks for [`root_tail`] instead),
 pub const TAIL: f64 = 1e-13;
+/// The loosest tail [`reversals`] accepts.
+pub const LOOSEST_ROOT_TAIL: f64 = 1e-10;
+
+/// The tail [`reversals`] resolves its expansion to for roots to `tolerance`: a tenth of it,
+/// between [`TAIL`] and [`LOOSEST_ROOT_TAIL`]. Finer would add nothing the roots need: each
+/// root's error is estimated from the neglected coefficients, and a root whose estimate exceeds
+/// the tolerance is polished on the quadrature. (The map's 1e-9 thus needs 1e-10, where 1e-13
+/// took degree 1024 for 3% of the bench's cells and a quarter of its time.)
+pub fn root_tail(tolerance: f64) -> f64 {
+    (tolerance / 10.0).clamp(TAIL, LOOSEST_ROOT_TAIL)
+}
 /// or below this at two degrees in turn, the second not a tenth of the first: a resolving
 /// series squares its tail when the degree doubles, so a tail that stalls is the floor that the
 /// rounding of the values sets (f1, f2 near a singular angle lose digits to cancellation).
@@ -325,7 +338,19 @@ impl Expansion {
         velocity: Velocity,
         eps_max: f64,
     ) -> Result<Expansion, Unresolved> {
-        with_plans(|plans| Self::with(p, phi0, velocity, eps_max, plans))
+        Self::resolved_to(p, phi0, velocity, eps_max, TAIL)
+    }
+
+    /// [`Self::new`], resolved until the last three coefficients are below `tail` of the
+    /// largest (or at the rounding floor).
+    pub fn resolved_to(
+        p: &Nondimensional,
+        phi0: Phi0,
+        velocity: Velocity,
+        eps_max: f64,
+        tail: f64,
+    ) -> Result<Expansion, Unresolved> {
+        with_plans(|plans| Self::with(p, phi0, velocity, eps_max, tail, plans))
     }
 
     fn with(
@@ -333,6 +358,7 @@ impl Expansion {
         phi0: Phi0,
         velocity: Velocity,
         eps_max: f64,
+        tail: f64,
         plans: &mut Plans,
     ) -> Result<Expansion, Unresolved> {
         let per_v = velocity == Velocity::V1;
@@ -364,7 +390,7 @@ impl Expansion {
             if !values.f.iter().flatten().all(|v| v.is_finite()) {
                 return Err(Unresolved::Singular);
             }
-            match Self::from_values(&values, previous_tail, n, eps_max, velocity, plans) {
+            match Self::from_values(&values, previous_tail, n, eps_max, velocity, tail, plans) {
                 Err(Unresolved::Tail(t)) if n < MAX_DEGREE => {
                     previous = Some(values);
                     previous_tail = Some(t);
@@ -375,12 +401,14 @@ impl Expansion {
         }
     }
 
+    #[allow(clippy::too_many_arguments)]
     fn from_values(
         values: &NodeValues,
         previous_tail: Option<f64>,
         n: usize,
         eps_max: f64,
         velocity: Velocity,
+        tail: f64,
         plans: &mut Plans,
     ) -> Result<Expansion, Unresolved> {
         let [f1, f2, f3, c] = &values.f;
@@ -434,7 +462,7 @@ impl Expansion {
         .map(|t| if t.is_nan() { 0.0 } else { t })
         .fold(0.0, f64::max);
         let at_floor = previous_tail.is_some_and(|t| worst >= t / 10.0 && worst.max(t) <= FLOOR);
-        if worst > TAIL && !at_floor {
+        if worst > tail && !at_floor {
             return Err(Unresolved::Tail(worst));
         }
         // the weights of the moments: -a_k / eps_max (odd k), b_k (even k); l_k (even k)
@@ -451,7 +479,7 @@ impl Expansion {
         // at a rounding floor, where every coefficient carries an error of that size), and the
         // rounding of the sums; weights far below it change nothing and are dropped (their sum
         // joins the rounding)
-        let spread = if worst > TAIL {
+        let spread = if worst > tail {
             ((n + 1) as f64).sqrt()
         } else {
             1.0
@@ -683,7 +711,8 @@ pub fn reversals(
     let mut why = Unresolved::Singular;
     for fraction in REACHES {
         let reach = fraction * eps_max;
-        let expansion = match Expansion::new(p, phi0, velocity, reach) {
+        let expansion = match Expansion::resolved_to(p, phi0, velocity, reach, root_tail(tolerance))
+        {
             Ok(e) => e,
             Err(u) => {
                 why = u;
