@@ -1,5 +1,6 @@
 //! `twistcar map`: the reversal-region map over two nondimensional parameters, a picture
-//! (SVG, PNG or PDF) and a CSV.
+//! (SVG, PNG or PDF) and a CSV; a shard of its rows writes the CSV rows only (`twistcar merge`
+//! draws the whole).
 
 use super::super::options::MapOptions;
 use super::{progress, progress_done};

@@ -1,19 +1,20 @@
-//! `twistcar merge`: the shards of a sweep joined into the CSV, sidecar and summary the whole
-//! sweep writes on one machine, byte for byte.
+//! `twistcar merge`: the shards of a sweep or a map joined into the outputs the whole run writes
+//! on one machine, byte for byte: the CSV and sidecar, and a sweep's summary or a map's picture.
 //!
 //! Each shard's sidecar records the command line that ran it (without its output and shard
-//! flags), the whole grid and its own part. The merge refuses shards whose commands or inputs
-//! differ, names every grid frequency no shard covers or more than one covers (and the shards
-//! K/N that would cover the missing ones), then parses the command again to rebuild the sweep's
-//! options: the merged sidecar is the whole sweep's, and the summary is recomputed on the merged
-//! rows by the same code, so transitions across shard boundaries are located by bisection.
+//! flags), its shard K/N and where that came from. The merge refuses shards whose commands or
+//! inputs differ, names every grid point (a sweep's point, a map's cell) that no shard covers or
+//! more than one covers, and the shards K/N that would cover the missing ones. It then parses the
+//! command again as the whole run, so the merged sidecar is the whole run's. A sweep's summary
+//! is recomputed on the merged rows by the same code, so transitions across shard boundaries are
+//! located by bisection. A map's cells are read back from the CSV and drawn.
 
 use super::super::options::{MergeOptions, SweepOptions};
 use crate::output::files::{sidecar_path, write_atomic, write_csv_text};
 use anyhow::{Context, bail};
 use std::path::{Path, PathBuf};
 
-/// Flags that name outputs or the shard: a shard's command line without them is the sweep's.
+/// Flags that name outputs or the shard: a shard's command line without them is the whole run's.
 const NOT_RECORDED: [&str; 5] = ["--out", "--plot", "--summary", "--shard", "--csv"];
 
 /// `args` (after the program name) without [`NOT_RECORDED`] and their values.

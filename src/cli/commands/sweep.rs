@@ -1,5 +1,7 @@
-//! `twistcar sweep`: the steady periodic motion at each frequency, in parallel, as CSV, with
-//! an optional JSON summary of the skid-state transitions and optimal frequencies.
+//! `twistcar sweep`: the steady periodic motion at each point of a grid in omega (and in mu,
+//! eps, d where they are ranged), in parallel, as CSV, with an optional JSON summary of the
+//! skid-state transitions and optimal frequencies; a shard of the grid with `--shard` or in a
+//! Slurm array task (`twistcar merge` joins the shards).
 
 use super::super::options::SweepOptions;
 use super::{print_conversion_note, progress, progress_done};
