@@ -302,6 +302,18 @@ fn map_shards_merge_to_the_whole_map_and_its_picture() {
         partial.push("s.json");
         let refused = twistcar(&partial, &[], &shards);
         assert!(String::from_utf8_lossy(&refused.stderr).contains("`--summary` is a sweep's"));
+        // a row that lost its last field is named, not read
+        let third = std::fs::read_to_string(&csvs[2]).unwrap();
+        let (first, rest) = third.split_once('\n').unwrap();
+        let cut = first.rsplit_once(',').unwrap().0;
+        std::fs::write(&csvs[2], format!("{cut}\n{rest}")).unwrap();
+        let refused = twistcar(&merge, &[], &shards);
+        let e = String::from_utf8_lossy(&refused.stderr);
+        assert_eq!(refused.status.code(), Some(2), "{e}");
+        assert!(
+            e.contains("shard_3.csv` row 1") && e.contains("fields, the header has"),
+            "{e}"
+        );
     }
     std::fs::remove_dir_all(dir).unwrap();
 }

@@ -137,17 +137,13 @@ impl ClosedForms {
     /// `lhs = md_rhs` in the Markdown, `lhs = ` the lines in the LaTeX.
     pub fn equation_lines(&mut self, lhs: &str, md_rhs: &str, lines: &[String], eval: &str) {
         self.md += &format!("$$\n{lhs} = {md_rhs}\n$$\n\n");
-        let body: Vec<String> = lines
-            .iter()
-            .enumerate()
-            .map(|(i, l)| match i {
-                0 => format!("{lhs} ={{}}& {l}"),
-                _ => format!("&\\quad {{}}{l}"),
-            })
-            .collect();
+        self.tex_equation(lhs, lines, eval);
+    }
+
+    fn tex_equation(&mut self, lhs: &str, lines: &[String], eval: &str) {
         self.tex += &format!(
             "% eval: {eval}\n\\begin{{align*}}\n{}\n\\end{{align*}}\n\n",
-            body.join(" \\\\\n")
+            aligned_body(lhs, lines)
         );
     }
 
@@ -159,16 +155,13 @@ impl ClosedForms {
             "$$\n{name} = \\begin{{pmatrix}} {} \\end{{pmatrix}}\n$$\n\n",
             texts.join(" \\\\ ")
         );
-        let md = std::mem::take(&mut self.md);
         for (k, e) in entries.iter().enumerate() {
-            self.equation(
+            self.tex_equation(
                 &format!("({name})_{{{}}}", k + 1),
-                e,
+                &latex_lines(e),
                 &format!("{eval} row={k}"),
             );
         }
-        // the entries' Markdown is the matrix above
-        self.md = md;
     }
 
     /// The LaTeX document, its preamble and title from the first heading's level.
@@ -182,6 +175,20 @@ impl ClosedForms {
             self.tex
         )
     }
+}
+
+/// The body of an `align*` or `aligned` block: `lhs ={}& line` and `&\\quad {}line` for each
+/// continuation ([`latex_lines`]), joined by `\\\\`. `tests/closed_forms_tex.rs` reads it back.
+pub fn aligned_body(lhs: &str, lines: &[String]) -> String {
+    let body: Vec<String> = lines
+        .iter()
+        .enumerate()
+        .map(|(i, l)| match i {
+            0 => format!("{lhs} ={{}}& {l}"),
+            _ => format!("&\\quad {{}}{l}"),
+        })
+        .collect();
+    body.join(" \\\\\n")
 }
 
 /// A Markdown line as LaTeX text: `code` in `\texttt`, math kept, TeX's specials escaped.

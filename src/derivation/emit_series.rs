@@ -44,13 +44,14 @@ fn fourier_latex(fp: &FourierPoly) -> String {
 /// The coefficients `coeffs --latex` prints, besides a6 and v1_a6.
 const LATEX_FOR_CLI: [&str; 4] = ["a2", "a4", "v1_a2", "v1_a4"];
 
-/// `<NAME>_LATEX`: the lines of [`latex_lines`] for `coeffs --latex`.
-fn emit_latex_lines(f: &mut RustFile, name: &str, shown: &Atom) {
+/// `<NAME>_LATEX`: `lhs = shown` as the body of an `aligned` block in lines of about
+/// [`display::LINE_WIDTH`] characters, as `closed_forms.tex` has it, for `coeffs --latex`.
+fn emit_latex_lines(f: &mut RustFile, name: &str, lhs: &str, shown: &Atom) {
     f.append_raw(&format!(
-        "/// `{name}` as LaTeX lines of about {} characters (continuations start with their sign).\npub const {}_LATEX: &[&str] = &{:?};\n",
+        "/// `{name}` as the body of a LaTeX `aligned` block, `{lhs} ={{}}& ...` in lines of about {} characters.\npub const {}_LATEX: &str = {:?};\n",
         display::LINE_WIDTH,
         name.to_uppercase(),
-        latex_lines(shown)
+        emit::aligned_body(lhs, &latex_lines(shown))
     ));
 }
 
@@ -141,20 +142,20 @@ pub(super) fn emit_expansion(
                 ));
             }
             if LATEX_FOR_CLI.contains(name) {
-                emit_latex_lines(&mut f, &format!("{name}_phi0_{at}"), &shown);
+                emit_latex_lines(&mut f, &format!("{name}_phi0_{at}"), tex, &shown);
             }
             doc.equation(tex, &shown, &format!("{name}_phi0_{at}"));
         }
         let mut sixth = vec![];
-        for (name, value, what) in [
-            ("a6", &avg.v[2], "v"),
-            ("v1_a6", &avg.v1[2], "the forward speed v1"),
+        for (name, value, what, tex) in [
+            ("a6", &avg.v[2], "v", "a_6"),
+            ("v1_a6", &avg.v1[2], "the forward speed v1", "a_6^{(v_1)}"),
         ] {
             let shown = factor_for_display(value);
             f.append_computed(
                 &format!("{name} about phi0 = {at}: the mean acceleration of {what} at order eps^6, from the averaged formula <e^-G q> <e^G> expanded in eps (src/derivation/averaged.rs; its a2, a4 equal the time-domain ones).\nNondimensional (eq 10); too long for closed_forms.md, whose family forms are shorter."),
                 &format!("{name}_phi0_{at}"), args, "f64", NONDIM, std::slice::from_ref(&shown), |o| o[0].clone());
-            emit_latex_lines(&mut f, &format!("{name}_phi0_{at}"), &shown);
+            emit_latex_lines(&mut f, &format!("{name}_phi0_{at}"), tex, &shown);
             sixth.push(format!(
                 "`{name}_phi0_{at}` ({} characters)",
                 plain(&shown).len()

@@ -1,20 +1,18 @@
 //! `twistcar coeffs --latex`: the mean acceleration's coefficients a2, a4, a6 of v and of v1
 //! as LaTeX, each an `aligned` block of the build step's closed form, broken into lines of
 //! about 80 source characters (a column of a two-column page), followed by its value at the
-//! vehicle. The lines are the emitted `*_LATEX` constants (src/derivation/display.rs), the same
-//! layout as `generated/closed_forms.tex`; `tests/closed_forms_tex.rs` parses both back.
+//! vehicle. Each block's body is an emitted `*_LATEX` constant (the build step's
+//! `emit::aligned_body`, as in `generated/closed_forms.tex`); `tests/closed_forms_tex.rs` parses
+//! both back.
 
 use crate::model::expansion as e;
 use crate::params::{Nondimensional, Phi0};
 use crate::results::series::CoefficientsResult;
 
-/// (LaTeX name, closed-form lines, value) of each coefficient about `phi0`.
-fn coefficients(
-    phi0: Phi0,
-    r: &CoefficientsResult,
-) -> [(&'static str, &'static [&'static str], f64); 6] {
+/// (the closed form's `aligned` body, value) of each coefficient about `phi0`.
+fn coefficients(phi0: Phi0, r: &CoefficientsResult) -> [(&'static str, f64); 6] {
     let c = &r.coefficients;
-    let lines = match phi0 {
+    let bodies = match phi0 {
         Phi0::Zero => [
             e::A2_PHI0_0_LATEX,
             e::A4_PHI0_0_LATEX,
@@ -32,16 +30,8 @@ fn coefficients(
             e::V1_A6_PHI0_PI_LATEX,
         ],
     };
-    let names = [
-        "a_2",
-        "a_4",
-        "a_6",
-        "a_2^{(v_1)}",
-        "a_4^{(v_1)}",
-        "a_6^{(v_1)}",
-    ];
     let values = [c.a2, c.a4, c.a6, c.v1_a2, c.v1_a4, c.v1_a6];
-    std::array::from_fn(|k| (names[k], lines[k], values[k]))
+    std::array::from_fn(|k| (bodies[k], values[k]))
 }
 
 /// `x` as LaTeX with 10 significant digits: `-1.234567890 \times 10^{-3}`.
@@ -86,19 +76,10 @@ pub fn coefficient_report(phi0: Phi0, r: &CoefficientsResult) -> String {
          % at $\\phi_0 = {about}$: ${}$\n",
         parameters(&r.parameters)
     );
-    for (name, lines, value) in coefficients(phi0, r) {
-        let mut body: Vec<String> = lines
-            .iter()
-            .enumerate()
-            .map(|(i, l)| match i {
-                0 => format!("{name} ={{}}& {l}"),
-                _ => format!("&\\quad {{}}{l}"),
-            })
-            .collect();
-        body.push(format!("={{}}& {}", number(value)));
+    for (body, value) in coefficients(phi0, r) {
         s += &format!(
-            "\\begin{{aligned}}\n{}\n\\end{{aligned}}\n",
-            body.join(" \\\\\n")
+            "\\begin{{aligned}}\n{body} \\\\\n={{}}& {}\n\\end{{aligned}}\n",
+            number(value)
         );
     }
     s

@@ -173,6 +173,20 @@ pub fn reversal_map<'a>(spec: &MapSpec) -> Table<'a, (f64, f64, f64, f64)> {
     )
 }
 
+/// The exact map's value column for `kind`: (name, unit).
+fn exact_column(kind: ExactMapKind) -> (&'static str, &'static str) {
+    match kind {
+        ExactMapKind::SignAt(_) => (
+            "exact_mean_acceleration",
+            "l1 omega^2 (nondimensional, asymptotics::exact)",
+        ),
+        ExactMapKind::Reversal { .. } => (
+            "exact_reversal_eps",
+            "rad (first sign change, empty if none)",
+        ),
+    }
+}
+
 /// An exact cell's status: `found` (a value, or a reversal), `no_reversal` or `failed`.
 pub fn exact_status(exact: Result<Option<f64>, ()>, found: &'static str) -> &'static str {
     match exact {
@@ -185,16 +199,7 @@ pub fn exact_status(exact: Result<Option<f64>, ()>, found: &'static str) -> &'st
 /// The exact map (`twistcar map --exact`): the series' sign map beside the exact sign or the
 /// exact first reversal amplitude.
 pub fn exact_map<'a>(spec: &MapSpec, kind: ExactMapKind) -> Table<'a, ExactCell> {
-    let (name, unit) = match kind {
-        ExactMapKind::SignAt(_) => (
-            "exact_mean_acceleration",
-            "l1 omega^2 (nondimensional, asymptotics::exact)",
-        ),
-        ExactMapKind::Reversal { .. } => (
-            "exact_reversal_eps",
-            "rad (first sign change, empty if none)",
-        ),
-    };
+    let (name, unit) = exact_column(kind);
     map_axes(spec, |c: &ExactCell| [c.x, c.y, c.a2, c.a4])
         .column("series_reverses", "0/1 (a2 a4 < 0)", |c: &ExactCell| {
             u8::from(c.a2 * c.a4 < 0.0)
@@ -300,51 +305,111 @@ pub fn sweep_on<'a>(axes: &[GridAxis]) -> Table<'a, SweepRow> {
     t
 }
 
-/// A row of [`sweep`]'s CSV read back as the summary's [`SweepPoint`] (`twistcar merge`): the
-/// numbers read back exactly (they are written in the shortest form that does), so the merged
-/// summary equals the whole sweep's.
-pub fn sweep_point(header: &[String], line: &str) -> Result<SweepPoint, String> {
-    let fields = crate::csv::fields(line);
-    if fields.len() != header.len() {
-        return Err(format!(
-            "{} fields, the header has {}",
-            fields.len(),
-            header.len()
-        ));
+/// One row of a CSV these tables wrote, read back by column name (`twistcar merge`). Numbers
+/// read back exactly: they are written in the shortest form that does.
+struct ReadRow<'a> {
+    header: &'a [String],
+    fields: Vec<String>,
+}
+
+impl<'a> ReadRow<'a> {
+    fn new(header: &'a [String], line: &str) -> Result<Self, String> {
+        let fields = crate::csv::fields(line);
+        if fields.len() != header.len() {
+            return Err(format!(
+                "{} fields, the header has {}",
+                fields.len(),
+                header.len()
+            ));
+        }
+        Ok(Self { header, fields })
     }
-    let field = |name: &str| -> Result<&str, String> {
-        header
+
+    fn text(&self, name: &str) -> Result<&str, String> {
+        self.header
             .iter()
             .position(|h| h == name)
-            .map(|i| fields[i].as_str())
+            .map(|i| self.fields[i].as_str())
             .ok_or_else(|| format!("no column `{name}`"))
-    };
-    let number = |name: &str| -> Result<f64, String> {
-        let text = field(name)?;
+    }
+
+    fn number(&self, name: &str) -> Result<f64, String> {
+        let text = self.text(name)?;
         text.parse()
             .map_err(|_| format!("column `{name}`: `{text}` is not a number"))
-    };
-    let problem = Some(field("error")?.to_string()).filter(|e| !e.is_empty());
-    let steady = if field("converged")? == "true" && problem.is_none() {
+    }
+
+    /// (x, y, a2, a4) of a map's row ([`map_axes`]).
+    fn map_axes(&self, spec: &MapSpec) -> Result<(f64, f64, f64, f64), String> {
+        Ok((
+            self.number(spec.x.name())?,
+            self.number(spec.y.name())?,
+            self.number("a2")?,
+            self.number("a4")?,
+        ))
+    }
+}
+
+/// A row of [`sweep`]'s CSV read back as the summary's [`SweepPoint`], so that a merged
+/// summary equals the whole sweep's.
+pub fn sweep_point(header: &[String], line: &str) -> Result<SweepPoint, String> {
+    let row = ReadRow::new(header, line)?;
+    let problem = Some(row.text("error")?.to_string()).filter(|e| !e.is_empty());
+    let steady = if row.text("converged")? == "true" && problem.is_none() {
         Some(SteadyNumbers {
             visited: [
-                number("no_skid")? > 0.0,
-                number("rear_skid")? > 0.0,
-                number("front_skid")? > 0.0,
-                number("both_skid")? > 0.0,
+                row.number("no_skid")? > 0.0,
+                row.number("rear_skid")? > 0.0,
+                row.number("front_skid")? > 0.0,
+                row.number("both_skid")? > 0.0,
             ],
-            distance_per_cycle: number("S")?,
-            mean_speed: number("v")?,
-            cot: number("cot")?,
-            delta_theta_deg: number("delta_theta_deg")?,
+            distance_per_cycle: row.number("S")?,
+            mean_speed: row.number("v")?,
+            cot: row.number("cot")?,
+            delta_theta_deg: row.number("delta_theta_deg")?,
         })
     } else {
         None
     };
     Ok(SweepPoint {
-        omega: number("omega")?,
+        omega: row.number("omega")?,
         steady,
         problem,
+    })
+}
+
+/// A row of [`reversal_map`]'s CSV read back as its cell (x, y, a2, a4).
+pub fn reversal_cell(
+    spec: &MapSpec,
+    header: &[String],
+    line: &str,
+) -> Result<(f64, f64, f64, f64), String> {
+    ReadRow::new(header, line)?.map_axes(spec)
+}
+
+/// A row of [`exact_map`]'s CSV read back as its cell. The CSV keeps whether the quadrature
+/// failed, not why: `failure` is None.
+pub fn exact_cell(
+    spec: &MapSpec,
+    kind: ExactMapKind,
+    header: &[String],
+    line: &str,
+) -> Result<ExactCell, String> {
+    let row = ReadRow::new(header, line)?;
+    let (x, y, a2, a4) = row.map_axes(spec)?;
+    let value = exact_column(kind).0;
+    let exact = match row.text("status")? {
+        "failed" => Err(()),
+        "no_reversal" => Ok(None),
+        _ => Ok(Some(row.number(value)?)),
+    };
+    Ok(ExactCell {
+        x,
+        y,
+        a2,
+        a4,
+        exact,
+        failure: None,
     })
 }
 

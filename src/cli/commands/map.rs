@@ -6,7 +6,7 @@ use super::super::options::MapOptions;
 use super::{progress, progress_done};
 use crate::asymptotics::exact::{self, ExactMapKind};
 use crate::asymptotics::reversal;
-use crate::output::files::{Header, write_table};
+use crate::output::files::write_table;
 
 /// The inputs of a map, for its CSV's sidecar: the map, the shard and where it came from, and
 /// the command line `merge` parses again.
@@ -15,31 +15,13 @@ pub(super) fn map_inputs(o: &MapOptions, exact: Option<ExactMapKind>) -> serde_j
     let mut all = inputs::map(&o.spec);
     all["exact"] = inputs::exact_kind(exact);
     all["markers"] = inputs::markers(&o.markers);
-    all["shard"] = format!("{}/{}", o.shard.k, o.shard.n).into();
-    all["shard_source"] = o.shard_source.text().into();
-    if let super::super::options::ShardSource::Slurm { task_min, .. } = o.shard_source {
-        all["slurm_array_task_min"] = task_min.into();
-    }
-    all["command"] = o.command.clone().into();
+    super::shards::record_shard(&mut all, o.shard, &o.shard_source, &o.command);
     all
 }
 
 /// The rows (y indices) this run computes.
-pub(super) fn rows_of(o: &MapOptions) -> std::ops::Range<usize> {
-    let all: Vec<usize> = (0..o.spec.ny).collect();
-    let block = o.shard.of(&all);
-    block
-        .first()
-        .map_or(0..0, |&first| first..first + block.len())
-}
-
-fn csv_header(o: &MapOptions) -> Header {
-    // shards after the first omit the header so that the CSVs concatenate
-    if o.shard.k == 1 {
-        Header::Written
-    } else {
-        Header::Omitted
-    }
+fn rows_of(o: &MapOptions) -> std::ops::Range<usize> {
+    o.shard.range(o.spec.ny)
 }
 
 /// A shard of several writes its rows only; the merge draws the whole.
@@ -115,7 +97,7 @@ pub fn run(o: MapOptions) -> anyhow::Result<()> {
         &o.csv,
         &table,
         &m.cells,
-        csv_header(&o),
+        o.shard.csv_header(),
         map_inputs(&o, None),
     )?;
     if o.shard.n > 1 {
@@ -164,7 +146,7 @@ fn exact(o: &MapOptions, kind: ExactMapKind) -> anyhow::Result<()> {
         &o.csv,
         &table,
         &m.cells,
-        csv_header(o),
+        o.shard.csv_header(),
         map_inputs(o, Some(kind)),
     )?;
     if o.shard.n > 1 {

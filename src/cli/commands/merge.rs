@@ -14,25 +14,6 @@ use crate::output::files::{sidecar_path, write_atomic, write_csv_text};
 use anyhow::{Context, bail};
 use std::path::{Path, PathBuf};
 
-/// Flags that name outputs or the shard: a shard's command line without them is the whole run's.
-const NOT_RECORDED: [&str; 5] = ["--out", "--plot", "--summary", "--shard", "--csv"];
-
-/// `args` (after the program name) without [`NOT_RECORDED`] and their values.
-pub(super) fn recorded_command(args: &[String]) -> Vec<String> {
-    let mut out = vec![];
-    let mut skip_value = false;
-    for a in args {
-        if skip_value {
-            skip_value = false;
-        } else if NOT_RECORDED.contains(&a.as_str()) {
-            skip_value = true;
-        } else if !NOT_RECORDED.iter().any(|f| a.starts_with(&format!("{f}="))) {
-            out.push(a.clone());
-        }
-    }
-    out
-}
-
 /// One shard as read: its CSV lines and sidecar.
 struct ShardFile {
     path: PathBuf,
@@ -58,10 +39,8 @@ fn read_shard(path: &Path) -> anyhow::Result<ShardFile> {
         })?)
         .with_context(|| format!("`{}` is not JSON", sidecar.display()))?;
     let parameters = json["parameters"].clone();
-    // a sweep records its shard beside its frequencies, a map at the top
-    let shard = parameters["steering"]["omega"]["shard"]
+    let shard = parameters["shard"]
         .as_str()
-        .or(parameters["shard"].as_str())
         .and_then(|s| s.split_once('/'))
         .and_then(|(k, n)| Some((k.parse().ok()?, n.parse().ok()?)));
     let (Some((k, n)), Some(_)) = (shard, parameters["command"].as_array()) else {
@@ -93,12 +72,10 @@ fn read_shard(path: &Path) -> anyhow::Result<ShardFile> {
 /// The parameters that must agree across shards: all but the shard's own part.
 fn common(p: &serde_json::Value) -> serde_json::Value {
     let mut p = p.clone();
-    for key in ["this_shard", "shard"] {
-        p["steering"]["omega"]
-            .as_object_mut()
-            .map(|o| o.remove(key));
-    }
-    for key in ["shard", "shard_source", "slurm_array_task_min"] {
+    p["steering"]["omega"]
+        .as_object_mut()
+        .map(|o| o.remove("this_shard"));
+    for key in ["shard", "shard_source"] {
         p.as_object_mut().map(|o| o.remove(key));
     }
     p
@@ -143,7 +120,8 @@ fn join(
     grid: &Grid,
 ) -> anyhow::Result<Option<Vec<(usize, usize)>>> {
     let n = shards[0].n;
-    let units: Vec<usize> = (0..grid.keys.len() / grid.per_unit).collect();
+    let units = grid.keys.len() / grid.per_unit;
+    let shard = |k: usize| super::super::options::Shard { k, n };
     let index: std::collections::HashMap<&[u64], usize> = grid
         .keys
         .iter()
@@ -152,7 +130,7 @@ fn join(
         .collect();
     let mut cover: Vec<Vec<(usize, usize)>> = vec![vec![]; grid.keys.len()];
     for (i, s) in shards.iter().enumerate() {
-        let block = super::super::options::Shard { k: s.k, n }.of(&units).len() * grid.per_unit;
+        let block = shard(s.k).range(units).len() * grid.per_unit;
         if s.rows.len() != block {
             bail!(
                 "`{}` has {} rows; shard {}/{n} of the grid has {block}",
@@ -192,9 +170,8 @@ fn join(
     };
     // the shards whose blocks hold a missing point
     let shard_of = |i: usize| {
-        let unit = i / grid.per_unit;
         (1..=n)
-            .find(|&k| unit < k * units.len() / n)
+            .find(|&k| shard(k).range(units).contains(&(i / grid.per_unit)))
             .expect("in the grid")
     };
     let mut to_run: Vec<usize> = missing.iter().map(|&i| shard_of(i)).collect();
@@ -242,6 +219,22 @@ fn merged_csv(
         csv.push('\n');
     }
     Ok(csv)
+}
+
+/// The merged rows (shard, row) read back by `cell`, the reader of the table that wrote them.
+fn read_back<T>(
+    shards: &[ShardFile],
+    rows: &[(usize, usize)],
+    header: &str,
+    cell: impl Fn(&[String], &str) -> Result<T, String>,
+) -> anyhow::Result<Vec<T>> {
+    let header: Vec<String> = header.split(',').map(String::from).collect();
+    rows.iter()
+        .map(|&(i, j)| {
+            cell(&header, &shards[i].rows[j])
+                .map_err(|e| anyhow::anyhow!("`{}` row {}: {e}", shards[i].path.display(), j + 1))
+        })
+        .collect()
 }
 
 pub fn run(o: MergeOptions) -> anyhow::Result<()> {
@@ -332,13 +325,16 @@ fn merge_sweep(o: &MergeOptions, shards: &[ShardFile], command: &[String]) -> an
     };
     let table = crate::output::tables::sweep_on(&options.axes);
     let csv = merged_csv(shards, &rows, &table.header())?;
-    let header: Vec<String> = table.header().split(',').map(String::from).collect();
-    let mut read = vec![];
-    for (&(i, j), p) in rows.iter().zip(&points) {
-        let point = crate::output::tables::sweep_point(&header, &shards[i].rows[j])
-            .map_err(|e| anyhow::anyhow!("`{}` row {}: {e}", shards[i].path.display(), j + 1))?;
-        read.push((p.0, point));
-    }
+    let read: Vec<(usize, crate::simulation::sweep::SweepPoint)> = points
+        .iter()
+        .map(|p| p.0)
+        .zip(read_back(
+            shards,
+            &rows,
+            &table.header(),
+            crate::output::tables::sweep_point,
+        )?)
+        .collect();
     let summary = match &o.summary {
         Some(_) => {
             super::progress("merge: locating the skid-state transitions");
@@ -371,7 +367,7 @@ fn merge_sweep(o: &MergeOptions, shards: &[ShardFile], command: &[String]) -> an
 }
 
 fn merge_map(o: &MergeOptions, shards: &[ShardFile], command: &[String]) -> anyhow::Result<()> {
-    use crate::asymptotics::exact::{ExactCell, ExactMap};
+    use crate::asymptotics::exact::ExactMap;
     use crate::asymptotics::reversal::{ReversalMap, centre};
     if o.summary.is_some() {
         bail!("`--summary` is a sweep's; a map's merge writes its CSV, sidecar and picture");
@@ -413,31 +409,14 @@ fn merge_map(o: &MergeOptions, shards: &[ShardFile], command: &[String]) -> anyh
     let Some(rows) = join(o, shards, &grid)? else {
         return Ok(());
     };
-    let number = |text: &str, what: &str| -> anyhow::Result<f64> {
-        text.parse()
-            .with_context(|| format!("`{text}` in column {what} is not a number"))
-    };
-    let fields: Vec<Vec<String>> = rows
-        .iter()
-        .map(|&(i, j)| crate::csv::fields(&shards[i].rows[j]))
-        .collect();
-    let quad = |f: &[String]| -> anyhow::Result<[f64; 4]> {
-        Ok([
-            number(&f[0], "x")?,
-            number(&f[1], "y")?,
-            number(&f[2], "a2")?,
-            number(&f[3], "a4")?,
-        ])
-    };
     let inputs = super::map::map_inputs(&options, options.exact);
     match options.exact {
         None => {
             let table = crate::output::tables::reversal_map(&spec);
             let csv = merged_csv(shards, &rows, &table.header())?;
-            let cells = fields
-                .iter()
-                .map(|f| quad(f).map(|[x, y, a2, a4]| (x, y, a2, a4)))
-                .collect::<anyhow::Result<_>>()?;
+            let cells = read_back(shards, &rows, &table.header(), |h, l| {
+                crate::output::tables::reversal_cell(&spec, h, l)
+            })?;
             let m = ReversalMap {
                 spec: spec.clone(),
                 cells,
@@ -448,26 +427,9 @@ fn merge_map(o: &MergeOptions, shards: &[ShardFile], command: &[String]) -> anyh
         Some(kind) => {
             let table = crate::output::tables::exact_map(&spec, kind);
             let csv = merged_csv(shards, &rows, &table.header())?;
-            let cells = fields
-                .iter()
-                .map(|f| {
-                    let [x, y, a2, a4] = quad(f)?;
-                    // the columns after series_reverses: the value (empty if none), the status
-                    let exact = match f[6].as_str() {
-                        "failed" => Err(()),
-                        "no_reversal" => Ok(None),
-                        _ => Ok(Some(number(&f[5], "exact")?)),
-                    };
-                    Ok(ExactCell {
-                        x,
-                        y,
-                        a2,
-                        a4,
-                        exact,
-                        failure: None,
-                    })
-                })
-                .collect::<anyhow::Result<_>>()?;
+            let cells = read_back(shards, &rows, &table.header(), |h, l| {
+                crate::output::tables::exact_cell(&spec, kind, h, l)
+            })?;
             let m = ExactMap {
                 spec: spec.clone(),
                 kind,

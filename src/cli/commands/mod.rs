@@ -12,6 +12,7 @@ mod meanacc;
 mod merge;
 mod periodic;
 mod reversal;
+mod shards;
 mod simulate;
 mod sweep;
 mod verify;
@@ -90,13 +91,13 @@ fn dispatch(cli: Cli, argv: &[String]) -> anyhow::Result<()> {
         } => verify::run(options::VerifyOptions::new(&params, phi0, &eps, json)?),
         Command::Map(args) => {
             let mut o: options::MapOptions = (&args).try_into()?;
-            o.command = merge::recorded_command(&argv[1..]);
+            o.command = shards::recorded_command(&argv[1..]);
             map::run(o)
         }
         Command::Periodic(args) => periodic::run((&args).try_into()?),
         Command::Sweep(args) => {
             let mut o: options::SweepOptions = (&args).try_into()?;
-            o.command = merge::recorded_command(&argv[1..]);
+            o.command = shards::recorded_command(&argv[1..]);
             sweep::run(o)
         }
         Command::Merge {

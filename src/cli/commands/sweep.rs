@@ -5,7 +5,7 @@
 
 use super::super::options::SweepOptions;
 use super::{print_conversion_note, progress, progress_done};
-use crate::output::files::{Header, write_atomic, write_table};
+use crate::output::files::{write_atomic, write_table};
 use crate::simulation::periodic;
 use crate::simulation::sweep::{self, SweepSummary};
 
@@ -49,7 +49,6 @@ pub(super) fn sidecar_inputs(o: &SweepOptions, points: &[(usize, f64)]) -> serde
             .collect::<Vec<_>>()
             .into()
     };
-    inputs["steering"]["omega"]["shard"] = format!("{}/{}", o.shard.k, o.shard.n).into();
     if !o.axes.is_empty() {
         for axis in &o.axes {
             let swept = serde_json::json!({ "swept": axis.values });
@@ -64,12 +63,14 @@ pub(super) fn sidecar_inputs(o: &SweepOptions, points: &[(usize, f64)]) -> serde
             "points": o.lines.len() * o.frequencies.len(),
         });
     }
-    inputs["shard_source"] = o.shard_source.text().into();
-    if let super::super::options::ShardSource::Slurm { task_min, .. } = o.shard_source {
-        inputs["slurm_array_task_min"] = task_min.into();
-    }
-    inputs["command"] = o.command.clone().into();
+    super::shards::record_shard(&mut inputs, o.shard, &o.shard_source, &o.command);
     inputs
+}
+
+/// (line index, item) pairs in [`grid_points`]'s order, cut into the runs of one line each:
+/// (line index, its run).
+fn by_line<T>(items: &[(usize, T)]) -> impl Iterator<Item = (usize, &[(usize, T)])> {
+    items.chunk_by(|a, b| a.0 == b.0).map(|run| (run[0].0, run))
 }
 
 /// The summary of `points` (line index, point) as `sweep --summary` writes it: one
@@ -78,12 +79,8 @@ pub(super) fn summary_json(
     o: &SweepOptions,
     points: &[(usize, sweep::SweepPoint)],
 ) -> anyhow::Result<String> {
-    let summarise = |line: usize| {
-        let on_line: Vec<sweep::SweepPoint> = points
-            .iter()
-            .filter(|p| p.0 == line)
-            .map(|p| p.1.clone())
-            .collect();
+    let summarise = |line: usize, run: &[(usize, sweep::SweepPoint)]| {
+        let on_line: Vec<sweep::SweepPoint> = run.iter().map(|p| p.1.clone()).collect();
         let make =
             |omega: f64| sweep::model_at(o.vehicle, o.friction, &o.axes, &o.lines[line], omega);
         SweepSummary::new(
@@ -93,16 +90,13 @@ pub(super) fn summary_json(
             o.friction.normal_forces,
         )
     };
-    let mut lines: Vec<usize> = points.iter().map(|p| p.0).collect();
-    lines.dedup();
     Ok(if o.axes.is_empty() {
-        crate::output::json(&summarise(0))?
+        crate::output::json(&summarise(0, points))?
     } else {
         let grid = sweep::GridSummary {
             axes: o.axes.iter().map(|a| a.name).collect(),
-            lines: lines
-                .iter()
-                .map(|&l| (o.lines[l].clone(), summarise(l)))
+            lines: by_line(points)
+                .map(|(line, run)| (o.lines[line].clone(), summarise(line, run)))
                 .collect(),
         };
         crate::output::json(&grid)?
@@ -133,10 +127,8 @@ pub fn run(o: SweepOptions) -> anyhow::Result<()> {
     let start = std::time::Instant::now();
     // one parallel sweep in omega per line of the other axes' values
     let mut rows = vec![];
-    let mut lines: Vec<usize> = points.iter().map(|p| p.0).collect();
-    lines.dedup();
-    for &line in &lines {
-        let omegas: Vec<f64> = points.iter().filter(|p| p.0 == line).map(|p| p.1).collect();
+    for (line, run) in by_line(points) {
+        let omegas: Vec<f64> = run.iter().map(|p| p.1).collect();
         let make =
             |omega: f64| sweep::model_at(o.vehicle, o.friction, &o.axes, &o.lines[line], omega);
         let done = rows.len();
@@ -165,16 +157,11 @@ pub fn run(o: SweepOptions) -> anyhow::Result<()> {
     };
     let inputs = sidecar_inputs(&o, points);
     // shards after the first omit the header so that the CSVs concatenate
-    let csv_header = if o.shard.k == 1 {
-        Header::Written
-    } else {
-        Header::Omitted
-    };
     write_table(
         &o.csv,
         &crate::output::tables::sweep_on(&o.axes),
         &rows,
-        csv_header,
+        o.shard.csv_header(),
         inputs,
     )?;
     if let (Some(path), Some(s)) = (&o.summary, &summary) {

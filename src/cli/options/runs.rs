@@ -102,9 +102,6 @@ impl TryFrom<&PeriodicArgs> for PeriodicOptions {
     }
 }
 
-/// The flags that may carry a grid axis's range, by axis name.
-const GRID_FLAGS: [&str; 3] = ["mu", "eps", "d"];
-
 /// `twistcar sweep`.
 pub struct SweepOptions {
     /// The vehicle at `--omega-min`; each frequency replaces its omega.
@@ -173,9 +170,6 @@ impl Shard {
         if let Some(text) = flag {
             return Ok((Self::parse(text)?, ShardSource::Flag));
         }
-        if env("SLURM_ARRAY_TASK_ID").is_none() {
-            return Ok((Self { k: 1, n: 1 }, ShardSource::Whole));
-        }
         let variable = |name: &str| -> Result<Option<usize>> {
             env(name)
                 .map(|v| {
@@ -188,7 +182,9 @@ impl Shard {
                 })
                 .transpose()
         };
-        let id = variable("SLURM_ARRAY_TASK_ID")?.unwrap_or_default();
+        let Some(id) = variable("SLURM_ARRAY_TASK_ID")? else {
+            return Ok((Self { k: 1, n: 1 }, ShardSource::Whole));
+        };
         let needed = |name: &str| {
             variable(name)?.ok_or_else(|| {
                 invalid(
@@ -260,9 +256,23 @@ impl Shard {
         Ok(Self { k, n })
     }
 
+    /// The indices of this shard's block of `len` items.
+    pub fn range(self, len: usize) -> std::ops::Range<usize> {
+        (self.k - 1) * len / self.n..self.k * len / self.n
+    }
+
     /// This shard's block of `all`.
     pub fn of<T>(self, all: &[T]) -> &[T] {
-        &all[(self.k - 1) * all.len() / self.n..self.k * all.len() / self.n]
+        &all[self.range(all.len())]
+    }
+
+    /// Shards after the first omit the CSV header so that the shards' CSVs concatenate.
+    pub fn csv_header(self) -> crate::output::files::Header {
+        if self.k == 1 {
+            crate::output::files::Header::Written
+        } else {
+            crate::output::files::Header::Omitted
+        }
     }
 }
 
@@ -332,11 +342,9 @@ impl TryFrom<&SweepArgs> for SweepOptions {
                 "eps" => &mut input.eps,
                 _ => &mut friction_args.d,
             };
+            // the axis's name is its flag's
             if let Some(Values::Range { from, to, step }) = *slot {
-                let flag = GRID_FLAGS
-                    .iter()
-                    .find(|f| **f == name)
-                    .expect("a grid flag");
+                let flag = name;
                 if !(step > 0.0
                     && step.is_finite()
                     && to >= from
@@ -356,29 +364,24 @@ impl TryFrom<&SweepArgs> for SweepOptions {
                     ));
                 }
                 let values = crate::simulation::sweep::frequencies(from, to, step);
+                for &v in &values {
+                    match name {
+                        "eps" => bounded(flag, v, "[0, inf) rad", v >= 0.0)?,
+                        "mu" => bounded(flag, v, "(0, inf)", v > 0.0)?,
+                        _ => bounded(flag, v, "(0, inf) m", v > 0.0)?,
+                    };
+                }
                 *slot = Some(Values::One(values[0]));
                 axes.push(crate::simulation::sweep::GridAxis { name, unit, values });
             }
         }
         let (vehicle, friction) =
             vehicle_and_friction(&a.params, &input, Some(omega_min), &friction_args)?;
-        for axis in &axes {
-            let flag = GRID_FLAGS
-                .iter()
-                .find(|f| **f == axis.name)
-                .expect("a grid flag");
-            for &v in &axis.values {
-                match axis.name {
-                    "eps" => bounded(flag, v, "[0, inf) rad", v >= 0.0)?,
-                    "mu" => bounded(flag, v, "(0, inf)", v > 0.0)?,
-                    _ => bounded(flag, v, "(0, inf) m", v > 0.0)?,
-                };
-            }
-        }
         let lines = crate::simulation::sweep::grid_lines(&axes);
         if (lines.len() * frequencies.len()) as f64 > MAX_FREQUENCIES as f64 {
+            // only a grid with a ranged axis can pass the frequencies' own limit
             return Err(invalid(
-                GRID_FLAGS[0],
+                axes[0].name,
                 format!(
                     "the grid has {} x {} points; at most {MAX_FREQUENCIES}",
                     lines.len(),
