@@ -3,6 +3,7 @@
 pub mod errata;
 pub mod mean_acceleration;
 pub mod paper;
+pub mod roller_racer;
 pub mod verify;
 
 /// A reproducible uniform sequence (SplitMix64), so that reports built on pseudo-random points

@@ -116,5 +116,6 @@ pub fn summary(results: &PaperResults, figures: &[super::render::FigureLayout]) 
         "fig5c": results.fig5c.summary,
         "fig5d": results.fig5d.summary,
         "rolling": results.rolling.summary,
+        "roller_racer": results.roller_racer,
     })
 }

@@ -7,11 +7,13 @@
 //! - [`reversal_plane`]: Figure 5d's cell classes and Figure 5e's series coefficients.
 //! - [`series`]: the series commands' results (`coeffs`, `meanacc`, `reversal`).
 //! - [`rolling`]: the steady motion with rolling resistance (`steady`, the rolling figure).
+//! - [`roller_racer`]: the agreement with Bizyaev, Borisov and Mamaev's published equations.
 //! - Section 5's sweeps and runs: [`crate::scenarios::Section5`] (the errata use them too).
 //!
 //! [`PaperResults::compute`] runs all of them, Section 5 once.
 
 pub mod reversal_plane;
+pub mod roller_racer;
 pub mod rolling;
 pub mod section2;
 pub mod section3;
@@ -31,6 +33,7 @@ pub struct PaperResults {
     pub fig5c: section3::Fig5c,
     pub fig5d: reversal_plane::Fig5d,
     pub rolling: rolling::RollingFigure,
+    pub roller_racer: roller_racer::RollerRacerAgreement,
     pub fig5e: reversal_plane::Fig5e,
 }
 
@@ -50,8 +53,18 @@ impl PaperResults {
                 let fig5d = reversal_plane::Fig5d::compute();
                 let fig5e = reversal_plane::Fig5e::compute()?;
                 let rolling = rolling::RollingFigure::compute()?;
+                let roller_racer = roller_racer::RollerRacerAgreement::compute()?;
                 Ok((
-                    errata, fig2, fig4, fig5a, fig5b, fig5c, fig5d, fig5e, rolling,
+                    errata,
+                    fig2,
+                    fig4,
+                    fig5a,
+                    fig5b,
+                    fig5c,
+                    fig5d,
+                    fig5e,
+                    rolling,
+                    roller_racer,
                 ))
             });
             let section5 = Section5::compute();
@@ -63,7 +76,8 @@ impl PaperResults {
             )
         });
         let section5 = section5?;
-        let (errata, fig2, fig4, fig5a, fig5b, fig5c, fig5d, fig5e, rolling) = independent?;
+        let (errata, fig2, fig4, fig5a, fig5b, fig5c, fig5d, fig5e, rolling, roller_racer) =
+            independent?;
         progress(
             "Section 5 sweeps and branches (both normal-force variants), and the rest beside them",
         );
@@ -80,6 +94,7 @@ impl PaperResults {
             fig5d,
             fig5e,
             rolling,
+            roller_racer,
         })
     }
 }
