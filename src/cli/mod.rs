@@ -10,6 +10,28 @@ use clap::Parser;
 /// Parses the arguments and runs the command. Usage errors are reported in one line naming the
 /// flag; `--help` and `--version` print as usual.
 pub fn run(args: impl IntoIterator<Item = std::ffi::OsString>) -> anyhow::Result<()> {
+    match parse(args)? {
+        Some((cli, argv)) => commands::run(cli, &argv),
+        None => Ok(()),
+    }
+}
+
+/// Every file the command line would write or read, planned as the command plans it (nothing
+/// runs, nothing is checked beyond the options); `None` for `--help` and `--version`.
+pub fn file_plan(
+    args: impl IntoIterator<Item = std::ffi::OsString>,
+) -> anyhow::Result<Option<crate::output::plan::FilePlan>> {
+    Ok(match parse(args)? {
+        Some((cli, argv)) => Some(commands::plan(cli, &argv)?.files()),
+        None => None,
+    })
+}
+
+/// clap's parse with its errors in one line naming the flag; `None` once `--help` or
+/// `--version` has been printed.
+fn parse(
+    args: impl IntoIterator<Item = std::ffi::OsString>,
+) -> anyhow::Result<Option<(Cli, Vec<String>)>> {
     let args: Vec<std::ffi::OsString> = args.into_iter().collect();
     let argv: Vec<String> = args
         .iter()
@@ -24,7 +46,7 @@ pub fn run(args: impl IntoIterator<Item = std::ffi::OsString>) -> anyhow::Result
             ) =>
         {
             e.print()?;
-            return Ok(());
+            return Ok(None);
         }
         Err(e) => {
             // one line: clap's message, its tips (a mistyped flag's nearest match) and the
@@ -47,7 +69,7 @@ pub fn run(args: impl IntoIterator<Item = std::ffi::OsString>) -> anyhow::Result
             anyhow::bail!("{first}{tips}; try '--help'");
         }
     };
-    commands::run(cli, &argv)
+    Ok(Some((cli, argv)))
 }
 
 /// Every flag of every subcommand that has no help line, as `subcommand --flag` (empty when all

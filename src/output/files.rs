@@ -69,9 +69,16 @@ pub fn with_temporary(
     ));
     let result = make(&tmp).and_then(|()| {
         match pending().as_mut() {
-            // a second write of the same target in one command replaces the first
+            // the command's FilePlan refused colliding paths before it ran; a second write of
+            // one target that slips past it is refused here, not allowed to replace the first
             Some(renames) => {
-                renames.retain(|(_, target)| target != path);
+                let target = super::plan::identity(path);
+                if renames
+                    .iter()
+                    .any(|(_, t)| super::plan::identity(t) == target)
+                {
+                    anyhow::bail!("this command already wrote this file: a second output would replace the first");
+                }
                 renames.push((tmp.clone(), path.to_path_buf()));
             }
             None => std::fs::rename(&tmp, path)?,
@@ -161,7 +168,8 @@ mod all_or_none_tests {
     use super::*;
 
     /// A command that fails after writing leaves no file, not even a temporary; one that
-    /// succeeds leaves all of them, the last write of a target winning.
+    /// succeeds leaves all of them; a second write of one target fails the command instead of
+    /// replacing the first.
     #[test]
     fn a_commands_files_appear_together_or_not_at_all() {
         let dir = std::env::temp_dir().join(format!("twistcar-all-or-none-{}", std::process::id()));
@@ -179,8 +187,18 @@ mod all_or_none_tests {
             0,
             "a file was left"
         );
+        let twice = all_or_none(|| {
+            write_atomic(&a, b"rows")?;
+            write_atomic(&dir.join(".").join("a.csv"), b"sidecar over the rows")
+        });
+        let e = format!("{:#}", twice.unwrap_err());
+        assert!(e.contains("already wrote"), "{e}");
+        assert_eq!(
+            std::fs::read_dir(&dir).unwrap().count(),
+            0,
+            "a file was left"
+        );
         all_or_none(|| {
-            write_atomic(&a, b"first")?;
             write_atomic(&a, b"rows")?;
             write_atomic(&b, b"picture")
         })

@@ -1,11 +1,13 @@
 //! The one output layer: every result leaves the toolkit through here. [`tables`] holds the
 //! column specification of each CSV (header, rows and sidecar units from one list), [`files`]
-//! writes files whole or not at all (a CSV always with its sidecar), [`inputs`] describes what
+//! writes files whole or not at all (a CSV always with its sidecar), [`plan`] lists the files a
+//! command will touch and refuses colliding paths before it runs, [`inputs`] describes what
 //! produced each output, [`text`] renders the text reports, [`latex`] the LaTeX one; JSON is each result's `Serialize`.
 
 pub mod files;
 pub mod inputs;
 pub mod latex;
+pub mod plan;
 pub mod tables;
 pub mod text;
 

@@ -22,25 +22,56 @@ use super::args::{Cli, Command};
 use super::options;
 use std::io::IsTerminal;
 
+/// A command's options, parsed and checked, before it runs.
+pub enum Planned {
+    Coeffs(options::CoeffsOptions),
+    Meanacc(options::MeanaccOptions),
+    Reversal(options::ReversalOptions),
+    Dets(options::DetsOptions),
+    Errata {
+        json: bool,
+    },
+    Simulate(options::SimulateOptions),
+    Verify(options::VerifyOptions),
+    Map(options::MapOptions),
+    Periodic(options::PeriodicOptions),
+    Steady(options::SteadyOptions),
+    Sweep(options::SweepOptions),
+    Merge(options::MergeOptions),
+    Continue(options::ContinueOptions),
+    Bench {
+        json: bool,
+        peers: Option<bench::Peers>,
+    },
+    Figures {
+        out: std::path::PathBuf,
+        formats: crate::figures::render::Formats,
+    },
+}
+
+/// Plans the command, refuses colliding paths (nothing computed or written), then runs it.
 /// Every command's files appear together when it ends, or none do
 /// ([`crate::output::files::all_or_none`]); the bench, which writes and removes a scratch folder
 /// of figures, writes through.
 pub fn run(cli: Cli, argv: &[String]) -> anyhow::Result<()> {
-    if matches!(cli.command, Command::Bench { .. }) {
-        return dispatch(cli, argv);
+    let planned = plan(cli, argv)?;
+    planned.files().check()?;
+    if matches!(planned, Planned::Bench { .. }) {
+        return planned.run();
     }
-    crate::output::files::all_or_none(|| dispatch(cli, argv))
+    crate::output::files::all_or_none(|| planned.run())
 }
 
-fn dispatch(cli: Cli, argv: &[String]) -> anyhow::Result<()> {
-    match cli.command {
+/// The typed options of the parsed command line.
+pub fn plan(cli: Cli, argv: &[String]) -> anyhow::Result<Planned> {
+    Ok(match cli.command {
         Command::Coeffs {
             params,
             phi0,
             order,
             latex,
             json,
-        } => coeffs::run(options::CoeffsOptions::new(
+        } => Planned::Coeffs(options::CoeffsOptions::new(
             &params, phi0, order, latex, json,
         )?),
         Command::Meanacc {
@@ -52,7 +83,7 @@ fn dispatch(cli: Cli, argv: &[String]) -> anyhow::Result<()> {
             simulate,
             plot,
             json,
-        } => meanacc::run(options::MeanaccOptions::new(
+        } => Planned::Meanacc(options::MeanaccOptions::new(
             &params,
             phi0,
             &eps,
@@ -70,7 +101,7 @@ fn dispatch(cli: Cli, argv: &[String]) -> anyhow::Result<()> {
             order,
             plot,
             json,
-        } => reversal::run(options::ReversalOptions::new(
+        } => Planned::Reversal(options::ReversalOptions::new(
             &params,
             phi0,
             velocity,
@@ -80,27 +111,27 @@ fn dispatch(cli: Cli, argv: &[String]) -> anyhow::Result<()> {
             json,
         )?),
         Command::Dets { params, phi, json } => {
-            dets::run(options::DetsOptions::new(&params, phi, json)?)
+            Planned::Dets(options::DetsOptions::new(&params, phi, json)?)
         }
-        Command::Errata { json } => errata::run(json),
-        Command::Simulate(args) => simulate::run((&args).try_into()?),
+        Command::Errata { json } => Planned::Errata { json },
+        Command::Simulate(args) => Planned::Simulate((&args).try_into()?),
         Command::Verify {
             params,
             phi0,
             eps,
             json,
-        } => verify::run(options::VerifyOptions::new(&params, phi0, &eps, json)?),
+        } => Planned::Verify(options::VerifyOptions::new(&params, phi0, &eps, json)?),
         Command::Map(args) => {
             let mut o: options::MapOptions = (&args).try_into()?;
             o.command = shards::recorded_command(&argv[1..]);
-            map::run(o)
+            Planned::Map(o)
         }
-        Command::Periodic(args) => periodic::run((&args).try_into()?),
-        Command::Steady(args) => steady::run((&args).try_into()?),
+        Command::Periodic(args) => Planned::Periodic((&args).try_into()?),
+        Command::Steady(args) => Planned::Steady((&args).try_into()?),
         Command::Sweep(args) => {
             let mut o: options::SweepOptions = (&args).try_into()?;
             o.command = shards::recorded_command(&argv[1..]);
-            sweep::run(o)
+            Planned::Sweep(o)
         }
         Command::Merge {
             shards,
@@ -108,14 +139,14 @@ fn dispatch(cli: Cli, argv: &[String]) -> anyhow::Result<()> {
             summary,
             picture,
             missing,
-        } => merge::run(options::MergeOptions::new(
+        } => Planned::Merge(options::MergeOptions::new(
             &shards,
             &out,
             summary.as_deref(),
             picture.as_deref(),
             missing,
         )?),
-        Command::Continue(args) => continuation::run((&args).try_into()?),
+        Command::Continue(args) => Planned::Continue((&args).try_into()?),
         Command::Bench {
             json,
             peer_python,
@@ -128,16 +159,61 @@ fn dispatch(cli: Cli, argv: &[String]) -> anyhow::Result<()> {
                 }),
                 None => None,
             };
-            bench::run(json, peers)
+            Planned::Bench { json, peers }
         }
-        Command::Figures { out, format } => figures::run(
-            &options::figures_folder(&out)?,
-            crate::figures::render::Formats {
+        Command::Figures { out, format } => Planned::Figures {
+            out: options::figures_folder(&out)?,
+            formats: crate::figures::render::Formats {
                 svg: format.contains(&super::args::FormatArg::Svg),
                 png: format.contains(&super::args::FormatArg::Png),
                 pdf: format.contains(&super::args::FormatArg::Pdf),
             },
-        ),
+        },
+    })
+}
+
+impl Planned {
+    /// Every file the command will write or read. `figures` writes fixed names into its folder
+    /// and the bench a scratch folder of its own: neither takes a file path.
+    pub fn files(&self) -> crate::output::plan::FilePlan {
+        use crate::output::plan::FilePlan;
+        match self {
+            Planned::Meanacc(o) => o.files(),
+            Planned::Reversal(o) => o.files(),
+            Planned::Simulate(o) => o.files(),
+            Planned::Map(o) => o.files(),
+            Planned::Steady(o) => o.files(),
+            Planned::Sweep(o) => o.files(),
+            Planned::Merge(o) => o.files(),
+            Planned::Continue(o) => o.files(),
+            Planned::Coeffs(_)
+            | Planned::Dets(_)
+            | Planned::Errata { .. }
+            | Planned::Verify(_)
+            | Planned::Periodic(_)
+            | Planned::Bench { .. }
+            | Planned::Figures { .. } => FilePlan::new(),
+        }
+    }
+
+    fn run(self) -> anyhow::Result<()> {
+        match self {
+            Planned::Coeffs(o) => coeffs::run(o),
+            Planned::Meanacc(o) => meanacc::run(o),
+            Planned::Reversal(o) => reversal::run(o),
+            Planned::Dets(o) => dets::run(o),
+            Planned::Errata { json } => errata::run(json),
+            Planned::Simulate(o) => simulate::run(o),
+            Planned::Verify(o) => verify::run(o),
+            Planned::Map(o) => map::run(o),
+            Planned::Periodic(o) => periodic::run(o),
+            Planned::Steady(o) => steady::run(o),
+            Planned::Sweep(o) => sweep::run(o),
+            Planned::Merge(o) => merge::run(o),
+            Planned::Continue(o) => continuation::run(o),
+            Planned::Bench { json, peers } => bench::run(json, peers),
+            Planned::Figures { out, formats } => figures::run(&out, formats),
+        }
     }
 }
 

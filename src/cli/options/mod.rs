@@ -6,6 +6,7 @@
 //! options that are known to be valid, so it never re-checks or unwraps them; a bad flag fails
 //! before anything is computed or written.
 
+mod files;
 mod maps;
 mod runs;
 mod series;

@@ -358,15 +358,6 @@ impl TryFrom<&SweepArgs> for SweepOptions {
             .as_deref()
             .map(|p| output_file(p, "summary"))
             .transpose()?;
-        if summary.as_deref() == Some(crate::output::files::sidecar_path(&csv).as_path()) {
-            return Err(invalid(
-                "summary",
-                format!(
-                    "would overwrite the CSV's sidecar `{}` (the inputs and column units of --out); choose another name",
-                    crate::output::files::sidecar_path(&csv).display()
-                ),
-            ));
-        }
         // the ranged axes; the vehicle and friction are built at each axis's first value
         let (mut input, mut friction_args) = (a.input.clone(), a.friction.clone());
         let mut axes = vec![];
@@ -555,15 +546,6 @@ impl MergeOptions {
             }
         }
         let csv = output_file(out, "out")?;
-        if shards.iter().any(|s| s == &csv) {
-            return Err(invalid(
-                "out",
-                format!(
-                    "`{}` is one of the shards; choose another name",
-                    csv.display()
-                ),
-            ));
-        }
         Ok(Self {
             shards: shards.to_vec(),
             csv,
