@@ -22,9 +22,7 @@ fn derive() {
     unsafe { std::env::set_var("SYMBOLICA_HIDE_BANNER", "1") };
     let out = PathBuf::from(std::env::var("OUT_DIR").unwrap()).join("generated");
     std::fs::create_dir_all(&out).unwrap();
-    let start = std::time::Instant::now();
-    let files = derivation::run();
-    let seconds = start.elapsed().as_secs_f64();
+    let (files, stages) = derivation::run();
     for (name, contents) in files {
         let path = out.join(name);
         if std::fs::read_to_string(&path).ok().as_deref() != Some(contents.as_str()) {
@@ -39,10 +37,11 @@ fn derive() {
         derivation::fixture::cart_pendulum(),
     )
     .unwrap();
-    // Not part of the generated sources (it varies from run to run).
-    std::fs::write(
-        out.join("../derivation_seconds.txt"),
-        format!("{seconds:.3}\n"),
-    )
-    .unwrap();
+    // Not part of the generated sources (it varies from run to run): the total, then each stage.
+    let total: f64 = stages.iter().map(|(_, s)| s).sum();
+    let mut times = format!("{total:.3} total\n");
+    for (stage, seconds) in stages {
+        times += &format!("{seconds:.3} {stage}\n");
+    }
+    std::fs::write(out.join("../derivation_seconds.txt"), times).unwrap();
 }

@@ -257,6 +257,24 @@ fn rolling_sentences(s: &Value) -> Vec<String> {
         .collect()
 }
 
+/// The comparison with Bizyaev, Borisov and Mamaev's equations: the largest differences.
+fn roller_racer_sentences(s: &Value) -> Vec<String> {
+    let r = &s["roller_racer"];
+    let e = |key: &str| format!("{:.0e}", r[key].as_f64().unwrap());
+    vec![format!(
+        "In the run behind `figures/summary.json` (`roller_racer`: {} seeded vehicles each without and with resistance, both labellings, {} periods from rest) the largest differences were {} of the run's largest |v1| in v1(t) and {} of its largest turn in the heading; relative ones of {} in the mean acceleration, {} in C against c and {} in D, {} in the steady <v1> and {} in the Floquet multiplier.",
+        r["cases"],
+        r["periods_from_rest"].as_f64().unwrap(),
+        e("v1_from_rest"),
+        e("heading_from_rest"),
+        e("mean_acceleration"),
+        e("drag_rate"),
+        e("drag_phi_term"),
+        e("steady_mean_v1"),
+        e("multiplier"),
+    )]
+}
+
 fn bench_sentences(b: &Value) -> Vec<String> {
     let m = &b["machine"];
     let mut out = vec![format!(
@@ -317,6 +335,7 @@ fn readme_numbers_are_the_computed_ones() {
         .into_iter()
         .chain(continuation_sentences(&committed))
         .chain(rolling_sentences(&committed))
+        .chain(roller_racer_sentences(&committed))
         .chain(bench_sentences(&bench))
         .filter(|s| !readme.contains(s.as_str()))
         .collect();

@@ -82,9 +82,7 @@ pub mod published {
             let den = j1 * s * s + m * s1 * s1;
             let a = -dphi * s * (j1 * s2 + delta * s1) / (s1 * den);
             let b = (ddphi * s * s1 * (j1 * c2 - j2 * s1)
-                + dphi
-                    * dphi
-                    * (j1 * c1 * c2 * s * s - s1 * (c1 * delta * c + epsilon * c2 * s1)))
+                + dphi * dphi * (j1 * c1 * c2 * s * s - s1 * (c1 * delta * c + epsilon * c2 * s1)))
                 / (s1 * den);
             let drag =
                 2.0 * ((b1 * b1 * k1 + b2 * b2 * k2) * s * s + k1 * s1 * s1 + k2 * s2 * s2) / den;
@@ -385,7 +383,11 @@ pub type Pair = (f64, f64);
 /// the per-period means of v1 (ours, a linear function of theirs) are exactly linear in the
 /// period's index.
 pub fn mean_acceleration(case: &Case, labeling: Labeling) -> anyhow::Result<Pair> {
-    let phi0 = if case.phi0 == 0.0 { Phi0::Zero } else { Phi0::Pi };
+    let phi0 = if case.phi0 == 0.0 {
+        Phi0::Zero
+    } else {
+        Phi0::Pi
+    };
     let ours = exact::mean_acceleration(&case.p.nondimensional(), phi0, case.eps, Velocity::V1)?
         .value
         * case.p.l1

@@ -11,15 +11,27 @@
 //! with v1 = c_u(phi) u + c_v(phi) v (eq 13). Here the same formula is expanded in eps. With
 //! d = eps sin t, f_i(phi0 + d) = sum_k f_ik d^k (the Taylor coefficients at phi0, from the
 //! series of the rational functions f_i), so G = sum_k f3k d^(k+1) / (k + 1) needs no time
-//! integral; e^(+-G), q and c_v are series in eps whose coefficients are polynomials in sin t and
-//! cos t, and <sin^a t cos^b t> = (a-1)!! (b-1)!! / (a+b)!! for even a, b (0 otherwise). The
-//! product of the two averaged series gives a2, a4, a6.
+//! integral. Every factor but phi'^2 = eps^2 cos^2 t is a function of x = d = eps sin t alone,
+//! so the products are taken as power series in x with parameter coefficients, without trig
+//! symbols:
+//!
+//! ```text
+//!   e^-G q = -eps sin t P(x) + eps^2 cos^2 t R(x),    P = e^-G f1,  R = e^-G f2,
+//!   <e^-G q>_k = -P_(k-1) <sin^k t> + R_(k-2) <sin^(k-2) t cos^2 t>,    <h(x)>_k = h_k <sin^k t>,
+//! ```
+//!
+//! with <sin^a t cos^b t> = (a-1)!! (b-1)!! / (a+b)!! for even a, b (0 otherwise). The product
+//! of the two averaged series gives a2, a4, a6.
+//!
+//! Every coefficient is kept as one fraction and never expanded: an expanded fraction is a sum
+//! of terms over the same denominator, which the rational-function arithmetic then combines
+//! term by term (that made this stage most of the derivation's time).
 //!
 //! This path shares nothing with stage 3 (which integrates v2' = F2, v4' = F4 in time) but the
 //! reduction, so a2 and a4 from here are required to equal stage 3's: the build fails otherwise.
 
-use super::algebra::{coefficients, int, rational, simplify, substitute};
-use super::expansion::{Expander, Expansion, Phi0, Series, series_mul};
+use super::algebra::{int, rational, simplify, substitute};
+use super::expansion::{Expander, Expansion, Phi0, Series};
 use super::reduction::Reduction;
 use super::symbols::Symbols;
 use symbolica::prelude::*;
@@ -35,10 +47,12 @@ pub struct Averaged {
     pub v1: [Atom; 3],
 }
 
-/// [`series_mul`] with each coefficient brought to one fraction: the coefficients are rational
-/// in the parameters, and without the common denominators the products grow quickly.
+/// The product of two series, each coefficient brought to one fraction (the coefficients are
+/// rational in the parameters; without common denominators the products grow quickly).
 fn product(a: &Series, b: &Series) -> Series {
-    series_mul(a, b).iter().map(simplify).collect()
+    (0..a.len())
+        .map(|k| simplify(&(0..=k).fold(int(0), |acc, j| acc + &a[j] * &b[k - j])))
+        .collect()
 }
 
 /// exp(sign G) through eps^ORDER for a series G without constant term.
@@ -71,38 +85,43 @@ fn trig_average(a: u32, b: u32) -> Atom {
     rational(num, den)
 }
 
-/// The period average of each coefficient (polynomials in sin t, cos t).
-fn average(series: &Series, ex: &Expander) -> Series {
+/// The series in x = eps sin t of a function of phi: the eps^k coefficient of `series` is
+/// f_k sin^k t (the input enters only through d = eps sin t), and the result's x^k one is f_k.
+fn in_x(series: &Series, ex: &Expander) -> Series {
+    let at = |c: &Atom, st: i64| simplify(&substitute(c, &[(Atom::var(ex.st), int(st))]));
     series
         .iter()
-        .map(|c| {
-            coefficients(c, &[ex.st, ex.ct])
-                .into_iter()
-                .fold(int(0), |acc, (e, coeff)| {
-                    acc + coeff * trig_average(e[0], e[1])
-                })
+        .enumerate()
+        .map(|(k, c)| {
+            let f = at(c, 1);
+            assert!(
+                simplify(&(at(c, 2) - &f * int(1 << k))).is_zero(),
+                "a function of phi must be a series in eps sin t"
+            );
+            f
         })
+        .collect()
+}
+
+/// <h(x)> for x = eps sin t: the eps^k coefficient is h_k <sin^k t>.
+fn average_in_x(h: &Series) -> Series {
+    h.iter()
+        .enumerate()
+        .map(|(k, c)| c * trig_average(k as u32, 0))
         .collect()
 }
 
 pub fn derive(s: &Symbols, red: &Reduction, stage3: &Expansion) -> Averaged {
     let phi0 = stage3.phi0;
     let ex = Expander::new(s, red, phi0, ORDER);
-    let (st, ct) = (Atom::var(ex.st), Atom::var(ex.ct));
-    let [f1, f2, f3] = red.f123.each_ref().map(|f| ex.rational_series(f));
-    // G: the eps^(k+1) coefficient is f3k (sin t)^(k+1) / (k + 1), and f3's eps^k coefficient
-    // is f3k (sin t)^k
+    let [f1, f2, f3] = red
+        .f123
+        .each_ref()
+        .map(|f| in_x(&ex.rational_series(f), &ex));
+    // G(x) = int_0^x f3: the x^(k+1) coefficient is f3_k / (k + 1)
     let mut g = vec![int(0); ORDER + 1];
     for k in 0..ORDER {
-        g[k + 1] = (&f3[k] * &st * rational(1, k as i64 + 1)).expand();
-    }
-    // q = f1 phi'' + f2 phi'^2 with phi'' = -eps sin t, phi'^2 = eps^2 cos^2 t
-    let mut q = vec![int(0); ORDER + 1];
-    for k in 0..ORDER {
-        q[k + 1] = &q[k + 1] - &f1[k] * &st;
-        if k + 2 <= ORDER {
-            q[k + 2] = &q[k + 2] + &f2[k] * ct.pow(int(2));
-        }
+        g[k + 1] = &f3[k] * rational(1, k as i64 + 1);
     }
     // c_v, the coefficient of v in v1 (linear in u and v)
     let (u, v) = (Atom::var(red.u), Atom::var(red.v));
@@ -117,12 +136,20 @@ pub fn derive(s: &Symbols, red: &Reduction, stage3: &Expansion) -> Averaged {
         simplify(&(&red.forward_speed_uv - &c_u * &u - &c_v * &v)).is_zero(),
         "v1 must be linear in (u, v)"
     );
-    let c_v = ex.rational_series(&c_v);
+    let c_v = in_x(&ex.rational_series(&c_v), &ex);
 
-    let down = average(&product(&exp_series(&g, -1), &q), &ex);
+    let down_factor = exp_series(&g, -1);
+    let (p, r) = (product(&down_factor, &f1), product(&down_factor, &f2));
+    let mut down = vec![int(0); ORDER + 1];
+    for k in 1..=ORDER {
+        down[k] = -&p[k - 1] * trig_average(k as u32, 0);
+        if k >= 2 {
+            down[k] = &down[k] + &r[k - 2] * trig_average(k as u32 - 2, 2);
+        }
+    }
     let up = exp_series(&g, 1);
     let means = |b: &Series| -> [Atom; 3] {
-        let product = product(&down, &average(b, &ex));
+        let product = product(&down, &average_in_x(b));
         for k in (1..=ORDER).step_by(2) {
             assert!(
                 simplify(&product[k]).is_zero(),

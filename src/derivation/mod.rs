@@ -39,17 +39,35 @@ use fourier::{FourierPoly, Wave};
 use symbolica::prelude::*;
 
 /// Every emitted file, as (file name, contents).
-pub fn run() -> Vec<(&'static str, String)> {
+/// Emitted files (name, contents).
+pub type Files = Vec<(&'static str, String)>;
+/// Each stage's wall time (stage, seconds).
+pub type StageTimes = Vec<(&'static str, f64)>;
+
+/// The emitted files, and each stage's wall time (`derivation_seconds.txt`).
+pub fn run() -> (Files, StageTimes) {
+    let mut times = vec![];
+    let mut clock = std::time::Instant::now();
+    let mut lap = |stage: &'static str| {
+        times.push((stage, clock.elapsed().as_secs_f64()));
+        clock = std::time::Instant::now();
+    };
     let s = symbols::Symbols::new();
     let mech = lagrangian::derive(&s);
+    lap("lagrangian");
     let red = reduction::derive(&s, &mech);
+    lap("reduction");
     let expansions = [
         expansion::derive(&s, &red, Phi0::Zero),
         expansion::derive(&s, &red, Phi0::Pi),
     ];
+    lap("expansion");
     let averaged = expansions.each_ref().map(|e| averaged::derive(&s, &red, e));
+    lap("averaged");
     let steady = [Phi0::Zero, Phi0::Pi].map(|phi0| steady::derive(&s, &red, phi0));
+    lap("steady");
     let (_a, dets) = determinants::derive(&s, &red);
+    lap("determinants");
 
     let mut doc = ClosedForms::default();
     doc.heading(1, "Twistcar closed forms");
@@ -61,18 +79,25 @@ pub fn run() -> Vec<(&'static str, String)> {
          $\\phi = \\phi_0 + \\varepsilon \\sin t$ from rest.",
     );
     let normals = normal_forces::derive(&s, &mech);
+    lap("normal forces");
     let model = emit_model(&mech, &normals);
+    lap("emit model");
     let reduced = emit_reduced(&red, &mut doc);
+    lap("emit reduced");
     let coefficients = emit_expansion(&expansions, &averaged, &steady, &mut doc);
+    lap("emit expansion");
     let determinants = emit_determinants(&dets, &mut doc);
-    vec![
+    lap("emit determinants");
+    let files = vec![
         ("model.rs", model),
         ("reduced.rs", reduced),
         ("expansion.rs", coefficients),
         ("determinants.rs", determinants),
         ("closed_forms.md", doc.md.clone()),
         ("closed_forms.tex", doc.tex()),
-    ]
+    ];
+    lap("documents");
+    (files, times)
 }
 
 const PHYSICAL: &str = "let Physical { l1, l2, b1, b2, m1, m2, j1, j2 } = *p;";

@@ -6,7 +6,7 @@
 
 use crate::csv::Table;
 use anyhow::Context;
-use std::path::{Path, PathBuf};
+use std::path::{Component, Path, PathBuf};
 use std::sync::Mutex;
 
 /// The (temporary, target) renames waiting for the end of [`all_or_none`]; None outside it.
@@ -72,10 +72,10 @@ pub fn with_temporary(
             // the command's FilePlan refused colliding paths before it ran; a second write of
             // one target that slips past it is refused here, not allowed to replace the first
             Some(renames) => {
-                let target = super::plan::identity(path);
+                let target = identity(path);
                 if renames
                     .iter()
-                    .any(|(_, t)| super::plan::identity(t) == target)
+                    .any(|(_, t)| identity(t) == target)
                 {
                     anyhow::bail!("this command already wrote this file: a second output would replace the first");
                 }
@@ -89,6 +89,41 @@ pub fn with_temporary(
         let _ = std::fs::remove_file(&tmp);
     }
     result.with_context(|| format!("cannot write `{}`", path.display()))
+}
+
+/// The file a path names: absolute, `.` and `..` resolved, and the longest existing prefix
+/// through its symbolic links (a file not yet written has no links of its own).
+pub fn identity(path: &Path) -> PathBuf {
+    let absolute = std::env::current_dir()
+        .map(|d| d.join(path))
+        .unwrap_or_else(|_| path.to_path_buf());
+    let mut lexical = PathBuf::new();
+    for c in absolute.components() {
+        match c {
+            Component::CurDir => {}
+            Component::ParentDir => {
+                lexical.pop();
+            }
+            other => lexical.push(other),
+        }
+    }
+    // resolve links in the part that exists; keep the rest as written
+    let mut existing = lexical.as_path();
+    let mut rest = vec![];
+    while !existing.exists() {
+        match (existing.parent(), existing.file_name()) {
+            (Some(parent), Some(name)) => {
+                rest.push(name.to_os_string());
+                existing = parent;
+            }
+            _ => return lexical,
+        }
+    }
+    let mut resolved = existing
+        .canonicalize()
+        .unwrap_or_else(|_| existing.to_path_buf());
+    resolved.extend(rest.iter().rev());
+    resolved
 }
 
 /// The sidecar of a CSV: `<stem>.json` beside it.

@@ -7,7 +7,8 @@
 //! Two paths are one file when they name it after the current folder, `.`, `..` and symbolic
 //! links are resolved: `run.csv`, `./run.csv` and `out/../run.csv` are the same file.
 
-use std::path::{Component, Path, PathBuf};
+use super::files::{identity, sidecar_path};
+use std::path::{Path, PathBuf};
 
 /// Whether the command writes or reads a planned file.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -80,7 +81,7 @@ impl FilePlan {
 
     /// A CSV at `--flag`'s path and its sidecar (`super::files::sidecar_path`).
     pub fn table(self, flag: &'static str, csv: &Path) -> Self {
-        let sidecar = super::files::sidecar_path(csv);
+        let sidecar = sidecar_path(csv);
         self.output(flag, csv).derived(flag, "sidecar", &sidecar)
     }
 
@@ -88,7 +89,7 @@ impl FilePlan {
     /// (`<stem>.csv`, `<stem>.json`).
     pub fn picture_with_data(self, flag: &'static str, picture: &Path) -> Self {
         let csv = picture.with_extension("csv");
-        let sidecar = super::files::sidecar_path(&csv);
+        let sidecar = sidecar_path(&csv);
         self.output(flag, picture)
             .derived(flag, "data (CSV)", &csv)
             .derived(flag, "data's sidecar", &sidecar)
@@ -136,41 +137,6 @@ impl FilePlan {
         }
         Ok(())
     }
-}
-
-/// The file a path names: absolute, `.` and `..` resolved, and the longest existing prefix
-/// through its symbolic links (a file not yet written has no links of its own).
-pub fn identity(path: &Path) -> PathBuf {
-    let absolute = std::env::current_dir()
-        .map(|d| d.join(path))
-        .unwrap_or_else(|_| path.to_path_buf());
-    let mut lexical = PathBuf::new();
-    for c in absolute.components() {
-        match c {
-            Component::CurDir => {}
-            Component::ParentDir => {
-                lexical.pop();
-            }
-            other => lexical.push(other),
-        }
-    }
-    // resolve links in the part that exists; keep the rest as written
-    let mut existing = lexical.as_path();
-    let mut rest = vec![];
-    while !existing.exists() {
-        match (existing.parent(), existing.file_name()) {
-            (Some(parent), Some(name)) => {
-                rest.push(name.to_os_string());
-                existing = parent;
-            }
-            _ => return lexical,
-        }
-    }
-    let mut resolved = existing
-        .canonicalize()
-        .unwrap_or_else(|_| existing.to_path_buf());
-    resolved.extend(rest.iter().rev());
-    resolved
 }
 
 #[cfg(test)]
