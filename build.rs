@@ -15,6 +15,10 @@ fn main() {
     derive();
 }
 
+/// The derivation thread's stack: 512 MiB, reserved, not used.
+#[cfg(feature = "derive")]
+const DERIVATION_STACK: usize = 512 << 20;
+
 #[cfg(feature = "derive")]
 fn derive() {
     use std::path::PathBuf;
@@ -22,7 +26,15 @@ fn derive() {
     unsafe { std::env::set_var("SYMBOLICA_HIDE_BANNER", "1") };
     let out = PathBuf::from(std::env::var("OUT_DIR").unwrap()).join("generated");
     std::fs::create_dir_all(&out).unwrap();
-    let (files, stages) = derivation::run();
+    // One thread touches Symbolica (its unlicensed mode allows one); its own big stack, since
+    // the unoptimised build dependencies take more of it than the main thread's default.
+    let (files, stages) = std::thread::Builder::new()
+        .name("derivation".into())
+        .stack_size(DERIVATION_STACK)
+        .spawn(derivation::run)
+        .unwrap()
+        .join()
+        .expect("the derivation failed");
     for (name, contents) in files {
         let path = out.join(name);
         if std::fs::read_to_string(&path).ok().as_deref() != Some(contents.as_str()) {

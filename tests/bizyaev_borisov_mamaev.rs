@@ -14,9 +14,8 @@ fn rel((theirs, ours): (f64, f64)) -> f64 {
     (theirs - ours).abs() / ours.abs()
 }
 
-#[test]
-fn bizyaev_borisov_mamaev_frictionless_v1_and_heading_from_rest_are_ours() {
-    let cases = rr::cases(3201, 20, &[0.2, 0.5, 0.8], false);
+/// v1(t) and the heading from rest over four periods, both labelings, to [`AGREEMENT`].
+fn assert_from_rest_agrees(cases: &[rr::Case]) {
     for (k, case) in cases.iter().enumerate() {
         for labeling in LABELINGS {
             let d = rr::from_rest(case, labeling, 4.0).unwrap();
@@ -28,6 +27,11 @@ fn bizyaev_borisov_mamaev_frictionless_v1_and_heading_from_rest_are_ours() {
             );
         }
     }
+}
+
+#[test]
+fn bizyaev_borisov_mamaev_frictionless_v1_and_heading_from_rest_are_ours() {
+    assert_from_rest_agrees(&rr::cases(3201, 20, &[0.2, 0.5, 0.8], false));
 }
 
 #[test]
@@ -82,18 +86,8 @@ fn bizyaev_borisov_mamaev_drag_terms_c_and_d_are_our_c_and_e() {
 #[test]
 fn bizyaev_borisov_mamaev_resisted_v1_and_heading_from_rest_are_ours() {
     let cases = rr::cases(3204, 20, &[0.2, 0.5, 0.8], true);
-    for (k, case) in cases.iter().enumerate() {
-        assert!(case.rolling.d1 > 0.0 && case.rolling.d2 > 0.0);
-        for labeling in LABELINGS {
-            let d = rr::from_rest(case, labeling, 4.0).unwrap();
-            assert!(
-                d.v1 < AGREEMENT && d.heading < AGREEMENT,
-                "case {k}, {labeling:?}: v1 {:.1e}, heading {:.1e} relative, {case:?}",
-                d.v1,
-                d.heading
-            );
-        }
-    }
+    assert!(cases.iter().all(|c| c.rolling.d1 > 0.0 && c.rolling.d2 > 0.0));
+    assert_from_rest_agrees(&cases);
 }
 
 #[test]

@@ -170,24 +170,7 @@ fn args(dir: &Path, words: &[&str]) -> Vec<String> {
 
 /// The command lines, each cheap, with every output flag given.
 fn commands() -> Vec<(&'static str, Vec<&'static str>)> {
-    let plane = [
-        "--preset",
-        "landshark",
-        "--phi0",
-        "pi",
-        "--x",
-        "kappa",
-        "--y",
-        "alpha",
-        "--x-range",
-        "0:3",
-        "--y-range",
-        "0.01:0.99",
-        "--nx",
-        "4",
-        "--ny",
-        "4",
-    ];
+    let plane = [&LANDSHARK_PLANE[..], &["--nx", "4", "--ny", "4"]].concat();
     vec![
         (
             "simulate",
