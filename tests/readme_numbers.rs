@@ -1,6 +1,7 @@
 //! The README quotes only computed numbers: those of `figures/summary.json` (written by
 //! `twistcar figures`; `tests/figures.rs` checks it is what the current code computes) and of
-//! `benches/last_run.json` (written by `twistcar bench --json`, with the machine it ran on).
+//! `benches/last_run.json` (written by `twistcar bench --json`, with the machine it ran on), and
+//! the first build's times of `benches/first_build.json` (written by `benches/first_build.sh`).
 use serde_json::Value;
 use std::path::Path;
 
@@ -275,6 +276,30 @@ fn roller_racer_sentences(s: &Value) -> Vec<String> {
     )]
 }
 
+/// The first build's times, from `benches/first_build.json` (written by
+/// `benches/first_build.sh`).
+fn first_build_sentences(b: &Value) -> Vec<String> {
+    let minutes = |key: &str| {
+        let s = b[key].as_f64().unwrap().round() as u64;
+        format!("{} min {:02} s", s / 60, s % 60)
+    };
+    assert_eq!(
+        b["second_command_rebuilt_library"], false,
+        "the README says the second command does not build the crate's library again"
+    );
+    assert!(
+        b["test_binaries_failed"] == 0 && b["test_binaries_passed"].as_u64().unwrap() > 0,
+        "the README's times are those of a run whose tests passed"
+    );
+    vec![format!(
+        "On a fresh clone with an empty target folder ({}; `benches/first_build.json`, written by `benches/first_build.sh`) the first command took {} (the build, the derivation's {:.1} s and the figures) and the second {} (the test targets' build and the tests).",
+        b["machine"].as_str().unwrap(),
+        minutes("first_command_seconds"),
+        b["derivation_seconds"].as_f64().unwrap(),
+        minutes("second_command_seconds"),
+    )]
+}
+
 fn bench_sentences(b: &Value) -> Vec<String> {
     let m = &b["machine"];
     let mut out = vec![format!(
@@ -327,6 +352,7 @@ fn readme_numbers_are_the_computed_ones() {
     let readme = std::fs::read_to_string(root().join("README.md")).unwrap();
     let committed = read_json(&root().join("figures/summary.json"));
     let bench = read_json(&root().join("benches/last_run.json"));
+    let first_build = read_json(&root().join("benches/first_build.json"));
     assert_eq!(
         bench["peers_measured"], true,
         "the README's speed table needs a peer run"
@@ -337,6 +363,7 @@ fn readme_numbers_are_the_computed_ones() {
         .chain(rolling_sentences(&committed))
         .chain(roller_racer_sentences(&committed))
         .chain(bench_sentences(&bench))
+        .chain(first_build_sentences(&first_build))
         .filter(|s| !readme.contains(s.as_str()))
         .collect();
     assert!(missing.is_empty(), "README lacks:\n{}", missing.join("\n"));
