@@ -86,7 +86,11 @@ fn bizyaev_borisov_mamaev_drag_terms_c_and_d_are_our_c_and_e() {
 #[test]
 fn bizyaev_borisov_mamaev_resisted_v1_and_heading_from_rest_are_ours() {
     let cases = rr::cases(3204, 20, &[0.2, 0.5, 0.8], true);
-    assert!(cases.iter().all(|c| c.rolling.d1 > 0.0 && c.rolling.d2 > 0.0));
+    assert!(
+        cases
+            .iter()
+            .all(|c| c.rolling.d1 > 0.0 && c.rolling.d2 > 0.0)
+    );
     assert_from_rest_agrees(&cases);
 }
 
