@@ -26,8 +26,8 @@ fn derive() {
     unsafe { std::env::set_var("SYMBOLICA_HIDE_BANNER", "1") };
     let out = PathBuf::from(std::env::var("OUT_DIR").unwrap()).join("generated");
     std::fs::create_dir_all(&out).unwrap();
-    // One thread touches Symbolica (its unlicensed mode allows one); its own big stack, since
-    // the unoptimised build dependencies take more of it than the main thread's default.
+    // One thread touches Symbolica (its unlicensed mode allows one). It gets a large stack as a
+    // precaution: the build dependencies are unoptimised, and unoptimised code uses more stack.
     let (files, stages) = std::thread::Builder::new()
         .name("derivation".into())
         .stack_size(DERIVATION_STACK)
