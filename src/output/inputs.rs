@@ -121,3 +121,12 @@ pub fn continuation_inputs(
         "settings": settings,
     })
 }
+
+/// A result's JSON with the inputs that produced it under `parameters`: the one way a command
+/// puts its inputs beside its result.
+#[derive(serde::Serialize)]
+pub struct WithParameters<T: serde::Serialize> {
+    #[serde(flatten)]
+    pub result: T,
+    pub parameters: serde_json::Value,
+}

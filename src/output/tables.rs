@@ -38,25 +38,17 @@ pub fn samples<'a>() -> Table<'a, Sample> {
         )
 }
 
-/// A hybrid run's sample with what the contact model adds to it.
-pub struct HybridSample {
-    pub sample: Sample,
-    pub mode: &'static str,
-    pub normals: [f64; 2],
-    pub tau: f64,
-}
+use crate::results::run::HybridSample;
 
-impl HybridSample {
-    fn sample(&self) -> &Sample {
-        &self.sample
-    }
+fn hybrid_sample(h: &HybridSample) -> &crate::simulation::noskid::Sample {
+    &h.sample
 }
 
 /// [`samples`] with the skid state, the normal forces and the steering torque.
 pub fn hybrid_samples<'a>() -> Table<'a, HybridSample> {
     let mut t: Table<'a, HybridSample> = Table::new();
     for c in samples().into_columns() {
-        t.push_field(c, HybridSample::sample);
+        t.push_field(c, hybrid_sample);
     }
     t.column("mode", "skid state", |h: &HybridSample| h.mode)
         .column("N1", "N (rear normal force)", |h: &HybridSample| {

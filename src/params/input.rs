@@ -17,6 +17,19 @@ impl Phi0 {
             Phi0::Pi => std::f64::consts::PI,
         }
     }
+    /// The expansion point an input's mean angle is, if it is 0 or pi modulo 2 pi (to 1e-12
+    /// turns): the one test of whether a series or the exact formula applies to a run.
+    pub fn expansion_point(phi0: f64) -> Option<Phi0> {
+        let turns = phi0 / std::f64::consts::TAU;
+        let frac = turns - turns.round();
+        if frac.abs() < 1e-12 {
+            Some(Phi0::Zero)
+        } else if (frac.abs() - 0.5).abs() < 1e-12 {
+            Some(Phi0::Pi)
+        } else {
+            None
+        }
+    }
     /// zeta = cos phi0.
     pub fn zeta(self) -> f64 {
         match self {

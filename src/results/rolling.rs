@@ -47,25 +47,12 @@ pub fn series_v2(p: &crate::params::Nondimensional, r: &Resistance, phi0: Phi0) 
     }
 }
 
-/// The expansion point phi0 is, if it is 0 or pi (mod 2 pi).
-fn expansion_point(phi0: f64) -> Option<Phi0> {
-    let turns = phi0 / std::f64::consts::TAU;
-    let frac = turns - turns.round();
-    if frac.abs() < 1e-12 {
-        Some(Phi0::Zero)
-    } else if (frac.abs() - 0.5).abs() < 1e-12 {
-        Some(Phi0::Pi)
-    } else {
-        None
-    }
-}
-
 pub fn steady_report(vehicle: &Vehicle) -> Result<SteadyReport, SteadyError> {
     let (p, s) = (vehicle.p.nondimensional(), &vehicle.steering);
     let resistance = vehicle.rolling.nondimensional(&vehicle.p, s.omega);
     let motion = steady::steady_motion(&p, &resistance, &s.oscillation())?;
     let speed_unit = vehicle.p.l1 * s.omega;
-    let series = expansion_point(s.phi0).map(|phi0| {
+    let series = Phi0::expansion_point(s.phi0).map(|phi0| {
         let (v2, v1_v2) = series_v2(&p, &resistance, phi0);
         SteadySeries {
             phi0,
@@ -162,8 +149,10 @@ impl RollingFigure {
                 .iter()
                 .map(|l| {
                     // the run's last whole period against the exact steady motion
-                    let s = &l.run.v1_integral_at_periods;
-                    let run_mean = (s[s.len() - 1] - s[s.len() - 2]) / l.period;
+                    let run_mean = l
+                        .run
+                        .last_period_mean_v1(l.period)
+                        .expect("the rolling figure's runs span several periods");
                     serde_json::json!({
                         "k": l.k,
                         "mean_v1": l.steady.mean_v1_si,

@@ -200,6 +200,16 @@ pub struct Run {
     pub evaluations: usize,
 }
 
+impl Run {
+    /// The mean v1 over the run's last whole period (m/s), if it spans one.
+    pub fn last_period_mean_v1(&self, period: f64) -> Option<f64> {
+        match self.v1_integral_at_periods.as_slice() {
+            [.., a, b] => Some((b - a) / period),
+            _ => None,
+        }
+    }
+}
+
 /// Simulates from rest to `t_end`, output every `dt`.
 pub fn simulate(
     vehicle: &Vehicle,

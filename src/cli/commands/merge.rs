@@ -287,8 +287,9 @@ fn merge_sweep(o: &MergeOptions, shards: &[ShardFile], command: &[String]) -> an
     let mut options: SweepOptions = (&args).try_into()?;
     options.shard_source = super::super::options::ShardSource::Whole;
     options.command = command.to_vec();
-    let points = super::sweep::grid_points(&options);
+    let points = options.request.points();
     let names: Vec<&str> = options
+        .request
         .axes
         .iter()
         .map(|a| a.name)
@@ -296,7 +297,7 @@ fn merge_sweep(o: &MergeOptions, shards: &[ShardFile], command: &[String]) -> an
         .collect();
     // a point as its CSV row starts: the other axes' values, then omega
     let key_of = |&(line, omega): &(usize, f64)| {
-        let mut at = options.lines[line].clone();
+        let mut at = options.request.lines[line].clone();
         at.push(omega);
         at
     };
@@ -323,9 +324,9 @@ fn merge_sweep(o: &MergeOptions, shards: &[ShardFile], command: &[String]) -> an
     let Some(rows) = join(o, shards, &grid)? else {
         return Ok(());
     };
-    let table = crate::output::tables::sweep_on(&options.axes);
+    let table = crate::output::tables::sweep_on(&options.request.axes);
     let csv = merged_csv(shards, &rows, &table.header())?;
-    let read: Vec<(usize, crate::simulation::sweep::SweepPoint)> = points
+    let read: Vec<(usize, crate::results::sweep::SweepPoint)> = points
         .iter()
         .map(|p| p.0)
         .zip(read_back(

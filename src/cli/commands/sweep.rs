@@ -6,13 +6,13 @@
 use super::super::options::SweepOptions;
 use super::{print_conversion_note, progress, progress_done};
 use crate::output::files::{write_atomic, write_table};
-use crate::simulation::periodic;
-use crate::simulation::sweep::{self, SweepSummary};
+use crate::results::periodic::TOLERANCES;
+use crate::results::sweep::{GRID_ORDER, SweepPoint, run_sweep, summarise};
 
 /// The run header of the sweep's vehicle, contact and tolerances with `input` for its input
 /// line (the run header's names one omega).
 fn header(o: &SweepOptions, input: &str) -> Vec<String> {
-    crate::output::text::run_header(&o.vehicle, Some(&o.friction), Some(periodic::TOLERANCES))
+    crate::output::text::run_header(&o.request.vehicle, Some(&o.request.friction), Some(TOLERANCES))
         .lines()
         .map(|l| {
             if l.starts_with("input") {
@@ -24,33 +24,25 @@ fn header(o: &SweepOptions, input: &str) -> Vec<String> {
         .collect()
 }
 
-/// The grid's points in [`sweep::GRID_ORDER`]: (index of the line of the other axes' values,
-/// omega). A shard runs a contiguous block of them.
-pub(super) fn grid_points(o: &SweepOptions) -> Vec<(usize, f64)> {
-    (0..o.lines.len())
-        .flat_map(|line| o.frequencies.iter().map(move |&w| (line, w)))
-        .collect()
-}
-
 /// The sidecar's `parameters` of a sweep (or of this shard of it, `points`): the inputs, the
 /// grid, the shard and where it came from, and the command line `merge` parses again.
 pub(super) fn sidecar_inputs(o: &SweepOptions, points: &[(usize, f64)]) -> serde_json::Value {
-    let mut inputs = crate::output::inputs::sweep_inputs(&o.vehicle, &o.friction, &o.frequencies);
-    inputs["steering"]["omega"]["this_shard"] = if o.axes.is_empty() {
+    let mut inputs = crate::output::inputs::sweep_inputs(&o.request.vehicle, &o.request.friction, &o.request.frequencies);
+    inputs["steering"]["omega"]["this_shard"] = if o.request.axes.is_empty() {
         points.iter().map(|p| p.1).collect::<Vec<f64>>().into()
     } else {
         points
             .iter()
             .map(|&(line, w)| {
-                let mut at = o.lines[line].clone();
+                let mut at = o.request.lines[line].clone();
                 at.push(w);
                 at
             })
             .collect::<Vec<_>>()
             .into()
     };
-    if !o.axes.is_empty() {
-        for axis in &o.axes {
+    if !o.request.axes.is_empty() {
+        for axis in &o.request.axes {
             let swept = serde_json::json!({ "swept": axis.values });
             match axis.name {
                 "eps" => inputs["steering"]["eps"] = swept,
@@ -58,62 +50,34 @@ pub(super) fn sidecar_inputs(o: &SweepOptions, points: &[(usize, f64)]) -> serde
             }
         }
         inputs["grid"] = serde_json::json!({
-            "axes": o.axes.iter().map(|a| a.name).chain(["omega"]).collect::<Vec<_>>(),
-            "order": sweep::GRID_ORDER,
-            "points": o.lines.len() * o.frequencies.len(),
+            "axes": o.request.axes.iter().map(|a| a.name).chain(["omega"]).collect::<Vec<_>>(),
+            "order": GRID_ORDER,
+            "points": o.request.lines.len() * o.request.frequencies.len(),
         });
     }
     super::shards::record_shard(&mut inputs, o.shard, &o.shard_source, &o.command);
     inputs
 }
 
-/// (line index, item) pairs in [`grid_points`]'s order, cut into the runs of one line each:
-/// (line index, its run).
-fn by_line<T>(items: &[(usize, T)]) -> impl Iterator<Item = (usize, &[(usize, T)])> {
-    items.chunk_by(|a, b| a.0 == b.0).map(|run| (run[0].0, run))
-}
-
-/// The summary of `points` (line index, point) as `sweep --summary` writes it: one
-/// [`SweepSummary`] along omega, or one per line of a grid.
+/// The summary of `points` (line index, point) as `sweep --summary` writes it.
 pub(super) fn summary_json(
     o: &SweepOptions,
-    points: &[(usize, sweep::SweepPoint)],
+    points: &[(usize, SweepPoint)],
 ) -> anyhow::Result<String> {
-    let summarise = |line: usize, run: &[(usize, sweep::SweepPoint)]| {
-        let on_line: Vec<sweep::SweepPoint> = run.iter().map(|p| p.1.clone()).collect();
-        let make =
-            |omega: f64| sweep::model_at(o.vehicle, o.friction, &o.axes, &o.lines[line], omega);
-        SweepSummary::new(
-            make,
-            &on_line,
-            periodic::TOLERANCES,
-            o.friction.normal_forces,
-        )
-    };
-    Ok(if o.axes.is_empty() {
-        crate::output::json(&summarise(0, points))?
-    } else {
-        let grid = sweep::GridSummary {
-            axes: o.axes.iter().map(|a| a.name).collect(),
-            lines: by_line(points)
-                .map(|(line, run)| (o.lines[line].clone(), summarise(line, run)))
-                .collect(),
-        };
-        crate::output::json(&grid)?
-    })
+    Ok(crate::output::json(&summarise(&o.request, points))?)
 }
 
 pub fn run(o: SweepOptions) -> anyhow::Result<()> {
     print_conversion_note(&o.conversion_note, false);
     let swept = format!(
         "{}, omega swept: {} frequencies from {} to {} rad/s",
-        crate::output::text::input_without_omega(&o.vehicle.steering),
-        o.frequencies.len(),
-        crate::output::text::human(o.frequencies[0]),
-        crate::output::text::human(*o.frequencies.last().expect("a sweep has frequencies")),
+        crate::output::text::input_without_omega(&o.request.vehicle.steering),
+        o.request.frequencies.len(),
+        crate::output::text::human(o.request.frequencies[0]),
+        crate::output::text::human(*o.request.frequencies.last().expect("a sweep has frequencies")),
     );
     println!("{}", header(&o, &swept).join("\n"));
-    for axis in &o.axes {
+    for axis in &o.request.axes {
         println!(
             "grid: {} = {} .. {} ({} values; the lines above show the first)",
             axis.name,
@@ -122,29 +86,17 @@ pub fn run(o: SweepOptions) -> anyhow::Result<()> {
             axis.values.len()
         );
     }
-    let all = grid_points(&o);
+    let all = o.request.points();
     let points = o.shard.of(&all);
     let start = std::time::Instant::now();
-    // one parallel sweep in omega per line of the other axes' values
-    let mut rows = vec![];
-    for (line, run) in by_line(points) {
-        let omegas: Vec<f64> = run.iter().map(|p| p.1).collect();
-        let make =
-            |omega: f64| sweep::model_at(o.vehicle, o.friction, &o.axes, &o.lines[line], omega);
-        let done = rows.len();
-        let mut on_line = sweep::sweep(make, &omegas, periodic::TOLERANCES, o.starts, |k, _| {
-            progress(&format!("sweep: {}/{} points", done + k, points.len()))
-        });
-        for r in &mut on_line {
-            r.grid = o.lines[line].clone();
-        }
-        rows.extend(on_line);
-    }
+    let rows = run_sweep(&o.request, points, |k| {
+        progress(&format!("sweep: {k}/{} points", points.len()))
+    });
     progress_done();
     let summary = match &o.summary {
         Some(_) => {
             progress("sweep: locating the skid-state transitions");
-            let indexed: Vec<(usize, sweep::SweepPoint)> = points
+            let indexed: Vec<(usize, SweepPoint)> = points
                 .iter()
                 .zip(&rows)
                 .map(|(p, r)| (p.0, r.point()))
@@ -159,7 +111,7 @@ pub fn run(o: SweepOptions) -> anyhow::Result<()> {
     // shards after the first omit the header so that the CSVs concatenate
     write_table(
         &o.csv,
-        &crate::output::tables::sweep_on(&o.axes),
+        &crate::output::tables::sweep_on(&o.request.axes),
         &rows,
         o.shard.csv_header(),
         inputs,
@@ -172,7 +124,7 @@ pub fn run(o: SweepOptions) -> anyhow::Result<()> {
         // the subtitle counts the frequencies drawn (this shard's)
         let fixed = header(
             &o,
-            &crate::output::text::input_without_omega(&o.vehicle.steering),
+            &crate::output::text::input_without_omega(&o.request.vehicle.steering),
         );
         let subtitle = sweep_subtitle(&fixed.join("; "), &rows);
         let panels = sweep_panels(&rows, ["(a)", "(b)", "(c)", "(d)"]);

@@ -80,8 +80,8 @@ impl TryFrom<&MapArgs> for MapOptions {
         for (axis, range, n, flag) in [(x, x_range, a.nx, "x-range"), (y, y_range, a.ny, "y-range")]
         {
             for centre in [
-                reversal::centre(range, n, 0),
-                reversal::centre(range, n, n - 1),
+                crate::results::cell_centre(range, n, 0),
+                crate::results::cell_centre(range, n, n - 1),
             ] {
                 let mut p = base;
                 axis.set(&mut p, centre);

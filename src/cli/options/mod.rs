@@ -20,14 +20,13 @@ use super::args::{
     ParameterArg, PeriodicArgs, PhaseArg, RollingArgs, SimulateArgs, SteadyArgs, SweepArgs, Values,
     VelocityArg,
 };
-use crate::asymptotics::exact::ExactMapKind;
-use crate::asymptotics::reversal::{self, Axis, MapSpec, Velocity};
 use crate::params::{Nondimensional, ParamError, ParameterSpec, Phi0, STANDARD_GRAVITY};
-use crate::simulation::hybrid::Friction;
-use crate::simulation::input::{Phase, Steering};
-use crate::simulation::integrator::Tolerances;
-use crate::simulation::normal_forces::Variant;
-use crate::simulation::noskid::Vehicle;
+use crate::results::periodic::PeriodicRequest;
+use crate::results::run::RunRequest;
+use crate::results::sweep::SweepRequest;
+use crate::results::{
+    Axis, ExactMapKind, Friction, MapSpec, Phase, Steering, Tolerances, Variant, Vehicle, Velocity,
+};
 use std::path::{Path, PathBuf};
 
 /// Samples `simulate` may write: beyond this a typo in `--dt` would fill the disk.

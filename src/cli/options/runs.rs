@@ -36,13 +36,8 @@ impl TryFrom<&SteadyArgs> for SteadyOptions {
 
 /// `twistcar simulate`.
 pub struct SimulateOptions {
-    pub vehicle: Vehicle,
-    /// `None` for the no-skid model.
-    pub friction: Option<Friction>,
+    pub request: RunRequest,
     pub conversion_note: Option<String>,
-    pub t_end: f64,
-    pub dt: f64,
-    pub tolerances: Tolerances,
     pub csv: Option<PathBuf>,
     pub plot: Option<PathBuf>,
     pub json: bool,
@@ -77,15 +72,17 @@ impl TryFrom<&SimulateArgs> for SimulateOptions {
             a.rtol >= 1e-14 && a.rtol < 1.0,
         )?;
         Ok(Self {
-            vehicle,
-            friction,
-            conversion_note: conversion_note(&a.params.spec())?,
-            t_end,
-            dt,
-            tolerances: Tolerances {
-                rtol,
-                atol: rtol * ATOL_PER_RTOL,
+            request: RunRequest {
+                vehicle,
+                friction,
+                t_end,
+                dt,
+                tolerances: Tolerances {
+                    rtol,
+                    atol: rtol * ATOL_PER_RTOL,
+                },
             },
+            conversion_note: conversion_note(&a.params.spec())?,
             csv: a
                 .out
                 .as_deref()
@@ -103,11 +100,8 @@ impl TryFrom<&SimulateArgs> for SimulateOptions {
 
 /// `twistcar periodic`.
 pub struct PeriodicOptions {
-    pub vehicle: Vehicle,
-    pub friction: Friction,
+    pub request: PeriodicRequest,
     pub conversion_note: Option<String>,
-    /// Seeded starts besides rest.
-    pub starts: usize,
     pub json: bool,
 }
 
@@ -127,10 +121,12 @@ impl TryFrom<&PeriodicArgs> for PeriodicOptions {
         let (mut vehicle, friction) = vehicle_and_friction(&a.params, &a.input, None, &a.friction)?;
         vehicle.rolling = rolling(&a.rolling)?;
         Ok(Self {
-            vehicle,
-            friction,
+            request: PeriodicRequest {
+                vehicle,
+                friction,
+                starts: starts(a.starts)?,
+            },
             conversion_note: conversion_note(&a.params.spec())?,
-            starts: starts(a.starts)?,
             json: a.json,
         })
     }
@@ -138,18 +134,10 @@ impl TryFrom<&PeriodicArgs> for PeriodicOptions {
 
 /// `twistcar sweep`.
 pub struct SweepOptions {
-    /// The vehicle at `--omega-min`; each frequency replaces its omega.
-    pub vehicle: Vehicle,
-    pub friction: Friction,
+    /// The vehicle at `--omega-min` (each frequency replaces its omega), the friction, the whole
+    /// sweep's frequencies, the ranged ones of --mu, --eps, --d and their lines, the starts.
+    pub request: SweepRequest,
     pub conversion_note: Option<String>,
-    /// The whole sweep's frequencies, and the part this shard runs.
-    pub frequencies: Vec<f64>,
-    /// The ranged ones of --mu, --eps, --d, in GRID_ORDER (empty: a sweep in omega alone), and
-    /// every combination of their values; the grid is lines x frequencies, omega innermost.
-    pub axes: Vec<crate::simulation::sweep::GridAxis>,
-    pub lines: Vec<Vec<f64>>,
-    /// Seeded starts besides rest at each frequency.
-    pub starts: usize,
     pub shard: Shard,
     pub shard_source: ShardSource,
     /// The command line that gave these options, without its output and shard flags (the
@@ -332,7 +320,7 @@ impl TryFrom<&SweepArgs> for SweepOptions {
         let (count, flag) = match a.count {
             Some(n) => (n as f64, "count"),
             None => (
-                crate::simulation::sweep::frequency_count(omega_min, omega_max, step),
+                crate::results::sweep::frequency_count(omega_min, omega_max, step),
                 "step",
             ),
         };
@@ -349,8 +337,8 @@ impl TryFrom<&SweepArgs> for SweepOptions {
             ));
         }
         let frequencies = match a.count {
-            Some(n) => crate::simulation::sweep::frequencies_between(omega_min, omega_max, n),
-            None => crate::simulation::sweep::frequencies(omega_min, omega_max, step),
+            Some(n) => crate::results::sweep::frequencies_between(omega_min, omega_max, n),
+            None => crate::results::sweep::frequencies(omega_min, omega_max, step),
         };
         let csv = output_file(&a.out, "out")?;
         let summary = a
@@ -361,7 +349,7 @@ impl TryFrom<&SweepArgs> for SweepOptions {
         // the ranged axes; the vehicle and friction are built at each axis's first value
         let (mut input, mut friction_args) = (a.input.clone(), a.friction.clone());
         let mut axes = vec![];
-        for (name, unit) in crate::simulation::sweep::GRID_AXES {
+        for (name, unit) in crate::results::sweep::GRID_AXES {
             let slot = match name {
                 "mu" => &mut friction_args.mu,
                 "eps" => &mut input.eps,
@@ -381,14 +369,14 @@ impl TryFrom<&SweepArgs> for SweepOptions {
                         format!("range {from}:{to}:{step} needs from <= to and a step > 0"),
                     ));
                 }
-                let count = crate::simulation::sweep::frequency_count(from, to, step);
+                let count = crate::results::sweep::frequency_count(from, to, step);
                 if count > MAX_FREQUENCIES as f64 {
                     return Err(invalid(
                         flag,
                         format!("range gives {count:.0} values; at most {MAX_FREQUENCIES}"),
                     ));
                 }
-                let values = crate::simulation::sweep::frequencies(from, to, step);
+                let values = crate::results::sweep::frequencies(from, to, step);
                 for &v in &values {
                     match name {
                         "eps" => bounded(flag, v, "[0, inf) rad", v >= 0.0)?,
@@ -397,13 +385,13 @@ impl TryFrom<&SweepArgs> for SweepOptions {
                     };
                 }
                 *slot = Some(Values::One(values[0]));
-                axes.push(crate::simulation::sweep::GridAxis { name, unit, values });
+                axes.push(crate::results::sweep::GridAxis { name, unit, values });
             }
         }
         let (mut vehicle, friction) =
             vehicle_and_friction(&a.params, &input, Some(omega_min), &friction_args)?;
         vehicle.rolling = rolling(&a.rolling)?;
-        let lines = crate::simulation::sweep::grid_lines(&axes);
+        let lines = crate::results::sweep::grid_lines(&axes);
         if (lines.len() * frequencies.len()) as f64 > MAX_FREQUENCIES as f64 {
             // only a grid with a ranged axis can pass the frequencies' own limit
             return Err(invalid(
@@ -429,13 +417,15 @@ impl TryFrom<&SweepArgs> for SweepOptions {
             ));
         }
         Ok(Self {
-            vehicle,
-            friction,
+            request: SweepRequest {
+                vehicle,
+                friction,
+                frequencies,
+                axes,
+                lines,
+                starts: starts(a.starts)?,
+            },
             conversion_note: conversion_note(&a.params.spec())?,
-            frequencies,
-            axes,
-            lines,
-            starts: starts(a.starts)?,
             shard,
             shard_source,
             command: vec![],

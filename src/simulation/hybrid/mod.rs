@@ -195,3 +195,32 @@ pub fn simulate_from(
         lifted_fraction,
     })
 }
+
+/// A recorded state with its contact solved again: the one per-sample contact evaluation behind
+/// every hybrid table and time plot.
+#[derive(Clone, Copy, Debug)]
+pub struct ContactSample {
+    pub record: Record,
+    pub contact: Evaluation,
+    /// The run's output row (position, speeds, constraint forces, energies) at this state.
+    pub sample: crate::simulation::noskid::Sample,
+}
+
+/// Every record of `records` with its contact, in order.
+pub fn contact_samples(
+    model: &HybridModel,
+    records: &[Record],
+) -> Result<Vec<ContactSample>, HybridError> {
+    records
+        .iter()
+        .map(|r| {
+            let singular = || HybridError::singular(r.t, r.mode);
+            let rows = model.rows(r.t, r.mode).ok_or_else(singular)?;
+            Ok(ContactSample {
+                record: *r,
+                contact: model.evaluate(r.t, &r.y, r.mode).ok_or_else(singular)?,
+                sample: model.vehicle.sample(r.t, &r.y, rows),
+            })
+        })
+        .collect()
+}

@@ -2,6 +2,9 @@
 //! the coefficient table (asymptotics), the verify and errata reports (cross-checks) and the
 //! periodic-motion report (simulation). Takes the result structs; gives plain text.
 
+mod run;
+pub use run::run_text;
+
 use crate::crosscheck::errata::{Entry, Status};
 use crate::params::{Nondimensional, Phi0};
 
