@@ -136,7 +136,7 @@ pub enum Command {
         #[arg(long)]
         phi0: Option<Phi0>,
         /// Amplitudes, comma-separated (at least two, all > 0).
-        #[arg(value_parser = parse_angle, allow_hyphen_values = true, long, value_delimiter = ',', default_values_t = crate::crosscheck::verify::DEFAULT_EPS, allow_negative_numbers = true)]
+        #[arg(value_parser = parse_angle, allow_hyphen_values = true, long, value_delimiter = ',', default_values_t = crate::results::verification::DEFAULT_EPS, allow_negative_numbers = true)]
         eps: Vec<f64>,
         /// Print one JSON object instead of text.
         #[arg(long)]
@@ -393,14 +393,14 @@ pub struct SweepArgs {
     #[command(flatten)]
     pub rolling: RollingArgs,
     /// Lowest frequency, rad/s (default: Section 5.2's grid).
-    #[arg(long, default_value_t = crate::scenarios::SECTION5_SWEEP.0, allow_negative_numbers = true)]
+    #[arg(long, default_value_t = crate::results::SECTION5_SWEEP.0, allow_negative_numbers = true)]
     pub omega_min: f64,
     /// Highest frequency, rad/s.
-    #[arg(long, default_value_t = crate::scenarios::SECTION5_SWEEP.1, allow_negative_numbers = true)]
+    #[arg(long, default_value_t = crate::results::SECTION5_SWEEP.1, allow_negative_numbers = true)]
     pub omega_max: f64,
     /// Frequency step, rad/s (the last frequency is --omega-max where the steps reach it, never
     /// beyond it).
-    #[arg(long, default_value_t = crate::scenarios::SECTION5_SWEEP.2, allow_negative_numbers = true)]
+    #[arg(long, default_value_t = crate::results::SECTION5_SWEEP.2, allow_negative_numbers = true)]
     pub step: f64,
     /// Instead of --step: this many frequencies from --omega-min to --omega-max, both included.
     #[arg(long, conflicts_with = "step")]

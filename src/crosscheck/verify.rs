@@ -22,6 +22,9 @@ use crate::params::{Nondimensional, Phi0};
 pub const DEFAULT_EPS: [f64; 5] = [0.4, 0.2, 0.1, 0.05, 0.025];
 /// How far above the reference's own error a truncation error must stand to enter a slope.
 pub const RESOLUTION: f64 = 100.0;
+/// How far a measured log-log error slope may lie from the predicted one (4, 6, 8, 10).
+pub const SLOPE_TOLERANCE: f64 = 0.3;
+
 /// The truncation orders checked.
 pub const ORDERS: [usize; 4] = [2, 4, 6, 8];
 /// The largest ratio of the truncation error's second term to its first at which a slope is
@@ -43,16 +46,6 @@ pub struct OrderCheck {
     pub expected_slope: f64,
     /// By amplitude: whether the truncation error is in its asymptotic regime ([`REGIME`]).
     pub asymptotic: Vec<bool>,
-}
-
-impl OrderCheck {
-    /// Whether every resolved slope lies within `tolerance` of the expected one.
-    pub fn slopes_ok(&self, tolerance: f64) -> bool {
-        [self.slope_vs_exact, self.slope_vs_simulation]
-            .iter()
-            .flatten()
-            .all(|s| (s - self.expected_slope).abs() <= tolerance)
-    }
 }
 
 #[derive(Clone, Debug, serde::Serialize)]
@@ -78,7 +71,25 @@ impl Convergence {
     /// Whether every slope measured in its asymptotic regime is within `tolerance` of its
     /// expected value (the orders 2 and 4 against simulation are among them).
     pub fn slopes_ok(&self, tolerance: f64) -> bool {
-        self.orders.iter().all(|o| o.slopes_ok(tolerance))
+        self.slopes_off(tolerance).is_empty()
+    }
+
+    /// Each resolved slope farther than `tolerance` from its expected one: (order, against
+    /// "exact" or "simulation", slope). The slopes between the two smallest amplitudes
+    /// (`slope2`, `slope4`) are shown, not judged: a correct series can be pre-asymptotic there.
+    pub fn slopes_off(&self, tolerance: f64) -> Vec<(usize, &'static str, f64)> {
+        let mut off = vec![];
+        for o in &self.orders {
+            for (against, slope) in [
+                ("exact", o.slope_vs_exact),
+                ("simulation", o.slope_vs_simulation),
+            ] {
+                if let Some(s) = slope.filter(|s| (s - o.expected_slope).abs() > tolerance) {
+                    off.push((o.order, against, s));
+                }
+            }
+        }
+        off
     }
 }
 

@@ -7,14 +7,19 @@
 //! - [`reversal_plane`]: Figure 5d's cell classes and Figure 5e's series coefficients.
 //! - [`series`]: the series commands' results (`coeffs`, `meanacc`, `reversal`).
 //! - [`rolling`]: the steady motion with rolling resistance (`steady`, the rolling figure).
+//! - [`branch`]: a branch of steady periodic motions followed in a parameter (`continue`).
+//! - [`map`]: maps of the coefficients' signs or the exact mean motion over two parameters (`map`).
 //! - [`periodic`]: the hybrid model's steady periodic motion and its stability (`periodic`).
 //! - [`run`]: one run from rest, no-skid or hybrid (`simulate`).
 //! - [`sweep`]: sweeps of the steady periodic motion over omega (and mu, eps, d) (`sweep`).
+//! - [`verification`]: the series against simulation and the exact formula (`verify`).
 //! - [`roller_racer`]: the agreement with Bizyaev, Borisov and Mamaev's published equations.
 //! - Section 5's sweeps and runs: [`crate::scenarios::Section5`] (the errata use them too).
 //!
 //! [`PaperResults::compute`] runs all of them, Section 5 once.
 
+pub mod branch;
+pub mod map;
 pub mod periodic;
 pub mod reversal_plane;
 pub mod roller_racer;
@@ -24,10 +29,12 @@ pub mod section2;
 pub mod section3;
 pub mod series;
 pub mod sweep;
+pub mod verification;
 
 // The types a request is built from, named here so that a face (the CLI, a Rust user, the
 // Python module) needs only `params` and `results`.
 pub use crate::asymptotics::MEAN_ACCELERATION;
+pub use crate::scenarios::SECTION5_SWEEP;
 pub use crate::asymptotics::exact::ExactMapKind;
 pub use crate::asymptotics::reversal::{Axis, MapSpec, Velocity, centre as cell_centre};
 pub use crate::simulation::hybrid::Friction;

@@ -7,7 +7,7 @@
 //! use twistcar::results::run::{MeanMotion, Prediction, RunRequest, simulate};
 //! use twistcar::results::{Phase, Steering, Tolerances, Vehicle};
 //!
-//! let p = Physical { l1: 0.3, l2: 0.3, b1: 0.15, b2: 0.15, m1: 1.0, m2: 1.0, j1: 0.01, j2: 0.01 };
+//! let p = Physical { l1: 0.3, l2: 0.2, b1: 0.15, b2: 0.1, m1: 1.0, m2: 1.0, j1: 0.01, j2: 0.01 };
 //! let steering = Steering { phi0: std::f64::consts::PI, eps: 0.5, omega: 6.0, phase: Phase::Sin };
 //! let vehicle = Vehicle { p, steering, rolling: Rolling::NONE };
 //! let request =
@@ -16,7 +16,7 @@
 //! // the ideal vehicle accelerates: its mean acceleration beside the exact formula's
 //! let MeanMotion::Accelerating { mean_acceleration, prediction } = report.mean else { panic!() };
 //! let Prediction::Computed { exact: Ok(exact), .. } = prediction else { panic!() };
-//! assert!((mean_acceleration - exact).abs() < 0.05 * exact.abs());
+//! assert!((mean_acceleration - exact).abs() < 1e-6 * exact.abs());
 //! ```
 
 use super::rolling::{SteadyReport, steady_report};

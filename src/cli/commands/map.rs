@@ -4,9 +4,9 @@
 
 use super::super::options::MapOptions;
 use super::{progress, progress_done};
-use crate::asymptotics::exact::{self, ExactMapKind};
-use crate::asymptotics::reversal;
 use crate::output::files::write_table;
+use crate::results::ExactMapKind;
+use crate::results::map::{BRACKET_POINTS, MapRequest, MapResult, compute, share};
 
 /// The inputs of a map, for its CSV's sidecar: the map, the shard and where it came from, and
 /// the command line `merge` parses again.
@@ -66,7 +66,7 @@ fn map_subtitle(o: &MapOptions, exact: Option<ExactMapKind>) -> String {
     if let Some(ExactMapKind::Reversal { scan, .. }) = exact {
         text += &format!(
             "; first sign change from the expansion in the angle ({} amplitudes bracketed), the quadrature's scan of {scan} where unresolved",
-            exact::BRACKET_POINTS
+            BRACKET_POINTS
         );
     }
     text
@@ -86,11 +86,21 @@ fn warn_markers_outside(layout: &crate::figures::render::FigureLayout) {
 
 pub fn run(o: MapOptions) -> anyhow::Result<()> {
     println!("{}", map_subtitle(&o, o.exact));
-    if let Some(kind) = o.exact {
-        return exact(&o, kind);
-    }
+    let request = MapRequest {
+        spec: o.spec.clone(),
+        exact: o.exact,
+        rows: rows_of(&o),
+    };
     let start = std::time::Instant::now();
-    let m = reversal::compute_rows(&o.spec, rows_of(&o));
+    let m = match compute(&request, |done, total| {
+        progress(&format!("map: row {done} of {total}"))
+    }) {
+        MapResult::Signs(m) => m,
+        MapResult::Exact(m) => {
+            progress_done();
+            return exact(&o, &m, start.elapsed());
+        }
+    };
     let compute_time = start.elapsed();
     let table = crate::output::tables::reversal_map(&m.spec);
     write_table(
@@ -118,7 +128,7 @@ pub fn run(o: MapOptions) -> anyhow::Result<()> {
 }
 
 /// The picture of the plain map.
-pub(super) fn draw_plain(o: &MapOptions, m: &reversal::ReversalMap) -> anyhow::Result<()> {
+pub(super) fn draw_plain(o: &MapOptions, m: &crate::results::map::ReversalMap) -> anyhow::Result<()> {
     let title = format!(
         "Signs of a2, a4 of {} about phi0 = {}",
         o.spec.velocity, o.spec.phi0
@@ -134,13 +144,12 @@ pub(super) fn draw_plain(o: &MapOptions, m: &reversal::ReversalMap) -> anyhow::R
 }
 
 /// `--exact`: the exact map beside the 4th-order one.
-fn exact(o: &MapOptions, kind: ExactMapKind) -> anyhow::Result<()> {
-    let start = std::time::Instant::now();
-    let m = exact::compute_map_rows(&o.spec, kind, rows_of(o), |done, total| {
-        progress(&format!("map: row {done} of {total}"))
-    });
-    progress_done();
-    let compute_time = start.elapsed();
+fn exact(
+    o: &MapOptions,
+    m: &crate::results::map::ExactMap,
+    compute_time: std::time::Duration,
+) -> anyhow::Result<()> {
+    let kind = m.kind;
     let table = crate::output::tables::exact_map(&m.spec, kind);
     write_table(
         &o.csv,
@@ -152,7 +161,7 @@ fn exact(o: &MapOptions, kind: ExactMapKind) -> anyhow::Result<()> {
     if o.shard.n > 1 {
         return shard_done(o, compute_time.as_secs_f64());
     }
-    let summary = draw_exact(o, kind, &m)?;
+    let summary = draw_exact(o, kind, m)?;
     println!(
         "{} x {} cells in {:.3} s: {summary}; wrote {}, {} and {}",
         o.spec.nx,
@@ -169,7 +178,7 @@ fn exact(o: &MapOptions, kind: ExactMapKind) -> anyhow::Result<()> {
 pub(super) fn draw_exact(
     o: &MapOptions,
     kind: ExactMapKind,
-    m: &exact::ExactMap,
+    m: &crate::results::map::ExactMap,
 ) -> anyhow::Result<String> {
     let velocity = o.spec.velocity;
     let title = match kind {
@@ -193,42 +202,9 @@ pub(super) fn draw_exact(
         |area| crate::figures::map::draw_exact(area, m, &o.markers, &title),
     )?;
     warn_markers_outside(&layout);
-    let summary = match kind {
-        ExactMapKind::SignAt(_) => {
-            let positive = m
-                .cells
-                .iter()
-                .filter(|c| matches!(c.exact, Ok(Some(a)) if a > 0.0))
-                .count();
-            format!(
-                "a_bar > 0 on {:.2}% of the map",
-                100.0 * positive as f64 / m.cells.len() as f64
-            )
-        }
-        ExactMapKind::SteadyAt { .. } => {
-            let opposite = m
-                .cells
-                .iter()
-                .filter(|c| matches!(c.exact, Ok(Some(v)) if (v > 0.0) != (c.a2 > 0.0)))
-                .count();
-            format!(
-                "the steady motion goes against the sign of a2 on {:.2}% of the map",
-                100.0 * opposite as f64 / m.cells.len() as f64
-            )
-        }
-        ExactMapKind::Reversal { .. } => {
-            let reversing = m
-                .cells
-                .iter()
-                .filter(|c| matches!(c.exact, Ok(Some(_))))
-                .count();
-            format!(
-                "the direction reverses in range on {:.2}% of the map",
-                100.0 * reversing as f64 / m.cells.len() as f64
-            )
-        }
-    };
-    let failed = match m.failed() {
+    let share = share(kind, m);
+    let summary = format!("{} {:.2}% of the map", share.shows, share.percent);
+    let failed = match share.failed {
         0 => "no cell failed".to_string(),
         n => format!("{n} cells failed (shown black): {}", m.failure_summary()),
     };

@@ -21,9 +21,11 @@ use super::args::{
     VelocityArg,
 };
 use crate::params::{Nondimensional, ParamError, ParameterSpec, Phi0, STANDARD_GRAVITY};
+use crate::results::branch::BranchRequest;
 use crate::results::periodic::PeriodicRequest;
 use crate::results::run::RunRequest;
 use crate::results::sweep::SweepRequest;
+use crate::results::verification::VerifyRequest;
 use crate::results::{
     Axis, ExactMapKind, Friction, MapSpec, Phase, Steering, Tolerances, Variant, Vehicle, Velocity,
 };

@@ -442,12 +442,8 @@ impl TryFrom<&SweepArgs> for SweepOptions {
 
 /// `twistcar continue`.
 pub struct ContinueOptions {
-    pub vehicle: Vehicle,
-    pub friction: Friction,
+    pub request: BranchRequest,
     pub conversion_note: Option<String>,
-    pub parameter: crate::simulation::continuation::Parameter,
-    pub from: f64,
-    pub to: f64,
     pub csv: PathBuf,
     pub plot: Option<PathBuf>,
     pub json: bool,
@@ -456,7 +452,7 @@ pub struct ContinueOptions {
 impl TryFrom<&ContinueArgs> for ContinueOptions {
     type Error = OptionError;
     fn try_from(a: &ContinueArgs) -> Result<Self> {
-        use crate::simulation::continuation::Parameter;
+        use crate::results::branch::Parameter;
         let parameter = match a.parameter {
             ParameterArg::Omega => Parameter::Omega,
             ParameterArg::Mu => Parameter::Mu,
@@ -472,11 +468,11 @@ impl TryFrom<&ContinueArgs> for ContinueOptions {
         };
         let from = match a.from {
             Some(x) => x,
-            None => default("from", crate::scenarios::SECTION5_SWEEP.0)?,
+            None => default("from", crate::results::SECTION5_SWEEP.0)?,
         };
         let to = match a.to {
             Some(x) => x,
-            None => default("to", crate::scenarios::SECTION5_SWEEP.1)?,
+            None => default("to", crate::results::SECTION5_SWEEP.1)?,
         };
         // every parameter that can be followed is positive
         let bound = match parameter {
@@ -493,12 +489,14 @@ impl TryFrom<&ContinueArgs> for ContinueOptions {
         let omega = (parameter == Parameter::Omega).then_some(from);
         let (vehicle, friction) = vehicle_and_friction(&a.params, &a.input, omega, &a.friction)?;
         Ok(Self {
-            vehicle,
-            friction,
+            request: BranchRequest {
+                vehicle,
+                friction,
+                parameter,
+                from,
+                to,
+            },
             conversion_note: conversion_note(&a.params.spec())?,
-            parameter,
-            from,
-            to,
             csv: output_file(&a.out, "out")?,
             plot: a
                 .plot

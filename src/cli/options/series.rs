@@ -141,9 +141,7 @@ impl DetsOptions {
 
 /// `twistcar verify`.
 pub struct VerifyOptions {
-    pub parameters: Nondimensional,
-    pub phi0: Phi0,
-    pub amplitudes: Vec<f64>,
+    pub request: VerifyRequest,
     pub json: bool,
 }
 
@@ -168,9 +166,11 @@ impl VerifyOptions {
         }
         warn_angles("eps", eps, std::f64::consts::PI, "pi");
         Ok(Self {
-            parameters,
-            phi0,
-            amplitudes: eps.to_vec(),
+            request: VerifyRequest {
+                parameters,
+                phi0,
+                amplitudes: eps.to_vec(),
+            },
             json,
         })
     }
