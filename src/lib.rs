@@ -3,7 +3,8 @@
 //! time and simulated numerically at run time.
 //!
 //! The pipeline, one module per stage, each importing only the stages before it
-//! (`tests/layering.rs` reads the source and checks it, and that no two files refer to each
+//! (`tests/layering/` reads this list and the source and checks it, that the faces `figures`
+//! and `cli` use only `params`, `results` and `output`, and that no two files refer to each
 //! other):
 //!
 //! 0. `src/derivation` (build time only, Symbolica, run by `build.rs`): Lagrangian -> body-frame
@@ -20,7 +21,9 @@
 //! 5. [`scenarios`]: the paper's worked examples (Sections 2, 3.3 and 5), built once from
 //!    presets; Section 5's sweeps and runs.
 //! 6. [`crosscheck`]: independent numerical checks of every coefficient and the errata report.
-//! 7. [`results`]: every figure's numbers as typed results, computed once.
+//! 7. [`results`]: the library's API: one typed request and one function per task (a run, a
+//!    periodic orbit, a sweep, a branch, a map, a verification, the series and the figures'
+//!    numbers), each with an example; the types a request is built from are named here too.
 //! 8. [`output`]: the one output layer: CSV tables (header, rows and sidecar from one column
 //!    specification), whole-file writing, the inputs behind each output, the text reports.
 //! 9. [`figures`]: the paper's figures drawn from the results, with their data and

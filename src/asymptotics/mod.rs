@@ -6,6 +6,7 @@
 
 pub mod coefficients;
 pub mod exact;
+mod quadrature;
 pub mod reversal;
 pub mod steady;
 

@@ -161,7 +161,7 @@ fn quadrature(
         }
     }
     let mut nodes = Vec::with_capacity(n);
-    let trig = super::exact::nodes(n);
+    let trig = super::quadrature::nodes(n);
     for (j, &(sin_t, cos_t)) in trig.iter().enumerate() {
         let (phi, phid, phidd) = s.at_sin_cos(sin_t, cos_t);
         let m = match (angles[j], angles[s.mirror(j, n)]) {

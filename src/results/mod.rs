@@ -8,6 +8,7 @@
 //! - [`series`]: the series commands' results (`coeffs`, `meanacc`, `reversal`).
 //! - [`rolling`]: the steady motion with rolling resistance (`steady`, the rolling figure).
 //! - [`branch`]: a branch of steady periodic motions followed in a parameter (`continue`).
+//! - [`determinants`]: eq (31)'s determinant and principal minors at one angle (`dets`).
 //! - [`map`]: maps of the coefficients' signs or the exact mean motion over two parameters (`map`).
 //! - [`periodic`]: the hybrid model's steady periodic motion and its stability (`periodic`).
 //! - [`run`]: one run from rest, no-skid or hybrid (`simulate`).
@@ -19,6 +20,7 @@
 //! [`PaperResults::compute`] runs all of them, Section 5 once.
 
 pub mod branch;
+pub mod determinants;
 pub mod map;
 pub mod periodic;
 pub mod reversal_plane;
@@ -34,9 +36,11 @@ pub mod verification;
 // The types a request is built from, named here so that a face (the CLI, a Rust user, the
 // Python module) needs only `params` and `results`.
 pub use crate::asymptotics::MEAN_ACCELERATION;
-pub use crate::scenarios::SECTION5_SWEEP;
 pub use crate::asymptotics::exact::ExactMapKind;
 pub use crate::asymptotics::reversal::{Axis, MapSpec, Velocity, centre as cell_centre};
+/// Every printed formula the derivation covers, checked (`twistcar errata`).
+pub use crate::crosscheck::errata::report as errata;
+pub use crate::scenarios::SECTION5_SWEEP;
 pub use crate::simulation::hybrid::Friction;
 pub use crate::simulation::input::{Phase, Steering};
 pub use crate::simulation::integrator::Tolerances;

@@ -5,6 +5,8 @@
 use crate::asymptotics::steady::{self, SteadyError, SteadyMotion};
 use crate::model::expansion as series;
 use crate::params::{Phi0, Resistance};
+
+pub use crate::asymptotics::steady::SETTLE_FACTOR;
 use crate::simulation::noskid::Vehicle;
 
 /// The order-eps^2 steady speeds V2 eps^2 of v and v1 (src/derivation/steady.rs).

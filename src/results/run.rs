@@ -144,9 +144,10 @@ pub fn simulate(request: &RunRequest) -> anyhow::Result<RunReport> {
         }
     };
     anyhow::ensure!(!run.samples.is_empty(), "no samples");
-    let required_friction = request.friction.is_none().then(|| {
-        noskid::required_friction(&run, &vehicle.p, crate::params::STANDARD_GRAVITY)
-    });
+    let required_friction = request
+        .friction
+        .is_none()
+        .then(|| noskid::required_friction(&run, &vehicle.p, crate::params::STANDARD_GRAVITY));
     let mean = if !vehicle.rolling.is_none() {
         MeanMotion::Resisted {
             last_period_mean_v1: run.last_period_mean_v1(vehicle.steering.period()),

@@ -15,7 +15,9 @@
 use crate::asymptotics::exact::ExactError;
 use crate::params::{Nondimensional, Phi0};
 
-pub use crate::crosscheck::verify::{DEFAULT_EPS, REGIME, RESOLUTION, SLOPE_TOLERANCE, VerifyReport};
+pub use crate::crosscheck::verify::{
+    DEFAULT_EPS, REGIME, RESOLUTION, SLOPE_TOLERANCE, VerifyReport,
+};
 
 /// The vehicle (eq 10), the expansion point and at least two amplitudes (rad).
 #[derive(Clone, Debug)]

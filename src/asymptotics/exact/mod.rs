@@ -60,6 +60,7 @@ pub use series::*;
 pub use singular::*;
 pub use spectral::*;
 
+use super::quadrature::nodes;
 use super::reversal::Velocity;
 use crate::model::reduced;
 use crate::params::{Nondimensional, Phi0};
@@ -194,31 +195,6 @@ struct Samples<T> {
     g: Vec<Complex64>,
     per_v: Vec<T>,
     model: Vec<Option<([T; 3], T)>>,
-}
-
-/// (sin t_j, cos t_j) for j < n.
-pub(crate) type NodeTable = std::rc::Rc<Vec<(f64, f64)>>;
-
-/// The node table of size n, computed once per size and thread.
-pub(crate) fn nodes(n: usize) -> NodeTable {
-    use std::cell::RefCell;
-    use std::collections::HashMap;
-    thread_local! {
-        static NODES: RefCell<HashMap<usize, NodeTable>> = RefCell::new(HashMap::new());
-    }
-    NODES.with(|cache| {
-        cache
-            .borrow_mut()
-            .entry(n)
-            .or_insert_with(|| {
-                std::rc::Rc::new(
-                    (0..n)
-                        .map(|j| crate::model::sin_cos(TAU * j as f64 / n as f64))
-                        .collect(),
-                )
-            })
-            .clone()
-    })
 }
 
 fn samples<T: Field>(

@@ -3,7 +3,7 @@
 //! and optionally the bifurcation diagram.
 
 use super::super::options::ContinueOptions;
-use super::{print_conversion_note, progress, progress_done};
+use super::terminal::{print_conversion_note, progress, progress_done};
 use crate::output::files::{Header, write_table};
 use crate::results::Tolerances;
 use crate::results::branch::{SHOOTING_TOLERANCES, follow};
@@ -20,10 +20,17 @@ pub fn run(o: ContinueOptions) -> anyhow::Result<()> {
     ));
     let branch = follow(&r).map_err(anyhow::Error::msg)?;
     progress_done();
-    let mut inputs =
-        crate::output::inputs::run_inputs(&o.request.vehicle, Some(&o.request.friction), Some(SHOOTING_TOLERANCES));
-    inputs["continuation"] =
-        crate::output::inputs::continuation_inputs(o.request.parameter, o.request.from, o.request.to, &branch.settings);
+    let mut inputs = crate::output::inputs::run_inputs(
+        &o.request.vehicle,
+        Some(&o.request.friction),
+        Some(SHOOTING_TOLERANCES),
+    );
+    inputs["continuation"] = crate::output::inputs::continuation_inputs(
+        o.request.parameter,
+        o.request.from,
+        o.request.to,
+        &branch.settings,
+    );
     write_table(
         &o.csv,
         &crate::output::tables::branch(o.request.parameter),
@@ -49,7 +56,10 @@ pub fn run(o: ContinueOptions) -> anyhow::Result<()> {
         println!("{}", crate::output::json(&value)?);
     } else {
         print!("{}", header(&o, Some(SHOOTING_TOLERANCES)));
-        print!("{}", crate::output::text::branch_text(o.request.parameter, &branch));
+        print!(
+            "{}",
+            crate::output::text::branch_text(o.request.parameter, &branch)
+        );
         println!(
             "{} points in {:.2} s; wrote {}{}",
             branch.points.len(),
@@ -63,10 +73,7 @@ pub fn run(o: ContinueOptions) -> anyhow::Result<()> {
     Ok(())
 }
 
-fn header(
-    o: &ContinueOptions,
-    tolerances: Option<Tolerances>,
-) -> String {
+fn header(o: &ContinueOptions, tolerances: Option<Tolerances>) -> String {
     crate::output::text::continuation_header(
         &o.request.vehicle,
         &o.request.friction,

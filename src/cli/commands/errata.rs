@@ -1,7 +1,7 @@
 //! `twistcar errata`: each printed formula the derivation covers, checked.
 
 pub fn run(json: bool) -> anyhow::Result<()> {
-    let report = crate::crosscheck::errata::report()?;
+    let report = crate::results::errata()?;
     if json {
         println!("{}", crate::output::json(&report)?);
     } else {

@@ -1,6 +1,6 @@
 //! `twistcar figures`: every figure and report into one folder.
 
-use super::{progress, progress_done};
+use super::terminal::{progress, progress_done};
 use anyhow::Context;
 use std::path::Path;
 

@@ -3,7 +3,7 @@
 //! draws the whole).
 
 use super::super::options::MapOptions;
-use super::{progress, progress_done};
+use super::terminal::{progress, progress_done};
 use crate::output::files::write_table;
 use crate::results::ExactMapKind;
 use crate::results::map::{BRACKET_POINTS, MapRequest, MapResult, compute, share};
@@ -128,7 +128,10 @@ pub fn run(o: MapOptions) -> anyhow::Result<()> {
 }
 
 /// The picture of the plain map.
-pub(super) fn draw_plain(o: &MapOptions, m: &crate::results::map::ReversalMap) -> anyhow::Result<()> {
+pub(super) fn draw_plain(
+    o: &MapOptions,
+    m: &crate::results::map::ReversalMap,
+) -> anyhow::Result<()> {
     let title = format!(
         "Signs of a2, a4 of {} about phi0 = {}",
         o.spec.velocity, o.spec.phi0

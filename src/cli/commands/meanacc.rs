@@ -2,7 +2,7 @@
 //! (with `--simulate`) the simulated value.
 
 use super::super::options::MeanaccOptions;
-use super::{progress, progress_done};
+use super::terminal::{progress, progress_done};
 use crate::output::text::human;
 use crate::results::series::MeanAccelerationResult;
 
@@ -119,5 +119,5 @@ fn write_plot(
         &format!("mean acceleration of {} against the amplitude", o.velocity),
         (&o.parameters, o.phi0),
     )?;
-    super::write_curve(path, &curve, &o.parameters, o.phi0, o.velocity)
+    super::curve::write_curve(path, &curve, &o.parameters, o.phi0, o.velocity)
 }

@@ -338,9 +338,9 @@ fn merge_sweep(o: &MergeOptions, shards: &[ShardFile], command: &[String]) -> an
         .collect();
     let summary = match &o.summary {
         Some(_) => {
-            super::progress("merge: locating the skid-state transitions");
+            super::terminal::progress("merge: locating the skid-state transitions");
             let s = super::sweep::summary_json(&options, &read)?;
-            super::progress_done();
+            super::terminal::progress_done();
             Some(s)
         }
         None => None,
@@ -368,8 +368,8 @@ fn merge_sweep(o: &MergeOptions, shards: &[ShardFile], command: &[String]) -> an
 }
 
 fn merge_map(o: &MergeOptions, shards: &[ShardFile], command: &[String]) -> anyhow::Result<()> {
-    use crate::asymptotics::exact::ExactMap;
-    use crate::asymptotics::reversal::{ReversalMap, centre};
+    use crate::results::cell_centre as centre;
+    use crate::results::map::{ExactMap, ReversalMap};
     if o.summary.is_some() {
         bail!("`--summary` is a sweep's; a map's merge writes its CSV, sidecar and picture");
     }

@@ -4,6 +4,7 @@
 mod bench;
 mod coeffs;
 mod continuation;
+mod curve;
 mod dets;
 mod errata;
 mod figures;
@@ -16,11 +17,11 @@ mod shards;
 mod simulate;
 mod steady;
 mod sweep;
+mod terminal;
 mod verify;
 
 use super::args::{Cli, Command};
 use super::options;
-use std::io::IsTerminal;
 
 /// A command's options, parsed and checked, before it runs.
 pub enum Planned {
@@ -215,52 +216,4 @@ impl Planned {
             Planned::Figures { out, formats } => figures::run(&out, formats),
         }
     }
-}
-
-/// Prints the note on converted parameters: on stdout as the header of text output, on stderr
-/// beside JSON (so stdout stays one JSON document).
-fn print_conversion_note(note: &Option<String>, json: bool) {
-    match note {
-        Some(note) if json => eprintln!("{note}"),
-        Some(note) => println!("{note}"),
-        None => {}
-    }
-}
-
-/// A progress line on a terminal (stderr), nothing otherwise.
-fn progress(message: &str) {
-    if std::io::stderr().is_terminal() {
-        eprint!("\r\x1b[2K{message}");
-    }
-}
-
-fn progress_done() {
-    if std::io::stderr().is_terminal() {
-        eprint!("\r\x1b[2K");
-    }
-}
-
-/// `<stem>.csv` beside a picture of `curve`, with its sidecar.
-pub fn write_curve(
-    picture: &std::path::Path,
-    curve: &crate::results::series::MeanAccelerationCurve,
-    p: &crate::params::Nondimensional,
-    phi0: crate::params::Phi0,
-    velocity: crate::asymptotics::reversal::Velocity,
-) -> anyhow::Result<()> {
-    let rows: Vec<usize> = (0..curve.eps.len()).collect();
-    crate::output::files::write_table(
-        &picture.with_extension("csv"),
-        &crate::output::tables::mean_acceleration_curve(curve),
-        &rows,
-        crate::output::files::Header::Written,
-        serde_json::json!({
-            "parameters": p,
-            "phi0": phi0.radians(),
-            "phi0_label": phi0.to_string(),
-            "velocity": velocity,
-            "exact": "asymptotics::exact",
-            "series": "the Taylor coefficients of the exact mean acceleration (Cauchy integral), summed to each order",
-        }),
-    )
 }

@@ -2,10 +2,8 @@
 //! `--starts N` the distinct steady motions reached from N seeded initial velocities too).
 
 use super::super::options::PeriodicOptions;
-use super::print_conversion_note;
-use crate::results::periodic::{
-    MAX_PERIODS, PERIODIC_TOLERANCE, TOLERANCES, steady_periodic,
-};
+use super::terminal::print_conversion_note;
+use crate::results::periodic::{MAX_PERIODS, PERIODIC_TOLERANCE, TOLERANCES, steady_periodic};
 use anyhow::ensure;
 
 pub fn run(o: PeriodicOptions) -> anyhow::Result<()> {

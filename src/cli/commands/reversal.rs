@@ -118,5 +118,5 @@ fn write_plot(
         &format!("where the direction of {} reverses", o.velocity),
         (&o.parameters, o.phi0),
     )?;
-    super::write_curve(path, &curve, &o.parameters, o.phi0, o.velocity)
+    super::curve::write_curve(path, &curve, &o.parameters, o.phi0, o.velocity)
 }

@@ -2,7 +2,7 @@
 //! a time plot and a final-state line.
 
 use super::super::options::SimulateOptions;
-use super::print_conversion_note;
+use super::terminal::print_conversion_note;
 use crate::output::files::{Header, write_table};
 use crate::output::tables;
 use crate::results::run::simulate;

@@ -1,7 +1,7 @@
 //! `twistcar steady`: the steady motion with rolling resistance, exactly.
 
 use super::super::options::SteadyOptions;
-use super::print_conversion_note;
+use super::terminal::print_conversion_note;
 use crate::output::files::{Header, write_table};
 use crate::output::tables::{self, SteadyNode};
 
@@ -9,7 +9,7 @@ pub fn run(o: SteadyOptions) -> anyhow::Result<()> {
     print_conversion_note(&o.conversion_note, o.json);
     let report = crate::results::rolling::steady_report(&o.vehicle)?;
     let mut inputs = crate::output::inputs::run_inputs(&o.vehicle, None, None);
-    inputs["settle_factor"] = crate::asymptotics::steady::SETTLE_FACTOR.into();
+    inputs["settle_factor"] = crate::results::rolling::SETTLE_FACTOR.into();
     if let Some(path) = &o.csv {
         let m = &report.motion;
         let rows: Vec<SteadyNode> = m

@@ -4,7 +4,7 @@
 //! Slurm array task (`twistcar merge` joins the shards).
 
 use super::super::options::SweepOptions;
-use super::{print_conversion_note, progress, progress_done};
+use super::terminal::{print_conversion_note, progress, progress_done};
 use crate::output::files::{write_atomic, write_table};
 use crate::results::periodic::TOLERANCES;
 use crate::results::sweep::{GRID_ORDER, SweepPoint, run_sweep, summarise};
@@ -12,22 +12,30 @@ use crate::results::sweep::{GRID_ORDER, SweepPoint, run_sweep, summarise};
 /// The run header of the sweep's vehicle, contact and tolerances with `input` for its input
 /// line (the run header's names one omega).
 fn header(o: &SweepOptions, input: &str) -> Vec<String> {
-    crate::output::text::run_header(&o.request.vehicle, Some(&o.request.friction), Some(TOLERANCES))
-        .lines()
-        .map(|l| {
-            if l.starts_with("input") {
-                input.to_string()
-            } else {
-                l.to_string()
-            }
-        })
-        .collect()
+    crate::output::text::run_header(
+        &o.request.vehicle,
+        Some(&o.request.friction),
+        Some(TOLERANCES),
+    )
+    .lines()
+    .map(|l| {
+        if l.starts_with("input") {
+            input.to_string()
+        } else {
+            l.to_string()
+        }
+    })
+    .collect()
 }
 
 /// The sidecar's `parameters` of a sweep (or of this shard of it, `points`): the inputs, the
 /// grid, the shard and where it came from, and the command line `merge` parses again.
 pub(super) fn sidecar_inputs(o: &SweepOptions, points: &[(usize, f64)]) -> serde_json::Value {
-    let mut inputs = crate::output::inputs::sweep_inputs(&o.request.vehicle, &o.request.friction, &o.request.frequencies);
+    let mut inputs = crate::output::inputs::sweep_inputs(
+        &o.request.vehicle,
+        &o.request.friction,
+        &o.request.frequencies,
+    );
     inputs["steering"]["omega"]["this_shard"] = if o.request.axes.is_empty() {
         points.iter().map(|p| p.1).collect::<Vec<f64>>().into()
     } else {
@@ -74,7 +82,12 @@ pub fn run(o: SweepOptions) -> anyhow::Result<()> {
         crate::output::text::input_without_omega(&o.request.vehicle.steering),
         o.request.frequencies.len(),
         crate::output::text::human(o.request.frequencies[0]),
-        crate::output::text::human(*o.request.frequencies.last().expect("a sweep has frequencies")),
+        crate::output::text::human(
+            *o.request
+                .frequencies
+                .last()
+                .expect("a sweep has frequencies")
+        ),
     );
     println!("{}", header(&o, &swept).join("\n"));
     for axis in &o.request.axes {

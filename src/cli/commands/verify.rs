@@ -1,7 +1,7 @@
 //! `twistcar verify`: the series against simulation, with the error slopes.
 
 use super::super::options::VerifyOptions;
-use super::{progress, progress_done};
+use super::terminal::{progress, progress_done};
 use crate::results::verification::{SLOPE_TOLERANCE, verify};
 use anyhow::ensure;
 
