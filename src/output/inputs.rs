@@ -130,3 +130,110 @@ pub struct WithParameters<T: serde::Serialize> {
     pub result: T,
     pub parameters: serde_json::Value,
 }
+
+/// What a shard of a sweep or map records for `twistcar merge`: its shard "K/N", where that
+/// came from, and the command line without its output and shard flags.
+pub struct ShardRecord {
+    pub shard: String,
+    pub source: String,
+    pub command: Vec<String>,
+}
+
+fn record_shard(inputs: &mut serde_json::Value, record: &ShardRecord) {
+    inputs["shard"] = record.shard.clone().into();
+    inputs["shard_source"] = record.source.clone().into();
+    inputs["command"] = record.command.clone().into();
+}
+
+/// The sidecar's `parameters` of a sweep (or of the shard of it that runs `points`): the
+/// inputs, the grid, the shard and where it came from, and the command line `merge` parses.
+pub fn sweep_shard_inputs(
+    request: &crate::results::sweep::SweepRequest,
+    points: &[(usize, f64)],
+    record: &ShardRecord,
+) -> serde_json::Value {
+    let r = request;
+    let mut inputs = sweep_inputs(&r.vehicle, &r.friction, &r.frequencies);
+    inputs["steering"]["omega"]["this_shard"] = if r.axes.is_empty() {
+        points.iter().map(|p| p.1).collect::<Vec<f64>>().into()
+    } else {
+        points
+            .iter()
+            .map(|&(line, w)| {
+                let mut at = r.lines[line].clone();
+                at.push(w);
+                at
+            })
+            .collect::<Vec<_>>()
+            .into()
+    };
+    if !r.axes.is_empty() {
+        for axis in &r.axes {
+            let swept = serde_json::json!({ "swept": axis.values });
+            match axis.name {
+                "eps" => inputs["steering"]["eps"] = swept,
+                name => inputs["contact"][name] = swept,
+            }
+        }
+        inputs["grid"] = serde_json::json!({
+            "axes": r.axes.iter().map(|a| a.name).chain(["omega"]).collect::<Vec<_>>(),
+            "order": crate::results::sweep::GRID_ORDER,
+            "points": r.lines.len() * r.frequencies.len(),
+        });
+    }
+    record_shard(&mut inputs, record);
+    inputs
+}
+
+/// The inputs of a map, for its CSV's sidecar: the map, the exact kind, the markers, the shard
+/// and where it came from, and the command line `merge` parses again.
+pub fn map_shard_inputs(
+    spec: &MapSpec,
+    exact: Option<ExactMapKind>,
+    marks: &[(f64, f64, String)],
+    record: &ShardRecord,
+) -> serde_json::Value {
+    let mut all = map(spec);
+    all["exact"] = exact_kind(exact);
+    all["markers"] = markers(marks);
+    record_shard(&mut all, record);
+    all
+}
+
+/// A branch's inputs: the run's, with the continuation's own under `continuation`.
+pub fn branch_inputs(
+    request: &crate::results::branch::BranchRequest,
+    settings: &crate::simulation::continuation::Settings,
+) -> serde_json::Value {
+    let r = request;
+    let mut inputs = run_inputs(
+        &r.vehicle,
+        Some(&r.friction),
+        Some(crate::results::branch::SHOOTING_TOLERANCES),
+    );
+    inputs["continuation"] = continuation_inputs(r.parameter, r.from, r.to, settings);
+    inputs
+}
+
+/// The steady motion's inputs: the run's, with the settling criterion.
+pub fn steady_inputs(vehicle: &crate::simulation::noskid::Vehicle) -> serde_json::Value {
+    let mut inputs = run_inputs(vehicle, None, None);
+    inputs["settle_factor"] = crate::results::rolling::SETTLE_FACTOR.into();
+    inputs
+}
+
+/// The sidecar of a mean-acceleration curve's CSV.
+pub fn curve_inputs(
+    p: &crate::params::Nondimensional,
+    phi0: crate::params::Phi0,
+    velocity: crate::results::Velocity,
+) -> serde_json::Value {
+    serde_json::json!({
+        "parameters": p,
+        "phi0": phi0.radians(),
+        "phi0_label": phi0.to_string(),
+        "velocity": velocity,
+        "exact": "asymptotics::exact",
+        "series": "the Taylor coefficients of the exact mean acceleration (Cauchy integral), summed to each order",
+    })
+}

@@ -20,17 +20,7 @@ pub fn run(o: ContinueOptions) -> anyhow::Result<()> {
     ));
     let branch = follow(&r).map_err(anyhow::Error::msg)?;
     progress_done();
-    let mut inputs = crate::output::inputs::run_inputs(
-        &o.request.vehicle,
-        Some(&o.request.friction),
-        Some(SHOOTING_TOLERANCES),
-    );
-    inputs["continuation"] = crate::output::inputs::continuation_inputs(
-        o.request.parameter,
-        o.request.from,
-        o.request.to,
-        &branch.settings,
-    );
+    let inputs = crate::output::inputs::branch_inputs(&r, &branch.settings);
     write_table(
         &o.csv,
         &crate::output::tables::branch(o.request.parameter),
@@ -51,8 +41,10 @@ pub fn run(o: ContinueOptions) -> anyhow::Result<()> {
         })?;
     }
     if o.json {
-        let mut value = serde_json::to_value(&branch)?;
-        value["parameters"] = inputs;
+        let value = crate::output::inputs::WithParameters {
+            result: &branch,
+            parameters: inputs,
+        };
         println!("{}", crate::output::json(&value)?);
     } else {
         print!("{}", header(&o, Some(SHOOTING_TOLERANCES)));

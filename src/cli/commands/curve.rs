@@ -14,13 +14,6 @@ pub(super) fn write_curve(
         &crate::output::tables::mean_acceleration_curve(curve),
         &rows,
         crate::output::files::Header::Written,
-        serde_json::json!({
-            "parameters": p,
-            "phi0": phi0.radians(),
-            "phi0_label": phi0.to_string(),
-            "velocity": velocity,
-            "exact": "asymptotics::exact",
-            "series": "the Taylor coefficients of the exact mean acceleration (Cauchy integral), summed to each order",
-        }),
+        crate::output::inputs::curve_inputs(p, phi0, velocity),
     )
 }

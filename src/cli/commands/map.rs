@@ -11,12 +11,8 @@ use crate::results::map::{BRACKET_POINTS, MapRequest, MapResult, compute, share}
 /// The inputs of a map, for its CSV's sidecar: the map, the shard and where it came from, and
 /// the command line `merge` parses again.
 pub(super) fn map_inputs(o: &MapOptions, exact: Option<ExactMapKind>) -> serde_json::Value {
-    use crate::output::inputs;
-    let mut all = inputs::map(&o.spec);
-    all["exact"] = inputs::exact_kind(exact);
-    all["markers"] = inputs::markers(&o.markers);
-    super::shards::record_shard(&mut all, o.shard, &o.shard_source, &o.command);
-    all
+    let record = super::shards::record(o.shard, &o.shard_source, &o.command);
+    crate::output::inputs::map_shard_inputs(&o.spec, exact, &o.markers, &record)
 }
 
 /// The rows (y indices) this run computes.

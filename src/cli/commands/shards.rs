@@ -7,15 +7,16 @@ const NOT_RECORDED: [&str; 5] = ["--out", "--plot", "--summary", "--shard", "--c
 
 /// What a shard's sidecar records for the merge: its shard K/N, where that came from, and the
 /// command line without its output flags ([`recorded_command`]).
-pub(super) fn record_shard(
-    inputs: &mut serde_json::Value,
+pub(super) fn record(
     shard: super::super::options::Shard,
     source: &super::super::options::ShardSource,
     command: &[String],
-) {
-    inputs["shard"] = format!("{}/{}", shard.k, shard.n).into();
-    inputs["shard_source"] = source.text().into();
-    inputs["command"] = command.into();
+) -> crate::output::inputs::ShardRecord {
+    crate::output::inputs::ShardRecord {
+        shard: format!("{}/{}", shard.k, shard.n),
+        source: source.text(),
+        command: command.to_vec(),
+    }
 }
 
 /// `args` (after the program name) without [`NOT_RECORDED`] and their values.

@@ -8,8 +8,7 @@ use crate::output::tables::{self, SteadyNode};
 pub fn run(o: SteadyOptions) -> anyhow::Result<()> {
     print_conversion_note(&o.conversion_note, o.json);
     let report = crate::results::rolling::steady_report(&o.vehicle)?;
-    let mut inputs = crate::output::inputs::run_inputs(&o.vehicle, None, None);
-    inputs["settle_factor"] = crate::results::rolling::SETTLE_FACTOR.into();
+    let inputs = crate::output::inputs::steady_inputs(&o.vehicle);
     if let Some(path) = &o.csv {
         let m = &report.motion;
         let rows: Vec<SteadyNode> = m
@@ -33,8 +32,10 @@ pub fn run(o: SteadyOptions) -> anyhow::Result<()> {
         )?;
     }
     if o.json {
-        let mut value = serde_json::to_value(&report)?;
-        value["parameters"] = inputs;
+        let value = crate::output::inputs::WithParameters {
+            result: &report,
+            parameters: inputs,
+        };
         println!("{}", crate::output::json(&value)?);
         return Ok(());
     }

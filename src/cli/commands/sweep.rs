@@ -7,7 +7,7 @@ use super::super::options::SweepOptions;
 use super::terminal::{print_conversion_note, progress, progress_done};
 use crate::output::files::{write_atomic, write_table};
 use crate::results::periodic::TOLERANCES;
-use crate::results::sweep::{GRID_ORDER, SweepPoint, run_sweep, summarise};
+use crate::results::sweep::{SweepPoint, run_sweep, summarise};
 
 /// The run header of the sweep's vehicle, contact and tolerances with `input` for its input
 /// line (the run header's names one omega).
@@ -28,43 +28,10 @@ fn header(o: &SweepOptions, input: &str) -> Vec<String> {
     .collect()
 }
 
-/// The sidecar's `parameters` of a sweep (or of this shard of it, `points`): the inputs, the
-/// grid, the shard and where it came from, and the command line `merge` parses again.
+/// The sidecar's `parameters` of a sweep (or of this shard of it, `points`).
 pub(super) fn sidecar_inputs(o: &SweepOptions, points: &[(usize, f64)]) -> serde_json::Value {
-    let mut inputs = crate::output::inputs::sweep_inputs(
-        &o.request.vehicle,
-        &o.request.friction,
-        &o.request.frequencies,
-    );
-    inputs["steering"]["omega"]["this_shard"] = if o.request.axes.is_empty() {
-        points.iter().map(|p| p.1).collect::<Vec<f64>>().into()
-    } else {
-        points
-            .iter()
-            .map(|&(line, w)| {
-                let mut at = o.request.lines[line].clone();
-                at.push(w);
-                at
-            })
-            .collect::<Vec<_>>()
-            .into()
-    };
-    if !o.request.axes.is_empty() {
-        for axis in &o.request.axes {
-            let swept = serde_json::json!({ "swept": axis.values });
-            match axis.name {
-                "eps" => inputs["steering"]["eps"] = swept,
-                name => inputs["contact"][name] = swept,
-            }
-        }
-        inputs["grid"] = serde_json::json!({
-            "axes": o.request.axes.iter().map(|a| a.name).chain(["omega"]).collect::<Vec<_>>(),
-            "order": GRID_ORDER,
-            "points": o.request.lines.len() * o.request.frequencies.len(),
-        });
-    }
-    super::shards::record_shard(&mut inputs, o.shard, &o.shard_source, &o.command);
-    inputs
+    let record = super::shards::record(o.shard, &o.shard_source, &o.command);
+    crate::output::inputs::sweep_shard_inputs(&o.request, points, &record)
 }
 
 /// The summary of `points` (line index, point) as `sweep --summary` writes it.
