@@ -10,10 +10,12 @@ mod files;
 mod maps;
 mod runs;
 mod series;
+mod sweep;
 
 pub use maps::*;
 pub use runs::*;
 pub use series::*;
+pub use sweep::*;
 
 use super::args::{
     ContinueArgs, FrictionArgs, InputArgs, MapArgs, ModelArg, NormalForcesArg, ParamArgs,

@@ -2,7 +2,11 @@
 //! the coefficient table (asymptotics), the verify and errata reports (cross-checks) and the
 //! periodic-motion report (simulation). Takes the result structs; gives plain text.
 
+mod branch;
+mod periodic;
 mod run;
+pub use branch::{branch_text, continuation_header};
+pub use periodic::{motions_text, periodic_text, stability_text};
 pub use run::run_text;
 
 use crate::crosscheck::errata::{Entry, Status};
@@ -187,78 +191,6 @@ pub fn verify_text(r: &crate::crosscheck::verify::VerifyReport) -> String {
     s
 }
 
-pub fn periodic_text(r: &crate::simulation::periodic::PeriodicReport) -> String {
-    let f = &r.fraction;
-    format!(
-        "Steady periodic motion at omega = {} rad/s (psi = l1 omega^2/(mu g) = {:.4}){}\n\
-         skid states (fraction of the period): no skid {:.4}, rear skids {:.4}, front skids {:.4}, both skid {:.4}\n\
-         Delta theta = {:.3} deg\n\
-         displacement per cycle S = {:.6} m, mean speed v = S/t_p = {:.6} m/s\n\
-         input work per cycle W = {:.6} J, dissipation {:.6} J, cost of transport W/|S| = {:.6} J/m\n\
-         periods to converge {}, skid-state switches {}, rear wheel lifted {:.1}% of the period (flat model: a negative normal force, which depends on phi only, so the same at every omega)\n\
-         friction bound, largest |lambda|/(mu N) while sticking in the steady period: rear {}, front {}\n\
-         checks: energy residual {:.2e}, half-period antisymmetry residual {:.2e}\n",
-        r.omega,
-        r.psi,
-        if r.converged { "" } else { " (NOT converged)" },
-        f.no_skid,
-        f.rear_skid,
-        f.front_skid,
-        f.both_skid,
-        r.delta_theta_deg,
-        r.distance_per_cycle,
-        r.mean_speed,
-        r.work_per_cycle,
-        r.dissipation,
-        r.cot,
-        r.periods_to_converge
-            .map_or("none (not converged)".to_string(), |k| k.to_string()),
-        r.events,
-        100.0 * r.lifted_fraction,
-        friction_ratio_text(r.friction_ratio[0]),
-        friction_ratio_text(r.friction_ratio[1]),
-        r.energy_residual,
-        r.antisymmetry_residual
-    )
-}
-
-fn friction_ratio_text(ratio: Option<f64>) -> String {
-    ratio.map_or("never sticks".into(), |x| format!("{x:.9}"))
-}
-
-/// The distinct steady motions of `periodic --starts`.
-pub fn motions_text(m: &crate::simulation::starts::Motions) -> String {
-    let mut out = format!(
-        "Starts: rest and {} seeded initial velocities (seed {}): {} distinct steady motion{}\n",
-        m.starts - 1,
-        m.seed,
-        m.motions.len(),
-        if m.motions.len() == 1 { "" } else { "s" }
-    );
-    for (i, motion) in m.motions.iter().enumerate() {
-        out += &format!(
-            "  motion {}: {} of {} starts{}: S = {:.9} m, skid states in order {}\n",
-            i + 1,
-            motion.starts.len(),
-            m.starts,
-            if motion.starts.contains(&0) {
-                " (rest among them)"
-            } else {
-                ""
-            },
-            motion.distance_per_cycle,
-            motion.sequence.join(" -> ")
-        );
-    }
-    if !m.not_converged.is_empty() {
-        out += &format!("  not converged: starts {:?}\n", m.not_converged);
-    }
-    for (i, e) in &m.failed {
-        out += &format!("  start {i} failed: {e}\n");
-    }
-    out
-}
-
 /// The steering centre for people: `0`, `pi`, or the angle rounded (rad).
 pub fn phi0_label(phi0: f64) -> String {
     if phi0 == std::f64::consts::PI {
@@ -373,68 +305,6 @@ pub fn run_header(
     text
 }
 
-/// The stability block of `periodic`: the orbit found by shooting and its Floquet multipliers.
-pub fn stability_text(orbit: &crate::simulation::floquet::shooting::OrbitOutcome) -> String {
-    use crate::simulation::floquet::body_frame::Verdict;
-    use crate::simulation::floquet::shooting::OrbitOutcome;
-    let o = match orbit {
-        OrbitOutcome::Found(o) => o,
-        OrbitOutcome::Failed { error } => return format!("stability: not computed ({error})\n"),
-    };
-    let s = &o.stability;
-    let mut out = format!(
-        "stability (Floquet multipliers of the map (v_x, v_y, theta') at t = 0 -> t = t_p; the SE(2) directions are factored out and the forced system has no time-direction multiplier):\n\
-         \x20 periodic orbit by shooting: {} Newton steps, residual {:.1e} (relative), (v_x, v_y, theta') = ({:.9}, {:.9}, {:.9})\n",
-        o.newton_steps, o.residual, o.state[0], o.state[1], o.state[2]
-    );
-    for (i, m) in s.multipliers.iter().enumerate() {
-        out += &format!(
-            "  mu{} = {:.9} {:+.9}i, |mu{}| = {:.9}\n",
-            i + 1,
-            m.re,
-            m.im,
-            i + 1,
-            m.modulus
-        );
-    }
-    if s.collapsed > 0 {
-        out += &format!(
-            "  {} direction(s) collapsed (multiplier 0): the skid state at t = 0 is {}, and a perturbation across a sticking axle's constraint is stopped at once\n",
-            s.collapsed, s.section_mode
-        );
-    }
-    let smallest = s
-        .crossings
-        .iter()
-        .map(|c| c.transversality.abs())
-        .fold(f64::INFINITY, f64::min);
-    out += &format!(
-        "  {} switches per period{}\n",
-        s.crossings.len(),
-        if s.crossings.is_empty() {
-            String::new()
-        } else {
-            format!(", smallest transversality |dg/dt|/omega = {smallest:.3e}")
-        }
-    );
-    out += &match s.verdict {
-        Verdict::Stable => format!(
-            "  verdict: stable, largest |mu| = {:.6} (perturbations shrink by that factor per period, rate {:.4} 1/s)\n",
-            s.largest_modulus, s.growth_rate
-        ),
-        Verdict::Unstable => format!(
-            "  verdict: unstable, largest |mu| = {:.6} (perturbations grow by that factor per period, rate {:.4} 1/s)\n",
-            s.largest_modulus, s.growth_rate
-        ),
-        Verdict::Neutral => format!(
-            "  verdict: undecided, largest |mu| = {:.9} is within {:e} of 1\n",
-            s.largest_modulus,
-            crate::simulation::floquet::body_frame::NEUTRAL_BAND
-        ),
-    };
-    out
-}
-
 /// The steering input's line with omega left open (a sweep or a continuation sets it).
 pub fn input_without_omega(s: &crate::simulation::input::Steering) -> String {
     format!(
@@ -446,105 +316,6 @@ pub fn input_without_omega(s: &crate::simulation::input::Steering) -> String {
             crate::simulation::input::Phase::Cos => "cos",
         }
     )
-}
-
-/// " unit" after a value of `parameter`, nothing for a pure number.
-fn unit_suffix(parameter: crate::simulation::continuation::Parameter) -> String {
-    match parameter.unit() {
-        "1" => String::new(),
-        u => format!(" {u}"),
-    }
-}
-
-/// The run header of a continuation: the followed parameter's range in place of its value.
-pub fn continuation_header(
-    vehicle: &crate::simulation::noskid::Vehicle,
-    friction: &crate::simulation::hybrid::Friction,
-    tolerances: Option<crate::simulation::integrator::Tolerances>,
-    parameter: crate::simulation::continuation::Parameter,
-    range: [f64; 2],
-) -> String {
-    use crate::simulation::continuation::Parameter;
-    let unit = unit_suffix(parameter);
-    let followed = format!(
-        "{} followed from {} to {}{unit}",
-        parameter.name(),
-        human(range[0]),
-        human(range[1]),
-    );
-    let mut out = String::new();
-    for line in run_header(vehicle, Some(friction), tolerances).lines() {
-        if parameter == Parameter::Omega && line.starts_with("input") {
-            out += &format!("{}, {followed}\n", input_without_omega(&vehicle.steering));
-        } else {
-            out += line;
-            out.push('\n');
-        }
-    }
-    if parameter != Parameter::Omega {
-        out += &format!("continuation: {followed} (its value above is the start)\n");
-    }
-    out
-}
-
-/// A followed branch of `twistcar continue`: its extent, stability and bifurcations.
-pub fn branch_text(
-    parameter: crate::simulation::continuation::Parameter,
-    branch: &crate::simulation::continuation::Branch,
-) -> String {
-    let name = parameter.name();
-    let unit = unit_suffix(parameter);
-    let (first, last) = (
-        branch.points.first().expect("a branch has its first point"),
-        branch.points.last().expect("a branch has its first point"),
-    );
-    let mut out = format!(
-        "branch through {}: {} points from {name} = {} to {}{unit}{}\n",
-        branch.seed,
-        branch.points.len(),
-        first.parameter,
-        last.parameter,
-        branch
-            .stopped
-            .as_ref()
-            .map_or(String::new(), |why| format!(" (stopped {why})"))
-    );
-    let unstable = branch.points.iter().filter(|p| !p.stable()).count();
-    let largest = branch
-        .points
-        .iter()
-        .map(|p| p.stability.largest_modulus)
-        .fold(0.0, f64::max);
-    out += &if unstable == 0 {
-        format!("stable at every point (largest |mu| along the branch {largest:.6})\n")
-    } else {
-        format!(
-            "{unstable} of {} points not stable (largest |mu| {largest:.6})\n",
-            branch.points.len()
-        )
-    };
-    out += &format!("{} bifurcations:\n", branch.bifurcations.len());
-    for b in &branch.bifurcations {
-        out += &format!(
-            "  {} at {name} = {:.10}{unit} (bracket width {:.1e}{}), largest |mu| {:.6} -> {:.6}\n    {}\n -> {}\n",
-            b.kind.name(),
-            b.parameter,
-            b.bracket[1] - b.bracket[0],
-            if b.located {
-                ""
-            } else {
-                ", not located to the tolerance"
-            },
-            b.largest_modulus[0],
-            b.largest_modulus[1],
-            b.sequence_before,
-            b.sequence_after
-        );
-        if let Some(note) = &b.note {
-            out += &format!("    note: {note}\n");
-        }
-    }
-    out
 }
 
 /// `twistcar steady`'s report.
