@@ -98,7 +98,7 @@ pub fn strip(text: &str) -> String {
                 i += 1;
             }
             i += 2;
-        } else if c[i] == 'r' && (next == Some('"') || next == Some('#')) && !ident(&c, i) {
+        } else if c[i] == 'r' && raw_string_at(&c, i) {
             let hashes = c[i + 1..].iter().take_while(|&&x| x == '#').count();
             i += 1 + hashes + 1;
             while i < c.len() && !(c[i] == '"' && c[i + 1..].iter().take(hashes).all(|&x| x == '#'))
@@ -127,6 +127,13 @@ pub fn strip(text: &str) -> String {
         }
     }
     out
+}
+
+/// Whether `r` at i opens a raw string (`r"`, `r#"`), not a raw identifier (`r#type`) or
+/// the end of a name.
+fn raw_string_at(c: &[char], i: usize) -> bool {
+    let hashes = c[i + 1..].iter().take_while(|&&x| x == '#').count();
+    !ident(c, i) && c.get(i + 1 + hashes) == Some(&'"')
 }
 
 fn ident(c: &[char], i: usize) -> bool {

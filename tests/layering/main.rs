@@ -167,6 +167,7 @@ fn a_planted_backward_reference_is_reported_however_it_is_written() {
         "fn f() -> f64 { crate::results::value() }",
         "#[cfg(test)]\nmod tests { }\nfn after() { crate::results::value(); }",
         "fn f() { super::super::results::value(); }",
+        "fn f() { let r#type = 1; crate::results::value(); }",
     ] {
         let found = planted_violations(&[
             ("params::a", code),
@@ -180,7 +181,7 @@ fn a_planted_backward_reference_is_reported_however_it_is_written() {
 
 #[test]
 fn a_path_in_a_string_or_comment_or_test_module_is_no_reference() {
-    let code = "// crate::results::x\nfn f() { println!(\"crate::results\"); let c = '\"'; }\n#[cfg(test)]\nmod tests { use crate::results; }";
+    let code = "// crate::results::x\nfn f() { println!(\"crate::results\"); let c = '\"'; let r#type = r#\"crate::results\"#; }\n#[cfg(test)]\nmod tests { use crate::results; }";
     let found = planted_violations(&[("params", code), ("results", "")]);
     assert!(found.is_empty(), "{found:?}");
 }
