@@ -17,7 +17,9 @@ use crate::params::{Nondimensional, Phi0, Physical, Preset, Rolling};
 use crate::simulation::continuation::{
     Branch, Parameter, Settings, TransitionMatch, follow_from_rest, match_transitions,
 };
-use crate::simulation::hybrid::{Friction, HybridError, HybridModel, HybridRun, Recording};
+use crate::simulation::hybrid::{
+    ContactSample, Friction, HybridError, HybridModel, HybridRun, Recording, contact_samples,
+};
 use crate::simulation::input::Steering;
 use crate::simulation::normal_forces::Variant;
 use crate::simulation::noskid::Vehicle;
@@ -165,6 +167,12 @@ pub fn section5_model(omega: f64, normal_forces: Variant) -> HybridModel {
     section5_model_about(omega, normal_forces, Preset::RobotHybrid.input().phi0)
 }
 
+/// Section 5's vehicle and contact at `omega`.
+pub fn section5_vehicle(omega: f64, normal_forces: Variant) -> (Vehicle, Friction) {
+    let model = section5_model(omega, normal_forces);
+    (model.vehicle, model.friction)
+}
+
 /// Section 5's robot steered about `phi0` instead of the printed phi = 0 (folded).
 pub fn section5_model_about(omega: f64, normal_forces: Variant, phi0: Phi0) -> HybridModel {
     let preset = Preset::RobotHybrid;
@@ -212,12 +220,15 @@ pub struct Section5Variant {
     pub normal_forces: Variant,
     pub rows: Vec<SweepRow>,
     pub summary: SweepSummary,
-    /// Steady motion at omega = 2.5 rad/s (Figure 6) and its run from rest, every sample kept.
+    /// Steady motion at omega = 2.5 rad/s (Figure 6) and its run from rest, every sample kept,
+    /// each with its contact solved.
     pub at_fig6: PeriodicReport,
     pub run_fig6: HybridRun,
-    /// Steady motion at omega = 6 rad/s (Figure 7) and its run.
+    pub contact_fig6: Vec<ContactSample>,
+    /// Steady motion at omega = 6 rad/s (Figure 7), its run and contacts.
     pub at_fig7: PeriodicReport,
     pub run_fig7: HybridRun,
+    pub contact_fig7: Vec<ContactSample>,
     /// The steady motion at omega = 2.5 rad/s about the straight configuration phi0 = pi.
     pub at_fig6_straight: PeriodicReport,
     /// The branch through the motion reached from rest at the sweep's lowest frequency,
@@ -251,6 +262,8 @@ impl Section5Variant {
         let at = |w: f64| periodic::periodic_recorded(&make(w), TOLERANCES, Recording::Everything);
         let (at_fig6, run_fig6) = at(FIG6_OMEGA)?;
         let (at_fig7, run_fig7) = at(FIG7_OMEGA)?;
+        let contact_fig6 = contact_samples(&make(FIG6_OMEGA), &run_fig6.samples)?;
+        let contact_fig7 = contact_samples(&make(FIG7_OMEGA), &run_fig7.samples)?;
         let (at_fig6_straight, _) = periodic::periodic(
             &section5_model_about(FIG6_OMEGA, normal_forces, Phi0::Pi),
             TOLERANCES,
@@ -265,8 +278,10 @@ impl Section5Variant {
             summary,
             at_fig6,
             run_fig6,
+            contact_fig6,
             at_fig7,
             run_fig7,
+            contact_fig7,
             at_fig6_straight,
             branch,
             matches,

@@ -4,8 +4,8 @@
 
 use super::plot::{Panel, Series};
 use super::style::Stroke;
-use crate::simulation::continuation::{Branch, BranchPoint, Parameter};
-use crate::simulation::floquet::body_frame::Verdict;
+use crate::results::branch::{Branch, BranchPoint, BranchRequest, Parameter, Verdict};
+use crate::results::section5::{SECTION5_SWEEP, Section5, section5_vehicle};
 use plotters::style::RGBColor;
 
 /// One branch to draw, with its name in the legend and its colour.
@@ -103,31 +103,22 @@ pub fn branch_panels(drawn: &[Drawn], parameter: Parameter) -> [Panel; 3] {
 /// The bifurcation diagram of Section 5 for both normal-force variants (`bifurcation.*`) with
 /// each branch's points beside it (`bifurcation_<variant>.csv`). A variant whose branch could
 /// not be followed is named in the subtitle instead of drawn.
-pub fn section5_bifurcation(
-    out: &mut super::render::Output,
-    s5: &crate::scenarios::Section5,
-) -> anyhow::Result<()> {
+pub fn section5_bifurcation(out: &mut super::render::Output, s5: &Section5) -> anyhow::Result<()> {
     let mut drawn = vec![];
     let mut missing = vec![];
     for (k, v) in s5.variants().into_iter().enumerate() {
         match &v.branch {
             Ok(branch) => {
-                let model = crate::scenarios::section5_model(
-                    crate::scenarios::SECTION5_SWEEP.0,
-                    v.normal_forces,
-                );
-                let mut inputs = crate::output::inputs::run_inputs(
-                    &model.vehicle,
-                    Some(&model.friction),
-                    Some(crate::simulation::floquet::shooting::SHOOTING_TOLERANCES),
-                );
-                let (min, max, _) = crate::scenarios::SECTION5_SWEEP;
-                inputs["continuation"] = crate::output::inputs::continuation_inputs(
-                    Parameter::Omega,
-                    min,
-                    max,
-                    &branch.settings,
-                );
+                let (min, max, _) = SECTION5_SWEEP;
+                let (vehicle, friction) = section5_vehicle(min, v.normal_forces);
+                let request = BranchRequest {
+                    vehicle,
+                    friction,
+                    parameter: Parameter::Omega,
+                    from: min,
+                    to: max,
+                };
+                let inputs = crate::output::inputs::branch_inputs(&request, &branch.settings);
                 out.table(
                     &format!("bifurcation_{}.csv", v.normal_forces.name()),
                     &crate::output::tables::branch(Parameter::Omega),
@@ -147,8 +138,8 @@ pub fn section5_bifurcation(
     let mut subtitle = format!(
         "Section 5's robot, phi = {} cos(omega t): the branch through the motion reached from rest at omega = {} rad/s, followed to {} rad/s by pseudo-arclength continuation; normal forces: vector and printed",
         super::style::significant(crate::params::Preset::RobotHybrid.input().eps, 4),
-        crate::scenarios::SECTION5_SWEEP.0,
-        crate::scenarios::SECTION5_SWEEP.1,
+        SECTION5_SWEEP.0,
+        SECTION5_SWEEP.1,
     );
     for m in &missing {
         subtitle += &format!("; {m}");

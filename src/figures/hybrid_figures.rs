@@ -4,10 +4,10 @@ use super::plot::{PALETTE, Panel, Series, draw};
 use super::render::Output;
 use super::style::{Stroke, significant};
 use crate::csv::Table;
-use crate::scenarios::{FIG6_OMEGA, FIG7_OMEGA, Section5Variant, section5_model};
-use crate::simulation::hybrid::{Evaluation, HybridRun, MODE_NAMES, Record, mode_index};
-use crate::simulation::periodic::{self, PeriodicReport};
-use crate::simulation::sweep::{self, SweepRow, SweepSummary};
+use crate::results::hybrid::{ContactSample, MODE_NAMES, mode_index};
+use crate::results::periodic::{PeriodicReport, TOLERANCES};
+use crate::results::section5::{FIG6_OMEGA, FIG7_OMEGA, Section5Variant, section5_vehicle};
+use crate::results::sweep::{Optima, SweepRow, SweepSummary};
 
 /// Line style of each skid state (no skid, rear, front, both): four distinct dash patterns.
 pub const STROKES: [Stroke; 4] = [
@@ -25,16 +25,16 @@ const STATE_LABELS: [&str; 4] = [
 
 /// A series split into runs of equal skid state, each drawn in that state's line style.
 fn by_state(
-    records: &[Record],
-    value: impl Fn(&Record) -> f64,
+    samples: &[ContactSample],
+    value: impl Fn(&ContactSample) -> f64,
     color: plotters::style::RGBColor,
     name: &str,
     labelled: &mut [bool; 4],
 ) -> Vec<Series> {
     let mut out: Vec<Series> = vec![];
     let mut current: Option<usize> = None;
-    for r in records {
-        let m = mode_index(r.mode);
+    for r in samples {
+        let m = mode_index(r.record.mode);
         if current != Some(m) {
             // start a new segment from the last point so the curve stays connected
             let start: Vec<(f64, f64)> = out
@@ -51,64 +51,54 @@ fn by_state(
             out.push(Series::new(label, start, color, STROKES[m]));
             current = Some(m);
         }
-        out.last_mut().unwrap().points.push((r.t, value(r)));
+        out.last_mut().unwrap().points.push((r.record.t, value(r)));
     }
     out
 }
 
-/// A time plot of Section 5's run at `omega` (a run kept with every sample).
+/// A time plot of Section 5's run at `omega` (its samples with their contacts).
 fn time_plot(
     out: &mut Output,
     stem: &str,
     s5: &Section5Variant,
-    (omega, report, run): (f64, &PeriodicReport, &HybridRun),
+    (omega, report, t_last, contact): (f64, &PeriodicReport, f64, &[ContactSample]),
     steady_only: bool,
 ) -> anyhow::Result<()> {
-    let model = section5_model(omega, s5.normal_forces);
-    let tp = model.vehicle.steering.period();
-    let t_last = run.period_states.last().unwrap().t;
+    let (vehicle, friction) = section5_vehicle(omega, s5.normal_forces);
+    let tp = vehicle.steering.period();
     let t_from = if steady_only { t_last - 2.0 * tp } else { 0.0 };
-    let recs: Vec<Record> = run
-        .samples
+    let rows: Vec<ContactSample> = contact
         .iter()
         .copied()
-        .filter(|r| r.t >= t_from - 1e-9 && r.t <= t_last + 1e-9)
+        .filter(|c| c.record.t >= t_from - 1e-9 && c.record.t <= t_last + 1e-9)
         .collect();
-    let evals: Vec<_> = recs
-        .iter()
-        .map(|r| model.evaluate(r.t, &r.y, r.mode).expect("recorded state"))
-        .collect();
-    let mu = model.friction.mu;
-    let ratio = move |e: &Evaluation, k: usize| e.acc.lambda[k] / (mu * e.normals[k]);
-    type Row = (Record, Evaluation);
+    let mu = friction.mu;
+    let ratio =
+        move |c: &ContactSample, k: usize| c.contact.acc.lambda[k] / (mu * c.contact.normals[k]);
+    type Row = ContactSample;
     let table = Table::new()
-        .column("t", "s", |r: &Row| r.0.t)
+        .column("t", "s", |r: &Row| r.record.t)
         .column("mode", "skid state", |r: &Row| {
-            MODE_NAMES[mode_index(r.0.mode)]
+            MODE_NAMES[mode_index(r.record.mode)]
         })
-        .column("v1", "m/s", |r: &Row| r.1.terms_forward_speed)
-        .column("theta", "rad", |r: &Row| r.0.y[2])
+        .column("v1", "m/s", |r: &Row| r.contact.terms_forward_speed)
+        .column("theta", "rad", |r: &Row| r.record.y[2])
         .column(
             "lambda1_over_muN1",
             "1 (rear friction force / (mu N1))",
-            move |r: &Row| ratio(&r.1, 0),
+            move |r: &Row| ratio(r, 0),
         )
         .column(
             "lambda2_over_muN2",
             "1 (front friction force / (mu N2))",
-            move |r: &Row| ratio(&r.1, 1),
+            move |r: &Row| ratio(r, 1),
         )
-        .column("sigma1", "m/s (rear skid velocity)", |r: &Row| r.1.sigma[0])
+        .column("sigma1", "m/s (rear skid velocity)", |r: &Row| {
+            r.contact.sigma[0]
+        })
         .column("sigma2", "m/s (front skid velocity)", |r: &Row| {
-            r.1.sigma[1]
+            r.contact.sigma[1]
         });
-    let rows: Vec<Row> = recs.iter().copied().zip(evals.iter().copied()).collect();
-    let lookup = |r: &Record| {
-        recs.iter()
-            .position(|x| x.t == r.t)
-            .map(|i| evals[i])
-            .unwrap()
-    };
     let title = |what: &str| {
         format!(
             "{what}, omega = {omega} rad/s{}",
@@ -118,37 +108,31 @@ fn time_plot(
     let mut labelled = [false; 4];
     let mut a = Panel::new(title("(a) forward speed v1"), "t [s]", "v1 [m/s]");
     a.series = by_state(
-        &recs,
-        |r| lookup(r).terms_forward_speed,
+        &rows,
+        |r| r.contact.terms_forward_speed,
         PALETTE[0],
         "v1",
         &mut labelled,
     );
     let mut b = Panel::new(title("(b) orientation theta"), "t [s]", "theta [rad]");
-    b.series = by_state(&recs, |r| r.y[2], PALETTE[1], "theta", &mut [true; 4]);
+    b.series = by_state(
+        &rows,
+        |r| r.record.y[2],
+        PALETTE[1],
+        "theta",
+        &mut [true; 4],
+    );
     let mut c = Panel::new(
         title("(c) friction use lambda_i / (mu N_i)"),
         "t [s]",
         "lambda_i / (mu N_i)",
     );
     let mut l = [false; 4];
-    c.series = by_state(
-        &recs,
-        |r| {
-            let e = lookup(r);
-            e.acc.lambda[0] / (mu * e.normals[0])
-        },
-        PALETTE[2],
-        "rear",
-        &mut l,
-    );
+    c.series = by_state(&rows, |r| ratio(r, 0), PALETTE[2], "rear", &mut l);
     let mut l = [false; 4];
     c.series.extend(by_state(
-        &recs,
-        |r| {
-            let e = lookup(r);
-            e.acc.lambda[1] / (mu * e.normals[1])
-        },
+        &rows,
+        |r| ratio(r, 1),
         PALETTE[3],
         "front",
         &mut l,
@@ -160,16 +144,16 @@ fn time_plot(
     );
     let mut l = [false; 4];
     d.series = by_state(
-        &recs,
-        |r| lookup(r).sigma[0],
+        &rows,
+        |r| r.contact.sigma[0],
         PALETTE[2],
         "sigma1 (rear)",
         &mut l,
     );
     let mut l = [false; 4];
     d.series.extend(by_state(
-        &recs,
-        |r| lookup(r).sigma[1],
+        &rows,
+        |r| r.contact.sigma[1],
         PALETTE[3],
         "sigma2 (front)",
         &mut l,
@@ -178,18 +162,14 @@ fn time_plot(
         &format!("{stem}.csv"),
         &table,
         &rows,
-        crate::output::inputs::run_inputs(
-            &model.vehicle,
-            Some(&model.friction),
-            Some(periodic::TOLERANCES),
-        ),
+        crate::output::inputs::run_inputs(&vehicle, Some(&friction), Some(TOLERANCES)),
     )?;
-    let f = &model.friction;
+    let f = &friction;
     let subtitle = format!(
         "Section 5's robot: {}; {}; mu = {}, d = {} m, g = {} m/s^2, normal forces: {}",
-        super::vehicle_line(&model.vehicle.p, &[]),
+        super::vehicle_line(&vehicle.p, &[]),
         super::input_line(
-            &crate::output::text::phi0_label(model.vehicle.steering.phi0),
+            &crate::output::text::phi0_label(vehicle.steering.phi0),
             &crate::params::Input {
                 omega,
                 ..crate::params::Preset::RobotHybrid.input()
@@ -208,21 +188,23 @@ fn time_plot(
 
 /// Figure 6: omega = 2.5 rad/s from rest to the periodic motion.
 pub fn fig6(out: &mut Output, s5: &Section5Variant) -> anyhow::Result<()> {
-    let at = (FIG6_OMEGA, &s5.at_fig6, &s5.run_fig6);
+    let t_last = s5.run_fig6.period_states.last().expect("a settled run").t;
+    let at = (FIG6_OMEGA, &s5.at_fig6, t_last, s5.contact_fig6.as_slice());
     time_plot(out, "fig6", s5, at, false)
 }
 
 /// Figure 7: omega = 6 rad/s, two steady periods.
 pub fn fig7(out: &mut Output, s5: &Section5Variant) -> anyhow::Result<()> {
-    let at = (FIG7_OMEGA, &s5.at_fig7, &s5.run_fig7);
+    let t_last = s5.run_fig7.period_states.last().expect("a settled run").t;
+    let at = (FIG7_OMEGA, &s5.at_fig7, t_last, s5.contact_fig7.as_slice());
     time_plot(out, "fig7", s5, at, true)
 }
 
 /// The four sweep panels: (a) the time in each skid state, (b) Delta theta, (c) S and v,
 /// (d) W/|S|, against omega; a frequency without a steady state is a gap in every curve and a
-/// cross on the axis; the optima of the practical range ([`sweep::optima`]) marked. `labels`
+/// cross on the axis; the optima of the practical range (`optima`, from the sweep's summary) marked. `labels`
 /// start the panels' titles.
-pub fn sweep_panels(rows: &[SweepRow], labels: [&str; 4]) -> [Panel; 4] {
+pub fn sweep_panels(rows: &[SweepRow], optima: &Optima, labels: [&str; 4]) -> [Panel; 4] {
     let failures: Vec<f64> = rows
         .iter()
         .filter(|r| r.problem().is_some())
@@ -325,7 +307,7 @@ pub fn sweep_panels(rows: &[SweepRow], labels: [&str; 4]) -> [Panel; 4] {
         PALETTE[0],
         Stroke::Solid,
     ));
-    let o = sweep::optima(&sweep::points(rows));
+    let o = optima;
     if let Some(m) = o.max_s {
         c.mark(
             m.omega,
@@ -371,16 +353,14 @@ pub fn fig8_fig9(
 ) -> anyhow::Result<()> {
     let [mut a, mut b, c, d] = sweep_panels(
         rows,
+        &summary.optima,
         ["Fig. 8 (a)", "Fig. 8 (b)", "Fig. 9 (a)", "Fig. 9 (b)"],
     );
     for p in [&mut a, &mut b] {
-        p.mark(
-            crate::scenarios::FIG6_OMEGA,
-            format!("omega = {} (Fig. 6)", crate::scenarios::FIG6_OMEGA),
-        );
+        p.mark(FIG6_OMEGA, format!("omega = {} (Fig. 6)", FIG6_OMEGA));
         p.mark_coloured(
-            crate::scenarios::FIG7_OMEGA,
-            format!("omega = {} (Fig. 7)", crate::scenarios::FIG7_OMEGA),
+            FIG7_OMEGA,
+            format!("omega = {} (Fig. 7)", FIG7_OMEGA),
             PALETTE[6],
         );
     }
@@ -392,12 +372,12 @@ pub fn fig8_fig9(
         ),
         rows,
     );
-    let model = section5_model(
+    let (vehicle, friction) = section5_vehicle(
         rows.first().map_or(f64::NAN, |r| r.omega),
         summary.normal_forces,
     );
     let omegas: Vec<f64> = rows.iter().map(|r| r.omega).collect();
-    let inputs = crate::output::inputs::sweep_inputs(&model.vehicle, &model.friction, &omegas);
+    let inputs = crate::output::inputs::sweep_inputs(&vehicle, &friction, &omegas);
     let table = crate::output::tables::sweep();
     out.table("fig8.csv", &table, rows, inputs.clone())?;
     out.figure("fig8", (1000, 1050), &subtitle, |area| {

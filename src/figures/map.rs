@@ -5,9 +5,9 @@
 use super::plot::{Legend, Swatch, axes, plot_rect};
 use super::render::{Area, PanelLayout};
 use super::style::{PALETTE, parameter_symbol, px};
-use crate::asymptotics::exact::{ExactMap, ExactMapKind};
-use crate::asymptotics::reversal::{MapSpec, ReversalMap};
+use crate::results::map::{ExactMap, ReversalMap};
 use crate::results::reversal_plane::EstimateCell;
+use crate::results::{ExactMapKind, MapSpec};
 use plotters::prelude::*;
 
 /// One map panel's SVG size, px.

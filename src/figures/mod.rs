@@ -8,13 +8,12 @@ pub mod plot;
 pub mod render;
 pub mod rolling;
 pub mod style;
-pub mod summary;
 pub mod vehicle;
 
-use crate::asymptotics::coefficients::Coefficients;
 use crate::csv::Table;
 use crate::params::{Input, Phi0, Physical, Preset};
 use crate::results::PaperResults;
+use crate::results::presets::{Coefficients, PresetCoefficients};
 use render::{Formats, Output};
 use std::path::Path;
 use style::significant;
@@ -57,7 +56,7 @@ pub fn write_all(
                 "errata.txt",
                 &crate::output::text::errata_text(&results.errata),
             )?;
-            preset_coefficients(&mut out)?;
+            preset_coefficients(&mut out, &results.presets)?;
             paper_figures::fig2(&mut out, &results.fig2)?;
             paper_figures::fig4(&mut out, &results.fig4)?;
             paper_figures::fig5a(&mut out, &results.fig5a)?;
@@ -80,7 +79,7 @@ pub fn write_all(
     out.files.extend(hybrid.files);
     out.figures.extend(hybrid.figures);
     progress("figures drawn");
-    let summary = summary::summary(&results, &out.figures);
+    let summary = crate::output::summary::summary(&results, &out.figures);
     out.json("summary.json", &summary)?;
     Ok(out)
 }
@@ -109,7 +108,7 @@ pub fn input_line(phi0: &str, input: &Input) -> String {
 /// the constraint forces, the run's inputs as subtitle.
 pub fn plot_run(
     path: &Path,
-    run: &crate::simulation::noskid::Run,
+    run: &crate::results::section2::Run,
     subtitle: &str,
 ) -> anyhow::Result<render::FigureLayout> {
     use plot::{PALETTE, Panel, Series};
@@ -145,22 +144,18 @@ pub fn plot_run(
 
 /// a2 ... v1_a4 of every preset with dimensional values, about both phi0, with the presets'
 /// SI values in the sidecar.
-fn preset_coefficients(out: &mut Output) -> anyhow::Result<()> {
-    use crate::asymptotics::reversal::{COEFFICIENT_UNIT, PARAMETER_UNIT};
+fn preset_coefficients(out: &mut Output, rows: &[PresetCoefficients]) -> anyhow::Result<()> {
     use crate::params::Nondimensional;
+    use crate::results::{COEFFICIENT_UNIT, PARAMETER_UNIT};
     const VELOCITY_UNIT: &str = "l1 omega (nondimensional velocity coefficient)";
-    const PRESETS: [Preset; 4] = [
-        Preset::Robot,
-        Preset::RobotHybrid,
-        Preset::PointMass,
-        Preset::Disc,
-    ];
-    type Row = (Preset, Phi0, Nondimensional, Coefficients);
+    type Row = PresetCoefficients;
     let mut table = Table::new()
-        .column("preset", "name", |r: &Row| r.0.name())
-        .column("phi0", "0 or pi (expansion point)", |r: &Row| r.1);
+        .column("preset", "name", |r: &Row| r.preset.name())
+        .column("phi0", "0 or pi (expansion point)", |r: &Row| r.phi0);
     for (i, name) in Nondimensional::NAMES.into_iter().enumerate() {
-        table.push(name, PARAMETER_UNIT, move |r: &Row| r.2.values()[i]);
+        table.push(name, PARAMETER_UNIT, move |r: &Row| {
+            r.parameters.values()[i]
+        });
     }
     type Coefficient = (&'static str, &'static str, fn(&Coefficients) -> f64);
     let coefficients: [Coefficient; 7] = [
@@ -173,23 +168,10 @@ fn preset_coefficients(out: &mut Output) -> anyhow::Result<()> {
         ("v1_a4", COEFFICIENT_UNIT, |c| c.v1_a4),
     ];
     for (name, unit, value) in coefficients {
-        table.push(name, unit, move |r: &Row| value(&r.3));
+        table.push(name, unit, move |r: &Row| value(&r.coefficients));
     }
-    let mut rows: Vec<Row> = vec![];
-    let mut vehicles = serde_json::Map::new();
-    for preset in PRESETS {
-        let physical = preset.physical().expect("these presets are dimensional");
-        vehicles.insert(preset.name().into(), serde_json::to_value(physical)?);
-        let p = physical.nondimensional();
-        for phi0 in [Phi0::Zero, Phi0::Pi] {
-            rows.push((preset, phi0, p, Coefficients::new(&p, phi0)));
-        }
-    }
-    let inputs = serde_json::json!({
-        "vehicles_si": vehicles,
-        "input": "phi = phi0 + eps sin t, from rest (the expansion's input)",
-    });
-    out.table("preset_coefficients.csv", &table, &rows, inputs)
+    let inputs = crate::output::inputs::preset_inputs(rows)?;
+    out.table("preset_coefficients.csv", &table, rows, inputs)
 }
 
 /// `meanacc --plot` and `reversal --plot` (SVG, PNG or PDF by the extension): the exact mean

@@ -120,7 +120,7 @@ fn write_tables(out: &mut Output, fig: &RollingFigure) -> anyhow::Result<()> {
         .physical()
         .expect("the robot is dimensional");
     let mut inputs = crate::output::inputs::run_inputs(
-        &crate::scenarios::section2_vehicle(robot, std::f64::consts::PI),
+        &crate::results::section2::section2_vehicle(robot, std::f64::consts::PI),
         None,
         Some(crate::results::section2::NO_SKID_TOLERANCES),
     );

@@ -237,3 +237,17 @@ pub fn curve_inputs(
         "series": "the Taylor coefficients of the exact mean acceleration (Cauchy integral), summed to each order",
     })
 }
+
+/// The presets' SI values, for the sidecar of their coefficients.
+pub fn preset_inputs(
+    rows: &[crate::results::presets::PresetCoefficients],
+) -> serde_json::Result<serde_json::Value> {
+    let mut vehicles = serde_json::Map::new();
+    for r in rows {
+        vehicles.insert(r.preset.name().into(), serde_json::to_value(r.physical)?);
+    }
+    Ok(serde_json::json!({
+        "vehicles_si": vehicles,
+        "input": "phi = phi0 + eps sin t, from rest (the expansion's input)",
+    }))
+}

@@ -8,6 +8,7 @@ pub mod files;
 pub mod inputs;
 pub mod latex;
 pub mod plan;
+pub mod summary;
 pub mod tables;
 pub mod text;
 

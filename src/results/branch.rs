@@ -26,6 +26,7 @@ use crate::simulation::hybrid::Friction;
 use crate::simulation::noskid::Vehicle;
 
 pub use crate::simulation::continuation::{Branch, BranchPoint, Parameter};
+pub use crate::simulation::floquet::body_frame::Verdict;
 pub use crate::simulation::floquet::shooting::SHOOTING_TOLERANCES;
 
 /// The vehicle and friction (the followed parameter's value replaced along the branch), the

@@ -10,25 +10,31 @@
 //! - [`branch`]: a branch of steady periodic motions followed in a parameter (`continue`).
 //! - [`determinants`]: eq (31)'s determinant and principal minors at one angle (`dets`).
 //! - [`map`]: maps of the coefficients' signs or the exact mean motion over two parameters (`map`).
+//! - [`presets`]: the closed-form coefficients of every dimensional preset.
 //! - [`periodic`]: the hybrid model's steady periodic motion and its stability (`periodic`).
 //! - [`run`]: one run from rest, no-skid or hybrid (`simulate`).
 //! - [`sweep`]: sweeps of the steady periodic motion over omega (and mu, eps, d) (`sweep`).
 //! - [`verification`]: the series against simulation and the exact formula (`verify`).
 //! - [`roller_racer`]: the agreement with Bizyaev, Borisov and Mamaev's published equations.
-//! - Section 5's sweeps and runs: [`crate::scenarios::Section5`] (the errata use them too).
+//! - [`section5`]: Section 5's sweeps, runs and branches ([`crate::scenarios::Section5`], the
+//!   errata use them too), named for the faces.
+//! - [`hybrid`]: the names of the hybrid model's skid states and per-sample contacts.
 //!
 //! [`PaperResults::compute`] runs all of them, Section 5 once.
 
 pub mod branch;
 pub mod determinants;
+pub mod hybrid;
 pub mod map;
 pub mod periodic;
+pub mod presets;
 pub mod reversal_plane;
 pub mod roller_racer;
 pub mod rolling;
 pub mod run;
 pub mod section2;
 pub mod section3;
+pub mod section5;
 pub mod series;
 pub mod sweep;
 pub mod verification;
@@ -37,7 +43,9 @@ pub mod verification;
 // Python module) needs only `params` and `results`.
 pub use crate::asymptotics::MEAN_ACCELERATION;
 pub use crate::asymptotics::exact::ExactMapKind;
-pub use crate::asymptotics::reversal::{Axis, MapSpec, Velocity, centre as cell_centre};
+pub use crate::asymptotics::reversal::{
+    Axis, COEFFICIENT_UNIT, MapSpec, PARAMETER_UNIT, Velocity, centre as cell_centre,
+};
 /// Every printed formula the derivation covers, checked (`twistcar errata`).
 pub use crate::crosscheck::errata::report as errata;
 pub use crate::scenarios::SECTION5_SWEEP;
@@ -63,6 +71,7 @@ pub struct PaperResults {
     pub rolling: rolling::RollingFigure,
     pub roller_racer: roller_racer::RollerRacerAgreement,
     pub fig5e: reversal_plane::Fig5e,
+    pub presets: Vec<presets::PresetCoefficients>,
 }
 
 impl PaperResults {
@@ -123,6 +132,7 @@ impl PaperResults {
             fig5e,
             rolling,
             roller_racer,
+            presets: presets::preset_coefficients(),
         })
     }
 }

@@ -22,10 +22,12 @@
 use crate::simulation::floquet::shooting::{self, OrbitOutcome};
 use crate::simulation::hybrid::{Friction, HybridModel};
 use crate::simulation::noskid::Vehicle;
-use crate::simulation::periodic::{self, PeriodicReport};
+use crate::simulation::periodic;
 use crate::simulation::starts::{Motions, steady_motions_and_rest};
 
-pub use crate::simulation::periodic::{MAX_PERIODS, PERIODIC_TOLERANCE, TOLERANCES};
+pub use crate::simulation::periodic::{
+    MAX_PERIODS, PERIODIC_TOLERANCE, PeriodicReport, TOLERANCES,
+};
 
 /// The vehicle, its friction contact and the number of seeded starts besides rest (0: the run
 /// from rest alone).

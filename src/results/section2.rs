@@ -1,9 +1,13 @@
 //! Section 2's no-skid runs from rest (Figures 2 and 4), phi = pi + 0.6 sin(t).
 
 use crate::params::{Physical, Preset};
-use crate::scenarios::{section2_figure4_vehicles, section2_vehicle};
+use crate::scenarios::section2_figure4_vehicles;
+
+pub use crate::scenarios::section2_vehicle;
 use crate::simulation::integrator::Tolerances;
-use crate::simulation::noskid::{self, Run};
+use crate::simulation::noskid;
+
+pub use crate::simulation::noskid::Run;
 use std::f64::consts::PI;
 
 /// Tolerances of Section 2's runs.

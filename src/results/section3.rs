@@ -4,12 +4,17 @@
 use crate::asymptotics::coefficients::Coefficients;
 use crate::asymptotics::exact;
 use crate::asymptotics::reversal::Velocity;
-use crate::crosscheck::mean_acceleration::{SIMULATED_PERIODS, numeric_mean_acceleration};
 use crate::params::{Nondimensional, Phi0, Preset};
-use crate::scenarios::{
+use crate::scenarios::{section3_text_vehicle, section3_vehicles};
+use crate::simulation::mean_motion::numeric_mean_acceleration;
+
+/// The Landshark of Figures 5b-5e: its parameters at (alpha, kappa), its phi0, its kappa and
+/// the three alphas of Figure 5c (the reversing one's index).
+pub use crate::scenarios::{
     LANDSHARK_ALPHAS, LANDSHARK_KAPPA, LANDSHARK_PHI0, LANDSHARK_REVERSING, landshark,
-    section3_text_vehicle, section3_vehicles,
 };
+/// Periods of the reduced ODE behind each simulated mean acceleration.
+pub use crate::simulation::mean_motion::SIMULATED_PERIODS;
 
 /// `n + 1` points `step * i`, i = 0..=n (exact multiples, the same in every result).
 pub fn grid(step: f64, from: usize, to: usize) -> Vec<f64> {

@@ -4,10 +4,10 @@
 use crate::asymptotics::coefficients::{Coefficients, series_sum};
 use crate::asymptotics::exact::{self, ExactError, SeriesCoefficients, SingularSource};
 use crate::asymptotics::reversal::Velocity;
-use crate::crosscheck::mean_acceleration::{
+use crate::params::{Nondimensional, Phi0, Physical};
+use crate::simulation::mean_motion::{
     SIMULATED_PERIODS, friction_scale, numeric_mean_acceleration,
 };
-use crate::params::{Nondimensional, Phi0, Physical};
 use std::collections::BTreeMap;
 
 /// The expansion point as a number and as people name it.

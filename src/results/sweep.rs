@@ -27,12 +27,18 @@
 use crate::simulation::hybrid::{Friction, HybridModel};
 use crate::simulation::noskid::Vehicle;
 use crate::simulation::periodic::TOLERANCES;
-use crate::simulation::sweep::{self, GridSummary, SweepSummary};
+use crate::simulation::sweep::{self, GridSummary};
 
 pub use crate::simulation::sweep::{
-    GRID_AXES, GRID_ORDER, GridAxis, SweepPoint, SweepRow, frequencies, frequencies_between,
-    frequency_count, grid_lines,
+    Change, GRID_AXES, GRID_ORDER, GridAxis, Optima, SweepPoint, SweepRow, SweepSummary,
+    frequencies, frequencies_between, frequency_count, grid_lines,
 };
+
+/// The optimal frequencies of `rows` inside the practical range (converged, S > 0, Delta theta
+/// below 360 deg): what a sweep's plot marks.
+pub fn optima(rows: &[SweepRow]) -> Optima {
+    crate::simulation::sweep::optima(&crate::simulation::sweep::points(rows))
+}
 
 /// A sweep: the vehicle (its omega replaced at each frequency) and friction, the frequencies,
 /// the ranged axes among mu, eps, d with every combination of their values (`lines`, in

@@ -7,6 +7,7 @@ pub mod floquet;
 pub mod hybrid;
 pub mod input;
 pub mod integrator;
+pub mod mean_motion;
 pub mod normal_forces;
 pub mod noskid;
 pub mod periodic;

@@ -37,8 +37,8 @@ fn every_module_of_lib_rs_is_a_stage_or_a_utility() {
 }
 
 /// The references not yet moved behind `results` (issue 33's remaining work: the bench leaves
-/// the product, the figures draw results only): the test fails on any other, and on a listed
-/// one that is gone, so the list only shrinks.
+/// the product): the test fails on any other, and on a listed one that is gone, so the list
+/// only shrinks.
 const FACE_REFERENCES_PENDING: &[&str] = &[
     "cli::commands::bench -> asymptotics::exact",
     "cli::commands::bench -> asymptotics::reversal",
@@ -49,34 +49,6 @@ const FACE_REFERENCES_PENDING: &[&str] = &[
     "cli::commands::bench -> simulation::normal_forces",
     "cli::commands::bench -> simulation::noskid",
     "cli::commands::bench -> simulation::periodic",
-    "figures -> asymptotics::coefficients",
-    "figures -> asymptotics::reversal",
-    "figures -> simulation::noskid",
-    "figures::continuation -> scenarios",
-    "figures::continuation -> simulation::continuation",
-    "figures::continuation -> simulation::floquet::body_frame",
-    "figures::continuation -> simulation::floquet::shooting",
-    "figures::hybrid_figures -> scenarios",
-    "figures::hybrid_figures -> simulation::hybrid",
-    "figures::hybrid_figures -> simulation::periodic",
-    "figures::hybrid_figures -> simulation::sweep",
-    "figures::map -> asymptotics::exact",
-    "figures::map -> asymptotics::reversal",
-    "figures::paper_figures -> scenarios",
-    "figures::paper_figures -> simulation::noskid",
-    "figures::paper_figures::fig5ab -> asymptotics::reversal",
-    "figures::paper_figures::fig5ab -> crosscheck::mean_acceleration",
-    "figures::paper_figures::fig5c -> asymptotics::reversal",
-    "figures::paper_figures::fig5c -> crosscheck::mean_acceleration",
-    "figures::paper_figures::fig5c -> scenarios",
-    "figures::paper_figures::fig5d -> asymptotics::reversal",
-    "figures::paper_figures::fig5e -> asymptotics::reversal",
-    "figures::rolling -> scenarios",
-    "figures::summary -> crosscheck::errata",
-    "figures::summary -> crosscheck::paper",
-    "figures::summary -> scenarios",
-    "figures::summary -> simulation::periodic",
-    "figures::summary -> simulation::sweep",
 ];
 
 /// The parent modules whose files and children's files still refer to each other (a parent's

@@ -107,7 +107,8 @@ pub fn run(o: SweepOptions) -> anyhow::Result<()> {
             &crate::output::text::input_without_omega(&o.request.vehicle.steering),
         );
         let subtitle = sweep_subtitle(&fixed.join("; "), &rows);
-        let panels = sweep_panels(&rows, ["(a)", "(b)", "(c)", "(d)"]);
+        let optima = crate::results::sweep::optima(&rows);
+        let panels = sweep_panels(&rows, &optima, ["(a)", "(b)", "(c)", "(d)"]);
         crate::figures::render::write_picture(path, (1000, 1900), &subtitle, |area| {
             crate::figures::plot::draw(area, 4, 1, &panels)
         })?;

@@ -2,13 +2,13 @@
 //! the signs of a2 and a4).
 
 use super::*;
-use crate::asymptotics::reversal::ReversalMap;
+use crate::results::map::ReversalMap;
 
 /// Figure 5a: the forward speed's leading mean-acceleration coefficient (eq 24's quantity,
 /// v1_a2) against beta1, with the simulated a_bar/eps^2 of v1 at Section 2's eps.
 pub fn fig5a(out: &mut Output, fig: &Fig5a) -> anyhow::Result<()> {
-    use crate::asymptotics::reversal::{COEFFICIENT_UNIT, PARAMETER_UNIT};
-    use crate::crosscheck::mean_acceleration::SIMULATED_PERIODS;
+    use crate::results::section3::SIMULATED_PERIODS;
+    use crate::results::{COEFFICIENT_UNIT, PARAMETER_UNIT};
     let mut panel = Panel::new(
         "(a) forward-speed mean acceleration / eps^2 against beta1",
         "beta1 = b1/l1",
@@ -98,7 +98,7 @@ pub(super) fn landshark_markers() -> Vec<(f64, f64, String)> {
 }
 
 /// The fixed parameters of a Landshark map.
-pub(super) fn landshark_subtitle(spec: &crate::asymptotics::reversal::MapSpec) -> String {
+pub(super) fn landshark_subtitle(spec: &crate::results::MapSpec) -> String {
     format!(
         "Landshark (eta1 = eta2 = 1, beta1 = beta2 = 0) about phi0 = {}; {} x {} cells",
         spec.phi0, spec.nx, spec.ny

@@ -1,14 +1,14 @@
 //! Figure 5c: the Landshark's mean acceleration against eps, exact, series and simulated.
 
 use super::*;
+use crate::results::section3::LANDSHARK_REVERSING;
 use crate::results::section3::{FIG5C_EPS_MAX, Fig5cPoint, Fig5cVehicle};
-use crate::scenarios::LANDSHARK_REVERSING;
 
 /// Figure 5c: mean acceleration of v against eps for the three Landshark vehicles of Fig 5b
 /// (exact, 4th-order series and simulation, eps0 of each marked), and the reversing one alone
 /// with the 6th-order series too, the series' eps0 and the exact sign change marked.
 pub fn fig5c(out: &mut Output, fig: &Fig5c) -> anyhow::Result<()> {
-    use crate::crosscheck::mean_acceleration::SIMULATED_PERIODS;
+    use crate::results::section3::SIMULATED_PERIODS;
     let mut panel = Panel::new(
         format!(
             "(c) Landshark mean acceleration of v against the amplitude (kappa = {LANDSHARK_KAPPA})"
@@ -124,11 +124,7 @@ pub fn fig5c(out: &mut Output, fig: &Fig5c) -> anyhow::Result<()> {
     const MEAN_ACCELERATION: &str = "l1 omega^2 (mean acceleration of v, nondimensional)";
     type Row = (f64, Fig5cPoint);
     let table = Table::new()
-        .column(
-            "alpha",
-            crate::asymptotics::reversal::PARAMETER_UNIT,
-            |r: &Row| r.0,
-        )
+        .column("alpha", crate::results::PARAMETER_UNIT, |r: &Row| r.0)
         .column("eps", "rad", |r: &Row| r.1.eps)
         .column("exact", MEAN_ACCELERATION, |r: &Row| r.1.exact)
         .column("series4", MEAN_ACCELERATION, |r: &Row| r.1.series4)

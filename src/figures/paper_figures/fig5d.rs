@@ -2,8 +2,8 @@
 //! the series' first roots.
 
 use super::*;
-use crate::asymptotics::reversal::{COEFFICIENT_UNIT, PARAMETER_UNIT};
 use crate::results::reversal_plane::{FIG5D_ORDERS, FIG5D_SCAN, Fig5dCell};
+use crate::results::{COEFFICIENT_UNIT, PARAMETER_UNIT};
 
 /// Figure 5d: the Landshark's true first reversal amplitude over (kappa, alpha) beside the
 /// errors of the 4th- and 6th-order estimates (the first positive root of the truncated series

@@ -68,11 +68,7 @@ pub fn fig5e(out: &mut Output, fig: &Fig5e) -> anyhow::Result<()> {
     const COEFFICIENT: &str = "l1 omega^2 (coefficient of eps^order, nondimensional)";
     type Row<'v> = (&'v Fig5eVehicle, (usize, f64, f64));
     let table = Table::new()
-        .column(
-            "alpha",
-            crate::asymptotics::reversal::PARAMETER_UNIT,
-            |r: &Row| r.0.alpha,
-        )
+        .column("alpha", crate::results::PARAMETER_UNIT, |r: &Row| r.0.alpha)
         .column("order", "1 (power of eps)", |r: &Row| r.1.0)
         .column("a", COEFFICIENT, |r: &Row| r.1.1)
         .column("error", COEFFICIENT, |r: &Row| r.1.2)

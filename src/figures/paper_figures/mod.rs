@@ -18,10 +18,10 @@ use super::{input_line, vehicle_line};
 use crate::csv::Table;
 use crate::params::{Physical, Preset};
 use crate::results::reversal_plane::{Fig5d, Fig5e};
+use crate::results::section2::Run;
 use crate::results::section2::{Fig2, Fig4, NO_SKID_TOLERANCES};
 use crate::results::section3::{Fig5a, Fig5c};
-use crate::scenarios::{LANDSHARK_ALPHAS, LANDSHARK_KAPPA, LANDSHARK_PHI0, landshark};
-use crate::simulation::noskid::Run;
+use crate::results::section3::{LANDSHARK_ALPHAS, LANDSHARK_KAPPA, LANDSHARK_PHI0, landshark};
 
 /// A figure of line panels in a grid and its data under the same stem: the table's rows
 /// `rows`, with `inputs` in the sidecar.
@@ -48,7 +48,7 @@ fn write_pair<'r, R: 'r>(
 /// The inputs of a no-skid run of Section 2 with vehicle `p` about `phi0`.
 fn no_skid_inputs(p: Physical, phi0: f64) -> serde_json::Value {
     crate::output::inputs::run_inputs(
-        &crate::scenarios::section2_vehicle(p, phi0),
+        &crate::results::section2::section2_vehicle(p, phi0),
         None,
         Some(NO_SKID_TOLERANCES),
     )

@@ -88,7 +88,7 @@ fn continuation(v: &Section5Variant) -> Value {
 }
 
 /// The summary of `results`, with the layouts of the figures drawn from them.
-pub fn summary(results: &PaperResults, figures: &[super::render::FigureLayout]) -> Value {
+pub fn summary(results: &PaperResults, figures: &[impl serde::Serialize]) -> Value {
     use crate::crosscheck::errata::Status;
     let (s5, errata) = (&results.section5, &results.errata);
     let count = |s: Status| errata.iter().filter(|e| e.status == s).count();
