@@ -167,8 +167,8 @@ fn time_plot(
     let f = &friction;
     let subtitle = format!(
         "Section 5's robot: {}; {}; mu = {}, d = {} m, g = {} m/s^2, normal forces: {}",
-        super::vehicle_line(&vehicle.p, &[]),
-        super::input_line(
+        super::captions::vehicle_line(&vehicle.p, &[]),
+        super::captions::input_line(
             &crate::output::text::phi0_label(vehicle.steering.phi0),
             &crate::params::Input {
                 omega,

@@ -1,5 +1,6 @@
 //! Figures and reports written by `twistcar figures`, each with machine-readable data beside it.
 
+pub mod captions;
 pub mod continuation;
 pub mod hybrid_figures;
 pub mod map;
@@ -11,12 +12,11 @@ pub mod style;
 pub mod vehicle;
 
 use crate::csv::Table;
-use crate::params::{Input, Phi0, Physical, Preset};
+use crate::params::{Phi0, Preset};
 use crate::results::PaperResults;
 use crate::results::presets::{Coefficients, PresetCoefficients};
 use render::{Formats, Output};
 use std::path::Path;
-use style::significant;
 
 /// Computes every result ([`PaperResults`]) and writes every figure and report of it;
 /// `progress` gets a line per finished item.
@@ -82,26 +82,6 @@ pub fn write_all(
     let summary = crate::output::summary::summary(&results, &out.figures);
     out.json("summary.json", &summary)?;
     Ok(out)
-}
-
-/// A vehicle's SI parameters for a subtitle, leaving out the `varied` ones.
-pub fn vehicle_line(p: &Physical, varied: &[&str]) -> String {
-    crate::output::text::vehicle_with(p, |v| significant(v, 4), varied)
-}
-
-/// A steering input for a subtitle: phi = phi0 + eps cos(omega t) (or sin).
-pub fn input_line(phi0: &str, input: &Input) -> String {
-    format!(
-        "phi = {}{} {}(omega t), omega = {} rad/s",
-        if phi0 == "0" {
-            String::new()
-        } else {
-            format!("{phi0} + ")
-        },
-        significant(input.eps, 4),
-        if input.cosine { "cos" } else { "sin" },
-        significant(input.omega, 4)
-    )
 }
 
 /// The time plot of `twistcar simulate --plot` (SVG or PNG by the extension): v1, theta, and

@@ -2,91 +2,21 @@
 //! plotted pixel (the emptiest inside spot, else beside the plot), ticks from [`Ticks`].
 
 mod legend;
+mod panel;
 
 pub use legend::{Legend, Swatch};
 use legend::{free_spot, legend_of};
+pub use panel::{Mark, Panel, Series};
 
 use super::render::{Area, PanelLayout, Rect};
 use super::style::{
-    AXIS_SIZE, BLACK, FONT, GREY, LEGEND_SIZE, LINE_WIDTH, Stroke, TICK_SIZE, TITLE_SIZE, Ticks,
-    UNIT, math, px,
+    AXIS_SIZE, BLACK, FONT, LINE_WIDTH, Stroke, TICK_SIZE, TITLE_SIZE, Ticks, UNIT, math, px,
 };
 use plotters::coord::ranged1d::{DefaultFormatting, KeyPointHint, Ranged};
 use plotters::coord::types::RangedCoordf64;
-use plotters::element::DashedPathElement;
 use plotters::prelude::*;
 
 pub use super::style::PALETTE;
-
-pub struct Series {
-    pub label: String,
-    pub points: Vec<(f64, f64)>,
-    pub color: RGBColor,
-    pub stroke: Stroke,
-}
-
-impl Series {
-    pub fn new(
-        label: impl Into<String>,
-        points: Vec<(f64, f64)>,
-        color: RGBColor,
-        stroke: Stroke,
-    ) -> Self {
-        Series {
-            label: label.into(),
-            points,
-            color,
-            stroke,
-        }
-    }
-}
-
-/// A vertical marker line (an optimum, eps0, a figure's frequency).
-pub struct Mark {
-    pub x: f64,
-    pub label: String,
-    pub color: RGBColor,
-}
-
-pub struct Panel {
-    pub title: String,
-    pub x_label: String,
-    pub y_label: String,
-    pub series: Vec<Series>,
-    pub marks: Vec<Mark>,
-    /// Abscissae with no value (a failed or unconverged run), marked by crosses on the x axis.
-    pub failures: Vec<f64>,
-}
-
-impl Panel {
-    pub fn new(
-        title: impl Into<String>,
-        x_label: impl Into<String>,
-        y_label: impl Into<String>,
-    ) -> Self {
-        Panel {
-            title: title.into(),
-            x_label: x_label.into(),
-            y_label: y_label.into(),
-            series: vec![],
-            marks: vec![],
-            failures: vec![],
-        }
-    }
-
-    /// A grey dashed marker line.
-    pub fn mark(&mut self, x: f64, label: impl Into<String>) {
-        self.mark_coloured(x, label, GREY);
-    }
-
-    pub fn mark_coloured(&mut self, x: f64, label: impl Into<String>, color: RGBColor) {
-        self.marks.push(Mark {
-            x,
-            label: label.into(),
-            color,
-        });
-    }
-}
 
 fn bounds(panel: &Panel) -> ((f64, f64), (f64, f64)) {
     let (mut x0, mut x1, mut y0, mut y1) = (

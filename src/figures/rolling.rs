@@ -80,8 +80,8 @@ pub fn fig_rolling(out: &mut Output, fig: &RollingFigure) -> anyhow::Result<()> 
         (1000, 900),
         &format!(
             "Section 2's robot with rolling resistance (k1 = k2, no half-track): {}; {}",
-            super::vehicle_line(&robot, &[]),
-            super::input_line("pi", &crate::params::Preset::Robot.input())
+            super::captions::vehicle_line(&robot, &[]),
+            super::captions::input_line("pi", &crate::params::Preset::Robot.input())
         ),
         |area| draw(area, 2, 1, &[a, b]),
     )

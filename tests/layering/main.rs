@@ -51,16 +51,6 @@ const FACE_REFERENCES_PENDING: &[&str] = &[
     "cli::commands::bench -> simulation::periodic",
 ];
 
-/// The parent modules whose files and children's files still refer to each other (a parent's
-/// helpers used by its children while it uses theirs; issue 33's remaining work: the shared
-/// items move to a sibling file, as `cli::commands::terminal` did). Same ratchet as above.
-const CYCLES_PENDING: &[&str] = &[
-    "figures, figures::hybrid_figures, figures::paper_figures, figures::paper_figures::fig5c, figures::paper_figures::fig5d, figures::paper_figures::fig5e, figures::rolling",
-    "figures::plot, figures::plot::legend",
-    "simulation::continuation, simulation::continuation::corrector, simulation::continuation::locate",
-    "simulation::hybrid, simulation::hybrid::contact, simulation::hybrid::model, simulation::hybrid::modes, simulation::hybrid::tracker",
-];
-
 /// The entries of `found` not in `pending`, and those of `pending` not found.
 fn against_pending(found: &[String], pending: &[&str]) -> (Vec<String>, Vec<String>) {
     let new = found
@@ -96,11 +86,10 @@ fn no_file_refers_to_itself_through_others() {
         .chain(sibling_cycles(&krate))
         .map(|c| c.join(", "))
         .collect();
-    let (new, gone) = against_pending(&found, CYCLES_PENDING);
     assert!(
-        new.is_empty() && gone.is_empty(),
-        "files or sibling modules that refer to each other:\n{}\nlisted as pending but gone (remove them): {gone:?}",
-        new.join("\n")
+        found.is_empty(),
+        "files or sibling modules that refer to each other:\n{}",
+        found.join("\n")
     );
 }
 

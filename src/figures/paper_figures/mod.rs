@@ -11,10 +11,10 @@ pub use fig5c::*;
 pub use fig5d::*;
 pub use fig5e::*;
 
+use super::captions::{input_line, vehicle_line};
 use super::plot::{PALETTE, Panel, Series, draw};
 use super::render::Output;
 use super::style::Stroke;
-use super::{input_line, vehicle_line};
 use crate::csv::Table;
 use crate::params::{Physical, Preset};
 use crate::results::reversal_plane::{Fig5d, Fig5e};

@@ -1,7 +1,12 @@
 //! Legends: their entries, their layout in columns, and the inside spot where one covers no
 //! plotted pixel.
 
-use super::*;
+use super::panel::Panel;
+use crate::figures::render::{Area, Rect};
+use crate::figures::style::BLACK;
+use crate::figures::style::*;
+use plotters::element::DashedPathElement;
+use plotters::prelude::*;
 
 /// What a legend entry shows beside its label.
 #[derive(Clone, Copy, Debug)]

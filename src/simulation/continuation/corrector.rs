@@ -1,7 +1,7 @@
 //! The pseudo-arclength corrector and the tangent of a branch, in the scaled coordinates
 //! X = (zeta, p / p_scale) of [`super`].
 
-use super::scales;
+use super::cycles::scales;
 use crate::simulation::floquet::body_frame::{
     BodyState, PoincareImage, monodromy_of, poincare_map, scaled_section_basis,
 };

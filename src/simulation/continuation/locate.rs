@@ -1,7 +1,7 @@
 //! Detection and location of the bifurcations between two accepted points of a branch.
 
 use super::corrector::{BranchState, arclength_step};
-use super::{canonical_cycle, mode_cycle};
+use super::cycles::{canonical_cycle, mode_cycle};
 use crate::simulation::floquet::body_frame::PoincareImage;
 use crate::simulation::floquet::shooting::{
     FixedPoint, PeriodicOrbit, ShootingError, shoot, solve,

@@ -32,8 +32,8 @@
 //! the slip acceleration, has become visible. An axle still degenerate then touches its bound at
 //! second order and sticks.
 
-use super::Mode;
 use super::modes::Axle;
+use super::modes::Mode;
 use crate::simulation::dynamics::solve_on_axles;
 
 /// The solution of the contact problem at the axles in contact.

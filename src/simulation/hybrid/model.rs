@@ -2,8 +2,8 @@
 //! state (accelerations, skid velocities and their rates, axle normal forces, event functions),
 //! and the choice of the next skid state at an event.
 
-use super::HybridError;
 use super::contact::{Contact, classify, first_order_mode};
+use super::error::HybridError;
 use super::modes::{Axle, Mode};
 use crate::simulation::dynamics::{
     Accelerations, AxleRow, apply_rows, contact_space, solve_with, zero_slip_velocity,

@@ -4,9 +4,10 @@
 //! boundaries, audits the contact law at every step end, event and sample, and stops once the
 //! motion repeats.
 
-use super::HybridError;
+use super::audit::audit;
+use super::error::HybridError;
 use super::model::{Evaluation, HybridModel};
-use super::modes::{Axle, Mode, audit, mode_index};
+use super::modes::{Axle, Mode, mode_index};
 use crate::simulation::events::{Ends, Found, Open, first_event};
 use crate::simulation::integrator::{Observer, StepOutcome};
 use crate::simulation::state::{N, period_index, time_slack};
