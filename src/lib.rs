@@ -25,11 +25,14 @@
 //!    periodic orbit, a sweep, a branch, a map, a verification, the series and the figures'
 //!    numbers), each with an example; the types a request is built from are named here too.
 //! 8. [`output`]: the one output layer: CSV tables (header, rows and sidecar from one column
-//!    specification), whole-file writing, the inputs behind each output, the text reports.
+//!    specification), whole-file writing, the inputs behind each output, the text reports, the
+//!    README's summary.
 //! 9. [`figures`]: the paper's figures drawn from the results, with their data and
 //!    `figures/summary.json`.
 //! 10. [`cli`]: the `twistcar` command line (clap arguments -> typed options -> one module per
-//!     subcommand, `bench` among them).
+//!     subcommand, each a request to [`results`] and its result handed to [`output`]).
+//!
+//! The bench (`cargo bench --bench twistcar`) lives in `benches/`, outside the product.
 //!
 //! Below the stages, any of them may use two utilities that know nothing of the model:
 //! [`parallel`] (a map over all cores) and [`csv`] (CSV fields, rows and tables as text).

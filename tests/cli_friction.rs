@@ -1,4 +1,4 @@
-//! The friction commands (`simulate --model hybrid`, `periodic`, `sweep`) and `bench`.
+//! The friction commands (`simulate --model hybrid`, `periodic`, `sweep`).
 mod common;
 use common::cli::*;
 
@@ -312,53 +312,6 @@ fn sweep_summary_has_transitions_optima_and_failures() {
         );
         assert!(s["failed"].is_array());
     }
-    std::fs::remove_dir_all(&dir).unwrap();
-}
-
-/// A peer that reaches another final state gets no ratio: the bench stops with the states it
-/// compared (a stand-in "python" prints a peer report with the vehicle left at the origin). The
-/// peer scripts' folder is taken from `--peers`, or found above the current folder, never
-/// compiled in; a folder without them is refused, naming the flag.
-#[test]
-fn bench_refuses_a_ratio_against_a_peer_that_computes_another_motion() {
-    use std::os::unix::fs::PermissionsExt;
-    let dir = scratch_dir("fake-peer");
-    let fake = dir.join("python");
-    std::fs::write(
-        &fake,
-        "#!/bin/sh\necho '{\"seconds\": 1.0, \"final\": {\"x\": 0.0, \"y\": 0.0, \"theta\": 0.0}}'\n",
-    )
-    .unwrap();
-    std::fs::set_permissions(&fake, std::fs::Permissions::from_mode(0o755)).unwrap();
-    let peers = concat!(env!("CARGO_MANIFEST_DIR"), "/benches/peers");
-    let out = twistcar(&[
-        "bench",
-        "--peer-python",
-        fake.to_str().unwrap(),
-        "--peers",
-        peers,
-    ]);
-    let err = String::from_utf8_lossy(&out.stderr);
-    assert!(!out.status.success());
-    assert!(
-        err.contains("the SciPy peer ends at (x, y, theta) = [0.0, 0.0, 0.0]")
-            && err.contains("they do not compute the same motion"),
-        "{err}"
-    );
-    // the peer folder must hold the peer scripts
-    assert_refused(
-        &[
-            "bench",
-            "--peer-python",
-            fake.to_str().unwrap(),
-            "--peers",
-            dir.to_str().unwrap(),
-        ],
-        "--peers",
-    );
-    // no build machine's path is compiled into the help
-    let help = String::from_utf8_lossy(&twistcar(&["bench", "--help"]).stdout).to_string();
-    assert!(!help.contains(env!("CARGO_MANIFEST_DIR")), "{help}");
     std::fs::remove_dir_all(&dir).unwrap();
 }
 

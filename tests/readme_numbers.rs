@@ -1,6 +1,6 @@
 //! The README quotes only computed numbers: those of `figures/summary.json` (written by
 //! `twistcar figures`; `tests/figures.rs` checks it is what the current code computes) and of
-//! `benches/last_run.json` (written by `twistcar bench --json`, with the machine it ran on), and
+//! `benches/last_run.json` (written by `cargo bench --bench twistcar -- --json`, with the machine it ran on), and
 //! the first build's times of `benches/first_build.json` (written by `benches/first_build.sh`).
 use serde_json::Value;
 use std::path::Path;
@@ -303,7 +303,7 @@ fn first_build_sentences(b: &Value) -> Vec<String> {
 fn bench_sentences(b: &Value) -> Vec<String> {
     let m = &b["machine"];
     let mut out = vec![format!(
-        "`twistcar bench --peer-python PATH` on a {}, {} cores (one run; each time is the best of the runs shown, a peer runs as often as its Rust counterpart; `benches/last_run.json`):",
+        "`cargo bench --bench twistcar -- --peer-python PATH --json` on a {}, {} cores (one run; each time is the best of the runs shown, a peer runs as often as its Rust counterpart; `benches/last_run.json`):",
         m["cpu"].as_str().unwrap(),
         m["cores"]
     )];

@@ -1,4 +1,4 @@
-"""Peer for `twistcar bench`: Section 5's frequency sweep of the hybrid friction model, event-driven
+"""Peer for the bench (`cargo bench --bench twistcar`): Section 5's frequency sweep of the hybrid friction model, event-driven
 with SciPy's DOP853.
 
 Section 5's robot, phi = 0.6 cos(omega t), mu = 0.3, d = 0.1 m, g = 9.81 m/s^2, normal forces

@@ -1,4 +1,4 @@
-"""Peer for `twistcar bench`: the no-skid DAE of Section 2 with SciPy's DOP853.
+"""Peer for the bench (`cargo bench --bench twistcar`): the no-skid DAE of Section 2 with SciPy's DOP853.
 
 Section 2's robot (l1 = 0.36 m, l2 = 0.19 m, b1 = 0.206 m, b2 = l2/2, m1 = 2.3 kg, m2 = 0.23 kg,
 J_i = m_i l_i^2 / 12), steered by phi = pi + 0.6 sin(t), from rest, over 200 periods at

@@ -1,4 +1,4 @@
-"""The Twistcar's equations typed from the paper, for the SciPy peers of `twistcar bench`.
+"""The Twistcar's equations typed from the paper, for the SciPy peers of the bench (`cargo bench --bench twistcar`).
 
 Eqs (3) and (8) (with (phi' + theta')^2 in B1, B2), dimensional, q = (x, y, theta, phi) with
 (x, y) the centre of mass of link 1. Geometry: p1 = c1 - b1 e1, joint = c1 + h1 e1,

@@ -184,19 +184,6 @@ pub enum Command {
     /// (pseudo-arclength continuation from the motion reached from rest): Floquet multipliers
     /// along it, and its grazing bifurcations, folds and multiplier crossings located.
     Continue(ContinueArgs),
-    /// Time the hot paths in one run; with --peer-python, also the SciPy peers, as ratios.
-    Bench {
-        /// Print one JSON object instead of text.
-        #[arg(long)]
-        json: bool,
-        /// Python with SciPy: run the peer scripts beside the Rust code and print speed-ups.
-        #[arg(long)]
-        peer_python: Option<std::path::PathBuf>,
-        /// Folder of the peer scripts (default: benches/peers of the repository the current
-        /// folder is in).
-        #[arg(long)]
-        peers: Option<std::path::PathBuf>,
-    },
     /// Write every figure and report this version can make into a folder.
     Figures {
         /// Output folder.

@@ -36,45 +36,14 @@ fn every_module_of_lib_rs_is_a_stage_or_a_utility() {
     assert_eq!(declared, listed, "lib.rs's modules against its stage list");
 }
 
-/// The references not yet moved behind `results` (issue 33's remaining work: the bench leaves
-/// the product): the test fails on any other, and on a listed one that is gone, so the list
-/// only shrinks.
-const FACE_REFERENCES_PENDING: &[&str] = &[
-    "cli::commands::bench -> asymptotics::exact",
-    "cli::commands::bench -> asymptotics::reversal",
-    "cli::commands::bench -> crosscheck::verify",
-    "cli::commands::bench -> model",
-    "cli::commands::bench -> scenarios",
-    "cli::commands::bench -> simulation::dynamics",
-    "cli::commands::bench -> simulation::normal_forces",
-    "cli::commands::bench -> simulation::noskid",
-    "cli::commands::bench -> simulation::periodic",
-];
-
-/// The entries of `found` not in `pending`, and those of `pending` not found.
-fn against_pending(found: &[String], pending: &[&str]) -> (Vec<String>, Vec<String>) {
-    let new = found
-        .iter()
-        .filter(|w| !pending.contains(&w.as_str()))
-        .cloned()
-        .collect();
-    let gone = pending
-        .iter()
-        .filter(|p| !found.iter().any(|w| w == *p))
-        .map(|p| p.to_string())
-        .collect();
-    (new, gone)
-}
-
 #[test]
 fn each_stage_refers_only_to_earlier_stages_and_the_faces_to_params_results_output() {
     let (stages, utilities) = stage_order(&lib_rs());
     let wrong = violations(&Crate::read(), &stages, &utilities);
-    let (new, gone) = against_pending(&wrong, FACE_REFERENCES_PENDING);
     assert!(
-        new.is_empty() && gone.is_empty(),
-        "references against the layering:\n{}\nlisted as pending but gone (remove them): {gone:?}",
-        new.join("\n")
+        wrong.is_empty(),
+        "references against the layering:\n{}",
+        wrong.join("\n")
     );
 }
 

@@ -1,7 +1,6 @@
 //! One file per subcommand. Each takes its typed options from [`super::options`] and does the
 //! work, writing its files only after everything it reports was computed.
 
-mod bench;
 mod coeffs;
 mod continuation;
 mod curve;
@@ -40,10 +39,6 @@ pub enum Planned {
     Sweep(options::SweepOptions),
     Merge(options::MergeOptions),
     Continue(options::ContinueOptions),
-    Bench {
-        json: bool,
-        peers: Option<bench::Peers>,
-    },
     Figures {
         out: std::path::PathBuf,
         formats: crate::figures::render::Formats,
@@ -52,14 +47,10 @@ pub enum Planned {
 
 /// Plans the command, refuses colliding paths (nothing computed or written), then runs it.
 /// Every command's files appear together when it ends, or none do
-/// ([`crate::output::files::all_or_none`]); the bench, which writes and removes a scratch folder
-/// of figures, writes through.
+/// ([`crate::output::files::all_or_none`]).
 pub fn run(cli: Cli, argv: &[String]) -> anyhow::Result<()> {
     let planned = plan(cli, argv)?;
     planned.files().check()?;
-    if matches!(planned, Planned::Bench { .. }) {
-        return planned.run();
-    }
     crate::output::files::all_or_none(|| planned.run())
 }
 
@@ -148,20 +139,6 @@ pub fn plan(cli: Cli, argv: &[String]) -> anyhow::Result<Planned> {
             missing,
         )?),
         Command::Continue(args) => Planned::Continue((&args).try_into()?),
-        Command::Bench {
-            json,
-            peer_python,
-            peers,
-        } => {
-            let peers = match peer_python {
-                Some(python) => Some(bench::Peers {
-                    python,
-                    dir: options::peer_folder(peers.as_deref())?,
-                }),
-                None => None,
-            };
-            Planned::Bench { json, peers }
-        }
         Command::Figures { out, format } => Planned::Figures {
             out: options::figures_folder(&out)?,
             formats: crate::figures::render::Formats {
@@ -174,8 +151,8 @@ pub fn plan(cli: Cli, argv: &[String]) -> anyhow::Result<Planned> {
 }
 
 impl Planned {
-    /// Every file the command will write or read. `figures` writes fixed names into its folder
-    /// and the bench a scratch folder of its own: neither takes a file path.
+    /// Every file the command will write or read. `figures` writes fixed names into its folder:
+    /// it takes no file path.
     pub fn files(&self) -> crate::output::plan::FilePlan {
         use crate::output::plan::FilePlan;
         match self {
@@ -192,7 +169,6 @@ impl Planned {
             | Planned::Errata { .. }
             | Planned::Verify(_)
             | Planned::Periodic(_)
-            | Planned::Bench { .. }
             | Planned::Figures { .. } => FilePlan::new(),
         }
     }
@@ -212,7 +188,6 @@ impl Planned {
             Planned::Sweep(o) => sweep::run(o),
             Planned::Merge(o) => merge::run(o),
             Planned::Continue(o) => continuation::run(o),
-            Planned::Bench { json, peers } => bench::run(json, peers),
             Planned::Figures { out, formats } => figures::run(&out, formats),
         }
     }

@@ -1,4 +1,4 @@
-//! The options of map, figures and bench: planes, output folders, the peer scripts.
+//! The options of map and figures: planes and output folders.
 
 use super::*;
 
@@ -186,39 +186,4 @@ pub fn figures_folder(out: &Path) -> Result<PathBuf> {
         ));
     }
     Ok(out.to_path_buf())
-}
-
-/// The file every peer folder holds (the model the peer scripts share).
-const PEER_MARKER: &str = "twistcar_model.py";
-
-/// `twistcar bench --peer-python`: the folder of the SciPy peer scripts, found at run time:
-/// `--peers` if given, else `benches/peers` of the repository that holds the current folder
-/// (searched upwards), else an error saying how to name it.
-pub fn peer_folder(explicit: Option<&Path>) -> Result<PathBuf> {
-    if let Some(dir) = explicit {
-        if !dir.join(PEER_MARKER).is_file() {
-            return Err(invalid(
-                "peers",
-                format!(
-                    "{} holds no {PEER_MARKER}: not the peer scripts' folder",
-                    dir.display()
-                ),
-            ));
-        }
-        return Ok(dir.to_path_buf());
-    }
-    let here = std::env::current_dir()
-        .map_err(|e| invalid("peers", format!("the current folder is unreadable ({e})")))?;
-    here.ancestors()
-        .map(|d| d.join("benches/peers"))
-        .find(|d| d.join(PEER_MARKER).is_file())
-        .ok_or_else(|| {
-            invalid(
-                "peers",
-                format!(
-                    "no benches/peers/{PEER_MARKER} in {} or a folder above it: run from the twistcar repository or pass --peers DIR",
-                    here.display()
-                ),
-            )
-        })
 }
