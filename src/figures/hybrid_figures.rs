@@ -3,8 +3,7 @@
 use super::plot::{PALETTE, Panel, Series, draw};
 use super::render::Output;
 use super::style::{Stroke, significant};
-use crate::csv::Table;
-use crate::results::hybrid::{ContactSample, MODE_NAMES, mode_index};
+use crate::results::hybrid::{ContactSample, mode_index};
 use crate::results::periodic::{PeriodicReport, TOLERANCES};
 use crate::results::section5::{FIG6_OMEGA, FIG7_OMEGA, Section5Variant, section5_vehicle};
 use crate::results::sweep::{Optima, SweepRow, SweepSummary};
@@ -75,30 +74,7 @@ fn time_plot(
     let mu = friction.mu;
     let ratio =
         move |c: &ContactSample, k: usize| c.contact.acc.lambda[k] / (mu * c.contact.normals[k]);
-    type Row = ContactSample;
-    let table = Table::new()
-        .column("t", "s", |r: &Row| r.record.t)
-        .column("mode", "skid state", |r: &Row| {
-            MODE_NAMES[mode_index(r.record.mode)]
-        })
-        .column("v1", "m/s", |r: &Row| r.contact.terms_forward_speed)
-        .column("theta", "rad", |r: &Row| r.record.y[2])
-        .column(
-            "lambda1_over_muN1",
-            "1 (rear friction force / (mu N1))",
-            move |r: &Row| ratio(r, 0),
-        )
-        .column(
-            "lambda2_over_muN2",
-            "1 (front friction force / (mu N2))",
-            move |r: &Row| ratio(r, 1),
-        )
-        .column("sigma1", "m/s (rear skid velocity)", |r: &Row| {
-            r.contact.sigma[0]
-        })
-        .column("sigma2", "m/s (front skid velocity)", |r: &Row| {
-            r.contact.sigma[1]
-        });
+    let table = crate::output::tables::figures::section5_time_plot(mu);
     let title = |what: &str| {
         format!(
             "{what}, omega = {omega} rad/s{}",

@@ -11,10 +11,9 @@ pub mod rolling;
 pub mod style;
 pub mod vehicle;
 
-use crate::csv::Table;
 use crate::params::{Phi0, Preset};
 use crate::results::PaperResults;
-use crate::results::presets::{Coefficients, PresetCoefficients};
+use crate::results::presets::PresetCoefficients;
 use render::{Formats, Output};
 use std::path::Path;
 
@@ -125,31 +124,7 @@ pub fn plot_run(
 /// a2 ... v1_a4 of every preset with dimensional values, about both phi0, with the presets'
 /// SI values in the sidecar.
 fn preset_coefficients(out: &mut Output, rows: &[PresetCoefficients]) -> anyhow::Result<()> {
-    use crate::params::Nondimensional;
-    use crate::results::{COEFFICIENT_UNIT, PARAMETER_UNIT};
-    const VELOCITY_UNIT: &str = "l1 omega (nondimensional velocity coefficient)";
-    type Row = PresetCoefficients;
-    let mut table = Table::new()
-        .column("preset", "name", |r: &Row| r.preset.name())
-        .column("phi0", "0 or pi (expansion point)", |r: &Row| r.phi0);
-    for (i, name) in Nondimensional::NAMES.into_iter().enumerate() {
-        table.push(name, PARAMETER_UNIT, move |r: &Row| {
-            r.parameters.values()[i]
-        });
-    }
-    type Coefficient = (&'static str, &'static str, fn(&Coefficients) -> f64);
-    let coefficients: [Coefficient; 7] = [
-        ("a2", COEFFICIENT_UNIT, |c| c.a2),
-        ("b2", VELOCITY_UNIT, |c| c.b2),
-        ("a4", COEFFICIENT_UNIT, |c| c.a4),
-        ("b4", VELOCITY_UNIT, |c| c.b4),
-        ("d4", VELOCITY_UNIT, |c| c.d4),
-        ("v1_a2", COEFFICIENT_UNIT, |c| c.v1_a2),
-        ("v1_a4", COEFFICIENT_UNIT, |c| c.v1_a4),
-    ];
-    for (name, unit, value) in coefficients {
-        table.push(name, unit, move |r: &Row| value(&r.coefficients));
-    }
+    let table = crate::output::tables::figures::preset_coefficients();
     let inputs = crate::output::inputs::preset_inputs(rows)?;
     out.table("preset_coefficients.csv", &table, rows, inputs)
 }

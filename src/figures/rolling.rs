@@ -4,7 +4,6 @@
 use super::plot::{PALETTE, Panel, Series, draw};
 use super::render::Output;
 use super::style::Stroke;
-use crate::csv::Table;
 use crate::results::rolling::RollingFigure;
 
 pub fn fig_rolling(out: &mut Output, fig: &RollingFigure) -> anyhow::Result<()> {
@@ -99,40 +98,11 @@ fn write_tables(out: &mut Output, fig: &RollingFigure) -> anyhow::Result<()> {
                 .map(move |(eps, v, s)| (l.k, *eps, v.as_ref().ok().copied(), *s))
         })
         .collect();
-    let table = Table::new()
-        .column(
-            "k",
-            "N s/m (k1 = k2)",
-            |r: &(f64, f64, Option<f64>, f64)| r.0,
-        )
-        .column("eps", "rad", |r: &(f64, f64, Option<f64>, f64)| r.1)
-        .column(
-            "steady_mean_v1",
-            "m/s (exact; empty where the quadrature failed)",
-            |r: &(f64, f64, Option<f64>, f64)| r.2,
-        )
-        .column(
-            "series_mean_v1",
-            "m/s (V2 eps^2)",
-            |r: &(f64, f64, Option<f64>, f64)| r.3,
-        );
-    let robot = crate::params::Preset::Robot
-        .physical()
-        .expect("the robot is dimensional");
-    let mut inputs = crate::output::inputs::run_inputs(
-        &crate::results::section2::section2_vehicle(robot, std::f64::consts::PI),
-        None,
-        Some(crate::results::section2::NO_SKID_TOLERANCES),
-    );
-    inputs["rolling_levels_k"] = serde_json::json!(crate::results::rolling::FIGURE_LEVELS);
+    let table = crate::output::tables::figures::rolling_speeds();
+    let inputs = crate::output::inputs::figures::rolling();
     out.table("fig_rolling.csv", &table, &rows, inputs.clone())?;
     let n = fig.levels[0].run.samples.len();
-    let mut runs = Table::new().column("t", "s", move |&i: &usize| fig.levels[0].run.samples[i].t);
-    for l in &fig.levels {
-        runs.push(format!("v1_k{}", l.k), "m/s", move |&i: &usize| {
-            l.run.samples[i].v1
-        });
-    }
+    let runs = crate::output::tables::figures::rolling_runs(fig);
     out.table(
         "fig_rolling_runs.csv",
         &runs,

@@ -56,14 +56,13 @@ pub fn vehicle_drawing(out: &mut Output, p: &Physical, half_track: f64) -> anyho
     let drawn = points(p, DRAWN_THETA, DRAWN_PHI);
     out.json(
         "vehicle.json",
-        &serde_json::json!({
-            "vehicle": p,
-            "half_track_d": half_track,
-            "theta": DRAWN_THETA,
-            "phi": DRAWN_PHI,
-            "points_m": drawn,
-            "conventions": CONVENTIONS,
-        }),
+        &crate::output::inputs::figures::vehicle_drawing(
+            p,
+            half_track,
+            (DRAWN_THETA, DRAWN_PHI),
+            &drawn,
+            &CONVENTIONS,
+        ),
     )?;
     out.figure(
         "vehicle",

@@ -95,7 +95,23 @@ pub struct RollingLevel {
 /// The rolling figure: Section 2's robot with three levels of rolling resistance.
 pub struct RollingFigure {
     pub levels: Vec<RollingLevel>,
-    pub summary: serde_json::Value,
+    pub summary: Vec<RollingSummary>,
+}
+
+/// What the README quotes of one resistance level.
+#[derive(Clone, Copy, Debug, serde::Serialize)]
+pub struct RollingSummary {
+    pub k: f64,
+    /// The exact steady `<v1>` and its order-eps^2 series (m/s).
+    pub mean_v1: f64,
+    pub series_mean_v1: Option<f64>,
+    pub multiplier: f64,
+    pub settle_time_s: f64,
+    /// The run's mean v1 over its last whole period, and its difference from the exact one.
+    pub run_last_period_mean_v1: f64,
+    pub run_minus_exact: f64,
+    /// Amplitudes of the speed curve whose quadrature failed.
+    pub failed_amplitudes: usize,
 }
 
 impl RollingFigure {
@@ -146,28 +162,26 @@ impl RollingFigure {
                 speeds,
             });
         }
-        let summary = serde_json::Value::Array(
-            levels
-                .iter()
-                .map(|l| {
-                    // the run's last whole period against the exact steady motion
-                    let run_mean = l
-                        .run
-                        .last_period_mean_v1(l.period)
-                        .expect("the rolling figure's runs span several periods");
-                    serde_json::json!({
-                        "k": l.k,
-                        "mean_v1": l.steady.mean_v1_si,
-                        "series_mean_v1": l.steady.series.map(|s| s.mean_v1_si),
-                        "multiplier": l.steady.motion.multiplier,
-                        "settle_time_s": l.steady.settle_time_s,
-                        "run_last_period_mean_v1": run_mean,
-                        "run_minus_exact": run_mean - l.steady.mean_v1_si,
-                        "failed_amplitudes": l.speeds.iter().filter(|s| s.1.is_err()).count(),
-                    })
-                })
-                .collect(),
-        );
+        let summary = levels
+            .iter()
+            .map(|l| {
+                // the run's last whole period against the exact steady motion
+                let run_mean = l
+                    .run
+                    .last_period_mean_v1(l.period)
+                    .expect("the rolling figure's runs span several periods");
+                RollingSummary {
+                    k: l.k,
+                    mean_v1: l.steady.mean_v1_si,
+                    series_mean_v1: l.steady.series.map(|s| s.mean_v1_si),
+                    multiplier: l.steady.motion.multiplier,
+                    settle_time_s: l.steady.settle_time_s,
+                    run_last_period_mean_v1: run_mean,
+                    run_minus_exact: run_mean - l.steady.mean_v1_si,
+                    failed_amplitudes: l.speeds.iter().filter(|s| s.1.is_err()).count(),
+                }
+            })
+            .collect();
         Ok(RollingFigure { levels, summary })
     }
 }

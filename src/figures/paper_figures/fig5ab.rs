@@ -8,7 +8,6 @@ use crate::results::map::ReversalMap;
 /// v1_a2) against beta1, with the simulated a_bar/eps^2 of v1 at Section 2's eps.
 pub fn fig5a(out: &mut Output, fig: &Fig5a) -> anyhow::Result<()> {
     use crate::results::section3::SIMULATED_PERIODS;
-    use crate::results::{COEFFICIENT_UNIT, PARAMETER_UNIT};
     let mut panel = Panel::new(
         "(a) forward-speed mean acceleration / eps^2 against beta1",
         "beta1 = b1/l1",
@@ -40,42 +39,14 @@ pub fn fig5a(out: &mut Output, fig: &Fig5a) -> anyhow::Result<()> {
             Stroke::Dashed,
         ));
     }
-    let cases: Vec<serde_json::Value> = fig
-        .cases
-        .iter()
-        .enumerate()
-        .map(|(k, c)| serde_json::json!({"case": k + 1, "label": c.label, "parameters": c.parameters}))
-        .collect();
-    let inputs = serde_json::json!({
-        "phi0": std::f64::consts::PI,
-        "phi0_label": "pi",
-        "cases": cases,
-        "beta1": "0, 0.01, ..., 1 (each case's beta1 replaced)",
-        "simulated": {"eps": eps, "periods": SIMULATED_PERIODS, "beta1": "0, 0.05, ..., 1", "method": "reduced ODE v' = F"},
-    });
+    let inputs = crate::output::inputs::figures::fig5a(fig);
     // the simulated points: (case, index of the beta1)
     let simulated: Vec<(usize, usize)> = (0..fig.cases.len())
         .flat_map(|k| (0..fig.simulated_betas.len()).map(move |i| (k, i)))
         .collect();
-    let table = Table::new()
-        .column("case", "1 (row of `cases`)", |r: &(usize, usize)| r.0 + 1)
-        .column("beta1", PARAMETER_UNIT, |r: &(usize, usize)| {
-            fig.simulated_betas[r.1]
-        })
-        .column(
-            format!("abar_v1_over_eps2_eps{eps}"),
-            "l1 omega^2 (simulated mean acceleration of v1 / eps^2)",
-            |r: &(usize, usize)| fig.cases[r.0].simulated[r.1],
-        );
+    let table = crate::output::tables::figures::fig5a_simulated(fig);
     out.table("fig5a_numeric.csv", &table, &simulated, inputs.clone())?;
-    let mut curves = Table::new().column("beta1", PARAMETER_UNIT, |&i: &usize| fig.betas[i]);
-    for (k, case) in fig.cases.iter().enumerate() {
-        curves.push(
-            format!("v1_a2_case{}", k + 1),
-            COEFFICIENT_UNIT,
-            move |&i: &usize| case.v1_a2[i],
-        );
-    }
+    let curves = crate::output::tables::figures::fig5a_curves(fig);
     write_pair(
         out,
         "fig5a",

@@ -107,30 +107,9 @@ pub fn fig5c(out: &mut Output, fig: &Fig5c) -> anyhow::Result<()> {
     if let Some(e) = summary.exact_reversal_eps {
         zoom.mark_coloured(e, format!("exact: sign change at eps = {e:.4}"), PALETTE[6]);
     }
-    let inputs = serde_json::json!({
-        "vehicles": fig.vehicles
-            .iter()
-            .map(|v| serde_json::json!({"alpha": v.alpha, "kappa": v.kappa, "parameters": landshark(v.alpha, v.kappa)}))
-            .collect::<Vec<_>>(),
-        "phi0": LANDSHARK_PHI0.radians(),
-        "phi0_label": LANDSHARK_PHI0.to_string(),
-        "method": {
-            "exact": "asymptotics::exact",
-            "series4": "a2 eps^2 + a4 eps^4 (closed forms)",
-            "series6": "the series to eps^6 (closed forms)",
-            "numeric": format!("reduced ODE over {SIMULATED_PERIODS} periods"),
-        },
-    });
-    const MEAN_ACCELERATION: &str = "l1 omega^2 (mean acceleration of v, nondimensional)";
-    type Row = (f64, Fig5cPoint);
-    let table = Table::new()
-        .column("alpha", crate::results::PARAMETER_UNIT, |r: &Row| r.0)
-        .column("eps", "rad", |r: &Row| r.1.eps)
-        .column("exact", MEAN_ACCELERATION, |r: &Row| r.1.exact)
-        .column("series4", MEAN_ACCELERATION, |r: &Row| r.1.series4)
-        .column("series6", MEAN_ACCELERATION, |r: &Row| r.1.series6)
-        .column("numeric", MEAN_ACCELERATION, |r: &Row| r.1.simulated);
-    let rows: Vec<Row> = fig
+    let inputs = crate::output::inputs::figures::fig5c(fig);
+    let table = crate::output::tables::figures::fig5c();
+    let rows: Vec<(f64, Fig5cPoint)> = fig
         .vehicles
         .iter()
         .flat_map(|v| v.simulated.iter().map(|p| (v.alpha, *p)))

@@ -1,7 +1,7 @@
 //! Figure 5e: the Landshark vehicles' series coefficients against the order.
 
 use super::*;
-use crate::results::reversal_plane::{FIG5E_ORDER, Fig5eVehicle, reliable};
+use crate::results::reversal_plane::reliable;
 
 /// Figure 5e: log10 |a_2k| of the exact mean acceleration against the order 2k for Figure 5c's
 /// three vehicles, beside the slope -2k log10 R of the radius of convergence R
@@ -57,28 +57,9 @@ pub fn fig5e(out: &mut Output, fig: &Fig5e) -> anyhow::Result<()> {
             Stroke::Dashed,
         ));
     }
-    let inputs = serde_json::json!({
-        "kappa": LANDSHARK_KAPPA,
-        "alphas": LANDSHARK_ALPHAS,
-        "phi0": LANDSHARK_PHI0.radians(),
-        "phi0_label": LANDSHARK_PHI0.to_string(),
-        "highest_order": FIG5E_ORDER,
-        "method": "Taylor coefficients of the exact mean acceleration of v by a Cauchy integral",
-    });
-    const COEFFICIENT: &str = "l1 omega^2 (coefficient of eps^order, nondimensional)";
-    type Row<'v> = (&'v Fig5eVehicle, (usize, f64, f64));
-    let table = Table::new()
-        .column("alpha", crate::results::PARAMETER_UNIT, |r: &Row| r.0.alpha)
-        .column("order", "1 (power of eps)", |r: &Row| r.1.0)
-        .column("a", COEFFICIENT, |r: &Row| r.1.1)
-        .column("error", COEFFICIENT, |r: &Row| r.1.2)
-        .column("reliable", "true/false (error <= |a|/10)", |r: &Row| {
-            reliable(&r.1)
-        })
-        .column("radius", "rad (radius of convergence in eps)", |r: &Row| {
-            r.0.radius
-        });
-    let rows: Vec<Row> = fig
+    let inputs = crate::output::inputs::figures::fig5e();
+    let table = crate::output::tables::figures::fig5e();
+    let rows: Vec<crate::output::tables::figures::Fig5eRow> = fig
         .vehicles
         .iter()
         .flat_map(|v| v.series.terms.iter().map(move |t| (v, *t)))

@@ -16,12 +16,12 @@ use super::plot::{PALETTE, Panel, Series, draw};
 use super::render::Output;
 use super::style::Stroke;
 use crate::csv::Table;
-use crate::params::{Physical, Preset};
+use crate::params::Preset;
 use crate::results::reversal_plane::{Fig5d, Fig5e};
 use crate::results::section2::Run;
-use crate::results::section2::{Fig2, Fig4, NO_SKID_TOLERANCES};
+use crate::results::section2::{Fig2, Fig4};
 use crate::results::section3::{Fig5a, Fig5c};
-use crate::results::section3::{LANDSHARK_ALPHAS, LANDSHARK_KAPPA, LANDSHARK_PHI0, landshark};
+use crate::results::section3::{LANDSHARK_ALPHAS, LANDSHARK_KAPPA, LANDSHARK_PHI0};
 
 /// A figure of line panels in a grid and its data under the same stem: the table's rows
 /// `rows`, with `inputs` in the sidecar.
@@ -43,27 +43,6 @@ fn write_pair<'r, R: 'r>(
     out.figure(stem, size, subtitle, |area| {
         draw(area, grid.0, grid.1, panels)
     })
-}
-
-/// The inputs of a no-skid run of Section 2 with vehicle `p` about `phi0`.
-fn no_skid_inputs(p: Physical, phi0: f64) -> serde_json::Value {
-    crate::output::inputs::run_inputs(
-        &crate::results::section2::section2_vehicle(p, phi0),
-        None,
-        Some(NO_SKID_TOLERANCES),
-    )
-}
-
-/// A time-series table over sample indices: t, then one column per (name, unit, values).
-fn time_series<'a>(
-    t: &'a [f64],
-    columns: Vec<(String, &'static str, Vec<f64>)>,
-) -> Table<'a, usize> {
-    let mut table = Table::new().column("t", "s", move |&i: &usize| t[i]);
-    for (name, unit, values) in columns {
-        table.push(name, unit, move |&i: &usize| values[i]);
-    }
-    table
 }
 
 fn times(run: &Run) -> Vec<f64> {
@@ -111,10 +90,9 @@ pub fn fig2(out: &mut Output, fig: &Fig2) -> anyhow::Result<()> {
         ));
     }
     let input = Preset::Robot.input();
-    let mut inputs = no_skid_inputs(base, std::f64::consts::PI);
-    inputs["varied"] = serde_json::json!({"b1": crate::results::section2::FIG2_B1, "unit": "m"});
+    let inputs = crate::output::inputs::figures::fig2(base);
     let t = times(&fig.runs[0].1);
-    let table = time_series(&t, columns);
+    let table = crate::output::tables::figures::time_series(&t, columns);
     write_pair(
         out,
         "fig2",
@@ -172,13 +150,9 @@ pub fn fig4(out: &mut Output, fig: &Fig4) -> anyhow::Result<()> {
         ));
     }
     let input = Preset::Robot.input();
-    let mut inputs = no_skid_inputs(cases[0].1, std::f64::consts::PI);
-    inputs["cases"] = cases
-        .iter()
-        .map(|(label, p)| serde_json::json!({"label": label, "vehicle_si": p}))
-        .collect();
+    let inputs = crate::output::inputs::figures::fig4(cases);
     let t = times(&runs[0]);
-    let table = time_series(&t, columns);
+    let table = crate::output::tables::figures::time_series(&t, columns);
     write_pair(
         out,
         "fig4",

@@ -195,19 +195,13 @@ pub struct GridSummary {
 impl serde::Serialize for GridSummary {
     fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
         use serde::ser::SerializeStruct;
-        let lines: Vec<serde_json::Value> = self
+        let lines: Vec<GridLine> = self
             .lines
             .iter()
-            .map(|(at, summary)| {
-                let mut line = serde_json::Map::new();
-                for (name, value) in self.axes.iter().zip(at) {
-                    line.insert(name.to_string(), (*value).into());
-                }
-                line.insert(
-                    "summary".into(),
-                    serde_json::to_value(summary).unwrap_or_default(),
-                );
-                line.into()
+            .map(|(at, summary)| GridLine {
+                axes: &self.axes,
+                at,
+                summary,
             })
             .collect();
         let mut o = s.serialize_struct("GridSummary", 3)?;
@@ -215,6 +209,33 @@ impl serde::Serialize for GridSummary {
         o.serialize_field("axes", &self.axes)?;
         o.serialize_field("lines", &lines)?;
         o.end()
+    }
+}
+
+/// One line of a grid summary: each ranged axis's value under its name (in name order), then
+/// the line's summary.
+struct GridLine<'a> {
+    axes: &'a [&'static str],
+    at: &'a [f64],
+    summary: &'a SweepSummary,
+}
+
+impl serde::Serialize for GridLine<'_> {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        use serde::ser::SerializeMap;
+        let mut named: Vec<(&str, f64)> = self
+            .axes
+            .iter()
+            .copied()
+            .zip(self.at.iter().copied())
+            .collect();
+        named.sort_by_key(|(name, _)| *name);
+        let mut m = s.serialize_map(Some(named.len() + 1))?;
+        for (name, value) in named {
+            m.serialize_entry(name, &value)?;
+        }
+        m.serialize_entry("summary", self.summary)?;
+        m.end()
     }
 }
 

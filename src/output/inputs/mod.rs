@@ -1,6 +1,8 @@
 //! The inputs behind each output, for JSON results and CSV sidecars: numbers exact, angles also
 //! named for people.
 
+pub mod figures;
+
 use crate::asymptotics::exact::ExactMapKind;
 use crate::asymptotics::reversal::MapSpec;
 

@@ -1,6 +1,8 @@
 //! The column specifications of every CSV the toolkit writes: each [`Table`] gives a file's
 //! header, its rows and its sidecar's units from one list, so they cannot drift apart.
 
+pub mod figures;
+
 use crate::asymptotics::exact::{ExactCell, ExactMapKind};
 use crate::asymptotics::reversal::{COEFFICIENT_UNIT, MapSpec, PARAMETER_UNIT};
 use crate::csv::{Table, quoted};
