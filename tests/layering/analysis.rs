@@ -13,7 +13,7 @@ pub struct Crate {
 
 impl Crate {
     /// `src/` of this package, the build step's `derivation` left out (it is not part of the
-    /// runtime crate) and `main.rs` (the binary).
+    /// runtime crate), `main.rs` (the binary) and test modules' files (`tests.rs`).
     pub fn read() -> Crate {
         fn walk(dir: &Path, prefix: &[String], out: &mut BTreeMap<Module, String>) {
             for entry in std::fs::read_dir(dir).unwrap() {
@@ -25,7 +25,10 @@ impl Crate {
                         p.push(name);
                         walk(&path, &p, out);
                     }
-                } else if path.extension().is_some_and(|e| e == "rs") && name != "main" {
+                } else if path.extension().is_some_and(|e| e == "rs")
+                    && name != "main"
+                    && name != "tests"
+                {
                     if name != "mod" && name != "lib" {
                         p.push(name);
                     }
@@ -145,9 +148,13 @@ pub fn without_tests(code: &str) -> String {
     let Some(start) = code.find("#[cfg(test)]") else {
         return code.to_string();
     };
-    let Some(open) = code[start..].find('{').map(|k| start + k) else {
+    let Some(open) = code[start..].find(['{', ';']).map(|k| start + k) else {
         return code.to_string();
     };
+    if code[open..].starts_with(';') {
+        // `#[cfg(test)] mod tests;`: the declaration of a test module's file (left out whole)
+        return format!("{}{}", &code[..start], without_tests(&code[open + 1..]));
+    }
     let mut depth = 0;
     for (k, ch) in code[open..].char_indices() {
         match ch {

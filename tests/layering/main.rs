@@ -98,6 +98,7 @@ fn a_planted_backward_reference_is_reported_however_it_is_written() {
         "#[cfg(test)]\nmod tests { }\nfn after() { crate::results::value(); }",
         "fn f() { super::super::results::value(); }",
         "fn f() { let r#type = 1; crate::results::value(); }",
+        "#[cfg(test)]\nmod tests;\nfn after() { crate::results::value(); }",
     ] {
         let found = planted_violations(&[
             ("params::a", code),
