@@ -19,6 +19,7 @@ mod nelder_mead;
 pub mod normal_forces;
 pub mod reversal;
 pub mod table3;
+mod table3_conditions;
 pub mod verdict;
 
 pub use determinants::{
