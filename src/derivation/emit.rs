@@ -3,7 +3,7 @@
 //! [`ClosedForms`] collect items, each with a doc comment that says what it
 //! is and where it comes from.
 
-use super::display::{latex, latex_lines};
+use super::latex::{latex, latex_lines};
 use symbolica::evaluate::{ExportedInstructions, Instruction, Slot};
 use symbolica::prelude::*;
 

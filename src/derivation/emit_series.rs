@@ -45,11 +45,11 @@ fn fourier_latex(fp: &FourierPoly) -> String {
 const LATEX_FOR_CLI: [&str; 4] = ["a2", "a4", "v1_a2", "v1_a4"];
 
 /// `<NAME>_LATEX`: `lhs = shown` as the body of an `aligned` block in lines of about
-/// [`display::LINE_WIDTH`] characters, as `closed_forms.tex` has it, for `coeffs --latex`.
+/// [`latex::LINE_WIDTH`] characters, as `closed_forms.tex` has it, for `coeffs --latex`.
 fn emit_latex_lines(f: &mut RustFile, name: &str, lhs: &str, shown: &Atom) {
     f.append_raw(&format!(
         "/// `{name}` as the body of a LaTeX `aligned` block, `{lhs} ={{}}& ...` in lines of about {} characters.\npub const {}_LATEX: &str = {:?};\n",
-        display::LINE_WIDTH,
+        latex::LINE_WIDTH,
         name.to_uppercase(),
         emit::aligned_body(lhs, &latex_lines(shown))
     ));
@@ -70,8 +70,8 @@ fn fourier_lines(fp: &FourierPoly) -> Vec<String> {
     let mut lines = vec![];
     for (i, (t, c)) in fp.terms.iter().enumerate() {
         // room for the bracket and the time factor the first and last lines get
-        let width = display::LINE_WIDTH - 24;
-        let mut coefficient = display::latex_lines_within(&factor_for_display(c), width);
+        let width = latex::LINE_WIDTH - 24;
+        let mut coefficient = latex::latex_lines_within(&factor_for_display(c), width);
         let sign = if i == 0 { "" } else { "+ " };
         coefficient[0] = format!("{sign}\\bigl[{}", coefficient[0]);
         let last = coefficient.len() - 1;

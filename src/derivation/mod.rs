@@ -20,6 +20,7 @@ pub mod expansion;
 pub mod fixture;
 pub mod fourier;
 pub mod lagrangian;
+pub mod latex;
 pub mod normal_forces;
 pub mod reduction;
 pub mod steady;
@@ -32,10 +33,11 @@ use emit_model::{emit_model, emit_reduced};
 use emit_series::{emit_determinants, emit_expansion};
 
 use algebra::{Matrix, factor_for_display, simplify};
-use display::{Dialect, Display, checked_plain as plain, latex, latex_lines};
+use display::{Dialect, Display, checked_plain as plain};
 use emit::{ClosedForms, RustFile};
 use expansion::{Expansion, Phi0};
 use fourier::{FourierPoly, Wave};
+use latex::{latex, latex_lines};
 use symbolica::prelude::*;
 
 /// Every emitted file, as (file name, contents).
