@@ -1,6 +1,15 @@
 //! The agreement of our model with Bizyaev, Borisov and Mamaev's published roller-racer
 //! equations ([`crate::crosscheck::roller_racer`]) over a seeded sample, as
 //! `figures/summary.json` reports it (`roller_racer`) and the README quotes it.
+//!
+//! ```
+//! use twistcar::results::roller_racer::RollerRacerAgreement;
+//!
+//! // their equations integrated by another integrator agree with ours to rounding
+//! let agreement = RollerRacerAgreement::compute().unwrap();
+//! assert!(agreement.cases >= 8);
+//! assert!(agreement.v1_from_rest < 1e-9 && agreement.mean_acceleration < 1e-9);
+//! ```
 
 use crate::crosscheck::roller_racer::{self as rr, LABELINGS};
 use std::f64::consts::PI;

@@ -1,6 +1,31 @@
 //! The steady motion with rolling resistance (issue 22), computed once for `twistcar steady`,
 //! the rolling figure and the README: the exact quadrature of `asymptotics::steady` in SI units,
 //! with the order-eps^2 series where it exists (phi0 = 0 or pi).
+//!
+//! ```
+//! use twistcar::params::{Preset, Rolling};
+//! use twistcar::results::rolling::steady_report;
+//! use twistcar::results::run::{MeanMotion, RunRequest, simulate};
+//! use twistcar::results::{Steering, Tolerances, Vehicle};
+//!
+//! let preset = Preset::Robot;
+//! let rolling = Rolling { k1: 0.5, k2: 0.5, d1: 0.0, d2: 0.0 };
+//! let vehicle = Vehicle {
+//!     p: preset.physical().unwrap(),
+//!     steering: Steering::from_input(&preset.input(), preset.input().omega),
+//!     rolling,
+//! };
+//! let exact = steady_report(&vehicle).unwrap();
+//! // the no-skid DAE from rest (an independent path), run past the settling time: its mean
+//! // v1 over the last whole period is the exact steady one
+//! let t_end = exact.settle_time_s + 3.0 * vehicle.steering.period();
+//! let request = RunRequest { vehicle, friction: None, t_end, dt: 0.1, tolerances: Tolerances::default() };
+//! let MeanMotion::Resisted { last_period_mean_v1: Some(run), .. } = simulate(&request).unwrap().mean
+//! else {
+//!     panic!()
+//! };
+//! assert!((run - exact.mean_v1_si).abs() < 1e-6 * exact.mean_v1_si.abs());
+//! ```
 
 use crate::asymptotics::steady::{self, SteadyError, SteadyMotion};
 use crate::model::expansion as series;

@@ -1,4 +1,14 @@
 //! Section 2's no-skid runs from rest (Figures 2 and 4), phi = pi + 0.6 sin(t).
+//!
+//! ```
+//! use twistcar::results::section2::Fig4;
+//!
+//! // Figure 4's three vehicles, each run from rest on the no-skid DAE
+//! let fig = Fig4::compute().unwrap();
+//! assert_eq!(fig.runs.len(), 3);
+//! // the no-skid constraints hold along every run
+//! assert!(fig.runs.iter().all(|r| r.samples.iter().all(|s| s.residual < 1e-9)));
+//! ```
 
 use crate::params::{Physical, Preset};
 use crate::scenarios::section2_figure4_vehicles;

@@ -1,5 +1,22 @@
 //! Section 3.3's results: Figure 5a's reversal interval in beta1 and Figure 5c's reversal
 //! amplitudes of the Landshark, exact, by the series and by simulation.
+//!
+//! ```
+//! use twistcar::results::section3::Fig5a;
+//!
+//! // Figure 5a: v1_a2 against beta1 for Section 3.3's cases, beside simulation at eps = 0.6
+//! let fig = Fig5a::compute(&mut |_| {});
+//! for case in &fig.cases {
+//!     let scale = case.v1_a2.iter().fold(0.0f64, |m, a| m.max(a.abs()));
+//!     for (k, &beta) in fig.simulated_betas.iter().enumerate() {
+//!         let i = fig.betas.iter().position(|&b| (b - beta).abs() < 1e-12).unwrap();
+//!         // away from its zero, the closed form's sign is the simulated direction of travel
+//!         if case.v1_a2[i].abs() > 0.2 * scale {
+//!             assert_eq!(case.simulated[k] > 0.0, case.v1_a2[i] > 0.0);
+//!         }
+//!     }
+//! }
+//! ```
 
 use crate::asymptotics::coefficients::Coefficients;
 use crate::asymptotics::exact;

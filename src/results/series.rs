@@ -1,5 +1,35 @@
 //! The series commands' results (`coeffs`, `meanacc`, `reversal`): each computed once into a
 //! typed value whose `Serialize` is the command's JSON and from which its text is printed.
+//!
+//! ```
+//! use twistcar::params::{Phi0, Preset};
+//! use twistcar::results::Velocity;
+//! use twistcar::results::series::{CoefficientsResult, MeanAccelerationResult, ReversalResult};
+//!
+//! // Section 2's robot about the straightened configuration (phi0 = pi)
+//! let robot = Preset::Robot.physical().unwrap();
+//! let p = robot.nondimensional();
+//! let coeffs = CoefficientsResult::compute(&p, Phi0::Pi, Some(robot), None).unwrap();
+//! // the SI mean acceleration is l1 omega^2 times the nondimensional one
+//! assert!(coeffs.si.is_some() && coeffs.coefficients.v1_a2 < 0.0);
+//!
+//! // the exact mean acceleration of v1 beside a simulation of the reduced ODE (an independent
+//! // path): at a small amplitude both are a2 eps^2 to leading order
+//! let m = MeanAccelerationResult::compute(&p, Phi0::Pi, Velocity::V1, &[0.2], 4, true, |_, _| {})
+//!     .unwrap();
+//! let row = &m.rows[0];
+//! assert!((row.simulated.unwrap() - row.exact).abs() < 1e-6 * row.exact.abs());
+//!
+//! // where v1's mean acceleration changes sign, the simulated one changes sign too
+//! let r = ReversalResult::compute(&p, Phi0::Pi, Velocity::V1, 3.0, 8).unwrap();
+//! for &root in &r.roots {
+//!     let around = [0.98 * root, 1.02 * root];
+//!     let m = MeanAccelerationResult::compute(&p, Phi0::Pi, Velocity::V1, &around, 4, true, |_, _| {})
+//!         .unwrap();
+//!     let (below, above) = (m.rows[0].simulated.unwrap(), m.rows[1].simulated.unwrap());
+//!     assert!(below * above < 0.0);
+//! }
+//! ```
 
 use crate::asymptotics::coefficients::{Coefficients, series_sum};
 use crate::asymptotics::exact::{self, ExactError, SeriesCoefficients, SingularSource};
