@@ -135,7 +135,7 @@ fn preset_coefficients(out: &mut Output, rows: &[PresetCoefficients]) -> anyhow:
 /// points, and the marked amplitudes; the series and strokes of Figure 5c.
 pub fn plot_mean_acceleration(
     path: &Path,
-    curve: &crate::results::series::MeanAccelerationCurve,
+    curve: &crate::results::curve::MeanAccelerationCurve,
     simulated: &[(f64, f64)],
     marks: &[(f64, String)],
     title: &str,

@@ -7,6 +7,7 @@
 //! - [`reversal_plane`]: Figure 5d's cell classes and Figure 5e's series coefficients.
 //! - [`series`]: the series commands' results (`coeffs`, `meanacc`, `reversal`).
 //! - [`rolling`]: the steady motion with rolling resistance (`steady`, the rolling figure).
+//! - [`curve`]: the exact mean acceleration and its series on a fine grid (`--plot`).
 //! - [`branch`]: a branch of steady periodic motions followed in a parameter (`continue`).
 //! - [`determinants`]: eq (31)'s determinant and principal minors at one angle (`dets`).
 //! - [`map`]: maps of the coefficients' signs or the exact mean motion over two parameters (`map`).
@@ -23,6 +24,7 @@
 //! [`PaperResults::compute`] runs all of them, Section 5 once.
 
 pub mod branch;
+pub mod curve;
 pub mod determinants;
 pub mod hybrid;
 pub mod map;

@@ -3,7 +3,7 @@
 /// `<stem>.csv` beside a picture of `curve`, with its sidecar.
 pub(super) fn write_curve(
     picture: &std::path::Path,
-    curve: &crate::results::series::MeanAccelerationCurve,
+    curve: &crate::results::curve::MeanAccelerationCurve,
     p: &crate::params::Nondimensional,
     phi0: crate::params::Phi0,
     velocity: crate::results::Velocity,

@@ -89,7 +89,7 @@ fn write_plot(
     o: &MeanaccOptions,
     r: &MeanAccelerationResult,
 ) -> anyhow::Result<()> {
-    use crate::results::series::MeanAccelerationCurve;
+    use crate::results::curve::MeanAccelerationCurve;
     let eps_max = o.amplitudes.iter().copied().fold(0.0, f64::max);
     anyhow::ensure!(eps_max > 0.0, "`--plot` needs an amplitude above 0");
     let curve = MeanAccelerationCurve::compute(

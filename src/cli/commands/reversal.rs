@@ -84,7 +84,7 @@ fn write_plot(
     o: &ReversalOptions,
     r: &ReversalResult,
 ) -> anyhow::Result<()> {
-    use crate::results::series::MeanAccelerationCurve;
+    use crate::results::curve::MeanAccelerationCurve;
     let curve = MeanAccelerationCurve::compute(
         &o.parameters,
         o.phi0,

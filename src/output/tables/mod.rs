@@ -209,10 +209,10 @@ pub fn branch<'a>(
     )
 }
 
-/// A [`MeanAccelerationCurve`](crate::results::series::MeanAccelerationCurve) by row index
+/// A [`MeanAccelerationCurve`](crate::results::curve::MeanAccelerationCurve) by row index
 /// (`meanacc --plot`, `reversal --plot`): eps, exact, then one column per series order.
 pub fn mean_acceleration_curve(
-    curve: &crate::results::series::MeanAccelerationCurve,
+    curve: &crate::results::curve::MeanAccelerationCurve,
 ) -> Table<'_, usize> {
     const UNIT: &str = "l1 omega^2 (mean acceleration, nondimensional)";
     let mut table = Table::new()
