@@ -63,3 +63,38 @@ pub fn follow(request: &BranchRequest) -> Result<Branch, String> {
         request.settings(),
     )
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The steps scale with the interval's length, whichever way it is followed: a span of 2
+    /// starts at a hundredth of it ([`Settings::for_span`]).
+    #[test]
+    fn the_settings_follow_the_interval_length() {
+        let preset = crate::params::Preset::RobotHybrid;
+        let vehicle = Vehicle {
+            p: preset.physical().unwrap(),
+            steering: crate::simulation::input::Steering::from_input(&preset.input(), 3.0),
+            rolling: crate::params::Rolling::NONE,
+        };
+        let friction = Friction {
+            mu: 0.4,
+            d: 0.03,
+            gravity: 9.81,
+            normal_forces: crate::simulation::normal_forces::Variant::Vector,
+        };
+        let request = |from, to| BranchRequest {
+            vehicle,
+            friction,
+            parameter: Parameter::Omega,
+            from,
+            to,
+        };
+        for (from, to) in [(3.0, 1.0), (1.0, 3.0)] {
+            let s = request(from, to).settings();
+            assert!((s.initial_step - 0.02).abs() < 1e-15, "{from} -> {to}");
+            assert!((s.max_step - 0.08).abs() < 1e-15, "{from} -> {to}");
+        }
+    }
+}
