@@ -100,3 +100,70 @@ pub fn share(kind: ExactMapKind, m: &ExactMap) -> MapShare {
         failed: m.failed(),
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::asymptotics::exact::ExactCell;
+    use crate::asymptotics::reversal::{Axis, Velocity};
+    use crate::params::{Phi0, Preset};
+
+    /// Each share counts its cells out of all of them: of eight cells, two positive, one
+    /// failed, one against a2.
+    #[test]
+    fn a_share_is_the_percentage_of_the_cells_it_counts() {
+        let spec = MapSpec {
+            base: Preset::Robot.physical().unwrap().nondimensional(),
+            phi0: Phi0::Pi,
+            velocity: Velocity::V,
+            x: Axis::ALPHA,
+            y: Axis::KAPPA,
+            x_range: (0.2, 0.8),
+            y_range: (0.5, 2.0),
+            nx: 4,
+            ny: 2,
+        };
+        let cell = |a2: f64, exact: Result<Option<f64>, ()>| ExactCell {
+            x: 0.5,
+            y: 1.0,
+            a2,
+            a4: 0.0,
+            exact,
+            failure: None,
+        };
+        let cells = vec![
+            cell(1.0, Ok(Some(2.0))),
+            cell(-1.0, Ok(Some(3.0))),
+            cell(1.0, Ok(Some(-1.0))),
+            cell(1.0, Err(())),
+            cell(-1.0, Ok(Some(-1.0))),
+            cell(-1.0, Ok(Some(-2.0))),
+            cell(-1.0, Ok(None)),
+            cell(-1.0, Ok(Some(-0.5))),
+        ];
+        let map = |kind| ExactMap {
+            spec: spec.clone(),
+            kind,
+            cells: cells.clone(),
+        };
+        let sign = share(ExactMapKind::SignAt(1.0), &map(ExactMapKind::SignAt(1.0)));
+        assert_eq!((sign.percent, sign.failed), (25.0, 1));
+        let steady = ExactMapKind::SteadyAt {
+            eps: 1.0,
+            resistance: crate::params::Resistance {
+                rho1: 0.5,
+                rho2: 0.5,
+                delta1: 0.0,
+                delta2: 0.0,
+            },
+        };
+        // against a2: the second (a2 < 0, positive) and the third (a2 > 0, negative)
+        assert_eq!(share(steady, &map(steady)).percent, 25.0);
+        let reversal = ExactMapKind::Reversal {
+            eps_max: 1.0,
+            scan: 64,
+        };
+        // a sign change in range: every converged cell but the one with none
+        assert_eq!(share(reversal, &map(reversal)).percent, 75.0);
+    }
+}
