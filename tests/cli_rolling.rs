@@ -183,6 +183,19 @@ fn a_resisted_dae_run_ends_on_the_exact_steady_motion() {
     );
     assert!(text.contains(&exact), "{text}");
     assert!(!text.contains("mean acceleration"), "{text}");
+    // and the run's own last whole period (the DAE, an independent path) has that mean v1
+    let run_mean: f64 = text
+        .lines()
+        .find_map(|l| l.strip_prefix("mean v1 over the last whole period: "))
+        .and_then(|l| l.strip_suffix(" m/s"))
+        .unwrap()
+        .parse()
+        .unwrap();
+    let exact_mean = steady["mean_v1_si"].as_f64().unwrap();
+    assert!(
+        (run_mean - exact_mean).abs() < 1e-6 * exact_mean.abs(),
+        "DAE {run_mean} vs exact {exact_mean}"
+    );
     // the ideal model's run records no resistance
     let ideal = json(&["simulate", "--preset", "robot", "--t-end", "1", "--json"]);
     assert!(ideal["parameters"].get("rolling").is_none());
