@@ -1,0 +1,46 @@
+"""Counts of a `cargo mutants` run by folder, with the 95% Wilson interval of the share caught
+(docs/mutants.md). A timeout counts as caught (the mutant made the tests hang); an unviable
+mutant (it does not build) counts in neither.
+
+Usage: python3 contrib/mutants/summary.py MUTANTS_OUT/outcomes.json
+"""
+import json
+import math
+import sys
+from collections import Counter
+
+FOLDERS = ["src/asymptotics", "src/simulation", "src/results"]
+KIND = {"CaughtMutant": "caught", "MissedMutant": "missed", "Timeout": "timeout", "Unviable": "unviable"}
+
+
+def wilson(k, n, z=1.96):
+    if n == 0:
+        return (float("nan"), float("nan"))
+    p = k / n
+    centre = (p + z * z / (2 * n)) / (1 + z * z / n)
+    half = z * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / (1 + z * z / n)
+    return (centre - half, centre + half)
+
+
+def main():
+    outcomes = json.load(open(sys.argv[1]))["outcomes"]
+    counts = {f: Counter() for f in FOLDERS}
+    for o in outcomes:
+        scenario = o.get("scenario")
+        if not isinstance(scenario, dict) or "Mutant" not in scenario:
+            continue
+        name = scenario["Mutant"]["name"]
+        folder = next(f for f in FOLDERS if name.startswith(f + "/"))
+        counts[folder][KIND.get(o["summary"], o["summary"])] += 1
+    print("| folder | caught | timeout | missed | unviable | caught of viable | 95% interval |")
+    print("|---|---|---|---|---|---|---|")
+    for f, c in counts.items():
+        caught = c["caught"] + c["timeout"]
+        viable = caught + c["missed"]
+        lo, hi = wilson(caught, viable)
+        share = f"{100 * caught / viable:.0f} % ({caught}/{viable})" if viable else "none run"
+        print(f"| `{f}/` | {c['caught']} | {c['timeout']} | {c['missed']} | {c['unviable']} | {share} | {100 * lo:.0f}-{100 * hi:.0f} % |")
+
+
+if __name__ == "__main__":
+    main()
