@@ -1,5 +1,6 @@
-//! The paper's results, each computed once into a typed value: the figures, the errata, the
-//! README's numbers (`figures/summary.json`) and the commands only present them.
+//! The library's computations: for every command and figure one typed request and one
+//! function that computes its typed result, each module with a runnable example. The CLI, the
+//! figures and a Rust user call these; the faces only parse requests and present results.
 //!
 //! - [`section2`]: the no-skid runs of Figures 2 and 4.
 //! - [`section3`]: Figure 5a's beta1 interval, 5b's sign map, 5c's reversal amplitudes and
