@@ -14,17 +14,14 @@ use crate::params::{Physical, Preset};
 use crate::scenarios::section2_figure4_vehicles;
 
 pub use crate::scenarios::section2_vehicle;
-use crate::simulation::integrator::Tolerances;
+use crate::simulation::integrator::{RUN_TOLERANCES, Tolerances};
 use crate::simulation::noskid;
 
 pub use crate::simulation::noskid::Run;
 use std::f64::consts::PI;
 
-/// Tolerances of Section 2's runs.
-pub const NO_SKID_TOLERANCES: Tolerances = Tolerances {
-    rtol: 1e-10,
-    atol: 1e-12,
-};
+/// Tolerances of Section 2's runs: the paper's runs' ([`RUN_TOLERANCES`]).
+pub const NO_SKID_TOLERANCES: Tolerances = RUN_TOLERANCES;
 /// Length of Section 2's runs, s, and their output spacing, s.
 pub const SECTION2_T_END: f64 = 80.0;
 pub const SECTION2_DT: f64 = 0.05;

@@ -49,6 +49,13 @@ pub struct Tolerances {
     pub atol: f64,
 }
 
+/// The tolerances of the paper's runs: Section 2's no-skid runs and every periodic run from
+/// rest of Section 5 (its sweeps, Figures 6-9). One set, named once.
+pub const RUN_TOLERANCES: Tolerances = Tolerances {
+    rtol: 1e-10,
+    atol: 1e-12,
+};
+
 impl Default for Tolerances {
     fn default() -> Self {
         Tolerances {

@@ -18,10 +18,8 @@ use crate::model::dynamics;
 pub const PERIODIC_TOLERANCE: f64 = 1e-7;
 pub const MAX_PERIODS: usize = 400;
 pub const SAMPLES_PER_PERIOD: usize = 512;
-pub const TOLERANCES: Tolerances = Tolerances {
-    rtol: 1e-10,
-    atol: 1e-12,
-};
+/// The periodic runs' tolerances: the paper's runs' ([`super::integrator::RUN_TOLERANCES`]).
+pub const TOLERANCES: Tolerances = super::integrator::RUN_TOLERANCES;
 
 #[derive(Clone, Copy, Debug, serde::Serialize)]
 pub struct Fractions {
