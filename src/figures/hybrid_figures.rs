@@ -72,8 +72,7 @@ fn time_plot(
         .filter(|c| c.record.t >= t_from - 1e-9 && c.record.t <= t_last + 1e-9)
         .collect();
     let mu = friction.mu;
-    let ratio =
-        move |c: &ContactSample, k: usize| c.contact.acc.lambda[k] / (mu * c.contact.normals[k]);
+    let ratio = move |c: &ContactSample, k: usize| c.friction_use(k, mu);
     let table = crate::output::tables::figures::section5_time_plot(mu);
     let title = |what: &str| {
         format!(

@@ -108,8 +108,8 @@ mod tests {
     use crate::asymptotics::reversal::{Axis, Velocity};
     use crate::params::{Phi0, Preset};
 
-    /// Each share counts its cells out of all of them: of eight cells, two positive, one
-    /// failed, one against a2.
+    /// Each share counts its cells out of all of them: of eight cells, two positive, two
+    /// against the sign of a2, one failed, one without a sign change.
     #[test]
     fn a_share_is_the_percentage_of_the_cells_it_counts() {
         let spec = MapSpec {

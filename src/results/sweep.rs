@@ -5,7 +5,7 @@
 //!
 //! ```
 //! use twistcar::params::{Preset, Rolling};
-//! use twistcar::results::sweep::{SweepRequest, run_sweep, summarise};
+//! use twistcar::results::sweep::{Summary, SweepRequest, run_sweep, summarise};
 //! use twistcar::results::{Friction, Steering, Variant, Vehicle};
 //!
 //! let preset = Preset::RobotHybrid;
@@ -21,7 +21,9 @@
 //! assert_eq!(rows.len(), 3);
 //! assert!(rows.iter().all(|r| r.steady().is_some()));
 //! let indexed: Vec<_> = points.iter().zip(&rows).map(|(p, r)| (p.0, r.point())).collect();
-//! let _summary = summarise(&request, &indexed);
+//! // along omega alone the summary is one, over the three rows
+//! let summary = summarise(&request, &indexed);
+//! assert!(matches!(summary, Summary::AlongOmega(s) if s.rows == 3 && s.failed.is_empty()));
 //! ```
 
 use crate::simulation::hybrid::{Friction, HybridModel};

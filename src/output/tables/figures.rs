@@ -120,8 +120,7 @@ pub fn fig5e<'a, 'v: 'a>() -> Table<'a, Fig5eRow<'v>> {
 /// `fig6.csv`, `fig7.csv`: a hybrid run's samples with their contact, friction use against
 /// the Coulomb coefficient `mu`.
 pub fn section5_time_plot<'a>(mu: f64) -> Table<'a, ContactSample> {
-    let ratio =
-        move |c: &ContactSample, k: usize| c.contact.acc.lambda[k] / (mu * c.contact.normals[k]);
+    let ratio = move |c: &ContactSample, k: usize| c.friction_use(k, mu);
     type Row = ContactSample;
     Table::new()
         .column("t", "s", |r: &Row| r.record.t)

@@ -158,6 +158,13 @@ pub struct ContactSample {
     pub sample: crate::simulation::noskid::Sample,
 }
 
+impl ContactSample {
+    /// How much of axle k's friction bound the contact uses, lambda_k / (mu N_k), signed.
+    pub fn friction_use(&self, k: usize, mu: f64) -> f64 {
+        self.contact.acc.lambda[k] / (mu * self.contact.normals[k])
+    }
+}
+
 /// Every record of `records` with its contact, in order.
 pub fn contact_samples(
     model: &HybridModel,
