@@ -1,16 +1,15 @@
-//! Runs the symbolic derivation (`src/derivation`, feature `derive`) and writes the emitted files
-//! to `$OUT_DIR/generated/`. The library compiles those; without the feature it compiles the
-//! committed copies in `generated/`, and `tests/bootstrap.rs` checks that the two agree.
+//! Runs the symbolic derivation (the generator crate `derive/`, feature `derive`) and writes the
+//! emitted files to `$OUT_DIR/generated/` and the generator's fixtures to `$OUT_DIR/fixtures/`.
+//! The library compiles the former; without the feature it compiles the committed copies in
+//! `generated/`, and `tests/bootstrap.rs` checks that the two agree.
 //!
 //! Symbolica runs only here, on one thread (its unlicensed mode allows one per machine).
 
 #[cfg(feature = "derive")]
-#[path = "src/derivation/mod.rs"]
-mod derivation;
+use twistcar_derive as derivation;
 
 fn main() {
     println!("cargo:rerun-if-changed=build.rs");
-    println!("cargo:rerun-if-changed=src/derivation");
     #[cfg(feature = "derive")]
     derive();
 }
@@ -28,10 +27,10 @@ fn derive() {
     std::fs::create_dir_all(&out).unwrap();
     // One thread touches Symbolica (its unlicensed mode allows one). It gets a large stack as a
     // precaution: the build dependencies are unoptimised, and unoptimised code uses more stack.
-    let (files, stages) = std::thread::Builder::new()
+    let ((files, stages), fixture_files) = std::thread::Builder::new()
         .name("derivation".into())
         .stack_size(DERIVATION_STACK)
-        .spawn(derivation::run)
+        .spawn(|| (derivation::run(), derivation::fixtures::all()))
         .unwrap()
         .join()
         .expect("the derivation failed");
@@ -41,14 +40,13 @@ fn derive() {
             std::fs::write(&path, contents).unwrap();
         }
     }
-    // the derivation's unit test (tests/derivation.rs) compares this with its committed fixture
-    let fixture = out.join("../fixture");
-    std::fs::create_dir_all(&fixture).unwrap();
-    std::fs::write(
-        fixture.join("cart_pendulum.rs"),
-        derivation::fixture::cart_pendulum(),
-    )
-    .unwrap();
+    // the generator's fixture tests (tests/derivation.rs) compare these with derive/fixtures/;
+    // they ran above, on the derivation's thread, because Symbolica may run on only one
+    let fixtures = out.join("../fixtures");
+    std::fs::create_dir_all(&fixtures).unwrap();
+    for (name, contents) in fixture_files {
+        std::fs::write(fixtures.join(name), contents).unwrap();
+    }
     // Not part of the generated sources (it varies from run to run): the total, then each stage.
     let total: f64 = stages.iter().map(|(_, s)| s).sum();
     let mut times = format!("{total:.3} total\n");

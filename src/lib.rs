@@ -7,9 +7,9 @@
 //! and `cli` use only `params`, `results` and `output`, and that no two files refer to each
 //! other):
 //!
-//! 0. `src/derivation` (build time only, Symbolica, run by `build.rs`): Lagrangian -> body-frame
-//!    reduction -> perturbation expansion (and the steady speed with rolling resistance) ->
-//!    determinants -> emitted Rust in `generated/`.
+//! 0. `derive/`, the generator, a crate of its own (build time only, Symbolica, run by
+//!    `build.rs`): Lagrangian -> body-frame reduction -> perturbation expansion (and the steady
+//!    speed with rolling resistance) -> determinants -> emitted Rust in `generated/`.
 //! 1. [`params`]: the vehicle (dimensional and nondimensional, eq 10), the steering input, the
 //!    friction contact, the rolling resistance, the paper's presets.
 //! 2. [`model`]: what `generated/` provides (M, B, W of eqs 6-9; M_b, S, g, f1, f2, f3 of eqs

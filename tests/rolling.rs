@@ -308,7 +308,8 @@ fn the_steady_speed_is_v2_eps_squared_with_an_error_of_order_eps4() {
 
 #[test]
 fn v2_times_the_drag_rate_at_phi0_is_the_ideal_models_a2() {
-    // V2 c(phi0) against Section 3.2's a2 of the ideal model: two derivations meet
+    // V2 c(phi0) against Section 3.2's a2 of the ideal model: two derivations meet (the steady
+    // speed's and the expansion's), with c(phi0) from the reduction's c(phi)
     use twistcar::model::expansion as e;
     let mut rng = common::rng(228);
     for _ in 0..20 {
@@ -317,14 +318,14 @@ fn v2_times_the_drag_rate_at_phi0_is_the_ideal_models_a2() {
         for (v2, drag, a2, v1_v2, v1_a2) in [
             (
                 e::steady_v2_phi0_0(&p, &r),
-                e::drag_phi0_0(&p, &r),
+                emitted::rolling_coefficients(0.0, &p, &r)[0],
                 e::a2_phi0_0(&p),
                 e::steady_v1_v2_phi0_0(&p, &r),
                 e::v1_a2_phi0_0(&p),
             ),
             (
                 e::steady_v2_phi0_pi(&p, &r),
-                e::drag_phi0_pi(&p, &r),
+                emitted::rolling_coefficients(PI, &p, &r)[0],
                 e::a2_phi0_pi(&p),
                 e::steady_v1_v2_phi0_pi(&p, &r),
                 e::v1_a2_phi0_pi(&p),

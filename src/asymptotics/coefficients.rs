@@ -9,7 +9,7 @@ use crate::params::{Nondimensional, Phi0};
 /// the constraint-free velocity of eq (13); v1_a2, v1_a4, v1_a6 to the rear-axle forward speed
 /// v1. The mean acceleration is the slope of the per-period average:
 /// a_bar = a2 eps^2 + a4 eps^4 + a6 eps^6 + O(eps^8). a6 comes from the averaged formula
-/// (src/derivation/averaged.rs), the rest from the time-domain expansion.
+/// (derive/src/averaged.rs), the rest from the time-domain expansion.
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
 pub struct Coefficients {
     pub a2: f64,

@@ -1,7 +1,7 @@
 //! The steady motion with rolling resistance, exactly (issue 22).
 //!
 //! **Derivation.** With the rolling drag the reduced equation (eq 16 plus the terms of
-//! src/derivation/reduction.rs) is still linear in v with 2 pi-periodic coefficients,
+//! derive/src/reduction.rs) is still linear in v with 2 pi-periodic coefficients,
 //!
 //! ```text
 //!   v' = a(t) v + q(t),    a = f3(phi) phi' - c(phi),    q = f1 phi'' + f2 phi'^2 + e(phi) phi'.
@@ -139,7 +139,11 @@ type AtAngle = [f64; 7];
 
 fn at_angle(phi: f64, p: &Nondimensional, r: &Resistance) -> AtAngle {
     let (s, c) = crate::model::sin_cos(phi);
-    reduced::steady_terms_at(c, s, p, r)
+    let [f1, f2, f3] = reduced::f_coefficients_at(c, s, p);
+    let [drag, e] = reduced::rolling_coefficients_at(c, s, p, r);
+    let per_phid = reduced::forward_speed_per_phid_at(c, s, p);
+    let per_v = reduced::forward_speed_per_v_at(c, s, p);
+    [f1, f2, f3, drag, e, per_phid, per_v]
 }
 
 struct Quadrature {

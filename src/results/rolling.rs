@@ -34,7 +34,7 @@ use crate::params::{Phi0, Resistance};
 pub use crate::asymptotics::steady::SETTLE_FACTOR;
 use crate::simulation::noskid::Vehicle;
 
-/// The order-eps^2 steady speeds V2 eps^2 of v and v1 (src/derivation/steady.rs).
+/// The order-eps^2 steady speeds V2 eps^2 of v and v1 (derive/src/steady.rs).
 #[derive(Clone, Copy, Debug, serde::Serialize)]
 pub struct SteadySeries {
     pub phi0: Phi0,

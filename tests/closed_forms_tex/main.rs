@@ -27,11 +27,12 @@ fn emitted(label: &str, x: &Point) -> f64 {
     let mut words = label.split_whitespace();
     let name = words.next().unwrap();
     let mut p = x.p;
-    let (mut row, mut column) = (None, None);
+    let (mut row, mut column, mut at_angle) = (None, None, None);
     for w in words {
         let (k, v) = w.split_once('=').unwrap();
         let value = match v.split_once('/') {
             Some((a, b)) => a.parse::<f64>().unwrap() / b.parse::<f64>().unwrap(),
+            None if v == "pi" => std::f64::consts::PI,
             None => v.parse().unwrap(),
         };
         match k {
@@ -43,10 +44,11 @@ fn emitted(label: &str, x: &Point) -> f64 {
             "kappa" => p.kappa = value,
             "row" => row = Some(value as usize),
             "column" => column = Some(value as usize),
+            "phi" => at_angle = Some(value),
             other => panic!("unknown substitution `{other}` in `{label}`"),
         }
     }
-    let phi = x.phi;
+    let phi = at_angle.unwrap_or(x.phi);
     let fourier = |terms: &[twistcar::model::series::FourierTerm]| -> f64 {
         terms.iter().map(|term| term.eval(x.t)).sum()
     };
@@ -58,12 +60,9 @@ fn emitted(label: &str, x: &Point) -> f64 {
         "f3" => r::f3(phi, &p),
         "rolling_c" => r::rolling_coefficients(phi, &p, &x.resistance)[0],
         "rolling_e" => r::rolling_coefficients(phi, &p, &x.resistance)[1],
-        "drag_phi0_0" => e::drag_phi0_0(&p, &x.resistance),
-        "drag_slope_phi0_0" => e::drag_slope_phi0_0(&p, &x.resistance),
         "steady_v2_phi0_0" => e::steady_v2_phi0_0(&p, &x.resistance),
         "steady_v1_v2_phi0_0" => e::steady_v1_v2_phi0_0(&p, &x.resistance),
-        "drag_phi0_pi" => e::drag_phi0_pi(&p, &x.resistance),
-        "drag_slope_phi0_pi" => e::drag_slope_phi0_pi(&p, &x.resistance),
+        "rolling_c'" => rolling_c_slope(phi, &p, &x.resistance),
         "steady_v2_phi0_pi" => e::steady_v2_phi0_pi(&p, &x.resistance),
         "steady_v1_v2_phi0_pi" => e::steady_v1_v2_phi0_pi(&p, &x.resistance),
         "a2_phi0_0" => e::a2_phi0_0(&p),
@@ -98,6 +97,13 @@ fn emitted(label: &str, x: &Point) -> f64 {
         "det_a_456" => d::det_a_456(phi, &p),
         other => panic!("no emitted function `{other}`"),
     }
+}
+
+/// dc/dphi by the complex step: Im c(phi + i h) / h, exact to rounding for h = 1e-20.
+fn rolling_c_slope(phi: f64, p: &Nondimensional, resistance: &Resistance) -> f64 {
+    let h = 1e-20;
+    let angle = num_complex::Complex64::new(phi, h);
+    r::rolling_coefficients_at(angle.cos(), angle.sin(), p, resistance)[0].im / h
 }
 
 fn points() -> Vec<Point> {
@@ -138,14 +144,21 @@ fn values(x: &Point) -> HashMap<String, f64> {
     ])
 }
 
-/// The largest relative difference between a formula and its function over the points.
+/// The largest relative difference between a formula and its function over the points. A
+/// formula that reads as exactly 0 (c'(pi)) is compared absolutely: its function is evaluated at
+/// the double nearest the angle, where it is of the order of the angle's rounding (1e-16).
 fn worst(f: &Formula, rhs: &str) -> f64 {
     points()
         .iter()
         .map(|x| {
             let read = evaluate(rhs, &values(x));
             let want = emitted(&f.eval, x);
-            (read - want).abs() / want.abs().max(1e-300)
+            let scale = if read == 0.0 {
+                1.0
+            } else {
+                want.abs().max(1e-300)
+            };
+            (read - want).abs() / scale
         })
         .fold(0.0, f64::max)
 }

@@ -4,7 +4,7 @@
 
 use std::collections::HashMap;
 
-/// A LaTeX formula's tokens: numbers, names (`\alpha`, `\beta_{1}`, `t`), `\frac`, the trig
+/// A LaTeX formula's tokens: numbers, names (`\alpha`, `\beta_{1}`, `t`, `\dot\theta`), `\frac`, the trig
 /// functions, brackets of every size as `(`/`)`, `^{k}` as a power, `+`, `-`; spacing dropped.
 #[derive(Clone, Debug, PartialEq)]
 pub(crate) enum Token {
@@ -75,7 +75,13 @@ pub(crate) fn tokens(text: &str) -> Vec<Token> {
                     "cos" => out.push(Token::Trig("cos")),
                     "sin" => out.push(Token::Trig("sin")),
                     "left" | "right" | "bigl" | "bigr" | "quad" => {}
-                    "alpha" | "beta" | "eta" | "kappa" | "phi" | "rho" | "delta" => {
+                    // a velocity, `\dot\theta`: the name `thetad`
+                    "dot" => {
+                        assert_eq!(s[i], '\\', "a name after \\dot in {text}");
+                        i += 1;
+                        out.push(Token::Name(format!("{}d", word(&mut i))));
+                    }
+                    "alpha" | "beta" | "eta" | "kappa" | "phi" | "rho" | "delta" | "theta" => {
                         let mut full = name.clone();
                         if s.get(i) == Some(&'_') {
                             let close = i + s[i..].iter().position(|&c| c == '}').unwrap();

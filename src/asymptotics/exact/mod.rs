@@ -46,7 +46,7 @@
 //! around one gives the same coefficients as one inside it, tests/exact.rs; a numerical finding,
 //! not a proof), so the radius is taken as the distance to the nearest zero of w_v^T M_b w_v
 //! ([`convergence_radius`]), which the ratio test on the coefficients confirms there. The same averaged formula expanded in eps by the build step gives a2, a4, a6 in
-//! closed form (src/derivation/averaged.rs).
+//! closed form (derive/src/averaged.rs).
 
 mod map;
 mod roots;

@@ -11,9 +11,9 @@
 //!
 //! written at theta = 0 (the body frame of link 1), from the same positions as the Lagrangian.
 
-use super::algebra::{Matrix, Vector, int, substitute};
-use super::lagrangian::{Mechanics, Planar, add, scale};
-use super::symbols::Symbols;
+use crate::algebra::{Matrix, Vector, int, substitute};
+use crate::lagrangian::{Mechanics, Planar, add, scale};
+use crate::symbols::Symbols;
 use symbolica::prelude::*;
 
 /// A N = rhs with N = (N1a, N1b, N2).

@@ -30,10 +30,10 @@
 //! This path shares nothing with stage 3 (which integrates v2' = F2, v4' = F4 in time) but the
 //! reduction, so a2 and a4 from here are required to equal stage 3's: the build fails otherwise.
 
-use super::algebra::{int, rational, simplify, substitute};
-use super::expansion::{Expander, Expansion, Phi0, Series};
-use super::reduction::Reduction;
-use super::symbols::Symbols;
+use crate::algebra::{int, rational, simplify, substitute};
+use crate::expansion::{Expander, Expansion, Phi0, Series};
+use crate::reduction::Reduction;
+use crate::symbols::Symbols;
 use symbolica::prelude::*;
 
 /// The highest order in eps of the closed forms (a2, a4, a6).

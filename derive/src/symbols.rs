@@ -1,7 +1,7 @@
 //! The symbols of the derivation: coordinates, physical parameters and the nondimensional
 //! parameters of eq (10).
 
-use super::algebra::{Coordinate, int};
+use crate::algebra::{Coordinate, int};
 use symbolica::prelude::*;
 
 /// Dimensional link parameters (SI units): lengths l_i, axle-to-COM distances b_i, masses m_i,

@@ -7,9 +7,11 @@
 //! 5. [`determinants`]: the 6x6 matrix A of eq (31) and its principal minors (Table 2)
 //! 6. [`emit`]: Rust source and a Markdown/LaTeX rendition, written to `generated/`-named files
 //!
-//! [`fixture`] runs a small model through the same machinery for the derivation's unit test.
+//! [`fixtures`] runs a small model through the same machinery and out through every emitter
+//! path, for the generator's fixture tests.
 //!
-//! This module is not part of the library: the runtime only sees the emitted code.
+//! This crate is not part of the library: twistcar's build script runs it, and the runtime only
+//! sees the emitted code.
 
 pub mod algebra;
 pub mod averaged;
@@ -17,7 +19,7 @@ pub mod determinants;
 pub mod display;
 pub mod emit;
 pub mod expansion;
-pub mod fixture;
+pub mod fixtures;
 pub mod fourier;
 pub mod lagrangian;
 pub mod latex;

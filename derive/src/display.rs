@@ -8,7 +8,7 @@
 //! The plain-text rendering is parsed back by Symbolica and compared with the expression it came
 //! from ([`checked_plain`]), so the layout cannot change what a formula says.
 
-use super::algebra::{natural_number, simplify};
+use crate::algebra::{natural_number, simplify};
 use std::collections::BTreeMap;
 use symbolica::prelude::*;
 
@@ -396,6 +396,10 @@ fn latex_name(name: &str) -> String {
     let (stem, index) = name.split_at(name.trim_end_matches(|c: char| c.is_ascii_digit()).len());
     let stem = match stem {
         "eps" => "\\varepsilon".to_string(),
+        // a coordinate's velocity symbol (`Coordinate::qd`)
+        s if s.strip_suffix('d').is_some_and(|q| greek.contains(&q)) => {
+            format!("\\dot\\{}", &s[..s.len() - 1])
+        }
         s if greek.contains(&s) => format!("\\{s}"),
         s => s.to_string(),
     };

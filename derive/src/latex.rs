@@ -1,10 +1,10 @@
 //! LaTeX of the closed forms: one line, or lines of about [`LINE_WIDTH`] source characters for
 //! an `aligned` block (`generated/closed_forms.tex`, `coeffs --latex`).
 
-use super::display::{Dialect, Display, checked_plain};
+use crate::display::{Dialect, Display, checked_plain};
 use symbolica::prelude::*;
 
-/// LaTeX of `a`, laid out as its [`super::display::checked_plain`] text is.
+/// LaTeX of `a`, laid out as its [`crate::display::checked_plain`] text is.
 pub fn latex(a: &Atom) -> String {
     checked_plain(a);
     Display {

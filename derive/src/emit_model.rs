@@ -1,7 +1,7 @@
 //! The emitted model: M, B, W, W' q' and the normal-force system (`generated/model.rs`), and the
 //! body-frame reduction (`generated/reduced.rs`) with its closed forms.
 
-use super::*;
+use crate::*;
 
 /// The inertial model in h_i = l_i - b_i (the paper's form of eq 8: fewer terms to evaluate).
 fn in_h(a: &Atom, s: &symbols::Symbols) -> Atom {
@@ -11,7 +11,7 @@ fn in_h(a: &Atom, s: &symbols::Symbols) -> Atom {
     algebra::reduce_trig_polynomial(&algebra::substitute(a, &rules), &s.trig_pairs())
 }
 
-pub(super) fn emit_model(
+pub(crate) fn emit_model(
     mech: &lagrangian::Mechanics,
     normals: &normal_forces::NormalForceSystem,
 ) -> String {
@@ -146,7 +146,7 @@ fn readable(a: &Atom) -> String {
     .render(a)
 }
 
-pub(super) fn emit_reduced(red: &reduction::Reduction, doc: &mut ClosedForms) -> String {
+pub(crate) fn emit_reduced(red: &reduction::Reduction, doc: &mut ClosedForms) -> String {
     let mut f = RustFile::new(
         "Nondimensional body-frame model (theta = 0) and the reduced ODE v' = F(v, phi, phi', phi'').",
     );
@@ -245,16 +245,6 @@ pub(super) fn emit_reduced(red: &reduction::Reduction, doc: &mut ClosedForms) ->
         "F(v, phi, phi', phi'') of eq (16): v' = F, with v the velocity coordinate of eq (13) along w_v.\nAll quantities nondimensional (eq 10), time in units of 1/omega.",
         "reduced_f", "v: f64, phi: f64, phid: f64, phidd: f64, p: &Nondimensional", "f64", "",
         "let [f1, f2, f3] = f_coefficients(phi, p);\nf1 * phidd + f2 * phid * phid + f3 * phid * v");
-    f.append_computed(
-        "Body-frame damping matrix D_b(phi) = D(theta = 0) of the rolling resistance, nondimensional\n\
-         (rho_i = k_i/(m1 omega), delta_i = d_i/l1).",
-        "body_damping_matrix",
-        "phi: f64, p: &Nondimensional, r: &Resistance",
-        "[[f64; 4]; 4]",
-        &format!("{pre}\n{RESISTANCE}"),
-        &flat(&red.body_damping_matrix),
-        |o| emit::matrix_of(o, 4),
-    );
     f.append_computed_generic(
         "(c, e) of the rolling drag at an angle given by its cos and sin, real or complex:\n\
          v' = F - c(phi) v + e(phi) phi', c = w_v^T D_b w_v / (w_v^T M_b w_v) >= 0,\n\
@@ -296,26 +286,18 @@ pub(super) fn emit_reduced(red: &reduction::Reduction, doc: &mut ClosedForms) ->
         &angle,
         |o| o[0].clone(),
     );
-    // everything the exact steady motion needs at a node, evaluated together
+    // v1 = (c_u/g) phi' + c_v v along the exact steady motion (asymptotics::steady)
     let per_u_over_g = simplify(&(red.forward_speed_uv.derivative(red.u) / &red.g));
-    let mut steady_terms: Vec<Atom> = red.f123.to_vec();
-    steady_terms.extend(red.rolling.iter().cloned());
-    steady_terms.push(per_u_over_g);
-    steady_terms.push(per_v.clone());
     f.append_computed_generic(
-        "(f1, f2, f3, c, e, c_u/g, c_v) at an angle given by its cos and sin, evaluated together\n\
-         (common subexpressions once): the exact steady motion's integrand (asymptotics::steady),\n\
-         v1 = (c_u/g) phi' + c_v v.",
-        "steady_terms_at",
-        "cphi: T, sphi: T, p: &Nondimensional, r: &Resistance",
-        "[T; 7]",
-        &format!("{NONDIM}\n{RESISTANCE}"),
-        &steady_terms
-            .iter()
-            .map(factor_for_display)
-            .collect::<Vec<_>>(),
+        "c_u/g at an angle given by its cos and sin, real or complex: on the constraint,\n\
+         v1 = (c_u/g) phi' + c_v v (eq 13).",
+        "forward_speed_per_phid_at",
+        "cphi: T, sphi: T, p: &Nondimensional",
+        "T",
+        NONDIM,
+        std::slice::from_ref(&factor_for_display(&per_u_over_g)),
         &angle,
-        emit::vector_of,
+        |o| o[0].clone(),
     );
     f.append_fn(
         "c_v(phi) = dv1/dv of [`forward_speed_per_v_at`] at a real angle.",

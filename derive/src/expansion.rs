@@ -7,10 +7,10 @@
 //! v2' = F2(t), v4' = F4(t, v2(t)) are integrated exactly from v(0) = 0.
 //! Every term is kept: v2 and v4 are full Fourier polynomials in t.
 
-use super::algebra::{coefficients, int, numerator_denominator, rational, simplify, substitute};
-use super::fourier::{FourierPoly, Term, Wave, sin_cos_monomial};
-use super::reduction::Reduction;
-use super::symbols::Symbols;
+use crate::algebra::{coefficients, int, numerator_denominator, rational, simplify, substitute};
+use crate::fourier::{FourierPoly, Term, Wave, sin_cos_monomial};
+use crate::reduction::Reduction;
+use crate::symbols::Symbols;
 use std::collections::HashMap;
 use symbolica::prelude::*;
 

@@ -27,12 +27,12 @@
 //!   e = -w_v^T D_b w_u / (g w_v^T M_b w_v)
 //! ```
 
-use super::algebra::{
+use crate::algebra::{
     Coordinate, Matrix, Vector, coefficients, determinant, dot, int, map_matrix, map_vector,
     mat_vec, numerator_denominator, reduce_trig, substitute,
 };
-use super::lagrangian::Mechanics;
-use super::symbols::Symbols;
+use crate::lagrangian::Mechanics;
+use crate::symbols::Symbols;
 use symbolica::prelude::*;
 
 pub struct Reduction {
@@ -65,9 +65,9 @@ pub struct Reduction {
 /// (a, b, d) with `p` = a c^2 + b c + d in c = cos(angle), `pair` = (c, s) its cosine and sine
 /// symbols; panics unless `p` is such a quadratic once s^2 = 1 - c^2 is applied.
 pub fn cos_quadratic(p: &Atom, pair: (Symbol, Symbol)) -> [Atom; 3] {
-    let reduced = super::algebra::reduce_trig_polynomial(p, &[pair]);
+    let reduced = crate::algebra::reduce_trig_polynomial(p, &[pair]);
     let mut out = [int(0), int(0), int(0)];
-    for (e, coefficient) in super::algebra::coefficients(&reduced, &[pair.1, pair.0]) {
+    for (e, coefficient) in crate::algebra::coefficients(&reduced, &[pair.1, pair.0]) {
         assert!(
             e[0] == 0 && e[1] <= 2,
             "not a quadratic in cos: exponents {e:?}"

@@ -3,7 +3,7 @@
 //! products and integrals from 0 of such terms, which this module does by the product-to-sum
 //! formulas and integration by parts.
 
-use super::algebra::{int, rational, simplify};
+use crate::algebra::{int, rational, simplify};
 use std::collections::BTreeMap;
 use symbolica::prelude::*;
 

@@ -1,6 +1,6 @@
 //! Stage 4: the steady mean speed with rolling resistance at leading order in eps
 //!
-//! With v' = f1 phi'' + f2 phi'^2 + f3 phi' v - c v + e phi' (src/derivation/reduction.rs),
+//! With v' = f1 phi'' + f2 phi'^2 + f3 phi' v - c v + e phi' (derive/src/reduction.rs),
 //! phi = phi0 + eps sin t and v = eps v_1(t) + eps^2 v_2(t) + ..., the steady (periodic)
 //! solution has, order by order (a subscript 0 is the value at phi0, ' is d/dphi):
 //!
@@ -15,10 +15,10 @@
 //! periodic function, so <v1> = eps^2 (c_v0 V2 + c_v'_0 A/2) + O(eps^4). With c -> 0 the
 //! numerator tends to 2 a2 (Section 3.2's mean acceleration), the steady speed to a2 eps^2 / c0.
 
-use super::algebra::{int, simplify, substitute};
-use super::expansion::Phi0;
-use super::reduction::Reduction;
-use super::symbols::Symbols;
+use crate::algebra::{int, simplify, substitute};
+use crate::expansion::Phi0;
+use crate::reduction::Reduction;
+use crate::symbols::Symbols;
 use symbolica::prelude::*;
 
 pub struct SteadySpeed {

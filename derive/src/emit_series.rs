@@ -2,7 +2,7 @@
 //! specialisations (`generated/expansion.rs`), and the determinants of eq (31)
 //! (`generated/determinants.rs`), each with its closed forms.
 
-use super::*;
+use crate::*;
 
 fn wave_name(w: Wave) -> &'static str {
     match w {
@@ -46,7 +46,7 @@ const LATEX_FOR_CLI: [&str; 4] = ["a2", "a4", "v1_a2", "v1_a4"];
 
 /// `<NAME>_LATEX`: `lhs = shown` as the body of an `aligned` block in lines of about
 /// [`latex::LINE_WIDTH`] characters, as `closed_forms.tex` has it, for `coeffs --latex`.
-fn emit_latex_lines(f: &mut RustFile, name: &str, lhs: &str, shown: &Atom) {
+pub fn emit_latex_lines(f: &mut RustFile, name: &str, lhs: &str, shown: &Atom) {
     f.append_raw(&format!(
         "/// `{name}` as the body of a LaTeX `aligned` block, `{lhs} ={{}}& ...` in lines of about {} characters.\npub const {}_LATEX: &str = {:?};\n",
         latex::LINE_WIDTH,
@@ -81,7 +81,41 @@ fn fourier_lines(fp: &FourierPoly) -> Vec<String> {
     lines
 }
 
-pub(super) fn emit_expansion(
+/// The series emitter: every term of a Fourier polynomial as a function returning
+/// `[FourierTerm; n]` (the file imports `FourierTerm` and `Wave`), and its closed form
+/// `lhs = ...` in both documents. `(args, prelude)` are the function's arguments and first lines.
+pub fn append_fourier(
+    f: &mut RustFile,
+    doc: &mut ClosedForms,
+    summary: &str,
+    name: &str,
+    (args, prelude): (&str, &str),
+    lhs: &str,
+    fp: &FourierPoly,
+) {
+    let coefficients: Vec<Atom> = fp.terms.values().map(factor_for_display).collect();
+    let terms = |o: &[String]| {
+        let terms: Vec<String> = fp
+            .terms
+            .keys()
+            .zip(o)
+            .map(|(t, c)| {
+                format!(
+                    "FourierTerm {{ t_power: {}, harmonic: {}, wave: Wave::{}, coeff: {c} }}",
+                    t.t_power,
+                    t.harmonic,
+                    wave_name(t.wave),
+                )
+            })
+            .collect();
+        format!("[{}]", terms.join(", "))
+    };
+    let ret = format!("[FourierTerm; {}]", fp.terms.len());
+    f.append_computed(summary, name, args, &ret, prelude, &coefficients, terms);
+    doc.equation_lines(lhs, &fourier_latex(fp), &fourier_lines(fp), name);
+}
+
+pub(crate) fn emit_expansion(
     expansions: &[Expansion],
     averaged: &[averaged::Averaged],
     steady: &[steady::SteadySpeed],
@@ -154,7 +188,7 @@ pub(super) fn emit_expansion(
         ] {
             let shown = factor_for_display(value);
             f.append_computed(
-                &format!("{name} about phi0 = {at}: the mean acceleration of {what} at order eps^6, from the averaged formula <e^-G q> <e^G> expanded in eps (src/derivation/averaged.rs; its a2, a4 equal the time-domain ones).\nNondimensional (eq 10); too long for closed_forms.md, whose family forms are shorter."),
+                &format!("{name} about phi0 = {at}: the mean acceleration of {what} at order eps^6, from the averaged formula <e^-G q> <e^G> expanded in eps (derive/src/averaged.rs; its a2, a4 equal the time-domain ones).\nNondimensional (eq 10); too long for closed_forms.md, whose family forms are shorter."),
                 &format!("{name}_phi0_{at}"), args, "f64", NONDIM, std::slice::from_ref(&shown), |o| o[0].clone());
             emit_latex_lines(&mut f, &format!("{name}_phi0_{at}"), tex, &shown);
             sixth.push(format!(
@@ -168,33 +202,17 @@ pub(super) fn emit_expansion(
             sixth.join(" and ")
         ));
         for (name, fp) in [("v2", &e.v2), ("v4", &e.v4)] {
-            let coefficients: Vec<Atom> = fp.terms.values().map(factor_for_display).collect();
-            let terms = |o: &[String]| {
-                let terms: Vec<String> = fp
-                    .terms
-                    .iter()
-                    .zip(o)
-                    .map(|((t, _), c)| {
-                        format!(
-                            "FourierTerm {{ t_power: {}, harmonic: {}, wave: Wave::{}, coeff: {c} }}",
-                            t.t_power,
-                            t.harmonic,
-                            wave_name(t.wave),
-                        )
-                    })
-                    .collect();
-                format!("[{}]", terms.join(", "))
-            };
-            f.append_computed(
-                &format!("Every term of {name}(t) about phi0 = {at} (Section 3.2): sum of coeff t^t_power cos|sin(harmonic t)."),
-                &format!("{name}_terms_phi0_{at}"), args, &format!("[FourierTerm; {}]", fp.terms.len()), NONDIM,
-                &coefficients, terms);
             doc.paragraph(&format!("All terms of ${name}(t)$:"));
-            doc.equation_lines(
-                &format!("{}_{{{}}}(t)", &name[..1], &name[1..]),
-                &fourier_latex(fp),
-                &fourier_lines(fp),
+            append_fourier(
+                &mut f,
+                doc,
+                &format!(
+                    "Every term of {name}(t) about phi0 = {at} (Section 3.2): sum of coeff t^t_power cos|sin(harmonic t)."
+                ),
                 &format!("{name}_terms_phi0_{at}"),
+                (args, NONDIM),
+                &format!("{}_{{{}}}(t)", &name[..1], &name[1..]),
+                fp,
             );
         }
     }
@@ -204,7 +222,7 @@ pub(super) fn emit_expansion(
     f.finish()
 }
 
-/// The steady mean speed with rolling resistance at order eps^2 (src/derivation/steady.rs).
+/// The steady mean speed with rolling resistance at order eps^2 (derive/src/steady.rs).
 fn emit_steady(steady: &[steady::SteadySpeed], f: &mut RustFile, doc: &mut ClosedForms) {
     doc.heading(
         2,
@@ -223,9 +241,14 @@ fn emit_steady(steady: &[steady::SteadySpeed], f: &mut RustFile, doc: &mut Close
         let at = st.phi0.name();
         let label = if at == "pi" { "\\pi" } else { "0" };
         doc.heading(3, &format!("About $\\phi_0 = {label}$"));
+        // c_0 and c_0' for the reader; the runtime has c(phi) (`rolling_coefficients`), which
+        // their eval comments name at phi0 (`'`: the derivative in phi)
+        for (k, tex) in ["c_0", "c_0'"].into_iter().enumerate() {
+            let tick = if k == 1 { "'" } else { "" };
+            let shown = factor_for_display(&st.drag[k]);
+            doc.equation(tex, &shown, &format!("rolling_c{tick} phi={at}"));
+        }
         for (name, value, tex, what) in [
-            ("drag", &st.drag[0], "c_0", "c(phi0), the drag rate at phi0"),
-            ("drag_slope", &st.drag[1], "c_0'", "dc/dphi at phi0"),
             (
                 "steady_v2",
                 &st.v2,
@@ -242,7 +265,7 @@ fn emit_steady(steady: &[steady::SteadySpeed], f: &mut RustFile, doc: &mut Close
             let shown = factor_for_display(value);
             let fn_name = format!("{name}_phi0_{at}");
             f.append_computed(
-                &format!("{what}, about phi0 = {at}, with rolling resistance (src/derivation/steady.rs).\nNondimensional (eq 10, rho_i = k_i/(m1 omega), delta_i = d_i/l1)."),
+                &format!("{what}, about phi0 = {at}, with rolling resistance (derive/src/steady.rs).\nNondimensional (eq 10, rho_i = k_i/(m1 omega), delta_i = d_i/l1)."),
                 &fn_name, args, "f64", &prelude, std::slice::from_ref(&shown), |o| o[0].clone());
             doc.equation(tex, &shown, &fn_name);
         }
@@ -281,7 +304,7 @@ fn emit_families(averaged: &[averaged::Averaged], doc: &mut ClosedForms) {
     );
     doc.paragraph(
         "From the averaged formula $\\bar a = \\langle e^{-G} q\\rangle \\langle e^{G}\\rangle$ \
-         expanded in $\\varepsilon$ (src/derivation/averaged.rs); $\\bar a = a_2 \\varepsilon^2 + \
+         expanded in $\\varepsilon$ (derive/src/averaged.rs); $\\bar a = a_2 \\varepsilon^2 + \
          a_4 \\varepsilon^4 + a_6 \\varepsilon^6 + O(\\varepsilon^8)$.",
     );
     for (family, condition, rules) in &families {
@@ -372,7 +395,7 @@ fn emit_specialisations(about_pi: &Expansion, f: &mut RustFile, doc: &mut Closed
     }
 }
 
-pub(super) fn emit_determinants(
+pub(crate) fn emit_determinants(
     dets: &[determinants::Determinant],
     doc: &mut ClosedForms,
 ) -> String {

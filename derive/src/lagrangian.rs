@@ -14,10 +14,10 @@
 //! omega_1 = theta', omega_2 = theta' + phi', adds the generalised force -dR/dq' = -D q' to the
 //! right-hand side of eq (7), D = d^2 R / dq'^2 (R is quadratic in q').
 
-use super::algebra::{
+use crate::algebra::{
     Coordinate, Matrix, Vector, int, rational, reduce_trig_polynomial, time_derivative,
 };
-use super::symbols::Symbols;
+use crate::symbols::Symbols;
 use symbolica::prelude::*;
 
 pub type Planar = [Atom; 2];
@@ -174,7 +174,7 @@ pub fn derive(s: &Symbols) -> Mechanics {
         })
         .collect();
     let qd: Vector = coords.iter().map(|c| c.velocity()).collect();
-    let quadratic_form = super::algebra::dot(&qd, &super::algebra::mat_vec(&damping_matrix, &qd));
+    let quadratic_form = crate::algebra::dot(&qd, &crate::algebra::mat_vec(&damping_matrix, &qd));
     assert!(
         reduce(&(quadratic_form - int(2) * &rayleigh)).is_zero(),
         "R is a quadratic form in q': q'^T D q' = 2R"

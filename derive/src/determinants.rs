@@ -8,9 +8,9 @@
 //! Delta_ijk is the determinant of A with rows and columns i, j, k (1-based) removed: 4 for a
 //! prescribed steering angle, 5 / 6 when the rear / front axle skids.
 
-use super::algebra::{Matrix, determinant, int, principal_minor_matrix, reduce_trig_polynomial};
-use super::reduction::Reduction;
-use super::symbols::Symbols;
+use crate::algebra::{Matrix, determinant, int, principal_minor_matrix, reduce_trig_polynomial};
+use crate::reduction::Reduction;
+use crate::symbols::Symbols;
 use symbolica::prelude::*;
 
 pub struct Determinant {
