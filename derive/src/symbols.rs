@@ -49,6 +49,12 @@ pub struct Symbols {
     pub rolling: Rolling,
 }
 
+impl Default for Symbols {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
 impl Symbols {
     pub fn new() -> Self {
         let p = |n: &str| Atom::var(symbol!(n));

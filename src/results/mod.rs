@@ -12,6 +12,7 @@
 //! - [`branch`]: a branch of steady periodic motions followed in a parameter (`continue`).
 //! - [`determinants`]: eq (31)'s determinant and principal minors at one angle (`dets`).
 //! - [`map`]: maps of the coefficients' signs or the exact mean motion over two parameters (`map`).
+//! - [`merge`]: which shard's row covers each grid point of a sharded sweep or map (`merge`).
 //! - [`presets`]: the closed-form coefficients of every dimensional preset.
 //! - [`periodic`]: the hybrid model's steady periodic motion and its stability (`periodic`).
 //! - [`run`]: one run from rest, no-skid or hybrid (`simulate`).
@@ -29,6 +30,7 @@ pub mod curve;
 pub mod determinants;
 pub mod hybrid;
 pub mod map;
+pub mod merge;
 pub mod periodic;
 pub mod presets;
 pub mod reversal_plane;

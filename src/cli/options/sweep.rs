@@ -151,7 +151,7 @@ impl Shard {
 
     /// The indices of this shard's block of `len` items.
     pub fn range(self, len: usize) -> std::ops::Range<usize> {
-        (self.k - 1) * len / self.n..self.k * len / self.n
+        crate::results::merge::block(self.k, self.n, len)
     }
 
     /// This shard's block of `all`.

@@ -1,8 +1,10 @@
 //! A map's shards merged: the CSV, its sidecar and the picture drawn from the cells read back.
 
 use super::super::super::options::MergeOptions;
-use super::join::*;
-use crate::output::files::write_csv_text;
+use super::join::{Points, join, reparse};
+use crate::output::files::{Header, write_table};
+use crate::output::shards::{ShardFile, read_back};
+use crate::results::merge::Grid;
 use anyhow::bail;
 
 pub(super) fn merge_map(
@@ -34,16 +36,18 @@ pub(super) fn merge_map(
             centre(spec.y_range, spec.ny, j),
         )
     };
-    let grid = Grid {
-        keys: (0..spec.ny)
-            .flat_map(|j| (0..spec.nx).map(move |i| (j, i)))
-            .map(|(j, i)| {
-                let (x, y) = centres(j, i);
-                vec![x.to_bits(), y.to_bits()]
-            })
-            .collect(),
+    let grid = Points {
+        grid: Grid {
+            keys: (0..spec.ny)
+                .flat_map(|j| (0..spec.nx).map(move |i| (j, i)))
+                .map(|(j, i)| {
+                    let (x, y) = centres(j, i);
+                    vec![x.to_bits(), y.to_bits()]
+                })
+                .collect(),
+            per_unit: spec.nx,
+        },
         key_fields: 2,
-        per_unit: spec.nx,
         describe: Box::new(|k| {
             let (x, y) = centres(k / spec.nx, k % spec.nx);
             format!("({} = {x:?}, {} = {y:?})", spec.x.name(), spec.y.name())
@@ -55,22 +59,21 @@ pub(super) fn merge_map(
     let inputs = super::super::map::map_inputs(&options, options.exact);
     match options.exact {
         None => {
+            // the cells read back through the table are written by it again
             let table = crate::output::tables::reversal_map(&spec);
-            let csv = merged_csv(shards, &rows, &table.header())?;
-            let cells = read_back(shards, &rows, &table.header(), |h, l| {
+            let cells = read_back(shards, &rows, &table, |h, l| {
                 crate::output::tables::reversal_cell(&spec, h, l)
             })?;
             let m = ReversalMap {
                 spec: spec.clone(),
                 cells,
             };
-            write_csv_text(&o.csv, &table, &csv, inputs)?;
+            write_table(&o.csv, &table, &m.cells, Header::Written, inputs)?;
             super::super::map::draw_plain(&options, &m)?;
         }
         Some(kind) => {
             let table = crate::output::tables::exact_map(&spec, kind);
-            let csv = merged_csv(shards, &rows, &table.header())?;
-            let cells = read_back(shards, &rows, &table.header(), |h, l| {
+            let cells = read_back(shards, &rows, &table, |h, l| {
                 crate::output::tables::exact_cell(&spec, kind, h, l)
             })?;
             let m = ExactMap {
@@ -78,7 +81,7 @@ pub(super) fn merge_map(
                 kind,
                 cells,
             };
-            write_csv_text(&o.csv, &table, &csv, inputs)?;
+            write_table(&o.csv, &table, &m.cells, Header::Written, inputs)?;
             let shows = super::super::map::draw_exact(&options, kind, &m)?;
             println!("{shows}");
         }

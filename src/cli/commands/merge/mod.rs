@@ -14,8 +14,8 @@ mod map;
 mod sweep;
 
 use super::super::options::MergeOptions;
+use crate::output::shards::{ShardFile, read_shard};
 use anyhow::bail;
-use join::{ShardFile, common, join_command, read_shard};
 
 pub fn run(o: MergeOptions) -> anyhow::Result<()> {
     let shards: Vec<ShardFile> = o
@@ -25,16 +25,16 @@ pub fn run(o: MergeOptions) -> anyhow::Result<()> {
         .collect::<Result<_, _>>()?;
     let first = &shards[0];
     for s in &shards[1..] {
-        if s.parameters["command"] != first.parameters["command"] {
+        if s.command() != first.command() {
             bail!(
                 "`{}` ran `{}`, `{}` ran `{}`: not shards of one run",
                 first.path.display(),
-                join_command(&first.parameters),
+                first.command().join(" "),
                 s.path.display(),
-                join_command(&s.parameters)
+                s.command().join(" ")
             );
         }
-        if common(&s.parameters) != common(&first.parameters) || s.n != first.n {
+        if s.common_inputs() != first.common_inputs() || s.n != first.n {
             bail!(
                 "`{}` and `{}` record different inputs (or shard counts {} and {}): not shards of one run",
                 first.path.display(),
@@ -44,12 +44,7 @@ pub fn run(o: MergeOptions) -> anyhow::Result<()> {
             );
         }
     }
-    let command: Vec<String> = first.parameters["command"]
-        .as_array()
-        .expect("checked")
-        .iter()
-        .map(|a| a.as_str().unwrap_or_default().to_string())
-        .collect();
+    let command = first.command();
     match command.first().map(String::as_str) {
         Some("sweep") => sweep::merge_sweep(&o, &shards, &command),
         Some("map") => map::merge_map(&o, &shards, &command),

@@ -1,8 +1,10 @@
 //! A sweep's shards merged: the CSV, its sidecar and the summary recomputed on the merged rows.
 
 use super::super::super::options::{MergeOptions, SweepOptions};
-use super::join::*;
+use super::join::{Points, join, reparse};
 use crate::output::files::{write_atomic, write_csv_text};
+use crate::output::shards::{ShardFile, merged_csv, read_back};
+use crate::results::merge::Grid;
 
 pub(super) fn merge_sweep(
     o: &MergeOptions,
@@ -30,13 +32,15 @@ pub(super) fn merge_sweep(
         at.push(omega);
         at
     };
-    let grid = Grid {
-        keys: points
-            .iter()
-            .map(|p| key_of(p).iter().map(|x| x.to_bits()).collect())
-            .collect(),
+    let grid = Points {
+        grid: Grid {
+            keys: points
+                .iter()
+                .map(|p| key_of(p).iter().map(|x| x.to_bits()).collect())
+                .collect(),
+            per_unit: 1,
+        },
         key_fields: names.len(),
-        per_unit: 1,
         describe: Box::new(|i| {
             let at: Vec<String> = names
                 .iter()
@@ -54,14 +58,14 @@ pub(super) fn merge_sweep(
         return Ok(());
     };
     let table = crate::output::tables::sweep_on(&options.request.axes);
-    let csv = merged_csv(shards, &rows, &table.header())?;
+    let csv = merged_csv(shards, &rows, &table)?;
     let read: Vec<(usize, crate::results::sweep::SweepPoint)> = points
         .iter()
         .map(|p| p.0)
         .zip(read_back(
             shards,
             &rows,
-            &table.header(),
+            &table,
             crate::output::tables::sweep_point,
         )?)
         .collect();
