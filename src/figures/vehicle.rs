@@ -82,6 +82,96 @@ pub const CONVENTIONS: [&str; 6] = [
     "the input phi(t) = phi0 + eps sin(omega t) (or eps cos, Section 5); the series are about phi0 = 0 or pi",
 ];
 
+/// The drawing's area in world coordinates (m, y up), with the strokes it draws in.
+struct Canvas<'a, 'b> {
+    area: &'a Area<'b>,
+    origin: Point,
+    top: f64,
+    scale: f64,
+    height: f64,
+}
+
+impl Canvas<'_, '_> {
+    fn at(&self, q: Point) -> (i32, i32) {
+        (
+            ((q[0] - self.origin[0]) * self.scale) as i32,
+            ((self.top - q[1]) * self.scale + self.height * 0.02) as i32,
+        )
+    }
+
+    fn font(size: f64, colour: &'static RGBColor) -> TextStyle<'static> {
+        TextStyle::from((FONT, size * super::style::UNIT as f64).into_font()).color(colour)
+    }
+
+    fn label(
+        &self,
+        text: &str,
+        q: Point,
+        size: f64,
+        colour: &'static RGBColor,
+    ) -> anyhow::Result<()> {
+        self.area
+            .draw(&Text::new(math(text), self.at(q), Self::font(size, colour)))?;
+        Ok(())
+    }
+
+    fn line(&self, points: &[Point], style: ShapeStyle) -> anyhow::Result<()> {
+        let drawn: Vec<(i32, i32)> = points.iter().map(|&q| self.at(q)).collect();
+        self.area.draw(&PathElement::new(drawn, style))?;
+        Ok(())
+    }
+
+    fn arrow(&self, from: Point, e: Point, length: f64, colour: RGBColor) -> anyhow::Result<()> {
+        let style = ShapeStyle::from(&colour).stroke_width(px(3) as u32);
+        let tip = plus(from, e, length);
+        let back = plus(tip, e, -0.016);
+        self.line(&[from, tip], style)?;
+        self.area.draw(&Polygon::new(
+            vec![
+                self.at(tip),
+                self.at(plus(back, perp(e), 0.007)),
+                self.at(plus(back, perp(e), -0.007)),
+            ],
+            colour.filled(),
+        ))?;
+        Ok(())
+    }
+
+    /// An arc about `centre` from angle `from` to `to`.
+    fn arc(
+        &self,
+        centre: Point,
+        radius: f64,
+        from: f64,
+        to: f64,
+        style: ShapeStyle,
+    ) -> anyhow::Result<()> {
+        let points: Vec<Point> = (0..=40)
+            .map(|k| {
+                let a = from + (to - from) * k as f64 / 40.0;
+                [centre[0] + radius * a.cos(), centre[1] + radius * a.sin()]
+            })
+            .collect();
+        self.line(&points, style)
+    }
+}
+
+fn plus(a: Point, b: Point, s: f64) -> Point {
+    [a[0] + s * b[0], a[1] + s * b[1]]
+}
+
+fn perp(e: Point) -> Point {
+    [-e[1], e[0]]
+}
+
+fn link_style() -> ShapeStyle {
+    ShapeStyle::from(&BLACK).stroke_width(px(4) as u32)
+}
+
+fn thin_style() -> ShapeStyle {
+    ShapeStyle::from(&GREY).stroke_width(px(1) as u32)
+}
+
 fn draw(
     area: &Area,
     v: &VehiclePoints,
@@ -94,58 +184,34 @@ fn draw(
     let ys = [v.p1[1], v.joint[1], v.p2[1]];
     let (x0, x1) = (min(&xs) - 0.12, max(&xs) + 0.08);
     let (y0, y1) = (min(&ys) - 0.12, max(&ys) + 0.1);
-    let scale = (width as f64 / (x1 - x0)).min(height as f64 * 0.8 / (y1 - y0));
-    let at = |q: Point| -> (i32, i32) {
-        (
-            ((q[0] - x0) * scale) as i32,
-            ((y1 - q[1]) * scale + height as f64 * 0.02) as i32,
-        )
+    let canvas = Canvas {
+        area,
+        origin: [x0, y0],
+        top: y1,
+        scale: (width as f64 / (x1 - x0)).min(height as f64 * 0.8 / (y1 - y0)),
+        height: height as f64,
     };
-    let plus = |a: Point, b: Point, s: f64| [a[0] + s * b[0], a[1] + s * b[1]];
-    let perp = |e: Point| [-e[1], e[0]];
-    let font = |size: f64, colour: &'static RGBColor| {
-        TextStyle::from((FONT, size * super::style::UNIT as f64).into_font()).color(colour)
-    };
-    let link = ShapeStyle::from(&BLACK).stroke_width(px(4) as u32);
-    let thin = ShapeStyle::from(&GREY).stroke_width(px(1) as u32);
+    draw_heading(&canvas, v, (x0, x1))?;
+    draw_links(&canvas, v, half_track)?;
+    draw_lengths(&canvas, v, p)?;
+    draw_directions(&canvas, v, half_track)?;
+    draw_conventions(&canvas)?;
+    Ok(vec![])
+}
+
+/// The x axis and link 1's heading theta.
+fn draw_heading(c: &Canvas, v: &VehiclePoints, (x0, x1): (f64, f64)) -> anyhow::Result<()> {
+    c.line(&[[x0 + 0.02, 0.0], [x1 - 0.02, 0.0]], thin_style())?;
+    c.label("x", [x1 - 0.05, -0.03], 15.0, &GREY)?;
+    c.arc(v.p1, 0.09, 0.0, DRAWN_THETA, thin_style())?;
+    c.label("theta", [v.p1[0] + 0.1, v.p1[1] + 0.005], 15.0, &GREY)
+}
+
+/// The links, the axles with their wheels, the joint and the centres of mass.
+fn draw_links(c: &Canvas, v: &VehiclePoints, half_track: f64) -> anyhow::Result<()> {
     let wheel = ShapeStyle::from(&BLACK).stroke_width(px(9) as u32);
-    let label = |text: &str, q: Point, size: f64, colour: &'static RGBColor| {
-        area.draw(&Text::new(math(text), at(q), font(size, colour)))
-    };
-    let arrow = |from: Point, e: Point, length: f64, colour: RGBColor| -> anyhow::Result<()> {
-        let style = ShapeStyle::from(&colour).stroke_width(px(3) as u32);
-        let tip = plus(from, e, length);
-        let back = plus(tip, e, -0.016);
-        area.draw(&PathElement::new(vec![at(from), at(tip)], style))?;
-        area.draw(&Polygon::new(
-            vec![
-                at(tip),
-                at(plus(back, perp(e), 0.007)),
-                at(plus(back, perp(e), -0.007)),
-            ],
-            colour.filled(),
-        ))?;
-        Ok(())
-    };
-    // the x axis and link 1's heading theta
-    area.draw(&PathElement::new(
-        vec![at([x0 + 0.02, 0.0]), at([x1 - 0.02, 0.0])],
-        thin,
-    ))?;
-    label("x", [x1 - 0.05, -0.03], 15.0, &GREY)?;
-    let arc = |centre: Point, radius: f64, from: f64, to: f64| -> Vec<(i32, i32)> {
-        (0..=40)
-            .map(|k| {
-                let a = from + (to - from) * k as f64 / 40.0;
-                at([centre[0] + radius * a.cos(), centre[1] + radius * a.sin()])
-            })
-            .collect()
-    };
-    area.draw(&PathElement::new(arc(v.p1, 0.09, 0.0, DRAWN_THETA), thin))?;
-    label("theta", [v.p1[0] + 0.1, v.p1[1] + 0.005], 15.0, &GREY)?;
-    // links, axles with their wheels, joint, centres of mass
-    area.draw(&PathElement::new(vec![at(v.p1), at(v.joint)], link))?;
-    area.draw(&PathElement::new(vec![at(v.p2), at(v.joint)], link))?;
+    c.line(&[v.p1, v.joint], link_style())?;
+    c.line(&[v.p2, v.joint], link_style())?;
     for (axle, e, name) in [
         (v.p1, v.e1, "p1 (rear axle)"),
         (v.p2, v.e2, "p2 (front axle)"),
@@ -154,25 +220,27 @@ fn draw(
             plus(axle, perp(e), half_track),
             plus(axle, perp(e), -half_track),
         );
-        area.draw(&PathElement::new(vec![at(a), at(b)], link))?;
+        c.line(&[a, b], link_style())?;
         for w in [a, b] {
-            area.draw(&PathElement::new(
-                vec![at(plus(w, e, -0.03)), at(plus(w, e, 0.03))],
-                wheel,
-            ))?;
+            c.line(&[plus(w, e, -0.03), plus(w, e, 0.03)], wheel)?;
         }
         // named beside its lower wheel, clear of the length labels
         let lower = if a[1] < b[1] { a } else { b };
-        label(name, plus(lower, e, 0.045), 15.0, &BLACK)?;
+        c.label(name, plus(lower, e, 0.045), 15.0, &BLACK)?;
     }
-    area.draw(&Circle::new(at(v.joint), px(6), BLACK.filled()))?;
-    label("joint", plus(v.joint, [0.0, 1.0], 0.03), 15.0, &BLACK)?;
-    for (c, name) in [(v.c1, "c1"), (v.c2, "c2")] {
-        area.draw(&Circle::new(at(c), px(6), PALETTE[1].filled()))?;
-        label(name, plus(c, [0.0, 1.0], 0.035), 15.0, &PALETTE[1])?;
+    c.area
+        .draw(&Circle::new(c.at(v.joint), px(6), BLACK.filled()))?;
+    c.label("joint", plus(v.joint, [0.0, 1.0], 0.03), 15.0, &BLACK)?;
+    for (centre, name) in [(v.c1, "c1"), (v.c2, "c2")] {
+        c.area
+            .draw(&Circle::new(c.at(centre), px(6), PALETTE[1].filled()))?;
+        c.label(name, plus(centre, [0.0, 1.0], 0.035), 15.0, &PALETTE[1])?;
     }
-    // lengths: l along each link on one side, b on the other
-    let side = |e: Point, s: f64| plus([0.0, 0.0], perp(e), s);
+    Ok(())
+}
+
+/// The lengths: l along each link on one side, b on the other.
+fn draw_lengths(c: &Canvas, v: &VehiclePoints, p: &Physical) -> anyhow::Result<()> {
     for (from, to, name, offset) in [
         (v.p1, v.joint, format!("l1 = {} m", p.l1), 0.05),
         (v.p1, v.c1, format!("b1 = {} m", p.b1), -0.06),
@@ -181,53 +249,59 @@ fn draw(
     ] {
         let e = [to[0] - from[0], to[1] - from[1]];
         let n = (e[0] * e[0] + e[1] * e[1]).sqrt();
-        let u = [e[0] / n, e[1] / n];
-        let s = side(u, offset);
-        area.draw(&PathElement::new(
-            vec![at(plus(from, s, 1.0)), at(plus(to, s, 1.0))],
-            thin,
-        ))?;
+        let s = plus([0.0, 0.0], perp([e[0] / n, e[1] / n]), offset);
+        c.line(&[plus(from, s, 1.0), plus(to, s, 1.0)], thin_style())?;
         let mid = [
             0.5 * (from[0] + to[0]) + s[0],
             0.5 * (from[1] + to[1]) + s[1],
         ];
-        label(&name, plus(mid, s, 0.4), 14.0, &GREY)?;
+        c.label(&name, plus(mid, s, 0.4), 14.0, &GREY)?;
     }
-    // e1 and e2, the steering angle phi between them at the joint, and the sign of v1
+    Ok(())
+}
+
+/// e1 and e2, the steering angle phi between them at the joint, and the sign of v1.
+fn draw_directions(c: &Canvas, v: &VehiclePoints, half_track: f64) -> anyhow::Result<()> {
     for (axle, e, name) in [(v.p1, v.e1, "e1"), (v.p2, v.e2, "e2")] {
-        arrow(axle, e, 0.08, PALETTE[0])?;
-        label(
+        c.arrow(axle, e, 0.08, PALETTE[0])?;
+        c.label(
             name,
             plus(plus(axle, e, 0.06), perp(e), 0.025),
             15.0,
             &PALETTE[0],
         )?;
     }
-    arrow(v.joint, v.e1, 0.07, PALETTE[2])?;
-    arrow(v.joint, v.e2, 0.07, PALETTE[2])?;
-    area.draw(&PathElement::new(
-        arc(v.joint, 0.045, DRAWN_THETA, DRAWN_THETA + DRAWN_PHI),
+    c.arrow(v.joint, v.e1, 0.07, PALETTE[2])?;
+    c.arrow(v.joint, v.e2, 0.07, PALETTE[2])?;
+    c.arc(
+        v.joint,
+        0.045,
+        DRAWN_THETA,
+        DRAWN_THETA + DRAWN_PHI,
         ShapeStyle::from(&PALETTE[2]).stroke_width(px(2) as u32),
-    ))?;
-    label(
+    )?;
+    c.label(
         "phi (from e1 to e2)",
         plus(v.joint, [0.3, 1.0], 0.06),
         15.0,
         &PALETTE[2],
     )?;
-    arrow(
+    c.arrow(
         plus(v.p1, perp(v.e1), half_track + 0.04),
         v.e1,
         0.1,
         PALETTE[3],
     )?;
-    label(
+    c.label(
         "v1 > 0",
         plus(plus(v.p1, perp(v.e1), half_track + 0.07), v.e1, 0.02),
         15.0,
         &PALETTE[3],
-    )?;
-    // the conventions under the drawing
+    )
+}
+
+/// The conventions, in two lines under the drawing.
+fn draw_conventions(c: &Canvas) -> anyhow::Result<()> {
     let line_height = 17.0 * 1.4 * super::style::UNIT as f64;
     for (k, text) in [
         "phi = pi: straight (e2 = -e1); phi = 0: folded (link 2 back along link 1, e2 = e1)",
@@ -236,16 +310,13 @@ fn draw(
     .iter()
     .enumerate()
     {
-        area.draw(&Text::new(
+        c.area.draw(&Text::new(
             math(text),
-            (
-                px(12),
-                (height as f64 * 0.86 + k as f64 * line_height) as i32,
-            ),
-            font(16.0, &BLACK),
+            (px(12), (c.height * 0.86 + k as f64 * line_height) as i32),
+            Canvas::font(16.0, &BLACK),
         ))?;
     }
-    Ok(vec![])
+    Ok(())
 }
 
 fn min(v: &[f64]) -> f64 {
