@@ -229,3 +229,74 @@ pub(super) fn evaluate(c: &[f64], t: f64) -> f64 {
 pub(super) struct NodeValues {
     pub(super) f: [Vec<f64>; 4],
 }
+
+/// The Chebyshev series of f3 at the nodes and H = eps_max int_0 f3 dx at the nodes (the
+/// exponent of the integrating factor); None where e^H overflows.
+pub(super) fn exponent(
+    f3: &[f64],
+    n: usize,
+    eps_max: f64,
+    plans: &mut Plans,
+) -> Option<(Vec<Complex64>, Vec<Complex64>)> {
+    let f3_series = chebyshev_coefficients(
+        &f3.iter()
+            .map(|&v| Complex64::new(v, 0.0))
+            .collect::<Vec<_>>(),
+        plans,
+    );
+    // H = eps_max int f3 dx: int T_0 = T_1, int T_1 = T_2 / 4, int T_k = (T_{k+1}/(k+1) -
+    // T_{k-1}/(k-1)) / 2; the last term (degree n + 1) is below the tail
+    let at = |k: usize| if k <= n { f3_series[k].re } else { 0.0 };
+    let mut h = vec![Complex64::new(0.0, 0.0); n + 1];
+    for (k, hk) in h.iter_mut().enumerate().skip(1) {
+        let coefficient = if k == 1 {
+            at(0) - at(2) / 2.0
+        } else {
+            (at(k - 1) - at(k + 1)) / (2.0 * k as f64)
+        };
+        *hk = Complex64::new(eps_max * coefficient, 0.0);
+    }
+    // H(phi0) = 0: T_k(0) = (-1)^(k/2) for even k, 0 for odd
+    h[0].re = -(2..=n)
+        .step_by(2)
+        .map(|k| if (k / 2) % 2 == 0 { h[k].re } else { -h[k].re })
+        .sum::<f64>();
+    let big_h = chebyshev_values(&h, plans);
+    if big_h
+        .iter()
+        .any(|g| g.re.abs().is_nan() || g.re.abs() >= 600.0)
+    {
+        return None;
+    }
+    Some((f3_series, big_h))
+}
+
+/// The moment sums of the kept weights `w` (of the first factor) and even coefficients `even_l`
+/// (of the second): T_j(t) enters the moments of T_k only for k >= 2j - 1; lambda_k only for
+/// even k.
+pub(super) fn moment_sums(
+    tables: &Moments,
+    n: usize,
+    w: &[f64],
+    even_l: &[f64],
+) -> (Vec<f64>, Vec<f64>) {
+    let (used, used_l, d) = (w.len(), even_l.len(), n / 2);
+    let first: Vec<f64> = (0..=used / 2)
+        .map(|j| {
+            let from = (2 * j).saturating_sub(1);
+            dot(
+                &tables.first[j * (n + 1) + from..j * (n + 1) + used],
+                &w[from..used],
+            )
+        })
+        .collect();
+    let second: Vec<f64> = (0..used_l)
+        .map(|j| {
+            dot(
+                &tables.second[j * (d + 1) + j..j * (d + 1) + used_l],
+                &even_l[j..used_l],
+            )
+        })
+        .collect();
+    (first, second)
+}

@@ -193,36 +193,7 @@ impl Expansion {
         plans: &mut Plans,
     ) -> Result<Expansion, Unresolved> {
         let [f1, f2, f3, c] = &values.f;
-        let f3_series = chebyshev_coefficients(
-            &f3.iter()
-                .map(|&v| Complex64::new(v, 0.0))
-                .collect::<Vec<_>>(),
-            plans,
-        );
-        // H = eps_max int f3 dx: int T_0 = T_1, int T_1 = T_2 / 4, int T_k = (T_{k+1}/(k+1) -
-        // T_{k-1}/(k-1)) / 2; the last term (degree n + 1) is below the tail
-        let at = |k: usize| if k <= n { f3_series[k].re } else { 0.0 };
-        let mut h = vec![Complex64::new(0.0, 0.0); n + 1];
-        for (k, hk) in h.iter_mut().enumerate().skip(1) {
-            let coefficient = if k == 1 {
-                at(0) - at(2) / 2.0
-            } else {
-                (at(k - 1) - at(k + 1)) / (2.0 * k as f64)
-            };
-            *hk = Complex64::new(eps_max * coefficient, 0.0);
-        }
-        // H(phi0) = 0: T_k(0) = (-1)^(k/2) for even k, 0 for odd
-        h[0].re = -(2..=n)
-            .step_by(2)
-            .map(|k| if (k / 2) % 2 == 0 { h[k].re } else { -h[k].re })
-            .sum::<f64>();
-        let big_h = chebyshev_values(&h, plans);
-        if big_h
-            .iter()
-            .any(|g| g.re.abs().is_nan() || g.re.abs() >= 600.0)
-        {
-            return Err(Unresolved::Singular);
-        }
+        let (f3_series, big_h) = exponent(f3, n, eps_max, plans).ok_or(Unresolved::Singular)?;
         let (mut k12, mut l) = (Vec::with_capacity(n + 1), Vec::with_capacity(n + 1));
         for i in 0..=n {
             let e = big_h[i].re.exp();
@@ -288,25 +259,7 @@ impl Expansion {
             second_rounding += even_l[used_l].abs();
         }
         let tables = moments(n);
-        let d = n / 2;
-        // T_j(t) enters the moments of T_k only for k >= 2j - 1; lambda_k only for even k
-        let first: Vec<f64> = (0..=used / 2)
-            .map(|j| {
-                let from = (2 * j).saturating_sub(1);
-                dot(
-                    &tables.first[j * (n + 1) + from..j * (n + 1) + used],
-                    &w[from..used],
-                )
-            })
-            .collect();
-        let second: Vec<f64> = (0..used_l)
-            .map(|j| {
-                dot(
-                    &tables.second[j * (d + 1) + j..j * (d + 1) + used_l],
-                    &even_l[j..used_l],
-                )
-            })
-            .collect();
+        let (first, second) = moment_sums(&tables, n, &w[..used], &even_l[..used_l]);
         let (first, first_rounding) = chop(first, first_rounding, first_bound);
         let (second, second_rounding) = chop(second, second_rounding, second_bound);
         Ok(Expansion {
