@@ -164,7 +164,16 @@ fn meanacc_and_reversal_json_agree_with_independent_paths() {
         &[
             &["meanacc"][..],
             &landshark,
-            &["--eps", "0.5,1.2", "--order", "6", "--simulate", "--json"],
+            &[
+                "--eps",
+                "0.5,1.2",
+                "--order",
+                "6",
+                "--simulate",
+                "--velocity",
+                "v",
+                "--json",
+            ],
         ]
         .concat(),
     );
@@ -193,7 +202,14 @@ fn meanacc_and_reversal_json_agree_with_independent_paths() {
         let cauchy = row["series"]["4"].as_f64().unwrap();
         assert!((cauchy - closed).abs() < 1e-8 * closed.abs(), "{row}");
     }
-    let r = json(&[&["reversal"][..], &landshark, &["--order", "8", "--json"]].concat());
+    let r = json(
+        &[
+            &["reversal"][..],
+            &landshark,
+            &["--order", "8", "--velocity", "v", "--json"],
+        ]
+        .concat(),
+    );
     let roots = r["roots"].as_array().unwrap();
     assert_eq!(roots.len(), 1, "{r}");
     // the root is a sign change of the library's exact mean acceleration

@@ -59,8 +59,9 @@ pub enum Command {
             allow_negative_numbers = true
         )]
         eps: Vec<f64>,
-        /// v (eq 13) or the forward speed v1.
-        #[arg(long, value_enum, default_value = "v")]
+        /// The forward speed v1 (its sign is the direction of travel) or v, eq (13)'s velocity
+        /// coordinate (not the direction: about phi0 = pi it grows the other way).
+        #[arg(long, value_enum, default_value = "v1")]
         velocity: VelocityArg,
         /// Highest series order shown (even, 2..40).
         #[arg(long, default_value_t = 10)]
@@ -88,8 +89,9 @@ pub enum Command {
         /// about these); default: the preset's, required without a preset.
         #[arg(long)]
         phi0: Option<Phi0>,
-        /// v (eq 13) or the forward speed v1.
-        #[arg(long, value_enum, default_value = "v")]
+        /// The forward speed v1 (its sign is the direction of travel) or v, eq (13)'s velocity
+        /// coordinate (not the direction: about phi0 = pi it grows the other way).
+        #[arg(long, value_enum, default_value = "v1")]
         velocity: VelocityArg,
         /// Largest amplitude searched, rad.
         #[arg(value_parser = parse_angle, allow_hyphen_values = true, long, default_value_t = std::f64::consts::PI, allow_negative_numbers = true)]

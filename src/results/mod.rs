@@ -10,6 +10,7 @@
 //! - [`rolling`]: the steady motion with rolling resistance (`steady`, the rolling figure).
 //! - [`curve`]: the exact mean acceleration and its series on a fine grid (`--plot`).
 //! - [`branch`]: a branch of steady periodic motions followed in a parameter (`continue`).
+//! - [`direction`]: the direction of travel in words, from the sign of v1.
 //! - [`determinants`]: eq (31)'s determinant and principal minors at one angle (`dets`).
 //! - [`map`]: maps of the coefficients' signs or the exact mean motion over two parameters (`map`).
 //! - [`merge`]: which shard's row covers each grid point of a sharded sweep or map (`merge`).
@@ -28,6 +29,7 @@
 pub mod branch;
 pub mod curve;
 pub mod determinants;
+pub mod direction;
 pub mod hybrid;
 pub mod map;
 pub mod merge;

@@ -31,6 +31,7 @@
 //! }
 //! ```
 
+use super::direction::{self, DIRECTION_MEANING, Direction, DirectionOver};
 use crate::asymptotics::coefficients::{Coefficients, series_sum};
 use crate::asymptotics::exact::{self, ExactError, SeriesCoefficients, SingularSource};
 use crate::asymptotics::reversal::Velocity;
@@ -264,6 +265,18 @@ pub struct MeanAccelerationRow {
     /// With the simulation: K of the friction coefficient the no-skid motion needs over the
     /// same periods, mu = K l1 omega^2 / g (null where an axle would tip or the run failed).
     pub friction_per_l1_omega2_over_g: Option<f64>,
+    /// The exact mean accelerations of both velocities (`exact` is the asked one's).
+    pub v: ExactValue,
+    pub v1: ExactValue,
+    /// Which way the vehicle goes from rest at this amplitude: the sign of v1's.
+    pub direction: Direction,
+}
+
+/// An exact mean acceleration and its error bound.
+#[derive(Clone, Copy, Debug, serde::Serialize)]
+pub struct ExactValue {
+    pub exact: f64,
+    pub error: f64,
 }
 
 /// `twistcar meanacc`: the exact mean acceleration at each amplitude beside its truncated
@@ -278,6 +291,7 @@ pub struct MeanAccelerationResult {
     pub radius_of_convergence: f64,
     pub beyond_radius_meaning: &'static str,
     pub rows: Vec<MeanAccelerationRow>,
+    pub direction_meaning: &'static str,
     /// The Taylor coefficients the series are summed from.
     pub series_coefficients: Vec<Term>,
     pub mean_acceleration: &'static str,
@@ -304,10 +318,17 @@ impl MeanAccelerationResult {
         let mut rows = vec![];
         for (i, &eps) in amplitudes.iter().enumerate() {
             progress(i + 1, amplitudes.len());
-            let exact = exact::mean_acceleration(p, phi0, eps, velocity)?;
+            let [v, v1] = [Velocity::V, Velocity::V1].map(|w| {
+                exact::mean_acceleration(p, phi0, eps, w).map(|m| ExactValue {
+                    exact: m.value,
+                    error: m.error,
+                })
+            });
+            let (v, v1) = (v?, v1?);
+            let exact = if velocity == Velocity::V { v } else { v1 };
             rows.push(MeanAccelerationRow {
                 eps,
-                exact: exact.value,
+                exact: exact.exact,
                 exact_error: exact.error,
                 series: orders
                     .iter()
@@ -319,6 +340,9 @@ impl MeanAccelerationResult {
                 friction_per_l1_omega2_over_g: simulate
                     .then(|| friction_scale(p, phi0, eps, SIMULATED_PERIODS))
                     .flatten(),
+                v,
+                v1,
+                direction: Direction::of_forward(v1.exact, v1.error),
             });
         }
         Ok(MeanAccelerationResult {
@@ -329,6 +353,7 @@ impl MeanAccelerationResult {
             radius_of_convergence: radius,
             beyond_radius_meaning: "eps beyond the series' radius of convergence (`twistcar reversal`): the truncated series diverge there as the order grows; the exact value holds",
             rows,
+            direction_meaning: DIRECTION_MEANING,
             series_coefficients: terms(&series),
             mean_acceleration: crate::asymptotics::MEAN_ACCELERATION,
             orders,
@@ -362,6 +387,10 @@ pub struct ReversalResult {
     /// direction of motion depends on which velocity is meant.
     pub other_velocity: Velocity,
     pub other_velocity_roots: Vec<f64>,
+    /// Which way the vehicle goes from rest over (0, eps_max]: its direction at small amplitude
+    /// (the sign of v1_a2) and where v1's exact mean acceleration changes sign.
+    pub direction: Vec<DirectionOver>,
+    pub direction_meaning: &'static str,
     pub radius: f64,
     pub radius_verdict: String,
     pub radius_source: &'static str,
@@ -389,6 +418,16 @@ impl ReversalResult {
         };
         let other_velocity_roots = exact::reversal_amplitudes(p, phi0, other_velocity, eps_max)?;
         let series = exact::series_coefficients(p, phi0, velocity, order)?;
+        let (v1_series, v1_roots) = match velocity {
+            Velocity::V1 => (series.clone(), &roots),
+            Velocity::V => (
+                exact::series_coefficients(p, phi0, Velocity::V1, 2)?,
+                &other_velocity_roots,
+            ),
+        };
+        let (_, v1_a2, v1_a2_error) = v1_series.terms[0];
+        let direction =
+            direction::intervals(Direction::of_forward(v1_a2, v1_a2_error), v1_roots, eps_max);
         let radius = exact::convergence_radius(p, phi0);
         let radius_ratio_test = exact::ratio_radius(&series);
         let coefficient_terms = terms(&series);
@@ -412,6 +451,8 @@ impl ReversalResult {
                 .collect(),
             other_velocity,
             other_velocity_roots,
+            direction,
+            direction_meaning: DIRECTION_MEANING,
             radius,
             radius_verdict: radius_verdict(radius, radius_ratio_test, &coefficient_terms),
             radius_source: "the nearest zero of w_v^T M_b w_v; the zeros of g were removable for the mean acceleration where checked (numerically): compare radius_ratio_test",

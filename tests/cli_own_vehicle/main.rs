@@ -113,10 +113,12 @@ fn series_roots_beyond_the_radius_are_marked_meaningless() {
 #[test]
 fn reversal_states_both_velocities() {
     let base = ["reversal", "--preset", "robot", "--phi0", "0", "--json"];
-    let v = json(&base);
+    // v1 by default
+    let v1 = json(&base);
     let mut args = base.to_vec();
-    args.extend(["--velocity", "v1"]);
-    let v1 = json(&args);
+    args.extend(["--velocity", "v"]);
+    let v = json(&args);
+    assert_eq!(v1["velocity"], "v1");
     assert_eq!(v["other_velocity"], "v1");
     assert_eq!(v["other_velocity_roots"], v1["roots"]);
     assert_eq!(v1["other_velocity_roots"], v["roots"]);

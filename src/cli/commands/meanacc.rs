@@ -25,6 +25,15 @@ pub fn run(o: MeanaccOptions) -> anyhow::Result<()> {
         return Ok(());
     }
     println!(
+        "{}",
+        crate::output::text::directions(r.rows.iter().map(|row| (
+            row.eps,
+            row.direction,
+            row.v1.exact,
+            row.v.exact
+        )))
+    );
+    println!(
         "exact mean acceleration of {} about phi0 = {} (nondimensional; {})\n{}",
         r.velocity,
         o.phi0,

@@ -21,6 +21,7 @@ pub fn run(o: ReversalOptions) -> anyhow::Result<()> {
         r.analytic_within,
         r.radius_ratio_test,
     );
+    println!("{}", crate::output::text::direction_intervals(&r.direction));
     println!(
         "{} about phi0 = {}; {}",
         o.velocity,

@@ -3,9 +3,11 @@
 //! periodic-motion report (simulation). Takes the result structs; gives plain text.
 
 mod branch;
+mod direction;
 mod periodic;
 mod run;
 pub use branch::{branch_text, continuation_header};
+pub use direction::{direction_intervals, directions};
 pub use periodic::{motions_text, periodic_text, stability_text};
 pub use run::run_text;
 
