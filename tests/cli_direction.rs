@@ -131,3 +131,48 @@ fn reversal_splits_the_amplitudes_by_direction_as_meanacc_finds_them() {
         "{text}"
     );
 }
+
+/// `simulate` and `steady` state the direction too: the simulated run's from its own mean
+/// acceleration, the steady motion's from its exact <v1>, each against meanacc's (or the run's)
+/// independent number.
+#[test]
+fn simulate_and_steady_state_the_direction() {
+    for (phi0, expected) in [("pi", "rear_axle_first"), ("0", "front_axle_first")] {
+        let run = json(&[
+            "simulate", "--preset", "robot", "--phi0", phi0, "--eps", "0.5", "--t-end", "40",
+            "--json",
+        ]);
+        assert_eq!(run["direction"], expected, "{run}");
+        let (direction, _) = meanacc_direction(phi0, 0.5);
+        assert_eq!(direction, expected);
+        let steady = json(&[
+            "steady",
+            "--preset",
+            "robot",
+            "--phi0",
+            phi0,
+            "--eps",
+            "0.5",
+            "--rolling",
+            "0.5,0.5",
+            "--json",
+        ]);
+        let mean_v1 = steady["mean_v1_si"].as_f64().unwrap();
+        assert_eq!(steady["direction"], expected, "<v1> = {mean_v1}");
+        let resisted = json(&[
+            "simulate",
+            "--preset",
+            "robot",
+            "--phi0",
+            phi0,
+            "--eps",
+            "0.5",
+            "--rolling",
+            "0.5,0.5",
+            "--t-end",
+            "60",
+            "--json",
+        ]);
+        assert_eq!(resisted["direction"], expected, "{resisted}");
+    }
+}

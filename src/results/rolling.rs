@@ -58,6 +58,8 @@ pub struct SteadyReport {
     pub settle_time_s: f64,
     pub settle_periods: f64,
     pub series: Option<SteadySeries>,
+    /// Which way the steady motion goes: the sign of `<v1>` beyond its error estimate.
+    pub direction: crate::results::direction::Direction,
 }
 
 /// The order-eps^2 coefficients (V2 of v, V2 of v1) about `phi0`.
@@ -96,6 +98,7 @@ pub fn steady_report(vehicle: &Vehicle) -> Result<SteadyReport, SteadyError> {
         settle_time_s: motion.settle_time / s.omega,
         settle_periods: motion.settle_time / std::f64::consts::TAU,
         series,
+        direction: crate::results::direction::Direction::of_forward(motion.mean_v1, motion.error),
         motion,
     })
 }

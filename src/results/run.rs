@@ -19,6 +19,7 @@
 //! assert!((mean_acceleration - exact).abs() < 1e-6 * exact.abs());
 //! ```
 
+use super::direction::Direction;
 use super::rolling::{SteadyReport, steady_report};
 use crate::asymptotics::coefficients::Coefficients;
 use crate::asymptotics::exact;
@@ -107,11 +108,16 @@ pub struct RunReport {
     /// axle's static normal force is not positive at some sample).
     pub required_friction: Option<Option<RequiredFriction>>,
     pub mean: MeanMotion,
+    /// Which way the vehicle went: the sign of v1's mean acceleration, of its mean over the
+    /// last whole period with rolling resistance, or of the rear axle's travel along e1 (the
+    /// integral of v1) in a run of fewer than three periods.
+    pub direction: Direction,
 }
 
 /// `simulate --json`: the final state with the friction the run needs.
 #[derive(serde::Serialize)]
 pub struct RunSummary {
+    pub direction: Direction,
     #[serde(flatten)]
     pub last: Sample,
     #[serde(skip_serializing_if = "Option::is_none")]
@@ -125,6 +131,7 @@ impl RunReport {
 
     pub fn summary(&self) -> RunSummary {
         RunSummary {
+            direction: self.direction,
             last: *self.last(),
             required_friction: self.required_friction,
         }
@@ -167,11 +174,27 @@ pub fn simulate(request: &RunRequest) -> anyhow::Result<RunReport> {
     } else {
         MeanMotion::TooShort
     };
+    let direction = match &mean {
+        MeanMotion::Accelerating {
+            mean_acceleration, ..
+        } => Direction::of_forward(*mean_acceleration, 0.0),
+        MeanMotion::Resisted {
+            last_period_mean_v1: Some(mean),
+            ..
+        } => Direction::of_forward(*mean, 0.0),
+        _ => run
+            .v1_integral_at_periods
+            .last()
+            .map_or(Direction::Undecided, |&travel| {
+                Direction::of_forward(travel, 0.0)
+            }),
+    };
     Ok(RunReport {
         run,
         hybrid,
         required_friction,
         mean,
+        direction,
     })
 }
 

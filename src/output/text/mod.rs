@@ -324,10 +324,12 @@ pub fn input_without_omega(s: &crate::simulation::input::Steering) -> String {
 pub fn steady_text(r: &crate::results::rolling::SteadyReport) -> String {
     let m = &r.motion;
     let mut text = format!(
-        "steady motion (exact: one quadrature per period, {} nodes, error estimate {:.1e} of l1 omega)\n\
+        "direction of travel: moves {} (the sign of the steady <v1>)\n\
+         steady motion (exact: one quadrature per period, {} nodes, error estimate {:.1e} of l1 omega)\n\
          mean forward speed <v1> = {:.9} m/s ({:.9} l1 omega); <v> = {:.9} l1 omega\n\
          Floquet multiplier per period exp(-int c dt) = {:.9e} (mean drag rate <c> = {:.9} omega)\n\
          settles (a deviation shrinks by {:.0e}) in {:.6} s = {:.3} periods\n",
+        r.direction.words(),
         m.nodes,
         m.error,
         r.mean_v1_si,

@@ -13,6 +13,17 @@ pub fn run_text(report: &RunReport, request: &RunRequest) -> String {
     let w = &mut out;
     let _ = writeln!(
         w,
+        "direction of travel: moves {} ({})",
+        report.direction.words(),
+        match report.mean {
+            MeanMotion::Accelerating { .. } => "the sign of v1's mean acceleration",
+            MeanMotion::Resisted { .. } => "the sign of v1's mean over the last whole period",
+            MeanMotion::TooShort =>
+                "the sign of the rear axle's travel along e1, the integral of v1",
+        }
+    );
+    let _ = writeln!(
+        w,
         "simulated {} samples to t = {} s",
         report.run.samples.len(),
         last.t
