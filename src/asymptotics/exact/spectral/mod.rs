@@ -259,7 +259,7 @@ impl Expansion {
             second_rounding += even_l[used_l].abs();
         }
         let tables = moments(n);
-        let (first, second) = moment_sums(&tables, n, &w[..used], &even_l[..used_l]);
+        let (first, second) = moment_sums(tables, n, &w[..used], &even_l[..used_l]);
         let (first, first_rounding) = chop(first, first_rounding, first_bound);
         let (second, second_rounding) = chop(second, second_rounding, second_bound);
         Ok(Expansion {
