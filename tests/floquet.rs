@@ -246,7 +246,7 @@ fn twistcar_multipliers_match_finite_differences_of_the_poincare_map() {
                 .collect();
             let last = *ratios.last().expect("the run took more than two periods");
             let largest = orbit.stability.largest_modulus;
-            println!("  gap ratio {last} against |mu1| {largest}");
+            println!("  gap ratio {last} against the largest multiplier modulus {largest}");
             assert!(
                 (last - largest).abs() < 1e-2 * largest,
                 "{omega}: {last} against {largest}"

@@ -208,7 +208,7 @@ fn continuation_sentences(s: &Value) -> Vec<String> {
     }
     vec![
         format!(
-            "- every point of both branches is stable: the largest |mu| along them is {:.3} (vector) and {:.3} (printed), and no fold or multiplier crossing is detected;",
+            "- every point of both branches is stable: the largest Floquet multiplier modulus along them is {:.3} (vector) and {:.3} (printed), and no fold or multiplier crossing is detected;",
             f(&v["largest_modulus"]),
             f(&p["largest_modulus"])
         ),

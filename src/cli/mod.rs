@@ -49,14 +49,21 @@ fn parse(
             return Ok(None);
         }
         Err(e) => {
-            // one line: clap's message, its tips (a mistyped flag's nearest match) and the
-            // pointer to --help
+            // one line: clap's message, the valid values of a refused one, its tips (a
+            // mistyped flag's nearest match) and the pointer to --help
             let text = e.to_string();
             let first = text
                 .lines()
                 .next()
                 .unwrap_or("invalid arguments")
                 .trim_start_matches("error: ");
+            let valid = text
+                .lines()
+                .filter_map(|l| l.trim().strip_prefix("[possible values: "))
+                .map(|l| format!(" (valid: {})", l.trim_end_matches(']')))
+                .next()
+                .unwrap_or_default();
+            let first = format!("{first}{valid}");
             let tips: Vec<&str> = text
                 .lines()
                 .filter_map(|l| l.trim().strip_prefix("tip: "))

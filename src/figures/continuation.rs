@@ -28,7 +28,7 @@ fn split(branch: &Branch, value: fn(&BranchPoint) -> f64, stable: bool) -> Vec<(
         .collect()
 }
 
-/// Three panels: S, Delta theta and the largest |mu| against the parameter.
+/// Three panels: S, Delta theta and the largest multiplier modulus against the parameter.
 pub fn branch_panels(drawn: &[Drawn], parameter: Parameter) -> [Panel; 3] {
     let x_label = format!("{} [{}]", parameter.name(), parameter.unit());
     type Quantity = (&'static str, &'static str, fn(&BranchPoint) -> f64);
@@ -44,8 +44,8 @@ pub fn branch_panels(drawn: &[Drawn], parameter: Parameter) -> [Panel; 3] {
             |p| p.delta_theta_deg,
         ),
         (
-            "(c) largest Floquet multiplier |mu| (stable below 1)",
-            "|mu|",
+            "(c) largest Floquet multiplier modulus (stable below 1)",
+            "largest modulus",
             |p| p.stability.largest_modulus,
         ),
     ];
@@ -90,7 +90,7 @@ pub fn branch_panels(drawn: &[Drawn], parameter: Parameter) -> [Panel; 3] {
             })
             .collect();
         c.series.push(Series::new(
-            format!("{}, second |mu|", d.name),
+            format!("{}, second multiplier modulus", d.name),
             second,
             d.color,
             Stroke::Dotted,

@@ -173,24 +173,26 @@ pub fn branch<'a>(
         })
         .column(
             "stability",
-            "stable/unstable/neutral (largest |mu| below, above or within 1e-6 of 1)",
+            "stable/unstable/neutral (largest Floquet multiplier modulus below, above or within 1e-6 of 1)",
             |p: &BranchPoint| p.stability.verdict.name(),
         )
         .column(
             "largest_modulus",
-            "1 (largest |mu| of the map (v_x, v_y, theta') over one period)",
+            "1 (largest modulus of the Floquet multipliers of the map (v_x, v_y, theta') over one period)",
             |p: &BranchPoint| p.stability.largest_modulus,
         );
     for k in 0..3 {
         let m = move |p: &BranchPoint| p.stability.multipliers.get(k).copied();
         t.push(
-            format!("mu{}_re", k + 1),
+            format!("multiplier{}_re", k + 1),
             "1 (Floquet multiplier, by decreasing modulus; empty where the section has fewer free directions)",
             move |p: &BranchPoint| m(p).map(|m| m.re),
         );
-        t.push(format!("mu{}_im", k + 1), "1", move |p: &BranchPoint| {
-            m(p).map(|m| m.im)
-        });
+        t.push(
+            format!("multiplier{}_im", k + 1),
+            "1",
+            move |p: &BranchPoint| m(p).map(|m| m.im),
+        );
     }
     t.column(
         "collapsed",

@@ -89,11 +89,10 @@ pub fn stability_text(orbit: &crate::simulation::floquet::shooting::OrbitOutcome
     );
     for (i, m) in s.multipliers.iter().enumerate() {
         out += &format!(
-            "  mu{} = {:.9} {:+.9}i, |mu{}| = {:.9}\n",
+            "  multiplier {} = {:.9} {:+.9}i, modulus {:.9}\n",
             i + 1,
             m.re,
             m.im,
-            i + 1,
             m.modulus
         );
     }
@@ -119,11 +118,11 @@ pub fn stability_text(orbit: &crate::simulation::floquet::shooting::OrbitOutcome
     );
     out += &match s.verdict {
         Verdict::Stable => format!(
-            "  verdict: stable, largest |mu| = {:.6} (perturbations shrink by that factor per period, rate {:.4} 1/s)\n",
+            "  verdict: stable, largest multiplier modulus = {:.6} (perturbations shrink by that factor per period, rate {:.4} 1/s)\n",
             s.largest_modulus, s.growth_rate
         ),
         Verdict::Unstable => format!(
-            "  verdict: unstable, largest |mu| = {:.6} (perturbations grow by that factor per period, rate {:.4} 1/s)\n",
+            "  verdict: unstable, largest multiplier modulus = {:.6} (perturbations grow by that factor per period, rate {:.4} 1/s)\n",
             s.largest_modulus, s.growth_rate
         ),
         Verdict::Neutral => format!(
