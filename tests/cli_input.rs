@@ -171,3 +171,35 @@ fn every_missing_vehicle_parameter_is_named_in_one_error() {
         "--alpha",
     );
 }
+
+/// A refused value of a flag with a fixed set names the set.
+#[test]
+fn a_refused_value_names_the_valid_ones() {
+    let out =
+        common::cli::twistcar(&["simulate", "--preset", "robot", "--normal-forces", "matrix"]);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(!out.status.success());
+    assert!(
+        stderr.contains(
+            "invalid value 'matrix' for '--normal-forces <NORMAL_FORCES>' (valid: vector, printed)"
+        ),
+        "{stderr}"
+    );
+}
+
+/// Floquet multipliers are never printed as mu (the friction coefficient's name).
+#[test]
+fn floquet_multipliers_are_not_named_mu() {
+    let out = common::cli::twistcar(&["periodic", "--preset", "robot-hybrid", "--omega", "2.5"]);
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(
+        text.contains("  multiplier 1 = ") && text.contains("largest multiplier modulus"),
+        "{text}"
+    );
+    assert!(!text.contains("mu1") && !text.contains("|mu|"), "{text}");
+}
