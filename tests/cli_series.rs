@@ -119,6 +119,19 @@ fn errata_json_is_the_committed_report() {
 }
 
 #[test]
+fn verify_ends_with_one_verdict_line() {
+    let out = twistcar(&["verify", "--preset", "robot", "--phi0", "pi"]);
+    assert!(out.status.success());
+    let text = String::from_utf8(out.stdout).unwrap();
+    let last = text.lines().last().unwrap();
+    assert!(
+        last.starts_with("verdict: passed: every measured error slope is within 0.3")
+            && last.ends_with("(16 slopes measured, 0 not resolved)"),
+        "{last}"
+    );
+}
+
+#[test]
 fn verify_json_has_the_contract_keys_and_good_slopes() {
     let v = json(&["verify", "--preset", "robot", "--phi0", "pi", "--json"]);
     for key in ["eps", "abar", "series2", "series4", "err2", "err4"] {

@@ -55,4 +55,16 @@ impl VerifyReport {
             })
             .collect()
     }
+
+    /// (measured, not resolved): how many of the slopes (both velocities, both references)
+    /// could be measured.
+    pub fn slope_counts(&self) -> (usize, usize) {
+        let slopes: Vec<Option<f64>> = [&self.v, &self.v1]
+            .iter()
+            .flat_map(|c| c.orders.iter())
+            .flat_map(|o| [o.slope_vs_exact, o.slope_vs_simulation])
+            .collect();
+        let measured = slopes.iter().filter(|s| s.is_some()).count();
+        (measured, slopes.len() - measured)
+    }
 }

@@ -20,6 +20,12 @@ pub fn run(o: VerifyOptions) -> anyhow::Result<()> {
         print!("{}", crate::output::text::verify_text(&report));
     }
     let off = report.slopes_off();
+    if !o.json {
+        println!(
+            "{}",
+            crate::output::text::verify_verdict(&off, report.slope_counts(), SLOPE_TOLERANCE)
+        );
+    }
     ensure!(
         off.is_empty(),
         "error slopes are off by more than {SLOPE_TOLERANCE} from the expected order + 2: {}",

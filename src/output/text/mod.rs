@@ -14,6 +14,28 @@ pub use run::run_text;
 use crate::crosscheck::errata::{Entry, Status};
 use crate::params::{Nondimensional, Phi0};
 
+/// `verify`'s last line: passed or failed, with what was measured.
+pub fn verify_verdict(
+    off: &[String],
+    (measured, unresolved): (usize, usize),
+    tolerance: f64,
+) -> String {
+    let counted = format!("{measured} slopes measured, {unresolved} not resolved");
+    if measured == 0 {
+        format!("verdict: undecided: no error slope could be measured ({counted})")
+    } else if off.is_empty() {
+        format!(
+            "verdict: passed: every measured error slope is within {tolerance} of its predicted order + 2 ({counted})"
+        )
+    } else {
+        format!(
+            "verdict: FAILED: {} of the slopes are off by more than {tolerance} ({counted}): {}",
+            off.len(),
+            off.join("; ")
+        )
+    }
+}
+
 /// The nondimensional parameters of eq (10) in one line, rounded for people ([`human`]).
 pub fn parameters_line(p: &Nondimensional) -> String {
     crate::params::Nondimensional::NAMES
