@@ -222,11 +222,9 @@ fn hybrid_simulation_csv_has_the_mode_columns() {
     ]);
     assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
     let text = std::fs::read_to_string(&path).unwrap();
-    assert!(
-        text.starts_with(
-            "t,x,y,theta,phi,v1,sigma1,sigma2,lambda1,lambda2,residual,mode,N1,N2,tau\n"
-        )
-    );
+    assert!(text.starts_with(
+        "t,c1_x,c1_y,theta,phi,v1,sigma1,sigma2,lambda1,lambda2,residual,mode,N1,N2,tau\n"
+    ));
     assert!(text.contains(",front_skid,") && text.contains(",both_skid,"));
     std::fs::remove_file(&path).unwrap();
 }

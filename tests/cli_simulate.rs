@@ -28,7 +28,7 @@ fn simulate_writes_csv_and_json() {
     let mut lines = text.lines();
     assert_eq!(
         lines.next(),
-        Some("t,x,y,theta,phi,v1,sigma1,sigma2,lambda1,lambda2,residual")
+        Some("t,c1_x,c1_y,theta,phi,v1,sigma1,sigma2,lambda1,lambda2,residual")
     );
     assert_eq!(lines.count(), 26);
     assert!(std::fs::metadata(&png).unwrap().len() > 1000);
@@ -139,7 +139,7 @@ fn nondimensional_flags_on_a_dimensional_preset_are_converted_and_announced() {
         let mut a = args.to_vec();
         a.push("--json");
         let v = json(&a);
-        ["x", "y", "theta"].map(|k| v[k].as_f64().unwrap())
+        ["c1_x", "c1_y", "theta"].map(|k| v[k].as_f64().unwrap())
     };
     let (m2, j2) = (0.3 * 2.3, 0.3 * 2.3 * 0.19 * 0.19 / 12.0);
     let (m2, j2) = (m2.to_string(), j2.to_string());

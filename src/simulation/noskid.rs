@@ -163,7 +163,10 @@ impl Vehicle {
 #[derive(Clone, Copy, Debug, serde::Serialize)]
 pub struct Sample {
     pub t: f64,
+    /// The position of link 1's centre of mass c1, m (q's x and y, eq 1).
+    #[serde(rename = "c1_x")]
     pub x: f64,
+    #[serde(rename = "c1_y")]
     pub y: f64,
     pub theta: f64,
     pub phi: f64,

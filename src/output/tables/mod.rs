@@ -16,8 +16,16 @@ use crate::simulation::sweep::{GridAxis, SteadyNumbers, SweepPoint, SweepRow};
 pub fn samples<'a>() -> Table<'a, Sample> {
     Table::new()
         .column("t", "s", |s: &Sample| s.t)
-        .column("x", "m", |s: &Sample| s.x)
-        .column("y", "m", |s: &Sample| s.y)
+        .column(
+            "c1_x",
+            "m (x of link 1's centre of mass c1)",
+            |s: &Sample| s.x,
+        )
+        .column(
+            "c1_y",
+            "m (y of link 1's centre of mass c1)",
+            |s: &Sample| s.y,
+        )
         .column("theta", "rad", |s: &Sample| s.theta)
         .column("phi", "rad", |s: &Sample| s.phi)
         .column("v1", "m/s (rear-axle forward speed)", |s: &Sample| s.v1)

@@ -30,7 +30,7 @@ pub fn run_text(report: &RunReport, request: &RunRequest) -> String {
     );
     let _ = writeln!(
         w,
-        "final: x = {:.6} m, y = {:.6} m, theta = {:.6} rad, v1 = {:.6} m/s, residual = {:.2e} m/s",
+        "final: c1 (link 1's centre of mass) at ({:.6}, {:.6}) m, theta = {:.6} rad, v1 = {:.6} m/s, residual = {:.2e} m/s",
         last.x, last.y, last.theta, last.v1, last.residual
     );
     match report.required_friction {
