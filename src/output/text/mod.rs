@@ -14,6 +14,26 @@ pub use run::run_text;
 use crate::crosscheck::errata::{Entry, Status};
 use crate::params::{Nondimensional, Phi0};
 
+/// `x` to `digits` decimals, without the minus sign of a number that rounds to zero (no
+/// "-0.000").
+pub fn fixed(x: f64, digits: usize) -> String {
+    let text = format!("{x:.digits$}");
+    match text.strip_prefix('-') {
+        Some(magnitude) if magnitude.chars().all(|c| c == '0' || c == '.') => magnitude.to_string(),
+        _ => text,
+    }
+}
+
+/// As [`fixed`], with a sign always (`+0.000` for a number that rounds to zero).
+pub fn fixed_signed(x: f64, digits: usize) -> String {
+    let text = fixed(x, digits);
+    if text.starts_with('-') {
+        text
+    } else {
+        format!("+{text}")
+    }
+}
+
 /// `verify`'s last line: passed or failed, with what was measured.
 pub fn verify_verdict(
     off: &[String],
@@ -377,6 +397,16 @@ pub fn steady_text(r: &crate::results::rolling::SteadyReport) -> String {
 
 #[cfg(test)]
 mod tests {
+    #[test]
+    fn a_number_that_rounds_to_zero_has_no_minus_sign() {
+        assert_eq!(super::fixed(-1e-12, 9), "0.000000000");
+        assert_eq!(super::fixed(-0.0, 3), "0.000");
+        assert_eq!(super::fixed(-0.25, 2), "-0.25");
+        assert_eq!(super::fixed_signed(-1e-12, 3), "+0.000");
+        assert_eq!(super::fixed_signed(0.5, 1), "+0.5");
+        assert_eq!(super::fixed_signed(-0.5, 1), "-0.5");
+    }
+
     use super::*;
 
     #[test]

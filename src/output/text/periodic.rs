@@ -89,10 +89,10 @@ pub fn stability_text(orbit: &crate::simulation::floquet::shooting::OrbitOutcome
     );
     for (i, m) in s.multipliers.iter().enumerate() {
         out += &format!(
-            "  multiplier {} = {:.9} {:+.9}i, modulus {:.9}\n",
+            "  multiplier {} = {} {}i, modulus {:.9}\n",
             i + 1,
-            m.re,
-            m.im,
+            super::fixed(m.re, 9),
+            super::fixed_signed(m.im, 9),
             m.modulus
         );
     }
