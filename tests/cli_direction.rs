@@ -176,3 +176,41 @@ fn simulate_and_steady_state_the_direction() {
         assert_eq!(resisted["direction"], expected, "{resisted}");
     }
 }
+
+/// `reversal --plot`'s title says what the sign changes found say.
+#[test]
+fn the_reversal_plot_title_matches_the_outcome() {
+    let dir = scratch_dir("reversal-title");
+    // as drawn: the names in Unicode
+    for (phi0, title) in [
+        (
+            "pi",
+            "the direction of travel (v₁) keeps its sign for ε in (0, 3.141592654]",
+        ),
+        (
+            "0",
+            "the direction of travel (v₁) changes sign at ε = 1.4127",
+        ),
+    ] {
+        let svg = dir.join(format!("reversal-{phi0}.svg"));
+        let out = twistcar(&[
+            "reversal",
+            "--preset",
+            "robot",
+            "--phi0",
+            phi0,
+            "--plot",
+            svg.to_str().unwrap(),
+        ]);
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let text = std::fs::read_to_string(&svg).unwrap();
+        assert!(
+            text.contains(title),
+            "about {phi0}: no `{title}` in the picture"
+        );
+    }
+}

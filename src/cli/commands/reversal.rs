@@ -116,7 +116,7 @@ fn write_plot(
         &curve,
         &[],
         &marks,
-        &format!("where the direction of {} reverses", o.velocity),
+        &crate::output::text::reversal_title(o.velocity, &r.roots, o.eps_max),
         (&o.parameters, o.phi0),
     )?;
     super::curve::write_curve(path, &curve, &o.parameters, o.phi0, o.velocity)

@@ -49,3 +49,24 @@ pub fn direction_intervals(over: &[DirectionOver]) -> String {
     }
     text
 }
+
+/// `reversal --plot`'s title: what the curve shows, as the sign changes found say.
+pub fn reversal_title(velocity: crate::results::Velocity, roots: &[f64], eps_max: f64) -> String {
+    use crate::results::Velocity;
+    let what = match velocity {
+        Velocity::V1 => "the direction of travel (v1)",
+        Velocity::V => "the mean acceleration of v (not the direction of travel)",
+    };
+    match roots {
+        [] => format!(
+            "{what} keeps its sign for eps in (0, {}]",
+            super::human(eps_max)
+        ),
+        [one] => format!("{what} changes sign at eps = {one:.4}"),
+        many => format!(
+            "{what} changes sign {} times in (0, {}]",
+            many.len(),
+            super::human(eps_max)
+        ),
+    }
+}
