@@ -375,3 +375,37 @@ fn a_run_whose_steering_passes_the_folded_configuration_says_so() {
     ]);
     assert_eq!(v["parameters"]["steering"]["links_fold"], true, "{v}");
 }
+
+/// The series prediction is marked meaningless exactly where eps lies beyond the radius of
+/// convergence `reversal` reports (1.1245 for the robot about 0).
+#[test]
+fn the_prediction_is_marked_beyond_the_radius_only_there() {
+    let radius = json(&["reversal", "--preset", "robot", "--phi0", "0", "--json"])["radius"]
+        .as_f64()
+        .unwrap();
+    for (eps, beyond) in [
+        (0.5, false),
+        (radius - 0.05, false),
+        (radius + 0.05, true),
+        (1.5, true),
+    ] {
+        let out = twistcar(&[
+            "simulate",
+            "--preset",
+            "robot",
+            "--phi0",
+            "0",
+            "--eps",
+            &eps.to_string(),
+            "--t-end",
+            "40",
+        ]);
+        let text = String::from_utf8_lossy(&out.stdout);
+        assert!(out.status.success());
+        assert_eq!(
+            text.contains("eps lies beyond the series' radius of convergence"),
+            beyond,
+            "eps = {eps} against the radius {radius}: {text}"
+        );
+    }
+}
