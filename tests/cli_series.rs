@@ -345,3 +345,23 @@ fn the_series_commands_echo_their_parameters_and_mark_amplitudes_past_the_radius
         .collect();
     assert_eq!(beyond, [false, true], "{m}");
 }
+
+/// `reversal`'s radius verdict names the radius to use, as its two estimates imply.
+#[test]
+fn the_radius_verdict_follows_the_two_estimates() {
+    for (preset, phi0) in [("robot", "0"), ("robot", "pi")] {
+        let r = json(&["reversal", "--preset", preset, "--phi0", phi0, "--json"]);
+        let radius = r["radius"].as_f64().unwrap();
+        let verdict = r["radius_verdict"].as_str().unwrap();
+        match r["radius_ratio_test"].as_f64() {
+            Some(ratio) if (ratio - radius).abs() <= 0.1 * radius => assert!(
+                verdict.starts_with(&format!("the ratio test ({ratio:.6}) agrees")),
+                "{verdict}"
+            ),
+            _ => assert!(
+                verdict.starts_with(&format!("use {radius:.6}")),
+                "{verdict}"
+            ),
+        }
+    }
+}
