@@ -2,7 +2,11 @@
 (docs/mutants.md). A timeout counts as caught (the mutant made the tests hang); an unviable
 mutant (it does not build) counts in neither.
 
-Usage: python3 contrib/mutants/summary.py MUTANTS_OUT/outcomes.json
+A run done in shards (across sessions) is several files; each mutant counts once, by the last
+file that has it. `--keep OUT.json` writes the outcomes' names and verdicts alone, the record
+committed under contrib/mutants/runs/.
+
+Usage: python3 contrib/mutants/summary.py OUTCOMES.json [MORE.json ...] [--keep OUT.json]
 """
 import json
 import math
@@ -23,15 +27,30 @@ def wilson(k, n, z=1.96):
 
 
 def main():
-    outcomes = json.load(open(sys.argv[1]))["outcomes"]
+    args = sys.argv[1:]
+    keep = None
+    if "--keep" in args:
+        i = args.index("--keep")
+        keep = args[i + 1]
+        del args[i : i + 2]
+    # a mutant by its name and position in the listing (two mutants may share a name)
+    verdicts = {}
+    for path in args:
+        seen = Counter()
+        for o in json.load(open(path))["outcomes"]:
+            scenario = o.get("scenario")
+            if not isinstance(scenario, dict) or "Mutant" not in scenario:
+                continue
+            name = scenario["Mutant"]["name"]
+            seen[name] += 1
+            verdicts[(name, seen[name])] = o["summary"]
+    if keep:
+        record = [{"scenario": {"Mutant": {"name": n}}, "summary": v} for (n, _), v in sorted(verdicts.items())]
+        json.dump({"outcomes": record}, open(keep, "w"), indent=0)
     counts = {f: Counter() for f in FOLDERS}
-    for o in outcomes:
-        scenario = o.get("scenario")
-        if not isinstance(scenario, dict) or "Mutant" not in scenario:
-            continue
-        name = scenario["Mutant"]["name"]
+    for (name, _), summary in verdicts.items():
         folder = next(f for f in FOLDERS if name.startswith(f + "/"))
-        counts[folder][KIND.get(o["summary"], o["summary"])] += 1
+        counts[folder][KIND.get(summary, summary)] += 1
     print("| folder | caught | timeout | missed | unviable | caught of viable | 95% interval |")
     print("|---|---|---|---|---|---|---|")
     for f, c in counts.items():
