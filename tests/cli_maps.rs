@@ -34,7 +34,7 @@ fn map_writes_png_and_csv() {
     assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
     assert!(
         String::from_utf8_lossy(&r.stdout).contains(
-            "coefficients of v about phi0 = pi over kappa in [0, 3] and alpha in [0.01, 0.99], 60 x 40 cells; fixed: beta1 = 0, beta2 = 0, eta1 = 1, eta2 = 1"
+            "coefficients of v1 about phi0 = pi over kappa in [0, 3] and alpha in [0.01, 0.99], 60 x 40 cells; fixed: beta1 = 0, beta2 = 0, eta1 = 1, eta2 = 1"
         ),
         "{}",
         String::from_utf8_lossy(&r.stdout)

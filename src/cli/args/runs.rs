@@ -202,8 +202,9 @@ pub struct MapArgs {
     /// Cells along y.
     #[arg(long, default_value_t = 400)]
     pub ny: usize,
-    /// Coefficients of v (eq 13) or of the forward speed v1.
-    #[arg(long, value_enum, default_value = "v")]
+    /// Coefficients of the forward speed v1 (its sign is the direction of travel) or of v,
+    /// eq (13)'s velocity coordinate (not the direction).
+    #[arg(long, value_enum, default_value = "v1")]
     pub velocity: VelocityArg,
     /// Marker at X,Y (repeatable).
     #[arg(long, allow_negative_numbers = true)]
