@@ -365,3 +365,42 @@ fn the_radius_verdict_follows_the_two_estimates() {
         }
     }
 }
+
+/// `coeffs --latex --only`: the blocks asked for, in the report's order, each ending in the
+/// value `coeffs --json` gives; a name not in the list and `--only` without `--latex` refused,
+/// naming what would do.
+#[test]
+fn coeffs_latex_only_prints_the_coefficients_asked_for() {
+    let base = ["coeffs", "--preset", "robot", "--phi0", "pi", "--latex"];
+    let out = twistcar(&[&base[..], &["--only", "v1_a2,a4"]].concat());
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = String::from_utf8(out.stdout).unwrap();
+    let blocks: Vec<&str> = text.split("\\begin{aligned}\n").skip(1).collect();
+    assert_eq!(blocks.len(), 2, "{text}");
+    assert!(
+        blocks[0].starts_with("a_4 ={}& ") && blocks[1].starts_with("a_2^{(v_1)} ={}& "),
+        "{text}"
+    );
+    let all = String::from_utf8(twistcar(&base).stdout).unwrap();
+    assert_eq!(all.matches("\\begin{aligned}").count(), 6);
+    // each block of the selection is the full report's block
+    for b in &blocks {
+        assert!(all.contains(b), "{b}");
+    }
+    let refused = twistcar(&[&base[..], &["--only", "b4"]].concat());
+    let err = String::from_utf8_lossy(&refused.stderr);
+    assert!(
+        !refused.status.success() && err.contains("(valid: a2, a4, a6, v1_a2, v1_a4, v1_a6)"),
+        "{err}"
+    );
+    let without = twistcar(&["coeffs", "--preset", "robot", "--only", "a4"]);
+    let err = String::from_utf8_lossy(&without.stderr);
+    assert!(
+        !without.status.success() && err.contains("required arguments were not provided: --latex"),
+        "{err}"
+    );
+}

@@ -35,6 +35,11 @@ pub enum Command {
         /// `aligned` block of ~80-character lines, then its value at this vehicle.
         #[arg(long, conflicts_with_all = ["json", "order"])]
         latex: bool,
+        /// With --latex: only these coefficients, comma-separated (of v: a2, a4, a6; of v1:
+        /// v1_a2, v1_a4, v1_a6).
+        #[arg(long, requires = "latex", value_delimiter = ',',
+              value_parser = clap::builder::PossibleValuesParser::new(crate::output::latex::COEFFICIENT_NAMES))]
+        only: Vec<String>,
         /// Print one JSON object instead of text.
         #[arg(long)]
         json: bool,

@@ -63,7 +63,21 @@ fn parse(
                 .map(|l| format!(" (valid: {})", l.trim_end_matches(']')))
                 .next()
                 .unwrap_or_default();
-            let first = format!("{first}{valid}");
+            // a message that ends in a colon lists what it means on the lines below
+            let listed: Vec<&str> = if first.ends_with(':') {
+                text.lines()
+                    .skip(1)
+                    .map(str::trim)
+                    .take_while(|l| !l.is_empty() && !l.starts_with("Usage:"))
+                    .collect()
+            } else {
+                vec![]
+            };
+            let first = if listed.is_empty() {
+                format!("{first}{valid}")
+            } else {
+                format!("{first} {}{valid}", listed.join(", "))
+            };
             let tips: Vec<&str> = text
                 .lines()
                 .filter_map(|l| l.trim().strip_prefix("tip: "))

@@ -10,6 +10,9 @@ use crate::params::{Nondimensional, Phi0};
 use crate::results::series::CoefficientsResult;
 
 /// (the closed form's `aligned` body, value) of each coefficient about `phi0`.
+/// The coefficients the report can show, in its order (`coeffs --latex --only`).
+pub const COEFFICIENT_NAMES: [&str; 6] = ["a2", "a4", "a6", "v1_a2", "v1_a4", "v1_a6"];
+
 fn coefficients(phi0: Phi0, r: &CoefficientsResult) -> [(&'static str, f64); 6] {
     let c = &r.coefficients;
     let bodies = match phi0 {
@@ -61,9 +64,10 @@ fn parameters(p: &Nondimensional) -> String {
         .join(",\\ ")
 }
 
-/// The whole `--latex` report: a comment header, the vehicle's parameters, and one `aligned`
-/// block per coefficient whose last line is its value at the vehicle.
-pub fn coefficient_report(phi0: Phi0, r: &CoefficientsResult) -> String {
+/// The `--latex` report: a comment header, the vehicle's parameters, and one `aligned` block
+/// per coefficient whose last line is its value at the vehicle; of the coefficients in `only`
+/// (names of [`COEFFICIENT_NAMES`]; empty: all six).
+pub fn coefficient_report(phi0: Phi0, r: &CoefficientsResult, only: &[String]) -> String {
     let about = match phi0 {
         Phi0::Zero => "0",
         Phi0::Pi => "\\pi",
@@ -76,7 +80,12 @@ pub fn coefficient_report(phi0: Phi0, r: &CoefficientsResult) -> String {
          % at $\\phi_0 = {about}$: ${}$\n",
         parameters(&r.parameters)
     );
-    for (body, value) in coefficients(phi0, r) {
+    let shown = COEFFICIENT_NAMES.map(|n| only.is_empty() || only.iter().any(|o| o == n));
+    for ((body, value), _) in coefficients(phi0, r)
+        .into_iter()
+        .zip(shown)
+        .filter(|(_, shown)| *shown)
+    {
         s += &format!(
             "\\begin{{aligned}}\n{body} \\\\\n={{}}& {}\n\\end{{aligned}}\n",
             number(value)

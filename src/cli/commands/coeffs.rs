@@ -10,7 +10,10 @@ pub fn run(o: CoeffsOptions) -> anyhow::Result<()> {
         return Ok(());
     }
     if o.latex {
-        print!("{}", crate::output::latex::coefficient_report(o.phi0, &r));
+        print!(
+            "{}",
+            crate::output::latex::coefficient_report(o.phi0, &r, &o.only)
+        );
         return Ok(());
     }
     if let Some(v) = &r.parameters_si {

@@ -62,9 +62,14 @@ pub fn plan(cli: Cli, argv: &[String]) -> anyhow::Result<Planned> {
             phi0,
             order,
             latex,
+            only,
             json,
         } => Planned::Coeffs(options::CoeffsOptions::new(
-            &params, phi0, order, latex, json,
+            &params,
+            phi0,
+            order,
+            (latex, only),
+            json,
         )?),
         Command::Meanacc {
             params,

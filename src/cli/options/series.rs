@@ -12,6 +12,8 @@ pub struct CoeffsOptions {
     pub order: Option<usize>,
     /// The LaTeX report instead of text.
     pub latex: bool,
+    /// The coefficients the LaTeX report shows (empty: all).
+    pub only: Vec<String>,
     pub json: bool,
 }
 
@@ -20,7 +22,7 @@ impl CoeffsOptions {
         params: &ParamArgs,
         phi0_flag: Option<Phi0>,
         order: Option<usize>,
-        latex: bool,
+        (latex, only): (bool, Vec<String>),
         json: bool,
     ) -> Result<Self> {
         let spec = params.spec();
@@ -30,6 +32,7 @@ impl CoeffsOptions {
             phi0: phi0(phi0_flag, &spec)?,
             order: order.map(|n| series_order(n, 2)).transpose()?,
             latex,
+            only,
             json,
         })
     }
