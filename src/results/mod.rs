@@ -55,6 +55,8 @@ pub use crate::asymptotics::reversal::{
 };
 /// Every printed formula the derivation covers, checked (`twistcar errata`).
 pub use crate::crosscheck::errata::report as errata;
+/// [`errata`], with `progress(stage, k, n)` before each stage.
+pub use crate::crosscheck::errata::report_with_progress as errata_with_progress;
 pub use crate::scenarios::SECTION5_SWEEP;
 pub use crate::simulation::hybrid::Friction;
 pub use crate::simulation::input::{Phase, Steering};

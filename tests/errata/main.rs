@@ -47,10 +47,37 @@ fn required_ids() -> Vec<String> {
     ids
 }
 
-/// The report, computed once for all tests of this file.
+/// The report, computed once for all tests of this file, with the progress it reported.
+fn computed() -> &'static (Vec<errata::Entry>, Vec<(String, usize, usize)>) {
+    static REPORT: std::sync::OnceLock<(Vec<errata::Entry>, Vec<(String, usize, usize)>)> =
+        std::sync::OnceLock::new();
+    REPORT.get_or_init(|| {
+        let mut stages = vec![];
+        let entries =
+            errata::report_with_progress(|stage, k, n| stages.push((stage.to_string(), k, n)))
+                .expect("Section 5 runs");
+        (entries, stages)
+    })
+}
+
 fn report() -> &'static [errata::Entry] {
-    static REPORT: std::sync::OnceLock<Vec<errata::Entry>> = std::sync::OnceLock::new();
-    REPORT.get_or_init(|| errata::report().expect("Section 5 runs"))
+    &computed().0
+}
+
+/// `errata`'s progress names each stage once, counting 1 of n to n of n, Section 5's runs first;
+/// the report is the one without progress.
+#[test]
+fn the_report_says_its_progress_stage_by_stage() {
+    let stages = &computed().1;
+    let n = stages.len();
+    assert!(n >= 2 && stages[0].0 == "Section 5's runs", "{stages:?}");
+    for (i, (_, k, total)) in stages.iter().enumerate() {
+        assert_eq!((*k, *total), (i + 1, n), "{stages:?}");
+    }
+    let ids = |entries: &[errata::Entry]| entries.iter().map(|e| e.id.clone()).collect::<Vec<_>>();
+    let mut without = errata::independent_entries();
+    without.push(report().last().unwrap().clone());
+    assert_eq!(ids(report()), ids(&without));
 }
 
 fn status(id: &str) -> Status {

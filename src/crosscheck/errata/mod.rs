@@ -34,8 +34,34 @@ use crate::scenarios::Section5;
 
 /// The whole report; runs Section 5's sweeps for eq (29).
 pub fn report() -> anyhow::Result<Vec<Entry>> {
-    Ok(report_with(&Section5::compute()?))
+    report_with_progress(|_, _, _| {})
 }
+
+/// [`report`], calling `progress(stage, k, n)` before each of its n stages (Section 5's runs
+/// first, then each group of entries).
+pub fn report_with_progress(
+    mut progress: impl FnMut(&str, usize, usize),
+) -> anyhow::Result<Vec<Entry>> {
+    let n = GROUPS.len() + 1;
+    progress("Section 5's runs", 1, n);
+    let s5 = Section5::compute()?;
+    let mut entries = vec![];
+    for (k, (stage, group)) in GROUPS.iter().enumerate() {
+        progress(stage, k + 2, n);
+        entries.extend(group());
+    }
+    Ok(with_section5(entries, &s5))
+}
+
+/// The groups of entries that do not need Section 5's runs, in the report's order.
+const GROUPS: [(&str, fn() -> Vec<Entry>); 6] = [
+    ("the expansion", expansion::entries),
+    ("the body frame", body_frame::entries),
+    ("eq (26)", expansion::eq26_entries),
+    ("the reversal conditions", reversal::entries),
+    ("the determinants", determinants::entries),
+    ("Table 3", table3::entries),
+];
 
 /// The whole report, with Section 5's results computed once by the caller.
 pub fn report_with(s5: &Section5) -> Vec<Entry> {
@@ -44,14 +70,7 @@ pub fn report_with(s5: &Section5) -> Vec<Entry> {
 
 /// Every entry that does not need Section 5's runs, in the report's order.
 pub fn independent_entries() -> Vec<Entry> {
-    expansion::entries()
-        .into_iter()
-        .chain(body_frame::entries())
-        .chain(expansion::eq26_entries())
-        .chain(reversal::entries())
-        .chain(determinants::entries())
-        .chain(table3::entries())
-        .collect()
+    GROUPS.iter().flat_map(|(_, group)| group()).collect()
 }
 
 /// The report: `independent` ([`independent_entries`]) and the entries from Section 5's runs.
