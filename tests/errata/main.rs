@@ -47,10 +47,12 @@ fn required_ids() -> Vec<String> {
     ids
 }
 
+/// The report's progress: (stage, k, n) as reported.
+type Stages = Vec<(String, usize, usize)>;
+
 /// The report, computed once for all tests of this file, with the progress it reported.
-fn computed() -> &'static (Vec<errata::Entry>, Vec<(String, usize, usize)>) {
-    static REPORT: std::sync::OnceLock<(Vec<errata::Entry>, Vec<(String, usize, usize)>)> =
-        std::sync::OnceLock::new();
+fn computed() -> &'static (Vec<errata::Entry>, Stages) {
+    static REPORT: std::sync::OnceLock<(Vec<errata::Entry>, Stages)> = std::sync::OnceLock::new();
     REPORT.get_or_init(|| {
         let mut stages = vec![];
         let entries =
@@ -74,7 +76,7 @@ fn the_report_says_its_progress_stage_by_stage() {
     for (i, (_, k, total)) in stages.iter().enumerate() {
         assert_eq!((*k, *total), (i + 1, n), "{stages:?}");
     }
-    let ids = |entries: &[errata::Entry]| entries.iter().map(|e| e.id.clone()).collect::<Vec<_>>();
+    let ids = |entries: &[errata::Entry]| entries.iter().map(|e| e.id).collect::<Vec<_>>();
     let mut without = errata::independent_entries();
     without.push(report().last().unwrap().clone());
     assert_eq!(ids(report()), ids(&without));

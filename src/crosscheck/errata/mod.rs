@@ -53,8 +53,11 @@ pub fn report_with_progress(
     Ok(with_section5(entries, &s5))
 }
 
+/// A group of entries: its name in the progress line, and the function that checks it.
+type Group = (&'static str, fn() -> Vec<Entry>);
+
 /// The groups of entries that do not need Section 5's runs, in the report's order.
-const GROUPS: [(&str, fn() -> Vec<Entry>); 6] = [
+const GROUPS: [Group; 6] = [
     ("the expansion", expansion::entries),
     ("the body frame", body_frame::entries),
     ("eq (26)", expansion::eq26_entries),
