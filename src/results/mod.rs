@@ -6,7 +6,8 @@
 //! - [`section3`]: Figure 5a's beta1 interval, 5b's sign map, 5c's reversal amplitudes and
 //!   estimates.
 //! - [`reversal_plane`]: Figure 5d's cell classes and Figure 5e's series coefficients.
-//! - [`series`]: the series commands' results (`coeffs`, `meanacc`, `reversal`).
+//! - [`series`]: the series commands' results (`coeffs`, `meanacc`).
+//! - [`reversal`]: where the direction of travel reverses (`reversal`).
 //! - [`rolling`]: the steady motion with rolling resistance (`steady`, the rolling figure).
 //! - [`curve`]: the exact mean acceleration and its series on a fine grid (`--plot`).
 //! - [`branch`]: a branch of steady periodic motions followed in a parameter (`continue`).
@@ -35,6 +36,7 @@ pub mod map;
 pub mod merge;
 pub mod periodic;
 pub mod presets;
+pub mod reversal;
 pub mod reversal_plane;
 pub mod roller_racer;
 pub mod rolling;

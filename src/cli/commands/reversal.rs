@@ -2,7 +2,7 @@
 //! acceleration, beside the truncated series' estimates and the series' radius of convergence.
 
 use super::super::options::ReversalOptions;
-use crate::results::series::ReversalResult;
+use crate::results::reversal::ReversalResult;
 
 pub fn run(o: ReversalOptions) -> anyhow::Result<()> {
     let p = &o.parameters;
