@@ -69,3 +69,40 @@ impl Steering {
         std::f64::consts::TAU / self.omega
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn steering(phi0: f64, eps: f64) -> Steering {
+        Steering {
+            phi0,
+            eps,
+            omega: 1.0,
+            phase: Phase::Sin,
+        }
+    }
+
+    /// phi = phi0 + eps sin(omega t) folds where [phi0 - eps, phi0 + eps] holds a multiple of
+    /// 2 pi (the mutant `+` -> `*` in `links_fold` was missed: 6 +- 0.5 reaches 2 pi, 6 * 0.5
+    /// does not).
+    #[test]
+    fn the_links_fold_where_the_swing_reaches_a_multiple_of_two_pi() {
+        let pi = std::f64::consts::PI;
+        for (phi0, eps, folds) in [
+            (pi, 0.5, false),
+            (pi, 3.5, true),
+            (0.3, 0.5, true),
+            (2.0, 0.5, false),
+            (6.0, 0.5, true),
+            (-6.0, 0.5, true),
+            (6.0, 0.2, false),
+        ] {
+            assert_eq!(
+                steering(phi0, eps).links_fold(),
+                folds,
+                "phi0 = {phi0}, eps = {eps}"
+            );
+        }
+    }
+}
