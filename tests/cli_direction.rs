@@ -45,8 +45,9 @@ fn simulated_forward_travel(phi0: &str, eps: f64, name: &str) -> f64 {
     0.01 * (v1.iter().sum::<f64>() - 0.5 * (v1[0] + v1[v1.len() - 1]))
 }
 
-fn meanacc_direction(phi0: &str, eps: f64) -> (String, serde_json::Value) {
-    let r = json(&[
+/// `meanacc --json` of the robot about `phi0` at one amplitude (default velocity).
+fn meanacc_json(phi0: &str, eps: f64) -> serde_json::Value {
+    json(&[
         "meanacc",
         "--preset",
         "robot",
@@ -55,8 +56,11 @@ fn meanacc_direction(phi0: &str, eps: f64) -> (String, serde_json::Value) {
         "--eps",
         &eps.to_string(),
         "--json",
-    ]);
-    let row = r["rows"][0].clone();
+    ])
+}
+
+fn meanacc_direction(phi0: &str, eps: f64) -> (String, serde_json::Value) {
+    let row = meanacc_json(phi0, eps)["rows"][0].clone();
     (row["direction"].as_str().unwrap().to_string(), row)
 }
 
@@ -80,19 +84,17 @@ fn meanacc_states_the_direction_the_simulated_vehicle_goes() {
             "about {phi0} at {eps}: travel {travel} m"
         );
         // the default velocity is v1, and v is shown beside it
-        let r = json(&[
-            "meanacc",
-            "--preset",
-            "robot",
-            "--phi0",
-            phi0,
-            "--eps",
-            &eps.to_string(),
-            "--json",
-        ]);
+        let r = meanacc_json(phi0, eps);
         assert_eq!(r["velocity"], "v1");
         assert_eq!(r["rows"][0]["exact"], row["v1"]["exact"]);
-        assert!(row["v"]["exact"].as_f64().unwrap().is_finite());
+        // about pi, v grows the other way (v1_a2 = -(1 + alpha) a2): v is not the direction
+        let (v, v1) = (
+            row["v"]["exact"].as_f64().unwrap(),
+            row["v1"]["exact"].as_f64().unwrap(),
+        );
+        if phi0 == "pi" {
+            assert!(v * v1 < 0.0, "v {v}, v1 {v1}");
+        }
     }
 }
 
