@@ -352,7 +352,7 @@ pub fn fig8_fig9(
         summary.normal_forces,
     );
     let omegas: Vec<f64> = rows.iter().map(|r| r.omega).collect();
-    let inputs = crate::output::inputs::sweep_inputs(&vehicle, &friction, &omegas);
+    let inputs = crate::output::inputs::sweep_inputs(&vehicle, &friction, &omegas, TOLERANCES);
     let table = crate::output::tables::sweep();
     out.table("fig8.csv", &table, rows, inputs.clone())?;
     out.figure("fig8", (1000, 1050), &subtitle, |area| {

@@ -62,7 +62,7 @@ pub use crate::crosscheck::errata::report_with_progress as errata_with_progress;
 pub use crate::scenarios::SECTION5_SWEEP;
 pub use crate::simulation::hybrid::Friction;
 pub use crate::simulation::input::{Phase, Steering};
-pub use crate::simulation::integrator::Tolerances;
+pub use crate::simulation::integrator::{RUN_TOLERANCES, Tolerances};
 pub use crate::simulation::normal_forces::Variant;
 pub use crate::simulation::noskid::Vehicle;
 

@@ -4,7 +4,7 @@
 //!
 //! ```
 //! use twistcar::params::Preset;
-//! use twistcar::results::periodic::{PeriodicRequest, steady_periodic};
+//! use twistcar::results::periodic::{PeriodicRequest, TOLERANCES, steady_periodic};
 //! use twistcar::results::{Friction, Steering, Variant, Vehicle};
 //!
 //! // Section 5's robot at 2.5 rad/s (Figure 6)
@@ -15,12 +15,14 @@
 //!     rolling: twistcar::params::Rolling::NONE,
 //! };
 //! let friction = Friction { mu: 0.4, d: 0.03, gravity: 9.81, normal_forces: Variant::Vector };
-//! let result = steady_periodic(&PeriodicRequest { vehicle, friction, starts: 0 }).unwrap();
+//! let request = PeriodicRequest { vehicle, friction, starts: 0, tolerances: TOLERANCES };
+//! let result = steady_periodic(&request).unwrap();
 //! assert!(result.report.converged);
 //! ```
 
 use crate::simulation::floquet::shooting::{self, OrbitOutcome};
 use crate::simulation::hybrid::{Friction, HybridModel};
+use crate::simulation::integrator::Tolerances;
 use crate::simulation::noskid::Vehicle;
 use crate::simulation::periodic;
 use crate::simulation::starts::{Motions, steady_motions_and_rest};
@@ -36,6 +38,8 @@ pub struct PeriodicRequest {
     pub vehicle: Vehicle,
     pub friction: Friction,
     pub starts: usize,
+    /// The integrator's tolerances of every run (default [`TOLERANCES`]).
+    pub tolerances: Tolerances,
 }
 
 /// `periodic --json`: the run from rest's periodic report, its orbit's stability (absent when
@@ -54,10 +58,10 @@ pub fn steady_periodic(request: &PeriodicRequest) -> anyhow::Result<PeriodicResu
     let model = HybridModel::new(request.vehicle, request.friction);
     // with starts the run from rest is start 0 of the seeded runs
     let (motions, rest) = if request.starts > 0 {
-        let (m, rest) = steady_motions_and_rest(&model, TOLERANCES, request.starts);
+        let (m, rest) = steady_motions_and_rest(&model, request.tolerances, request.starts);
         (Some(m), rest)
     } else {
-        (None, periodic::periodic(&model, TOLERANCES))
+        (None, periodic::periodic(&model, request.tolerances))
     };
     let (report, run) = rest?;
     // the steady motion's stability, from the settled state of the run from rest

@@ -27,6 +27,7 @@
 //! ```
 
 use crate::simulation::hybrid::{Friction, HybridModel};
+use crate::simulation::integrator::Tolerances;
 use crate::simulation::noskid::Vehicle;
 use crate::simulation::periodic::TOLERANCES;
 use crate::simulation::sweep::{self, GridSummary};
@@ -54,6 +55,8 @@ pub struct SweepRequest {
     pub axes: Vec<GridAxis>,
     pub lines: Vec<Vec<f64>>,
     pub starts: usize,
+    /// The integrator's tolerances of every run, the bisections' included.
+    pub tolerances: Tolerances,
 }
 
 /// A sweep's summary: one along omega, or one per line of a grid.
@@ -74,6 +77,7 @@ impl SweepRequest {
             axes: vec![],
             lines: vec![vec![]],
             starts: 0,
+            tolerances: TOLERANCES,
         }
     }
 
@@ -114,9 +118,10 @@ pub fn run_sweep(
         let omegas: Vec<f64> = run.iter().map(|p| p.1).collect();
         let done = rows.len();
         let make = |omega: f64| request.model_at(line, omega);
-        let mut on_line = sweep::sweep(make, &omegas, TOLERANCES, request.starts, |k, _| {
-            progress(done + k)
-        });
+        let mut on_line =
+            sweep::sweep(make, &omegas, request.tolerances, request.starts, |k, _| {
+                progress(done + k)
+            });
         for r in &mut on_line {
             r.grid = request.lines[line].clone();
         }
@@ -133,7 +138,7 @@ pub fn summarise(request: &SweepRequest, points: &[(usize, SweepPoint)]) -> Summ
         SweepSummary::new(
             |omega: f64| request.model_at(line, omega),
             &on_line,
-            TOLERANCES,
+            request.tolerances,
             request.friction.normal_forces,
         )
     };

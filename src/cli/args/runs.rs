@@ -15,6 +15,17 @@ pub enum NormalForcesArg {
     Printed,
 }
 
+/// The integrator's tolerances, the same default for every command that integrates.
+#[derive(Args, Debug)]
+pub struct ToleranceArgs {
+    /// Relative tolerance of the integrator (the error of each step against the state's size).
+    #[arg(long, default_value_t = crate::results::RUN_TOLERANCES.rtol, allow_negative_numbers = true)]
+    pub rtol: f64,
+    /// Absolute tolerance of the integrator, in the state's units [default: rtol / 100].
+    #[arg(long, allow_negative_numbers = true)]
+    pub atol: Option<f64>,
+}
+
 #[derive(Args, Debug)]
 pub struct SimulateArgs {
     #[command(flatten)]
@@ -34,9 +45,8 @@ pub struct SimulateArgs {
     /// Output spacing, s.
     #[arg(long, default_value_t = 0.05, allow_negative_numbers = true)]
     pub dt: f64,
-    /// Relative tolerance of the integrator.
-    #[arg(long, default_value_t = 1e-10)]
-    pub rtol: f64,
+    #[command(flatten)]
+    pub tolerances: ToleranceArgs,
     /// CSV of every sample.
     #[arg(long)]
     pub out: Option<std::path::PathBuf>,
@@ -75,6 +85,8 @@ pub struct PeriodicArgs {
     pub friction: FrictionArgs,
     #[command(flatten)]
     pub rolling: RollingArgs,
+    #[command(flatten)]
+    pub tolerances: ToleranceArgs,
     /// Also start from N seeded initial velocities and report each distinct steady motion
     /// (skid-state sequence and S) with the fraction of starts that reach it.
     #[arg(long, default_value_t = 0)]
@@ -94,6 +106,8 @@ pub struct SweepArgs {
     pub friction: FrictionArgs,
     #[command(flatten)]
     pub rolling: RollingArgs,
+    #[command(flatten)]
+    pub tolerances: ToleranceArgs,
     /// Lowest frequency, rad/s (default: Section 5.2's grid).
     #[arg(long, default_value_t = crate::results::SECTION5_SWEEP.0, allow_negative_numbers = true)]
     pub omega_min: f64,

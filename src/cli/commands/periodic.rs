@@ -3,7 +3,7 @@
 
 use super::super::options::PeriodicOptions;
 use super::terminal::print_conversion_note;
-use crate::results::periodic::{MAX_PERIODS, PERIODIC_TOLERANCE, TOLERANCES, steady_periodic};
+use crate::results::periodic::{MAX_PERIODS, PERIODIC_TOLERANCE, steady_periodic};
 use anyhow::ensure;
 
 pub fn run(o: PeriodicOptions) -> anyhow::Result<()> {
@@ -16,14 +16,14 @@ pub fn run(o: PeriodicOptions) -> anyhow::Result<()> {
             parameters: crate::output::inputs::run_inputs(
                 &r.vehicle,
                 Some(&r.friction),
-                Some(TOLERANCES),
+                Some(r.tolerances),
             ),
         };
         println!("{}", crate::output::json(&value)?);
     } else {
         print!(
             "{}",
-            crate::output::text::run_header(&r.vehicle, Some(&r.friction), Some(TOLERANCES))
+            crate::output::text::run_header(&r.vehicle, Some(&r.friction), Some(r.tolerances))
         );
         print!("{}", crate::output::text::periodic_text(&result.report));
         if let Some(orbit) = &result.orbit {

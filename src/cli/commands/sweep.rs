@@ -6,7 +6,6 @@
 use super::super::options::SweepOptions;
 use super::terminal::{print_conversion_note, progress, progress_done};
 use crate::output::files::{write_atomic, write_table};
-use crate::results::periodic::TOLERANCES;
 use crate::results::sweep::{SweepPoint, run_sweep, summarise};
 
 /// The run header of the sweep's vehicle, contact and tolerances with `input` for its input
@@ -15,7 +14,7 @@ fn header(o: &SweepOptions, input: &str) -> Vec<String> {
     crate::output::text::run_header(
         &o.request.vehicle,
         Some(&o.request.friction),
-        Some(TOLERANCES),
+        Some(o.request.tolerances),
     )
     .lines()
     .map(|l| {

@@ -19,8 +19,8 @@ pub use sweep::*;
 
 use super::args::{
     ContinueArgs, FrictionArgs, InputArgs, MapArgs, ModelArg, NormalForcesArg, ParamArgs,
-    ParameterArg, PeriodicArgs, PhaseArg, RollingArgs, SimulateArgs, SteadyArgs, SweepArgs, Values,
-    VelocityArg,
+    ParameterArg, PeriodicArgs, PhaseArg, RollingArgs, SimulateArgs, SteadyArgs, SweepArgs,
+    ToleranceArgs, Values, VelocityArg,
 };
 use crate::params::{Nondimensional, ParamError, ParameterSpec, Phi0, STANDARD_GRAVITY};
 use crate::results::branch::BranchRequest;

@@ -65,22 +65,13 @@ impl TryFrom<&SimulateArgs> for SimulateOptions {
                 ),
             ));
         }
-        let rtol = bounded(
-            "rtol",
-            a.rtol,
-            "[1e-14, 1)",
-            a.rtol >= 1e-14 && a.rtol < 1.0,
-        )?;
         Ok(Self {
             request: RunRequest {
                 vehicle,
                 friction,
                 t_end,
                 dt,
-                tolerances: Tolerances {
-                    rtol,
-                    atol: rtol * ATOL_PER_RTOL,
-                },
+                tolerances: tolerances(&a.tolerances)?,
             },
             conversion_note: conversion_note(&a.params.spec())?,
             csv: a
@@ -105,6 +96,22 @@ pub struct PeriodicOptions {
     pub json: bool,
 }
 
+/// The integrator's tolerances: `--rtol` in [1e-14, 1), `--atol` in (0, 1) (default
+/// `--rtol` times [`ATOL_PER_RTOL`]).
+pub(super) fn tolerances(a: &ToleranceArgs) -> Result<Tolerances> {
+    let rtol = bounded(
+        "rtol",
+        a.rtol,
+        "[1e-14, 1)",
+        a.rtol >= 1e-14 && a.rtol < 1.0,
+    )?;
+    let atol = match a.atol {
+        Some(atol) => bounded("atol", atol, "(0, 1)", atol > 0.0 && atol < 1.0)?,
+        None => rtol * ATOL_PER_RTOL,
+    };
+    Ok(Tolerances { rtol, atol })
+}
+
 /// At most this many seeded starts per frequency.
 pub const MAX_STARTS: usize = 10_000;
 
@@ -125,6 +132,7 @@ impl TryFrom<&PeriodicArgs> for PeriodicOptions {
                 vehicle,
                 friction,
                 starts: starts(a.starts)?,
+                tolerances: tolerances(&a.tolerances)?,
             },
             conversion_note: conversion_note(&a.params.spec())?,
             json: a.json,

@@ -1,6 +1,6 @@
 //! The options of `twistcar sweep` and of its shards.
 
-use super::runs::starts;
+use super::runs::{starts, tolerances};
 use super::*;
 
 /// `twistcar sweep`.
@@ -295,6 +295,7 @@ impl TryFrom<&SweepArgs> for SweepOptions {
                 axes,
                 lines,
                 starts: starts(a.starts)?,
+                tolerances: tolerances(&a.tolerances)?,
             },
             conversion_note: conversion_note(&a.params.spec())?,
             shard,

@@ -56,13 +56,13 @@ pub fn rolling(
 }
 
 /// The inputs of a sweep over `frequencies` (rad/s): the run's inputs with omega swept and the
-/// periodic-motion tolerances.
+/// runs' tolerances.
 pub fn sweep_inputs(
     vehicle: &crate::simulation::noskid::Vehicle,
     friction: &crate::simulation::hybrid::Friction,
     frequencies: &[f64],
+    tolerances: crate::simulation::integrator::Tolerances,
 ) -> serde_json::Value {
-    let tolerances = crate::simulation::periodic::TOLERANCES;
     let mut inputs = run_inputs(vehicle, Some(friction), Some(tolerances));
     inputs["steering"]["omega"] = serde_json::json!({ "swept": frequencies });
     if let Some(rolling) = inputs.get_mut("rolling") {
@@ -155,7 +155,7 @@ pub fn sweep_shard_inputs(
     record: &ShardRecord,
 ) -> serde_json::Value {
     let r = request;
-    let mut inputs = sweep_inputs(&r.vehicle, &r.friction, &r.frequencies);
+    let mut inputs = sweep_inputs(&r.vehicle, &r.friction, &r.frequencies, r.tolerances);
     inputs["steering"]["omega"]["this_shard"] = if r.axes.is_empty() {
         points.iter().map(|p| p.1).collect::<Vec<f64>>().into()
     } else {
