@@ -400,4 +400,21 @@ mod tests {
         assert_eq!(s.found, None);
         assert!(!s.opened);
     }
+
+    /// Brent's parabolic steps converge superlinearly on a smooth minimum: a few evaluations,
+    /// where golden section alone would need log(1e-9) / log(0.618) ~ 43 for the same bracket.
+    #[test]
+    fn brent_reaches_a_smooth_minimum_in_few_evaluations() {
+        let at = 0.3 + 1.0 / std::f64::consts::PI / 10.0;
+        let mut evaluations = 0;
+        let mut h = |s: f64| {
+            evaluations += 1;
+            (s - at).powi(2) + 0.5 * (s - at).powi(3) + 0.1
+        };
+        let (x, hx) = brent_min(&mut h, 0.0, 1.0, |_| false);
+        assert!((x - at).abs() <= 1e-7, "{x} against {at}");
+        assert!((hx - 0.1).abs() <= 1e-14, "{hx}");
+        // fewer than half of golden section's
+        assert!(evaluations <= 20, "{evaluations} evaluations");
+    }
 }
