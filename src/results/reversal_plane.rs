@@ -216,3 +216,23 @@ impl Fig5e {
         Ok(Fig5e { vehicles })
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The rule as Figure 5e's legend states it: an error estimate up to a tenth of the
+    /// coefficient's size, of either sign, and at any scale of the coefficients.
+    #[test]
+    fn a_coefficient_is_reliable_up_to_a_tenth_of_its_size() {
+        for scale in [1e-6, 1.0, 1e6] {
+            for value in [scale, -scale] {
+                assert!(reliable(&(4, value, 0.1 * scale)), "{value}");
+                assert!(reliable(&(4, value, 0.0)), "{value}");
+                assert!(!reliable(&(4, value, 0.11 * scale)), "{value}");
+                assert!(!reliable(&(4, value, 0.5 * scale)), "{value}");
+            }
+        }
+        assert!(!reliable(&(4, 0.0, 1e-300)));
+    }
+}
