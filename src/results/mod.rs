@@ -20,6 +20,7 @@
 //! - [`run`]: one run from rest, no-skid or hybrid (`simulate`).
 //! - [`sweep`]: sweeps of the steady periodic motion over omega (and mu, eps, d) (`sweep`).
 //! - [`verification`]: the series against simulation and the exact formula (`verify`).
+//! - [`validity`]: where a result leaves the model's validity, as warnings (stderr, `warnings` in JSON).
 //! - [`roller_racer`]: the agreement with Bizyaev, Borisov and Mamaev's published equations.
 //! - [`section5`]: Section 5's sweeps, runs and branches ([`crate::scenarios::Section5`], the
 //!   errata use them too), named for the faces.
@@ -46,6 +47,7 @@ pub mod section3;
 pub mod section5;
 pub mod series;
 pub mod sweep;
+pub mod validity;
 pub mod verification;
 
 // The types a request is built from, named here so that a face (the CLI, a Rust user, the

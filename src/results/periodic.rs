@@ -52,6 +52,8 @@ pub struct PeriodicResult {
     pub orbit: Option<OrbitOutcome>,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub starts: Option<Motions>,
+    /// Where the input leaves the model's validity ([`super::validity`]).
+    pub warnings: Vec<super::validity::Warning>,
 }
 
 pub fn steady_periodic(request: &PeriodicRequest) -> anyhow::Result<PeriodicResult> {
@@ -70,5 +72,6 @@ pub fn steady_periodic(request: &PeriodicRequest) -> anyhow::Result<PeriodicResu
         report,
         orbit,
         starts: motions,
+        warnings: super::validity::of_steering(&request.vehicle.steering),
     })
 }

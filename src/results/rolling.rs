@@ -60,6 +60,8 @@ pub struct SteadyReport {
     pub series: Option<SteadySeries>,
     /// Which way the steady motion goes: the sign of `<v1>` beyond its error estimate.
     pub direction: crate::results::direction::Direction,
+    /// Where the input leaves the model's validity ([`super::validity`]).
+    pub warnings: Vec<super::validity::Warning>,
 }
 
 /// The order-eps^2 coefficients (V2 of v, V2 of v1) about `phi0`.
@@ -100,6 +102,7 @@ pub fn steady_report(vehicle: &Vehicle) -> Result<SteadyReport, SteadyError> {
         series,
         direction: crate::results::direction::Direction::of_forward(motion.mean_v1, motion.error),
         motion,
+        warnings: super::validity::of_steering(&vehicle.steering),
     })
 }
 

@@ -112,6 +112,8 @@ pub struct RunReport {
     /// last whole period with rolling resistance, or of the rear axle's travel along e1 (the
     /// integral of v1) in a run of fewer than three periods.
     pub direction: Direction,
+    /// Where the run leaves the model's validity ([`super::validity`]).
+    pub warnings: Vec<super::validity::Warning>,
 }
 
 /// `simulate --json`: the final state with the friction the run needs.
@@ -122,6 +124,7 @@ pub struct RunSummary {
     pub last: Sample,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub required_friction: Option<Option<RequiredFriction>>,
+    pub warnings: Vec<super::validity::Warning>,
 }
 
 impl RunReport {
@@ -134,6 +137,7 @@ impl RunReport {
             direction: self.direction,
             last: *self.last(),
             required_friction: self.required_friction,
+            warnings: self.warnings.clone(),
         }
     }
 }
@@ -195,6 +199,7 @@ pub fn simulate(request: &RunRequest) -> anyhow::Result<RunReport> {
         required_friction,
         mean,
         direction,
+        warnings: super::validity::of_steering(&vehicle.steering),
     })
 }
 

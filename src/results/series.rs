@@ -296,6 +296,8 @@ pub struct MeanAccelerationResult {
     /// The Taylor coefficients the series are summed from.
     pub series_coefficients: Vec<Term>,
     pub mean_acceleration: &'static str,
+    /// Where the amplitudes leave the model's validity ([`super::validity`]).
+    pub warnings: Vec<super::validity::Warning>,
     /// The series' orders, in the rows' `series`.
     #[serde(skip)]
     pub orders: Vec<usize>,
@@ -357,6 +359,9 @@ impl MeanAccelerationResult {
             direction_meaning: DIRECTION_MEANING,
             series_coefficients: terms(&series),
             mean_acceleration: crate::asymptotics::MEAN_ACCELERATION,
+            warnings: super::validity::links_fold(phi0.radians(), amplitudes)
+                .into_iter()
+                .collect(),
             orders,
         })
     }

@@ -18,6 +18,13 @@ pub struct Steering {
     pub phase: Phase,
 }
 
+/// Whether phi = phi0 + eps sin(omega t) passes 0 (mod 2 pi) ([`Steering::links_fold`]).
+pub fn links_fold(phi0: f64, eps: f64) -> bool {
+    let tau = std::f64::consts::TAU;
+    let k = ((phi0 - eps) / tau).ceil();
+    k * tau <= phi0 + eps
+}
+
 impl Steering {
     /// A preset's input (Section 2 or 5) at the steering frequency `omega` (rad/s).
     pub fn from_input(input: &crate::params::Input, omega: f64) -> Steering {
@@ -33,9 +40,7 @@ impl Steering {
     /// p2 = joint - l2 e2 then lies back along the rear link (phi = pi is the straightened
     /// vehicle, Section 2). The model has no contact between the links: they pass each other.
     pub fn links_fold(&self) -> bool {
-        let tau = std::f64::consts::TAU;
-        let k = ((self.phi0 - self.eps) / tau).ceil();
-        k * tau <= self.phi0 + self.eps
+        links_fold(self.phi0, self.eps)
     }
 
     /// (phi, phi', phi'') at time t.

@@ -2,7 +2,7 @@
 //! (with `--simulate`) the simulated value.
 
 use super::super::options::MeanaccOptions;
-use super::terminal::{progress, progress_done};
+use super::terminal::{print_warnings, progress, progress_done};
 use crate::output::text::human;
 use crate::results::series::MeanAccelerationResult;
 
@@ -17,6 +17,7 @@ pub fn run(o: MeanaccOptions) -> anyhow::Result<()> {
         |i, n| progress(&format!("meanacc: amplitude {i} of {n}")),
     )?;
     progress_done();
+    print_warnings(&r.warnings);
     if let Some(path) = &o.plot {
         write_plot(path, &o, &r)?;
     }

@@ -2,7 +2,7 @@
 //! `--starts N` the distinct steady motions reached from N seeded initial velocities too).
 
 use super::super::options::PeriodicOptions;
-use super::terminal::print_conversion_note;
+use super::terminal::{print_conversion_note, print_warnings};
 use crate::results::periodic::{MAX_PERIODS, PERIODIC_TOLERANCE, steady_periodic};
 use anyhow::ensure;
 
@@ -10,6 +10,7 @@ pub fn run(o: PeriodicOptions) -> anyhow::Result<()> {
     print_conversion_note(&o.conversion_note, o.json);
     let r = o.request;
     let result = steady_periodic(&r)?;
+    print_warnings(&result.warnings);
     if o.json {
         let value = crate::output::inputs::WithParameters {
             result: &result,

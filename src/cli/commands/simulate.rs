@@ -2,7 +2,7 @@
 //! a time plot and a final-state line.
 
 use super::super::options::SimulateOptions;
-use super::terminal::print_conversion_note;
+use super::terminal::{print_conversion_note, print_warnings};
 use crate::output::files::{Header, write_table};
 use crate::output::tables;
 use crate::results::run::simulate;
@@ -11,6 +11,7 @@ pub fn run(o: SimulateOptions) -> anyhow::Result<()> {
     print_conversion_note(&o.conversion_note, o.json);
     let request = o.request;
     let report = simulate(&request)?;
+    print_warnings(&report.warnings);
     let inputs = || {
         crate::output::inputs::run_inputs(
             &request.vehicle,

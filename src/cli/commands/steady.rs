@@ -1,13 +1,14 @@
 //! `twistcar steady`: the steady motion with rolling resistance, exactly.
 
 use super::super::options::SteadyOptions;
-use super::terminal::print_conversion_note;
+use super::terminal::{print_conversion_note, print_warnings};
 use crate::output::files::{Header, write_table};
 use crate::output::tables::{self, SteadyNode};
 
 pub fn run(o: SteadyOptions) -> anyhow::Result<()> {
     print_conversion_note(&o.conversion_note, o.json);
     let report = crate::results::rolling::steady_report(&o.vehicle)?;
+    print_warnings(&report.warnings);
     let inputs = crate::output::inputs::steady_inputs(&o.vehicle);
     if let Some(path) = &o.csv {
         let m = &report.motion;

@@ -25,3 +25,11 @@ pub(super) fn progress_done() {
         eprint!("\r\x1b[2K");
     }
 }
+
+/// The result's validity warnings on stderr, one line each (also with `--json`, whose
+/// `warnings` holds them too).
+pub(super) fn print_warnings(warnings: &[crate::results::validity::Warning]) {
+    for w in warnings {
+        eprintln!("warning: {}", w.message);
+    }
+}
