@@ -8,7 +8,7 @@ use std::f64::consts::{PI, TAU};
 /// (an independent path to the library's closed-form test).
 fn passes_zero(phi0: f64, eps: f64) -> bool {
     let n = 200_000;
-    let turns = |t: f64| ((phi0 + eps * (t as f64).sin()) / TAU).floor();
+    let turns = |t: f64| ((phi0 + eps * t.sin()) / TAU).floor();
     let first = turns(0.0);
     (1..=n).any(|i| turns(TAU * i as f64 / n as f64) != first)
         || [phi0 - eps, phi0 + eps]

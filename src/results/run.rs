@@ -93,7 +93,7 @@ pub enum MeanMotion {
     /// no-skid model, the exact steady motion it settles to (or why that failed).
     Resisted {
         last_period_mean_v1: Option<f64>,
-        exact: Option<Result<SteadyReport, String>>,
+        exact: Option<Result<Box<SteadyReport>, String>>,
     },
     /// Fewer than three whole periods and no resistance: no mean acceleration.
     TooShort,
@@ -162,10 +162,11 @@ pub fn simulate(request: &RunRequest) -> anyhow::Result<RunReport> {
     let mean = if !vehicle.rolling.is_none() {
         MeanMotion::Resisted {
             last_period_mean_v1: run.last_period_mean_v1(vehicle.steering.period()),
-            exact: request
-                .friction
-                .is_none()
-                .then(|| steady_report(vehicle).map_err(|e| e.to_string())),
+            exact: request.friction.is_none().then(|| {
+                steady_report(vehicle)
+                    .map(Box::new)
+                    .map_err(|e| e.to_string())
+            }),
         }
     } else if run.v1_integral_at_periods.len() >= 3 {
         MeanMotion::Accelerating {
