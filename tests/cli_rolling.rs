@@ -158,6 +158,21 @@ fn a_resisted_dae_run_ends_on_the_exact_steady_motion() {
         .collect();
     let (t0, v1_exact) = (first[0], first[2]);
     assert_eq!(t0, 0.0);
+    // the report's SI means are those of the CSV's nodes (v in l1 omega, v1 in m/s)
+    let nodes: Vec<Vec<f64>> = text
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').map(|x| x.parse().unwrap()).collect())
+        .collect();
+    let mean = |k: usize| nodes.iter().map(|n| n[k]).sum::<f64>() / nodes.len() as f64;
+    let speed_unit = steady["speed_unit"].as_f64().unwrap();
+    for (mean, key) in [(mean(1) * speed_unit, "mean_v_si"), (mean(2), "mean_v1_si")] {
+        let reported = steady[key].as_f64().unwrap();
+        assert!(
+            (mean - reported).abs() <= 1e-12 * reported.abs(),
+            "{key}: {reported} against the nodes' {mean}"
+        );
+    }
     let v1_run = run["v1"].as_f64().unwrap();
     assert!(
         (v1_run - v1_exact).abs() < 1e-9 * v1_exact.abs().max(1e-3),
