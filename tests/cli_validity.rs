@@ -102,3 +102,41 @@ fn every_command_with_an_amplitude_warns_where_the_links_fold() {
         }
     }
 }
+
+/// The friction a no-skid run needs, with what its length does to it: the ideal vehicle's need
+/// grows from a 10 s run to a 60 s one and the text says so; with rolling resistance the text
+/// says the need settles, and two runs past the settling need the same.
+#[test]
+fn the_friction_a_no_skid_run_needs_is_said_with_its_growth() {
+    let needed = |extra: &[&str], t_end: &str| {
+        let mut args = vec!["simulate", "--preset", "robot", "--t-end", t_end];
+        args.extend(extra);
+        let out = twistcar(&args);
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let text = String::from_utf8_lossy(&out.stdout).to_string();
+        let mu: f64 = text
+            .lines()
+            .find_map(|l| l.strip_prefix("friction needed: mu = "))
+            .and_then(|l| l.split_whitespace().next())
+            .unwrap_or_else(|| panic!("{text}"))
+            .parse()
+            .unwrap();
+        (mu, text)
+    };
+    let (short, text) = needed(&[], "10");
+    let (long, _) = needed(&[], "60");
+    assert!(long > short, "{short} at 10 s, {long} at 60 s");
+    assert!(
+        text.contains("grows with the run's length (this is the largest up to t = 10 s)"),
+        "{text}"
+    );
+    let resisted = ["--rolling", "2,2", "--track", "0.05,0.1"];
+    let (settled, text) = needed(&resisted, "30");
+    let (later, _) = needed(&resisted, "60");
+    assert!(text.contains("settles to its steady one"), "{text}");
+    assert_eq!(settled, later, "printed to 4 digits, the need has settled");
+}

@@ -6,7 +6,13 @@ A run done in shards (across sessions) is several files; each mutant counts once
 file that has it. `--keep OUT.json` writes the outcomes' names and verdicts alone, the record
 committed under contrib/mutants/runs/.
 
+`--judged FILE` adds a second table, after judgement: FILE has one missed mutant per line,
+`VERDICT<TAB>NAME<TAB>REASON`, with VERDICT `equivalent` (it computes the same results: out of
+the viable count), `closed` (a test added after the commit fails on it, checked by applying it
+by hand: counted as caught) or `open` (a gap left: still missed).
+
 Usage: python3 contrib/mutants/summary.py OUTCOMES.json [MORE.json ...] [--keep OUT.json]
+       [--judged JUDGED.tsv]
 """
 import json
 import math
@@ -28,10 +34,14 @@ def wilson(k, n, z=1.96):
 
 def main():
     args = sys.argv[1:]
-    keep = None
+    keep = judged = None
     if "--keep" in args:
         i = args.index("--keep")
         keep = args[i + 1]
+        del args[i : i + 2]
+    if "--judged" in args:
+        i = args.index("--judged")
+        judged = args[i + 1]
         del args[i : i + 2]
     # a mutant by its name and position in the listing (two mutants may share a name)
     verdicts = {}
@@ -47,6 +57,31 @@ def main():
     if keep:
         record = [{"scenario": {"Mutant": {"name": n}}, "summary": v} for (n, _), v in sorted(verdicts.items())]
         json.dump({"outcomes": record}, open(keep, "w"), indent=0)
+    table(verdicts)
+    if judged:
+        verdict_of = {}
+        for line in open(judged):
+            if line.strip() and not line.startswith("#"):
+                verdict, name, _reason = line.rstrip("\n").split("\t")
+                verdict_of[name] = verdict
+        after = {}
+        for (name, k), summary in verdicts.items():
+            v = verdict_of.get(name)
+            if summary == "MissedMutant" and v == "equivalent":
+                continue
+            after[(name, k)] = "CaughtMutant" if summary == "MissedMutant" and v == "closed" else summary
+        unjudged = sorted({n for (n, _), s in verdicts.items() if s == "MissedMutant" and n not in verdict_of})
+        print()
+        print("After judgement (equivalent mutants out of the count, closed gaps caught):")
+        print()
+        table(after)
+        if unjudged:
+            print(f"\n{len(unjudged)} missed mutants not judged:")
+            for n in unjudged:
+                print("  " + n)
+
+
+def table(verdicts):
     counts = {f: Counter() for f in FOLDERS}
     for (name, _), summary in verdicts.items():
         folder = next(f for f in FOLDERS if name.startswith(f + "/"))
@@ -59,7 +94,6 @@ def main():
         lo, hi = wilson(caught, viable)
         share = f"{100 * caught / viable:.0f} % ({caught}/{viable})" if viable else "none run"
         print(f"| `{f}/` | {c['caught']} | {c['timeout']} | {c['missed']} | {c['unviable']} | {share} | {100 * lo:.0f}-{100 * hi:.0f} % |")
-
 
 if __name__ == "__main__":
     main()

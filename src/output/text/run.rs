@@ -47,6 +47,18 @@ pub fn run_text(report: &RunReport, request: &RunRequest) -> String {
                 "friction needed: mu = {:.4} (largest |lambda_i|/N_i, axle {} at t = {:.4} s; static normal forces, g = {} m/s^2)",
                 f.mu, f.axle, f.t, f.gravity
             );
+            let _ = if request.vehicle.rolling.is_none() {
+                writeln!(
+                    w,
+                    "  the ideal no-skid vehicle speeds up without bound, and its constraint forces with it: the friction it needs grows with the run's length (this is the largest up to t = {} s)",
+                    super::human(request.t_end)
+                )
+            } else {
+                writeln!(
+                    w,
+                    "  with rolling resistance the motion settles to its steady one, whose friction need is bounded: a longer run needs no more once it has settled"
+                )
+            };
             if f.mu > 1.0 {
                 let _ = writeln!(
                     w,
