@@ -153,3 +153,46 @@ pub fn summarise(request: &SweepRequest, points: &[(usize, SweepPoint)]) -> Summ
         })
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::params::{Preset, Rolling};
+    use crate::simulation::normal_forces::Variant;
+    use std::sync::Mutex;
+
+    /// Over a grid of two lines the progress counts every point once: 1 to 4, whatever order
+    /// the parallel runs finish in.
+    #[test]
+    fn progress_counts_each_point_of_the_grid_once() {
+        let preset = Preset::RobotHybrid;
+        let vehicle = Vehicle {
+            p: preset.physical().unwrap(),
+            steering: crate::simulation::input::Steering::from_input(&preset.input(), 2.0),
+            rolling: Rolling::NONE,
+        };
+        let friction = Friction {
+            mu: 0.4,
+            d: 0.03,
+            gravity: 9.81,
+            normal_forces: Variant::Vector,
+        };
+        let request = SweepRequest {
+            axes: vec![GridAxis {
+                name: "mu",
+                unit: "1",
+                values: vec![0.4, 0.5],
+            }],
+            lines: vec![vec![0.4], vec![0.5]],
+            ..SweepRequest::along_omega(vehicle, friction, vec![2.0, 2.5])
+        };
+        let seen = Mutex::new(vec![]);
+        let rows = run_sweep(&request, &request.points(), |k| {
+            seen.lock().unwrap().push(k)
+        });
+        assert_eq!(rows.len(), 4);
+        let mut seen = seen.into_inner().unwrap();
+        seen.sort_unstable();
+        assert_eq!(seen, [1, 2, 3, 4]);
+    }
+}
