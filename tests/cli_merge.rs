@@ -321,3 +321,64 @@ fn map_shards_merge_to_the_whole_map_and_its_picture() {
     }
     std::fs::remove_dir_all(dir).unwrap();
 }
+
+/// A shard's header says which values of a ranged axis its rows hold: the header's contact
+/// line shows the grid's first mu, the grid line what the shard itself runs (its CSV's rows).
+#[test]
+fn a_shards_header_describes_the_shard() {
+    let dir = scratch_dir("merge-header");
+    let grid_line = |shard: &str| {
+        let csv = dir.join(format!("sweep-{}.csv", shard.replace('/', "of")));
+        let out = twistcar(
+            &[
+                "sweep",
+                "--preset",
+                "robot-hybrid",
+                "--omega-min",
+                "2.5",
+                "--omega-max",
+                "2.6",
+                "--count",
+                "2",
+                "--mu",
+                "0.4:0.5:0.1",
+                "--shard",
+                shard,
+                "--out",
+                csv.to_str().unwrap(),
+            ],
+            &[],
+            &dir,
+        );
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let text = String::from_utf8_lossy(&out.stdout).to_string();
+        let rows = std::fs::read_to_string(&csv).unwrap();
+        let line = text
+            .lines()
+            .find(|l| l.starts_with("grid: mu"))
+            .unwrap()
+            .to_string();
+        (line, rows)
+    };
+    let (first, rows) = grid_line("1/2");
+    assert!(
+        first.contains("this shard's rows hold mu = 0.4;"),
+        "{first}"
+    );
+    assert!(
+        rows.lines().skip(1).all(|r| r.starts_with("0.4,")),
+        "{rows}"
+    );
+    let (second, rows) = grid_line("2/2");
+    assert!(
+        second.contains("this shard's rows hold mu = 0.5;"),
+        "{second}"
+    );
+    assert!(rows.lines().all(|r| r.starts_with("0.5,")), "{rows}");
+    assert!(second.contains("the lines above show mu = 0.4, the grid's first"));
+    std::fs::remove_dir_all(&dir).unwrap();
+}

@@ -56,17 +56,9 @@ pub fn run(o: SweepOptions) -> anyhow::Result<()> {
         ),
     );
     println!("{}", header(&o, &swept).join("\n"));
-    for axis in &o.request.axes {
-        println!(
-            "grid: {} = {} .. {} ({} values; the lines above show the first)",
-            axis.name,
-            crate::output::text::human(axis.values[0]),
-            crate::output::text::human(*axis.values.last().expect("an axis has values")),
-            axis.values.len()
-        );
-    }
     let all = o.request.points();
     let points = o.shard.of(&all);
+    print!("{}", crate::output::text::grid_lines(&o.request, points));
     let start = std::time::Instant::now();
     let rows = run_sweep(&o.request, points, |k| {
         progress(&format!("sweep: {k}/{} points", points.len()))

@@ -8,7 +8,7 @@ mod periodic;
 mod run;
 pub use branch::{branch_text, continuation_header};
 pub use direction::{direction_intervals, directions, reversal_title};
-pub use periodic::{motions_text, periodic_text, stability_text};
+pub use periodic::{grid_lines, motions_text, periodic_text, stability_text};
 pub use run::run_text;
 
 use crate::crosscheck::errata::{Entry, Status};

@@ -133,3 +133,37 @@ pub fn stability_text(orbit: &crate::simulation::floquet::shooting::OrbitOutcome
     };
     out
 }
+
+/// One line per ranged axis of a sweep's grid: its range, and which of its values the rows of
+/// `points` (a shard's, or all) hold, since the header's vehicle and contact lines show only
+/// the grid's first.
+pub fn grid_lines(
+    request: &crate::results::sweep::SweepRequest,
+    points: &[(usize, f64)],
+) -> String {
+    let mut text = String::new();
+    for (i, axis) in request.axes.iter().enumerate() {
+        let mut here: Vec<f64> = points.iter().map(|p| request.lines[p.0][i]).collect();
+        here.dedup();
+        let first = super::human(axis.values[0]);
+        let held = if here.len() == axis.values.len() {
+            "all in these rows".to_string()
+        } else {
+            let values: Vec<String> = here.iter().map(|&v| super::human(v)).collect();
+            format!(
+                "this shard's rows hold {} = {}",
+                axis.name,
+                values.join(", ")
+            )
+        };
+        text += &format!(
+            "grid: {} = {} .. {} ({} values, {held}; the lines above show {} = {first}, the grid's first)\n",
+            axis.name,
+            first,
+            super::human(*axis.values.last().expect("an axis has values")),
+            axis.values.len(),
+            axis.name,
+        );
+    }
+    text
+}
