@@ -404,3 +404,46 @@ fn coeffs_latex_only_prints_the_coefficients_asked_for() {
         "{err}"
     );
 }
+
+/// `reverses` as its meaning states it: by the 4th-order series a2 eps^2 + a4 eps^4 (and v1's)
+/// the sign changes as eps grows, checked by evaluating that series at a small and a large
+/// amplitude, and `eps0` is its root; both outcomes occur on the Landshark's grid.
+#[test]
+fn coeffs_reverses_where_the_fourth_order_series_changes_sign() {
+    let mut outcomes = std::collections::BTreeSet::new();
+    for (alpha, kappa) in [("0.2", "5"), ("0.5", "1"), ("0.8", "1")] {
+        for phi0 in ["0", "pi"] {
+            let v = json(&[
+                "coeffs",
+                "--preset",
+                "landshark",
+                "--alpha",
+                alpha,
+                "--kappa",
+                kappa,
+                "--phi0",
+                phi0,
+                "--json",
+            ]);
+            for (a2, a4, flag, eps0) in [
+                ("a2", "a4", "v", "eps0"),
+                ("v1_a2", "v1_a4", "v1", "v1_eps0"),
+            ] {
+                let (a2, a4) = (v[a2].as_f64().unwrap(), v[a4].as_f64().unwrap());
+                let series = |eps: f64| a2 * eps * eps + a4 * eps.powi(4);
+                let scale = (a2 / a4).abs().sqrt();
+                let changes = series(1e-3 * scale).signum() != series(10.0 * scale).signum();
+                assert_eq!(v["reverses"][flag].as_bool(), Some(changes), "{flag}: {v}");
+                if changes {
+                    let root = v[eps0].as_f64().unwrap();
+                    assert!(
+                        series(root).abs() <= 1e-12 * a2.abs() * root * root,
+                        "{eps0}"
+                    );
+                }
+                outcomes.insert(changes);
+            }
+        }
+    }
+    assert_eq!(outcomes.len(), 2, "both outcomes");
+}

@@ -366,3 +366,30 @@ impl MeanAccelerationResult {
         })
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The verdict agrees with the zero's distance when the ratio test is within 10% of it,
+    /// on either side, and says they differ beyond.
+    #[test]
+    fn the_radius_verdict_agrees_within_ten_percent() {
+        let terms = [Term {
+            order: 2,
+            a: 1.0,
+            error: 0.0,
+            resolved: true,
+        }];
+        for radius in [0.02, 1.0, 50.0] {
+            for ratio in [0.95, 1.05, 0.91, 1.09] {
+                let verdict = radius_verdict(radius, Some(ratio * radius), &terms);
+                assert!(verdict.contains("within 10%"), "{ratio}: {verdict}");
+            }
+            for ratio in [0.85, 1.2, 3.0] {
+                let verdict = radius_verdict(radius, Some(ratio * radius), &terms);
+                assert!(!verdict.contains("within 10%"), "{ratio}: {verdict}");
+            }
+        }
+    }
+}
