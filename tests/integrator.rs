@@ -202,3 +202,26 @@ fn a_failed_integration_reports_where_it_failed() {
     assert!(t.is_finite() && t > 0.0 && t < 2.0, "reported t = {t}");
     assert!(message.contains("non-finite"), "{message}");
 }
+
+/// A right-hand side that turns infinite or undefined stops the run at once with that reason,
+/// near where it happens, rather than shrinking the step until it falls below its minimum.
+#[test]
+fn a_non_finite_right_hand_side_stops_the_run_where_it_happens() {
+    struct Blows(f64);
+    impl System<1> for Blows {
+        fn rhs(&self, t: f64, _y: &[f64; 1], d: &mut [f64; 1]) {
+            d[0] = if t < 0.5 { 1.0 } else { self.0 };
+        }
+    }
+    let tol = Tolerances {
+        rtol: 1e-10,
+        atol: 1e-12,
+    };
+    for value in [f64::INFINITY, f64::NEG_INFINITY, f64::NAN] {
+        let mut probe = Probe::<1>::new(0.01);
+        let err = integrate(&Blows(value), 0.0, 2.0, [0.0], tol, &mut probe).unwrap_err();
+        let twistcar::simulation::integrator::IntegrationError::Failed { t, message } = err;
+        assert!(message.contains("non-finite"), "{value}: {message}");
+        assert!((0.0..=0.5).contains(&t), "{value}: at t = {t}");
+    }
+}

@@ -11,8 +11,12 @@ committed under contrib/mutants/runs/.
 the viable count), `closed` (a test added after the commit fails on it, checked by applying it
 by hand: counted as caught) or `open` (a gap left: still missed).
 
+`--sample SAMPLE.txt` counts only the sample's mutants (sample.py's names): cargo-mutants
+27.1.0's `--re` lets every struct-field deletion through, so a run holds some mutants outside
+the sample; they are listed apart.
+
 Usage: python3 contrib/mutants/summary.py OUTCOMES.json [MORE.json ...] [--keep OUT.json]
-       [--judged JUDGED.tsv]
+       [--judged JUDGED.tsv] [--sample SAMPLE.txt]
 """
 import json
 import math
@@ -39,6 +43,11 @@ def main():
         i = args.index("--keep")
         keep = args[i + 1]
         del args[i : i + 2]
+    sample = None
+    if "--sample" in args:
+        i = args.index("--sample")
+        sample = {l.strip() for l in open(args[i + 1]) if l.strip()}
+        del args[i : i + 2]
     if "--judged" in args:
         i = args.index("--judged")
         judged = args[i + 1]
@@ -57,6 +66,12 @@ def main():
     if keep:
         record = [{"scenario": {"Mutant": {"name": n}}, "summary": v} for (n, _), v in sorted(verdicts.items())]
         json.dump({"outcomes": record}, open(keep, "w"), indent=0)
+    if sample is not None:
+        outside = sorted({n for (n, _) in verdicts if n not in sample})
+        verdicts = {key: v for key, v in verdicts.items() if key[0] in sample}
+        missing = sorted(sample - {n for (n, _) in verdicts})
+        print(f"{len(outside)} mutants run outside the sample (not counted); {len(missing)} of the sample's {len(sample)} names not run yet")
+        print()
     table(verdicts)
     if judged:
         verdict_of = {}
