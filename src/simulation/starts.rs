@@ -56,7 +56,8 @@ pub struct Motions {
     pub from_rest: Result<PeriodicReport, String>,
 }
 
-/// The initial states of `seeded` starts after rest.
+/// The initial states of `seeded` starts after rest: the body velocity's components uniform in
+/// +-l1 |eps omega| (the speed scale the input drives) and theta' in +-|eps omega|.
 pub fn initial_states(model: &HybridModel, seeded: usize) -> Vec<[f64; N]> {
     let mut rng = StdRng::seed_from_u64(STARTS_SEED);
     let s = &model.vehicle.steering;
@@ -140,4 +141,30 @@ pub fn steady_motions_and_rest(
         m.fraction = m.starts.len() as f64 / n;
     }
     (out, rest.expect("start 0 is rest"))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Rest first, then starts that spread over the stated ranges and stay within them.
+    #[test]
+    fn the_seeded_starts_spread_over_the_input_speed_scale() {
+        let model = crate::scenarios::section5_model(
+            2.5,
+            crate::simulation::normal_forces::Variant::Vector,
+        );
+        let s = &model.vehicle.steering;
+        let rate = (s.eps * s.omega).abs();
+        let speed = model.vehicle.p.l1 * rate;
+        let states = initial_states(&model, 200);
+        assert_eq!(states[0], model.vehicle.initial_state());
+        for (k, bound) in [(3, speed), (4, speed), (5, rate)] {
+            let largest = states[1..].iter().map(|y| y[k].abs()).fold(0.0, f64::max);
+            assert!(
+                largest <= bound && largest > 0.9 * bound,
+                "component {k}: {largest} against {bound}"
+            );
+        }
+    }
 }
