@@ -20,7 +20,8 @@
 //! - [`run`]: one run from rest, no-skid or hybrid (`simulate`).
 //! - [`sweep`]: sweeps of the steady periodic motion over omega (and mu, eps, d) (`sweep`).
 //! - [`verification`]: the series against simulation and the exact formula (`verify`).
-//! - [`validity`]: where a result leaves the model's validity, as warnings (stderr, `warnings` in JSON).
+//! - [`validity`]: where a result leaves the model's validity, as warnings (`meanacc`,
+//!   `simulate`, `steady`, `periodic`: stderr, and `warnings` in JSON).
 //! - [`roller_racer`]: the agreement with Bizyaev, Borisov and Mamaev's published equations.
 //! - [`section5`]: Section 5's sweeps, runs and branches ([`crate::scenarios::Section5`], the
 //!   errata use them too), named for the faces.

@@ -1,5 +1,6 @@
-//! Where a result leaves the model's range of validity, said as warnings: each command prints
-//! them on stderr and its JSON carries them under `warnings`.
+//! Where a result leaves the model's range of validity, said as warnings: `meanacc`,
+//! `simulate`, `steady` and `periodic` print them on stderr and carry them under `warnings` in
+//! their JSON.
 //!
 //! ```
 //! use twistcar::params::Phi0;

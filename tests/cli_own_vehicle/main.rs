@@ -207,7 +207,10 @@ fn likely_unit_mistakes_are_warned_of_in_one_line_naming_the_flag() {
         let err = stderr_of(&args);
         // a flag's warning names it in backquotes; eps = 30 rad also folds the links, whose
         // warning (tests/cli_validity.rs) is a line of its own
-        let warnings: Vec<&str> = err.lines().filter(|l| l.starts_with("warning: `")).collect();
+        let warnings: Vec<&str> = err
+            .lines()
+            .filter(|l| l.starts_with("warning: `"))
+            .collect();
         assert_eq!(warnings.len(), 1, "{args:?}: {err}");
         assert!(
             warnings[0].contains(flag) && warnings[0].contains("deg"),
